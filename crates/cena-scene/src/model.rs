@@ -1,0 +1,207 @@
+//! The scene model: an arena of nodes addressed by handles, plus the window,
+//! camera, lights and the tables of shared meshes and textures.
+//!
+//! Handles (`NodeId`, `MeshId`, `TextureId`) are plain indices into the
+//! vectors of [`Scene`]; they stay valid for the life of the scene, so the
+//! viewer can keep them across frames and a reload builds a new scene.
+
+use glam::{Mat3, Mat4, Vec3};
+use std::path::PathBuf;
+
+/// Which XML dialect a scene came from. Only `inspect` reports it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dialect {
+    /// The course's `<world>` root.
+    World,
+    /// The 2021 project's `<scene>` root.
+    Scene2021,
+}
+
+/// A place in a source file, for messages that point at what was written.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Span {
+    pub file: PathBuf,
+    pub line: u32,
+    pub col: u32,
+}
+
+/// Handle of a node in [`Scene::nodes`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct NodeId(pub u32);
+/// Handle of a mesh file in [`Scene::meshes`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct MeshId(pub u32);
+/// Handle of a texture file in [`Scene::textures`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct TextureId(pub u32);
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Window {
+    pub width: u32,
+    pub height: u32,
+}
+
+/// A look-at camera with a vertical field of view in degrees.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Camera {
+    pub position: Vec3,
+    pub look_at: Vec3,
+    pub up: Vec3,
+    pub fov_deg: f32,
+    pub near: f32,
+    pub far: f32,
+}
+
+/// Fixed-function material, every colour 0–1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Material {
+    pub diffuse: Vec3,
+    pub ambient: Vec3,
+    pub specular: Vec3,
+    pub emissive: Vec3,
+    pub shininess: f32,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LightKind {
+    Point {
+        position: Vec3,
+    },
+    /// `direction` points *towards* the light (OpenGL w = 0).
+    Directional {
+        direction: Vec3,
+    },
+    Spot {
+        position: Vec3,
+        direction: Vec3,
+        cutoff_deg: f32,
+        exponent: f32,
+    },
+}
+
+/// An OpenGL-style light, every colour 0–1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Light {
+    pub kind: LightKind,
+    pub ambient: Vec3,
+    pub diffuse: Vec3,
+    pub specular: Vec3,
+    /// Constant, linear and quadratic attenuation factors.
+    pub attenuation: [f32; 3],
+    pub enabled: bool,
+}
+
+/// One transform as written, evaluated at a time by [`crate::Scene`]'s
+/// animation code.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Transform {
+    Translate(Vec3),
+    Rotate {
+        angle_deg: f32,
+        axis: Vec3,
+    },
+    /// 360° every `period` seconds.
+    RotateTimed {
+        period: f32,
+        axis: Vec3,
+    },
+    Scale(Vec3),
+    /// A closed Catmull-Rom loop through `points`, once every `period` seconds.
+    CatmullRom {
+        points: Vec<Vec3>,
+        period: f32,
+        align: bool,
+    },
+}
+
+/// A model placed in a group.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    pub mesh: MeshId,
+    pub texture: Option<TextureId>,
+    pub material: Material,
+    /// Where the `<model>` element is, for errors about its file.
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Node {
+    pub name: Option<String>,
+    pub parent: Option<NodeId>,
+    /// In document order; the world matrix is their product left to right.
+    pub transforms: Vec<Transform>,
+    pub models: Vec<Model>,
+    pub children: Vec<NodeId>,
+    pub span: Span,
+}
+
+/// A file the scene refers to, loaded once however often it is used.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileRef {
+    /// The path as written in the XML.
+    pub written: String,
+    /// Resolved against the folder of the file that named it.
+    pub path: PathBuf,
+    /// The first place that named it.
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Culling {
+    /// Seen from inside: front faces are the clockwise ones.
+    Inverted,
+    Normal,
+}
+
+/// A skybox: a model whose strips split into six blocks (top, bottom, left,
+/// right, front, back), or one image (equirectangular or a cross cube map).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Skybox {
+    SixFaces {
+        model: MeshId,
+        culling: Culling,
+        faces: [TextureId; 6],
+    },
+    Equirect {
+        texture: TextureId,
+    },
+}
+
+/// A warning: something the loader recovered from, with where it was.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Warning {
+    pub span: Span,
+    pub message: String,
+}
+
+/// The whole scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    pub dialect: Dialect,
+    pub source: PathBuf,
+    pub window: Window,
+    pub camera: Camera,
+    pub lights: Vec<Light>,
+    pub nodes: Vec<Node>,
+    pub roots: Vec<NodeId>,
+    pub meshes: Vec<FileRef>,
+    pub textures: Vec<FileRef>,
+    pub skybox: Option<Skybox>,
+    pub warnings: Vec<Warning>,
+    /// Every file read to build this scene (the scene and its includes), for hot reload.
+    pub sources: Vec<PathBuf>,
+}
+
+/// One model instance at a time t, ready to draw.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Instance {
+    pub node: NodeId,
+    /// Index into the node's `models`.
+    pub model: u32,
+    pub mesh: MeshId,
+    pub texture: Option<TextureId>,
+    pub material: Material,
+    pub world: Mat4,
+    /// Inverse-transpose of the world matrix's upper 3×3, so scale does not skew normals.
+    pub normal: Mat3,
+}

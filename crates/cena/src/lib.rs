@@ -1,0 +1,38 @@
+//! The cena application: CLI subcommands shared by the `cena`, `generator`
+//! and `engine` binaries.
+
+pub mod conformance;
+pub mod generate;
+pub mod inspect;
+pub mod logging;
+pub mod render_cmd;
+
+use std::process::ExitCode;
+
+/// An error the user caused with their arguments: exit code 2, like clap's
+/// own usage errors, as opposed to 1 for a failure while doing the work.
+#[derive(Debug)]
+pub struct UsageError(pub String);
+
+impl std::fmt::Display for UsageError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for UsageError {}
+
+/// Prints an error on one line (with its causes) and maps it to an exit code.
+pub fn exit_code(result: anyhow::Result<()>) -> ExitCode {
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            if e.downcast_ref::<UsageError>().is_some() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::from(1)
+            }
+        }
+    }
+}

@@ -1,0 +1,42 @@
+//! `cena`: one command for generating models, inspecting, rendering and
+//! viewing scenes. Each subcommand lives in its own module with an `Args`
+//! struct and a `run` function, so the course-form binaries (`generator`,
+//! `engine`) can share the same code.
+
+use clap::{Parser, Subcommand};
+
+use cena::{conformance, generate, inspect, render_cmd};
+
+#[derive(Parser)]
+#[command(name = "cena", version, about = "A 3D scene engine and mesh generator")]
+struct Cli {
+    /// Print more detail (backend choice, timings); repeat for more.
+    #[arg(short, long, global = true, action = clap::ArgAction::Count)]
+    verbose: u8,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Write a model file for a primitive or a Bezier patch (same arguments as `generator`).
+    Generate(generate::Args),
+    /// Print what a scene file was understood to contain.
+    Inspect(inspect::Args),
+    /// Render a scene headless to PNG.
+    Render(render_cmd::Args),
+    /// Render every course test scene in a folder and compare with its screenshot.
+    Conformance(conformance::Args),
+}
+
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    cena::logging::init(cli.verbose);
+    let result = match cli.command {
+        Command::Generate(a) => generate::run(a),
+        Command::Inspect(a) => inspect::run(a),
+        Command::Render(a) => render_cmd::run(a),
+        Command::Conformance(a) => conformance::run(a),
+    };
+    cena::exit_code(result)
+}
