@@ -1,11 +1,14 @@
 //! The cena application: CLI subcommands shared by the `cena`, `generator`
 //! and `engine` binaries.
 
+pub mod bench;
 pub mod conformance;
+pub mod demo;
 pub mod generate;
 pub mod inspect;
 pub mod logging;
 pub mod render_cmd;
+pub mod view;
 
 use std::process::ExitCode;
 

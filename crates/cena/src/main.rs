@@ -5,7 +5,7 @@
 
 use clap::{Parser, Subcommand};
 
-use cena::{conformance, generate, inspect, render_cmd};
+use cena::{bench, conformance, demo, generate, inspect, render_cmd, view};
 
 #[derive(Parser)]
 #[command(name = "cena", version, about = "A 3D scene engine and mesh generator")]
@@ -27,6 +27,12 @@ enum Command {
     Render(render_cmd::Args),
     /// Render every course test scene in a folder and compare with its screenshot.
     Conformance(conformance::Args),
+    /// Open a scene in the interactive viewer.
+    View(view::Args),
+    /// Show the solar-system demo (a PNG render where there is no display).
+    Demo(demo::Args),
+    /// Measure frame times of a scene without a window.
+    Bench(bench::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -37,6 +43,9 @@ fn main() -> std::process::ExitCode {
         Command::Inspect(a) => inspect::run(a),
         Command::Render(a) => render_cmd::run(a),
         Command::Conformance(a) => conformance::run(a),
+        Command::View(a) => view::run(a),
+        Command::Demo(a) => demo::run(a),
+        Command::Bench(a) => bench::run(a),
     };
     cena::exit_code(result)
 }
