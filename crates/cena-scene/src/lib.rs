@@ -1,7 +1,63 @@
 //! Scene files for cena. Both XML dialects (the course's `<world>` and the
 //! 2021 `<scene>`) load into one [`Scene`], so the renderer and the viewer
 //! never know which dialect a file was written in.
+//!
+//! Loading reads only XML: mesh and texture files are recorded (each
+//! distinct file once, as a [`MeshId`] or [`TextureId`]) and checked for
+//! existence, but never parsed here; the renderer loads them.
+//!
+//! ```
+//! let xml = r#"<world><group><transform><translate x="1" y="0" z="0"/></transform>
+//!   <models><model file="box.3d"/></models></group></world>"#;
+//! let opts = cena_scene::LoadOptions { check_files: false };
+//! let scene = cena_scene::load_str_with(xml, "demo.xml".as_ref(), &opts).unwrap();
+//! let instances = scene.world_transforms(0.0);
+//! assert_eq!(instances[0].world.w_axis.x, 1.0);
+//! ```
 
+pub mod animation;
+mod common;
+pub mod error;
+pub mod eval;
+mod loader;
 pub mod model;
+mod parts;
+mod scene2021;
+mod world;
+mod xml;
 
+use std::path::Path;
+
+pub use common::DEFAULT_WINDOW;
+pub use error::SceneError;
+pub use eval::{CURVE_SAMPLES, Curve, normal_matrix};
+pub use loader::LoadOptions;
 pub use model::*;
+
+/// Loads the scene file at `path`, checking that its model files exist.
+pub fn load(path: &Path) -> Result<Scene, SceneError> {
+    load_with(path, &LoadOptions::default())
+}
+
+/// Loads the scene file at `path` with the given strictness.
+pub fn load_with(path: &Path, opts: &LoadOptions) -> Result<Scene, SceneError> {
+    let bytes = std::fs::read(path).map_err(|source| SceneError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let mut warnings = Vec::new();
+    let src = xml::SourceText::decode(path, &bytes, &mut warnings);
+    parts::load_source(src, opts, warnings)
+}
+
+/// Loads a scene from its text; `path` is where it claims to live, used in
+/// messages and to resolve its relative paths. Model files are checked.
+pub fn load_str(xml: &str, path: &Path) -> Result<Scene, SceneError> {
+    load_str_with(xml, path, &LoadOptions::default())
+}
+
+/// [`load_str`] with the given strictness.
+pub fn load_str_with(xml: &str, path: &Path, opts: &LoadOptions) -> Result<Scene, SceneError> {
+    let text = xml.strip_prefix('\u{feff}').unwrap_or(xml).to_string();
+    parts::load_source(xml::SourceText::new(path, text), opts, Vec::new())
+}

@@ -25,6 +25,13 @@ pub struct Span {
     pub col: u32,
 }
 
+impl std::fmt::Display for Span {
+    /// `file:line:col`, the form editors and terminals turn into links.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}:{}:{}", self.file.display(), self.line, self.col)
+    }
+}
+
 /// Handle of a node in [`Scene::nodes`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct NodeId(pub u32);
@@ -188,6 +195,10 @@ pub struct Scene {
     pub textures: Vec<FileRef>,
     pub skybox: Option<Skybox>,
     pub warnings: Vec<Warning>,
+    /// Up-vector tables of the aligned curves, built once by the loader so
+    /// evaluating an aligned instance costs O(1). A scene built by hand may
+    /// leave it empty: evaluation then builds a table on the fly.
+    pub animation: crate::animation::AnimationTables,
     /// Every file read to build this scene (the scene and its includes), for hot reload.
     pub sources: Vec<PathBuf>,
 }

@@ -1,0 +1,262 @@
+//! The math of animated transforms: timed rotation, closed Catmull-Rom
+//! loops and the aligned frame that follows a curve.
+//!
+//! # The aligned frame
+//! The course defines align as: X follows the curve's derivative, and the up
+//! vector is carried from frame to frame, `Z = X × Yprev`, `Y = Z × X`. Done
+//! literally, the result depends on the frame rate and on how long the
+//! program has run, so two renders of the same `t` differ. We make it a
+//! function of `t` alone: at load we carry the up vector around the loop
+//! once, in fixed steps, starting from `Y0 = (0, 1, 0)` at the loop's start
+//! (`t = 0`). A non-planar loop comes back with its up vector twisted by some
+//! angle about X; we spread that twist evenly over the loop so that the frame
+//! at the end matches the start. The frame at any `t` then interpolates the
+//! two nearest steps and is re-orthonormalised against the exact derivative.
+//! It never flips (every step is a small rotation), stays orthonormal, and
+//! `t` and `t + time` give the same matrix.
+
+use std::collections::HashMap;
+
+use glam::{Mat4, Quat, Vec3, Vec4};
+
+use crate::model::{Node, NodeId, Transform};
+
+/// Rows of the uniform Catmull-Rom basis (tension ½), applied to
+/// `[u³, u², u, 1]` on the left and the four control points on the right.
+const BASIS: [[f32; 4]; 4] = [
+    [-0.5, 1.5, -1.5, 0.5],
+    [1.0, -2.5, 2.0, -0.5],
+    [-0.5, 0.0, 0.5, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+];
+
+/// The fraction of a loop done at time `t` for a loop of `period` seconds,
+/// in `[0, 1)`. Worked in f64 so that large `t` (hours of running) keeps its
+/// precision. A non-positive or non-finite period (only possible in a scene
+/// built by hand; the loader rejects them) counts as "not moving".
+pub fn loop_fraction(t: f32, period: f32) -> f32 {
+    if !(period > 0.0) || !period.is_finite() || !t.is_finite() {
+        return 0.0;
+    }
+    let f = (f64::from(t) / f64::from(period)).rem_euclid(1.0);
+    // rem_euclid can return exactly 1.0 after rounding; fold it to 0.
+    let f = f as f32;
+    if f >= 1.0 { 0.0 } else { f }
+}
+
+/// The angle in degrees of a timed rotation: 360° every `period` seconds.
+pub fn timed_angle_deg(t: f32, period: f32) -> f32 {
+    360.0 * loop_fraction(t, period)
+}
+
+/// Position and derivative on the closed Catmull-Rom loop through `points`
+/// at loop fraction `u` in `[0, 1)`. Each segment between two consecutive
+/// points takes an equal share of the loop ("uniform parameter speed"); the
+/// derivative is with respect to the segment's own parameter, as in the
+/// course's code, so at a control point it is half the chord of its two
+/// neighbours. Fewer than one point gives the origin; one point stays put.
+pub fn catmull_rom(points: &[Vec3], u: f32) -> (Vec3, Vec3) {
+    let n = points.len();
+    if n == 0 {
+        return (Vec3::ZERO, Vec3::ZERO);
+    }
+    let u = if u.is_finite() {
+        u.rem_euclid(1.0)
+    } else {
+        0.0
+    };
+    let g = u * n as f32;
+    let seg = (g.floor() as usize).min(n - 1);
+    let local = (g - seg as f32).clamp(0.0, 1.0);
+    let p = [
+        points[(seg + n - 1) % n],
+        points[seg],
+        points[(seg + 1) % n],
+        points[(seg + 2) % n],
+    ];
+    let pos_w = weights([local * local * local, local * local, local, 1.0]);
+    let der_w = weights([3.0 * local * local, 2.0 * local, 1.0, 0.0]);
+    let combine = |w: [f32; 4]| p[0] * w[0] + p[1] * w[1] + p[2] * w[2] + p[3] * w[3];
+    (combine(pos_w), combine(der_w))
+}
+
+/// `row · BASIS`: the weight of each of the four control points.
+fn weights(row: [f32; 4]) -> [f32; 4] {
+    let mut w = [0.0; 4];
+    for (j, wj) in w.iter_mut().enumerate() {
+        *wj = (0..4).map(|i| row[i] * BASIS[i][j]).sum();
+    }
+    w
+}
+
+/// `count` points evenly spaced in parameter around the loop, for drawing it.
+pub fn sample_loop(points: &[Vec3], count: usize) -> Vec<Vec3> {
+    (0..count)
+        .map(|i| catmull_rom(points, i as f32 / count as f32).0)
+        .collect()
+}
+
+/// A rotation by `angle_deg` about `axis` (normalised here; a zero axis,
+/// which the loader rejects, gives the identity).
+pub fn rotation(angle_deg: f32, axis: Vec3) -> Mat4 {
+    match axis.try_normalize() {
+        Some(a) if angle_deg.is_finite() => {
+            Mat4::from_quat(Quat::from_axis_angle(a, angle_deg.to_radians()))
+        }
+        _ => Mat4::IDENTITY,
+    }
+}
+
+/// The up vectors of one aligned loop, carried at fixed steps (see the
+/// module documentation). Each entry is an orthonormal pair (X, Y).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct UpTable {
+    frames: Vec<(Vec3, Vec3)>,
+}
+
+/// Steps per curve segment when carrying the up vector.
+const STEPS_PER_SEGMENT: usize = 64;
+/// Upper bound on a table's length, so a curve of many points stays cheap.
+const MAX_STEPS: usize = 16_384;
+
+impl UpTable {
+    /// Carries the up vector once around the loop through `points`.
+    pub fn build(points: &[Vec3]) -> UpTable {
+        let n = points.len().max(1);
+        let steps = (n * STEPS_PER_SEGMENT).clamp(STEPS_PER_SEGMENT, MAX_STEPS);
+        let tangents = carried_tangents(points, steps);
+        let seed = Vec3::Y;
+        let x0 = tangents[0];
+        let y0 = perpendicular_up(x0, seed);
+        let mut frames = Vec::with_capacity(steps);
+        frames.push((x0, y0));
+        let mut prev = y0;
+        for &x in &tangents[1..] {
+            let y = carry(x, prev);
+            frames.push((x, y));
+            prev = y;
+        }
+        // One more step back to the start measures the twist of the loop.
+        let end = carry(x0, prev);
+        let twist = x0.dot(y0.cross(end)).atan2(y0.dot(end));
+        for (k, (x, y)) in frames.iter_mut().enumerate() {
+            let undo = -twist * k as f32 / steps as f32;
+            *y = (Quat::from_axis_angle(*x, undo) * *y).normalize_or(*y);
+        }
+        UpTable { frames }
+    }
+
+    /// The frame (X, Y) at loop fraction `u`, with X replaced by the exact
+    /// unit `tangent` when there is one.
+    pub fn frame_at(&self, u: f32, tangent: Vec3) -> (Vec3, Vec3) {
+        let len = self.frames.len();
+        if len == 0 {
+            let x = tangent.try_normalize().unwrap_or(Vec3::X);
+            return (x, perpendicular_up(x, Vec3::Y));
+        }
+        let f = u.clamp(0.0, 1.0) * len as f32;
+        let k = (f.floor() as usize).min(len - 1);
+        let w = f - k as f32;
+        let (xa, ya) = self.frames[k];
+        let (xb, yb) = self.frames[(k + 1) % len];
+        let x = tangent
+            .try_normalize()
+            .or_else(|| xa.lerp(xb, w).try_normalize())
+            .unwrap_or(xa);
+        let y = ya.lerp(yb, w).try_normalize().unwrap_or(ya);
+        (x, carry(x, y))
+    }
+}
+
+/// Unit tangents at `steps` even loop fractions. Where the derivative
+/// vanishes (coincident points, a cusp) the previous tangent carries on, so
+/// the frame holds still rather than spinning.
+fn carried_tangents(points: &[Vec3], steps: usize) -> Vec<Vec3> {
+    let raw: Vec<Option<Vec3>> = (0..steps)
+        .map(|k| {
+            catmull_rom(points, k as f32 / steps as f32)
+                .1
+                .try_normalize()
+        })
+        .collect();
+    let first = raw.iter().flatten().next().copied().unwrap_or(Vec3::X);
+    // Fill gaps from the last known tangent, wrapping round so the start too
+    // gets the tangent that precedes it.
+    let mut last = raw.iter().rev().flatten().next().copied().unwrap_or(first);
+    raw.iter()
+        .map(|t| {
+            if let Some(t) = t {
+                last = *t;
+            }
+            last
+        })
+        .collect()
+}
+
+/// The course's step: `Z = X × Yprev`, `Y = Z × X`, normalised. When X and
+/// Yprev are parallel the step has no answer; a fixed perpendicular keeps it
+/// deterministic.
+pub fn carry(x: Vec3, y_prev: Vec3) -> Vec3 {
+    match x.cross(y_prev).try_normalize() {
+        Some(z) => z.cross(x).normalize_or(Vec3::Y),
+        None => perpendicular_up(x, if x.y.abs() < 0.9 { Vec3::Y } else { Vec3::Z }),
+    }
+}
+
+/// `seed` made perpendicular to unit `x` (or another axis if it is parallel).
+fn perpendicular_up(x: Vec3, seed: Vec3) -> Vec3 {
+    for s in [seed, Vec3::Z, Vec3::X] {
+        if let Some(z) = x.cross(s).try_normalize() {
+            return z.cross(x).normalize_or(Vec3::Y);
+        }
+    }
+    Vec3::Y
+}
+
+/// The matrix placing a model at `pos` with its X axis along `x` and Y along
+/// `y` (both unit and perpendicular): the course's `glMultMatrixf(X, Y, Z, p)`.
+pub fn aligned_matrix(pos: Vec3, x: Vec3, y: Vec3) -> Mat4 {
+    let z = x.cross(y);
+    Mat4::from_cols(
+        x.extend(0.0),
+        y.extend(0.0),
+        z.extend(0.0),
+        Vec4::from((pos, 1.0)),
+    )
+}
+
+/// The up tables of every aligned curve of a scene, keyed by node and the
+/// index of the transform in that node.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct AnimationTables {
+    tables: HashMap<(NodeId, u32), UpTable>,
+}
+
+impl AnimationTables {
+    /// Builds a table for every aligned Catmull-Rom transform in `nodes`.
+    pub fn build(nodes: &[Node]) -> AnimationTables {
+        let mut tables = HashMap::new();
+        for (i, node) in nodes.iter().enumerate() {
+            for (j, tr) in node.transforms.iter().enumerate() {
+                if let Transform::CatmullRom {
+                    points,
+                    align: true,
+                    ..
+                } = tr
+                {
+                    tables.insert((NodeId(i as u32), j as u32), UpTable::build(points));
+                }
+            }
+        }
+        AnimationTables { tables }
+    }
+
+    /// The table of transform `index` of `node`, if one was built.
+    pub fn get(&self, node: NodeId, index: u32) -> Option<&UpTable> {
+        self.tables.get(&(node, index))
+    }
+}
+
+#[cfg(test)]
+#[path = "animation_tests.rs"]
+mod tests;

@@ -1,0 +1,143 @@
+//! Why a scene could not be loaded, always with where (`file:line:col`) and
+//! what was expected, plus a renderer that shows the offending source line.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::model::{Span, Warning};
+
+/// A scene file that cannot be used. Every variant that comes from the
+/// file's contents carries the [`Span`] of what was written, so `Display`
+/// starts with `file:line:col:`.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    /// The scene (or an included file) could not be read.
+    #[error("{}: cannot read the scene file: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// Not well-formed XML.
+    #[error("{span}: malformed XML: {message}")]
+    Xml { span: Span, message: String },
+    /// An attribute whose value does not parse as what it must be.
+    #[error("{span}: {attribute}=\"{value}\": expected {expected}")]
+    BadValue {
+        span: Span,
+        attribute: String,
+        value: String,
+        expected: String,
+    },
+    /// A required attribute is absent.
+    #[error("{span}: <{element}> needs the attribute {attribute} ({expected})")]
+    MissingAttribute {
+        span: Span,
+        element: String,
+        attribute: String,
+        expected: String,
+    },
+    /// Well-formed, but what it says cannot be drawn (too few curve points,
+    /// a zero axis, a far plane before the near one, ...).
+    #[error("{span}: {message}")]
+    Invalid { span: Span, message: String },
+    /// A file the scene names does not exist.
+    #[error("{span}: {what} file not found: {} (expected a file relative to the scene's folder)", path.display())]
+    MissingFile {
+        span: Span,
+        what: &'static str,
+        path: PathBuf,
+    },
+    /// `<input>` files include each other in a loop.
+    #[error("{span}: include cycle: {}", chain_text(chain))]
+    IncludeCycle { span: Span, chain: Vec<PathBuf> },
+}
+
+fn chain_text(chain: &[PathBuf]) -> String {
+    chain
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect::<Vec<_>>()
+        .join(" → ")
+}
+
+impl SceneError {
+    /// Where in which file the problem is, if it is in a file's contents.
+    pub fn span(&self) -> Option<&Span> {
+        match self {
+            SceneError::Io { .. } => None,
+            SceneError::Xml { span, .. }
+            | SceneError::BadValue { span, .. }
+            | SceneError::MissingAttribute { span, .. }
+            | SceneError::Invalid { span, .. }
+            | SceneError::MissingFile { span, .. }
+            | SceneError::IncludeCycle { span, .. } => Some(span),
+        }
+    }
+
+    /// The message followed by the source line it points at and a caret
+    /// under the column, reading the file named in the span. Binaries print
+    /// this; it falls back to the one-line message when the file is gone.
+    pub fn render(&self) -> String {
+        self.render_with(None)
+    }
+
+    /// Like [`SceneError::render`], but with the text of `path` given (for
+    /// scenes loaded from a string).
+    pub fn render_with(&self, text: Option<(&Path, &str)>) -> String {
+        let mut out = format!("error: {self}");
+        if let Some(span) = self.span() {
+            out.push_str(&snippet(span, text));
+        }
+        out
+    }
+}
+
+impl Warning {
+    /// `file:line:col: warning: message` with the source line and caret.
+    pub fn render(&self) -> String {
+        format!(
+            "{}: warning: {}{}",
+            self.span,
+            self.message,
+            snippet(&self.span, None)
+        )
+    }
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: warning: {}", self.span, self.message)
+    }
+}
+
+/// `\n  line | source\n       |     ^` for the span, or "" when the line
+/// cannot be found.
+fn snippet(span: &Span, text: Option<(&Path, &str)>) -> String {
+    let owned;
+    let source = match text {
+        Some((p, t)) if p == span.file => t,
+        _ => match std::fs::read(&span.file) {
+            Ok(bytes) => {
+                owned = String::from_utf8_lossy(&bytes).into_owned();
+                &owned
+            }
+            Err(_) => return String::new(),
+        },
+    };
+    let Some(line) = source.lines().nth((span.line as usize).saturating_sub(1)) else {
+        return String::new();
+    };
+    let line = line.trim_end_matches('\r');
+    let number = span.line.to_string();
+    let pad = " ".repeat(number.len());
+    // Keep tabs as tabs under the caret so it lines up in a terminal.
+    let lead: String = line
+        .chars()
+        .take((span.col as usize).saturating_sub(1))
+        .map(|c| if c == '\t' { '\t' } else { ' ' })
+        .collect();
+    let mut out = String::new();
+    let _ = write!(out, "\n{pad} |\n{number} | {line}\n{pad} | {lead}^");
+    out
+}

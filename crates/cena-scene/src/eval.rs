@@ -1,0 +1,187 @@
+//! Evaluating the scene graph at a time: world matrices of every model
+//! instance, and the curves for drawing animation paths.
+//!
+//! Traversal uses an explicit stack, so a scene nested thousands of groups
+//! deep does not overflow the thread's stack.
+
+use glam::{DMat3, Mat3, Mat4, Vec3};
+
+use crate::animation::{self, UpTable};
+use crate::model::{Instance, Node, NodeId, Scene, Transform};
+
+/// Samples per closed curve in [`Curve::points`].
+pub const CURVE_SAMPLES: usize = 100;
+
+/// A Catmull-Rom path ready to draw: its samples and control points are in
+/// the coordinates of `parent_world` (the matrix in effect just before the
+/// curve's translate).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    pub node: NodeId,
+    pub parent_world: Mat4,
+    /// A closed loop of [`CURVE_SAMPLES`] points (the last joins the first).
+    pub points: Vec<Vec3>,
+    pub control: Vec<Vec3>,
+}
+
+impl Scene {
+    /// Every model instance's world and normal matrix at time `t` seconds,
+    /// in document order.
+    pub fn world_transforms(&self, t: f32) -> Vec<Instance> {
+        let mut out = Vec::new();
+        self.world_transforms_into(t, &mut out);
+        out
+    }
+
+    /// Like [`Scene::world_transforms`], reusing `out`'s allocation so a
+    /// viewer evaluating every frame does not allocate.
+    pub fn world_transforms_into(&self, t: f32, out: &mut Vec<Instance>) {
+        out.clear();
+        self.walk(t, |id, node, _parent, world| {
+            let normal = normal_matrix(world);
+            for (i, m) in node.models.iter().enumerate() {
+                out.push(Instance {
+                    node: id,
+                    model: i as u32,
+                    mesh: m.mesh,
+                    texture: m.texture,
+                    material: m.material,
+                    world,
+                    normal,
+                });
+            }
+        });
+    }
+
+    /// The animation paths at time `t`, one per Catmull-Rom translate.
+    pub fn curves(&self, t: f32) -> Vec<Curve> {
+        let mut curves = Vec::new();
+        self.walk(t, |id, node, parent, _world| {
+            let mut m = parent;
+            for (j, tr) in node.transforms.iter().enumerate() {
+                if let Transform::CatmullRom { points, .. } = tr {
+                    curves.push(Curve {
+                        node: id,
+                        parent_world: m,
+                        points: animation::sample_loop(points, CURVE_SAMPLES),
+                        control: points.clone(),
+                    });
+                }
+                m = finite_or(m * self.transform_matrix(id, j, tr, t), m);
+            }
+        });
+        curves
+    }
+
+    /// The local matrix of one node at `t`: its transforms multiplied left
+    /// to right in document order (OpenGL's post-multiplication).
+    pub fn local_matrix(&self, id: NodeId, t: f32) -> Mat4 {
+        let Some(node) = self.nodes.get(id.0 as usize) else {
+            return Mat4::IDENTITY;
+        };
+        node.transforms
+            .iter()
+            .enumerate()
+            .fold(Mat4::IDENTITY, |m, (j, tr)| {
+                m * self.transform_matrix(id, j, tr, t)
+            })
+    }
+
+    /// One transform's matrix at `t`.
+    fn transform_matrix(&self, id: NodeId, index: usize, tr: &Transform, t: f32) -> Mat4 {
+        match tr {
+            Transform::Translate(v) => Mat4::from_translation(*v),
+            Transform::Scale(v) => Mat4::from_scale(*v),
+            Transform::Rotate { angle_deg, axis } => animation::rotation(*angle_deg, *axis),
+            Transform::RotateTimed { period, axis } => {
+                animation::rotation(animation::timed_angle_deg(t, *period), *axis)
+            }
+            Transform::CatmullRom {
+                points,
+                period,
+                align,
+            } => {
+                let u = animation::loop_fraction(t, *period);
+                let (pos, der) = animation::catmull_rom(points, u);
+                if !*align {
+                    return Mat4::from_translation(pos);
+                }
+                let (x, y) = match self.animation.get(id, index as u32) {
+                    Some(table) => table.frame_at(u, der),
+                    None => UpTable::build(points).frame_at(u, der),
+                };
+                animation::aligned_matrix(pos, x, y)
+            }
+        }
+    }
+
+    /// Visits every reachable node once, depth first in document order,
+    /// with its parent's world matrix and its own.
+    fn walk(&self, t: f32, mut visit: impl FnMut(NodeId, &Node, Mat4, Mat4)) {
+        let mut stack: Vec<(NodeId, Mat4)> = self
+            .roots
+            .iter()
+            .rev()
+            .map(|&r| (r, Mat4::IDENTITY))
+            .collect();
+        // A scene built by hand could share or loop nodes; visiting at most
+        // as many nodes as exist keeps that finite.
+        let mut budget = self.nodes.len();
+        while let Some((id, parent)) = stack.pop() {
+            let Some(node) = self.nodes.get(id.0 as usize) else {
+                continue;
+            };
+            if budget == 0 {
+                break;
+            }
+            budget -= 1;
+            let world = finite_or(parent * self.local_matrix(id, t), parent);
+            visit(id, node, parent, world);
+            stack.extend(node.children.iter().rev().map(|&c| (c, world)));
+        }
+    }
+}
+
+/// `m` if every entry is finite, else `fallback`: extreme but finite scales
+/// can overflow f32 when nested, and a NaN matrix would blank the frame.
+fn finite_or(m: Mat4, fallback: Mat4) -> Mat4 {
+    if m.is_finite() { m } else { fallback }
+}
+
+/// The inverse-transpose of `world`'s upper 3×3, for transforming normals.
+///
+/// Computed as the cofactor matrix over the determinant, in f64. A singular
+/// matrix (a scale of 0 flattens the model) has no inverse, but its cofactor
+/// matrix still maps normals sensibly (a model flattened onto a plane gets
+/// that plane's normal), so we scale the cofactors to unit size instead.
+/// Only a matrix of rank below 2 falls back to the identity.
+pub fn normal_matrix(world: Mat4) -> Mat3 {
+    let m = Mat3::from_mat4(world).as_dmat3();
+    let cof = DMat3::from_cols(
+        m.y_axis.cross(m.z_axis),
+        m.z_axis.cross(m.x_axis),
+        m.x_axis.cross(m.y_axis),
+    );
+    let det = m.x_axis.dot(cof.x_axis);
+    let largest = cof
+        .to_cols_array()
+        .iter()
+        .fold(0.0f64, |a, v| a.max(v.abs()));
+    let scaled = if det.abs() > 1e-12 * largest.max(1e-300) && det.is_finite() {
+        cof * (1.0 / det)
+    } else if largest > 0.0 && largest.is_finite() {
+        cof * (1.0 / largest)
+    } else {
+        return Mat3::IDENTITY;
+    };
+    let out = scaled.as_mat3();
+    if out.is_finite() {
+        out
+    } else {
+        (cof * (1.0 / largest)).as_mat3()
+    }
+}
+
+#[cfg(test)]
+#[path = "eval_tests.rs"]
+mod tests;

@@ -1,0 +1,349 @@
+//! State shared while loading one scene and its includes, and the helpers
+//! both dialects use to read attributes: case-insensitive names, numbers
+//! that must be finite, warnings for whatever is not understood.
+
+use std::collections::HashMap;
+use std::path::{Component, Path, PathBuf};
+
+use glam::Vec3;
+use roxmltree::Attribute;
+
+use crate::error::SceneError;
+use crate::model::{FileRef, MeshId, Node, NodeId, Span, TextureId, Warning};
+use crate::xml::SourceText;
+
+/// An element of the parsed XML tree.
+pub(crate) type XNode<'a, 'i> = roxmltree::Node<'a, 'i>;
+
+/// How strict loading is about the files a scene names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Check that every model file exists (an error naming the `<model>` if
+    /// not) and every texture (a warning: the renderer draws a checkerboard).
+    /// Turn it off to read a scene whose models are not generated yet.
+    pub check_files: bool,
+}
+
+impl Default for LoadOptions {
+    fn default() -> Self {
+        LoadOptions { check_files: true }
+    }
+}
+
+/// How deep `<input>` includes may nest before we call it a mistake.
+const MAX_INCLUDE_DEPTH: usize = 64;
+
+/// Everything gathered across the scene file and its includes.
+#[derive(Default)]
+pub(crate) struct Loader {
+    pub opts: LoadOptions,
+    pub nodes: Vec<Node>,
+    pub meshes: Vec<FileRef>,
+    mesh_ids: HashMap<PathBuf, MeshId>,
+    pub textures: Vec<FileRef>,
+    texture_ids: HashMap<PathBuf, TextureId>,
+    pub warnings: Vec<Warning>,
+    pub sources: Vec<PathBuf>,
+    /// The files being included, outermost first, for cycle errors.
+    pub include_chain: Vec<PathBuf>,
+}
+
+impl Loader {
+    pub fn new(opts: LoadOptions) -> Loader {
+        Loader {
+            opts,
+            ..Default::default()
+        }
+    }
+
+    /// Adds a node under `parent` (or as a root when `None`).
+    pub fn add_node(&mut self, mut node: Node, parent: Option<NodeId>) -> NodeId {
+        let id = NodeId(self.nodes.len() as u32);
+        node.parent = parent;
+        self.nodes.push(node);
+        if let Some(p) = parent {
+            self.nodes[p.0 as usize].children.push(id);
+        }
+        id
+    }
+
+    /// Records a file read, once.
+    pub fn note_source(&mut self, path: &Path) {
+        if !self.sources.iter().any(|p| p == path) {
+            self.sources.push(path.to_path_buf());
+        }
+    }
+
+    /// Enters an included file, failing on a cycle or runaway depth.
+    pub fn enter_include(&mut self, key: PathBuf, span: &Span) -> Result<(), SceneError> {
+        if self.include_chain.contains(&key) {
+            let mut chain = self.include_chain.clone();
+            chain.push(key);
+            return Err(SceneError::IncludeCycle {
+                span: span.clone(),
+                chain,
+            });
+        }
+        if self.include_chain.len() >= MAX_INCLUDE_DEPTH {
+            return Err(SceneError::Invalid {
+                span: span.clone(),
+                message: format!(
+                    "includes nest more than {MAX_INCLUDE_DEPTH} deep (expected a shallower chain of <input> files)"
+                ),
+            });
+        }
+        self.include_chain.push(key);
+        Ok(())
+    }
+}
+
+/// The context of one file being read: the shared loader, the file's text,
+/// and the folder its relative paths resolve against.
+pub(crate) struct Cx<'s> {
+    pub l: &'s mut Loader,
+    pub src: &'s SourceText,
+    pub dir: PathBuf,
+}
+
+/// Lower-case tag name, since real files vary the case.
+pub(crate) fn tag(n: XNode) -> String {
+    n.tag_name().name().to_ascii_lowercase()
+}
+
+impl Cx<'_> {
+    pub fn new<'s>(l: &'s mut Loader, src: &'s SourceText) -> Cx<'s> {
+        let dir = src.path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Cx { l, src, dir }
+    }
+
+    pub fn span(&self, n: XNode) -> Span {
+        self.src.span_at(n.range().start)
+    }
+
+    pub fn attr_span(&self, a: &Attribute) -> Span {
+        self.src.span_at(a.range().start)
+    }
+
+    pub fn warn(&mut self, span: Span, message: impl Into<String>) {
+        self.l.warnings.push(Warning {
+            span,
+            message: message.into(),
+        });
+    }
+
+    /// The attribute called `name`, in any case.
+    pub fn attr<'a, 'i>(&self, n: XNode<'a, 'i>, name: &str) -> Option<Attribute<'a, 'i>> {
+        n.attributes().find(|a| a.name().eq_ignore_ascii_case(name))
+    }
+
+    /// Warns about each attribute of `n` not in `known` (lower case).
+    pub fn known_attrs(&mut self, n: XNode, known: &[&str]) {
+        for a in n.attributes() {
+            let lower = a.name().to_ascii_lowercase();
+            if !known.contains(&lower.as_str()) {
+                let expected = if known.is_empty() {
+                    "none".to_string()
+                } else {
+                    known.join(", ")
+                };
+                let span = self.attr_span(&a);
+                self.warn(
+                    span,
+                    format!(
+                        "unknown attribute `{}` on <{}> ignored (expected: {expected})",
+                        a.name(),
+                        n.tag_name().name()
+                    ),
+                );
+            }
+        }
+    }
+
+    /// The element children of `n`, warning about stray text between them
+    /// (such as the extra `>` of `/>>`), which is ignored.
+    pub fn children<'a, 'i>(&mut self, n: XNode<'a, 'i>) -> Vec<XNode<'a, 'i>> {
+        let mut out = Vec::new();
+        for c in n.children() {
+            if c.is_element() {
+                out.push(c);
+            } else if c.is_text() {
+                let text = c.text().unwrap_or("");
+                if let Some(off) = text.find(|ch: char| !ch.is_whitespace()) {
+                    let shown: String = text.trim().chars().take(20).collect();
+                    let span = self.src.span_at(c.range().start + off);
+                    self.warn(
+                        span,
+                        format!("stray text `{shown}` in <{}> ignored", n.tag_name().name()),
+                    );
+                }
+            }
+        }
+        out
+    }
+
+    /// Warns that `n` is not understood where it is.
+    pub fn unknown_element(&mut self, n: XNode, parent: &str, expected: &str) {
+        let span = self.span(n);
+        self.warn(
+            span,
+            format!(
+                "unknown element <{}> in <{parent}> ignored (expected {expected})",
+                n.tag_name().name()
+            ),
+        );
+    }
+
+    /// A finite number, or `None` when the attribute is absent.
+    pub fn num(&mut self, n: XNode, name: &str) -> Result<Option<f32>, SceneError> {
+        let Some(a) = self.attr(n, name) else {
+            return Ok(None);
+        };
+        parse_number(a.value()).map(Some).ok_or_else(|| {
+            let hint = if a.value().contains(',') {
+                "a number such as 0.5 (with a dot, not a comma)"
+            } else {
+                "a finite number such as 1, -2.5 or 1e-3"
+            };
+            self.bad_value(&a, hint)
+        })
+    }
+
+    /// A finite number, or `default` when absent.
+    pub fn num_or(&mut self, n: XNode, name: &str, default: f32) -> Result<f32, SceneError> {
+        Ok(self.num(n, name)?.unwrap_or(default))
+    }
+
+    /// Three numbered attributes into a vector, each defaulting on its own.
+    pub fn vec3(&mut self, n: XNode, names: [&str; 3], default: Vec3) -> Result<Vec3, SceneError> {
+        Ok(Vec3::new(
+            self.num_or(n, names[0], default.x)?,
+            self.num_or(n, names[1], default.y)?,
+            self.num_or(n, names[2], default.z)?,
+        ))
+    }
+
+    /// An error for attribute `a` whose value is not what it must be.
+    pub fn bad_value(&self, a: &Attribute, expected: &str) -> SceneError {
+        SceneError::BadValue {
+            span: self.attr_span(a),
+            attribute: a.name().to_string(),
+            value: a.value().to_string(),
+            expected: expected.to_string(),
+        }
+    }
+
+    /// A required attribute, or an error saying what it is for.
+    pub fn required<'a, 'i>(
+        &self,
+        n: XNode<'a, 'i>,
+        name: &str,
+        expected: &str,
+    ) -> Result<Attribute<'a, 'i>, SceneError> {
+        self.attr(n, name)
+            .ok_or_else(|| SceneError::MissingAttribute {
+                span: self.span(n),
+                element: n.tag_name().name().to_string(),
+                attribute: name.to_string(),
+                expected: expected.to_string(),
+            })
+    }
+
+    /// A boolean written as true/false, 1/0 or yes/no in any case.
+    pub fn flag(&mut self, n: XNode, name: &str) -> Result<Option<bool>, SceneError> {
+        let Some(a) = self.attr(n, name) else {
+            return Ok(None);
+        };
+        match a.value().trim().to_ascii_lowercase().as_str() {
+            "true" | "1" | "yes" | "on" => Ok(Some(true)),
+            "false" | "0" | "no" | "off" => Ok(Some(false)),
+            _ => Err(self.bad_value(&a, "true or false")),
+        }
+    }
+
+    /// A path as written, resolved against this file's folder.
+    pub fn resolve(&self, written: &str) -> PathBuf {
+        normalize(&self.dir.join(written.trim()))
+    }
+
+    /// The shared id of the model file named by `a`, checking it exists.
+    pub fn mesh(&mut self, a: &Attribute, span: Span) -> Result<MeshId, SceneError> {
+        let path = self.resolve(a.value());
+        if let Some(&id) = self.l.mesh_ids.get(&path) {
+            return Ok(id);
+        }
+        if a.value().trim().is_empty() {
+            return Err(self.bad_value(a, "a model file name such as sphere.3d"));
+        }
+        if self.l.opts.check_files && !path.is_file() {
+            return Err(SceneError::MissingFile {
+                span: self.attr_span(a),
+                what: "model",
+                path,
+            });
+        }
+        let id = MeshId(self.l.meshes.len() as u32);
+        self.l.meshes.push(FileRef {
+            written: a.value().trim().to_string(),
+            path: path.clone(),
+            span,
+        });
+        self.l.mesh_ids.insert(path, id);
+        Ok(id)
+    }
+
+    /// The shared id of the texture named by `a`; a missing file is a
+    /// warning, since the renderer can still draw a placeholder.
+    pub fn texture(&mut self, a: &Attribute) -> Result<TextureId, SceneError> {
+        let path = self.resolve(a.value());
+        if let Some(&id) = self.l.texture_ids.get(&path) {
+            return Ok(id);
+        }
+        if a.value().trim().is_empty() {
+            return Err(self.bad_value(a, "an image file name such as earth.jpg"));
+        }
+        let span = self.attr_span(a);
+        if self.l.opts.check_files && !path.is_file() {
+            self.warn(
+                span.clone(),
+                format!(
+                    "texture file not found: {} (a checkerboard is drawn instead)",
+                    path.display()
+                ),
+            );
+        }
+        let id = TextureId(self.l.textures.len() as u32);
+        self.l.textures.push(FileRef {
+            written: a.value().trim().to_string(),
+            path: path.clone(),
+            span,
+        });
+        self.l.texture_ids.insert(path, id);
+        Ok(id)
+    }
+}
+
+/// Parses a finite f32, allowing surrounding spaces; NaN and infinities are
+/// refused because no transform or colour can use them.
+pub(crate) fn parse_number(s: &str) -> Option<f32> {
+    s.trim().parse::<f32>().ok().filter(|v| v.is_finite())
+}
+
+/// Removes `.` and folds `..` without touching the file system, so the same
+/// file named two ways gets one id.
+pub(crate) fn normalize(p: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                if matches!(out.components().next_back(), Some(Component::Normal(_))) {
+                    out.pop();
+                } else {
+                    out.push("..");
+                }
+            }
+            other => out.push(other.as_os_str()),
+        }
+    }
+    out
+}

@@ -1,0 +1,153 @@
+//! Reading a file (the scene or an include) and assembling the pieces both
+//! dialects produce into one [`Scene`].
+
+use std::path::{Path, PathBuf};
+
+use crate::animation::AnimationTables;
+use crate::common::DEFAULT_WINDOW;
+use crate::error::SceneError;
+use crate::loader::{Cx, LoadOptions, Loader, XNode, tag};
+use crate::model::{Camera, Dialect, Light, NodeId, Scene, Skybox, Window};
+use crate::xml::{self, SourceText};
+use crate::{scene2021, world};
+
+/// What the root element's children said, before defaults are filled in.
+#[derive(Default)]
+pub(crate) struct Parts {
+    pub window: Option<Window>,
+    pub camera: Option<Camera>,
+    pub lights: Vec<Light>,
+    pub skybox: Option<Skybox>,
+    pub roots: Vec<NodeId>,
+}
+
+/// Loads the scene whose text is `src`.
+pub(crate) fn load_source(
+    src: SourceText,
+    opts: &LoadOptions,
+    mut warnings: Vec<crate::Warning>,
+) -> Result<Scene, SceneError> {
+    let mut l = Loader::new(*opts);
+    l.warnings.append(&mut warnings);
+    l.note_source(&src.path);
+    l.include_chain.push(include_key(&src.path));
+    let (repaired, mut w) = xml::repair(&src);
+    l.warnings.append(&mut w);
+    let doc = xml::parse(&src, &repaired)?;
+    let mut parts = Parts::default();
+    let root = doc.root_element();
+    let dialect = {
+        let mut cx = Cx::new(&mut l, &src);
+        match tag(root).as_str() {
+            "world" => {
+                world::world(&mut cx, root, &mut parts)?;
+                Dialect::World
+            }
+            "scene" => {
+                scene2021::scene(&mut cx, root, &mut parts)?;
+                Dialect::Scene2021
+            }
+            other => return Err(bad_root(&cx, root, other)),
+        }
+    };
+    let camera = parts.camera.unwrap_or(match dialect {
+        Dialect::World => Camera::WORLD_DEFAULT,
+        Dialect::Scene2021 => Camera::ORBIT_2021,
+    });
+    let animation = AnimationTables::build(&l.nodes);
+    Ok(Scene {
+        dialect,
+        source: src.path.clone(),
+        window: parts.window.unwrap_or(DEFAULT_WINDOW),
+        camera,
+        lights: parts.lights,
+        nodes: l.nodes,
+        roots: parts.roots,
+        meshes: l.meshes,
+        textures: l.textures,
+        skybox: parts.skybox,
+        warnings: l.warnings,
+        animation,
+        sources: l.sources,
+    })
+}
+
+fn bad_root(cx: &Cx, root: XNode, found: &str) -> SceneError {
+    SceneError::Invalid {
+        span: cx.span(root),
+        message: format!("the root element is <{found}> (expected <world> or <scene>)"),
+    }
+}
+
+/// The key that identifies a file in the include chain: its canonical path
+/// where it exists, so `./a.xml` and `a.xml` are the same file.
+fn include_key(path: &Path) -> PathBuf {
+    std::fs::canonicalize(path).unwrap_or_else(|_| crate::loader::normalize(path))
+}
+
+/// `<input file="other.xml"/>`: reads the other scene and splices its
+/// top-level groups under `parent`. Returns the new top-level nodes.
+pub(crate) fn include(
+    cx: &mut Cx,
+    n: XNode,
+    parent: Option<NodeId>,
+) -> Result<Vec<NodeId>, SceneError> {
+    cx.known_attrs(n, &["file"]);
+    let file = cx.required(n, "file", "the scene file to include, such as planet.xml")?;
+    let path = cx.resolve(file.value());
+    let span = cx.attr_span(&file);
+    let bytes = std::fs::read(&path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => SceneError::MissingFile {
+            span: span.clone(),
+            what: "included scene",
+            path: path.clone(),
+        },
+        _ => SceneError::Io {
+            path: path.clone(),
+            source: e,
+        },
+    })?;
+    cx.l.enter_include(include_key(&path), &span)?;
+    cx.l.note_source(&path);
+    let mut warnings = Vec::new();
+    let src = SourceText::decode(&path, &bytes, &mut warnings);
+    cx.l.warnings.append(&mut warnings);
+    let result = include_source(cx.l, &src, parent);
+    cx.l.include_chain.pop();
+    result
+}
+
+fn include_source(
+    l: &mut Loader,
+    src: &SourceText,
+    parent: Option<NodeId>,
+) -> Result<Vec<NodeId>, SceneError> {
+    let (repaired, mut w) = xml::repair(src);
+    l.warnings.append(&mut w);
+    let doc = xml::parse(src, &repaired)?;
+    let root = doc.root_element();
+    let mut cx = Cx::new(l, src);
+    let name = tag(root);
+    if name != "scene" && name != "world" {
+        return Err(bad_root(&cx, root, &name));
+    }
+    cx.known_attrs(root, &[]);
+    let mut groups = Vec::new();
+    for c in cx.children(root) {
+        if tag(c) == "group" {
+            groups.push(c);
+        } else {
+            let span = cx.span(c);
+            let what = c.tag_name().name().to_string();
+            cx.warn(
+                span,
+                format!("<{what}> in an included file ignored (only its groups are used)"),
+            );
+        }
+    }
+    if name == "world" {
+        world::groups_of(&mut cx, groups, parent)
+    } else {
+        scene2021::groups_of(&mut cx, groups, parent, None)
+    }
+}

@@ -1,0 +1,413 @@
+//! The 2021 project's dialect, root `<scene>` (NOTES §5): transforms
+//! directly in groups, materials as attributes of `<model>`, lights in
+//! attribute form, `<skybox>`, `<input>` includes; plus our `<camera>` and
+//! `<window>` (same syntax as `<world>`).
+
+use glam::Vec3;
+
+use crate::common::{self, invalid, nonzero};
+use crate::error::SceneError;
+use crate::loader::{Cx, XNode, tag};
+use crate::model::{Camera, Light, LightKind, Material, Model, Node, NodeId, Transform};
+use crate::parts::{self, Parts};
+use crate::world;
+
+/// Reads the children of `<scene>` into `parts`.
+pub(crate) fn scene(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), SceneError> {
+    cx.known_attrs(root, &[]);
+    let mut groups = Vec::new();
+    for c in cx.children(root) {
+        match tag(c).as_str() {
+            "group" | "input" => groups.push(c),
+            "lights" => lights(cx, c, &mut parts.lights)?,
+            "skybox" => parts.skybox = Some(common::skybox(cx, c)?),
+            "camera" => parts.camera = Some(common::camera(cx, c, Camera::ORBIT_2021)?),
+            "window" => parts.window = Some(common::window(cx, c)?),
+            _ => cx.unknown_element(c, "scene", "group, lights, skybox, camera, window or input"),
+        }
+    }
+    parts.roots.extend(groups_of(cx, groups, None, None)?);
+    Ok(())
+}
+
+/// A group waiting to be read: its element (or an `<input>`), the node it
+/// goes under and the `<color>` inherited from its ancestors.
+type Work<'a, 'i> = (XNode<'a, 'i>, Option<NodeId>, Option<Vec3>);
+
+/// Reads `<group>` (and `<input>`) elements with their descendants into
+/// nodes under `parent`, iteratively. Returns the nodes made directly under
+/// `parent`, in document order.
+pub(crate) fn groups_of(
+    cx: &mut Cx,
+    groups: Vec<XNode>,
+    parent: Option<NodeId>,
+    color: Option<Vec3>,
+) -> Result<Vec<NodeId>, SceneError> {
+    let mut top = Vec::new();
+    let mut stack: Vec<Work> = groups
+        .into_iter()
+        .rev()
+        .map(|g| (g, parent, color))
+        .collect();
+    while let Some((g, p, inherited)) = stack.pop() {
+        if tag(g) == "input" {
+            let ids = parts::include(cx, g, p)?;
+            if p == parent {
+                top.extend(ids);
+            }
+            continue;
+        }
+        let (node, children, color) = group(cx, g, inherited)?;
+        let id = cx.l.add_node(node, p);
+        if p == parent {
+            top.push(id);
+        }
+        stack.extend(children.into_iter().rev().map(|c| (c, Some(id), color)));
+    }
+    Ok(top)
+}
+
+/// One 2021 `<group>`: transforms, `<color>`, models; returns the child
+/// groups and includes to visit and the colour they inherit.
+fn group<'a, 'i>(
+    cx: &mut Cx,
+    g: XNode<'a, 'i>,
+    inherited: Option<Vec3>,
+) -> Result<(Node, Vec<XNode<'a, 'i>>, Option<Vec3>), SceneError> {
+    cx.known_attrs(g, &["name"]);
+    let mut node = Node {
+        name: cx.attr(g, "name").map(|a| a.value().to_string()),
+        parent: None,
+        transforms: Vec::new(),
+        models: Vec::new(),
+        children: Vec::new(),
+        span: cx.span(g),
+    };
+    let mut color = inherited;
+    let mut children = Vec::new();
+    let mut model_els = Vec::new();
+    for c in cx.children(g) {
+        let name = tag(c);
+        if matches!(name.as_str(), "translate" | "rotate" | "scale") && !model_els.is_empty() {
+            let span = cx.span(c);
+            cx.warn(
+                span,
+                format!("<{name}> after <models> still applies to the whole group"),
+            );
+        }
+        match name.as_str() {
+            "translate" => node.transforms.push(world::translate(cx, c, "fwd")?),
+            "rotate" => node.transforms.push(rotate(cx, c)?),
+            "scale" => node.transforms.push(scale(cx, c)?),
+            "color" => color = Some(group_color(cx, c)?),
+            "models" => model_els.push(c),
+            "group" | "input" => children.push(c),
+            _ => cx.unknown_element(
+                c,
+                "group",
+                "translate, rotate, scale, color, models, group or input",
+            ),
+        }
+    }
+    for m in model_els {
+        models(cx, m, color, &mut node.models)?;
+    }
+    Ok((node, children, color))
+}
+
+/// `<rotate angle x y z/>` or `<rotate time axisX axisY axisZ/>`; either
+/// spelling of the axis works with either form.
+fn rotate(cx: &mut Cx, c: XNode) -> Result<Transform, SceneError> {
+    let long = ["axisx", "axisy", "axisz"];
+    let uses_long = long.iter().any(|n| cx.attr(c, n).is_some());
+    if uses_long {
+        world::rotate(cx, c, long)
+    } else {
+        world::rotate(cx, c, ["x", "y", "z"])
+    }
+}
+
+/// `<scale x y z/>`. As in the 2021 engine a missing coordinate is 0, which
+/// flattens the model, so we say so.
+fn scale(cx: &mut Cx, c: XNode) -> Result<Transform, SceneError> {
+    let xyz = ["x", "y", "z"];
+    cx.known_attrs(c, &xyz);
+    let missing: Vec<&str> = xyz
+        .into_iter()
+        .filter(|n| cx.attr(c, n).is_none())
+        .collect();
+    if !missing.is_empty() {
+        let span = cx.span(c);
+        cx.warn(
+            span,
+            format!(
+                "<scale> without {}: 0 as in the 2021 engine, which flattens the model",
+                missing.join(", ")
+            ),
+        );
+    }
+    Ok(Transform::Scale(cx.vec3(c, xyz, Vec3::ZERO)?))
+}
+
+/// `<color r g b/>`: the diffuse colour of this group's models and its
+/// descendants' (unless a model sets its own). 0–1; values above 1 are
+/// taken as 0–255 with a warning.
+fn group_color(cx: &mut Cx, c: XNode) -> Result<Vec3, SceneError> {
+    cx.known_attrs(c, &["r", "g", "b"]);
+    let v = cx.vec3(c, ["r", "g", "b"], Vec3::ZERO)?;
+    if v.min_element() < 0.0 {
+        return Err(invalid(
+            cx,
+            c,
+            "colour components must be ≥ 0 (expected r g b from 0 to 1)",
+        ));
+    }
+    if v.max_element() > 1.0 {
+        let span = cx.span(c);
+        cx.warn(span, "colour above 1: read as 0–255");
+        return Ok((v / 255.0).min(Vec3::ONE));
+    }
+    Ok(v)
+}
+
+/// The attributes a 2021 `<model>` may carry.
+const MODEL_ATTRS: [&str; 20] = [
+    "file",
+    "texture",
+    "description",
+    "ambr",
+    "ambg",
+    "ambb",
+    "diffr",
+    "diffg",
+    "diffb",
+    "specr",
+    "specg",
+    "specb",
+    "emissr",
+    "emissg",
+    "emissb",
+    "shine",
+    "specular",
+    "ambient",
+    "name",
+    "id",
+];
+
+/// `<models>` with `<model file texture .../>` children.
+fn models(
+    cx: &mut Cx,
+    m: XNode,
+    color: Option<Vec3>,
+    out: &mut Vec<Model>,
+) -> Result<(), SceneError> {
+    cx.known_attrs(m, &[]);
+    for c in cx.children(m) {
+        if tag(c) != "model" {
+            cx.unknown_element(c, "models", "model");
+            continue;
+        }
+        cx.known_attrs(c, &MODEL_ATTRS);
+        let file = cx.required(c, "file", "the model file, such as sphere.3d")?;
+        let span = cx.span(c);
+        let mesh = cx.mesh(&file, span.clone())?;
+        let texture = match cx.attr(c, "texture") {
+            Some(a) => Some(cx.texture(&a)?),
+            None => None,
+        };
+        let mut base = Material::GL_DEFAULT;
+        if let Some(col) = color {
+            base.diffuse = col;
+        }
+        let material = material(cx, c, base)?;
+        for k in cx.children(c) {
+            cx.unknown_element(
+                k,
+                "model",
+                "no child elements (the 2021 dialect uses attributes)",
+            );
+        }
+        out.push(Model {
+            mesh,
+            texture,
+            material,
+            span,
+        });
+    }
+    Ok(())
+}
+
+/// The material attributes of a 2021 `<model>`, 0–1 floats.
+fn material(cx: &mut Cx, c: XNode, base: Material) -> Result<Material, SceneError> {
+    let rgb = |cx: &mut Cx, p: &str, d: Vec3| -> Result<Vec3, SceneError> {
+        let v = cx.vec3(
+            c,
+            [&format!("{p}r"), &format!("{p}g"), &format!("{p}b")].map(|s| s.as_str()),
+            d,
+        )?;
+        unit_color(cx, c, p, v)
+    };
+    let mut m = Material {
+        ambient: rgb(cx, "amb", base.ambient)?,
+        diffuse: rgb(cx, "diff", base.diffuse)?,
+        specular: rgb(cx, "spec", base.specular)?,
+        emissive: rgb(cx, "emiss", base.emissive)?,
+        shininess: world::shininess(cx, c, "shine", base.shininess)?,
+    };
+    let spec = copy_from(cx, c, "specular", "ambient")?;
+    let amb = copy_from(cx, c, "ambient", "specular")?;
+    if spec && amb {
+        let span = cx.span(c);
+        cx.warn(
+            span,
+            "specular=\"ambient\" and ambient=\"specular\" together: the specular is copied",
+        );
+    }
+    if spec {
+        m.specular = m.ambient;
+    } else if amb {
+        m.ambient = m.specular;
+    }
+    Ok(m)
+}
+
+/// Whether attribute `name` says `value` (the copy idiom of the dialect).
+fn copy_from(cx: &mut Cx, c: XNode, name: &str, value: &str) -> Result<bool, SceneError> {
+    match cx.attr(c, name) {
+        None => Ok(false),
+        Some(a) if a.value().trim().eq_ignore_ascii_case(value) => Ok(true),
+        Some(a) => Err(cx.bad_value(&a, &format!("\"{value}\" (copy the {value} colour)"))),
+    }
+}
+
+/// A 0–1 colour; components outside are clamped with a warning.
+fn unit_color(cx: &mut Cx, c: XNode, what: &str, v: Vec3) -> Result<Vec3, SceneError> {
+    let clamped = v.clamp(Vec3::ZERO, Vec3::ONE);
+    if clamped != v {
+        let span = cx.span(c);
+        cx.warn(span, format!("{what} colour components are 0–1; clamped"));
+    }
+    Ok(clamped)
+}
+
+/// `<lights>` with attribute-form `<light>` children.
+fn lights(cx: &mut Cx, ls: XNode, out: &mut Vec<Light>) -> Result<(), SceneError> {
+    cx.known_attrs(ls, &[]);
+    for c in cx.children(ls) {
+        if tag(c) != "light" {
+            cx.unknown_element(c, "lights", "light");
+            continue;
+        }
+        out.push(light(cx, c)?);
+    }
+    Ok(())
+}
+
+/// The attributes a 2021 `<light>` may carry.
+const LIGHT_ATTRS: [&str; 21] = [
+    "type",
+    "x",
+    "y",
+    "z",
+    "ambr",
+    "ambg",
+    "ambb",
+    "diffr",
+    "diffg",
+    "diffb",
+    "specr",
+    "specg",
+    "specb",
+    "spotdx",
+    "spotdy",
+    "spotdz",
+    "specdz",
+    "spotexp",
+    "spotcutoff",
+    "attenuation",
+    "attfx",
+];
+
+/// One 2021 light. POINT takes x y z as a position (and becomes a spot when
+/// given a cutoff below 180); SPOT likewise; any other type takes x y z as a
+/// direction, as that engine did.
+fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
+    let mut known = LIGHT_ATTRS.to_vec();
+    known.extend(["attfy", "attfz"]);
+    cx.known_attrs(c, &known);
+    let ty = cx.required(c, "type", "POINT, DIRECTIONAL or SPOT")?;
+    let xyz = cx.vec3(c, ["x", "y", "z"], Vec3::ZERO)?;
+    let dz = if cx.attr(c, "spotdz").is_some() {
+        "spotdz"
+    } else {
+        "specdz"
+    };
+    let spot_dir = cx.vec3(c, ["spotdx", "spotdy", dz], Vec3::new(0.0, 0.0, -1.0))?;
+    let cutoff = cx.num_or(c, "spotcutoff", 180.0)?;
+    let cutoff = common::check_cutoff(cx, c, "spotcutoff", cutoff)?;
+    let exponent = cx.num_or(c, "spotexp", 0.0)?;
+    let exponent = common::check_exponent(cx, c, "spotexp", exponent)?;
+    let spot = |cx: &Cx| -> Result<LightKind, SceneError> {
+        Ok(LightKind::Spot {
+            position: xyz,
+            direction: nonzero(cx, c, spot_dir, "the spot direction")?,
+            cutoff_deg: cutoff,
+            exponent,
+        })
+    };
+    let kind = match ty.value().trim().to_ascii_lowercase().as_str() {
+        "point" if cutoff < 180.0 => spot(cx)?,
+        "point" => LightKind::Point { position: xyz },
+        "spot" | "spotlight" => spot(cx)?,
+        other => {
+            if !matches!(other, "directional" | "direction" | "dir") {
+                let span = cx.attr_span(&ty);
+                cx.warn(
+                    span,
+                    format!(
+                        "light type `{}` read as DIRECTIONAL, as the 2021 engine did",
+                        ty.value()
+                    ),
+                );
+            }
+            LightKind::Directional {
+                direction: nonzero(cx, c, xyz, "the light direction")?,
+            }
+        }
+    };
+    let mut light = Light::gl_default(kind);
+    light.ambient = light_rgb(cx, c, "amb", light.ambient)?;
+    light.diffuse = light_rgb(cx, c, "diff", light.diffuse)?;
+    light.specular = light_rgb(cx, c, "spec", light.specular)?;
+    light.attenuation = attenuation(cx, c)?;
+    Ok(light)
+}
+
+fn light_rgb(cx: &mut Cx, c: XNode, p: &str, d: Vec3) -> Result<Vec3, SceneError> {
+    let names = [format!("{p}r"), format!("{p}g"), format!("{p}b")];
+    let v = cx.vec3(c, [&names[0], &names[1], &names[2]].map(|s| s.as_str()), d)?;
+    unit_color(cx, c, p, v)
+}
+
+/// `attFX attFY attFZ` are the constant, linear and quadratic factors.
+/// `attenuation="CONSTANT|LINEAR|QUADRATIC"` alone switches that one factor
+/// on (1, the others 0); with factors given it only names the main one.
+fn attenuation(cx: &mut Cx, c: XNode) -> Result<[f32; 3], SceneError> {
+    let names = ["attfx", "attfy", "attfz"];
+    let given = names.iter().any(|n| cx.attr(c, n).is_some());
+    let mut base = Vec3::new(1.0, 0.0, 0.0);
+    if let Some(a) = cx.attr(c, "attenuation") {
+        let index = match a.value().trim().to_ascii_lowercase().as_str() {
+            "constant" => 0,
+            "linear" => 1,
+            "quadratic" => 2,
+            _ => return Err(cx.bad_value(&a, "CONSTANT, LINEAR or QUADRATIC")),
+        };
+        if !given {
+            base = Vec3::ZERO;
+            base[index] = 1.0;
+        }
+    }
+    let v = cx.vec3(c, names, base)?;
+    world::check_attenuation(cx, c, v)
+}

@@ -1,0 +1,379 @@
+//! The course's dialect, root `<world>` (NOTES §4), with our extensions:
+//! `<skybox>`, light colours and attenuation, spot exponent, group names.
+
+use glam::Vec3;
+
+use crate::common::{self, attr_invalid, invalid, nonzero};
+use crate::error::SceneError;
+use crate::loader::{Cx, XNode, tag};
+use crate::model::{Light, LightKind, Material, Model, Node, NodeId, Transform};
+use crate::parts::Parts;
+
+const XYZ: [&str; 3] = ["x", "y", "z"];
+
+/// Reads the children of `<world>` into `parts`.
+pub(crate) fn world(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), SceneError> {
+    cx.known_attrs(root, &[]);
+    let mut groups = Vec::new();
+    for c in cx.children(root) {
+        match tag(c).as_str() {
+            "window" => parts.window = Some(common::window(cx, c)?),
+            "camera" => {
+                parts.camera = Some(common::camera(cx, c, crate::model::Camera::WORLD_DEFAULT)?)
+            }
+            "lights" => lights(cx, c, &mut parts.lights)?,
+            "skybox" => parts.skybox = Some(common::skybox(cx, c)?),
+            "group" => groups.push(c),
+            _ => cx.unknown_element(c, "world", "window, camera, lights, skybox or group"),
+        }
+    }
+    if parts.camera.is_none() {
+        let span = cx.span(root);
+        cx.warn(
+            span,
+            "no <camera>; using one on +Z at distance 10 looking at the origin",
+        );
+    }
+    parts.roots.extend(groups_of(cx, groups, None)?);
+    Ok(())
+}
+
+/// Reads `<group>` elements and all their descendants into nodes under
+/// `parent`, iteratively so deep nesting cannot overflow the stack.
+/// Returns the ids of the nodes made directly from `groups`.
+pub(crate) fn groups_of(
+    cx: &mut Cx,
+    groups: Vec<XNode>,
+    parent: Option<NodeId>,
+) -> Result<Vec<NodeId>, SceneError> {
+    let mut top = Vec::new();
+    let mut stack: Vec<(XNode, Option<NodeId>)> =
+        groups.into_iter().rev().map(|g| (g, parent)).collect();
+    while let Some((g, p)) = stack.pop() {
+        let (node, children) = group(cx, g)?;
+        let id = cx.l.add_node(node, p);
+        if p == parent {
+            top.push(id);
+        }
+        stack.extend(children.into_iter().rev().map(|c| (c, Some(id))));
+    }
+    Ok(top)
+}
+
+/// One `<group>`: its transforms and models, and its child groups to visit.
+fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<(Node, Vec<XNode<'a, 'i>>), SceneError> {
+    cx.known_attrs(g, &["name"]);
+    let mut node = Node {
+        name: cx.attr(g, "name").map(|a| a.value().to_string()),
+        parent: None,
+        transforms: Vec::new(),
+        models: Vec::new(),
+        children: Vec::new(),
+        span: cx.span(g),
+    };
+    let mut children = Vec::new();
+    let mut seen_transform = false;
+    for c in cx.children(g) {
+        match tag(c).as_str() {
+            "transform" => {
+                if seen_transform {
+                    let span = cx.span(c);
+                    cx.warn(span, "a second <transform> in one group; its transforms are applied after the first's");
+                }
+                seen_transform = true;
+                transforms(cx, c, &mut node.transforms)?;
+            }
+            "models" => models(cx, c, &mut node.models)?,
+            "group" => children.push(c),
+            _ => cx.unknown_element(c, "group", "transform, models or group"),
+        }
+    }
+    Ok((node, children))
+}
+
+/// The children of `<transform>`, in document order.
+fn transforms(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), SceneError> {
+    cx.known_attrs(t, &[]);
+    for c in cx.children(t) {
+        match tag(c).as_str() {
+            "translate" => out.push(translate(cx, c, "align")?),
+            "rotate" => out.push(rotate(cx, c, XYZ)?),
+            "scale" => {
+                cx.known_attrs(c, &XYZ);
+                out.push(Transform::Scale(cx.vec3(c, XYZ, Vec3::ONE)?));
+            }
+            _ => cx.unknown_element(c, "transform", "translate, rotate or scale"),
+        }
+    }
+    Ok(())
+}
+
+/// `<translate x y z/>` or the timed form with `<point>` children; both
+/// dialects share it (`align_name` is `align` or the 2021 `fwd`).
+pub(crate) fn translate(cx: &mut Cx, c: XNode, align_name: &str) -> Result<Transform, SceneError> {
+    let time = cx.num(c, "time")?;
+    let points_el: Vec<XNode> = cx.children(c);
+    let Some(time) = time else {
+        cx.known_attrs(c, &XYZ);
+        if !points_el.is_empty() {
+            return Err(invalid(
+                cx,
+                c,
+                "<translate> has <point>s but no time (expected time=\"seconds per loop\")",
+            ));
+        }
+        return Ok(Transform::Translate(cx.vec3(c, XYZ, Vec3::ZERO)?));
+    };
+    cx.known_attrs(c, &["time", align_name, "align", "fwd"]);
+    if time <= 0.0 {
+        return Err(attr_invalid(
+            cx,
+            c,
+            "time",
+            "a loop time in seconds greater than 0",
+        ));
+    }
+    let align = match cx.flag(c, align_name)? {
+        Some(v) => v,
+        None => cx
+            .flag(
+                c,
+                if align_name == "align" {
+                    "fwd"
+                } else {
+                    "align"
+                },
+            )?
+            .unwrap_or(false),
+    };
+    let mut points = Vec::with_capacity(points_el.len());
+    for p in points_el {
+        if tag(p) != "point" {
+            cx.unknown_element(p, "translate", "point");
+            continue;
+        }
+        cx.known_attrs(p, &XYZ);
+        points.push(cx.vec3(p, XYZ, Vec3::ZERO)?);
+    }
+    if points.len() < 4 {
+        return Err(invalid(
+            cx,
+            c,
+            &format!(
+                "a timed <translate> has {} point(s) (expected at least 4 for a Catmull-Rom loop)",
+                points.len()
+            ),
+        ));
+    }
+    Ok(Transform::CatmullRom {
+        points,
+        period: time,
+        align,
+    })
+}
+
+/// `<rotate angle x y z/>` or `<rotate time x y z/>`; `axis` names the axis
+/// attributes (the 2021 dialect also accepts `axisX`...).
+pub(crate) fn rotate(cx: &mut Cx, c: XNode, axis: [&str; 3]) -> Result<Transform, SceneError> {
+    let mut known = vec!["angle", "time"];
+    known.extend(axis);
+    cx.known_attrs(c, &known);
+    let v = cx.vec3(c, axis, Vec3::ZERO)?;
+    let v = nonzero(cx, c, v, "the rotation axis")?;
+    if let Some(time) = cx.num(c, "time")? {
+        if time <= 0.0 {
+            return Err(attr_invalid(
+                cx,
+                c,
+                "time",
+                "seconds per full turn, greater than 0",
+            ));
+        }
+        if cx.attr(c, "angle").is_some() {
+            let span = cx.span(c);
+            cx.warn(
+                span,
+                "<rotate> has both time and angle; the angle is ignored",
+            );
+        }
+        return Ok(Transform::RotateTimed {
+            period: time,
+            axis: v,
+        });
+    }
+    let angle = cx.required(c, "angle", "degrees, or time= for a timed rotation")?;
+    let angle_deg = crate::loader::parse_number(angle.value())
+        .ok_or_else(|| cx.bad_value(&angle, "an angle in degrees"))?;
+    Ok(Transform::Rotate { angle_deg, axis: v })
+}
+
+/// `<models>` with `<model file>` children, each with an optional
+/// `<texture file>` and `<color>`.
+fn models(cx: &mut Cx, m: XNode, out: &mut Vec<Model>) -> Result<(), SceneError> {
+    cx.known_attrs(m, &[]);
+    for c in cx.children(m) {
+        if tag(c) != "model" {
+            cx.unknown_element(c, "models", "model");
+            continue;
+        }
+        cx.known_attrs(c, &["file"]);
+        let file = cx.required(c, "file", "the model file, such as sphere.3d")?;
+        let span = cx.span(c);
+        let mesh = cx.mesh(&file, span.clone())?;
+        let mut model = Model {
+            mesh,
+            texture: None,
+            material: Material::WORLD_DEFAULT,
+            span,
+        };
+        for k in cx.children(c) {
+            match tag(k).as_str() {
+                "texture" => {
+                    cx.known_attrs(k, &["file"]);
+                    let f = cx.required(k, "file", "the image file, such as earth.jpg")?;
+                    model.texture = Some(cx.texture(&f)?);
+                }
+                "color" => model.material = color(cx, k)?,
+                _ => cx.unknown_element(k, "model", "texture or color"),
+            }
+        }
+        out.push(model);
+    }
+    Ok(())
+}
+
+/// `<color>` with diffuse, ambient, specular, emissive (R G B of 0–255)
+/// and shininess; what it leaves out keeps the course's default.
+fn color(cx: &mut Cx, k: XNode) -> Result<Material, SceneError> {
+    cx.known_attrs(k, &[]);
+    let mut mat = Material::WORLD_DEFAULT;
+    for c in cx.children(k) {
+        match tag(c).as_str() {
+            "diffuse" => mat.diffuse = rgb255(cx, c, mat.diffuse)?,
+            "ambient" => mat.ambient = rgb255(cx, c, mat.ambient)?,
+            "specular" => mat.specular = rgb255(cx, c, mat.specular)?,
+            "emissive" => mat.emissive = rgb255(cx, c, mat.emissive)?,
+            "shininess" => {
+                cx.known_attrs(c, &["value"]);
+                mat.shininess = shininess(cx, c, "value", mat.shininess)?;
+            }
+            _ => cx.unknown_element(
+                c,
+                "color",
+                "diffuse, ambient, specular, emissive or shininess",
+            ),
+        }
+    }
+    Ok(mat)
+}
+
+/// A shininess exponent; OpenGL takes 0–128, so more is clamped with a warning.
+pub(crate) fn shininess(
+    cx: &mut Cx,
+    c: XNode,
+    name: &str,
+    default: f32,
+) -> Result<f32, SceneError> {
+    let v = cx.num_or(c, name, default)?;
+    if (0.0..=128.0).contains(&v) {
+        return Ok(v);
+    }
+    let span = cx.span(c);
+    cx.warn(span, format!("shininess {v} is outside 0–128; clamped"));
+    Ok(v.clamp(0.0, 128.0))
+}
+
+/// `R G B` attributes of 0–255, normalised to 0–1. A component left out
+/// keeps `default`'s; out-of-range values are clamped with a warning.
+fn rgb255(cx: &mut Cx, c: XNode, default: Vec3) -> Result<Vec3, SceneError> {
+    cx.known_attrs(c, &["r", "g", "b"]);
+    let v = cx.vec3(c, ["r", "g", "b"], default * 255.0)?;
+    let clamped = v.clamp(Vec3::ZERO, Vec3::splat(255.0));
+    if clamped != v {
+        let span = cx.span(c);
+        cx.warn(span, "colour components are 0–255; clamped");
+    }
+    Ok(clamped / 255.0)
+}
+
+/// `<lights>` with `<light type=...>` children.
+fn lights(cx: &mut Cx, ls: XNode, out: &mut Vec<Light>) -> Result<(), SceneError> {
+    cx.known_attrs(ls, &[]);
+    for c in cx.children(ls) {
+        if tag(c) != "light" {
+            cx.unknown_element(c, "lights", "light");
+            continue;
+        }
+        out.push(light(cx, c)?);
+    }
+    Ok(())
+}
+
+/// One world light: `type` point, directional or spot(light), positions and
+/// directions as attributes, colours and attenuation as child elements.
+fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
+    let ty = cx.required(c, "type", "point, directional or spot")?;
+    let pos = ["posx", "posy", "posz"];
+    let dir = ["dirx", "diry", "dirz"];
+    let kind = match ty.value().trim().to_ascii_lowercase().as_str() {
+        "point" => {
+            cx.known_attrs(c, &["type", "posx", "posy", "posz"]);
+            LightKind::Point {
+                position: cx.vec3(c, pos, Vec3::ZERO)?,
+            }
+        }
+        "directional" => {
+            cx.known_attrs(c, &["type", "dirx", "diry", "dirz"]);
+            let d = cx.vec3(c, dir, Vec3::ZERO)?;
+            LightKind::Directional {
+                direction: nonzero(cx, c, d, "the light direction")?,
+            }
+        }
+        "spot" | "spotlight" => {
+            let known = [
+                "type", "posx", "posy", "posz", "dirx", "diry", "dirz", "cutoff", "exponent",
+            ];
+            cx.known_attrs(c, &known);
+            let cutoff = cx.num_or(c, "cutoff", 180.0)?;
+            let exponent = cx.num_or(c, "exponent", 0.0)?;
+            let d = cx.vec3(c, dir, Vec3::new(0.0, 0.0, -1.0))?;
+            LightKind::Spot {
+                position: cx.vec3(c, pos, Vec3::ZERO)?,
+                direction: nonzero(cx, c, d, "the spot direction")?,
+                cutoff_deg: common::check_cutoff(cx, c, "cutoff", cutoff)?,
+                exponent: common::check_exponent(cx, c, "exponent", exponent)?,
+            }
+        }
+        _ => return Err(cx.bad_value(&ty, "a light type: point, directional or spot")),
+    };
+    let mut light = Light::gl_default(kind);
+    for k in cx.children(c) {
+        match tag(k).as_str() {
+            "diffuse" => light.diffuse = rgb255(cx, k, light.diffuse)?,
+            "ambient" => light.ambient = rgb255(cx, k, light.ambient)?,
+            "specular" => light.specular = rgb255(cx, k, light.specular)?,
+            "attenuation" => light.attenuation = attenuation(cx, k, light.attenuation)?,
+            _ => cx.unknown_element(k, "light", "diffuse, ambient, specular or attenuation"),
+        }
+    }
+    Ok(light)
+}
+
+/// `<attenuation constant linear quadratic/>`, each ≥ 0, not all 0.
+fn attenuation(cx: &mut Cx, k: XNode, default: [f32; 3]) -> Result<[f32; 3], SceneError> {
+    cx.known_attrs(k, &["constant", "linear", "quadratic"]);
+    let v = cx.vec3(k, ["constant", "linear", "quadratic"], Vec3::from(default))?;
+    check_attenuation(cx, k, v)
+}
+
+/// Attenuation factors must be non-negative and not all zero.
+pub(crate) fn check_attenuation(cx: &Cx, k: XNode, v: Vec3) -> Result<[f32; 3], SceneError> {
+    if v.min_element() < 0.0 || v == Vec3::ZERO {
+        return Err(invalid(
+            cx,
+            k,
+            "attenuation factors must be ≥ 0 and not all 0 (expected e.g. constant=\"1\" linear=\"0\" quadratic=\"0\")",
+        ));
+    }
+    Ok(v.to_array())
+}

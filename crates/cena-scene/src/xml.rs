@@ -1,0 +1,191 @@
+//! Reading a scene file's text into an XML tree, forgiving the slips real
+//! files contain, and mapping byte offsets to `line:col`.
+//!
+//! Repairs keep the text's length (a stray `<>` becomes two spaces), so every
+//! offset roxmltree reports is an offset into what the user wrote.
+
+use std::path::{Path, PathBuf};
+
+use crate::error::SceneError;
+use crate::model::{Span, Warning};
+
+/// The most XML nodes one file may hold; a guard against pathological input
+/// rather than a limit any real scene meets.
+const NODES_LIMIT: u32 = 2_000_000;
+
+/// A scene file's text with a line index for turning offsets into spans.
+pub(crate) struct SourceText {
+    pub path: PathBuf,
+    pub text: String,
+    line_starts: Vec<usize>,
+}
+
+impl SourceText {
+    /// Decodes `bytes`: UTF-8 (a BOM is dropped), or Latin-1 with a warning,
+    /// since course files written on Windows are often in that encoding.
+    pub fn decode(path: &Path, bytes: &[u8], warnings: &mut Vec<Warning>) -> SourceText {
+        let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+        let text = match std::str::from_utf8(bytes) {
+            Ok(s) => s.to_owned(),
+            Err(e) => {
+                let src = SourceText::new(path, String::from_utf8_lossy(bytes).into_owned());
+                warnings.push(Warning {
+                    span: src.span_at(e.valid_up_to()),
+                    message: "the file is not UTF-8; read it as Latin-1 (ISO-8859-1)".into(),
+                });
+                bytes.iter().map(|&b| b as char).collect()
+            }
+        };
+        SourceText::new(path, text)
+    }
+
+    /// Wraps text that is already a string (for [`crate::load_str`]).
+    pub fn new(path: &Path, text: String) -> SourceText {
+        let mut line_starts = vec![0];
+        line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+        SourceText {
+            path: path.to_path_buf(),
+            text,
+            line_starts,
+        }
+    }
+
+    /// The span of byte offset `pos`: 1-based line, and 1-based column in
+    /// characters (a tab counts as one, as editors report it).
+    pub fn span_at(&self, pos: usize) -> Span {
+        let pos = pos.min(self.text.len());
+        let line = self.line_starts.partition_point(|&s| s <= pos).max(1);
+        let start = self.line_starts[line - 1];
+        let col = self
+            .text
+            .get(start..pos)
+            .map_or(pos - start, |s| s.chars().count())
+            + 1;
+        Span {
+            file: self.path.clone(),
+            line: line as u32,
+            col: col as u32,
+        }
+    }
+
+    /// The span of a roxmltree position (already line/column based).
+    fn span_of_pos(&self, pos: roxmltree::TextPos) -> Span {
+        Span {
+            file: self.path.clone(),
+            line: pos.row,
+            col: pos.col,
+        }
+    }
+}
+
+/// Blanks out `<>` outside comments, CDATA and processing instructions; such
+/// an empty tag has no meaning, and roxmltree would reject the whole file.
+/// Returns the repaired text and a warning per repair.
+pub(crate) fn repair(src: &SourceText) -> (String, Vec<Warning>) {
+    let text = &src.text;
+    let mut out = String::with_capacity(text.len());
+    let mut warnings = Vec::new();
+    let mut i = 0;
+    let b = text.as_bytes();
+    while i < b.len() {
+        let rest = &text[i..];
+        let skip_to = if rest.starts_with("<!--") {
+            rest.find("-->").map(|e| e + 3)
+        } else if rest.starts_with("<![CDATA[") {
+            rest.find("]]>").map(|e| e + 3)
+        } else if rest.starts_with("<?") {
+            rest.find("?>").map(|e| e + 2)
+        } else {
+            None
+        };
+        if let Some(n) = skip_to {
+            out.push_str(&rest[..n]);
+            i += n;
+        } else if rest.starts_with("<>") {
+            warnings.push(Warning {
+                span: src.span_at(i),
+                message: "stray `<>` ignored".into(),
+            });
+            out.push_str("  ");
+            i += 2;
+        } else {
+            let c = rest.chars().next().unwrap_or('\0');
+            out.push(c);
+            i += c.len_utf8().max(1);
+        }
+    }
+    (out, warnings)
+}
+
+/// Parses repaired text; an error names the line and column roxmltree found.
+pub(crate) fn parse<'i>(
+    src: &SourceText,
+    repaired: &'i str,
+) -> Result<roxmltree::Document<'i>, SceneError> {
+    let opts = roxmltree::ParsingOptions {
+        allow_dtd: true,
+        nodes_limit: NODES_LIMIT,
+        ..Default::default()
+    };
+    roxmltree::Document::parse_with_options(repaired, opts).map_err(|e| SceneError::Xml {
+        span: src.span_of_pos(e.pos()),
+        message: xml_message(&e),
+    })
+}
+
+/// roxmltree's message without its trailing "at line:col", which our span
+/// already gives, plus what the user probably has to do.
+fn xml_message(e: &roxmltree::Error) -> String {
+    let text = e.to_string().replace(&format!(" at {}", e.pos()), "");
+    match e {
+        roxmltree::Error::UnexpectedCloseTag(..) => {
+            format!("{text} (expected the closing tag of the element opened before it)")
+        }
+        roxmltree::Error::UnexpectedEndOfStream => {
+            format!("{text} (expected every element to be closed before the file ends)")
+        }
+        roxmltree::Error::InvalidChar(..) | roxmltree::Error::InvalidAttributeValue(..) => {
+            format!("{text} (expected name=\"value\" with the value in quotes)")
+        }
+        _ => text,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn span_counts_lines_and_characters() {
+        let s = SourceText::new(Path::new("a.xml"), "ab\r\n\tcé d".into());
+        let sp = s.span_at(s.text.find('d').unwrap());
+        assert_eq!((sp.line, sp.col), (2, 5), "{sp}");
+        assert_eq!((s.span_at(0).line, s.span_at(0).col), (1, 1));
+    }
+
+    #[test]
+    fn empty_tag_is_blanked_but_comments_are_kept() {
+        let s = SourceText::new(Path::new("a.xml"), "<a><!-- <> --><>\n</a>".into());
+        let (fixed, w) = repair(&s);
+        assert_eq!(fixed, "<a><!-- <> -->  \n</a>");
+        assert_eq!(w.len(), 1);
+        assert_eq!((w[0].span.line, w[0].span.col), (1, 15));
+        assert!(parse(&s, &fixed).is_ok());
+    }
+
+    #[test]
+    fn latin1_is_decoded_with_a_warning() {
+        let mut w = Vec::new();
+        let s = SourceText::decode(Path::new("a.xml"), b"<a>\n<!-- \xe9 -->\n</a>", &mut w);
+        assert!(s.text.contains('é'));
+        assert_eq!(w.len(), 1);
+        assert_eq!(w[0].span.line, 2);
+    }
+
+    #[test]
+    fn malformed_xml_names_the_line() {
+        let s = SourceText::new(Path::new("a.xml"), "<a>\n<b>\n</a>".into());
+        let e = parse(&s, &s.text).unwrap_err();
+        assert!(e.to_string().starts_with("a.xml:3:"), "{e}");
+    }
+}
