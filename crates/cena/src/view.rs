@@ -1,4 +1,9 @@
-//! Placeholder until its issue lands.
+//! `cena view`: the interactive viewer.
+
+pub mod camera;
+pub mod hot_reload;
+pub mod input_script;
+pub mod keymap;
 
 /// Arguments of this subcommand.
 #[derive(clap::Args, Debug)]
