@@ -1,7 +1,21 @@
 //! Pure geometry for cena: the mesh model shared by the generator, the scene
 //! loader and the renderer. Nothing in this crate touches a GPU, so every
 //! property of every primitive can be tested on any machine.
+//!
+//! The entry points are [`Shape`] (what the course `generator` command line
+//! asks for, validated and built), [`patch`] (Bezier patches), and
+//! [`read_model`] / [`write_model`] (every file format, chosen by extension).
 
+pub mod error;
+pub mod formats;
 pub mod mesh;
+pub mod normals;
+pub mod patch;
+pub mod primitives;
+pub mod shape;
+pub mod weld;
 
+pub use error::MeshError;
+pub use formats::{ModelFormat, read_model, write_model};
 pub use mesh::{Mesh, Primitives, Vertex};
+pub use shape::{DEFAULT_VERTEX_LIMIT, Shape};

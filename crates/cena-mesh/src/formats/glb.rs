@@ -1,0 +1,276 @@
+//! glTF 2.0: a binary (`.glb`) writer built to be reused by a whole-scene
+//! exporter ([`GlbBuilder`] collects meshes, materials and nodes, then
+//! `finish` lays out the container), and a reader for `.glb`/`.gltf` that
+//! merges every triangle primitive into one mesh.
+//!
+//! glTF puts the UV origin at the image's top left while cena (like OpenGL
+//! and the course) puts it at the bottom left, so v is flipped both ways.
+
+use std::path::Path;
+
+use serde_json::{Value, json};
+
+use crate::{Mesh, MeshError, Primitives, Vertex};
+
+const ARRAY_BUFFER: u32 = 34962;
+const ELEMENT_ARRAY_BUFFER: u32 = 34963;
+const FLOAT: u32 = 5126;
+const UNSIGNED_INT: u32 = 5125;
+
+/// Accumulates glTF objects and one binary buffer.
+#[derive(Debug, Default)]
+pub struct GlbBuilder {
+    bin: Vec<u8>,
+    views: Vec<Value>,
+    accessors: Vec<Value>,
+    meshes: Vec<Value>,
+    materials: Vec<Value>,
+    nodes: Vec<Value>,
+    extensions_used: Vec<String>,
+}
+
+impl GlbBuilder {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Appends bytes as a buffer view (4-byte aligned) and returns its index.
+    pub fn add_view(&mut self, bytes: &[u8], stride: Option<usize>, target: Option<u32>) -> usize {
+        while self.bin.len() % 4 != 0 {
+            self.bin.push(0);
+        }
+        let mut v = json!({ "buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len() });
+        if let Some(s) = stride {
+            v["byteStride"] = json!(s);
+        }
+        if let Some(t) = target {
+            v["target"] = json!(t);
+        }
+        self.bin.extend_from_slice(bytes);
+        self.views.push(v);
+        self.views.len() - 1
+    }
+
+    /// Adds an accessor object (the caller fills in view, type, count, …).
+    pub fn add_accessor(&mut self, accessor: Value) -> usize {
+        self.accessors.push(accessor);
+        self.accessors.len() - 1
+    }
+
+    /// Adds a material object and returns its index.
+    pub fn add_material(&mut self, material: Value) -> usize {
+        self.materials.push(material);
+        self.materials.len() - 1
+    }
+
+    /// Adds a node object (mesh, children, matrix, …) and returns its index.
+    pub fn add_node(&mut self, node: Value) -> usize {
+        self.nodes.push(node);
+        self.nodes.len() - 1
+    }
+
+    /// Records an extension name for `extensionsUsed`.
+    pub fn use_extension(&mut self, name: &str) {
+        if !self.extensions_used.iter().any(|e| e == name) {
+            self.extensions_used.push(name.to_string());
+        }
+    }
+
+    /// Adds `mesh` as one indexed-triangle primitive with POSITION (with
+    /// min/max), NORMAL and TEXCOORD_0; returns the glTF mesh index.
+    pub fn add_mesh(&mut self, mesh: &Mesh, name: &str, material: Option<usize>) -> usize {
+        let mut interleaved: Vec<Vertex> = mesh.vertices.clone();
+        for v in &mut interleaved {
+            v.uv[1] = 1.0 - v.uv[1];
+        }
+        let (mut lo, mut hi) = mesh.bounds().unwrap_or(([0.0; 3], [0.0; 3]));
+        // min/max must be exact f32 values; -0.0 prints as -0.0 in JSON,
+        // which validators accept, but normalise for tidiness.
+        lo = lo.map(|c| c + 0.0);
+        hi = hi.map(|c| c + 0.0);
+        let vview = self.add_view(
+            &le_bytes::<f32>(bytemuck::cast_slice(&interleaved)),
+            Some(32),
+            Some(ARRAY_BUFFER),
+        );
+        let count = interleaved.len();
+        let pos = self.add_accessor(
+            json!({"bufferView": vview, "byteOffset": 0, "componentType": FLOAT,
+            "count": count, "type": "VEC3", "min": lo, "max": hi}),
+        );
+        let nrm = self.add_accessor(
+            json!({"bufferView": vview, "byteOffset": 12, "componentType": FLOAT,
+            "count": count, "type": "VEC3"}),
+        );
+        let uv = self.add_accessor(
+            json!({"bufferView": vview, "byteOffset": 24, "componentType": FLOAT,
+            "count": count, "type": "VEC2"}),
+        );
+        let tris: Vec<u32> = mesh.triangles().into_iter().flatten().collect();
+        let iview = self.add_view(&le_bytes(&tris), None, Some(ELEMENT_ARRAY_BUFFER));
+        let idx = self.add_accessor(
+            json!({"bufferView": iview, "byteOffset": 0, "componentType": UNSIGNED_INT,
+            "count": tris.len(), "type": "SCALAR"}),
+        );
+        let mut prim = json!({"attributes": {"POSITION": pos, "NORMAL": nrm, "TEXCOORD_0": uv},
+            "indices": idx, "mode": 4});
+        if let Some(m) = material {
+            prim["material"] = json!(m);
+        }
+        self.meshes
+            .push(json!({"name": name, "primitives": [prim]}));
+        self.meshes.len() - 1
+    }
+
+    /// Lays out the GLB container: header, JSON chunk padded with spaces,
+    /// BIN chunk padded with zeros, both 4-byte aligned. `roots` are the
+    /// nodes of the single scene.
+    pub fn finish(mut self, roots: &[usize]) -> Vec<u8> {
+        while self.bin.len() % 4 != 0 {
+            self.bin.push(0);
+        }
+        let mut doc = json!({
+            "asset": {"version": "2.0", "generator": "cena"},
+            "scene": 0,
+            "scenes": [{"nodes": roots}],
+            "nodes": self.nodes,
+            "meshes": self.meshes,
+            "accessors": self.accessors,
+            "bufferViews": self.views,
+        });
+        if !self.bin.is_empty() {
+            doc["buffers"] = json!([{"byteLength": self.bin.len()}]);
+        }
+        if !self.materials.is_empty() {
+            doc["materials"] = json!(self.materials);
+        }
+        if !self.extensions_used.is_empty() {
+            doc["extensionsUsed"] = json!(self.extensions_used);
+        }
+        let mut text = serde_json::to_vec(&doc).expect("JSON values always serialise");
+        while text.len() % 4 != 0 {
+            text.push(b' ');
+        }
+        let bin_chunk = if self.bin.is_empty() {
+            0
+        } else {
+            8 + self.bin.len()
+        };
+        let total = 12 + 8 + text.len() + bin_chunk;
+        let mut out = Vec::with_capacity(total);
+        out.extend_from_slice(b"glTF");
+        out.extend_from_slice(&2u32.to_le_bytes());
+        out.extend_from_slice(&(total as u32).to_le_bytes());
+        out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+        out.extend_from_slice(b"JSON");
+        out.extend_from_slice(&text);
+        if !self.bin.is_empty() {
+            out.extend_from_slice(&(self.bin.len() as u32).to_le_bytes());
+            out.extend_from_slice(b"BIN\0");
+            out.extend_from_slice(&self.bin);
+        }
+        out
+    }
+}
+
+/// 32-bit values as little-endian bytes whatever the host.
+fn le_bytes<T: bytemuck::Pod>(values: &[T]) -> Vec<u8> {
+    let bytes: &[u8] = bytemuck::cast_slice(values);
+    if cfg!(target_endian = "little") {
+        bytes.to_vec()
+    } else {
+        bytes
+            .chunks_exact(4)
+            .flat_map(|c| [c[3], c[2], c[1], c[0]])
+            .collect()
+    }
+}
+
+/// One mesh as a complete GLB file.
+pub fn mesh_to_glb(mesh: &Mesh) -> Vec<u8> {
+    let mut b = GlbBuilder::new();
+    let m = b.add_mesh(mesh, "cena", None);
+    let node = b.add_node(json!({"mesh": m}));
+    b.finish(&[node])
+}
+
+/// Reads every triangle primitive of every mesh (node transforms are not
+/// applied: this is a model reader, the scene loader handles scenes).
+pub fn read_gltf(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
+    let imported = if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("gltf"))
+    {
+        gltf::import(path)
+    } else {
+        gltf::import_slice(bytes)
+    };
+    let (doc, buffers, _) =
+        imported.map_err(|e| MeshError::invalid(path, format!("not a readable glTF file: {e}")))?;
+    let mut vertices = Vec::new();
+    let mut indices = Vec::new();
+    let mut missing_normals = false;
+    for mesh in doc.meshes() {
+        for prim in mesh.primitives() {
+            if prim.mode() != gltf::mesh::Mode::Triangles {
+                return Err(MeshError::invalid(
+                    path,
+                    format!(
+                        "mesh '{}' uses {:?}; only triangles are read",
+                        mesh.name().unwrap_or(""),
+                        prim.mode()
+                    ),
+                ));
+            }
+            let r = prim.reader(|b| buffers.get(b.index()).map(|d| &d.0[..]));
+            let base = vertices.len() as u32;
+            let Some(pos) = r.read_positions() else {
+                continue;
+            };
+            let pos: Vec<[f32; 3]> = pos.collect();
+            let nrm: Option<Vec<[f32; 3]>> = r.read_normals().map(Iterator::collect);
+            missing_normals |= nrm.is_none();
+            let uv: Option<Vec<[f32; 2]>> = r.read_tex_coords(0).map(|t| t.into_f32().collect());
+            for (i, &p) in pos.iter().enumerate() {
+                let n = nrm
+                    .as_ref()
+                    .and_then(|n| n.get(i).copied())
+                    .unwrap_or([0.0; 3]);
+                let t = uv
+                    .as_ref()
+                    .and_then(|t| t.get(i).copied())
+                    .map_or([0.0; 2], |t| [t[0], 1.0 - t[1]]);
+                vertices.push(Vertex::new(p, n, t));
+            }
+            let count = pos.len() as u32;
+            match r.read_indices() {
+                Some(ix) => {
+                    for i in ix.into_u32() {
+                        if i >= count {
+                            return Err(MeshError::invalid(
+                                path,
+                                format!("index {i} out of range ({count} vertices)"),
+                            ));
+                        }
+                        indices.push(base + i);
+                    }
+                }
+                None => indices.extend(base..base + count),
+            }
+        }
+    }
+    if vertices.is_empty() {
+        return Err(MeshError::invalid(
+            path,
+            "the glTF file holds no triangle meshes",
+        ));
+    }
+    let mut out = Mesh {
+        vertices,
+        primitives: Primitives::Triangles(indices),
+    };
+    if missing_normals {
+        crate::normals::compute_smooth_normals(&mut out);
+    }
+    Ok(out)
+}

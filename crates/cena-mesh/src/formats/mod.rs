@@ -1,0 +1,114 @@
+//! Model files: the native `.3d` and the interchange formats, chosen by
+//! extension. Writes go to a temporary file in the destination folder that
+//! is renamed into place, so a failed run never leaves a partial model.
+
+mod glb;
+mod obj;
+mod ply;
+mod scan;
+mod text;
+mod threed_read;
+mod threed_write;
+
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
+pub use glb::{GlbBuilder, mesh_to_glb, read_gltf};
+pub use obj::{read_obj, write_obj};
+pub use ply::{read_ply, write_ply};
+pub use threed_read::{ThreeDLayout, read_3d};
+pub use threed_write::write_3d;
+
+use crate::{Mesh, MeshError};
+
+/// The file formats, as the extension names them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelFormat {
+    ThreeD,
+    Obj,
+    Ply,
+    Glb,
+    Gltf,
+}
+
+impl ModelFormat {
+    /// The format an extension names (case-insensitive), if any.
+    pub fn from_path(path: &Path) -> Option<Self> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        Some(match ext.as_str() {
+            "3d" => ModelFormat::ThreeD,
+            "obj" => ModelFormat::Obj,
+            "ply" => ModelFormat::Ply,
+            "glb" => ModelFormat::Glb,
+            "gltf" => ModelFormat::Gltf,
+            _ => return None,
+        })
+    }
+}
+
+fn read_bytes(path: &Path) -> Result<Vec<u8>, MeshError> {
+    std::fs::read(path).map_err(|e| MeshError::io(path, e))
+}
+
+/// Reads a model, choosing the format by extension.
+pub fn read_model(path: &Path) -> Result<Mesh, MeshError> {
+    let format = ModelFormat::from_path(path)
+        .ok_or_else(|| MeshError::UnknownFormat { path: path.into() })?;
+    if format == ModelFormat::Gltf {
+        return read_gltf(path, &[]);
+    }
+    let bytes = read_bytes(path)?;
+    match format {
+        ModelFormat::ThreeD => read_3d(path, &bytes).map(|(m, _)| m),
+        ModelFormat::Obj => read_obj(path, &bytes),
+        ModelFormat::Ply => read_ply(path, &bytes),
+        ModelFormat::Glb | ModelFormat::Gltf => read_gltf(path, &bytes),
+    }
+}
+
+/// Reads a `.3d` file and says which layout it had.
+pub fn read_3d_file(path: &Path) -> Result<(Mesh, ThreeDLayout), MeshError> {
+    read_3d(path, &read_bytes(path)?)
+}
+
+/// Writes a model atomically, choosing the format by extension (`.gltf` is
+/// not written: use `.glb`, the self-contained form).
+pub fn write_model(path: &Path, mesh: &Mesh) -> Result<(), MeshError> {
+    let format = match ModelFormat::from_path(path) {
+        Some(ModelFormat::Gltf) | None => {
+            return Err(MeshError::UnknownFormat { path: path.into() });
+        }
+        Some(f) => f,
+    };
+    write_atomic(path, |w| match format {
+        ModelFormat::ThreeD => write_3d(mesh, w),
+        ModelFormat::Obj => write_obj(mesh, w),
+        ModelFormat::Ply => write_ply(mesh, w),
+        ModelFormat::Glb | ModelFormat::Gltf => w.write_all(&mesh_to_glb(mesh)),
+    })
+}
+
+/// Runs `fill` on a buffered temporary file next to `path`, then renames it
+/// over `path`. On any error the temporary file is removed.
+pub fn write_atomic(
+    path: &Path,
+    fill: impl FnOnce(&mut BufWriter<&mut std::fs::File>) -> std::io::Result<()>,
+) -> Result<(), MeshError> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let io = |e| MeshError::io(path, e);
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".cena-")
+        .suffix(".tmp")
+        .tempfile_in(dir)
+        .map_err(io)?;
+    {
+        let mut w = BufWriter::with_capacity(1 << 20, tmp.as_file_mut());
+        fill(&mut w).map_err(io)?;
+        w.flush().map_err(io)?;
+    }
+    tmp.persist(path).map_err(|e| io(e.error))?;
+    Ok(())
+}

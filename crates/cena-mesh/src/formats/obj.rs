@@ -1,0 +1,120 @@
+//! Wavefront OBJ: written by hand (v, vt, vn, f with shared indices) in the
+//! same fast, shortest-float style as `.3d`; read through `tobj`, which
+//! already copes with the many dialects in the wild.
+
+use std::io::Write;
+use std::path::Path;
+
+use super::text::{format_parallel, push_f32, push_u32};
+use crate::normals::compute_smooth_normals;
+use crate::{Mesh, MeshError, Primitives, Vertex};
+
+fn format_lines(vs: &[Vertex], out: &mut Vec<u8>) {
+    let mut b = ryu::Buffer::new();
+    for (tag, pick) in [(&b"v "[..], 0usize), (&b"vn "[..], 1), (&b"vt "[..], 2)] {
+        for v in vs {
+            out.extend_from_slice(tag);
+            let vals: &[f32] = match pick {
+                0 => &v.position,
+                1 => &v.normal,
+                _ => &v.uv,
+            };
+            for (k, &x) in vals.iter().enumerate() {
+                if k > 0 {
+                    out.push(b' ');
+                }
+                push_f32(out, x, &mut b);
+            }
+            out.push(b'\n');
+        }
+    }
+}
+
+fn format_faces(tris: &[[u32; 3]], out: &mut Vec<u8>) {
+    let mut b = itoa::Buffer::new();
+    for t in tris {
+        out.push(b'f');
+        for &i in t {
+            out.push(b' ');
+            for k in 0..3 {
+                if k > 0 {
+                    out.push(b'/');
+                }
+                push_u32(out, i + 1, &mut b);
+            }
+        }
+        out.push(b'\n');
+    }
+}
+
+/// Writes positions, normals, UVs and one face per triangle. Vertices are
+/// written in blocks of v, then vn, then vt lines; OBJ allows any order.
+pub fn write_obj<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
+    writeln!(w, "# written by cena\no cena")?;
+    format_parallel(&mesh.vertices, 32 * 1024, format_lines, |b| w.write_all(b))?;
+    format_parallel(&mesh.triangles(), 32 * 1024, format_faces, |b| {
+        w.write_all(b)
+    })
+}
+
+/// Reads every object of an OBJ file into one triangle mesh. Missing
+/// normals are computed (smooth); missing UVs are zero. Materials are
+/// ignored: the scene file gives those.
+pub fn read_obj(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
+    let opts = tobj::LoadOptions {
+        single_index: true,
+        triangulate: true,
+        ignore_points: true,
+        ignore_lines: true,
+        ..Default::default()
+    };
+    let mut reader = std::io::BufReader::new(bytes);
+    let (models, _) =
+        tobj::load_obj_buf(&mut reader, &opts, |_| Err(tobj::LoadError::OpenFileFailed))
+            .map_err(|e| MeshError::invalid(path, format!("not a readable OBJ file: {e}")))?;
+    let mut vertices = Vec::new();
+    let mut indices = Vec::new();
+    let mut any_missing_normals = false;
+    for m in &models {
+        let mesh = &m.mesh;
+        let base = vertices.len() as u32;
+        let count = mesh.positions.len() / 3;
+        any_missing_normals |= mesh.normals.len() != mesh.positions.len();
+        for i in 0..count {
+            let p = [
+                mesh.positions[3 * i],
+                mesh.positions[3 * i + 1],
+                mesh.positions[3 * i + 2],
+            ];
+            let n = mesh
+                .normals
+                .get(3 * i..3 * i + 3)
+                .map_or([0.0; 3], |n| [n[0], n[1], n[2]]);
+            let uv = mesh
+                .texcoords
+                .get(2 * i..2 * i + 2)
+                .map_or([0.0; 2], |t| [t[0], t[1]]);
+            vertices.push(Vertex::new(p, n, uv));
+        }
+        for &i in &mesh.indices {
+            if i as usize >= count {
+                return Err(MeshError::invalid(
+                    path,
+                    format!("object '{}' uses vertex {} of {count}", m.name, i + 1),
+                ));
+            }
+            indices.push(base + i);
+        }
+    }
+    if vertices.is_empty() {
+        return Err(MeshError::invalid(path, "the OBJ file holds no faces"));
+    }
+    let mut out = Mesh {
+        vertices,
+        primitives: Primitives::Triangles(indices),
+    };
+    if any_missing_normals {
+        compute_smooth_normals(&mut out);
+    }
+    Ok(out)
+}

@@ -1,0 +1,64 @@
+//! Writer for the native `.3d` layout (NOTES §3): vertex count, strip
+//! count, one `x y z nx ny nz s t` line per vertex, one line of indices per
+//! strip. A triangle list is written as one three-index strip a triangle.
+
+use std::io::Write;
+
+use super::text::{format_parallel, push_f32, push_u32};
+use crate::{Mesh, Primitives, Vertex};
+
+const BLOCK: usize = 32 * 1024;
+
+fn format_vertices(vs: &[Vertex], out: &mut Vec<u8>) {
+    let mut b = ryu::Buffer::new();
+    out.reserve(vs.len() * 72);
+    for v in vs {
+        let vals = [
+            v.position[0],
+            v.position[1],
+            v.position[2],
+            v.normal[0],
+            v.normal[1],
+            v.normal[2],
+            v.uv[0],
+            v.uv[1],
+        ];
+        for (k, &x) in vals.iter().enumerate() {
+            if k > 0 {
+                out.push(b' ');
+            }
+            push_f32(out, x, &mut b);
+        }
+        out.push(b'\n');
+    }
+}
+
+fn format_strips(strips: &[Vec<u32>], out: &mut Vec<u8>) {
+    let mut b = itoa::Buffer::new();
+    for s in strips {
+        for (k, &i) in s.iter().enumerate() {
+            if k > 0 {
+                out.push(b' ');
+            }
+            push_u32(out, i, &mut b);
+        }
+        out.push(b'\n');
+    }
+}
+
+/// Writes `mesh` as native `.3d` text.
+pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
+    let triangles: Vec<Vec<u32>>;
+    let strips = match &mesh.primitives {
+        Primitives::Strips(s) => s,
+        Primitives::Triangles(t) => {
+            triangles = t.chunks_exact(3).map(<[u32]>::to_vec).collect();
+            &triangles
+        }
+    };
+    writeln!(w, "{}\n{}", mesh.vertices.len(), strips.len())?;
+    format_parallel(&mesh.vertices, BLOCK, format_vertices, |b| w.write_all(b))?;
+    let indices: usize = strips.iter().map(Vec::len).sum();
+    let per_block = (BLOCK * strips.len() / indices.max(1)).max(1);
+    format_parallel(strips, per_block, format_strips, |b| w.write_all(b))
+}

@@ -1,0 +1,24 @@
+//! Bicubic Bezier patches: the course's `.patch` files (the teapot) and
+//! their tessellation into strips with exact normals.
+
+mod parse;
+mod tessellate;
+
+pub use parse::{parse_patch_file, parse_patch_str};
+pub use tessellate::{evaluate, tessellate};
+
+/// Patches as the file gives them: each a 4×4 grid of indices, row-major,
+/// into one shared list of control points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PatchSet {
+    pub patches: Vec<[u32; 16]>,
+    pub points: Vec<[f64; 3]>,
+}
+
+impl PatchSet {
+    /// The 16 control points of patch `p`, row-major.
+    pub fn control_points(&self, p: usize) -> [[f64; 3]; 16] {
+        let idx = &self.patches[p];
+        std::array::from_fn(|k| self.points[idx[k] as usize])
+    }
+}

@@ -1,0 +1,265 @@
+//! The `.patch` grammar (NOTES §2), read line by line so an error can name
+//! the line and column and say what belonged there.
+
+use std::path::Path;
+
+use super::PatchSet;
+use crate::MeshError;
+
+/// One number-like token and where it starts (1-based).
+struct Token<'a> {
+    text: &'a str,
+    col: usize,
+}
+
+/// Splits a line on commas and white space, keeping columns.
+fn tokens(line: &str) -> Vec<Token<'_>> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (i, ch) in line
+        .char_indices()
+        .chain(std::iter::once((line.len(), ',')))
+    {
+        let sep = ch == ',' || ch.is_whitespace();
+        match (sep, start) {
+            (true, Some(s)) => {
+                out.push(Token {
+                    text: &line[s..i],
+                    col: s + 1,
+                });
+                start = None;
+            }
+            (false, None) => start = Some(i),
+            _ => {}
+        }
+    }
+    out
+}
+
+struct Reader<'a> {
+    path: &'a Path,
+    lines: Vec<(usize, &'a str)>,
+    next: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn new(path: &'a Path, text: &'a str) -> Self {
+        let lines = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, l))
+            .filter(|(_, l)| !l.trim().is_empty())
+            .collect();
+        Self {
+            path,
+            lines,
+            next: 0,
+        }
+    }
+
+    fn remaining(&self) -> usize {
+        self.lines.len() - self.next
+    }
+
+    fn end_line(&self) -> usize {
+        self.lines.last().map_or(1, |l| l.0)
+    }
+
+    /// The next non-empty line with exactly `n` tokens.
+    fn line(&mut self, n: usize, what: &str) -> Result<(usize, Vec<Token<'a>>), MeshError> {
+        let Some(&(no, text)) = self.lines.get(self.next) else {
+            return Err(MeshError::syntax(
+                self.path,
+                self.end_line(),
+                1,
+                format!("the file ends where {what} was expected"),
+            ));
+        };
+        self.next += 1;
+        let t = tokens(text);
+        if t.len() != n {
+            let col = t.get(n).map_or(text.len() + 1, |t| t.col);
+            return Err(MeshError::syntax(
+                self.path,
+                no,
+                col,
+                format!(
+                    "expected {what} ({n} value{}), found {}",
+                    plural(n),
+                    t.len()
+                ),
+            ));
+        }
+        Ok((no, t))
+    }
+
+    fn count(&mut self, what: &str) -> Result<usize, MeshError> {
+        let (no, t) = self.line(1, what)?;
+        t[0].text.parse::<usize>().map_err(|_| {
+            MeshError::syntax(
+                self.path,
+                no,
+                t[0].col,
+                format!("expected {what} (a whole number), found '{}'", t[0].text),
+            )
+        })
+    }
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 { "" } else { "s" }
+}
+
+/// Reads a `.patch` file; errors carry the path, line and column.
+pub fn parse_patch_file(path: &Path) -> Result<PatchSet, MeshError> {
+    let bytes = std::fs::read(path).map_err(|e| MeshError::io(path, e))?;
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        MeshError::invalid(path, format!("not UTF-8 text (byte {})", e.valid_up_to()))
+    })?;
+    parse_patch_str(path, text)
+}
+
+/// Parses `.patch` text; `path` is only used in messages.
+pub fn parse_patch_str(path: &Path, text: &str) -> Result<PatchSet, MeshError> {
+    let mut r = Reader::new(path, text);
+    let n = r.count("the number of patches")?;
+    if n > r.remaining() {
+        return Err(MeshError::invalid(
+            path,
+            format!(
+                "the file says {n} patches but has only {} more lines",
+                r.remaining()
+            ),
+        ));
+    }
+    let mut raw = Vec::with_capacity(n);
+    for p in 0..n {
+        let (no, t) = r.line(
+            16,
+            &format!("the 16 control-point indices of patch {}", p + 1),
+        )?;
+        let mut idx = [0u32; 16];
+        for (k, tok) in t.iter().enumerate() {
+            idx[k] = tok.text.parse().map_err(|_| {
+                MeshError::syntax(
+                    path,
+                    no,
+                    tok.col,
+                    format!(
+                        "expected a control-point index (a whole number ≥ 0), found '{}'",
+                        tok.text
+                    ),
+                )
+            })?;
+        }
+        raw.push((no, t.iter().map(|t| t.col).collect::<Vec<_>>(), idx));
+    }
+    let m = r.count("the number of control points")?;
+    if m > r.remaining() {
+        return Err(MeshError::invalid(
+            path,
+            format!(
+                "the file says {m} control points but has only {} more lines",
+                r.remaining()
+            ),
+        ));
+    }
+    let mut points = Vec::with_capacity(m);
+    for k in 0..m {
+        let (no, t) = r.line(3, &format!("control point {k} as x, y, z"))?;
+        let mut p = [0.0; 3];
+        for (c, tok) in t.iter().enumerate() {
+            p[c] = tok
+                .text
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    MeshError::syntax(
+                        path,
+                        no,
+                        tok.col,
+                        format!(
+                            "expected a finite number for {}, found '{}'",
+                            ["x", "y", "z"][c],
+                            tok.text
+                        ),
+                    )
+                })?;
+        }
+        points.push(p);
+    }
+    if let Some(&(no, _)) = r.lines.get(r.next) {
+        return Err(MeshError::syntax(
+            path,
+            no,
+            1,
+            format!("unexpected data after the {m} control points"),
+        ));
+    }
+    let mut patches = Vec::with_capacity(n);
+    for (no, cols, idx) in raw {
+        if let Some(k) = idx.iter().position(|&i| i as usize >= m) {
+            return Err(MeshError::syntax(
+                path,
+                no,
+                cols[k],
+                format!(
+                    "control-point index {} is out of range: the file has {m} points (0..{})",
+                    idx[k],
+                    m.saturating_sub(1)
+                ),
+            ));
+        }
+        patches.push(idx);
+    }
+    Ok(PatchSet { patches, points })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<PatchSet, MeshError> {
+        parse_patch_str(Path::new("t.patch"), text)
+    }
+
+    const ONE: &str = "1\n0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15\n16\n";
+
+    fn with_points(head: &str) -> String {
+        let mut s = head.to_string();
+        for k in 0..16 {
+            s.push_str(&format!("{}, {},0\n", k % 4, k / 4));
+        }
+        s
+    }
+
+    #[test]
+    fn reads_one_patch_without_final_newline() {
+        let text = with_points(ONE);
+        let p = parse(text.trim_end()).unwrap();
+        assert_eq!(p.patches.len(), 1);
+        assert_eq!(p.points.len(), 16);
+        assert_eq!(p.points[5], [1.0, 1.0, 0.0]);
+    }
+
+    #[test]
+    fn errors_name_line_and_column() {
+        let text = with_points(ONE).replace("0,1,2,3,4", "0,1,x,3,4");
+        let e = parse(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "t.patch:2:5: expected a control-point index (a whole number ≥ 0), found 'x'"
+        );
+        let text = with_points(ONE).replace(",15\n", ",99\n");
+        let e = parse(&text).unwrap_err().to_string();
+        assert!(e.starts_with("t.patch:2:"), "{e}");
+        assert!(e.contains("out of range"), "{e}");
+        let e = parse("7\n1,2\n").unwrap_err().to_string();
+        assert!(e.contains("says 7 patches"), "{e}");
+        let e = parse(&with_points(ONE).replace("3, 3,0", "3, 3"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(":19:") && e.contains("control point 15"), "{e}");
+    }
+}

@@ -1,0 +1,126 @@
+//! Plane and box: axis-aligned grids. Every face of the box is built from one
+//! table of coordinates per axis, so edges shared by two faces have
+//! bit-identical positions and weld exactly.
+
+use super::{Diagonal, frac, grid_strips, index};
+use crate::{Mesh, Primitives, Vertex};
+
+/// One face: outward axis and sign, and the axes (with signs) that point
+/// right and up when the face is seen from outside.
+struct Face {
+    normal: (usize, f32),
+    right: (usize, bool),
+    up: (usize, bool),
+}
+
+/// Faces in the order the 2021 skybox expects: top, bottom, left, right,
+/// front, back (six equal blocks of strips).
+const FACES: [Face; 6] = [
+    Face {
+        normal: (1, 1.0),
+        right: (0, true),
+        up: (2, false),
+    },
+    Face {
+        normal: (1, -1.0),
+        right: (0, true),
+        up: (2, true),
+    },
+    Face {
+        normal: (0, -1.0),
+        right: (2, true),
+        up: (1, true),
+    },
+    Face {
+        normal: (0, 1.0),
+        right: (2, false),
+        up: (1, true),
+    },
+    Face {
+        normal: (2, 1.0),
+        right: (0, true),
+        up: (1, true),
+    },
+    Face {
+        normal: (2, -1.0),
+        right: (0, false),
+        up: (1, true),
+    },
+];
+
+/// Coordinates `-size/2 ..= size/2` in `d` equal steps, exact at the ends.
+fn axis_table(size: f32, d: u32) -> Vec<f32> {
+    (0..=d).map(|i| (frac(i, d) - 0.5) * size).collect()
+}
+
+fn add_face(mesh: &mut Mesh, face: &Face, size: [f32; 3], tables: &[Vec<f32>; 3], d: u32) {
+    let base = mesh.vertices.len();
+    let n = d as usize;
+    let mut normal = [0.0; 3];
+    normal[face.normal.0] = face.normal.1;
+    let pick = |axis: (usize, bool), i: usize| {
+        let t = &tables[axis.0];
+        if axis.1 { t[i] } else { t[n - i] }
+    };
+    for iv in 0..=n {
+        for iu in 0..=n {
+            let mut p = [0.0; 3];
+            p[face.normal.0] = face.normal.1 * size[face.normal.0] * 0.5;
+            p[face.right.0] = pick(face.right, iu);
+            p[face.up.0] = pick(face.up, iv);
+            let uv = [frac(iu as u32, d), frac(iv as u32, d)];
+            mesh.vertices.push(Vertex::new(p, normal, uv));
+        }
+    }
+    // The course screenshots split every quad from the corner with both
+    // world coordinates low to the one with both high.
+    let diagonal = if face.right.1 == face.up.1 {
+        Diagonal::Main
+    } else {
+        Diagonal::Anti
+    };
+    let Primitives::Strips(strips) = &mut mesh.primitives else {
+        unreachable!("built as strips")
+    };
+    grid_strips(
+        n,
+        n,
+        diagonal,
+        |iu, iv| index(base + iv * (n + 1) + iu),
+        strips,
+    );
+}
+
+/// A square of side `length` in the XZ plane, centred, facing +Y, with
+/// `divisions` × `divisions` quads. UV: u along +X, v along −Z.
+pub fn plane(length: f32, divisions: u32) -> Mesh {
+    let mut mesh = Mesh::new_strips();
+    let t = axis_table(length, divisions);
+    let tables = [t.clone(), vec![0.0; divisions as usize + 1], t];
+    add_face(
+        &mut mesh,
+        &FACES[0],
+        [length, 0.0, length],
+        &tables,
+        divisions,
+    );
+    mesh
+}
+
+/// A box centred at the origin with sides `x`, `y`, `z`; each face is a
+/// `divisions` × `divisions` grid with the whole texture on it.
+pub fn box_xyz(x: f32, y: f32, z: f32, divisions: u32) -> Mesh {
+    let mut mesh = Mesh::new_strips();
+    let size = [x, y, z];
+    let tables = [
+        axis_table(x, divisions),
+        axis_table(y, divisions),
+        axis_table(z, divisions),
+    ];
+    let n = divisions as usize + 1;
+    mesh.vertices.reserve(6 * n * n);
+    for face in &FACES {
+        add_face(&mut mesh, face, size, &tables, divisions);
+    }
+    mesh
+}

@@ -1,0 +1,265 @@
+//! A generation request as data: what the `generator` command line asks for,
+//! validated in one place so every front end (CLI, scene loader, tests)
+//! rejects the same inputs with the same words.
+
+use crate::MeshError;
+use crate::patch::PatchSet;
+use crate::primitives;
+use crate::{Mesh, patch};
+
+/// Requests above this many vertices are refused unless forced: they take
+/// gigabytes and are nearly always a typo.
+pub const DEFAULT_VERTEX_LIMIT: u64 = 50_000_000;
+
+/// One model to generate. Sizes are in scene units; counts are quads along
+/// each direction.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    Plane {
+        length: f32,
+        divisions: u32,
+    },
+    Box {
+        x: f32,
+        y: f32,
+        z: f32,
+        divisions: u32,
+    },
+    Sphere {
+        radius: f32,
+        slices: u32,
+        stacks: u32,
+    },
+    Cone {
+        radius: f32,
+        height: f32,
+        slices: u32,
+        stacks: u32,
+    },
+    Cylinder {
+        radius: f32,
+        height: f32,
+        slices: u32,
+        stacks: u32,
+    },
+    Torus {
+        major: f32,
+        minor: f32,
+        slices: u32,
+        stacks: u32,
+    },
+    Ring {
+        inner: f32,
+        outer: f32,
+        slices: u32,
+    },
+    Patch {
+        patches: PatchSet,
+        tessellation: u32,
+    },
+}
+
+fn bad(name: &'static str, value: impl ToString, allowed: &str) -> MeshError {
+    MeshError::InvalidParameter {
+        name,
+        value: value.to_string(),
+        allowed: allowed.to_string(),
+    }
+}
+
+fn positive(name: &'static str, v: f32) -> Result<(), MeshError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(bad(name, v, "must be a finite number greater than 0"))
+    }
+}
+
+fn at_least(name: &'static str, v: u32, min: u32) -> Result<(), MeshError> {
+    if v >= min {
+        Ok(())
+    } else {
+        Err(bad(
+            name,
+            v,
+            &format!("must be a whole number of at least {min}"),
+        ))
+    }
+}
+
+impl Shape {
+    /// Checks every parameter; the error names the first bad one and says
+    /// what is allowed.
+    pub fn validate(&self) -> Result<(), MeshError> {
+        match *self {
+            Shape::Plane { length, divisions } => {
+                positive("length", length)?;
+                at_least("divisions", divisions, 1)
+            }
+            Shape::Box { x, y, z, divisions } => {
+                positive("x", x)?;
+                positive("y", y)?;
+                positive("z", z)?;
+                at_least("divisions", divisions, 1)
+            }
+            Shape::Sphere {
+                radius,
+                slices,
+                stacks,
+            } => {
+                positive("radius", radius)?;
+                at_least("slices", slices, 3)?;
+                at_least("stacks", stacks, 2)
+            }
+            Shape::Cone {
+                radius,
+                height,
+                slices,
+                stacks,
+            }
+            | Shape::Cylinder {
+                radius,
+                height,
+                slices,
+                stacks,
+            } => {
+                positive("radius", radius)?;
+                positive("height", height)?;
+                at_least("slices", slices, 3)?;
+                at_least("stacks", stacks, 1)
+            }
+            Shape::Torus {
+                major,
+                minor,
+                slices,
+                stacks,
+            } => {
+                positive("R", major)?;
+                positive("r", minor)?;
+                if minor >= major {
+                    return Err(bad(
+                        "r",
+                        minor,
+                        &format!("must be smaller than R ({major})"),
+                    ));
+                }
+                at_least("slices", slices, 3)?;
+                at_least("stacks", stacks, 3)
+            }
+            Shape::Ring {
+                inner,
+                outer,
+                slices,
+            } => {
+                positive("Rin", inner)?;
+                positive("Rout", outer)?;
+                if outer <= inner {
+                    return Err(bad(
+                        "Rout",
+                        outer,
+                        &format!("must be greater than Rin ({inner})"),
+                    ));
+                }
+                at_least("slices", slices, 3)
+            }
+            Shape::Patch {
+                ref patches,
+                tessellation,
+            } => {
+                at_least("tessellation", tessellation, 1)?;
+                if patches.patches.is_empty() {
+                    return Err(bad(
+                        "patches",
+                        0,
+                        "the patch file must hold at least one patch",
+                    ));
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// How many vertices [`Shape::build`] will create, computed without
+    /// building, in u64 so absurd requests cannot overflow.
+    pub fn vertex_estimate(&self) -> u64 {
+        let w = u64::from;
+        match *self {
+            Shape::Plane { divisions: d, .. } => (w(d) + 1).pow(2),
+            Shape::Box { divisions: d, .. } => 6 * (w(d) + 1).pow(2),
+            Shape::Sphere { slices, stacks, .. } => {
+                w(stacks).saturating_sub(1) * (w(slices) + 1) + 2 * w(slices)
+            }
+            Shape::Cone { slices, stacks, .. } => 1 + w(slices) * (w(stacks) + 2),
+            Shape::Cylinder { slices, stacks, .. } => {
+                2 * (w(slices) + 1) + (w(slices) + 1) * (w(stacks) + 1)
+            }
+            Shape::Torus { slices, stacks, .. } => (w(slices) + 1) * (w(stacks) + 1),
+            Shape::Ring { slices, .. } => 4 * (w(slices) + 1),
+            Shape::Patch {
+                ref patches,
+                tessellation,
+            } => patches.patches.len() as u64 * (w(tessellation) + 1).pow(2),
+        }
+    }
+
+    /// Validates, checks the size against `limit` (`None`: only the hard
+    /// limit of 32-bit indices), and builds the mesh.
+    pub fn build_limited(&self, limit: Option<u64>) -> Result<Mesh, MeshError> {
+        self.validate()?;
+        let estimate = self.vertex_estimate();
+        if let Some(limit) = limit.filter(|&l| estimate > l) {
+            return Err(MeshError::TooLarge { estimate, limit });
+        }
+        if estimate >= u64::from(u32::MAX) {
+            return Err(MeshError::TooLarge {
+                estimate,
+                limit: u64::from(u32::MAX) - 1,
+            });
+        }
+        Ok(self.build_unchecked())
+    }
+
+    /// [`Shape::build_limited`] with [`DEFAULT_VERTEX_LIMIT`].
+    pub fn build(&self) -> Result<Mesh, MeshError> {
+        self.build_limited(Some(DEFAULT_VERTEX_LIMIT))
+    }
+
+    fn build_unchecked(&self) -> Mesh {
+        match *self {
+            Shape::Plane { length, divisions } => primitives::plane(length, divisions),
+            Shape::Box { x, y, z, divisions } => primitives::box_xyz(x, y, z, divisions),
+            Shape::Sphere {
+                radius,
+                slices,
+                stacks,
+            } => primitives::sphere(radius, slices, stacks),
+            Shape::Cone {
+                radius,
+                height,
+                slices,
+                stacks,
+            } => primitives::cone(radius, height, slices, stacks),
+            Shape::Cylinder {
+                radius,
+                height,
+                slices,
+                stacks,
+            } => primitives::cylinder(radius, height, slices, stacks),
+            Shape::Torus {
+                major,
+                minor,
+                slices,
+                stacks,
+            } => primitives::torus(major, minor, slices, stacks),
+            Shape::Ring {
+                inner,
+                outer,
+                slices,
+            } => primitives::ring(inner, outer, slices),
+            Shape::Patch {
+                ref patches,
+                tessellation,
+            } => patch::tessellate(patches, tessellation),
+        }
+    }
+}
