@@ -1,2 +1,37 @@
 //! The GPU side of cena. It draws a scene model into any texture view, so a
 //! window and an offscreen test share one render path.
+//!
+//! ```no_run
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! # let scene: cena_scene::Scene = todo!();
+//! use cena_render::{Frame, Gpu, LoadSettings, RenderOptions, SceneRenderer};
+//! let gpu = Gpu::headless()?;
+//! let mut renderer = SceneRenderer::new(&gpu, &scene, cena_render::OFFSCREEN_FORMAT,
+//!     &LoadSettings::default())?;
+//! let frame = Frame::from_scene_camera(&scene.camera, 1.0, 0.0, RenderOptions::default());
+//! let image = cena_render::render_to_image(&gpu, &mut renderer, &scene, (512, 512), &frame)?;
+//! # Ok(()) }
+//! ```
+
+mod assets;
+mod draw;
+pub mod error;
+pub mod frame;
+pub mod gpu;
+mod gpu_types;
+mod lights;
+mod mesh_source;
+mod offscreen;
+mod overlay;
+mod pipelines;
+mod renderer;
+mod shaders;
+mod skybox;
+mod targets;
+
+pub use assets::MeshBounds;
+pub use error::RenderError;
+pub use frame::{Frame, FrameStats, RenderOptions, Shading, look_at, perspective};
+pub use gpu::{Capabilities, Gpu};
+pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, render_to_image};
+pub use renderer::{LoadSettings, RenderTarget, SceneRenderer};

@@ -1,0 +1,314 @@
+//! Meshes and textures on the GPU, each uploaded once and kept by path, so a
+//! hot reload re-uploads only the files that changed.
+
+use std::collections::HashMap;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use cena_mesh::Mesh;
+use glam::Vec3;
+use wgpu::util::DeviceExt;
+
+use crate::gpu_types::{BaryVertex, LineVertex};
+
+/// A mesh's extent in its own coordinates, for culling, picking and the
+/// camera's follow mode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshBounds {
+    pub min: Vec3,
+    pub max: Vec3,
+    /// Centre and radius of a sphere holding every vertex.
+    pub center: Vec3,
+    pub radius: f32,
+    /// Triangles drawn per instance.
+    pub triangles: u32,
+}
+
+/// One mesh on the GPU.
+pub(crate) struct GpuMesh {
+    pub vertices: wgpu::Buffer,
+    pub indices: wgpu::Buffer,
+    pub index_count: u32,
+    pub strip: bool,
+    pub bounds: MeshBounds,
+    /// Index range of each strip inside `indices` (the skybox splits these
+    /// into six blocks).
+    pub strip_ranges: Vec<Range<u32>>,
+    /// Kept to build the wireframe and normal buffers when first needed.
+    cpu: Mesh,
+    wire: Option<(wgpu::Buffer, u32)>,
+    normals: Option<(wgpu::Buffer, u32)>,
+    box_lines: Option<wgpu::Buffer>,
+}
+
+/// Vertices of the bounds box, as a line list.
+pub(crate) const BOX_LINE_VERTICES: u32 = 24;
+
+impl GpuMesh {
+    pub fn upload(device: &wgpu::Device, mesh: Mesh, name: &str) -> Self {
+        let (idx, strip) = mesh.gpu_indices();
+        let strip_ranges = match &mesh.primitives {
+            cena_mesh::Primitives::Strips(strips) => {
+                let mut start = 0u32;
+                strips
+                    .iter()
+                    .map(|s| {
+                        let r = start..start + s.len() as u32;
+                        start = r.end + 1;
+                        r
+                    })
+                    .collect()
+            }
+            cena_mesh::Primitives::Triangles(t) => vec![0..t.len() as u32],
+        };
+        let (lo, hi) = mesh.bounds().unwrap_or(([0.0; 3], [0.0; 3]));
+        let (c, r) = mesh.bounding_sphere();
+        let bounds = MeshBounds {
+            min: lo.into(),
+            max: hi.into(),
+            center: c.into(),
+            radius: r,
+            triangles: mesh.triangle_count() as u32,
+        };
+        // Zero-sized buffers are invalid; an empty mesh gets one dummy element.
+        let vbytes: &[u8] = if mesh.vertices.is_empty() {
+            &[0u8; 32]
+        } else {
+            bytemuck::cast_slice(&mesh.vertices)
+        };
+        let ibytes: Vec<u8> = if idx.is_empty() {
+            vec![0u8; 4]
+        } else {
+            bytemuck::cast_slice(&idx).to_vec()
+        };
+        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&format!("{name} vertices")),
+            contents: vbytes,
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&format!("{name} indices")),
+            contents: &ibytes,
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        Self {
+            vertices,
+            indices,
+            index_count: idx.len() as u32,
+            strip,
+            bounds,
+            strip_ranges,
+            cpu: mesh,
+            wire: None,
+            normals: None,
+            box_lines: None,
+        }
+    }
+
+    /// The expanded triangle list with barycentric coordinates, built once.
+    pub fn wire_buffer(&mut self, device: &wgpu::Device) -> (&wgpu::Buffer, u32) {
+        if self.wire.is_none() {
+            let corners = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+            let mut v = Vec::new();
+            for t in self.cpu.triangles() {
+                for (k, &i) in t.iter().enumerate() {
+                    v.push(BaryVertex {
+                        position: self.cpu.vertices[i as usize].position,
+                        bary: corners[k],
+                    });
+                }
+            }
+            let count = v.len() as u32;
+            self.wire = Some((line_buffer(device, "wire", bytemuck::cast_slice(&v)), count));
+        }
+        let (b, n) = self.wire.as_ref().expect("built above");
+        (b, *n)
+    }
+
+    /// One line per vertex along its normal, `length` long in world space.
+    pub fn normals_buffer(&mut self, device: &wgpu::Device) -> (&wgpu::Buffer, u32) {
+        if self.normals.is_none() {
+            let length = (self.bounds.radius * 0.08).max(1e-3);
+            let color = [1.0, 1.0, 0.0, 1.0];
+            let mut v = Vec::with_capacity(self.cpu.vertices.len() * 2);
+            for p in &self.cpu.vertices {
+                let mut tip = LineVertex::at(p.position.into(), color);
+                tip.offset = [p.normal[0], p.normal[1], p.normal[2], length];
+                v.push(LineVertex::at(p.position.into(), color));
+                v.push(tip);
+            }
+            let count = v.len() as u32;
+            self.normals = Some((
+                line_buffer(device, "normals", bytemuck::cast_slice(&v)),
+                count,
+            ));
+        }
+        let (b, n) = self.normals.as_ref().expect("built above");
+        (b, *n)
+    }
+
+    /// The twelve edges of the bounds box.
+    pub fn box_buffer(&mut self, device: &wgpu::Device) -> &wgpu::Buffer {
+        let (lo, hi) = (self.bounds.min, self.bounds.max);
+        self.box_lines.get_or_insert_with(|| {
+            let c = |i: u32| {
+                Vec3::new(
+                    if i & 1 == 0 { lo.x } else { hi.x },
+                    if i & 2 == 0 { lo.y } else { hi.y },
+                    if i & 4 == 0 { lo.z } else { hi.z },
+                )
+            };
+            let color = [0.0, 1.0, 1.0, 1.0];
+            let mut v = Vec::with_capacity(BOX_LINE_VERTICES as usize);
+            for a in 0..8u32 {
+                for bit in [1u32, 2, 4] {
+                    if a & bit == 0 {
+                        v.push(LineVertex::at(c(a), color));
+                        v.push(LineVertex::at(c(a | bit), color));
+                    }
+                }
+            }
+            line_buffer(device, "bounds", bytemuck::cast_slice(&v))
+        })
+    }
+}
+
+fn line_buffer(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buffer {
+    let bytes = if bytes.is_empty() {
+        &[0u8; 64][..]
+    } else {
+        bytes
+    };
+    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(label),
+        contents: bytes,
+        usage: wgpu::BufferUsages::VERTEX,
+    })
+}
+
+/// A texture ready to bind.
+pub(crate) struct GpuTexture {
+    pub bind_group: wgpu::BindGroup,
+}
+
+/// An RGBA8 image with its mip chain, made on the CPU with a 2×2 box filter.
+pub(crate) fn mip_chain(base: image::RgbaImage) -> Vec<image::RgbaImage> {
+    let mut levels = vec![base];
+    loop {
+        let prev = levels.last().expect("starts non-empty");
+        let (w, h) = prev.dimensions();
+        if w == 1 && h == 1 {
+            break;
+        }
+        let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+        let next = image::RgbaImage::from_fn(nw, nh, |x, y| {
+            let mut sum = [0u32; 4];
+            let xs = [(2 * x).min(w - 1), (2 * x + 1).min(w - 1)];
+            let ys = [(2 * y).min(h - 1), (2 * y + 1).min(h - 1)];
+            for &sy in &ys {
+                for &sx in &xs {
+                    let p = prev.get_pixel(sx, sy).0;
+                    for k in 0..4 {
+                        sum[k] += p[k] as u32;
+                    }
+                }
+            }
+            image::Rgba(sum.map(|s| ((s + 2) / 4) as u8))
+        });
+        levels.push(next);
+    }
+    levels
+}
+
+/// A magenta and black checkerboard: impossible to mistake for a real texture.
+pub(crate) fn checkerboard() -> image::RgbaImage {
+    image::RgbaImage::from_fn(64, 64, |x, y| {
+        if ((x / 8) + (y / 8)) % 2 == 0 {
+            image::Rgba([255, 0, 255, 255])
+        } else {
+            image::Rgba([0, 0, 0, 255])
+        }
+    })
+}
+
+/// Uploads `image` with mipmaps as non-sRGB Rgba8Unorm (the references
+/// were made with no colour conversion).
+pub(crate) fn upload_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    layout: &wgpu::BindGroupLayout,
+    sampler: &wgpu::Sampler,
+    image: image::RgbaImage,
+    name: &str,
+) -> GpuTexture {
+    let levels = mip_chain(image);
+    let (w, h) = levels[0].dimensions();
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(name),
+        size: wgpu::Extent3d {
+            width: w,
+            height: h,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: levels.len() as u32,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba8Unorm,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    for (level, img) in levels.iter().enumerate() {
+        let (lw, lh) = img.dimensions();
+        queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &texture,
+                mip_level: level as u32,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            img.as_raw(),
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(4 * lw),
+                rows_per_image: Some(lh),
+            },
+            wgpu::Extent3d {
+                width: lw,
+                height: lh,
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+    let view = texture.create_view(&Default::default());
+    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(name),
+        layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::TextureView(&view),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::Sampler(sampler),
+            },
+        ],
+    });
+    GpuTexture { bind_group }
+}
+
+/// Decodes an image file, saying why it could not be.
+pub(crate) fn decode_image(path: &Path) -> Result<image::RgbaImage, String> {
+    let reader = image::ImageReader::open(path)
+        .map_err(|e| e.to_string())?
+        .with_guessed_format()
+        .map_err(|e| e.to_string())?;
+    Ok(reader.decode().map_err(|e| e.to_string())?.to_rgba8())
+}
+
+/// Everything uploaded, by resolved path.
+#[derive(Default)]
+pub(crate) struct AssetCache {
+    pub meshes: HashMap<PathBuf, GpuMesh>,
+    pub textures: HashMap<PathBuf, GpuTexture>,
+}

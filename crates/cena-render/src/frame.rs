@@ -1,0 +1,162 @@
+//! What one frame asks for (camera, time, toggles) and what it cost.
+
+use std::time::Duration;
+
+use cena_scene::{Camera, Light};
+use glam::{Mat4, Vec3};
+
+/// Where lighting is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Shading {
+    /// Per vertex, interpolated: what fixed-function OpenGL did, so it is
+    /// what the course's reference images show. The default.
+    #[default]
+    Gouraud,
+    /// Per pixel: smoother highlights and spot edges on coarse meshes, but
+    /// visibly different from the references.
+    Phong,
+}
+
+/// The toggles of one frame. The viewer flips these from keys; `cena render`
+/// from flags. Defaults give the plain lit picture the references show.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RenderOptions {
+    /// White lines on the edges of front-facing triangles, no lighting.
+    pub wireframe: bool,
+    /// X red, Y green, Z blue lines through the origin.
+    pub axes: bool,
+    /// The Catmull-Rom paths of animated translations.
+    pub curves: bool,
+    /// A short line along each vertex normal.
+    pub normals: bool,
+    /// Each instance's mesh bounds as a box.
+    pub bounds: bool,
+    /// Off: each model shows its diffuse colour (times its texture), unlit.
+    pub lighting: bool,
+    pub shading: Shading,
+    /// 1 or 4 samples. The renderer falls back to 1 where the adapter cannot.
+    pub msaa: u32,
+    /// Draw the scene's skybox, if it has one.
+    pub skybox: bool,
+    /// Clear colour, RGBA 0–1.
+    pub background: [f32; 4],
+    /// Skip instances whose bounding sphere is outside the view frustum.
+    pub culling: bool,
+    /// Cull back faces (on in the references; off shows inside faces too).
+    pub backface: bool,
+    /// `GL_LIGHT_MODEL_AMBIENT`; the course references used 1,1,1.
+    pub global_ambient: Vec3,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        Self {
+            wireframe: false,
+            axes: false,
+            curves: false,
+            normals: false,
+            bounds: false,
+            lighting: true,
+            shading: Shading::Gouraud,
+            msaa: 1,
+            skybox: true,
+            background: [0.0, 0.0, 0.0, 1.0],
+            culling: true,
+            backface: true,
+            global_ambient: Vec3::ONE,
+        }
+    }
+}
+
+/// One frame's camera, time and options. The borrowed light slice lets the
+/// viewer pass live-edited lights without copying the scene.
+#[derive(Debug, Clone, Copy)]
+pub struct Frame<'a> {
+    /// World to eye (right-handed, looking down -Z).
+    pub view: Mat4,
+    /// Eye to clip, depth 0..1 (wgpu's convention).
+    pub proj: Mat4,
+    /// The camera position in world space (centres the skybox).
+    pub eye: Vec3,
+    /// Near and far planes, which size the skybox so it is never clipped.
+    pub near: f32,
+    pub far: f32,
+    /// Scene time in seconds.
+    pub time: f32,
+    pub options: RenderOptions,
+    /// Lights to use instead of the scene's (the viewer's live edits).
+    pub lights: Option<&'a [Light]>,
+}
+
+impl<'a> Frame<'a> {
+    /// The frame a scene's own camera sees, for a target of `aspect` = w/h.
+    pub fn from_scene_camera(
+        camera: &Camera,
+        aspect: f32,
+        time: f32,
+        options: RenderOptions,
+    ) -> Self {
+        Self {
+            view: look_at(camera.position, camera.look_at, camera.up),
+            proj: perspective(camera.fov_deg, aspect, camera.near, camera.far),
+            eye: camera.position,
+            near: camera.near,
+            far: camera.far,
+            time,
+            options,
+            lights: None,
+        }
+    }
+
+    /// `proj * view`.
+    pub fn view_proj(&self) -> Mat4 {
+        self.proj * self.view
+    }
+}
+
+/// `gluLookAt`, tolerant of an up vector parallel to the view direction
+/// (it picks another up rather than producing NaNs).
+pub fn look_at(eye: Vec3, target: Vec3, up: Vec3) -> Mat4 {
+    let fwd = (target - eye).normalize_or_zero();
+    let fwd = if fwd == Vec3::ZERO { Vec3::NEG_Z } else { fwd };
+    let mut up = up.normalize_or_zero();
+    if up == Vec3::ZERO || fwd.cross(up).length_squared() < 1e-12 {
+        up = if fwd.y.abs() < 0.99 { Vec3::Y } else { Vec3::Z };
+    }
+    glam::camera::rh::view::look_at_mat4(eye, eye + fwd, up)
+}
+
+/// `gluPerspective` with wgpu's depth range 0..1; fov in degrees. Clamps
+/// degenerate input (fov outside 1–179°, near ≤ 0, far ≤ near) to usable values.
+pub fn perspective(fov_deg: f32, aspect: f32, near: f32, far: f32) -> Mat4 {
+    let fov = fov_deg.clamp(1.0, 179.0).to_radians();
+    let aspect = if aspect.is_finite() && aspect > 0.0 {
+        aspect
+    } else {
+        1.0
+    };
+    let near = if near > 0.0 { near } else { 0.01 };
+    let far = if far > near { far } else { near * 1000.0 };
+    glam::camera::rh::proj::directx::perspective(fov, aspect, near, far)
+}
+
+/// What a frame cost and drew: for the viewer's panel and `cena bench`.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct FrameStats {
+    /// Draw calls of the scene's models (one per mesh+texture group).
+    pub draw_calls: u32,
+    /// Draw calls of everything else (skybox, axes, curves, normals, bounds).
+    pub overlay_draw_calls: u32,
+    /// Triangles submitted (per instance, degenerate ones excluded).
+    pub triangles: u64,
+    /// Triangles of instances that culling skipped.
+    pub triangles_culled: u64,
+    pub instances_drawn: u32,
+    pub instances_culled: u32,
+    /// Lights sent to the GPU (after the cap, if the scene had too many).
+    pub lights: u32,
+    /// CPU time spent grouping, culling and uploading instances.
+    pub cpu_prepare: Duration,
+    /// CPU time spent encoding and submitting the passes.
+    pub cpu_encode: Duration,
+}

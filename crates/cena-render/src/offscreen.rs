@@ -1,0 +1,154 @@
+//! Rendering without a window: an Rgba8Unorm texture and its readback
+//! (rows padded to 256 bytes, as wgpu requires).
+
+use cena_scene::Scene;
+
+use crate::error::RenderError;
+use crate::frame::{Frame, FrameStats};
+use crate::gpu::Gpu;
+use crate::renderer::{RenderTarget, SceneRenderer};
+
+/// The offscreen colour format: non-sRGB, so values match the OpenGL
+/// references, which had no colour conversion.
+pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// A reusable offscreen target with its readback buffer, for `cena render
+/// --frames`, the bench and tests (no reallocation per frame).
+pub struct Offscreen {
+    pub width: u32,
+    pub height: u32,
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    padded_row: u32,
+}
+
+impl Offscreen {
+    pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<Self, RenderError> {
+        let max = gpu.caps.max_texture_side;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(RenderError::BadSize { width, height, max });
+        }
+        let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("cena offscreen"),
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: OFFSCREEN_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let padded_row = (width * 4).div_ceil(align) * align;
+        let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("cena readback"),
+            size: padded_row as u64 * height as u64,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Ok(Self {
+            width,
+            height,
+            texture,
+            view,
+            readback,
+            padded_row,
+        })
+    }
+
+    /// The target to pass to [`SceneRenderer::render`].
+    pub fn target(&self) -> RenderTarget<'_> {
+        RenderTarget {
+            view: &self.view,
+            width: self.width,
+            height: self.height,
+            format: OFFSCREEN_FORMAT,
+        }
+    }
+
+    /// Renders one frame into the texture (no readback).
+    pub fn render(
+        &self,
+        gpu: &Gpu,
+        renderer: &mut SceneRenderer,
+        scene: &Scene,
+        frame: &Frame<'_>,
+    ) -> FrameStats {
+        renderer.render(gpu, &self.target(), scene, frame)
+    }
+
+    /// Copies the texture back and waits for it: the image as drawn.
+    pub fn read(&self, gpu: &Gpu) -> Result<image::RgbaImage, RenderError> {
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("cena readback"),
+            });
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &self.texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(self.padded_row),
+                    rows_per_image: Some(self.height),
+                },
+            },
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
+        );
+        gpu.queue.submit([encoder.finish()]);
+        let slice = self.readback.slice(..);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        rx.recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let row = (self.width * 4) as usize;
+        let mut pixels = Vec::with_capacity(row * self.height as usize);
+        {
+            let data = slice
+                .get_mapped_range()
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            for y in 0..self.height as usize {
+                let start = y * self.padded_row as usize;
+                pixels.extend_from_slice(&data[start..start + row]);
+            }
+        }
+        self.readback.unmap();
+        image::RgbaImage::from_raw(self.width, self.height, pixels)
+            .ok_or_else(|| RenderError::Readback("pixel buffer has the wrong size".into()))
+    }
+}
+
+/// Renders one frame of `scene` at `width`×`height` and reads it back.
+pub fn render_to_image(
+    gpu: &Gpu,
+    renderer: &mut SceneRenderer,
+    scene: &Scene,
+    (width, height): (u32, u32),
+    frame: &Frame<'_>,
+) -> Result<image::RgbaImage, RenderError> {
+    let target = Offscreen::new(gpu, width, height)?;
+    target.render(gpu, renderer, scene, frame);
+    target.read(gpu)
+}

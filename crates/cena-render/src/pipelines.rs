@@ -1,0 +1,370 @@
+//! Render pipelines, created on first use and kept per (kind, target format,
+//! sample count, back-face culling), so the viewer's surface format and the
+//! offscreen Rgba8Unorm share one renderer.
+
+use std::collections::HashMap;
+
+use crate::gpu_types::{BaryVertex, InstanceRaw, LineVertex, mesh_vertex_layout};
+use crate::shaders::{self, LightBinding, ShaderKind};
+
+/// The depth buffer format of every pass.
+pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// What a pipeline draws. `strip` picks TriangleStrip with u32 primitive
+/// restart over TriangleList, because the topology is baked into a pipeline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) enum PipelineKind {
+    Gouraud {
+        strip: bool,
+    },
+    Phong {
+        strip: bool,
+    },
+    /// PolygonMode::Line; only where the adapter has it.
+    WireLine {
+        strip: bool,
+    },
+    /// Barycentric-edge wireframe on an expanded triangle list.
+    WireBary,
+    Lines,
+    /// `clockwise_front`: the box is seen from inside (`culling="inverted"`).
+    SkyBox {
+        strip: bool,
+        clockwise_front: bool,
+    },
+    Equirect,
+}
+
+impl PipelineKind {
+    /// Every kind, for tests that build them all.
+    #[cfg(test)]
+    pub fn all(polygon_mode_line: bool) -> Vec<PipelineKind> {
+        let mut v = Vec::new();
+        for strip in [false, true] {
+            v.push(Self::Gouraud { strip });
+            v.push(Self::Phong { strip });
+            if polygon_mode_line {
+                v.push(Self::WireLine { strip });
+            }
+            for clockwise_front in [false, true] {
+                v.push(Self::SkyBox {
+                    strip,
+                    clockwise_front,
+                });
+            }
+        }
+        v.extend([Self::WireBary, Self::Lines, Self::Equirect]);
+        v
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) struct PipelineKey {
+    pub kind: PipelineKind,
+    pub format: wgpu::TextureFormat,
+    pub samples: u32,
+    pub backface: bool,
+}
+
+/// Layouts, shader modules and the pipeline cache.
+pub(crate) struct Pipelines {
+    pub globals_layout: wgpu::BindGroupLayout,
+    pub texture_layout: wgpu::BindGroupLayout,
+    layout: wgpu::PipelineLayout,
+    modules: HashMap<ShaderKind, wgpu::ShaderModule>,
+    cache: HashMap<PipelineKey, wgpu::RenderPipeline>,
+    pub light_binding: LightBinding,
+}
+
+impl Pipelines {
+    pub fn new(device: &wgpu::Device, light_binding: LightBinding) -> Self {
+        let lights_ty = match light_binding {
+            LightBinding::Storage => wgpu::BufferBindingType::Storage { read_only: true },
+            LightBinding::Uniform(_) => wgpu::BufferBindingType::Uniform,
+        };
+        let buffer_entry = |binding, ty| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("cena globals"),
+            entries: &[
+                buffer_entry(0, wgpu::BufferBindingType::Uniform),
+                buffer_entry(1, lights_ty),
+            ],
+        });
+        let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("cena texture"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("cena pipeline layout"),
+            bind_group_layouts: &[Some(&globals_layout), Some(&texture_layout)],
+            immediate_size: 0,
+        });
+        let modules = ShaderKind::ALL
+            .into_iter()
+            .map(|kind| {
+                let src = shaders::source(kind, light_binding);
+                let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some(&format!("cena {kind:?} shader")),
+                    source: wgpu::ShaderSource::Wgsl(src.into()),
+                });
+                (kind, module)
+            })
+            .collect();
+        Self {
+            globals_layout,
+            texture_layout,
+            layout,
+            modules,
+            cache: HashMap::new(),
+            light_binding,
+        }
+    }
+
+    /// The pipeline for `key`, built on first use.
+    pub fn get(&mut self, device: &wgpu::Device, key: PipelineKey) -> wgpu::RenderPipeline {
+        if let Some(p) = self.cache.get(&key) {
+            return p.clone();
+        }
+        let p = self.build(device, key);
+        self.cache.insert(key, p.clone());
+        p
+    }
+
+    fn build(&self, device: &wgpu::Device, key: PipelineKey) -> wgpu::RenderPipeline {
+        let spec = Spec::of(key);
+        let module = &self.modules[&spec.shader];
+        let mut buffers: Vec<Option<wgpu::VertexBufferLayout>> = Vec::new();
+        match spec.vertices {
+            Vertices::Mesh => buffers.push(Some(mesh_vertex_layout())),
+            Vertices::Bary => buffers.push(Some(BaryVertex::layout())),
+            Vertices::Line => buffers.push(Some(LineVertex::layout())),
+            Vertices::None => {}
+        }
+        if spec.vertices != Vertices::None {
+            buffers.push(Some(InstanceRaw::layout()));
+        }
+        let targets = [Some(wgpu::ColorTargetState {
+            format: key.format,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        })];
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(&format!("cena {:?}", key.kind)),
+            layout: Some(&self.layout),
+            vertex: wgpu::VertexState {
+                module,
+                entry_point: Some(spec.vs),
+                compilation_options: Default::default(),
+                buffers: &buffers,
+            },
+            primitive: spec.primitive,
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(spec.depth_write),
+                depth_compare: Some(if spec.depth_write {
+                    wgpu::CompareFunction::Less
+                } else {
+                    wgpu::CompareFunction::Always
+                }),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState {
+                count: key.samples,
+                mask: !0,
+                alpha_to_coverage_enabled: false,
+            },
+            fragment: Some(wgpu::FragmentState {
+                module,
+                entry_point: Some(spec.fs),
+                compilation_options: Default::default(),
+                targets: &targets,
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Vertices {
+    Mesh,
+    Bary,
+    Line,
+    None,
+}
+
+/// Everything a pipeline kind decides, in one place.
+struct Spec {
+    shader: ShaderKind,
+    vs: &'static str,
+    fs: &'static str,
+    vertices: Vertices,
+    primitive: wgpu::PrimitiveState,
+    depth_write: bool,
+}
+
+impl Spec {
+    fn of(key: PipelineKey) -> Self {
+        let cull = key.backface.then_some(wgpu::Face::Back);
+        let tri = |strip: bool, cull, front_face, polygon_mode| wgpu::PrimitiveState {
+            topology: if strip {
+                wgpu::PrimitiveTopology::TriangleStrip
+            } else {
+                wgpu::PrimitiveTopology::TriangleList
+            },
+            strip_index_format: strip.then_some(wgpu::IndexFormat::Uint32),
+            front_face,
+            cull_mode: cull,
+            polygon_mode,
+            ..Default::default()
+        };
+        let ccw = wgpu::FrontFace::Ccw;
+        let fill = wgpu::PolygonMode::Fill;
+        let spec = |shader, vs, fs, vertices, primitive, depth_write| Spec {
+            shader,
+            vs,
+            fs,
+            vertices,
+            primitive,
+            depth_write,
+        };
+        use PipelineKind as K;
+        use ShaderKind as S;
+        match key.kind {
+            K::Gouraud { strip } => spec(
+                S::Lit,
+                "vs_gouraud",
+                "fs_gouraud",
+                Vertices::Mesh,
+                tri(strip, cull, ccw, fill),
+                true,
+            ),
+            K::Phong { strip } => spec(
+                S::Lit,
+                "vs_phong",
+                "fs_phong",
+                Vertices::Mesh,
+                tri(strip, cull, ccw, fill),
+                true,
+            ),
+            K::WireLine { strip } => spec(
+                S::Wire,
+                "vs_wire",
+                "fs_white",
+                Vertices::Mesh,
+                tri(strip, cull, ccw, wgpu::PolygonMode::Line),
+                true,
+            ),
+            K::WireBary => spec(
+                S::Wire,
+                "vs_bary",
+                "fs_bary",
+                Vertices::Bary,
+                tri(false, cull, ccw, fill),
+                true,
+            ),
+            K::Lines => spec(
+                S::Lines,
+                "vs_line",
+                "fs_line",
+                Vertices::Line,
+                wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::LineList,
+                    ..Default::default()
+                },
+                true,
+            ),
+            K::SkyBox {
+                strip,
+                clockwise_front,
+            } => spec(
+                S::Sky,
+                "vs_box",
+                "fs_box",
+                Vertices::Mesh,
+                tri(
+                    strip,
+                    Some(wgpu::Face::Back),
+                    if clockwise_front {
+                        wgpu::FrontFace::Cw
+                    } else {
+                        ccw
+                    },
+                    fill,
+                ),
+                false,
+            ),
+            K::Equirect => spec(
+                S::Sky,
+                "vs_full",
+                "fs_equirect",
+                Vertices::None,
+                wgpu::PrimitiveState::default(),
+                false,
+            ),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gpu::Gpu;
+
+    /// wgpu-core validates every pipeline against its shader even on the
+    /// noop backend, so this catches layout and interface mismatches
+    /// without any driver.
+    #[test]
+    fn every_pipeline_builds_on_the_noop_backend() {
+        let gpu = Gpu::noop().expect("noop backend (wgpu feature `noop`)");
+        for binding in [LightBinding::Storage, LightBinding::Uniform(170)] {
+            let mut pipelines = Pipelines::new(&gpu.device, binding);
+            for kind in PipelineKind::all(true) {
+                for format in [
+                    wgpu::TextureFormat::Rgba8Unorm,
+                    wgpu::TextureFormat::Bgra8Unorm,
+                ] {
+                    for (samples, backface) in [(1, true), (4, false)] {
+                        let key = PipelineKey {
+                            kind,
+                            format,
+                            samples,
+                            backface,
+                        };
+                        let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
+                        pipelines.get(&gpu.device, key);
+                        let err = pollster::block_on(scope.pop());
+                        assert!(err.is_none(), "{key:?} with {binding:?}: {err:?}");
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,422 @@
+//! The scene renderer: loads a scene's meshes and textures once, then draws
+//! frames of it into any texture view.
+
+use std::collections::HashMap;
+use std::ops::Range;
+use std::path::PathBuf;
+
+use cena_scene::{Instance, MeshId, Scene, TextureId};
+use glam::{Mat4, Vec3};
+use tracing::warn;
+
+use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, MeshBounds};
+use crate::error::RenderError;
+use crate::gpu::Gpu;
+use crate::gpu_types::{Globals, InstanceRaw, LightRaw, LineVertex};
+use crate::pipelines::Pipelines;
+use crate::shaders::LightBinding;
+use crate::targets::Targets;
+
+/// How to treat missing files while loading.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct LoadSettings {
+    /// A missing or broken model becomes a warning (and is not drawn)
+    /// instead of an error.
+    pub keep_going: bool,
+}
+
+/// Where a frame goes: any texture view (a surface's or an offscreen one)
+/// with its size and format. The renderer owns depth and MSAA targets.
+#[derive(Debug, Clone, Copy)]
+pub struct RenderTarget<'a> {
+    pub view: &'a wgpu::TextureView,
+    pub width: u32,
+    pub height: u32,
+    pub format: wgpu::TextureFormat,
+}
+
+/// The instances that share a mesh and a texture: one draw call.
+pub(crate) struct Group {
+    pub mesh: MeshId,
+    pub texture: Option<TextureId>,
+    pub raws: Vec<InstanceRaw>,
+    pub range: Range<u32>,
+}
+
+/// Draws one scene. Create it once per scene (or keep it across hot reloads
+/// with [`SceneRenderer::reload`]); call [`SceneRenderer::render`] per frame.
+pub struct SceneRenderer {
+    pub(crate) pipelines: Pipelines,
+    pub(crate) cache: AssetCache,
+    /// Per `MeshId`: the cache key, or `None` where the model failed to load.
+    pub(crate) mesh_paths: Vec<Option<PathBuf>>,
+    /// Per `TextureId`: the cache key (a failed one maps to a checkerboard).
+    pub(crate) texture_paths: Vec<PathBuf>,
+    pub(crate) white: GpuTexture,
+    checker: GpuTexture,
+    sampler: wgpu::Sampler,
+    pub(crate) globals_buf: wgpu::Buffer,
+    pub(crate) lights_buf: wgpu::Buffer,
+    pub(crate) lights_capacity: usize,
+    pub(crate) globals_bg: wgpu::BindGroup,
+    pub(crate) max_lights: usize,
+    pub(crate) instance_buf: wgpu::Buffer,
+    pub(crate) instance_capacity: usize,
+    /// Slot 0: identity (axes, curves); slot 1: the skybox.
+    pub(crate) overlay_instances: wgpu::Buffer,
+    pub(crate) line_buf: wgpu::Buffer,
+    pub(crate) line_capacity: usize,
+    pub(crate) targets: Option<Targets>,
+    pub(crate) settings: LoadSettings,
+    pub(crate) warnings: Vec<String>,
+    // Per-frame scratch, kept to avoid allocating every frame.
+    pub(crate) instances: Vec<Instance>,
+    pub(crate) groups: Vec<Group>,
+    pub(crate) group_index: HashMap<(MeshId, Option<TextureId>), usize>,
+    pub(crate) staging: Vec<InstanceRaw>,
+    pub(crate) light_scratch: Vec<LightRaw>,
+    pub(crate) line_scratch: Vec<LineVertex>,
+    pub(crate) warned_light_cap: bool,
+}
+
+const LIGHT_SIZE: u64 = std::mem::size_of::<LightRaw>() as u64;
+const INSTANCE_SIZE: u64 = std::mem::size_of::<InstanceRaw>() as u64;
+
+impl SceneRenderer {
+    /// Uploads every mesh and texture `scene` uses. `target_format` is the
+    /// format frames will usually be drawn in (pipelines for it are ready
+    /// first); other formats work too and are built on first use.
+    pub fn new(
+        gpu: &Gpu,
+        scene: &Scene,
+        target_format: wgpu::TextureFormat,
+        settings: &LoadSettings,
+    ) -> Result<Self, RenderError> {
+        let device = &gpu.device;
+        let limits = device.limits();
+        let (binding, max_lights) = if gpu.caps.storage_in_vertex {
+            let max = (limits.max_storage_buffer_binding_size / LIGHT_SIZE).min(1 << 16);
+            (LightBinding::Storage, max as usize)
+        } else {
+            let n = (limits.max_uniform_buffer_binding_size / LIGHT_SIZE).clamp(1, 256) as u32;
+            (LightBinding::Uniform(n), n as usize)
+        };
+        let pipelines = Pipelines::new(device, binding);
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("cena repeat sampler"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::Repeat,
+            address_mode_w: wgpu::AddressMode::Repeat,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
+            ..Default::default()
+        });
+        let layout = &pipelines.texture_layout;
+        let white_img = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
+        let white =
+            assets::upload_texture(device, &gpu.queue, layout, &sampler, white_img, "white");
+        let checker = assets::upload_texture(
+            device,
+            &gpu.queue,
+            layout,
+            &sampler,
+            assets::checkerboard(),
+            "missing texture",
+        );
+        let globals_buf = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("cena globals"),
+            size: std::mem::size_of::<Globals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let lights_capacity = match binding {
+            LightBinding::Storage => 8,
+            LightBinding::Uniform(n) => n as usize,
+        };
+        let lights_buf = lights_buffer(device, binding, lights_capacity);
+        let globals_bg = globals_bind_group(device, &pipelines, &globals_buf, &lights_buf);
+        let instance_capacity = 64;
+        let mut renderer = Self {
+            instance_buf: instance_buffer(device, instance_capacity),
+            instance_capacity,
+            overlay_instances: instance_buffer(device, 2),
+            line_buf: line_buffer(device, 64),
+            line_capacity: 64,
+            pipelines,
+            cache: AssetCache::default(),
+            mesh_paths: Vec::new(),
+            texture_paths: Vec::new(),
+            white,
+            checker,
+            sampler,
+            globals_buf,
+            lights_buf,
+            lights_capacity,
+            globals_bg,
+            max_lights,
+            targets: None,
+            settings: *settings,
+            warnings: Vec::new(),
+            instances: Vec::new(),
+            groups: Vec::new(),
+            group_index: HashMap::new(),
+            staging: Vec::new(),
+            light_scratch: Vec::new(),
+            line_scratch: Vec::new(),
+            warned_light_cap: false,
+        };
+        renderer.sync(gpu, scene)?;
+        renderer.warm_up(gpu, target_format);
+        Ok(renderer)
+    }
+
+    /// Takes a new version of the scene (hot reload): files in `changed` are
+    /// read again, files the scene newly names are loaded, and everything
+    /// else is reused. On error the renderer still holds the old assets.
+    pub fn reload(
+        &mut self,
+        gpu: &Gpu,
+        scene: &Scene,
+        changed: &[PathBuf],
+    ) -> Result<(), RenderError> {
+        let mut removed_meshes = Vec::new();
+        for path in changed {
+            if let Some(m) = self.cache.meshes.remove(path) {
+                removed_meshes.push((path.clone(), m));
+            }
+            self.cache.textures.remove(path);
+        }
+        match self.sync(gpu, scene) {
+            Ok(()) => Ok(()),
+            Err(e) => {
+                for (path, m) in removed_meshes {
+                    self.cache.meshes.entry(path).or_insert(m);
+                }
+                Err(e)
+            }
+        }
+    }
+
+    /// Loads what `scene` names and the cache lacks, drops what it no longer names.
+    fn sync(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), RenderError> {
+        self.warnings.clear();
+        let mut mesh_paths = Vec::with_capacity(scene.meshes.len());
+        for file in &scene.meshes {
+            if !self.cache.meshes.contains_key(&file.path) {
+                match crate::mesh_source::load_mesh(&file.path) {
+                    Ok(mesh) => {
+                        let gpu_mesh = GpuMesh::upload(&gpu.device, mesh, &file.written);
+                        self.cache.meshes.insert(file.path.clone(), gpu_mesh);
+                    }
+                    Err(message) => {
+                        let err = RenderError::Model {
+                            path: file.path.clone(),
+                            span: file.span.clone(),
+                            message,
+                        };
+                        if !self.settings.keep_going {
+                            return Err(err);
+                        }
+                        self.warn(format!("{err}; not drawn (--keep-going)"));
+                        mesh_paths.push(None);
+                        continue;
+                    }
+                }
+            }
+            mesh_paths.push(Some(file.path.clone()));
+        }
+        let mut texture_paths = Vec::with_capacity(scene.textures.len());
+        for file in &scene.textures {
+            if !self.cache.textures.contains_key(&file.path) {
+                let tex = match assets::decode_image(&file.path) {
+                    Ok(img) => assets::upload_texture(
+                        &gpu.device,
+                        &gpu.queue,
+                        &self.pipelines.texture_layout,
+                        &self.sampler,
+                        img,
+                        &file.written,
+                    ),
+                    Err(e) => {
+                        self.warn(format!(
+                            "{}:{}:{}: cannot load texture {}: {e}; showing a checkerboard",
+                            file.span.file.display(),
+                            file.span.line,
+                            file.span.col,
+                            file.path.display()
+                        ));
+                        GpuTexture {
+                            bind_group: self.checker.bind_group.clone(),
+                        }
+                    }
+                };
+                self.cache.textures.insert(file.path.clone(), tex);
+            }
+            texture_paths.push(file.path.clone());
+        }
+        self.cache
+            .meshes
+            .retain(|p, _| mesh_paths.iter().flatten().any(|q| q == p));
+        self.cache.textures.retain(|p, _| texture_paths.contains(p));
+        self.mesh_paths = mesh_paths;
+        self.texture_paths = texture_paths;
+        self.groups.clear();
+        self.group_index.clear();
+        Ok(())
+    }
+
+    fn warn(&mut self, message: String) {
+        warn!("{message}");
+        self.warnings.push(message);
+    }
+
+    /// Builds the pipelines the first frame will need, so it is not slow.
+    fn warm_up(&mut self, gpu: &Gpu, format: wgpu::TextureFormat) {
+        use crate::pipelines::{PipelineKey, PipelineKind};
+        for strip in [true, false] {
+            let key = PipelineKey {
+                kind: PipelineKind::Gouraud { strip },
+                format,
+                samples: 1,
+                backface: true,
+            };
+            self.pipelines.get(&gpu.device, key);
+        }
+    }
+
+    /// What loading recovered from (missing textures, skipped models), for
+    /// the viewer to show; each message names the file.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The bounds of a mesh in its own coordinates; `None` if it failed to load.
+    pub fn mesh_bounds(&self, mesh: MeshId) -> Option<MeshBounds> {
+        let path = self.mesh_paths.get(mesh.0 as usize)?.as_ref()?;
+        Some(self.cache.meshes.get(path)?.bounds)
+    }
+
+    /// An instance's bounding sphere in world space (centre, radius), for
+    /// culling, picking and the follow camera.
+    pub fn world_sphere(&self, instance: &Instance) -> Option<(Vec3, f32)> {
+        let b = self.mesh_bounds(instance.mesh)?;
+        Some(world_sphere(&instance.world, b.center, b.radius))
+    }
+
+    /// The instances of the last frame [`SceneRenderer::render`] drew, culled
+    /// or not, in the scene's document order.
+    pub fn instances(&self) -> &[Instance] {
+        &self.instances
+    }
+
+    /// How many lights reach the shader at most on this adapter.
+    pub fn max_lights(&self) -> usize {
+        self.max_lights
+    }
+
+    pub(crate) fn mesh_mut(&mut self, mesh: MeshId) -> Option<&mut GpuMesh> {
+        let path = self.mesh_paths.get(mesh.0 as usize)?.as_ref()?;
+        self.cache.meshes.get_mut(path)
+    }
+
+    pub(crate) fn texture_bind_group(&self, texture: Option<TextureId>) -> &wgpu::BindGroup {
+        texture
+            .and_then(|t| self.texture_paths.get(t.0 as usize))
+            .and_then(|p| self.cache.textures.get(p))
+            .map_or(&self.white.bind_group, |t| &t.bind_group)
+    }
+
+    /// Makes room for `n` lights, growing the storage buffer (and its bind group).
+    pub(crate) fn ensure_light_capacity(&mut self, device: &wgpu::Device, n: usize) {
+        if n <= self.lights_capacity || self.pipelines.light_binding != LightBinding::Storage {
+            return;
+        }
+        self.lights_capacity = n.next_power_of_two();
+        self.lights_buf = lights_buffer(device, LightBinding::Storage, self.lights_capacity);
+        self.globals_bg =
+            globals_bind_group(device, &self.pipelines, &self.globals_buf, &self.lights_buf);
+    }
+
+    /// Makes room for `n` instances; the buffer only ever grows.
+    pub(crate) fn ensure_instance_capacity(&mut self, device: &wgpu::Device, n: usize) {
+        if n > self.instance_capacity {
+            self.instance_capacity = n.next_power_of_two();
+            self.instance_buf = instance_buffer(device, self.instance_capacity);
+        }
+    }
+
+    /// Makes room for `n` overlay line vertices.
+    pub(crate) fn ensure_line_capacity(&mut self, device: &wgpu::Device, n: usize) {
+        if n > self.line_capacity {
+            self.line_capacity = n.next_power_of_two();
+            self.line_buf = line_buffer(device, self.line_capacity);
+        }
+    }
+}
+
+/// A sphere through a matrix: the centre moves, the radius grows by the
+/// largest axis scale (so non-uniform scales stay conservative).
+pub(crate) fn world_sphere(world: &Mat4, center: Vec3, radius: f32) -> (Vec3, f32) {
+    let c = world.transform_point3(center);
+    let s = world
+        .x_axis
+        .truncate()
+        .length()
+        .max(world.y_axis.truncate().length())
+        .max(world.z_axis.truncate().length());
+    (c, radius * s)
+}
+
+fn lights_buffer(device: &wgpu::Device, binding: LightBinding, capacity: usize) -> wgpu::Buffer {
+    let usage = match binding {
+        LightBinding::Storage => wgpu::BufferUsages::STORAGE,
+        LightBinding::Uniform(_) => wgpu::BufferUsages::UNIFORM,
+    };
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("cena lights"),
+        size: LIGHT_SIZE * capacity.max(1) as u64,
+        usage: usage | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("cena instances"),
+        size: INSTANCE_SIZE * capacity.max(1) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+fn line_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("cena overlay lines"),
+        size: (std::mem::size_of::<LineVertex>() * capacity.max(1)) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+fn globals_bind_group(
+    device: &wgpu::Device,
+    pipelines: &Pipelines,
+    globals: &wgpu::Buffer,
+    lights: &wgpu::Buffer,
+) -> wgpu::BindGroup {
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("cena globals"),
+        layout: &pipelines.globals_layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: lights.as_entire_binding(),
+            },
+        ],
+    })
+}

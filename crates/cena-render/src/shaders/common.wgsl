@@ -1,0 +1,54 @@
+// Declarations every cena shader shares: the per-frame uniforms, the
+// per-instance attributes and the model's texture.
+
+struct Globals {
+    view: mat4x4<f32>,
+    view_proj: mat4x4<f32>,
+    sky_inv: mat4x4<f32>,
+    global_ambient: vec4<f32>,
+    // x: light count, y: lighting on (1) or off (0).
+    flags: vec4<u32>,
+};
+
+@group(0) @binding(0) var<uniform> globals: Globals;
+
+struct InstanceIn {
+    @location(3) m0: vec4<f32>,
+    @location(4) m1: vec4<f32>,
+    @location(5) m2: vec4<f32>,
+    @location(6) m3: vec4<f32>,
+    @location(7) n0: vec4<f32>,
+    @location(8) n1: vec4<f32>,
+    @location(9) n2: vec4<f32>,
+    @location(10) diffuse: vec4<f32>,
+    @location(11) ambient: vec4<f32>,
+    // xyz specular, w shininess.
+    @location(12) specular: vec4<f32>,
+    @location(13) emissive: vec4<f32>,
+};
+
+@group(1) @binding(0) var model_texture: texture_2d<f32>;
+@group(1) @binding(1) var model_sampler: sampler;
+
+fn model_matrix(i: InstanceIn) -> mat4x4<f32> {
+    return mat4x4<f32>(i.m0, i.m1, i.m2, i.m3);
+}
+
+fn normal_matrix(i: InstanceIn) -> mat3x3<f32> {
+    return mat3x3<f32>(i.n0.xyz, i.n1.xyz, i.n2.xyz);
+}
+
+// A unit vector, or +Z for a zero one (degenerate normals must not turn
+// into NaNs that blank a whole triangle).
+fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
+    let len2 = dot(v, v);
+    if len2 > 1e-24 {
+        return v * inverseSqrt(len2);
+    }
+    return vec3<f32>(0.0, 0.0, 1.0);
+}
+
+// The .3d files follow OpenGL: t = 0 is the bottom row of the image.
+fn sample_model_texture(uv: vec2<f32>) -> vec4<f32> {
+    return textureSample(model_texture, model_sampler, vec2<f32>(uv.x, 1.0 - uv.y));
+}

@@ -1,0 +1,133 @@
+//! Skyboxes: the 2021 six-texture box around the camera, or one
+//! equirectangular image behind everything.
+
+use cena_scene::{Culling, Scene, Skybox};
+use glam::{Mat4, Vec3};
+
+use crate::frame::Frame;
+use crate::gpu::Gpu;
+use crate::pipelines::{PipelineKey, PipelineKind};
+use crate::renderer::SceneRenderer;
+
+impl SceneRenderer {
+    /// Centres the box on the eye and sizes it to lie between the near and
+    /// far planes, so no face is ever clipped. From its centre a cube looks
+    /// the same at any size, so the size changes nothing else.
+    pub(crate) fn skybox_matrix(&self, scene: &Scene, frame: &Frame<'_>) -> Mat4 {
+        let Some(Skybox::SixFaces { model, .. }) = &scene.skybox else {
+            return Mat4::IDENTITY;
+        };
+        let Some(b) = self.mesh_bounds(*model) else {
+            return Mat4::IDENTITY;
+        };
+        let half = b.min.abs().max(b.max.abs()).max_element().max(1e-6);
+        let near = frame.near.max(1e-4);
+        let far = frame.far.max(near * 4.0);
+        let wanted = (near * far / 3f32.sqrt()).sqrt();
+        Mat4::from_translation(frame.eye) * Mat4::from_scale(Vec3::splat(wanted / half))
+    }
+
+    /// Draws the skybox first, without depth writes. Returns the draw calls.
+    pub(crate) fn draw_skybox(
+        &mut self,
+        gpu: &Gpu,
+        pass: &mut wgpu::RenderPass<'static>,
+        scene: &Scene,
+        key: &dyn Fn(PipelineKind) -> PipelineKey,
+    ) -> u32 {
+        match &scene.skybox {
+            None => 0,
+            Some(Skybox::Equirect { texture }) => {
+                let p = self.pipelines.get(&gpu.device, key(PipelineKind::Equirect));
+                pass.set_pipeline(&p);
+                pass.set_bind_group(1, self.texture_bind_group(Some(*texture)), &[]);
+                pass.draw(0..3, 0..1);
+                1
+            }
+            Some(Skybox::SixFaces {
+                model,
+                culling,
+                faces,
+            }) => self.draw_six_faces(gpu, pass, *model, *culling, faces, key),
+        }
+    }
+
+    fn draw_six_faces(
+        &mut self,
+        gpu: &Gpu,
+        pass: &mut wgpu::RenderPass<'static>,
+        model: cena_scene::MeshId,
+        culling: Culling,
+        faces: &[cena_scene::TextureId; 6],
+        key: &dyn Fn(PipelineKind) -> PipelineKey,
+    ) -> u32 {
+        let binds: Vec<wgpu::BindGroup> = faces
+            .iter()
+            .map(|f| self.texture_bind_group(Some(*f)).clone())
+            .collect();
+        let overlay = self.overlay_instances.clone();
+        let Some(mesh) = self.mesh_mut(model) else {
+            return 0;
+        };
+        let strip = mesh.strip;
+        let blocks = six_blocks(&mesh.strip_ranges);
+        let (vb, ib) = (mesh.vertices.clone(), mesh.indices.clone());
+        let kind = PipelineKind::SkyBox {
+            strip,
+            clockwise_front: culling == Culling::Inverted,
+        };
+        let p = self.pipelines.get(&gpu.device, key(kind));
+        pass.set_pipeline(&p);
+        pass.set_vertex_buffer(0, vb.slice(..));
+        pass.set_vertex_buffer(1, overlay.slice(..));
+        pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
+        let mut calls = 0;
+        for (range, bind) in blocks.into_iter().zip(binds.iter().cycle()) {
+            if range.is_empty() {
+                continue;
+            }
+            pass.set_bind_group(1, bind, &[]);
+            pass.draw_indexed(range, 0, 1..2);
+            calls += 1;
+        }
+        calls
+    }
+}
+
+/// Index ranges of the six equal blocks of strips (top, bottom, left,
+/// right, front, back). A model whose strips do not split in six draws
+/// whole with the first texture.
+pub(crate) fn six_blocks(strips: &[std::ops::Range<u32>]) -> Vec<std::ops::Range<u32>> {
+    let n = strips.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    if n % 6 != 0 {
+        return vec![strips[0].start..strips[n - 1].end];
+    }
+    let per = n / 6;
+    (0..6)
+        .map(|b| strips[b * per].start..strips[(b + 1) * per - 1].end)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn twelve_strips_split_into_six_blocks_of_two() {
+        // Strips of 4 indices joined by a restart index each.
+        let strips: Vec<_> = (0..12u32).map(|i| i * 5..i * 5 + 4).collect();
+        let blocks = six_blocks(&strips);
+        assert_eq!(blocks.len(), 6);
+        assert_eq!(blocks[0], 0..9);
+        assert_eq!(blocks[5], 50..59);
+    }
+
+    #[test]
+    fn strips_that_do_not_divide_by_six_draw_whole() {
+        let strips: Vec<_> = (0..7u32).map(|i| i * 5..i * 5 + 4).collect();
+        assert_eq!(six_blocks(&strips), vec![0..34]);
+    }
+}

@@ -1,0 +1,55 @@
+//! The depth buffer and the MSAA colour buffer, owned by the renderer and
+//! remade when the frame size, sample count or format changes.
+
+use crate::pipelines::DEPTH_FORMAT;
+
+pub(crate) struct Targets {
+    pub width: u32,
+    pub height: u32,
+    pub samples: u32,
+    pub format: wgpu::TextureFormat,
+    pub depth: wgpu::TextureView,
+    /// Present when `samples > 1`; resolved into the frame's view.
+    pub msaa: Option<wgpu::TextureView>,
+}
+
+impl Targets {
+    pub fn matches(&self, w: u32, h: u32, samples: u32, format: wgpu::TextureFormat) -> bool {
+        self.width == w && self.height == h && self.samples == samples && self.format == format
+    }
+
+    pub fn new(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        samples: u32,
+        format: wgpu::TextureFormat,
+    ) -> Self {
+        let make = |label, format| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: wgpu::Extent3d {
+                        width,
+                        height,
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: samples,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&Default::default())
+        };
+        Self {
+            width,
+            height,
+            samples,
+            format,
+            depth: make("cena depth", DEPTH_FORMAT),
+            msaa: (samples > 1).then(|| make("cena msaa colour", format)),
+        }
+    }
+}
