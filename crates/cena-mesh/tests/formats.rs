@@ -1,0 +1,169 @@
+//! Write-then-read round trips for every format, the older `.3d` layouts,
+//! and hostile `.3d` input that must fail cleanly.
+
+use std::path::Path;
+
+use cena_mesh::formats::{ThreeDLayout, read_3d, read_3d_file};
+use cena_mesh::{Mesh, Shape, read_model, write_model};
+
+fn sample() -> Mesh {
+    Shape::Sphere {
+        radius: 1.5,
+        slices: 7,
+        stacks: 5,
+    }
+    .build()
+    .unwrap()
+}
+
+/// Compares two meshes triangle by triangle through their vertex values.
+fn same_triangles(a: &Mesh, b: &Mesh, uv: bool, tol: f32) {
+    let ta = a.triangles();
+    let tb = b.triangles();
+    assert_eq!(ta.len(), tb.len(), "triangle count");
+    for (x, y) in ta.iter().zip(&tb) {
+        for k in 0..3 {
+            let (va, vb) = (a.vertices[x[k] as usize], b.vertices[y[k] as usize]);
+            let close = |p: &[f32], q: &[f32]| p.iter().zip(q).all(|(s, t)| (s - t).abs() <= tol);
+            assert!(
+                close(&va.position, &vb.position) && close(&va.normal, &vb.normal),
+                "{va:?} vs {vb:?}"
+            );
+            if uv {
+                assert!(close(&va.uv, &vb.uv), "{va:?} vs {vb:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn every_format_round_trips() {
+    let dir = tempfile::tempdir().unwrap();
+    let m = sample();
+    for ext in ["3d", "obj", "ply", "glb"] {
+        let p = dir.path().join(format!("m.{ext}"));
+        write_model(&p, &m).unwrap();
+        let back = read_model(&p).unwrap();
+        // glTF flips v twice (1 - (1 - v)), which may round by one ulp.
+        let tol = if ext == "glb" { 1e-6 } else { 0.0 };
+        same_triangles(&m, &back, true, tol);
+        if ext == "3d" {
+            assert_eq!(back, m, ".3d must be exact, strips included");
+        }
+    }
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 4, "temporary files left behind: {names:?}");
+}
+
+#[test]
+fn glb_has_aligned_chunks_and_accessor_bounds() {
+    let bytes = cena_mesh::formats::mesh_to_glb(&sample());
+    assert_eq!(&bytes[0..4], b"glTF");
+    assert_eq!(
+        u32::from_le_bytes(bytes[8..12].try_into().unwrap()) as usize,
+        bytes.len()
+    );
+    let json_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    assert_eq!(json_len % 4, 0);
+    assert_eq!(&bytes[16..20], b"JSON");
+    let doc: serde_json::Value = serde_json::from_slice(&bytes[20..20 + json_len]).unwrap();
+    let pos = &doc["accessors"][0];
+    assert_eq!(pos["min"][1], serde_json::json!(-1.5));
+    assert_eq!(pos["max"][1], serde_json::json!(1.5));
+    assert_eq!(&bytes[24 + json_len..28 + json_len], b"BIN\0");
+    assert_eq!(bytes.len() % 4, 0);
+}
+
+#[test]
+fn native_text_is_the_documented_layout() {
+    let m = Shape::Plane {
+        length: 2.0,
+        divisions: 1,
+    }
+    .build()
+    .unwrap();
+    let mut out = Vec::new();
+    cena_mesh::formats::write_3d(&m, &mut out).unwrap();
+    let text = String::from_utf8(out).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "4");
+    assert_eq!(lines[1], "1");
+    assert_eq!(lines[2], "-1 0 1 0 1 0 0 0");
+    assert_eq!(lines.len(), 2 + 4 + 1);
+}
+
+fn read(text: &str) -> Result<(Mesh, ThreeDLayout), String> {
+    read_3d(Path::new("m.3d"), text.as_bytes()).map_err(|e| e.to_string())
+}
+
+#[test]
+fn older_layouts_are_recognised() {
+    let (m, l) = read("4\n6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 1 2 0 2 3\n").unwrap();
+    assert_eq!(l, ThreeDLayout::IndexedTriangles);
+    assert_eq!(m.triangle_count(), 2);
+    let (m, l) = read("0 0 0\r\n1 0 0\r\n0 1 0\r\n").unwrap();
+    assert_eq!(l, ThreeDLayout::TriangleSoup);
+    assert_eq!(m.vertices[0].normal, [0.0, 0.0, 1.0]);
+    let (m, l) = read("3\n0 0 0\n1 0 0\n0 1 0").unwrap();
+    assert_eq!(l, ThreeDLayout::CountedSoup);
+    assert_eq!(m.triangle_count(), 1);
+    let (_, l) = read("3\n1\n0 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\n").unwrap();
+    assert_eq!(l, ThreeDLayout::Native);
+}
+
+#[test]
+fn bad_files_say_where_and_why() {
+    let e = read("3\n1\n0 0 0 0 0 1 0 0\n1 0 x 0 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\n").unwrap_err();
+    assert_eq!(e, "m.3d:4:5: expected z (a finite number), found 'x'");
+    let e = read("3\n1\n0 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 7\n").unwrap_err();
+    assert_eq!(
+        e,
+        "m.3d:6:5: vertex index 7 is out of range: the file has 3 vertices"
+    );
+    let e = read("4000000000\n1\n0 0 0 0 0 1 0 0\n").unwrap_err();
+    assert!(e.contains("says 4000000000 vertices"), "{e}");
+    let e = read("99999999999999999999999\n").unwrap_err();
+    assert!(e.contains("too large"), "{e}");
+    let e = read("0 0 0\n1 0 0\n").unwrap_err();
+    assert!(
+        e.contains("2 points is not a whole number of triangles"),
+        "{e}"
+    );
+    let e = read("1 2\n").unwrap_err();
+    assert!(e.starts_with("m.3d:1:1: expected a vertex count"), "{e}");
+    let e = read("3\n1\n0 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\nextra\n")
+        .unwrap_err();
+    assert!(e.starts_with("m.3d:7:1: unexpected data"), "{e}");
+    let e = read("3\n1\n0 0 0 0 0 1 0 0\n1 0 0 nan 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\n").unwrap_err();
+    assert!(e.starts_with("m.3d:4:7: expected nx"), "{e}");
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 256, ..Default::default() })]
+    /// Arbitrary bytes never panic the reader.
+    #[test]
+    fn reader_never_panics(bytes in proptest::collection::vec(proptest::prelude::any::<u8>(), 0..200)) {
+        let _ = read_3d(Path::new("f.3d"), &bytes);
+    }
+
+    /// Corrupting a valid file at any byte gives a result or an error, never a panic.
+    #[test]
+    fn corrupted_files_fail_cleanly(pos in 0usize..400, byte in proptest::prelude::any::<u8>()) {
+        let mut out = Vec::new();
+        cena_mesh::formats::write_3d(&Shape::Plane { length: 1.0, divisions: 2 }.build().unwrap(), &mut out).unwrap();
+        let n = out.len();
+        out[pos % n] = byte;
+        let _ = read_3d(Path::new("f.3d"), &out);
+    }
+}
+
+#[test]
+fn read_3d_file_reports_missing_files_with_the_path() {
+    let e = read_3d_file(Path::new("/nonexistent/x.3d"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("/nonexistent/x.3d: "), "{e}");
+}

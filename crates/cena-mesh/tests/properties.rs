@@ -1,0 +1,325 @@
+//! Property tests over random parameters for every primitive: the
+//! invariants the renderer and the course screenshots rely on.
+
+use cena_mesh::weld::{edge_report, weld_by_position};
+use cena_mesh::{Mesh, Primitives, Shape};
+use proptest::prelude::*;
+
+type V3 = [f64; 3];
+
+fn sub(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn dot(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: V3, b: V3) -> V3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+fn f(p: [f32; 3]) -> V3 {
+    p.map(f64::from)
+}
+
+/// Checks that hold for every primitive; `inside` gives, for a point on the
+/// surface, a point just inside it (None for open surfaces).
+fn check(
+    mesh: &Mesh,
+    triangles: usize,
+    strips: usize,
+    inside: Option<&dyn Fn(V3) -> V3>,
+) -> Result<(), TestCaseError> {
+    let n = mesh.vertices.len() as u32;
+    let Primitives::Strips(s) = &mesh.primitives else {
+        return Err(TestCaseError::fail("primitives are not strips"));
+    };
+    prop_assert_eq!(s.len(), strips, "strip count");
+    prop_assert!(
+        mesh.max_index().is_some_and(|m| m < n),
+        "index out of range"
+    );
+    prop_assert_eq!(mesh.triangle_count(), triangles, "triangle count");
+    for (i, v) in mesh.vertices.iter().enumerate() {
+        let l = dot(f(v.normal), f(v.normal)).sqrt();
+        prop_assert!(
+            (l - 1.0).abs() < 1e-5,
+            "vertex {} normal {:?} length {}",
+            i,
+            v.normal,
+            l
+        );
+        prop_assert!(
+            v.uv.iter().all(|c| (0.0..=1.0).contains(c)),
+            "vertex {} uv {:?}",
+            i,
+            v.uv
+        );
+        if let Some(inside) = inside {
+            let p = f(v.position);
+            prop_assert!(
+                dot(f(v.normal), sub(p, inside(p))) > 0.0,
+                "vertex {} at {:?}: normal {:?} points in",
+                i,
+                v.position,
+                v.normal
+            );
+        }
+    }
+    let scale = mesh.bounding_sphere().1 as f64;
+    for t in mesh.triangles() {
+        let p = t.map(|i| f(mesh.vertices[i as usize].position));
+        let face = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+        let area2 = dot(face, face).sqrt();
+        prop_assert!(area2 > 1e-9 * scale * scale, "triangle {:?} has no area", t);
+        // Counter-clockwise from the side the normals point to.
+        let nsum = t.iter().fold([0.0; 3], |a, &i| {
+            let n = f(mesh.vertices[i as usize].normal);
+            [a[0] + n[0], a[1] + n[1], a[2] + n[2]]
+        });
+        prop_assert!(
+            dot(face, nsum) > 0.0,
+            "triangle {:?} winds clockwise seen from its front",
+            t
+        );
+    }
+    if inside.is_some() {
+        let w = weld_by_position(mesh, 0.0);
+        let r = edge_report(&w.triangles);
+        prop_assert!(r.is_watertight(), "not watertight after welding: {:?}", r);
+    }
+    Ok(())
+}
+
+fn assert_bounds(mesh: &Mesh, lo: [f32; 3], hi: [f32; 3]) -> Result<(), TestCaseError> {
+    let (l, h) = mesh.bounds().unwrap();
+    for k in 0..3 {
+        let tol = 1e-5 * (1.0 + hi[k].abs().max(lo[k].abs()));
+        prop_assert!(
+            (l[k] - lo[k]).abs() <= tol && (h[k] - hi[k]).abs() <= tol,
+            "bounds {:?}..{:?}, expected {:?}..{:?}",
+            l,
+            h,
+            lo,
+            hi
+        );
+    }
+    Ok(())
+}
+
+fn size() -> impl Strategy<Value = f32> {
+    0.05f32..20.0
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn plane(length in size(), d in 1u32..30) {
+        let m = Shape::Plane { length, divisions: d }.build().unwrap();
+        check(&m, 2 * (d * d) as usize, d as usize, None)?;
+        prop_assert!(m.vertices.iter().all(|v| v.normal == [0.0, 1.0, 0.0]));
+        let h = length / 2.0;
+        assert_bounds(&m, [-h, 0.0, -h], [h, 0.0, h])?;
+    }
+
+    #[test]
+    fn cuboid(x in size(), y in size(), z in size(), d in 1u32..20) {
+        let m = Shape::Box { x, y, z, divisions: d }.build().unwrap();
+        check(&m, 12 * (d * d) as usize, 6 * d as usize, Some(&|_| [0.0; 3]))?;
+        assert_bounds(&m, [-x / 2.0, -y / 2.0, -z / 2.0], [x / 2.0, y / 2.0, z / 2.0])?;
+    }
+
+    #[test]
+    fn sphere(r in size(), sl in 3u32..40, st in 2u32..40) {
+        let m = Shape::Sphere { radius: r, slices: sl, stacks: st }.build().unwrap();
+        check(&m, 2 * (sl * (st - 1)) as usize, sl as usize, Some(&|_| [0.0; 3]))?;
+        for v in &m.vertices {
+            let d = dot(f(v.position), f(v.position)).sqrt();
+            prop_assert!((d - f64::from(r)).abs() < 1e-5 * f64::from(r));
+        }
+        let (lo, hi) = m.bounds().unwrap();
+        prop_assert!(lo[1] == -r && hi[1] == r);
+        if sl % 4 == 0 && st % 2 == 0 {
+            assert_bounds(&m, [-r; 3], [r; 3])?;
+        }
+    }
+
+    #[test]
+    fn cone(r in size(), h in size(), sl in 3u32..40, st in 1u32..30) {
+        let m = Shape::Cone { radius: r, height: h, slices: sl, stacks: st }.build().unwrap();
+        let centroid = [0.0, f64::from(h) / 4.0, 0.0];
+        check(&m, (sl + sl * (2 * st - 1)) as usize, sl as usize + 1, Some(&|_| centroid))?;
+        let (lo, hi) = m.bounds().unwrap();
+        prop_assert!(lo[1] == 0.0 && hi[1] == h);
+        if sl % 4 == 0 {
+            assert_bounds(&m, [-r, 0.0, -r], [r, h, r])?;
+        }
+    }
+
+    #[test]
+    fn cylinder(r in size(), h in size(), sl in 3u32..40, st in 1u32..30) {
+        let m = Shape::Cylinder { radius: r, height: h, slices: sl, stacks: st }.build().unwrap();
+        check(&m, (2 * sl + 2 * sl * st) as usize, sl as usize + 2, Some(&|_| [0.0; 3]))?;
+        if sl % 4 == 0 {
+            assert_bounds(&m, [-r, -h / 2.0, -r], [r, h / 2.0, r])?;
+        }
+    }
+
+    #[test]
+    fn torus(big in 0.5f32..20.0, ratio in 0.05f32..0.95, sl in 3u32..40, st in 3u32..40) {
+        let small = big * ratio;
+        let m = Shape::Torus { major: big, minor: small, slices: sl, stacks: st }.build().unwrap();
+        let tube = |p: V3| {
+            let l = (p[0] * p[0] + p[2] * p[2]).sqrt();
+            [p[0] / l * f64::from(big), 0.0, p[2] / l * f64::from(big)]
+        };
+        check(&m, (2 * sl * st) as usize, sl as usize, Some(&tube))?;
+        if sl % 4 == 0 && st % 4 == 0 {
+            let o = big + small;
+            assert_bounds(&m, [-o, -small, -o], [o, small, o])?;
+        }
+    }
+
+    #[test]
+    fn ring(inner in 0.05f32..10.0, extra in 0.05f32..10.0, sl in 3u32..60) {
+        let outer = inner + extra;
+        let m = Shape::Ring { inner, outer, slices: sl }.build().unwrap();
+        check(&m, (4 * sl) as usize, 2, None)?;
+        let up = m.vertices.iter().filter(|v| v.normal == [0.0, 1.0, 0.0]).count();
+        let down = m.vertices.iter().filter(|v| v.normal == [0.0, -1.0, 0.0]).count();
+        prop_assert_eq!((up, down), (m.vertices.len() / 2, m.vertices.len() / 2));
+        for v in &m.vertices {
+            let d = (v.position[0].hypot(v.position[2]) - inner) / (outer - inner);
+            prop_assert!((d - v.uv[0]).abs() < 1e-4, "u is not radial: {:?}", v);
+        }
+        if sl % 4 == 0 {
+            assert_bounds(&m, [-outer, 0.0, -outer], [outer, 0.0, outer])?;
+        }
+    }
+}
+
+#[test]
+fn vertex_estimates_are_exact() {
+    let shapes = [
+        Shape::Plane {
+            length: 1.0,
+            divisions: 7,
+        },
+        Shape::Box {
+            x: 1.0,
+            y: 2.0,
+            z: 3.0,
+            divisions: 5,
+        },
+        Shape::Sphere {
+            radius: 1.0,
+            slices: 9,
+            stacks: 7,
+        },
+        Shape::Cone {
+            radius: 1.0,
+            height: 2.0,
+            slices: 9,
+            stacks: 4,
+        },
+        Shape::Cylinder {
+            radius: 1.0,
+            height: 2.0,
+            slices: 9,
+            stacks: 4,
+        },
+        Shape::Torus {
+            major: 1.0,
+            minor: 0.25,
+            slices: 9,
+            stacks: 6,
+        },
+        Shape::Ring {
+            inner: 1.0,
+            outer: 2.0,
+            slices: 9,
+        },
+    ];
+    for s in shapes {
+        let m = s.build().unwrap();
+        assert_eq!(m.vertices.len() as u64, s.vertex_estimate(), "{s:?}");
+    }
+}
+
+#[test]
+fn box_strips_form_six_equal_face_blocks() {
+    // The 2021 skybox splits a box's strips into six equal blocks, in the
+    // order top, bottom, left, right, front, back.
+    let m = Shape::Box {
+        x: 2.0,
+        y: 2.0,
+        z: 2.0,
+        divisions: 3,
+    }
+    .build()
+    .unwrap();
+    let Primitives::Strips(s) = &m.primitives else {
+        panic!("not strips")
+    };
+    let expect = [
+        [0.0, 1.0, 0.0],
+        [0.0, -1.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [0.0, 0.0, -1.0],
+    ];
+    for (block, n) in s.chunks(3).zip(expect) {
+        for i in block.iter().flatten() {
+            assert_eq!(m.vertices[*i as usize].normal, n);
+        }
+    }
+}
+
+#[test]
+fn sizes_beyond_the_limit_are_refused_with_the_estimate() {
+    let s = Shape::Sphere {
+        radius: 1.0,
+        slices: 10_000,
+        stacks: 10_000,
+    };
+    let e = s.build().unwrap_err().to_string();
+    assert!(e.contains("100009999") || e.contains("about 100"), "{e}");
+    assert!(e.contains("--force"), "{e}");
+}
+
+#[test]
+fn bad_parameters_name_the_argument() {
+    let e = Shape::Sphere {
+        radius: 1.0,
+        slices: 2,
+        stacks: 5,
+    }
+    .build()
+    .unwrap_err()
+    .to_string();
+    assert_eq!(e, "slices = 2: must be a whole number of at least 3");
+    let e = Shape::Cone {
+        radius: f32::NAN,
+        height: 1.0,
+        slices: 4,
+        stacks: 1,
+    }
+    .build()
+    .unwrap_err()
+    .to_string();
+    assert_eq!(e, "radius = NaN: must be a finite number greater than 0");
+    let e = Shape::Torus {
+        major: 1.0,
+        minor: 2.0,
+        slices: 4,
+        stacks: 4,
+    }
+    .build()
+    .unwrap_err()
+    .to_string();
+    assert!(e.starts_with("r = 2: must be smaller than R"), "{e}");
+}
