@@ -1,0 +1,37 @@
+use std::path::PathBuf;
+
+/// Everything that can go wrong while comparing images. Each variant names
+/// the file or the sizes involved, so the one-line message is enough to act on.
+#[derive(Debug, thiserror::Error)]
+pub enum CompareError {
+    /// Two images that must be compared pixel by pixel have different sizes.
+    #[error("image sizes differ: {a_width}x{a_height} against {b_width}x{b_height}")]
+    SizeMismatch {
+        a_width: u32,
+        a_height: u32,
+        b_width: u32,
+        b_height: u32,
+    },
+    /// A screenshot has no recognisable window chrome and is not already the
+    /// expected size, so there is no principled way to find its client area.
+    #[error(
+        "no window title bar found in a {width}x{height} screenshot; expected either a \
+         {expected_width}x{expected_height} image or a window with a light title bar on top"
+    )]
+    NoTitleBar {
+        width: u32,
+        height: u32,
+        expected_width: u32,
+        expected_height: u32,
+    },
+    /// An image file could not be opened or decoded.
+    #[error("{}: cannot read image: {source}", path.display())]
+    Read {
+        path: PathBuf,
+        #[source]
+        source: image::ImageError,
+    },
+    /// An image could not be written (folder missing, disk full, encoder error).
+    #[error("{}: cannot write image: {message}", path.display())]
+    Write { path: PathBuf, message: String },
+}

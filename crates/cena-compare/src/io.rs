@@ -1,0 +1,83 @@
+//! Reading and writing images. Writes go through a temporary file in the
+//! destination folder that is renamed into place, so an interrupted or failed
+//! run never leaves a truncated PNG that a later comparison would trust.
+
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
+use image::RgbaImage;
+use image::codecs::png::PngEncoder;
+use image::{ExtendedColorType, ImageEncoder};
+
+use crate::CompareError;
+
+/// Opens any PNG or JPEG as 8-bit RGBA, the one pixel type this crate uses.
+pub fn load_rgba(path: &Path) -> Result<RgbaImage, CompareError> {
+    let img = image::open(path).map_err(|source| CompareError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(img.to_rgba8())
+}
+
+/// Writes `img` as PNG at `path` atomically (temp file + rename).
+pub fn save_png(img: &RgbaImage, path: &Path) -> Result<(), CompareError> {
+    let write_err = |message: String| CompareError::Write {
+        path: path.to_path_buf(),
+        message,
+    };
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| write_err(e.to_string()))?;
+    {
+        let mut out = BufWriter::new(tmp.as_file());
+        PngEncoder::new(&mut out)
+            .write_image(
+                img.as_raw(),
+                img.width(),
+                img.height(),
+                ExtendedColorType::Rgba8,
+            )
+            .map_err(|e| write_err(e.to_string()))?;
+        out.flush().map_err(|e| write_err(e.to_string()))?;
+    }
+    tmp.persist(path)
+        .map_err(|e| write_err(e.error.to_string()))?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use image::Rgba;
+
+    #[test]
+    fn png_round_trip_keeps_every_pixel() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.png");
+        let img = RgbaImage::from_fn(7, 5, |x, y| Rgba([x as u8 * 30, y as u8 * 50, 9, 255]));
+        save_png(&img, &path).unwrap();
+        assert_eq!(load_rgba(&path).unwrap(), img);
+        // Only the final file remains: the temporary one was renamed.
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn writing_into_a_missing_folder_names_the_path() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("missing").join("a.png");
+        let err = save_png(&RgbaImage::new(1, 1), &path).unwrap_err();
+        assert!(err.to_string().contains("missing"), "{err}");
+    }
+
+    #[test]
+    fn reading_garbage_names_the_path() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("bad.png");
+        std::fs::write(&path, b"not a png").unwrap();
+        let err = load_rgba(&path).unwrap_err();
+        assert!(err.to_string().contains("bad.png"), "{err}");
+    }
+}

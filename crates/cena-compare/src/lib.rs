@@ -1,0 +1,38 @@
+//! Image comparison for cena, with no GPU in sight so every rule can be
+//! unit-tested anywhere.
+//!
+//! The course's reference images are Windows screenshots, so the first job
+//! is [`find_client_area`]: cut the rendered area out of the window chrome
+//! without hard-coding per-file offsets. After that, two kinds of metric
+//! cover the two kinds of reference:
+//!
+//! - wireframes (phases 1–3) are thin lines, where a one-pixel shift between
+//!   rasterisers must not count as a miss: [`line_score`] matches line pixels
+//!   within a tolerance and reports precision, recall and F-score;
+//! - lit scenes (phase 4) are filled surfaces: [`surface_score`] gives the
+//!   IoU of the non-black masks and the mean colour error where both cover.
+//!
+//! [`compare`] and [`check_match`] serve ordinary image tests ("does this
+//! render match that one within tolerance?"), and [`diff`] and [`sheet`] make
+//! the pictures a person needs to see *why* a comparison failed.
+
+pub mod check;
+pub mod client_area;
+pub mod diff;
+mod error;
+mod font;
+pub mod io;
+pub mod mask;
+pub mod metrics;
+pub mod sheet;
+
+pub use check::{Tolerance, check_match};
+pub use client_area::{ClientArea, crop_client, find_client_area};
+pub use error::CompareError;
+pub use image::{Rgba, RgbaImage};
+pub use io::{load_rgba, save_png};
+pub use mask::Mask;
+pub use metrics::{
+    LINE_THRESHOLD, LineScore, NON_BLACK_THRESHOLD, Stats, SurfaceScore, compare,
+    compare_with_slack, line_score, line_score_images, mask_iou, mean_rgb_error, surface_score,
+};
