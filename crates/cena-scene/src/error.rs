@@ -53,10 +53,18 @@ pub enum SceneError {
     IncludeCycle { span: Span, chain: Vec<PathBuf> },
 }
 
+/// The chain with paths shown relative to the first file's folder, so it
+/// reads `a.xml → b.xml → a.xml`.
 fn chain_text(chain: &[PathBuf]) -> String {
+    let base = chain.first().and_then(|p| p.parent());
     chain
         .iter()
-        .map(|p| p.display().to_string())
+        .map(|p| {
+            base.and_then(|b| p.strip_prefix(b).ok())
+                .unwrap_or(p)
+                .display()
+                .to_string()
+        })
         .collect::<Vec<_>>()
         .join(" → ")
 }
