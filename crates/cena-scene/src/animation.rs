@@ -97,13 +97,51 @@ pub fn sample_loop(points: &[Vec3], count: usize) -> Vec<Vec3> {
 }
 
 /// A rotation by `angle_deg` about `axis` (normalised here; a zero axis,
-/// which the loader rejects, gives the identity).
+/// which the loader rejects, gives the identity). Multiples of 90° get exact
+/// zeros and ones, so `rotate angle="-90"` leaves no 6e-9 residue in the
+/// matrix that `inspect` prints.
 pub fn rotation(angle_deg: f32, axis: Vec3) -> Mat4 {
-    match axis.try_normalize() {
-        Some(a) if angle_deg.is_finite() => {
-            Mat4::from_quat(Quat::from_axis_angle(a, angle_deg.to_radians()))
+    let Some(a) = axis.try_normalize() else {
+        return Mat4::IDENTITY;
+    };
+    if !angle_deg.is_finite() {
+        return Mat4::IDENTITY;
+    }
+    let (s, c) = sin_cos_deg(angle_deg);
+    let t = 1.0 - c;
+    let col = |x: f32, y: f32, z: f32| Vec4::new(x, y, z, 0.0);
+    Mat4::from_cols(
+        col(
+            t * a.x * a.x + c,
+            t * a.x * a.y + s * a.z,
+            t * a.x * a.z - s * a.y,
+        ),
+        col(
+            t * a.x * a.y - s * a.z,
+            t * a.y * a.y + c,
+            t * a.y * a.z + s * a.x,
+        ),
+        col(
+            t * a.x * a.z + s * a.y,
+            t * a.y * a.z - s * a.x,
+            t * a.z * a.z + c,
+        ),
+        Vec4::W,
+    )
+}
+
+/// Sine and cosine of an angle in degrees, exact at multiples of 90°.
+fn sin_cos_deg(deg: f32) -> (f32, f32) {
+    let d = f64::from(deg).rem_euclid(360.0);
+    match d {
+        0.0 => (0.0, 1.0),
+        90.0 => (1.0, 0.0),
+        180.0 => (0.0, -1.0),
+        270.0 => (-1.0, 0.0),
+        _ => {
+            let (s, c) = d.to_radians().sin_cos();
+            (s as f32, c as f32)
         }
-        _ => Mat4::IDENTITY,
     }
 }
 

@@ -95,6 +95,13 @@ fn rotation_matches_the_right_hand_rule() {
         Vec3::new(0.0, 0.0, -1.0)
     ));
     assert_eq!(rotation(45.0, Vec3::ZERO), Mat4::IDENTITY);
+    let exact = rotation(-90.0, Vec3::X);
+    assert_eq!(exact.transform_vector3(Vec3::Y), Vec3::new(0.0, 0.0, -1.0));
+    let q = Mat4::from_quat(Quat::from_axis_angle(
+        Vec3::new(1.0, 2.0, 3.0).normalize(),
+        0.7,
+    ));
+    assert!(rotation(0.7f32.to_degrees(), Vec3::new(1.0, 2.0, 3.0)).abs_diff_eq(q, 1e-6));
 }
 
 /// Samples the aligned frame densely over one loop.

@@ -83,7 +83,8 @@ impl SceneError {
         }
     }
 
-    /// The message followed by the source line it points at and a caret
+    /// The message (without an `error:` prefix, which binaries add) followed
+    /// by the source line it points at and a caret
     /// under the column, reading the file named in the span. Binaries print
     /// this; it falls back to the one-line message when the file is gone.
     pub fn render(&self) -> String {
@@ -93,7 +94,7 @@ impl SceneError {
     /// Like [`SceneError::render`], but with the text of `path` given (for
     /// scenes loaded from a string).
     pub fn render_with(&self, text: Option<(&Path, &str)>) -> String {
-        let mut out = format!("error: {self}");
+        let mut out = self.to_string();
         if let Some(span) = self.span() {
             out.push_str(&snippet(span, text));
         }

@@ -1,10 +1,309 @@
-//! Placeholder until its issue lands.
+//! `cena inspect SCENE.xml [--time T] [--json]`: prints what a scene file
+//! was understood to contain, so users can debug their scenes and tools can
+//! read the result.
+//!
+//! Missing model files are reported as warnings rather than errors here:
+//! inspecting a scene before generating its models is a normal step.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use cena_scene::{
+    Culling, Light, LightKind, LoadOptions, Material, Node, Scene, Skybox, Transform, Warning,
+};
+use glam::Vec3;
+use serde_json::{Value, json};
 
 /// Arguments of this subcommand.
 #[derive(clap::Args, Debug)]
-pub struct Args {}
+pub struct Args {
+    /// The scene file (`<world>` or `<scene>` XML).
+    pub scene: PathBuf,
+    /// Time in seconds at which animated transforms are evaluated.
+    #[arg(long, short, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub time: f32,
+    /// Print one JSON object instead of the tree.
+    #[arg(long)]
+    pub json: bool,
+}
 
 /// Runs the subcommand.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    if !args.time.is_finite() {
+        return Err(crate::UsageError(format!(
+            "--time {}: expected a finite number of seconds",
+            args.time
+        ))
+        .into());
+    }
+    let mut scene = cena_scene::load_with(&args.scene, &LoadOptions { check_files: false })
+        .map_err(|e| anyhow::Error::msg(e.render()))?;
+    add_missing_file_warnings(&mut scene);
+    for w in &scene.warnings {
+        eprintln!("{}", w.render());
+    }
+    let out = if args.json {
+        serde_json::to_string(&to_json(&scene, args.time))?
+    } else {
+        tree(&scene, args.time)
+    };
+    println!("{out}");
+    Ok(())
+}
+
+/// Warns about model and texture files that do not exist, where the load
+/// itself (with checks off) said nothing.
+fn add_missing_file_warnings(scene: &mut Scene) {
+    let missing = |what: &str, f: &cena_scene::FileRef| Warning {
+        span: f.span.clone(),
+        message: format!("{what} file not found: {}", f.path.display()),
+    };
+    let mut extra: Vec<Warning> = scene
+        .meshes
+        .iter()
+        .filter(|f| !f.path.is_file())
+        .map(|f| missing("model", f))
+        .collect();
+    extra.extend(
+        scene
+            .textures
+            .iter()
+            .filter(|f| !f.path.is_file())
+            .map(|f| missing("texture", f)),
+    );
+    scene.warnings.extend(extra);
+}
+
+/// An f32 as the shortest decimal that reads back to it (0.2, not
+/// 0.20000000298023224), so the JSON says what the file said.
+fn num(x: f32) -> Value {
+    format!("{x}")
+        .parse::<f64>()
+        .ok()
+        .and_then(serde_json::Number::from_f64)
+        .map_or(Value::Null, Value::Number)
+}
+
+fn v3(v: Vec3) -> Value {
+    json!([num(v.x), num(v.y), num(v.z)])
+}
+
+fn dialect_name(scene: &Scene) -> &'static str {
+    match scene.dialect {
+        cena_scene::Dialect::World => "world",
+        cena_scene::Dialect::Scene2021 => "scene",
+    }
+}
+
+/// The JSON object documented in the README and the issue.
+pub fn to_json(scene: &Scene, t: f32) -> Value {
+    let c = &scene.camera;
+    let instances: Vec<Value> = scene
+        .world_transforms(t)
+        .iter()
+        .map(|i| {
+            let texture = i
+                .texture
+                .map(|id| scene.textures[id.0 as usize].written.clone());
+            json!({
+                "model": scene.meshes[i.mesh.0 as usize].written,
+                "texture": texture,
+                "group": scene.nodes[i.node.0 as usize].name,
+                "world": i.world.to_cols_array().map(num).to_vec(),
+                "material": material_json(&i.material),
+            })
+        })
+        .collect();
+    json!({
+        "dialect": dialect_name(scene),
+        "window": {"width": scene.window.width, "height": scene.window.height},
+        "camera": {
+            "position": v3(c.position), "look_at": v3(c.look_at), "up": v3(c.up),
+            "fov": num(c.fov_deg), "near": num(c.near), "far": num(c.far),
+        },
+        "lights": scene.lights.iter().map(light_json).collect::<Vec<_>>(),
+        "skybox": skybox_json(scene),
+        "instances": instances,
+        "warnings": scene.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
+    })
+}
+
+fn material_json(m: &Material) -> Value {
+    json!({
+        "diffuse": v3(m.diffuse), "ambient": v3(m.ambient), "specular": v3(m.specular),
+        "emissive": v3(m.emissive), "shininess": num(m.shininess),
+    })
+}
+
+fn light_json(l: &Light) -> Value {
+    let mut v = match l.kind {
+        LightKind::Point { position } => json!({"type": "point", "position": v3(position)}),
+        LightKind::Directional { direction } => {
+            json!({"type": "directional", "direction": v3(direction)})
+        }
+        LightKind::Spot {
+            position,
+            direction,
+            cutoff_deg,
+            exponent,
+        } => json!({
+            "type": "spot", "position": v3(position), "spot_direction": v3(direction),
+            "cutoff": num(cutoff_deg), "exponent": num(exponent),
+        }),
+    };
+    let extra = json!({
+        "ambient": v3(l.ambient), "diffuse": v3(l.diffuse), "specular": v3(l.specular),
+        "attenuation": l.attenuation.map(num).to_vec(),
+    });
+    if let (Some(obj), Value::Object(more)) = (v.as_object_mut(), extra) {
+        obj.extend(more);
+    }
+    v
+}
+
+fn skybox_json(scene: &Scene) -> Value {
+    let tex = |id: cena_scene::TextureId| scene.textures[id.0 as usize].written.clone();
+    match &scene.skybox {
+        None => Value::Null,
+        Some(Skybox::Equirect { texture }) => json!({"image": tex(*texture)}),
+        Some(Skybox::SixFaces {
+            model,
+            culling,
+            faces,
+        }) => json!({
+            "model": scene.meshes[model.0 as usize].written,
+            "culling": if *culling == Culling::Inverted { "inverted" } else { "normal" },
+            "faces": faces.iter().map(|f| tex(*f)).collect::<Vec<_>>(),
+        }),
+    }
+}
+
+fn fmt_v(v: Vec3) -> String {
+    format!("({} {} {})", v.x, v.y, v.z)
+}
+
+/// The human-readable tree.
+pub fn tree(scene: &Scene, t: f32) -> String {
+    let mut s = String::new();
+    let c = &scene.camera;
+    let _ = writeln!(
+        s,
+        "{} ({} dialect)",
+        scene.source.display(),
+        dialect_name(scene)
+    );
+    let _ = writeln!(s, "window {}×{}", scene.window.width, scene.window.height);
+    let _ = writeln!(
+        s,
+        "camera position {} look_at {} up {} fov {} near {} far {}",
+        fmt_v(c.position),
+        fmt_v(c.look_at),
+        fmt_v(c.up),
+        c.fov_deg,
+        c.near,
+        c.far
+    );
+    if let Some(sky) = skybox_json(scene).as_object() {
+        let _ = writeln!(s, "skybox {}", Value::Object(sky.clone()));
+    }
+    let _ = writeln!(s, "lights ({})", scene.lights.len());
+    for l in &scene.lights {
+        let _ = writeln!(s, "  {}", light_line(l));
+    }
+    let _ = writeln!(s, "groups");
+    // Iterative, like the evaluator, so deep scenes print too.
+    let mut stack: Vec<(cena_scene::NodeId, usize)> =
+        scene.roots.iter().rev().map(|&r| (r, 1)).collect();
+    while let Some((id, depth)) = stack.pop() {
+        let Some(node) = scene.nodes.get(id.0 as usize) else {
+            continue;
+        };
+        node_lines(&mut s, scene, node, depth);
+        stack.extend(node.children.iter().rev().map(|&c| (c, depth + 1)));
+    }
+    let count = scene.world_transforms(t).len();
+    let _ = writeln!(s, "{count} instance(s) at t = {t}");
+    let _ = write!(s, "{} warning(s)", scene.warnings.len());
+    s
+}
+
+fn light_line(l: &Light) -> String {
+    let kind = match l.kind {
+        LightKind::Point { position } => format!("point at {}", fmt_v(position)),
+        LightKind::Directional { direction } => format!("directional towards {}", fmt_v(direction)),
+        LightKind::Spot {
+            position,
+            direction,
+            cutoff_deg,
+            exponent,
+        } => format!(
+            "spot at {} along {} cutoff {cutoff_deg}° exponent {exponent}",
+            fmt_v(position),
+            fmt_v(direction)
+        ),
+    };
+    let [k0, k1, k2] = l.attenuation;
+    format!(
+        "{kind}; diffuse {} ambient {} specular {} attenuation {k0} {k1} {k2}",
+        fmt_v(l.diffuse),
+        fmt_v(l.ambient),
+        fmt_v(l.specular)
+    )
+}
+
+fn node_lines(s: &mut String, scene: &Scene, node: &Node, depth: usize) {
+    let pad = "  ".repeat(depth);
+    let name = node
+        .name
+        .as_deref()
+        .map(|n| format!(" \"{n}\""))
+        .unwrap_or_default();
+    let _ = writeln!(s, "{pad}group{name} (line {})", node.span.line);
+    for tr in &node.transforms {
+        let _ = writeln!(s, "{pad}  {}", transform_line(tr));
+    }
+    for m in &node.models {
+        let file = &scene.meshes[m.mesh.0 as usize].written;
+        let tex = m
+            .texture
+            .map(|t| format!(" texture {}", scene.textures[t.0 as usize].written))
+            .unwrap_or_default();
+        let mat = &m.material;
+        let _ = writeln!(
+            s,
+            "{pad}  model {file}{tex}; diffuse {} ambient {} specular {} emissive {} shininess {}",
+            fmt_v(mat.diffuse),
+            fmt_v(mat.ambient),
+            fmt_v(mat.specular),
+            fmt_v(mat.emissive),
+            mat.shininess
+        );
+    }
+}
+
+fn transform_line(tr: &Transform) -> String {
+    match tr {
+        Transform::Translate(v) => format!("translate {}", fmt_v(*v)),
+        Transform::Rotate { angle_deg, axis } => {
+            format!("rotate {angle_deg}° about {}", fmt_v(*axis))
+        }
+        Transform::RotateTimed { period, axis } => {
+            format!("rotate 360° every {period} s about {}", fmt_v(*axis))
+        }
+        Transform::Scale(v) => format!("scale {}", fmt_v(*v)),
+        Transform::CatmullRom {
+            points,
+            period,
+            align,
+        } => format!(
+            "translate along a Catmull-Rom loop of {} points every {period} s{}: {}",
+            points.len(),
+            if *align { ", aligned" } else { "" },
+            points
+                .iter()
+                .map(|p| fmt_v(*p))
+                .collect::<Vec<_>>()
+                .join(" ")
+        ),
+    }
 }
