@@ -49,12 +49,17 @@ impl Gpu {
     /// Vulkan first (faster on lavapipe, supports line polygon mode) and
     /// falls back to GL, so it works wherever Mesa is installed.
     pub fn headless() -> Result<Self, RenderError> {
-        let order: Vec<wgpu::Backends> = match wgpu::Backends::from_env() {
-            Some(b) => vec![b],
-            None => vec![wgpu::Backends::VULKAN, wgpu::Backends::GL],
-        };
+        match wgpu::Backends::from_env() {
+            Some(b) => Self::with_backends(&[b]),
+            None => Self::with_backends(&[wgpu::Backends::VULKAN, wgpu::Backends::GL]),
+        }
+    }
+
+    /// A device with no window from the first of `order` that has an
+    /// adapter; tests use it to compare backends in one process.
+    pub fn with_backends(order: &[wgpu::Backends]) -> Result<Self, RenderError> {
         let mut tried = Vec::new();
-        for backends in order {
+        for &backends in order {
             let instance = wgpu::Instance::new(instance_descriptor(backends));
             let options = wgpu::RequestAdapterOptions {
                 power_preference: wgpu::PowerPreference::HighPerformance,

@@ -1,10 +1,271 @@
-//! Placeholder until its issue lands.
+//! `cena render`: a scene drawn headless to PNG, one frame or an animation.
+//! The same code serves `engine SCENE --render OUT.png`, the conformance
+//! run and the demo, through [`render_scene_to_image`].
 
-/// Arguments of this subcommand.
-#[derive(clap::Args, Debug)]
-pub struct Args {}
+mod output;
 
-/// Runs the subcommand.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+use std::path::PathBuf;
+
+use anyhow::Context;
+use cena_render::{Frame, Gpu, LoadSettings, Offscreen, RenderOptions, SceneRenderer, Shading};
+use cena_scene::Scene;
+use glam::Vec3;
+
+pub use output::{Pattern, write_png_atomic};
+
+use crate::UsageError;
+
+/// Arguments of `cena render`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct Args {
+    /// The scene file (`<world>` or 2021 `<scene>` XML).
+    pub scene: PathBuf,
+    /// Output PNG; with --frames, a pattern such as out_%04d.png.
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Scene time in seconds (the first frame's, with --frames).
+    #[arg(long, default_value_t = 0.0)]
+    pub time: f32,
+    /// Image width (default: the scene's <window>, else 800).
+    #[arg(long)]
+    pub width: Option<u32>,
+    /// Image height (default: the scene's <window>, else 600).
+    #[arg(long)]
+    pub height: Option<u32>,
+    #[command(flatten)]
+    pub look: LookArgs,
+    /// Render this many frames, numbered, into the --output pattern.
+    #[arg(long)]
+    pub frames: Option<u32>,
+    /// Frames per second of scene time, with --frames.
+    #[arg(long, default_value_t = 30.0)]
+    pub fps: f32,
+    /// Warn about missing or broken models and render without them.
+    #[arg(long)]
+    pub keep_going: bool,
+}
+
+/// The look of a render: shared by `render`, `bench` and `engine --render`.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct LookArgs {
+    /// White edges of front-facing triangles, unlit (the phase 1–3 look).
+    #[arg(long)]
+    pub wireframe: bool,
+    /// X red, Y green, Z blue lines through the origin.
+    #[arg(long)]
+    pub axes: bool,
+    /// Draw the Catmull-Rom paths of animated translations.
+    #[arg(long)]
+    pub curves: bool,
+    /// Draw a short line along each vertex normal.
+    #[arg(long)]
+    pub normals: bool,
+    /// Draw each model's bounding box.
+    #[arg(long)]
+    pub bounds: bool,
+    /// Per-vertex (gouraud, as the course references) or per-pixel (phong) lighting.
+    #[arg(long, value_enum, default_value_t = ShadingArg::Gouraud)]
+    pub shading: ShadingArg,
+    /// Multisampling: 1 or 4 (default 1 on software adapters, else 4).
+    #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(["1", "4"]))]
+    pub msaa: Option<String>,
+    /// Do not draw the scene's skybox.
+    #[arg(long)]
+    pub no_skybox: bool,
+    /// Show each model's colour unlit.
+    #[arg(long)]
+    pub no_lighting: bool,
+    /// Draw back faces too.
+    #[arg(long)]
+    pub no_backface_culling: bool,
+    /// Draw every instance, even those outside the view.
+    #[arg(long)]
+    pub no_frustum_culling: bool,
+    /// Background colour as R,G,B in 0–1.
+    #[arg(long, value_parser = parse_vec3)]
+    pub background: Option<Vec3>,
+    /// Camera position X,Y,Z instead of the scene's.
+    #[arg(long, value_parser = parse_vec3)]
+    pub camera_position: Option<Vec3>,
+    /// Camera look-at point X,Y,Z instead of the scene's.
+    #[arg(long, value_parser = parse_vec3)]
+    pub camera_look_at: Option<Vec3>,
+    /// Vertical field of view in degrees instead of the scene's.
+    #[arg(long)]
+    pub fov: Option<f32>,
+}
+
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ShadingArg {
+    #[default]
+    Gouraud,
+    Phong,
+}
+
+fn parse_vec3(s: &str) -> Result<Vec3, String> {
+    let parts: Vec<f32> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f32>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("expected X,Y,Z numbers, found {s:?}"))?;
+    match parts[..] {
+        [x, y, z] if parts.iter().all(|v| v.is_finite()) => Ok(Vec3::new(x, y, z)),
+        _ => Err(format!("expected three numbers X,Y,Z, found {s:?}")),
+    }
+}
+
+impl LookArgs {
+    /// The renderer options these flags ask for on `gpu`.
+    pub fn options(&self, gpu: &Gpu) -> RenderOptions {
+        let msaa = self
+            .msaa
+            .as_deref()
+            .and_then(|m| m.parse().ok())
+            .unwrap_or_else(|| gpu.default_msaa());
+        let bg = self.background.unwrap_or(Vec3::ZERO);
+        RenderOptions {
+            wireframe: self.wireframe,
+            axes: self.axes,
+            curves: self.curves,
+            normals: self.normals,
+            bounds: self.bounds,
+            lighting: !self.no_lighting,
+            shading: match self.shading {
+                ShadingArg::Gouraud => Shading::Gouraud,
+                ShadingArg::Phong => Shading::Phong,
+            },
+            msaa,
+            skybox: !self.no_skybox,
+            background: [bg.x, bg.y, bg.z, 1.0],
+            culling: !self.no_frustum_culling,
+            backface: !self.no_backface_culling,
+            ..RenderOptions::default()
+        }
+    }
+
+    /// The scene's camera with the overrides applied.
+    pub fn camera(&self, scene: &Scene) -> cena_scene::Camera {
+        let mut c = scene.camera;
+        if let Some(p) = self.camera_position {
+            c.position = p;
+        }
+        if let Some(p) = self.camera_look_at {
+            c.look_at = p;
+        }
+        if let Some(f) = self.fov {
+            c.fov_deg = f;
+        }
+        c
+    }
+}
+
+/// One render of a loaded scene: size, time, look.
+#[derive(Debug, Clone)]
+pub struct RenderRequest {
+    pub width: u32,
+    pub height: u32,
+    pub time: f32,
+    pub look: LookArgs,
+    pub keep_going: bool,
+}
+
+/// Renders `scene` once on `gpu`, for callers that render many scenes with
+/// one device (conformance, demo, tests).
+pub fn render_scene_to_image(
+    gpu: &Gpu,
+    scene: &Scene,
+    req: &RenderRequest,
+) -> anyhow::Result<image::RgbaImage> {
+    let settings = LoadSettings {
+        keep_going: req.keep_going,
+    };
+    let mut renderer = SceneRenderer::new(gpu, scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
+    let camera = req.look.camera(scene);
+    let aspect = req.width as f32 / req.height.max(1) as f32;
+    let frame = Frame::from_scene_camera(&camera, aspect, req.time, req.look.options(gpu));
+    Ok(cena_render::render_to_image(
+        gpu,
+        &mut renderer,
+        scene,
+        (req.width, req.height),
+        &frame,
+    )?)
+}
+
+/// The image size: flags, else the scene's <window> (800×600 when absent).
+pub fn image_size(scene: &Scene, width: Option<u32>, height: Option<u32>) -> (u32, u32) {
+    (
+        width.unwrap_or(scene.window.width),
+        height.unwrap_or(scene.window.height),
+    )
+}
+
+/// Runs `cena render`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    check_args(&args)?;
+    let scene = cena_scene::load(&args.scene)
+        .with_context(|| format!("cannot load scene {}", args.scene.display()))?;
+    for w in &scene.warnings {
+        tracing::warn!(
+            "{}:{}:{}: {}",
+            w.span.file.display(),
+            w.span.line,
+            w.span.col,
+            w.message
+        );
+    }
+    let (width, height) = image_size(&scene, args.width, args.height);
+    if width == 0 || height == 0 {
+        return Err(UsageError(format!("image size {width}x{height} must be at least 1x1")).into());
+    }
+    let gpu = Gpu::headless()?;
+    tracing::info!("rendering on {}", gpu.describe());
+    let settings = LoadSettings {
+        keep_going: args.keep_going,
+    };
+    let mut renderer = SceneRenderer::new(&gpu, &scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
+    let target = Offscreen::new(&gpu, width, height)?;
+    let camera = args.look.camera(&scene);
+    let options = args.look.options(&gpu);
+    let aspect = width as f32 / height as f32;
+    let frame_at = |t| Frame::from_scene_camera(&camera, aspect, t, options);
+    match args.frames {
+        None => {
+            target.render(&gpu, &mut renderer, &scene, &frame_at(args.time));
+            write_png_atomic(&target.read(&gpu)?, &args.output)
+        }
+        Some(n) => {
+            let pattern = Pattern::parse(&args.output.to_string_lossy()).ok_or_else(|| {
+                UsageError("--frames needs an --output pattern such as out_%04d.png".into())
+            })?;
+            let bar = indicatif::ProgressBar::new(n as u64);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames {eta}")
+                    .expect("the template is valid"),
+            );
+            for i in 0..n {
+                let t = args.time + i as f32 / args.fps;
+                target.render(&gpu, &mut renderer, &scene, &frame_at(t));
+                write_png_atomic(&target.read(&gpu)?, &pattern.path(i))?;
+                bar.inc(1);
+            }
+            bar.finish_and_clear();
+            Ok(())
+        }
+    }
+}
+
+fn check_args(args: &Args) -> anyhow::Result<()> {
+    if let Some(n) = args.frames {
+        if n == 0 {
+            return Err(UsageError("--frames must be at least 1".into()).into());
+        }
+        if !(args.fps.is_finite() && args.fps > 0.0) {
+            return Err(UsageError(format!("--fps must be positive, got {}", args.fps)).into());
+        }
+    }
+    if !args.time.is_finite() {
+        return Err(UsageError(format!("--time must be a number, got {}", args.time)).into());
+    }
+    Ok(())
 }

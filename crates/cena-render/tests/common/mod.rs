@@ -1,0 +1,195 @@
+//! Helpers for the GPU tests: scenes built in code, a device when one
+//! exists, and images written under target/ when a check fails.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use cena_mesh::Mesh;
+use cena_render::{Frame, Gpu, LoadSettings, RenderOptions, SceneRenderer};
+use cena_scene::{
+    Camera, FileRef, Light, LightKind, Material, MeshId, Model, Node, NodeId, Scene, Span,
+    TextureId, Transform, Window,
+};
+use glam::Vec3;
+
+/// A device on lavapipe/llvmpipe (or a real GPU); `None` prints why the
+/// test skips.
+pub fn gpu() -> Option<Gpu> {
+    match Gpu::headless() {
+        Ok(g) => Some(g),
+        Err(e) => {
+            eprintln!("skipping: no GPU adapter ({e})");
+            None
+        }
+    }
+}
+
+/// A scene under construction, with its files in a temporary folder.
+pub struct SceneBuilder {
+    pub scene: Scene,
+    pub dir: tempfile::TempDir,
+}
+
+pub fn material(diffuse: Vec3, ambient: Vec3) -> Material {
+    Material {
+        diffuse,
+        ambient,
+        specular: Vec3::ZERO,
+        emissive: Vec3::ZERO,
+        shininess: 0.0,
+    }
+}
+
+pub fn directional(towards: Vec3, diffuse: Vec3) -> Light {
+    Light {
+        kind: LightKind::Directional { direction: towards },
+        ambient: Vec3::ZERO,
+        diffuse,
+        specular: Vec3::ONE,
+        attenuation: [1.0, 0.0, 0.0],
+        enabled: true,
+    }
+}
+
+impl SceneBuilder {
+    pub fn new(camera_at: Vec3, look_at: Vec3, up: Vec3, fov_deg: f32) -> Self {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let source = dir.path().join("scene.xml");
+        // Start from the loader's own empty scene so new fields get their defaults.
+        let opts = cena_scene::LoadOptions { check_files: false };
+        let mut scene = cena_scene::load_str_with("<world></world>", &source, &opts)
+            .expect("an empty world loads");
+        scene.window = Window {
+            width: 256,
+            height: 256,
+        };
+        scene.camera = Camera {
+            position: camera_at,
+            look_at,
+            up,
+            fov_deg,
+            near: 0.1,
+            far: 1000.0,
+        };
+        Self { scene, dir }
+    }
+
+    fn span(&self, line: u32) -> Span {
+        Span {
+            file: self.scene.source.clone(),
+            line,
+            col: 5,
+        }
+    }
+
+    /// Writes `mesh` as a .3d file and registers it.
+    pub fn mesh(&mut self, name: &str, mesh: &Mesh) -> MeshId {
+        let path = self.dir.path().join(name);
+        cena_mesh::write_model(&path, mesh).expect("write model");
+        self.mesh_path(name, path)
+    }
+
+    /// Registers a model path that may not exist.
+    pub fn mesh_path(&mut self, name: &str, path: PathBuf) -> MeshId {
+        let line = 10 + self.scene.meshes.len() as u32;
+        self.scene.meshes.push(FileRef {
+            written: name.to_string(),
+            path,
+            span: self.span(line),
+        });
+        MeshId(self.scene.meshes.len() as u32 - 1)
+    }
+
+    /// Registers an image file (which may not exist).
+    pub fn texture(&mut self, name: &str) -> (TextureId, PathBuf) {
+        let path = self.dir.path().join(name);
+        let line = 30 + self.scene.textures.len() as u32;
+        self.scene.textures.push(FileRef {
+            written: name.to_string(),
+            path: path.clone(),
+            span: self.span(line),
+        });
+        (TextureId(self.scene.textures.len() as u32 - 1), path)
+    }
+
+    /// A top-level group with one model.
+    pub fn model(
+        &mut self,
+        mesh: MeshId,
+        transforms: Vec<Transform>,
+        material: Material,
+        texture: Option<TextureId>,
+    ) -> NodeId {
+        let id = NodeId(self.scene.nodes.len() as u32);
+        let span = self.span(50 + id.0);
+        self.scene.nodes.push(Node {
+            name: None,
+            parent: None,
+            transforms,
+            models: vec![Model {
+                mesh,
+                texture,
+                material,
+                span: span.clone(),
+            }],
+            children: Vec::new(),
+            span,
+        });
+        self.scene.roots.push(id);
+        id
+    }
+
+    pub fn renderer(&self, gpu: &Gpu) -> SceneRenderer {
+        SceneRenderer::new(
+            gpu,
+            &self.scene,
+            cena_render::OFFSCREEN_FORMAT,
+            &LoadSettings::default(),
+        )
+        .expect("scene loads")
+    }
+
+    /// Renders the scene's camera view at `size`².
+    pub fn render(&self, gpu: &Gpu, size: u32, options: RenderOptions) -> image::RgbaImage {
+        let mut r = self.renderer(gpu);
+        let frame = Frame::from_scene_camera(&self.scene.camera, 1.0, 0.0, options);
+        cena_render::render_to_image(gpu, &mut r, &self.scene, (size, size), &frame)
+            .expect("render")
+    }
+}
+
+/// Where failing tests leave their images: target/test-images/.
+pub fn out_dir() -> PathBuf {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/test-images");
+    std::fs::create_dir_all(&dir).expect("create target/test-images");
+    dir
+}
+
+/// Saves `img` as target/test-images/NAME.png and returns the path.
+pub fn save(img: &image::RgbaImage, name: &str) -> PathBuf {
+    let path = out_dir().join(format!("{name}.png"));
+    img.save(&path).expect("save test image");
+    path
+}
+
+/// Pixels whose RGB sum is above `threshold`.
+pub fn lit_pixels(img: &image::RgbaImage, threshold: u32) -> usize {
+    img.pixels()
+        .filter(|p| p.0[0] as u32 + p.0[1] as u32 + p.0[2] as u32 > threshold)
+        .count()
+}
+
+/// Per-channel absolute difference, and how many pixels differ by more than `tol`.
+pub fn diff(a: &image::RgbaImage, b: &image::RgbaImage, tol: u8) -> (image::RgbaImage, usize) {
+    let mut count = 0;
+    let d = image::RgbaImage::from_fn(a.width(), a.height(), |x, y| {
+        let (p, q) = (a.get_pixel(x, y).0, b.get_pixel(x, y).0);
+        let c = [0, 1, 2].map(|k| p[k].abs_diff(q[k]));
+        if c.iter().any(|&v| v > tol) {
+            count += 1;
+        }
+        image::Rgba([c[0], c[1], c[2], 255])
+    });
+    (d, count)
+}
