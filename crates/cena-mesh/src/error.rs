@@ -28,11 +28,10 @@ pub enum MeshError {
     #[error("{}: {message}", path.display())]
     Invalid { path: PathBuf, message: String },
     /// The operating system refused a read or a write.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {error}", path.display())]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// A request bigger than the vertex limit; pass `--force` (or a larger
     /// limit) to build it anyway.
@@ -49,7 +48,7 @@ impl MeshError {
     pub(crate) fn io(path: &std::path::Path, source: std::io::Error) -> Self {
         Self::Io {
             path: path.to_path_buf(),
-            source,
+            error: source,
         }
     }
 

@@ -1,10 +1,110 @@
-//! Placeholder until its issue lands.
+//! `cena generate` and the course `generator` binary: parse the course's
+//! positional command lines into a [`cena_mesh::Shape`], build it, and write it in the
+//! format the output's extension names.
 
-/// Arguments of this subcommand.
+mod help;
+mod parse;
+
+use std::path::{Path, PathBuf};
+
+use cena_mesh::{DEFAULT_VERTEX_LIMIT, Mesh, MeshError, write_model};
+
+pub use help::HELP;
+pub use parse::parse_shape;
+
+use crate::UsageError;
+
+/// Arguments of `cena generate`: the same words as `generator`.
 #[derive(clap::Args, Debug)]
-pub struct Args {}
+#[command(after_help = "Run `generator --help` for every primitive and its parameters.")]
+pub struct Args {
+    /// Build requests estimated above 50 million vertices.
+    #[arg(long)]
+    pub force: bool,
+    /// The primitive, its parameters and the output file, e.g. `sphere 1 10 10 out.3d`.
+    #[arg(
+        trailing_var_arg = true,
+        allow_hyphen_values = true,
+        required = true,
+        value_name = "PRIMITIVE PARAMS... OUT"
+    )]
+    pub args: Vec<String>,
+}
 
-/// Runs the subcommand.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+/// Runs the subcommand and reports what it wrote.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let force = args.force || args.args.iter().any(|a| a == "--force");
+    let (mesh, out) = generate(&args.args, force)?;
+    println!("{}", summary(&out, &mesh));
+    Ok(())
+}
+
+/// One line saying what was written, for the binaries.
+pub fn summary(out: &Path, mesh: &Mesh) -> String {
+    format!(
+        "wrote {}: {} vertices, {} triangles",
+        out.display(),
+        mesh.vertices.len(),
+        mesh.triangle_count()
+    )
+}
+
+/// Builds the mesh the words ask for (without the output file), e.g.
+/// `["sphere", "1", "10", "10"]`: for tests, LOD and anything that wants a
+/// primitive in memory. Bad words give a [`UsageError`].
+pub fn build_primitive(args: &[String]) -> anyhow::Result<Mesh> {
+    build_limited(args, Some(DEFAULT_VERTEX_LIMIT))
+}
+
+fn build_limited(args: &[String], limit: Option<u64>) -> anyhow::Result<Mesh> {
+    let shape = parse_shape(args)?;
+    shape.build_limited(limit).map_err(|e| match e {
+        MeshError::InvalidParameter { .. } | MeshError::TooLarge { .. } => {
+            UsageError(format!("{}: {e}", args[0])).into()
+        }
+        other => anyhow::Error::new(other),
+    })
+}
+
+/// Splits off the output path (the last word) and checks its extension
+/// before any work is done.
+fn split_output(args: &[String]) -> Result<(&[String], PathBuf), UsageError> {
+    let args: &[String] = args;
+    let Some((out, rest)) = args.split_last() else {
+        return Err(UsageError(
+            "expected a primitive, its parameters and an output file (see generator --help)".into(),
+        ));
+    };
+    if rest.is_empty() {
+        return Err(UsageError(format!(
+            "'{out}': expected a primitive, its parameters and an output file (see generator --help)"
+        )));
+    }
+    let path = PathBuf::from(out);
+    match cena_mesh::ModelFormat::from_path(&path) {
+        Some(cena_mesh::ModelFormat::Gltf) | None => Err(UsageError(format!(
+            "OUT '{out}': the output file must end in .3d, .obj, .ply or .glb"
+        ))),
+        Some(_) => Ok((rest, path)),
+    }
+}
+
+fn generate(args: &[String], force: bool) -> anyhow::Result<(Mesh, PathBuf)> {
+    let words: Vec<String> = args.iter().filter(|a| *a != "--force").cloned().collect();
+    let (params, out) = split_output(&words)?;
+    let mesh = build_limited(params, (!force).then_some(DEFAULT_VERTEX_LIMIT))?;
+    write_model(&out, &mesh)?;
+    Ok((mesh, out))
+}
+
+/// Generates and writes the model a course command line asks for, e.g.
+/// `["sphere", "1", "10", "10", "sphere_1_10_10.3d"]` (a leading
+/// `generator` is skipped), and returns the path written. Used by the
+/// conformance command with the commands found in the course XML comments.
+pub fn generate_from_args(args: &[String], force: bool) -> anyhow::Result<PathBuf> {
+    let args = match args.first() {
+        Some(first) if first == "generator" => &args[1..],
+        _ => args,
+    };
+    generate(args, force).map(|(_, out)| out)
 }

@@ -99,11 +99,26 @@ pub fn write_atomic(
         _ => Path::new("."),
     };
     let io = |e| MeshError::io(path, e);
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".cena-")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(io)?;
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".cena-").suffix(".tmp");
+    // tempfile creates files private (0600); a model is an ordinary file,
+    // so ask for the usual mode and let the umask decide.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let mut tmp = builder.tempfile_in(dir).map_err(|e| {
+        let reason = match e.kind() {
+            std::io::ErrorKind::NotFound => "the folder does not exist".to_string(),
+            std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
+            _ => e.to_string(),
+        };
+        io(std::io::Error::new(
+            e.kind(),
+            format!("cannot create a file in {}: {reason}", dir.display()),
+        ))
+    })?;
     {
         let mut w = BufWriter::with_capacity(1 << 20, tmp.as_file_mut());
         fill(&mut w).map_err(io)?;

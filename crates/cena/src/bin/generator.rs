@@ -1,1 +1,40 @@
-fn main() {}
+//! The course's `generator` binary: `generator <primitive> ... <out>`,
+//! sharing all of its code with `cena generate`.
+
+use std::process::ExitCode;
+
+use cena::UsageError;
+use cena::generate::{HELP, generate_from_args};
+
+fn main() -> ExitCode {
+    let mut args = Vec::new();
+    for (i, a) in std::env::args_os().skip(1).enumerate() {
+        match a.into_string() {
+            Ok(s) => args.push(s),
+            Err(_) => {
+                return cena::exit_code(Err(UsageError(format!(
+                    "argument {} is not valid UTF-8",
+                    i + 1
+                ))
+                .into()));
+            }
+        }
+    }
+    match args.first().map(String::as_str) {
+        Some("-h" | "--help" | "help") => {
+            print!("{HELP}");
+            return ExitCode::SUCCESS;
+        }
+        Some("-V" | "--version") => {
+            println!("generator (cena) {}", env!("CARGO_PKG_VERSION"));
+            return ExitCode::SUCCESS;
+        }
+        None => {
+            eprint!("{HELP}");
+            return ExitCode::from(2);
+        }
+        _ => {}
+    }
+    let force = args.iter().any(|a| a == "--force");
+    cena::exit_code(generate_from_args(&args, force).map(|_| ()))
+}
