@@ -15,6 +15,9 @@ use std::path::PathBuf;
 use cena_mesh::{Mesh, Primitives, Shape};
 use image::{Rgb, RgbImage};
 
+/// Which colour group (face, cap, layer) a strip index belongs to.
+type StripGroup = Box<dyn Fn(usize) -> usize>;
+
 const SIZE: u32 = 384;
 const MARGIN: u32 = 16;
 
@@ -113,7 +116,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../docs/images/uv"));
     std::fs::create_dir_all(&out)?;
     let d = 4u32;
-    let pictures: Vec<(&str, Shape, Box<dyn Fn(usize) -> usize>)> = vec![
+    let pictures: Vec<(&str, Shape, StripGroup)> = vec![
         (
             "plane",
             Shape::Plane {

@@ -43,14 +43,13 @@ pub fn weld_by_position(mesh: &Mesh, tolerance: f32) -> Welded {
             for &dy in span {
                 for &dz in span {
                     let k = [c[0] + dx, c[1] + dy, c[2] + dz];
-                    if let Some(list) = cells.get(&k) {
-                        if let Some(&i) = list
-                            .iter()
+                    let hit = cells.get(&k).and_then(|list| {
+                        list.iter()
                             .find(|&&i| close(positions[i as usize], p, tolerance))
-                        {
-                            found = Some(i);
-                            break 'search;
-                        }
+                    });
+                    if let Some(&i) = hit {
+                        found = Some(i);
+                        break 'search;
                     }
                 }
             }

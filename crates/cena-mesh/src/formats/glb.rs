@@ -36,7 +36,7 @@ impl GlbBuilder {
 
     /// Appends bytes as a buffer view (4-byte aligned) and returns its index.
     pub fn add_view(&mut self, bytes: &[u8], stride: Option<usize>, target: Option<u32>) -> usize {
-        while self.bin.len() % 4 != 0 {
+        while !self.bin.len().is_multiple_of(4) {
             self.bin.push(0);
         }
         let mut v = json!({ "buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len() });
@@ -126,7 +126,7 @@ impl GlbBuilder {
     /// BIN chunk padded with zeros, both 4-byte aligned. `roots` are the
     /// nodes of the single scene.
     pub fn finish(mut self, roots: &[usize]) -> Vec<u8> {
-        while self.bin.len() % 4 != 0 {
+        while !self.bin.len().is_multiple_of(4) {
             self.bin.push(0);
         }
         let mut doc = json!({
@@ -148,7 +148,7 @@ impl GlbBuilder {
             doc["extensionsUsed"] = json!(self.extensions_used);
         }
         let mut text = serde_json::to_vec(&doc).expect("JSON values always serialise");
-        while text.len() % 4 != 0 {
+        while !text.len().is_multiple_of(4) {
             text.push(b' ');
         }
         let bin_chunk = if self.bin.is_empty() {

@@ -66,7 +66,6 @@ pub fn read_obj(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
         triangulate: true,
         ignore_points: true,
         ignore_lines: true,
-        ..Default::default()
     };
     let mut reader = std::io::BufReader::new(bytes);
     let (models, _) =

@@ -92,7 +92,7 @@ fn sample_patch(
             }
             let nrm = cross(pu, pv);
             let l = len(nrm);
-            let degenerate = !(l > 1e-9 * len(pu) * len(pv)) || l == 0.0;
+            let degenerate = l.is_nan() || l <= 1e-9 * len(pu) * len(pv) || l == 0.0;
             flags.push(degenerate);
             let unit = if degenerate {
                 [0.0; 3]
