@@ -1,0 +1,1 @@
+<scene><group><translate time="1" fwd="1"><point/><point x="1e38"/><point x="-1e38"/><point/></translate><scale x="0"/><models><model file="a.3d"/></models></group></scene>

@@ -1,0 +1,1 @@
+<world><group><transform></transform><models><model file="a.3d"/></models></group></world>
