@@ -1,15 +1,109 @@
-//! `cena view`: the interactive viewer.
+//! `cena view`: the interactive viewer (also the course form `engine SCENE.xml`).
+//!
+//! The window renders through the same `cena_render::SceneRenderer` as
+//! `cena render`, so what you see is what the headless path writes. With
+//! `--frames N` the run is deterministic: frame k is drawn at scene time
+//! `--time + k/60` s (frames count from 0), whatever the wall clock does.
 
+mod app;
 pub mod camera;
+pub mod clock;
+mod gui;
 pub mod hot_reload;
 pub mod input_script;
 pub mod keymap;
+mod panel;
+pub mod picking;
+mod screenshot;
+mod scripted;
+pub mod surface;
+mod viewer;
 
-/// Arguments of this subcommand.
-#[derive(clap::Args, Debug)]
-pub struct Args {}
+use anyhow::Context as _;
+use std::path::PathBuf;
 
-/// Runs the subcommand.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+/// Arguments of `cena view`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct Args {
+    /// The scene file (course `<world>` or 2021 `<scene>` XML).
+    pub scene: PathBuf,
+    /// Draw this many frames and exit; time then advances 1/60 s a frame.
+    #[arg(long, value_name = "N")]
+    pub frames: Option<u64>,
+    /// Save the last frame shown (with the panel, if open) as PNG on exit.
+    #[arg(long, value_name = "PNG")]
+    pub screenshot: Option<PathBuf>,
+    /// Play input events from a file (see docs/viewer.md for the format).
+    #[arg(long, value_name = "FILE")]
+    pub script: Option<PathBuf>,
+    /// Draw as fast as possible instead of at the display's refresh rate.
+    #[arg(long)]
+    pub no_vsync: bool,
+    /// Print frame-time statistics on exit.
+    #[arg(long)]
+    pub report_fps: bool,
+    /// Scene time in seconds at the first frame.
+    #[arg(long, value_name = "SECONDS", default_value_t = 0.0)]
+    pub time: f32,
+    /// Warn about missing or broken models and show the scene without them.
+    #[arg(long)]
+    pub keep_going: bool,
+    /// How the first frame looks (the keys toggle these afterwards).
+    #[command(flatten)]
+    pub look: crate::render_cmd::LookArgs,
+}
+
+/// Opens the viewer and returns when its window closes.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    if !args.time.is_finite() || args.time < 0.0 {
+        return Err(crate::UsageError(format!(
+            "--time {}: expected a number of seconds, 0 or more",
+            args.time
+        ))
+        .into());
+    }
+    if args.frames == Some(0) {
+        return Err(crate::UsageError("--frames 0: expected at least 1 frame".into()).into());
+    }
+    let script = args
+        .script
+        .as_deref()
+        .map(input_script::Script::load)
+        .transpose()?;
+    if let (Some(s), Some(n)) = (&script, args.frames) {
+        for e in s.events.iter().filter(|e| e.frame >= n) {
+            eprintln!(
+                "warning: script line {}: frame {} is past the last frame ({}); it will not run",
+                e.line,
+                e.frame,
+                n - 1
+            );
+        }
+    }
+    let scene = cena_scene::load(&args.scene).map_err(|e| anyhow::anyhow!(e.render()))?;
+    for w in &scene.warnings {
+        eprintln!("{}", w.render());
+    }
+    let settings = app::Settings {
+        scene_path: args.scene.clone(),
+        frames: args.frames,
+        screenshot: args.screenshot.clone(),
+        script,
+        vsync: !args.no_vsync,
+        report_fps: args.report_fps,
+        time: args.time,
+        keep_going: args.keep_going,
+        look: args.look.clone(),
+    };
+    let event_loop = winit::event_loop::EventLoop::new().context(
+        "cannot open a window: no display (set DISPLAY, run under xvfb-run, or use `cena render`)",
+    )?;
+    let mut app = app::App::new(settings, scene);
+    event_loop
+        .run_app(&mut app)
+        .context("the window's event loop failed")?;
+    match app.error {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
 }

@@ -1,0 +1,453 @@
+//! The window: winit's event loop, the wgpu surface, and one frame of
+//! work per redraw (script events, hot reload, update, draw, screenshots).
+
+use super::gui::Gui;
+use super::hot_reload::FileWatcher;
+use super::input_script::Script;
+use super::keymap::Key;
+use super::panel::{self, UiAction};
+use super::screenshot::{self, Capture};
+use super::viewer::{self, Button, Viewer};
+use super::{clock::Clock, surface};
+use anyhow::Context as _;
+use cena_render::{Gpu, LoadSettings, RenderTarget, SceneRenderer};
+use cena_scene::Scene;
+use glam::Vec2;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, ControlFlow};
+use winit::window::{Window, WindowId};
+
+/// How the viewer was started.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    pub scene_path: PathBuf,
+    pub frames: Option<u64>,
+    pub screenshot: Option<PathBuf>,
+    pub script: Option<Script>,
+    pub vsync: bool,
+    pub report_fps: bool,
+    pub time: f32,
+    pub keep_going: bool,
+    pub look: crate::render_cmd::LookArgs,
+}
+
+/// The winit application: settings until the window exists, then the
+/// running viewer; any fatal error ends the loop and is returned by `run`.
+pub struct App {
+    settings: Settings,
+    scene: Option<Scene>,
+    running: Option<Running>,
+    pub error: Option<anyhow::Error>,
+}
+
+pub(super) struct Running {
+    pub window: Arc<Window>,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    pub gpu: Gpu,
+    pub renderer: SceneRenderer,
+    gui: Gui,
+    pub viewer: Viewer,
+    pub watcher: Option<FileWatcher>,
+    last: Instant,
+    capture: Option<Capture>,
+    frame_times: Vec<f32>,
+    gpu_label: String,
+    /// A press that began over the panel belongs to egui, not the camera.
+    gui_press: bool,
+    final_shot_taken: bool,
+}
+
+impl App {
+    pub fn new(settings: Settings, scene: Scene) -> Self {
+        Self {
+            settings,
+            scene: Some(scene),
+            running: None,
+            error: None,
+        }
+    }
+
+    fn fail(&mut self, event_loop: &ActiveEventLoop, e: anyhow::Error) {
+        if self.error.is_none() {
+            self.error = Some(e);
+        }
+        event_loop.exit();
+    }
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        let Some(scene) = self.scene.take() else {
+            return;
+        };
+        match Running::start(event_loop, &self.settings, scene) {
+            Ok(r) => self.running = Some(r),
+            Err(e) => self.fail(event_loop, e),
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let Some(r) = self.running.as_mut() else {
+            return;
+        };
+        let outcome = match event {
+            WindowEvent::CloseRequested => {
+                r.viewer.quit = true;
+                Ok(())
+            }
+            WindowEvent::RedrawRequested => r.frame(&self.settings),
+            other => {
+                r.input(&other);
+                Ok(())
+            }
+        };
+        if let Err(e) = outcome {
+            self.fail(event_loop, e);
+            return;
+        }
+        let Some(r) = self.running.as_mut() else {
+            return;
+        };
+        if r.viewer.quit {
+            if let Err(e) = r.finish(&self.settings) {
+                self.fail(event_loop, e);
+            }
+            event_loop.exit();
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        event_loop.set_control_flow(ControlFlow::Poll);
+        if let Some(r) = &self.running {
+            r.window.request_redraw();
+        }
+    }
+}
+
+impl Running {
+    fn start(event_loop: &ActiveEventLoop, s: &Settings, mut scene: Scene) -> anyhow::Result<Self> {
+        scene.camera = s.look.camera(&scene);
+        let file = s
+            .scene_path
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        let attrs = Window::default_attributes()
+            .with_title(format!("cena · {file} (F1: help, Tab: inspector)"))
+            .with_inner_size(winit::dpi::PhysicalSize::new(
+                scene.window.width.max(1),
+                scene.window.height.max(1),
+            ));
+        let window = Arc::new(
+            event_loop
+                .create_window(attrs)
+                .context("cannot open the viewer window")?,
+        );
+        // GL needs the display when the instance is made, or its surfaces fail.
+        let desc = wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(
+            event_loop.owned_display_handle(),
+        ));
+        let instance = wgpu::Instance::new(desc);
+        let surface = instance
+            .create_surface(window.clone())
+            .context("cannot draw into the window (no wgpu surface)")?;
+        let gpu = Gpu::for_surface(instance, &surface)?;
+        let size = window.inner_size();
+        let caps = surface.get_capabilities(&gpu.adapter);
+        let format = surface::choose_format(&caps.formats)
+            .context("the window surface offers no colour format")?;
+        let mut config = surface
+            .get_default_config(&gpu.adapter, size.width.max(1), size.height.max(1))
+            .context("the window surface is not supported by the adapter")?;
+        config.format = format;
+        config.present_mode = surface::present_mode(s.vsync);
+        config.usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        surface.configure(&gpu.device, &config);
+        tracing::info!("window surface {format:?}, {:?}", config.present_mode);
+        let renderer = SceneRenderer::new(
+            &gpu,
+            &scene,
+            format,
+            &LoadSettings {
+                keep_going: s.keep_going,
+            },
+        )?;
+        let watcher = match FileWatcher::new(viewer::watch_list(&scene, &s.scene_path)) {
+            Ok(w) => Some(w),
+            Err(e) => {
+                eprintln!("warning: {e:#}; edits will not reload");
+                None
+            }
+        };
+        let clock = Clock::new(s.time, s.frames.is_some() || s.script.is_some());
+        let mut viewer = Viewer::new(s.scene_path.clone(), scene, &renderer, clock);
+        viewer.options = s.look.options(&gpu);
+        viewer.viewport = Vec2::new(config.width as f32, config.height as f32);
+        let gui = Gui::new(&window, &gpu.device, format);
+        let gpu_label = if gpu.caps.timestamps {
+            format!("{} (GPU time not measured)", gpu.describe())
+        } else {
+            format!("{} (no timestamp queries)", gpu.describe())
+        };
+        Ok(Self {
+            window,
+            surface,
+            config,
+            gpu,
+            renderer,
+            gui,
+            viewer,
+            watcher,
+            last: Instant::now(),
+            capture: None,
+            frame_times: Vec::new(),
+            gpu_label,
+            gui_press: false,
+            final_shot_taken: false,
+        })
+    }
+
+    fn resize(&mut self, width: u32, height: u32) {
+        if width == 0 || height == 0 {
+            return;
+        }
+        self.config.width = width;
+        self.config.height = height;
+        self.surface.configure(&self.gpu.device, &self.config);
+        self.viewer.viewport = Vec2::new(width as f32, height as f32);
+    }
+
+    /// Window input: egui sees everything first; the camera gets what egui
+    /// does not want.
+    fn input(&mut self, event: &WindowEvent) {
+        let used = self.gui.on_window_event(&self.window, event);
+        match event {
+            WindowEvent::Resized(size) => self.resize(size.width, size.height),
+            WindowEvent::Focused(false) => self.viewer.release_all(),
+            WindowEvent::KeyboardInput { event, .. } => {
+                if self.gui.wants_keyboard() {
+                    return;
+                }
+                let Some(key) = Key::from_winit(&event.physical_key, &event.logical_key) else {
+                    return;
+                };
+                let pressed = event.state == ElementState::Pressed;
+                if !(event.repeat && pressed && !super::keymap::is_motion_key(key)) {
+                    self.viewer.key(key, pressed, &self.renderer);
+                }
+            }
+            WindowEvent::CursorMoved { position, .. } => {
+                let pos = Vec2::new(position.x as f32, position.y as f32);
+                self.viewer.pointer_moved(pos);
+            }
+            WindowEvent::MouseInput { state, button, .. } => {
+                let Some(b) = map_button(*button) else { return };
+                let pressed = *state == ElementState::Pressed;
+                if pressed {
+                    self.gui_press = used || self.gui.wants_pointer();
+                    if self.gui_press {
+                        return;
+                    }
+                }
+                self.viewer.button(b, pressed, &self.renderer);
+            }
+            WindowEvent::MouseWheel { delta, .. } => {
+                if used || self.gui.wants_pointer() {
+                    return;
+                }
+                let lines = match delta {
+                    MouseScrollDelta::LineDelta(_, y) => *y,
+                    MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
+                };
+                self.viewer.scroll(lines);
+            }
+            _ => {}
+        }
+    }
+
+    /// One frame: script, reload, update, UI, draw, screenshots.
+    fn frame(&mut self, s: &Settings) -> anyhow::Result<()> {
+        let now = Instant::now();
+        let wall_dt = (now - self.last).as_secs_f32();
+        self.last = now;
+        if let Some(script) = &s.script {
+            super::scripted::apply(self, script)?;
+        }
+        self.poll_reload(Instant::now());
+        self.viewer.update(wall_dt, &self.renderer);
+        self.run_gui();
+        self.draw()?;
+        for path in std::mem::take(&mut self.viewer.screenshots) {
+            self.save_screenshot(&path)?;
+        }
+        if self.viewer.frames > 0 {
+            self.frame_times.push(wall_dt);
+        }
+        self.viewer.frames += 1;
+        if s.frames.is_some_and(|n| self.viewer.frames >= n) {
+            self.viewer.quit = true;
+        }
+        Ok(())
+    }
+
+    /// Reloads once a burst of file changes has settled; true if it did.
+    pub(super) fn poll_reload(&mut self, now: Instant) -> bool {
+        let Some(w) = self.watcher.as_mut() else {
+            return false;
+        };
+        let Some(changed) = w.poll(now) else {
+            return false;
+        };
+        let files = self.viewer.reload(&self.gpu, &mut self.renderer, &changed);
+        if let Some(w) = self.watcher.as_mut() {
+            w.set_files(files);
+        }
+        true
+    }
+
+    fn run_gui(&mut self) {
+        let mut actions = Vec::new();
+        let (viewer, label) = (&mut self.viewer, &self.gpu_label);
+        self.gui
+            .run(&self.window, &self.gpu.device, &self.gpu.queue, |ui| {
+                panel::build(ui, viewer, label, &mut actions)
+            });
+        for a in actions {
+            match a {
+                UiAction::Focus(node) => self.viewer.focus_node(node, &self.renderer),
+                UiAction::Follow(r) => self.viewer.follow_instance(r, &self.renderer),
+                UiAction::Select(r) => self.viewer.selected = Some(r),
+                UiAction::ResetCamera => self.viewer.camera.reset(),
+                UiAction::CycleCamera => self
+                    .viewer
+                    .act(super::keymap::Action::CycleCamera, &self.renderer),
+            }
+        }
+    }
+
+    fn draw(&mut self) -> anyhow::Result<()> {
+        let texture = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                return Ok(());
+            }
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                let size = self.window.inner_size();
+                self.resize(size.width, size.height);
+                return Ok(());
+            }
+            wgpu::CurrentSurfaceTexture::Validation => {
+                anyhow::bail!("the window surface reported a validation error")
+            }
+        };
+        let view = texture.texture.create_view(&Default::default());
+        let target = RenderTarget {
+            view: &view,
+            width: self.config.width,
+            height: self.config.height,
+            format: self.config.format,
+        };
+        let frame = self.viewer.frame();
+        let stats = self.renderer.render_instances(
+            &self.gpu,
+            &target,
+            &self.viewer.scene,
+            &self.viewer.instances,
+            &frame,
+        );
+        self.viewer.stats = stats;
+        self.gui.paint(
+            &self.gpu.device,
+            &self.gpu.queue,
+            &view,
+            (self.config.width, self.config.height),
+        );
+        self.window.pre_present_notify();
+        self.gpu.queue.present(texture);
+        Ok(())
+    }
+
+    /// Draws the current frame again into a readable texture (with the
+    /// overlay) and saves it as PNG, printing the path.
+    pub(super) fn save_screenshot(&mut self, path: &std::path::Path) -> anyhow::Result<()> {
+        let (w, h) = (self.config.width, self.config.height);
+        let format = if screenshot::readable(self.config.format) {
+            self.config.format
+        } else {
+            cena_render::OFFSCREEN_FORMAT
+        };
+        let reuse = self
+            .capture
+            .as_ref()
+            .is_some_and(|c| c.width == w && c.height == h && c.format == format);
+        if !reuse {
+            self.capture = Some(Capture::new(&self.gpu.device, w, h, format));
+        }
+        let Some(capture) = self.capture.as_ref() else {
+            return Ok(());
+        };
+        let frame = self.viewer.frame();
+        self.renderer.render_instances(
+            &self.gpu,
+            &capture.target(),
+            &self.viewer.scene,
+            &self.viewer.instances,
+            &frame,
+        );
+        if format == self.config.format {
+            self.gui
+                .paint(&self.gpu.device, &self.gpu.queue, capture.view(), (w, h));
+        }
+        let img = capture.read(&self.gpu)?;
+        screenshot::save_png(&img, path)?;
+        println!("screenshot: {}", path.display());
+        Ok(())
+    }
+
+    /// On the way out: the `--screenshot` of the last frame and the FPS report.
+    fn finish(&mut self, s: &Settings) -> anyhow::Result<()> {
+        if let Some(path) = &s.screenshot
+            && !self.final_shot_taken
+        {
+            self.final_shot_taken = true;
+            self.save_screenshot(path)?;
+        }
+        if s.report_fps {
+            println!("{}", fps_report(&self.frame_times));
+        }
+        Ok(())
+    }
+}
+
+fn map_button(b: MouseButton) -> Option<Button> {
+    match b {
+        MouseButton::Left => Some(Button::Left),
+        MouseButton::Right => Some(Button::Right),
+        MouseButton::Middle => Some(Button::Middle),
+        _ => None,
+    }
+}
+
+/// `frames: N, mean X ms (Y fps), min A ms, max B ms` over wall-clock frame times.
+pub fn fps_report(times: &[f32]) -> String {
+    if times.is_empty() {
+        return "frames: 0 timed (the first frame is not counted)".to_string();
+    }
+    let n = times.len() as f32;
+    let mean = times.iter().sum::<f32>() / n;
+    let min = times.iter().copied().fold(f32::INFINITY, f32::min);
+    let max = times.iter().copied().fold(0.0f32, f32::max);
+    format!(
+        "frames: {} timed, mean {:.2} ms ({:.1} fps), min {:.2} ms, max {:.2} ms",
+        times.len(),
+        mean * 1000.0,
+        if mean > 0.0 { 1.0 / mean } else { 0.0 },
+        min * 1000.0,
+        max * 1000.0
+    )
+}

@@ -1,0 +1,441 @@
+//! The viewer's state and what input does to it, apart from the window:
+//! the same methods serve the keyboard and mouse and an input script.
+
+use super::camera::{CameraRig, Lens, Subject, View};
+use super::clock::Clock;
+use super::keymap::{self, Action, Key};
+use super::picking;
+use cena_render::{Frame, FrameStats, Gpu, RenderOptions, SceneRenderer};
+use cena_scene::{Instance, Light, NodeId, Scene, Transform};
+use glam::{Vec2, Vec3};
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+
+/// A mouse button as the viewer uses it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Button {
+    Left,
+    Right,
+    Middle,
+}
+
+/// A press shorter than this (pixels) is a click, not a drag.
+const CLICK_SLOP: f32 = 4.0;
+
+/// A model instance picked or followed: its node and index in the node's models.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct InstanceRef {
+    pub node: NodeId,
+    pub model: u32,
+}
+
+impl InstanceRef {
+    pub fn of(i: &Instance) -> Self {
+        Self {
+            node: i.node,
+            model: i.model,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Press {
+    button: Button,
+    start: Vec2,
+    last: Vec2,
+    moved: bool,
+}
+
+/// Everything the window shows and the panel edits.
+pub struct Viewer {
+    pub scene_path: PathBuf,
+    pub scene: Scene,
+    /// The scene's lights as edited live in the panel.
+    pub lights: Vec<Light>,
+    pub camera: CameraRig,
+    pub clock: Clock,
+    pub options: RenderOptions,
+    pub show_panel: bool,
+    pub show_help: bool,
+    pub viewport: Vec2,
+    pub selected: Option<InstanceRef>,
+    pub follow: Option<InstanceRef>,
+    /// The last reload's error (`file:line:col: ...`), shown until fixed.
+    pub error: Option<String>,
+    /// Warnings of the current scene and renderer, for the panel.
+    pub warnings: Vec<String>,
+    pub stats: FrameStats,
+    /// Smoothed wall-clock frame time in seconds.
+    pub frame_time: f32,
+    pub frames: u64,
+    pub quit: bool,
+    /// Screenshots asked for this frame (F12 or a script).
+    pub screenshots: Vec<PathBuf>,
+    /// Completed reload attempts, good or bad (scripts wait on it).
+    pub reloads: u64,
+    /// This frame's instances, evaluated at `clock.time`.
+    pub instances: Vec<Instance>,
+    held: HashSet<Key>,
+    press: Option<Press>,
+    pointer: Vec2,
+}
+
+/// The scene camera as a view and lens.
+fn home(scene: &Scene) -> (View, Lens) {
+    let c = &scene.camera;
+    (
+        View {
+            eye: c.position,
+            target: c.look_at,
+            up: c.up,
+        },
+        Lens {
+            fov_y_deg: c.fov_deg,
+            near: c.near,
+            far: c.far,
+        },
+    )
+}
+
+/// How far the scene reaches from the look-at point, for free-fly speed.
+fn scene_radius(scene: &Scene, renderer: &SceneRenderer, target: Vec3) -> f32 {
+    let r = scene
+        .world_transforms(0.0)
+        .iter()
+        .filter_map(|i| renderer.world_sphere(i))
+        .map(|(c, r)| (c - target).length() + r)
+        .fold(0.0f32, f32::max);
+    if r > 0.0 {
+        r
+    } else {
+        (scene.camera.position - target).length().max(1.0)
+    }
+}
+
+impl Viewer {
+    pub fn new(scene_path: PathBuf, scene: Scene, renderer: &SceneRenderer, clock: Clock) -> Self {
+        let (view, lens) = home(&scene);
+        let radius = scene_radius(&scene, renderer, view.target);
+        let viewport = Vec2::new(scene.window.width as f32, scene.window.height as f32);
+        let mut warnings: Vec<String> = scene.warnings.iter().map(|w| w.to_string()).collect();
+        warnings.extend(renderer.warnings().iter().cloned());
+        Self {
+            scene_path,
+            lights: scene.lights.clone(),
+            camera: CameraRig::new(view, lens, radius),
+            clock,
+            options: RenderOptions::default(),
+            show_panel: false,
+            show_help: false,
+            viewport,
+            selected: None,
+            follow: None,
+            error: None,
+            warnings,
+            stats: FrameStats::default(),
+            frame_time: 0.0,
+            frames: 0,
+            quit: false,
+            screenshots: Vec::new(),
+            reloads: 0,
+            instances: Vec::new(),
+            scene,
+            held: HashSet::new(),
+            press: None,
+            pointer: Vec2::ZERO,
+        }
+    }
+
+    /// A key went down (`pressed`) or up. Repeats of a held key are ignored
+    /// so toggles do not flicker.
+    pub fn key(&mut self, key: Key, pressed: bool, renderer: &SceneRenderer) {
+        if keymap::is_motion_key(key) {
+            if pressed {
+                self.held.insert(key);
+            } else {
+                self.held.remove(&key);
+            }
+            return;
+        }
+        if !pressed {
+            return;
+        }
+        if let Some(action) = keymap::action_for(key) {
+            self.act(action, renderer);
+        }
+    }
+
+    /// Forgets held keys (the window lost focus: their releases won't come).
+    pub fn release_all(&mut self) {
+        self.held.clear();
+        self.press = None;
+    }
+
+    pub fn act(&mut self, action: Action, renderer: &SceneRenderer) {
+        let o = &mut self.options;
+        match action {
+            Action::ToggleWireframe => o.wireframe = !o.wireframe,
+            Action::ToggleAxes => o.axes = !o.axes,
+            Action::TogglePaths => o.curves = !o.curves,
+            Action::ToggleNormals => o.normals = !o.normals,
+            Action::ToggleBounds => o.bounds = !o.bounds,
+            Action::ToggleLighting => o.lighting = !o.lighting,
+            Action::TogglePause => self.clock.toggle_pause(),
+            Action::FasterTime => self.clock.faster(),
+            Action::SlowerTime => self.clock.slower(),
+            Action::StepBack => self.clock.step(-1),
+            Action::StepForward => self.clock.step(1),
+            Action::Screenshot => self.screenshots.push(super::screenshot::timestamped_path(
+                &self.scene_path,
+                std::time::SystemTime::now(),
+            )),
+            Action::ToggleHelp => self.show_help = !self.show_help,
+            Action::TogglePanel => self.show_panel = !self.show_panel,
+            Action::CycleCamera => {
+                let target = self.follow_candidate();
+                let subject = target.and_then(|t| self.subject(t, renderer));
+                let before = self.camera.mode();
+                self.camera.cycle(subject);
+                if self.camera.mode() == super::camera::Mode::Follow {
+                    self.follow = target;
+                }
+                if before != self.camera.mode() {
+                    println!("camera: {}", self.camera.mode().label());
+                }
+            }
+            Action::ResetCamera => self.camera.reset(),
+            Action::Quit => self.quit = true,
+        }
+    }
+
+    /// What `C` follows: the picked model, else the first animated one,
+    /// else the first model.
+    fn follow_candidate(&self) -> Option<InstanceRef> {
+        if self.selected.is_some() {
+            return self.selected;
+        }
+        let animated = |i: &&Instance| {
+            let mut node = Some(i.node);
+            while let Some(id) = node {
+                let n = &self.scene.nodes[id.0 as usize];
+                if n.transforms.iter().any(|t| {
+                    matches!(
+                        t,
+                        Transform::RotateTimed { .. } | Transform::CatmullRom { .. }
+                    )
+                }) {
+                    return true;
+                }
+                node = n.parent;
+            }
+            false
+        };
+        self.instances
+            .iter()
+            .find(animated)
+            .or(self.instances.first())
+            .map(InstanceRef::of)
+    }
+
+    fn subject(&self, r: InstanceRef, renderer: &SceneRenderer) -> Option<Subject> {
+        let i = self.instances.iter().find(|i| InstanceRef::of(i) == r)?;
+        let (centre, radius) = renderer.world_sphere(i)?;
+        Some(Subject { centre, radius })
+    }
+
+    /// Starts following a model (the panel's "follow" button).
+    pub fn follow_instance(&mut self, r: InstanceRef, renderer: &SceneRenderer) {
+        if let Some(s) = self.subject(r, renderer) {
+            self.follow = Some(r);
+            self.camera.follow(s);
+        }
+    }
+
+    /// Points the orbit camera at a node's models (the panel's tree).
+    pub fn focus_node(&mut self, node: NodeId, renderer: &SceneRenderer) {
+        let spheres: Vec<(Vec3, f32)> = self
+            .instances
+            .iter()
+            .filter(|i| self.is_under(i.node, node))
+            .filter_map(|i| renderer.world_sphere(i))
+            .collect();
+        let Some(&(first, _)) = spheres.first() else {
+            return;
+        };
+        let centre = spheres.iter().map(|s| s.0).sum::<Vec3>() / spheres.len() as f32;
+        let radius = spheres
+            .iter()
+            .map(|(c, r)| (*c - centre).length() + r)
+            .fold(0.0f32, f32::max)
+            .max((first - centre).length());
+        self.camera.focus(centre, radius);
+    }
+
+    fn is_under(&self, mut node: NodeId, ancestor: NodeId) -> bool {
+        loop {
+            if node == ancestor {
+                return true;
+            }
+            match self.scene.nodes.get(node.0 as usize).and_then(|n| n.parent) {
+                Some(p) => node = p,
+                None => return false,
+            }
+        }
+    }
+
+    pub fn pointer_moved(&mut self, pos: Vec2) {
+        let delta = pos - self.pointer;
+        self.pointer = pos;
+        let Some(p) = &mut self.press else { return };
+        p.last = pos;
+        if (pos - p.start).length() > CLICK_SLOP {
+            p.moved = true;
+        }
+        match p.button {
+            Button::Left => self.camera.drag_rotate(delta, self.viewport),
+            Button::Right | Button::Middle => self.camera.drag_pan(delta, self.viewport),
+        }
+    }
+
+    pub fn button(&mut self, button: Button, pressed: bool, renderer: &SceneRenderer) {
+        if pressed {
+            self.press = Some(Press {
+                button,
+                start: self.pointer,
+                last: self.pointer,
+                moved: false,
+            });
+            return;
+        }
+        let Some(p) = self.press.take() else { return };
+        if p.button == button && button == Button::Left && !p.moved {
+            self.click(p.last, renderer);
+        }
+    }
+
+    pub fn scroll(&mut self, lines: f32) {
+        self.camera.scroll(lines);
+    }
+
+    /// Picks the model under a pixel and says which on stdout.
+    pub fn click(&mut self, pos: Vec2, renderer: &SceneRenderer) {
+        let (origin, dir) = self.camera.ray(pos, self.viewport);
+        let spheres = self
+            .instances
+            .iter()
+            .enumerate()
+            .filter_map(|(k, i)| renderer.world_sphere(i).map(|(c, r)| (k, c, r)));
+        let hit = picking::pick(origin, dir, spheres).map(|k| InstanceRef::of(&self.instances[k]));
+        self.selected = hit;
+        match hit {
+            Some(r) => println!("picked: {}", self.describe(r)),
+            None => println!("picked: nothing"),
+        }
+    }
+
+    /// `group path, model N (file)` for the panel and the pick message.
+    pub fn describe(&self, r: InstanceRef) -> String {
+        let path = picking::node_path(&self.scene, r.node);
+        let file = self.scene.nodes[r.node.0 as usize]
+            .models
+            .get(r.model as usize)
+            .and_then(|m| self.scene.meshes.get(m.mesh.0 as usize))
+            .map_or("?", |f| f.written.as_str());
+        format!("{path} · model {} ({file})", r.model + 1)
+    }
+
+    /// Advances time and the camera by one frame.
+    pub fn update(&mut self, wall_dt: f32, renderer: &SceneRenderer) {
+        let dt = self.clock.frame_dt(wall_dt);
+        if self.frames > 0 {
+            self.clock.advance(dt);
+        }
+        self.frame_time = if self.frame_time == 0.0 {
+            wall_dt
+        } else {
+            self.frame_time * 0.9 + wall_dt * 0.1
+        };
+        self.scene
+            .world_transforms_into(self.clock.time, &mut self.instances);
+        let subject = self.follow.and_then(|r| self.subject(r, renderer));
+        if subject.is_none() {
+            self.follow = None;
+        }
+        self.camera.update(&keymap::motion(&self.held), dt, subject);
+    }
+
+    /// This frame's camera, time, options and lights for the renderer.
+    pub fn frame(&self) -> Frame<'_> {
+        let view = self.camera.view();
+        let lens = self.camera.lens;
+        Frame {
+            view: view.matrix(),
+            proj: lens.matrix(self.viewport.x / self.viewport.y.max(1.0)),
+            eye: view.eye,
+            near: lens.near,
+            far: lens.far,
+            time: self.clock.time,
+            options: self.options,
+            lights: Some(&self.lights),
+        }
+    }
+
+    /// Loads the scene again after a change on disk. On any error the last
+    /// good scene stays on screen and the error is kept for the window;
+    /// it returns the files to watch from now on.
+    pub fn reload(
+        &mut self,
+        gpu: &Gpu,
+        renderer: &mut SceneRenderer,
+        changed: &[PathBuf],
+    ) -> Vec<PathBuf> {
+        self.reloads += 1;
+        let names: Vec<String> = changed.iter().map(|p| short(p)).collect();
+        let result = cena_scene::load(&self.scene_path)
+            .map_err(|e| e.to_string())
+            .and_then(|scene| {
+                renderer
+                    .reload(gpu, &scene, changed)
+                    .map(|()| scene)
+                    .map_err(|e| e.to_string())
+            });
+        match result {
+            Ok(scene) => {
+                let (view, lens) = home(&scene);
+                let radius = scene_radius(&scene, renderer, view.target);
+                self.camera.set_home(view, lens, radius);
+                self.lights = scene.lights.clone();
+                self.warnings = scene.warnings.iter().map(|w| w.to_string()).collect();
+                self.warnings.extend(renderer.warnings().iter().cloned());
+                self.scene = scene;
+                if self.error.take().is_some() {
+                    println!("reloaded {} (fixed)", names.join(", "));
+                } else {
+                    println!("reloaded {}", names.join(", "));
+                }
+            }
+            Err(e) => {
+                eprintln!("error: {e} (keeping the last good scene)");
+                self.error = Some(e);
+            }
+        }
+        watch_list(&self.scene, &self.scene_path)
+    }
+}
+
+/// Every file whose change should reload: the scene and its includes,
+/// models and textures.
+pub fn watch_list(scene: &Scene, scene_path: &Path) -> Vec<PathBuf> {
+    let mut files = vec![scene_path.to_path_buf()];
+    files.extend(scene.sources.iter().cloned());
+    files.extend(scene.meshes.iter().map(|f| f.path.clone()));
+    files.extend(scene.textures.iter().map(|f| f.path.clone()));
+    files
+}
+
+fn short(p: &Path) -> String {
+    p.file_name().map_or_else(
+        || p.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
+}
