@@ -45,22 +45,10 @@ pub(crate) struct GpuMesh {
 pub(crate) const BOX_LINE_VERTICES: u32 = 24;
 
 impl GpuMesh {
-    pub fn upload(device: &wgpu::Device, mesh: Mesh, name: &str) -> Self {
-        let (idx, strip) = mesh.gpu_indices();
-        let strip_ranges = match &mesh.primitives {
-            cena_mesh::Primitives::Strips(strips) => {
-                let mut start = 0u32;
-                strips
-                    .iter()
-                    .map(|s| {
-                        let r = start..start + s.len() as u32;
-                        start = r.end + 1;
-                        r
-                    })
-                    .collect()
-            }
-            cena_mesh::Primitives::Triangles(t) => vec![0..t.len() as u32],
-        };
+    /// Uploads `mesh`. Without `restart`, strips become a triangle list
+    /// with the same triangles and windings.
+    pub fn upload(device: &wgpu::Device, mesh: Mesh, name: &str, restart: bool) -> Self {
+        let (idx, strip, strip_ranges) = gpu_indices(&mesh, restart);
         let (lo, hi) = mesh.bounds().unwrap_or(([0.0; 3], [0.0; 3]));
         let (c, r) = mesh.bounding_sphere();
         let bounds = MeshBounds {
@@ -170,6 +158,45 @@ impl GpuMesh {
             }
             line_buffer(device, "bounds", bytemuck::cast_slice(&v))
         })
+    }
+}
+
+/// The index buffer contents, whether they are strips, and the index range
+/// of each strip (of its triangles, when converted to a list).
+fn gpu_indices(mesh: &Mesh, restart: bool) -> (Vec<u32>, bool, Vec<Range<u32>>) {
+    match &mesh.primitives {
+        cena_mesh::Primitives::Strips(strips) if restart => {
+            let (idx, _) = mesh.gpu_indices();
+            let mut start = 0u32;
+            let ranges = strips
+                .iter()
+                .map(|s| {
+                    let r = start..start + s.len() as u32;
+                    start = r.end + 1;
+                    r
+                })
+                .collect();
+            (idx, true, ranges)
+        }
+        cena_mesh::Primitives::Strips(strips) => {
+            let mut idx = Vec::new();
+            let mut ranges = Vec::with_capacity(strips.len());
+            for s in strips {
+                let start = idx.len() as u32;
+                for i in 0..s.len().saturating_sub(2) {
+                    let (a, b, c) = (s[i], s[i + 1], s[i + 2]);
+                    if a == b || b == c || a == c {
+                        continue;
+                    }
+                    // Odd triangles of a strip swap their first two corners
+                    // to keep the winding, as the GPU does.
+                    idx.extend(if i % 2 == 0 { [a, b, c] } else { [b, a, c] });
+                }
+                ranges.push(start..idx.len() as u32);
+            }
+            (idx, false, ranges)
+        }
+        cena_mesh::Primitives::Triangles(t) => (t.clone(), false, vec![0..t.len() as u32]),
     }
 }
 
@@ -311,4 +338,34 @@ pub(crate) fn decode_image(path: &Path) -> Result<image::RgbaImage, String> {
 pub(crate) struct AssetCache {
     pub meshes: HashMap<PathBuf, GpuMesh>,
     pub textures: HashMap<PathBuf, GpuTexture>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn strips_without_restart_become_the_same_triangles() {
+        let mesh = cena_mesh::primitives::sphere(1.0, 6, 4);
+        let (idx, strip, ranges) = gpu_indices(&mesh, false);
+        assert!(!strip);
+        let tris: Vec<[u32; 3]> = idx.chunks(3).map(|t| [t[0], t[1], t[2]]).collect();
+        assert_eq!(tris, mesh.triangles());
+        let cena_mesh::Primitives::Strips(strips) = &mesh.primitives else {
+            panic!("sphere is made of strips")
+        };
+        assert_eq!(ranges.len(), strips.len());
+        assert_eq!(ranges.last().map(|r| r.end), Some(idx.len() as u32));
+    }
+
+    #[test]
+    fn mip_chain_halves_down_to_one_pixel_and_averages() {
+        let img = image::RgbaImage::from_fn(4, 2, |x, _| {
+            image::Rgba([if x < 2 { 0 } else { 200 }, 0, 0, 255])
+        });
+        let levels = mip_chain(img);
+        let dims: Vec<_> = levels.iter().map(|l| l.dimensions()).collect();
+        assert_eq!(dims, vec![(4, 2), (2, 1), (1, 1)]);
+        assert_eq!(levels[2].get_pixel(0, 0).0, [100, 0, 0, 255]);
+    }
 }

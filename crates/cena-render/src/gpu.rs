@@ -21,6 +21,10 @@ pub struct Capabilities {
     pub timestamps: bool,
     /// The largest texture side, which bounds the render size.
     pub max_texture_side: u32,
+    /// Strips may be joined with the u32::MAX restart index. wgpu's GL
+    /// backend never enables primitive restart, so there strips are
+    /// converted to triangle lists on upload.
+    pub primitive_restart: bool,
 }
 
 /// A device ready to draw. Fields are public so the viewer can configure its
@@ -145,6 +149,7 @@ impl Gpu {
             software: info.device_type == wgpu::DeviceType::Cpu || is_software_name(&info.name),
             timestamps: features.contains(wgpu::Features::TIMESTAMP_QUERY),
             max_texture_side: limits.max_texture_dimension_2d,
+            primitive_restart: info.backend != wgpu::Backend::Gl,
         };
         info!(
             "GPU: {} ({:?} backend, {:?}, driver {} {})",

@@ -206,7 +206,8 @@ impl SceneRenderer {
             if !self.cache.meshes.contains_key(&file.path) {
                 match crate::mesh_source::load_mesh(&file.path) {
                     Ok(mesh) => {
-                        let gpu_mesh = GpuMesh::upload(&gpu.device, mesh, &file.written);
+                        let restart = gpu.caps.primitive_restart;
+                        let gpu_mesh = GpuMesh::upload(&gpu.device, mesh, &file.written, restart);
                         self.cache.meshes.insert(file.path.clone(), gpu_mesh);
                     }
                     Err(message) => {

@@ -193,3 +193,27 @@ pub fn diff(a: &image::RgbaImage, b: &image::RgbaImage, tol: u8) -> (image::Rgba
     });
     (d, count)
 }
+
+/// Fraction of `a`'s line pixels with a line pixel of `b` within 1 px.
+pub fn near_fraction(a: &image::RgbaImage, b: &image::RgbaImage) -> f32 {
+    let on = |img: &image::RgbaImage, x: i64, y: i64| {
+        x >= 0
+            && y >= 0
+            && x < img.width() as i64
+            && y < img.height() as i64
+            && img.get_pixel(x as u32, y as u32).0[0] > 128
+    };
+    let (mut total, mut near) = (0, 0);
+    for y in 0..a.height() as i64 {
+        for x in 0..a.width() as i64 {
+            if !on(a, x, y) {
+                continue;
+            }
+            total += 1;
+            if (-1..=1).any(|dy| (-1..=1).any(|dx| on(b, x + dx, y + dy))) {
+                near += 1;
+            }
+        }
+    }
+    near as f32 / total.max(1) as f32
+}
