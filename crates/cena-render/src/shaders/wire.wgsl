@@ -34,14 +34,15 @@ fn vs_bary(v: BaryIn, i: InstanceIn) -> BaryOut {
     return BaryOut(clip, v.bary);
 }
 
-// Keeps pixels whose centre is within about half a pixel of an edge, so an
-// edge shared by two triangles comes out about one pixel wide, like a GL line.
+// Keeps pixels whose centre is within 0.7 px of an edge: an edge shared by
+// two triangles comes out one to two pixels wide, and a silhouette edge (whose
+// other side is culled) still has no gaps.
 @fragment
 fn fs_bary(f: BaryOut) -> @location(0) vec4<f32> {
     let gx = dpdx(f.bary);
     let gy = dpdy(f.bary);
     let px = f.bary / max(sqrt(gx * gx + gy * gy), vec3<f32>(1e-12));
-    if min(px.x, min(px.y, px.z)) > 0.5 {
+    if min(px.x, min(px.y, px.z)) > 0.7 {
         discard;
     }
     return vec4<f32>(1.0);
