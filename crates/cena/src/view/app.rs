@@ -189,9 +189,9 @@ impl Running {
         viewer.viewport = Vec2::new(config.width as f32, config.height as f32);
         let gui = Gui::new(&window, &gpu.device, format);
         let gpu_label = if gpu.caps.timestamps {
-            format!("{} (GPU time not measured)", gpu.describe())
+            format!("{}, GPU time not measured", gpu.describe())
         } else {
-            format!("{} (no timestamp queries)", gpu.describe())
+            format!("{}, no timestamp queries", gpu.describe())
         };
         Ok(Self {
             window,

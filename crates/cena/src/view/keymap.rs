@@ -186,7 +186,7 @@ pub const BINDINGS: &[(Key, Action, &str, &str)] = &[
         Key::Letter('C'),
         Action::CycleCamera,
         "C",
-        "camera: orbit → free-fly → follow",
+        "camera: orbit, free-fly, follow",
     ),
     (
         Key::Letter('H'),

@@ -38,9 +38,11 @@ pub fn build(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
             });
     }
     if v.show_panel {
+        let width = ui.ctx().content_rect().width();
         egui::Panel::left("cena-inspector")
             .resizable(true)
-            .default_size(300.0)
+            .default_size(270.0_f32.min(width * 0.55))
+            .max_size((width * 0.8).max(120.0))
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| inspector(ui, v, gpu, actions));
             });
@@ -54,19 +56,32 @@ pub fn build(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
     }
 }
 
+/// Keys in two columns, then the mouse and movement controls, so the whole
+/// list fits a 512×512 course window.
 fn help(ui: &mut egui::Ui) {
-    egui::Grid::new("cena-help").striped(true).show(ui, |ui| {
-        for (_, _, key, what) in BINDINGS {
-            ui.label(RichText::new(*key).monospace().strong());
-            ui.label(*what);
-            ui.end_row();
-        }
-        for (input, what) in CONTROLS {
-            ui.label(RichText::new(*input).monospace().strong());
-            ui.label(*what);
-            ui.end_row();
-        }
-    });
+    let half = BINDINGS.len().div_ceil(2);
+    egui::Grid::new("cena-help-keys")
+        .striped(true)
+        .spacing([10.0, 2.0])
+        .show(ui, |ui| {
+            for row in 0..half {
+                for (_, _, key, what) in BINDINGS.iter().skip(row).step_by(half).take(2) {
+                    ui.label(RichText::new(*key).monospace().strong());
+                    ui.label(RichText::new(*what).small());
+                }
+                ui.end_row();
+            }
+        });
+    ui.separator();
+    egui::Grid::new("cena-help-mouse")
+        .spacing([10.0, 2.0])
+        .show(ui, |ui| {
+            for (input, what) in CONTROLS {
+                ui.label(RichText::new(*input).monospace().strong());
+                ui.label(RichText::new(*what).small());
+                ui.end_row();
+            }
+        });
 }
 
 fn v3(v: Vec3) -> String {
@@ -177,7 +192,6 @@ fn stats(ui: &mut egui::Ui, v: &Viewer, gpu: &str) {
                 ms(s.cpu_encode)
             ),
         );
-        row("GPU", gpu.to_string());
         row(
             "draw calls",
             format!("{} (+{} overlay)", s.draw_calls, s.overlay_draw_calls),
@@ -188,6 +202,7 @@ fn stats(ui: &mut egui::Ui, v: &Viewer, gpu: &str) {
             format!("{} drawn, {} culled", s.instances_drawn, s.instances_culled),
         );
     });
+    ui.add(egui::Label::new(RichText::new(format!("GPU: {gpu}")).small()).wrap());
 }
 
 fn time(ui: &mut egui::Ui, v: &mut Viewer) {

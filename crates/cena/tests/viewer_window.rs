@@ -1,0 +1,252 @@
+//! The viewer's window under a real display (Xvfb when none is set): what
+//! it shows must be what `cena render` draws for the same camera and time,
+//! and scripted input must change it as the keys and mouse say.
+
+mod viewer_support;
+
+use viewer_support::*;
+
+#[test]
+fn frames_and_screenshot_match_cena_render_at_the_same_time() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let out = view(
+        &wrap,
+        dir.path(),
+        &[
+            "scene.xml",
+            "--frames",
+            "120",
+            "--screenshot",
+            "shot.png",
+            "--report-fps",
+        ],
+    );
+    assert_ok(&out, "cena view --frames 120");
+    assert!(
+        stdout(&out).contains("screenshot: shot.png"),
+        "{}",
+        stdout(&out)
+    );
+    assert!(
+        stdout(&out).contains("frames: 119 timed"),
+        "{}",
+        stdout(&out)
+    );
+    let shot = load(&dir.path().join("shot.png"));
+    assert_eq!(
+        shot.dimensions(),
+        (WIDTH, WIDTH),
+        "the window takes the scene's size"
+    );
+    assert!(
+        coverage(&shot) > 0.02,
+        "screenshot is blank ({:.3} lit)",
+        coverage(&shot)
+    );
+    // Frame k is drawn at k/60 s, so the last of 120 frames at 119/60 s.
+    let expected = render(
+        dir.path(),
+        "scene.xml",
+        "ref.png",
+        &["--time", "1.98333333"],
+    );
+    assert_matches("view-vs-render", &shot, &expected, &SAME_FRAME);
+    // And the time matters: the box has moved a good way since t = 0.
+    let at_zero = render(dir.path(), "scene.xml", "ref0.png", &[]);
+    let moved = cena_compare::compare(&shot, &at_zero).unwrap();
+    assert!(
+        moved.fraction_differing > 0.01,
+        "animation did not advance: {moved:?}"
+    );
+}
+
+#[test]
+fn f_key_toggles_wireframe() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    write(
+        dir.path(),
+        "keys.txt",
+        "0 key Space  # pause at t = 0\n1 key F\n",
+    );
+    let out = view(
+        &wrap,
+        dir.path(),
+        &[
+            "scene.xml",
+            "--frames",
+            "3",
+            "--script",
+            "keys.txt",
+            "--screenshot",
+            "wire.png",
+        ],
+    );
+    assert_ok(&out, "cena view with F pressed");
+    let shot = load(&dir.path().join("wire.png"));
+    let wire = render(dir.path(), "scene.xml", "wire-ref.png", &["--wireframe"]);
+    let solid = render(dir.path(), "scene.xml", "solid-ref.png", &[]);
+    assert_matches("F-wireframe", &shot, &wire, &SAME_FRAME);
+    let vs_solid = cena_compare::compare(&shot, &solid).unwrap();
+    assert!(
+        vs_solid.fraction_differing > 0.02,
+        "wireframe looks solid: {vs_solid:?}"
+    );
+
+    // Pressing F again goes back to solid.
+    write(dir.path(), "keys2.txt", "0 key Space\n1 key F\n2 key F\n");
+    let out = view(
+        &wrap,
+        dir.path(),
+        &[
+            "scene.xml",
+            "--frames",
+            "3",
+            "--script",
+            "keys2.txt",
+            "--screenshot",
+            "solid.png",
+        ],
+    );
+    assert_ok(&out, "cena view with F pressed twice");
+    assert_matches(
+        "FF-solid",
+        &load(&dir.path().join("solid.png")),
+        &solid,
+        &SAME_FRAME,
+    );
+}
+
+#[test]
+fn left_drag_orbits_the_camera_around_the_look_at_point() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    // 64 px right in a 256 px window is a quarter of half a turn: the eye
+    // goes from +Z a quarter-pi towards -X (the world turns with the mouse).
+    write(
+        dir.path(),
+        "keys.txt",
+        "0 key Space\n1 drag 100,128 164,128 button=left\n",
+    );
+    let out = view(
+        &wrap,
+        dir.path(),
+        &[
+            "scene.xml",
+            "--frames",
+            "3",
+            "--script",
+            "keys.txt",
+            "--screenshot",
+            "drag.png",
+        ],
+    );
+    assert_ok(&out, "cena view with a drag");
+    let shot = load(&dir.path().join("drag.png"));
+    let a = std::f32::consts::FRAC_PI_4;
+    let eye = format!("{},0,{}", -10.0 * a.sin(), 10.0 * a.cos());
+    let expected = render(
+        dir.path(),
+        "scene.xml",
+        "orbit.png",
+        &[&format!("--camera-position={eye}")],
+    );
+    assert_matches("orbit-drag", &shot, &expected, &SAME_FRAME);
+    let front = render(dir.path(), "scene.xml", "front.png", &[]);
+    let moved = cena_compare::compare(&shot, &front).unwrap();
+    assert!(
+        moved.fraction_differing > 0.01,
+        "the drag did not move the view: {moved:?}"
+    );
+}
+
+#[test]
+fn clicking_a_model_names_its_group() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    let named = r#"<group name="Marker"><transform><translate x="0" y="2.2" z="0"/></transform>
+      <models><model file="box.3d"/></models></group>"#;
+    write(dir.path(), "scene.xml", &scene_xml(FRONT, named));
+    // The sphere is at the centre; the named box straight above it, 2.2
+    // units up at 10 away with a 60° lens: 49 px above the centre.
+    write(
+        dir.path(),
+        "keys.txt",
+        "0 key Space\n1 click 128,128\n2 click 128,79\n3 click 5,250\n",
+    );
+    let out = view(
+        &wrap,
+        dir.path(),
+        &["scene.xml", "--frames", "5", "--script", "keys.txt"],
+    );
+    assert_ok(&out, "cena view with clicks");
+    let lines: Vec<String> = stdout(&out)
+        .lines()
+        .filter(|l| l.starts_with("picked:"))
+        .map(String::from)
+        .collect();
+    assert_eq!(lines.len(), 3, "{lines:?}");
+    assert!(
+        lines[0].contains("group 1") && lines[0].contains("sphere.3d"),
+        "{}",
+        lines[0]
+    );
+    assert!(
+        lines[1].contains("Marker") && lines[1].contains("box.3d"),
+        "{}",
+        lines[1]
+    );
+    assert_eq!(lines[2], "picked: nothing");
+}
+
+#[test]
+fn engine_opens_the_viewer_and_renders_with_render() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let engine = env!("CARGO_BIN_EXE_engine");
+    let mut cmd = match wrap.split_first() {
+        Some((first, rest)) => {
+            let mut c = std::process::Command::new(first);
+            c.args(rest).arg(engine);
+            c
+        }
+        None => std::process::Command::new(engine),
+    };
+    let out = cmd
+        .current_dir(dir.path())
+        .args([
+            "scene.xml",
+            "--frames",
+            "1",
+            "--screenshot",
+            "e.png",
+            "--no-vsync",
+        ])
+        .output()
+        .unwrap();
+    assert_ok(&out, "engine scene.xml --frames 1");
+    let out = std::process::Command::new(engine)
+        .current_dir(dir.path())
+        .args(["scene.xml", "--render", "r.png"])
+        .output()
+        .unwrap();
+    assert_ok(&out, "engine scene.xml --render r.png");
+    let expected = render(dir.path(), "scene.xml", "ref.png", &[]);
+    assert_matches(
+        "engine-render",
+        &load(&dir.path().join("r.png")),
+        &expected,
+        &cena_compare::Tolerance::EXACT,
+    );
+    assert_matches(
+        "engine-view",
+        &load(&dir.path().join("e.png")),
+        &expected,
+        &SAME_FRAME,
+    );
+}
