@@ -213,9 +213,18 @@ fn line_buffer(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buffer
     })
 }
 
-/// A texture ready to bind.
+/// A texture ready to bind, with a trilinear sampler or one that reads
+/// only the full-size level (closer to the references, see docs/rendering.md).
+#[derive(Clone)]
 pub(crate) struct GpuTexture {
-    pub bind_group: wgpu::BindGroup,
+    pub with_mips: wgpu::BindGroup,
+    pub base_only: wgpu::BindGroup,
+}
+
+/// The two samplers every texture is bound with.
+pub(crate) struct Samplers {
+    pub mip: wgpu::Sampler,
+    pub base: wgpu::Sampler,
 }
 
 /// An RGBA8 image with its mip chain, made on the CPU with a 2×2 box filter.
@@ -264,7 +273,7 @@ pub(crate) fn upload_texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     layout: &wgpu::BindGroupLayout,
-    sampler: &wgpu::Sampler,
+    samplers: &Samplers,
     image: image::RgbaImage,
     name: &str,
 ) -> GpuTexture {
@@ -307,21 +316,26 @@ pub(crate) fn upload_texture(
         );
     }
     let view = texture.create_view(&Default::default());
-    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some(name),
-        layout,
-        entries: &[
-            wgpu::BindGroupEntry {
-                binding: 0,
-                resource: wgpu::BindingResource::TextureView(&view),
-            },
-            wgpu::BindGroupEntry {
-                binding: 1,
-                resource: wgpu::BindingResource::Sampler(sampler),
-            },
-        ],
-    });
-    GpuTexture { bind_group }
+    let bind = |sampler: &wgpu::Sampler| {
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(name),
+            layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(sampler),
+                },
+            ],
+        })
+    };
+    GpuTexture {
+        with_mips: bind(&samplers.mip),
+        base_only: bind(&samplers.base),
+    }
 }
 
 /// Decodes an image file, saying why it could not be.

@@ -270,7 +270,9 @@ impl SceneRenderer {
             if range.is_empty() {
                 continue;
             }
-            let bind = self.texture_bind_group(texture).clone();
+            let bind = self
+                .texture_bind_group(texture, frame.options.mipmaps)
+                .clone();
             let instances = self.instance_buf.clone();
             let Some(mesh) = self.mesh_mut(mesh_id) else {
                 continue;
@@ -326,7 +328,7 @@ impl SceneRenderer {
         let mut calls = 0;
         let p = self.pipelines.get(&gpu.device, key(PipelineKind::Lines));
         pass.set_pipeline(&p);
-        pass.set_bind_group(1, &self.white.bind_group, &[]);
+        pass.set_bind_group(1, &self.white.with_mips, &[]);
         if !self.line_scratch.is_empty() {
             pass.set_vertex_buffer(0, self.line_buf.slice(..));
             pass.set_vertex_buffer(1, self.overlay_instances.slice(..));

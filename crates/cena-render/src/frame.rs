@@ -46,6 +46,10 @@ pub struct RenderOptions {
     pub backface: bool,
     /// `GL_LIGHT_MODEL_AMBIENT`; the course references used 1,1,1.
     pub global_ambient: Vec3,
+    /// Sample model textures through their mipmaps (smooth at a distance).
+    /// Off reads only the full-size image, which is closer to the course
+    /// screenshots (see docs/rendering.md).
+    pub mipmaps: bool,
 }
 
 impl Default for RenderOptions {
@@ -64,6 +68,7 @@ impl Default for RenderOptions {
             culling: true,
             backface: true,
             global_ambient: Vec3::ONE,
+            mipmaps: true,
         }
     }
 }

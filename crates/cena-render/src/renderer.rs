@@ -54,7 +54,7 @@ pub struct SceneRenderer {
     pub(crate) texture_paths: Vec<PathBuf>,
     pub(crate) white: GpuTexture,
     checker: GpuTexture,
-    sampler: wgpu::Sampler,
+    samplers: assets::Samplers,
     pub(crate) globals_buf: wgpu::Buffer,
     pub(crate) lights_buf: wgpu::Buffer,
     pub(crate) lights_capacity: usize,
@@ -102,25 +102,25 @@ impl SceneRenderer {
             (LightBinding::Uniform(n), n as usize)
         };
         let pipelines = Pipelines::new(device, binding);
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            label: Some("cena repeat sampler"),
-            address_mode_u: wgpu::AddressMode::Repeat,
-            address_mode_v: wgpu::AddressMode::Repeat,
-            address_mode_w: wgpu::AddressMode::Repeat,
-            mag_filter: wgpu::FilterMode::Linear,
-            min_filter: wgpu::FilterMode::Linear,
-            mipmap_filter: wgpu::MipmapFilterMode::Linear,
-            ..Default::default()
+        let sampler = device.create_sampler(&sampler_desc());
+        let base_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("cena repeat sampler, base level only"),
+            lod_max_clamp: 0.0,
+            ..sampler_desc()
         });
         let layout = &pipelines.texture_layout;
         let white_img = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
+        let samplers = assets::Samplers {
+            mip: sampler,
+            base: base_sampler,
+        };
         let white =
-            assets::upload_texture(device, &gpu.queue, layout, &sampler, white_img, "white");
+            assets::upload_texture(device, &gpu.queue, layout, &samplers, white_img, "white");
         let checker = assets::upload_texture(
             device,
             &gpu.queue,
             layout,
-            &sampler,
+            &samplers,
             assets::checkerboard(),
             "missing texture",
         );
@@ -149,7 +149,7 @@ impl SceneRenderer {
             texture_paths: Vec::new(),
             white,
             checker,
-            sampler,
+            samplers,
             globals_buf,
             lights_buf,
             lights_capacity,
@@ -235,7 +235,7 @@ impl SceneRenderer {
                         &gpu.device,
                         &gpu.queue,
                         &self.pipelines.texture_layout,
-                        &self.sampler,
+                        &self.samplers,
                         img,
                         &file.written,
                     ),
@@ -247,9 +247,7 @@ impl SceneRenderer {
                             file.span.col,
                             file.path.display()
                         ));
-                        GpuTexture {
-                            bind_group: self.checker.bind_group.clone(),
-                        }
+                        self.checker.clone()
                     }
                 };
                 self.cache.textures.insert(file.path.clone(), tex);
@@ -321,11 +319,18 @@ impl SceneRenderer {
         self.cache.meshes.get_mut(path)
     }
 
-    pub(crate) fn texture_bind_group(&self, texture: Option<TextureId>) -> &wgpu::BindGroup {
-        texture
+    /// The bind group of a texture (white for none), sampled with or
+    /// without its mipmaps.
+    pub(crate) fn texture_bind_group(
+        &self,
+        texture: Option<TextureId>,
+        mipmaps: bool,
+    ) -> &wgpu::BindGroup {
+        let t = texture
             .and_then(|t| self.texture_paths.get(t.0 as usize))
             .and_then(|p| self.cache.textures.get(p))
-            .map_or(&self.white.bind_group, |t| &t.bind_group)
+            .unwrap_or(&self.white);
+        if mipmaps { &t.with_mips } else { &t.base_only }
     }
 
     /// Makes room for `n` lights, growing the storage buffer (and its bind group).
@@ -367,6 +372,20 @@ pub(crate) fn world_sphere(world: &Mat4, center: Vec3, radius: f32) -> (Vec3, f3
         .max(world.y_axis.truncate().length())
         .max(world.z_axis.truncate().length());
     (c, radius * s)
+}
+
+/// Repeat wrapping, trilinear filtering.
+fn sampler_desc() -> wgpu::SamplerDescriptor<'static> {
+    wgpu::SamplerDescriptor {
+        label: Some("cena repeat sampler"),
+        address_mode_u: wgpu::AddressMode::Repeat,
+        address_mode_v: wgpu::AddressMode::Repeat,
+        address_mode_w: wgpu::AddressMode::Repeat,
+        mag_filter: wgpu::FilterMode::Linear,
+        min_filter: wgpu::FilterMode::Linear,
+        mipmap_filter: wgpu::MipmapFilterMode::Linear,
+        ..Default::default()
+    }
 }
 
 fn lights_buffer(device: &wgpu::Device, binding: LightBinding, capacity: usize) -> wgpu::Buffer {

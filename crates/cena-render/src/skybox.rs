@@ -40,7 +40,7 @@ impl SceneRenderer {
             Some(Skybox::Equirect { texture }) => {
                 let p = self.pipelines.get(&gpu.device, key(PipelineKind::Equirect));
                 pass.set_pipeline(&p);
-                pass.set_bind_group(1, self.texture_bind_group(Some(*texture)), &[]);
+                pass.set_bind_group(1, self.texture_bind_group(Some(*texture), true), &[]);
                 pass.draw(0..3, 0..1);
                 1
             }
@@ -63,7 +63,7 @@ impl SceneRenderer {
     ) -> u32 {
         let binds: Vec<wgpu::BindGroup> = faces
             .iter()
-            .map(|f| self.texture_bind_group(Some(*f)).clone())
+            .map(|f| self.texture_bind_group(Some(*f), true).clone())
             .collect();
         let overlay = self.overlay_instances.clone();
         let Some(mesh) = self.mesh_mut(model) else {

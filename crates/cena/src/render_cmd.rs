@@ -81,6 +81,9 @@ pub struct LookArgs {
     /// Draw every instance, even those outside the view.
     #[arg(long)]
     pub no_frustum_culling: bool,
+    /// Sample textures at full size only (closest to the course screenshots).
+    #[arg(long)]
+    pub no_mipmaps: bool,
     /// Background colour as R,G,B in 0–1.
     #[arg(long, value_parser = parse_vec3)]
     pub background: Option<Vec3>,
@@ -139,6 +142,7 @@ impl LookArgs {
             background: [bg.x, bg.y, bg.z, 1.0],
             culling: !self.no_frustum_culling,
             backface: !self.no_backface_culling,
+            mipmaps: !self.no_mipmaps,
             ..RenderOptions::default()
         }
     }
