@@ -207,7 +207,11 @@ pub fn image_size(scene: &Scene, width: Option<u32>, height: Option<u32>) -> (u3
 /// Runs `cena render`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     check_args(&args)?;
-    let scene = cena_scene::load(&args.scene)
+    // With --keep-going, missing models are the renderer's warning, not the loader's error.
+    let opts = cena_scene::LoadOptions {
+        check_files: !args.keep_going,
+    };
+    let scene = cena_scene::load_with(&args.scene, &opts)
         .with_context(|| format!("cannot load scene {}", args.scene.display()))?;
     for w in &scene.warnings {
         tracing::warn!(

@@ -1,0 +1,100 @@
+//! Skyboxes: six textures on the six strip blocks of a box seen from inside,
+//! and an equirectangular image; both behind every model.
+
+mod common;
+
+use cena_render::{Frame, RenderOptions};
+use cena_scene::{Culling, Skybox};
+use common::{SceneBuilder, gpu, material, save};
+use glam::Vec3;
+
+const COLOURS: [[u8; 3]; 6] = [
+    [255, 0, 0],
+    [0, 255, 0],
+    [0, 0, 255],
+    [255, 255, 0],
+    [0, 255, 255],
+    [255, 0, 255],
+];
+
+fn solid(b: &mut SceneBuilder, name: &str, c: [u8; 3]) -> cena_scene::TextureId {
+    let (id, path) = b.texture(name);
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([c[0], c[1], c[2], 255]))
+        .save(&path)
+        .unwrap();
+    id
+}
+
+fn centre_colour(b: &SceneBuilder, gpu: &cena_render::Gpu, dir: Vec3) -> [u8; 3] {
+    let mut r = b.renderer(gpu);
+    let up = if dir.y.abs() > 0.9 { Vec3::Z } else { Vec3::Y };
+    let mut camera = b.scene.camera;
+    camera.look_at = camera.position + dir;
+    camera.up = up;
+    let frame = Frame::from_scene_camera(&camera, 1.0, 0.0, RenderOptions::default());
+    let img = cena_render::render_to_image(gpu, &mut r, &b.scene, (32, 32), &frame).unwrap();
+    let p = img.get_pixel(16, 16).0;
+    if p[..3] == [0, 0, 0] {
+        save(&img, "skybox_black");
+    }
+    [p[0], p[1], p[2]]
+}
+
+#[test]
+fn six_face_skybox_shows_one_texture_per_block_from_inside() {
+    let Some(gpu) = gpu() else { return };
+    let mut b = SceneBuilder::new(Vec3::new(5.0, 1.0, -3.0), Vec3::ZERO, Vec3::Y, 60.0);
+    // One strip per face, so the six blocks are the six faces.
+    let model = b.mesh("sky.3d", &cena_mesh::primitives::box_xyz(2.0, 2.0, 2.0, 1));
+    let faces = [0, 1, 2, 3, 4, 5].map(|i| solid(&mut b, &format!("f{i}.png"), COLOURS[i]));
+    b.scene.skybox = Some(Skybox::SixFaces {
+        model,
+        culling: Culling::Inverted,
+        faces,
+    });
+    let dirs = [Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z];
+    let seen: Vec<[u8; 3]> = dirs.iter().map(|&d| centre_colour(&b, &gpu, d)).collect();
+    for (d, c) in dirs.iter().zip(&seen) {
+        assert!(
+            COLOURS.contains(c),
+            "looking {d}: {c:?} is no face colour ({seen:?})"
+        );
+    }
+    let mut distinct = seen.clone();
+    distinct.sort();
+    distinct.dedup();
+    assert_eq!(distinct.len(), 6, "the six directions show {seen:?}");
+}
+
+#[test]
+fn skybox_is_behind_models_and_can_be_switched_off() {
+    let Some(gpu) = gpu() else { return };
+    let mut b = SceneBuilder::new(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, Vec3::Y, 60.0);
+    let sphere = b.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, 16, 16));
+    b.model(sphere, vec![], material(Vec3::ONE, Vec3::ZERO), None);
+    let (tex, path) = b.texture("pano.png");
+    image::RgbaImage::from_pixel(8, 4, image::Rgba([0, 0, 200, 255]))
+        .save(&path)
+        .unwrap();
+    b.scene.skybox = Some(Skybox::Equirect { texture: tex });
+    let unlit = RenderOptions {
+        lighting: false,
+        ..RenderOptions::default()
+    };
+    let img = b.render(&gpu, 64, unlit);
+    assert_eq!(
+        img.get_pixel(32, 32).0[..3],
+        [255, 255, 255],
+        "model in front"
+    );
+    assert_eq!(img.get_pixel(2, 2).0[..3], [0, 0, 200], "sky behind");
+    let off = b.render(
+        &gpu,
+        64,
+        RenderOptions {
+            skybox: false,
+            ..unlit
+        },
+    );
+    assert_eq!(off.get_pixel(2, 2).0[..3], [0, 0, 0], "no sky when off");
+}

@@ -1,0 +1,150 @@
+//! `cena render` as a user runs it: outputs, frame patterns, exit codes.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn cena(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cena"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("run cena")
+}
+
+fn has_gpu() -> bool {
+    match cena_render::Gpu::headless() {
+        Ok(_) => true,
+        Err(e) => {
+            eprintln!("skipping: no GPU adapter ({e})");
+            false
+        }
+    }
+}
+
+/// A folder with a one-sphere scene (and its model from our generator).
+fn scene_dir(model: &str) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let status = Command::new(env!("CARGO_BIN_EXE_generator"))
+        .args(["sphere", "1", "10", "10", "sphere.3d"])
+        .current_dir(dir.path())
+        .status()
+        .expect("run generator");
+    assert!(status.success());
+    let xml = format!(
+        "<world>\n  <window width=\"64\" height=\"48\"/>\n  <camera>\n    <position x=\"0\" y=\"0\" z=\"5\"/>\n    <lookAt x=\"0\" y=\"0\" z=\"0\"/>\n  </camera>\n  <group>\n    <transform><rotate time=\"4\" x=\"0\" y=\"1\" z=\"0\"/></transform>\n    <models>\n      <model file=\"{model}\"/>\n    </models>\n  </group>\n</world>\n"
+    );
+    std::fs::write(dir.path().join("scene.xml"), xml).unwrap();
+    dir
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn renders_a_png_at_the_window_size() {
+    if !has_gpu() {
+        return;
+    }
+    let dir = scene_dir("sphere.3d");
+    let o = cena(&["render", "scene.xml", "-o", "out.png"], dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(dir.path().join("out.png")).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (64, 48));
+    let centre = img.get_pixel(32, 24).0;
+    assert!(centre[0] > 20, "the sphere is not drawn: centre {centre:?}");
+    let o = cena(
+        &[
+            "render",
+            "scene.xml",
+            "-o",
+            "big.png",
+            "--width",
+            "100",
+            "--height",
+            "80",
+            "--axes",
+            "--shading",
+            "phong",
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(dir.path().join("big.png")).unwrap();
+    assert_eq!((img.width(), img.height()), (100, 80));
+}
+
+#[test]
+fn frames_are_numbered_from_the_pattern() {
+    if !has_gpu() {
+        return;
+    }
+    let dir = scene_dir("sphere.3d");
+    let o = cena(
+        &[
+            "render",
+            "scene.xml",
+            "-o",
+            "f_%03d.png",
+            "--frames",
+            "3",
+            "--fps",
+            "2",
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    for n in 0..3 {
+        assert!(
+            dir.path().join(format!("f_{n:03}.png")).is_file(),
+            "frame {n} missing"
+        );
+    }
+    assert!(!dir.path().join("f_003.png").exists());
+}
+
+#[test]
+fn frames_without_a_pattern_is_a_usage_error() {
+    let dir = scene_dir("sphere.3d");
+    let o = cena(
+        &["render", "scene.xml", "-o", "out.png", "--frames", "3"],
+        dir.path(),
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("%04d"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_missing_model_fails_with_its_line_and_leaves_no_file() {
+    if !has_gpu() {
+        return;
+    }
+    let dir = scene_dir("ghost.3d");
+    let o = cena(&["render", "scene.xml", "-o", "out.png"], dir.path());
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("ghost.3d") && err.contains("scene.xml:10:"),
+        "{err}"
+    );
+    assert_eq!(
+        err.trim()
+            .lines()
+            .filter(|l| l.starts_with("error"))
+            .count(),
+        1,
+        "{err}"
+    );
+    assert!(!dir.path().join("out.png").exists());
+    let o = cena(
+        &["render", "scene.xml", "-o", "out.png", "--keep-going"],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("ghost.3d"),
+        "no warning: {}",
+        stderr(&o)
+    );
+    assert!(dir.path().join("out.png").is_file());
+}
