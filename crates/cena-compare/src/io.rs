@@ -20,17 +20,43 @@ pub fn load_rgba(path: &Path) -> Result<RgbaImage, CompareError> {
     Ok(img.to_rgba8())
 }
 
+/// A temporary file beside `path`, readable by others once renamed like
+/// any ordinary output (temporary files default to owner-only).
+fn temp_beside(path: &Path) -> std::io::Result<tempfile::NamedTempFile> {
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let mut builder = tempfile::Builder::new();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o644));
+    }
+    builder.tempfile_in(dir)
+}
+
+/// Writes `bytes` at `path` atomically (temp file + rename): for the HTML
+/// and text reports that accompany the images.
+pub fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> Result<(), CompareError> {
+    let write_err = |message: String| CompareError::Write {
+        path: path.to_path_buf(),
+        message,
+    };
+    let mut tmp = temp_beside(path).map_err(|e| write_err(e.to_string()))?;
+    tmp.write_all(bytes).map_err(|e| write_err(e.to_string()))?;
+    tmp.persist(path)
+        .map_err(|e| write_err(e.error.to_string()))?;
+    Ok(())
+}
+
 /// Writes `img` as PNG at `path` atomically (temp file + rename).
 pub fn save_png(img: &RgbaImage, path: &Path) -> Result<(), CompareError> {
     let write_err = |message: String| CompareError::Write {
         path: path.to_path_buf(),
         message,
     };
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    let tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| write_err(e.to_string()))?;
+    let tmp = temp_beside(path).map_err(|e| write_err(e.to_string()))?;
     {
         let mut out = BufWriter::new(tmp.as_file());
         PngEncoder::new(&mut out)
@@ -62,6 +88,20 @@ mod tests {
         assert_eq!(load_rgba(&path).unwrap(), img);
         // Only the final file remains: the temporary one was renamed.
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(&path).unwrap().permissions().mode();
+            assert_eq!(mode & 0o044, 0o044, "outputs are readable by others");
+        }
+    }
+
+    #[test]
+    fn bytes_are_written_whole() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("index.html");
+        write_bytes_atomic(&path, b"<html>").unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"<html>");
     }
 
     #[test]

@@ -30,7 +30,7 @@ pub use check::{Tolerance, check_match};
 pub use client_area::{ClientArea, crop_client, find_client_area};
 pub use error::CompareError;
 pub use image::{Rgba, RgbaImage};
-pub use io::{load_rgba, save_png};
+pub use io::{load_rgba, save_png, write_bytes_atomic};
 pub use mask::Mask;
 pub use metrics::{
     LINE_THRESHOLD, LineScore, NON_BLACK_THRESHOLD, Stats, SurfaceScore, compare,

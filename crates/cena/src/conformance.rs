@@ -1,10 +1,229 @@
-//! Placeholder until its issue lands.
+//! `cena conformance DIR`: renders every course test scene in a folder laid
+//! out like the course's and compares each with the screenshot beside it.
+//!
+//! For each `test_*.xml` under DIR it copies the scene into `OUT/<test>/`,
+//! makes the models there with our generator from the commands in the XML
+//! comments, renders at the references' size (phases 1–3 as wireframe with
+//! axes, the rest lit with Gouraud shading and axes, time 0, no MSAA), finds
+//! the client area of the screenshot and scores the pair. The bars are the
+//! same for every test, and nothing is tuned per test: a miss is a bug to
+//! find in the geometry, the camera, the transforms or the lighting.
 
-/// Arguments of this subcommand.
-#[derive(clap::Args, Debug)]
-pub struct Args {}
+mod commands;
+mod discover;
+mod evaluate;
+mod prepare;
+mod report;
+mod timefit;
 
-/// Runs the subcommand.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use cena_render::Gpu;
+
+pub use discover::{Look, TestCase, find_tests};
+pub use evaluate::{Bars, LINE_TOLERANCE_PX, Outcome, Score};
+pub use report::table;
+
+use crate::UsageError;
+
+/// Arguments of `cena conformance`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct Args {
+    /// A folder laid out like the course's: test_*.xml scenes (searched
+    /// recursively) with their screenshots beside them.
+    pub dir: PathBuf,
+    /// Where the working copies, renders, diffs, index.html and sheet.png go.
+    #[arg(long, default_value = "conformance-out")]
+    pub out: PathBuf,
+    /// The client-area size of the screenshots, and so of our renders: N
+    /// for N×N or WxH.
+    #[arg(long, default_value = "512", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// The GPU backend: auto (Vulkan, else GL), vulkan or gl.
+    #[arg(long, value_enum, default_value_t = Backend::Auto)]
+    pub backend: Backend,
+    /// Render every test at this scene time (seconds). Without it, still
+    /// scenes render at 0 and animated ones at the time that fits their
+    /// screenshot best (a screenshot shows an unknown moment).
+    #[arg(long)]
+    pub time: Option<f64>,
+    /// Shrink every image on sheet.png by this factor (2 halves it).
+    #[arg(long, default_value_t = 1)]
+    pub sheet_shrink: u32,
+}
+
+/// Which wgpu backend renders.
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Backend {
+    #[default]
+    Auto,
+    Vulkan,
+    Gl,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("expected N or WxH (pixels), found {s:?}");
+    let (w, h) = match s.split_once(['x', 'X']) {
+        Some((w, h)) => (w, h),
+        None => (s, s),
+    };
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if w == 0 || h == 0 || w > 8192 || h > 8192 {
+        return Err(format!(
+            "size {w}x{h} must be between 1 and 8192 pixels a side"
+        ));
+    }
+    Ok((w, h))
+}
+
+/// What a whole run produced.
+#[derive(Debug)]
+pub struct Report {
+    pub outcomes: Vec<Outcome>,
+    pub bars: Bars,
+    /// The adapter that rendered, in words.
+    pub device: String,
+    pub index_html: PathBuf,
+    pub sheet_png: PathBuf,
+}
+
+impl Report {
+    /// Whether every test met its bar: the command's exit status.
+    pub fn all_passed(&self) -> bool {
+        self.outcomes.iter().all(|o| o.passes(&self.bars))
+    }
+
+    /// The terminal table.
+    pub fn table(&self) -> String {
+        report::table(&self.outcomes, &self.bars)
+    }
+}
+
+/// Opens the GPU the backend choice asks for.
+pub fn open_gpu(backend: Backend) -> anyhow::Result<Gpu> {
+    let backends = match backend {
+        Backend::Auto => return Ok(Gpu::headless()?),
+        Backend::Vulkan => wgpu::Backends::VULKAN,
+        Backend::Gl => wgpu::Backends::GL,
+    };
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+    desc.backends = backends;
+    let instance = wgpu::Instance::new(desc);
+    let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+        power_preference: wgpu::PowerPreference::HighPerformance,
+        ..Default::default()
+    }))
+    .with_context(|| format!("no {backend:?} adapter (is Mesa installed?)"))?;
+    Ok(Gpu::from_adapter(instance, adapter)?)
+}
+
+/// Runs every test under `dir` on `gpu`, writing into `out`.
+pub fn run_suite(
+    gpu: &Gpu,
+    dir: &Path,
+    out: &Path,
+    size: (u32, u32),
+    time: Option<f64>,
+    sheet_shrink: u32,
+) -> anyhow::Result<Report> {
+    let cases = find_tests(dir).with_context(|| format!("cannot read {}", dir.display()))?;
+    if cases.is_empty() {
+        return Err(no_tests(dir));
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let bar = indicatif::ProgressBar::new(cases.len() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
+            .expect("the template is valid"),
+    );
+    let mut outcomes = Vec::with_capacity(cases.len());
+    for case in &cases {
+        bar.set_message(case.name.clone());
+        outcomes.push(evaluate::run_test(gpu, case, out, size, time));
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let bars = Bars::default();
+    let device = gpu.describe();
+    let index_html = out.join("index.html");
+    let sheet_png = out.join("sheet.png");
+    report::write_html(out, &outcomes, &bars, &device)?;
+    cena_compare::save_png(&report::sheet(&outcomes, &bars, sheet_shrink), &sheet_png)?;
+    Ok(Report {
+        outcomes,
+        bars,
+        device,
+        index_html,
+        sheet_png,
+    })
+}
+
+fn no_tests(dir: &Path) -> anyhow::Error {
+    UsageError(format!(
+        "no test_*.xml scenes under {} (expected a folder laid out like the course's)",
+        dir.display()
+    ))
+    .into()
+}
+
+/// Runs `cena conformance`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    if args.time.is_some_and(|t| !t.is_finite()) {
+        return Err(UsageError("--time must be a number of seconds".into()).into());
+    }
+    if !args.dir.is_dir() {
+        return Err(UsageError(format!("{} is not a folder", args.dir.display())).into());
+    }
+    // Checked before the GPU is opened, so a wrong folder is reported fast.
+    let cases =
+        find_tests(&args.dir).with_context(|| format!("cannot read {}", args.dir.display()))?;
+    if cases.is_empty() {
+        return Err(no_tests(&args.dir));
+    }
+    let gpu = open_gpu(args.backend)?;
+    tracing::info!("rendering on {}", gpu.describe());
+    let report = run_suite(
+        &gpu,
+        &args.dir,
+        &args.out,
+        args.size,
+        args.time,
+        args.sheet_shrink,
+    )?;
+    print!("{}", report.table());
+    println!(
+        "wrote {} and {}",
+        report.index_html.display(),
+        report.sheet_png.display()
+    );
+    if report.all_passed() {
+        Ok(())
+    } else {
+        let failed: Vec<&str> = report
+            .outcomes
+            .iter()
+            .filter(|o| !o.passes(&report.bars))
+            .map(|o| o.case.name.as_str())
+            .collect();
+        anyhow::bail!(
+            "{} test(s) missed their bar: {}",
+            failed.len(),
+            failed.join(", ")
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_parse_as_square_or_pair() {
+        assert_eq!(parse_size("512"), Ok((512, 512)));
+        assert_eq!(parse_size("800x600"), Ok((800, 600)));
+        assert!(parse_size("0").is_err());
+        assert!(parse_size("12y").unwrap_err().contains("WxH"));
+    }
 }

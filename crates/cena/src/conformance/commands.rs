@@ -1,0 +1,194 @@
+//! The generator commands a course test writes in its XML comments, e.g.
+//! `<!-- generator cone 1 2 4 3 cone_1_2_4_3.3d -->`.
+//!
+//! Real comments are imperfect: tests 4_3 to 4_6 write `generator 2 3
+//! box_2_3.3d`, with the primitive missing. When the first word is a number
+//! the primitive is taken from the output file's name prefix (`box_…`),
+//! which every course file follows.
+
+use std::path::{Path, PathBuf};
+
+/// Primitive names an output file may start with, and the generator word
+/// each stands for.
+const PREFIXES: &[(&str, &str)] = &[
+    ("plane", "plane"),
+    ("box", "box"),
+    ("sphere", "sphere"),
+    ("cone", "cone"),
+    ("bezier", "patch"),
+    ("patch", "patch"),
+    ("teapot", "patch"),
+];
+
+/// One generator command found in a scene file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeneratorCommand {
+    /// The words after `generator`, the primitive restored if it was missing.
+    pub words: Vec<String>,
+    /// The output file as written (the last word).
+    pub output: String,
+    /// Line and column of the comment, 1-based, for messages.
+    pub line: usize,
+    pub col: usize,
+    /// What was repaired, if anything, to say in the report.
+    pub note: Option<String>,
+}
+
+/// Every generator command in the comments of `xml`, in document order.
+/// Comments that mention `generator` but name no `.3d` output are skipped:
+/// they are prose ("use these values as default"), not commands.
+pub fn extract(xml: &str) -> Vec<GeneratorCommand> {
+    let mut out = Vec::new();
+    let mut rest = 0;
+    while let Some(start) = xml[rest..].find("<!--").map(|i| rest + i) {
+        let body_start = start + 4;
+        let end = xml[body_start..]
+            .find("-->")
+            .map_or(xml.len(), |i| body_start + i);
+        let (line, col) = line_col(xml, start);
+        if let Some(cmd) = parse_comment(&xml[body_start..end], line, col) {
+            out.push(cmd);
+        }
+        rest = (end + 3).min(xml.len());
+    }
+    out
+}
+
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rfind('\n').map_or(offset, |nl| offset - nl - 1) + 1;
+    (line, col)
+}
+
+fn parse_comment(body: &str, line: usize, col: usize) -> Option<GeneratorCommand> {
+    let words: Vec<&str> = body.split_whitespace().collect();
+    let at = words
+        .iter()
+        .position(|w| w.eq_ignore_ascii_case("generator"))?;
+    let after = &words[at + 1..];
+    let out_at = after
+        .iter()
+        .position(|w| w.to_ascii_lowercase().ends_with(".3d"))?;
+    let mut words: Vec<String> = after[..=out_at].iter().map(|w| w.to_string()).collect();
+    let output = words.last()?.clone();
+    let mut note = None;
+    if words.len() > 1 && words[0].parse::<f64>().is_ok() {
+        if let Some(primitive) = primitive_from_name(&output) {
+            note = Some(format!(
+                "the command names no primitive; '{primitive}' taken from the file name {output}"
+            ));
+            words.insert(0, primitive.to_string());
+        }
+    }
+    Some(GeneratorCommand {
+        words,
+        output,
+        line,
+        col,
+        note,
+    })
+}
+
+/// The generator word an output file's name prefix stands for, if any.
+pub fn primitive_from_name(file: &str) -> Option<&'static str> {
+    let stem = Path::new(file).file_name()?.to_str()?.to_ascii_lowercase();
+    let prefix: String = stem
+        .chars()
+        .take_while(|c| c.is_ascii_alphabetic())
+        .collect();
+    PREFIXES
+        .iter()
+        .find(|(p, _)| *p == prefix)
+        .map(|&(_, word)| word)
+}
+
+/// Finds a `.patch` file a command names: in the test's folder first, then
+/// in each folder above it (the course keeps `teapot.patch` at the top).
+pub fn find_patch(written: &str, test_dir: &Path) -> Option<PathBuf> {
+    let p = Path::new(written);
+    if p.is_absolute() {
+        return p.is_file().then(|| p.to_path_buf());
+    }
+    test_dir
+        .ancestors()
+        .map(|dir| dir.join(p))
+        .find(|candidate| candidate.is_file())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn words(cmd: &GeneratorCommand) -> Vec<&str> {
+        cmd.words.iter().map(String::as_str).collect()
+    }
+
+    #[test]
+    fn a_plain_command_is_taken_word_for_word() {
+        let xml = "<world>\n\t<model file=\"cone_1_2_4_3.3d\" /> \
+                   <!-- generator cone 1 2 4 3 cone_1_2_4_3.3d -->\n</world>";
+        let cmds = extract(xml);
+        assert_eq!(cmds.len(), 1);
+        assert_eq!(
+            words(&cmds[0]),
+            ["cone", "1", "2", "4", "3", "cone_1_2_4_3.3d"]
+        );
+        assert_eq!(cmds[0].output, "cone_1_2_4_3.3d");
+        assert_eq!((cmds[0].line, cmds[0].col), (2, 35));
+        assert_eq!(cmds[0].note, None);
+    }
+
+    #[test]
+    fn a_missing_primitive_comes_from_the_file_name() {
+        let cmds = extract("<!-- generator 2 3 box_2_3.3d -->");
+        assert_eq!(words(&cmds[0]), ["box", "2", "3", "box_2_3.3d"]);
+        assert!(cmds[0].note.as_deref().unwrap().contains("'box'"));
+    }
+
+    #[test]
+    fn bezier_files_mean_the_patch_primitive() {
+        assert_eq!(primitive_from_name("bezier_10.3d"), Some("patch"));
+        assert_eq!(primitive_from_name("dir/Sphere_1_8_8.3d"), Some("sphere"));
+        assert_eq!(primitive_from_name("thing.3d"), None);
+        let cmds = extract("<!-- generator patch teapot.patch 10 bezier_10.3d -->");
+        assert_eq!(
+            words(&cmds[0]),
+            ["patch", "teapot.patch", "10", "bezier_10.3d"]
+        );
+    }
+
+    #[test]
+    fn prose_comments_are_not_commands() {
+        let xml = "<!-- optional, use these values as default-->\
+                   <!-- a world can have a camera --><!-- generator without output -->";
+        assert!(extract(xml).is_empty());
+    }
+
+    #[test]
+    fn several_comments_and_an_unclosed_one() {
+        let xml = "<!-- generator plane 2 3 plane_2_3.3d --><a/>\
+                   <!--generator sphere 1 10 10 sphere_1_10_10.3d";
+        let cmds = extract(xml);
+        assert_eq!(cmds.len(), 2);
+        assert_eq!(cmds[1].output, "sphere_1_10_10.3d");
+    }
+
+    #[test]
+    fn patch_files_are_found_in_parent_folders() {
+        let root = tempfile::tempdir().unwrap();
+        let phase = root.path().join("phase_3");
+        std::fs::create_dir(&phase).unwrap();
+        std::fs::write(root.path().join("teapot.patch"), "1").unwrap();
+        assert_eq!(
+            find_patch("teapot.patch", &phase),
+            Some(root.path().join("teapot.patch"))
+        );
+        std::fs::write(phase.join("teapot.patch"), "2").unwrap();
+        assert_eq!(
+            find_patch("teapot.patch", &phase),
+            Some(phase.join("teapot.patch"))
+        );
+        assert_eq!(find_patch("missing.patch", &phase), None);
+    }
+}

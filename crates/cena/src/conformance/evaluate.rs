@@ -1,0 +1,288 @@
+//! Rendering one prepared test and judging it against its screenshot.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, anyhow};
+use cena_compare::diff::{line_diff, surface_diff};
+use cena_compare::{ClientArea, LineScore, RgbaImage, SurfaceScore, find_client_area};
+use cena_render::Gpu;
+
+use cena_render::{Frame, LoadSettings, Offscreen, SceneRenderer};
+
+use super::discover::{Look, TestCase};
+use super::prepare::prepare;
+use super::timefit;
+use crate::render_cmd::{LookArgs, RenderRequest, ShadingArg};
+
+/// A line pixel matches when the other image has one within this distance.
+pub const LINE_TOLERANCE_PX: f32 = 2.0;
+/// Colour errors are multiplied by this in lit diffs so small ones show.
+const SURFACE_DIFF_GAIN: f32 = 4.0;
+
+/// The bars a test must meet, the same for every test of a kind.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bars {
+    /// Wireframe tests: the least line F-score.
+    pub min_f_score: f64,
+    /// Lit tests: the least IoU of the non-black masks.
+    pub min_iou: f64,
+    /// Lit tests: the largest mean RGB error (0–1) where both cover.
+    pub max_rgb_error: f64,
+}
+
+impl Default for Bars {
+    /// The bars of the renderer issue.
+    fn default() -> Self {
+        Self {
+            min_f_score: 0.85,
+            min_iou: 0.90,
+            max_rgb_error: 0.08,
+        }
+    }
+}
+
+/// The figures of one test.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Score {
+    Lines(LineScore),
+    Surface(SurfaceScore),
+}
+
+impl Score {
+    /// One number to maximise when fitting the time: the F-score, or the
+    /// IoU less the colour error.
+    pub fn quality(&self) -> f64 {
+        match self {
+            Score::Lines(s) => s.f_score,
+            Score::Surface(s) => s.iou - s.mean_rgb_error,
+        }
+    }
+
+    /// The figures as a short phrase.
+    pub fn describe(&self) -> String {
+        match self {
+            Score::Lines(s) => format!(
+                "F {:.3} (P {:.3} R {:.3})",
+                s.f_score, s.precision, s.recall
+            ),
+            Score::Surface(s) => format!("IoU {:.3}  err {:.3}", s.iou, s.mean_rgb_error),
+        }
+    }
+
+    pub fn passes(&self, bars: &Bars) -> bool {
+        match self {
+            Score::Lines(s) => s.f_score >= bars.min_f_score,
+            Score::Surface(s) => s.iou >= bars.min_iou && s.mean_rgb_error <= bars.max_rgb_error,
+        }
+    }
+}
+
+/// The three pictures of one test, all the size of the visible client area.
+#[derive(Debug, Clone)]
+pub struct Pictures {
+    pub reference: RgbaImage,
+    pub ours: RgbaImage,
+    pub diff: RgbaImage,
+}
+
+/// Files written for one test, for the report and for failure messages.
+#[derive(Debug, Clone, Default)]
+pub struct Written {
+    /// Our full render.
+    pub actual: Option<PathBuf>,
+    /// The reference's client area, as compared.
+    pub reference: Option<PathBuf>,
+    pub diff: Option<PathBuf>,
+}
+
+/// Everything known about one test after it ran.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    pub case: TestCase,
+    /// The figures, or why there are none.
+    pub score: Result<Score, String>,
+    /// The scene time rendered (fitted for animated scenes unless fixed).
+    pub time: f64,
+    pub area: Option<ClientArea>,
+    pub pictures: Option<Pictures>,
+    pub written: Written,
+    pub notes: Vec<String>,
+}
+
+impl Outcome {
+    pub fn passes(&self, bars: &Bars) -> bool {
+        self.score.as_ref().is_ok_and(|s| s.passes(bars))
+    }
+}
+
+/// Prepares, renders and scores one test. Problems particular to the test
+/// (a bad command, a missing reference) become a failed outcome; the run
+/// goes on with the next test. `time` fixes the scene time; `None` fits
+/// animated scenes' time to their screenshot (see [`super::timefit`]).
+pub fn run_test(
+    gpu: &Gpu,
+    case: &TestCase,
+    out_dir: &Path,
+    size: (u32, u32),
+    time: Option<f64>,
+) -> Outcome {
+    let mut outcome = Outcome {
+        case: case.clone(),
+        score: Err(String::new()),
+        time: time.unwrap_or(0.0),
+        area: None,
+        pictures: None,
+        written: Written::default(),
+        notes: Vec::new(),
+    };
+    let result = evaluate(gpu, case, out_dir, size, time, &mut outcome);
+    outcome.score = result.map_err(|e| format!("{e:#}"));
+    outcome
+}
+
+/// One scene loaded on the GPU, ready to be drawn at any time.
+struct Shots<'g> {
+    gpu: &'g Gpu,
+    scene: cena_scene::Scene,
+    renderer: SceneRenderer,
+    target: Offscreen,
+    camera: cena_scene::Camera,
+    options: cena_render::RenderOptions,
+}
+
+impl<'g> Shots<'g> {
+    fn new(
+        gpu: &'g Gpu,
+        scene: cena_scene::Scene,
+        look: Look,
+        size: (u32, u32),
+    ) -> anyhow::Result<Self> {
+        let req = request(look, size);
+        let settings = LoadSettings { keep_going: false };
+        let renderer = SceneRenderer::new(gpu, &scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
+        Ok(Self {
+            gpu,
+            camera: req.look.camera(&scene),
+            options: req.look.options(gpu),
+            target: Offscreen::new(gpu, size.0, size.1)?,
+            renderer,
+            scene,
+        })
+    }
+
+    fn at(&mut self, time: f64) -> anyhow::Result<RgbaImage> {
+        let aspect = self.target.width as f32 / self.target.height as f32;
+        let frame = Frame::from_scene_camera(&self.camera, aspect, time as f32, self.options);
+        self.target
+            .render(self.gpu, &mut self.renderer, &self.scene, &frame);
+        Ok(self.target.read(self.gpu)?)
+    }
+}
+
+/// Scores our render against the reference crop by the look's metric.
+fn score(look: Look, ours: &RgbaImage, reference: &RgbaImage) -> anyhow::Result<Score> {
+    Ok(match look {
+        Look::Wireframe => Score::Lines(cena_compare::line_score_images(
+            ours,
+            reference,
+            LINE_TOLERANCE_PX,
+        )?),
+        Look::Lit => Score::Surface(cena_compare::surface_score(ours, reference)?),
+    })
+}
+
+fn evaluate(
+    gpu: &Gpu,
+    case: &TestCase,
+    out_dir: &Path,
+    size: (u32, u32),
+    fixed_time: Option<f64>,
+    outcome: &mut Outcome,
+) -> anyhow::Result<Score> {
+    let prepared = prepare(case, out_dir)?;
+    outcome.notes.extend(prepared.notes);
+    let scene = cena_scene::load(&prepared.xml)
+        .with_context(|| format!("cannot load {}", prepared.xml.display()))?;
+    let period = timefit::animation_period(&scene);
+    let look = case.look();
+    let mut shots = Shots::new(gpu, scene, look, size)?;
+    let dir = out_dir.join(&case.name);
+    let actual = dir.join("actual.png");
+
+    let Some(ref_path) = case.reference.as_ref() else {
+        cena_compare::save_png(&shots.at(outcome.time)?, &actual)?;
+        outcome.written.actual = Some(actual);
+        return Err(anyhow!(
+            "no reference screenshot beside {} (looked for {}.png and the name without test_)",
+            case.xml.display(),
+            case.name
+        ));
+    };
+    let shot = cena_compare::load_rgba(ref_path)?;
+    let area = find_client_area(&shot, size.0, size.1)
+        .with_context(|| format!("reference {}", ref_path.display()))?;
+    outcome.area = Some(area);
+    if !area.is_complete(size.0, size.1) {
+        outcome.notes.push(format!(
+            "the screenshot shows only {}x{} of the {}x{} client area; compared there",
+            area.width, area.height, size.0, size.1
+        ));
+    }
+    let reference = area.crop_screenshot(&shot);
+    if let (None, Some(period)) = (fixed_time, period) {
+        let at_zero = score(look, &area.crop_render(&shots.at(0.0)?), &reference)?;
+        let (t, _) = timefit::fit_time(period, |t| -> anyhow::Result<f64> {
+            let s = score(look, &area.crop_render(&shots.at(t)?), &reference)?;
+            Ok(s.quality())
+        })?;
+        outcome.time = (t * 1000.0).round() / 1000.0;
+        outcome.notes.push(format!(
+            "animated (repeats every {period} s): the screenshot fits time {:.3} s best \
+             (searched the whole period); at time 0 it scored {}",
+            outcome.time,
+            at_zero.describe()
+        ));
+    }
+    let full = shots.at(outcome.time)?;
+    cena_compare::save_png(&full, &actual)?;
+    outcome.written.actual = Some(actual);
+    let ours = area.crop_render(&full);
+    let result = score(look, &ours, &reference)?;
+    let diff = match look {
+        Look::Wireframe => line_diff(&ours, &reference, LINE_TOLERANCE_PX)?,
+        Look::Lit => surface_diff(&ours, &reference, SURFACE_DIFF_GAIN)?,
+    };
+    let ref_out = dir.join("reference.png");
+    let diff_out = dir.join("diff.png");
+    cena_compare::save_png(&reference, &ref_out)?;
+    cena_compare::save_png(&diff, &diff_out)?;
+    outcome.written.reference = Some(ref_out);
+    outcome.written.diff = Some(diff_out);
+    outcome.pictures = Some(Pictures {
+        reference,
+        ours,
+        diff,
+    });
+    Ok(result)
+}
+
+/// The render settings of a look: the references' window size, time 0,
+/// axes and Catmull-Rom paths always (the course engines drew both; a scene
+/// without animated translations has no paths), no multisampling (the
+/// references have none).
+fn request(look: Look, (width, height): (u32, u32)) -> RenderRequest {
+    RenderRequest {
+        width,
+        height,
+        time: 0.0,
+        look: LookArgs {
+            wireframe: look == Look::Wireframe,
+            axes: true,
+            curves: true,
+            shading: ShadingArg::Gouraud,
+            msaa: Some("1".into()),
+            ..LookArgs::default()
+        },
+        keep_going: false,
+    }
+}

@@ -1,0 +1,242 @@
+//! The run's outputs for people: a text table for the terminal, an HTML
+//! page and a PNG sheet of reference | ours | diff.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use cena_compare::sheet::{FAIL_COLOUR, PASS_COLOUR, SheetRow, make_sheet};
+
+use super::evaluate::{Bars, Outcome};
+
+/// The figures of one outcome, as one short phrase.
+pub fn figures(o: &Outcome) -> String {
+    match &o.score {
+        Ok(s) => s.describe(),
+        Err(_) => "-".into(),
+    }
+}
+
+/// The bar a test is held to, as text.
+pub fn bar(o: &Outcome, bars: &Bars) -> String {
+    match o.case.look() {
+        super::discover::Look::Wireframe => format!("F >= {:.2}", bars.min_f_score),
+        super::discover::Look::Lit => format!(
+            "IoU >= {:.2}, err <= {:.2}",
+            bars.min_iou, bars.max_rgb_error
+        ),
+    }
+}
+
+fn verdict(o: &Outcome, bars: &Bars) -> &'static str {
+    if o.passes(bars) { "PASS" } else { "FAIL" }
+}
+
+/// The terminal table: one row per test, then errors and notes below it.
+pub fn table(outcomes: &[Outcome], bars: &Bars) -> String {
+    let name_w = outcomes
+        .iter()
+        .map(|o| o.case.name.len())
+        .max()
+        .unwrap_or(4)
+        .max(4);
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{:<name_w$}  {:<5}  {:<7}  {:<28}  {:<24}  result",
+        "test", "phase", "time", "figures", "bar"
+    );
+    for o in outcomes {
+        let phase = o.case.phase.map_or("-".into(), |p| p.to_string());
+        let _ = writeln!(
+            s,
+            "{:<name_w$}  {:<5}  {:<7}  {:<28}  {:<24}  {}",
+            o.case.name,
+            phase,
+            format!("{}", o.time),
+            figures(o),
+            bar(o, bars),
+            verdict(o, bars)
+        );
+    }
+    for o in outcomes {
+        if let Err(e) = &o.score {
+            let _ = writeln!(s, "{}: error: {e}", o.case.name);
+        }
+        for n in &o.notes {
+            let _ = writeln!(s, "{}: note: {n}", o.case.name);
+        }
+    }
+    let passed = outcomes.iter().filter(|o| o.passes(bars)).count();
+    let _ = writeln!(s, "{passed} of {} tests met their bar", outcomes.len());
+    s
+}
+
+/// The sheet: per test a label and reference | ours | diff, each shrunk by
+/// `shrink`.
+pub fn sheet(outcomes: &[Outcome], bars: &Bars, shrink: u32) -> cena_compare::RgbaImage {
+    let rows: Vec<SheetRow> = outcomes
+        .iter()
+        .filter_map(|o| {
+            let p = o.pictures.as_ref()?;
+            Some(SheetRow {
+                label: format!("{}  {}  {}", o.case.name, figures(o), verdict(o, bars)),
+                label_colour: if o.passes(bars) {
+                    PASS_COLOUR
+                } else {
+                    FAIL_COLOUR
+                },
+                cells: vec![p.reference.clone(), p.ours.clone(), p.diff.clone()],
+            })
+        })
+        .collect();
+    make_sheet(&["REFERENCE", "CENA", "DIFF"], &rows, shrink)
+}
+
+/// Writes `index.html`: the table, then each test's three images, linked
+/// by relative paths so the folder can be moved or served as is.
+pub fn write_html(
+    out_dir: &Path,
+    outcomes: &[Outcome],
+    bars: &Bars,
+    device: &str,
+) -> anyhow::Result<()> {
+    let mut h = String::new();
+    h.push_str(
+        "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>cena conformance</title>\n\
+         <style>body{font-family:sans-serif;background:#222;color:#ddd}\
+         table{border-collapse:collapse}td,th{padding:2px 10px;text-align:left}\
+         .PASS{color:#7e7}.FAIL{color:#f77}img{width:256px;image-rendering:pixelated;margin:2px}\
+         </style></head><body>\n<h1>cena conformance</h1>\n",
+    );
+    let _ = writeln!(
+        h,
+        "<p>Rendered on {}. Diffs: wireframes grey = matched within 2 px, red = reference \
+         line we miss, green = our line the reference lacks; lit scenes grey brightening with \
+         the colour error, red = only the reference covers, green = only we cover.</p>",
+        esc(device)
+    );
+    h.push_str(
+        "<table><tr><th>test</th><th>time</th><th>figures</th><th>bar</th><th>result</th></tr>\n",
+    );
+    for o in outcomes {
+        let v = verdict(o, bars);
+        let _ = writeln!(
+            h,
+            "<tr><td><a href=\"#{n}\">{n}</a></td><td>{}</td><td>{}</td><td>{}</td>\
+             <td class=\"{v}\">{v}</td></tr>",
+            o.time,
+            esc(&figures(o)),
+            esc(&bar(o, bars)),
+            n = esc(&o.case.name)
+        );
+    }
+    h.push_str("</table>\n<p><a href=\"sheet.png\">All tests on one sheet (PNG)</a></p>\n");
+    for o in outcomes {
+        let n = esc(&o.case.name);
+        let _ = writeln!(h, "<h2 id=\"{n}\">{n}</h2>");
+        if let Err(e) = &o.score {
+            let _ = writeln!(h, "<p class=\"FAIL\">{}</p>", esc(e));
+        }
+        for note in &o.notes {
+            let _ = writeln!(h, "<p>{}</p>", esc(note));
+        }
+        for (file, alt) in [
+            ("reference.png", "reference"),
+            ("actual.png", "cena"),
+            ("diff.png", "diff"),
+        ] {
+            if out_dir.join(&o.case.name).join(file).is_file() {
+                let _ = writeln!(h, "<img src=\"{n}/{file}\" alt=\"{alt}\" title=\"{alt}\">");
+            }
+        }
+    }
+    h.push_str("</body></html>\n");
+    Ok(cena_compare::write_bytes_atomic(
+        &out_dir.join("index.html"),
+        h.as_bytes(),
+    )?)
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::conformance::discover::TestCase;
+    use crate::conformance::evaluate::Score;
+    use cena_compare::{LineScore, SurfaceScore};
+
+    fn outcome(name: &str, phase: u32, score: Result<Score, String>) -> Outcome {
+        Outcome {
+            time: 0.0,
+            case: TestCase {
+                name: name.into(),
+                xml: format!("{name}.xml").into(),
+                phase: Some(phase),
+                reference: None,
+            },
+            score,
+            area: None,
+            pictures: None,
+            written: Default::default(),
+            notes: vec![],
+        }
+    }
+
+    fn lines(f: f64) -> Score {
+        Score::Lines(LineScore {
+            precision: f,
+            recall: f,
+            f_score: f,
+            ours_pixels: 10,
+            reference_pixels: 10,
+        })
+    }
+
+    #[test]
+    fn the_table_has_a_row_per_test_and_a_verdict_each() {
+        let bars = Bars::default();
+        let surface = Score::Surface(SurfaceScore {
+            iou: 0.95,
+            mean_rgb_error: 0.09,
+            ours_pixels: 1,
+            reference_pixels: 1,
+        });
+        let outs = vec![
+            outcome("test_1_1", 1, Ok(lines(0.9))),
+            outcome("test_1_2", 1, Ok(lines(0.8))),
+            outcome("test_4_1", 4, Ok(surface)),
+            outcome("test_4_2", 4, Err("no reference".into())),
+        ];
+        let t = table(&outs, &bars);
+        let rows: Vec<&str> = t.lines().collect();
+        assert!(
+            rows[1].starts_with("test_1_1") && rows[1].ends_with("PASS"),
+            "{t}"
+        );
+        assert!(rows[2].ends_with("FAIL"), "{t}");
+        assert!(
+            rows[3].contains("IoU 0.950  err 0.090") && rows[3].ends_with("FAIL"),
+            "{t}"
+        );
+        assert!(rows[4].ends_with("FAIL"), "{t}");
+        assert!(t.contains("test_4_2: error: no reference"), "{t}");
+        assert!(t.ends_with("1 of 4 tests met their bar\n"), "{t}");
+    }
+
+    #[test]
+    fn html_escapes_what_it_shows() {
+        let dir = tempfile::tempdir().unwrap();
+        let outs = vec![outcome("test_1_1", 1, Err("<bad> & \"worse\"".into()))];
+        write_html(dir.path(), &outs, &Bars::default(), "gpu <x>").unwrap();
+        let h = std::fs::read_to_string(dir.path().join("index.html")).unwrap();
+        assert!(h.contains("&lt;bad&gt; &amp; &quot;worse&quot;"), "{h}");
+        assert!(h.contains("gpu &lt;x&gt;"));
+        assert!(!h.contains("<bad>"));
+    }
+}

@@ -1,0 +1,101 @@
+//! The course conformance run: every official test scene rendered with our
+//! generator's models and compared with its reference screenshot. Skips
+//! with a message when the course folder is absent (see `CENA_SHARED`) or,
+//! unless `CENA_REQUIRE_GPU` is set, when no GPU adapter (not even Mesa's
+//! software one) is available.
+
+use std::path::{Path, PathBuf};
+
+use cena::conformance::{Backend, open_gpu, run_suite};
+
+fn course() -> Option<PathBuf> {
+    let shared = std::env::var_os("CENA_SHARED")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
+    let dir = shared.join("course");
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        eprintln!(
+            "skipping: no course files at {} (set CENA_SHARED)",
+            dir.display()
+        );
+        None
+    }
+}
+
+#[test]
+fn every_course_test_meets_its_bar() {
+    let Some(course) = course() else { return };
+    let gpu = match open_gpu(Backend::Auto) {
+        Ok(gpu) => gpu,
+        Err(e) if std::env::var_os("CENA_REQUIRE_GPU").is_none() => {
+            eprintln!("skipping: no GPU adapter ({e:#}); set CENA_REQUIRE_GPU to fail instead");
+            return;
+        }
+        Err(e) => panic!("no GPU adapter: {e:#}"),
+    };
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("conformance");
+    let report = run_suite(&gpu, &course, &out, (512, 512), None, 1).unwrap();
+    let table = report.table();
+    println!("{table}");
+    assert!(
+        report.outcomes.len() >= 17,
+        "expected the 17 course tests:\n{table}"
+    );
+    let failures: Vec<String> = report
+        .outcomes
+        .iter()
+        .filter(|o| !o.passes(&report.bars))
+        .map(|o| {
+            let w = &o.written;
+            let path =
+                |p: &Option<PathBuf>| p.as_ref().map_or("-".into(), |p| p.display().to_string());
+            format!(
+                "{}: {}\n  actual: {}\n  reference: {}\n  diff: {}",
+                o.case.name,
+                o.score
+                    .as_ref()
+                    .map_or_else(|e| e.clone(), |s| s.describe()),
+                path(&w.actual),
+                path(&w.reference),
+                path(&w.diff)
+            )
+        })
+        .collect();
+    assert!(
+        failures.is_empty(),
+        "{} test(s) missed their bar on {}:\n{table}\n{}\nsee {}",
+        failures.len(),
+        report.device,
+        failures.join("\n"),
+        report.index_html.display()
+    );
+    // Every passing test left its evidence behind for people to look at.
+    for o in &report.outcomes {
+        for p in [&o.written.actual, &o.written.reference, &o.written.diff] {
+            assert!(
+                p.as_ref().is_some_and(|p| p.is_file()),
+                "{}: {p:?}",
+                o.case.name
+            );
+        }
+    }
+    assert!(report.sheet_png.is_file() && report.index_html.is_file());
+}
+
+#[test]
+fn the_command_exits_non_zero_on_a_folder_without_tests() {
+    let empty = tempfile::tempdir().unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_cena"))
+        .args(["conformance"])
+        .arg(empty.path())
+        .arg("--out")
+        .arg(out.path())
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&status.stderr);
+    assert_eq!(status.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("no test_*.xml"), "{stderr}");
+}
