@@ -8,6 +8,7 @@
 mod app;
 pub mod camera;
 pub mod clock;
+mod gpu_timer;
 mod gui;
 pub mod hot_reload;
 pub mod input_script;

@@ -130,3 +130,38 @@ fn a_broken_edit_shows_the_error_and_keeps_the_last_good_frame() {
         &SAME_FRAME,
     );
 }
+
+#[test]
+fn an_edited_model_file_is_picked_up() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    write(
+        dir.path(),
+        "keys.txt",
+        "0 key Space\n2 edit box.3d with sphere.3d\n3 wait-reload 5000\n",
+    );
+    let out = view(
+        &wrap,
+        dir.path(),
+        &[
+            "scene.xml",
+            "--frames",
+            "5",
+            "--script",
+            "keys.txt",
+            "--screenshot",
+            "after.png",
+        ],
+    );
+    assert_ok(&out, "cena view with a model edit");
+    assert!(stdout(&out).contains("reloaded box.3d"), "{}", stdout(&out));
+    // Rendered after the edit, so box.3d is now a sphere on disk.
+    let expected = render(dir.path(), "scene.xml", "ref.png", &[]);
+    assert_matches(
+        "model-edit",
+        &load(&dir.path().join("after.png")),
+        &expected,
+        &SAME_FRAME,
+    );
+}

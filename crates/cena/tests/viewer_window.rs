@@ -250,3 +250,38 @@ fn engine_opens_the_viewer_and_renders_with_render() {
         &SAME_FRAME,
     );
 }
+
+#[test]
+fn follow_camera_keeps_the_animated_box_in_the_centre() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    // C twice: orbit → free-fly → follow (the first animated model: the box).
+    write(dir.path(), "keys.txt", "1 key C\n2 key C\n");
+    let out = view(
+        &wrap,
+        dir.path(),
+        &[
+            "scene.xml",
+            "--frames",
+            "90",
+            "--script",
+            "keys.txt",
+            "--screenshot",
+            "f.png",
+        ],
+    );
+    assert_ok(&out, "cena view following the box");
+    assert!(stdout(&out).contains("camera: follow"), "{}", stdout(&out));
+    let shot = load(&dir.path().join("f.png"));
+    // After 1.5 s the box has moved a quarter turn and more, yet sits in
+    // the middle of the picture: bluish (diffuse 60,160,220, on whichever
+    // face is turned to us), not the orange sphere nor the background.
+    for (x, y) in [(128, 128), (124, 124), (132, 132)] {
+        let p = shot.get_pixel(x, y).0;
+        assert!(
+            p[2] > p[0] + 10 && p[2] > 50,
+            "pixel ({x},{y}) is {p:?}, not the blue box"
+        );
+    }
+}

@@ -55,6 +55,7 @@ pub(super) struct Running {
     pub watcher: Option<FileWatcher>,
     last: Instant,
     capture: Option<Capture>,
+    timer: Option<super::gpu_timer::GpuTimer>,
     frame_times: Vec<f32>,
     gpu_label: String,
     /// A press that began over the panel belongs to egui, not the camera.
@@ -189,10 +190,11 @@ impl Running {
         viewer.viewport = Vec2::new(config.width as f32, config.height as f32);
         let gui = Gui::new(&window, &gpu.device, format);
         let gpu_label = if gpu.caps.timestamps {
-            format!("{}, GPU time not measured", gpu.describe())
+            gpu.describe()
         } else {
             format!("{}, no timestamp queries", gpu.describe())
         };
+        let timer = super::gpu_timer::GpuTimer::new(&gpu);
         Ok(Self {
             window,
             surface,
@@ -204,6 +206,7 @@ impl Running {
             watcher,
             last: Instant::now(),
             capture: None,
+            timer,
             frame_times: Vec::new(),
             gpu_label,
             gui_press: false,
@@ -352,6 +355,7 @@ impl Running {
             height: self.config.height,
             format: self.config.format,
         };
+        let timed = self.timer.as_mut().is_some_and(|t| t.begin(&self.gpu));
         let frame = self.viewer.frame();
         let stats = self.renderer.render_instances(
             &self.gpu,
@@ -367,6 +371,12 @@ impl Running {
             &view,
             (self.config.width, self.config.height),
         );
+        if let Some(t) = self.timer.as_mut() {
+            if timed {
+                t.end(&self.gpu);
+            }
+            self.viewer.gpu_ms = t.last_ms;
+        }
         self.window.pre_present_notify();
         self.gpu.queue.present(texture);
         Ok(())

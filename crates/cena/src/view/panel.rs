@@ -41,8 +41,8 @@ pub fn build(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
         let width = ui.ctx().content_rect().width();
         egui::Panel::left("cena-inspector")
             .resizable(true)
-            .default_size(270.0_f32.min(width * 0.55))
-            .max_size((width * 0.8).max(120.0))
+            .default_size(270.0_f32.min(width * 0.55).round())
+            .max_size((width * 0.8).max(120.0).round())
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| inspector(ui, v, gpu, actions));
             });
@@ -184,6 +184,11 @@ fn stats(ui: &mut egui::Ui, v: &Viewer, gpu: &str) {
         };
         row("FPS", format!("{fps:.1}"));
         row("frame", format!("{:.2} ms", v.frame_time * 1000.0));
+        row(
+            "GPU",
+            v.gpu_ms
+                .map_or_else(|| "not measured".to_string(), |ms| format!("{ms:.2} ms")),
+        );
         row(
             "CPU",
             format!(

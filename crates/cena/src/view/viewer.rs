@@ -65,6 +65,8 @@ pub struct Viewer {
     /// Warnings of the current scene and renderer, for the panel.
     pub warnings: Vec<String>,
     pub stats: FrameStats,
+    /// GPU time of a recent frame (timestamp queries), where measurable.
+    pub gpu_ms: Option<f32>,
     /// Smoothed wall-clock frame time in seconds.
     pub frame_time: f32,
     pub frames: u64,
@@ -133,6 +135,7 @@ impl Viewer {
             error: None,
             warnings,
             stats: FrameStats::default(),
+            gpu_ms: None,
             frame_time: 0.0,
             frames: 0,
             quit: false,
@@ -394,8 +397,9 @@ impl Viewer {
         let result = cena_scene::load(&self.scene_path)
             .map_err(|e| e.to_string())
             .and_then(|scene| {
+                let changed = as_written(&scene, changed);
                 renderer
-                    .reload(gpu, &scene, changed)
+                    .reload(gpu, &scene, &changed)
                     .map(|()| scene)
                     .map_err(|e| e.to_string())
             });
@@ -431,6 +435,19 @@ pub fn watch_list(scene: &Scene, scene_path: &Path) -> Vec<PathBuf> {
     files.extend(scene.meshes.iter().map(|f| f.path.clone()));
     files.extend(scene.textures.iter().map(|f| f.path.clone()));
     files
+}
+
+/// The watcher reports absolute, resolved paths; the renderer knows files
+/// by the paths the scene resolved. Both spellings are passed on.
+fn as_written(scene: &Scene, changed: &[PathBuf]) -> Vec<PathBuf> {
+    let mut out = changed.to_vec();
+    let files = scene.meshes.iter().chain(&scene.textures);
+    for f in files {
+        if changed.contains(&super::hot_reload::normalise(&f.path)) && !out.contains(&f.path) {
+            out.push(f.path.clone());
+        }
+    }
+    out
 }
 
 fn short(p: &Path) -> String {
