@@ -268,8 +268,9 @@ fn evaluate(
 
 /// The render settings of a look: the references' window size, time 0,
 /// axes and Catmull-Rom paths always (the course engines drew both; a scene
-/// without animated translations has no paths), no multisampling (the
-/// references have none).
+/// without animated translations has no paths), and neither multisampling
+/// nor texture mipmaps (the references show neither: their textures alias
+/// at a distance instead of blurring).
 fn request(look: Look, (width, height): (u32, u32)) -> RenderRequest {
     RenderRequest {
         width,
@@ -281,6 +282,7 @@ fn request(look: Look, (width, height): (u32, u32)) -> RenderRequest {
             curves: true,
             shading: ShadingArg::Gouraud,
             msaa: Some("1".into()),
+            no_mipmaps: true,
             ..LookArgs::default()
         },
         keep_going: false,
