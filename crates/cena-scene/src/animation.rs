@@ -35,7 +35,7 @@ const BASIS: [[f32; 4]; 4] = [
 /// precision. A non-positive or non-finite period (only possible in a scene
 /// built by hand; the loader rejects them) counts as "not moving".
 pub fn loop_fraction(t: f32, period: f32) -> f32 {
-    if !(period > 0.0) || !period.is_finite() || !t.is_finite() {
+    if period.is_nan() || period <= 0.0 || !period.is_finite() || !t.is_finite() {
         return 0.0;
     }
     let f = (f64::from(t) / f64::from(period)).rem_euclid(1.0);
