@@ -83,6 +83,24 @@ mod tests {
     }
 
     #[test]
+    fn paths_use_names_and_sibling_numbers() {
+        let xml = r#"<world>
+          <group name="Sun"><models><model file="a.3d"/></models>
+            <group><models><model file="a.3d"/></models></group>
+            <group name="Earth"><group><models><model file="a.3d"/></models></group></group>
+          </group>
+        </world>"#;
+        let opts = cena_scene::LoadOptions { check_files: false };
+        let scene = cena_scene::load_str_with(xml, "s.xml".as_ref(), &opts).unwrap();
+        let paths: Vec<String> = scene
+            .world_transforms(0.0)
+            .iter()
+            .map(|i| node_path(&scene, i.node))
+            .collect();
+        assert_eq!(paths, ["Sun", "Sun / group 1", "Sun / Earth / group 1"]);
+    }
+
+    #[test]
     fn grazing_ray_hits_and_a_near_miss_does_not() {
         let s = [(0, Vec3::new(0.0, 0.999, -5.0), 1.0)];
         assert_eq!(pick(Vec3::ZERO, -Vec3::Z, s), Some(0));

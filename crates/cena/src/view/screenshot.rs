@@ -151,6 +151,14 @@ pub fn save_png(img: &image::RgbaImage, path: &Path) -> anyhow::Result<()> {
     .context("cannot encode the screenshot as PNG")?;
     tmp.write_all(&bytes)
         .with_context(|| format!("cannot write {}", path.display()))?;
+    // Temporary files are created private (0600); a screenshot is not.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt as _;
+        let _ = tmp
+            .as_file()
+            .set_permissions(std::fs::Permissions::from_mode(0o644));
+    }
     tmp.persist(path)
         .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
@@ -227,5 +235,11 @@ mod tests {
         assert_eq!(back, img);
         let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
         assert_eq!(names.len(), 1, "no temporary file left behind");
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt as _;
+            let mode = std::fs::metadata(&first).unwrap().permissions().mode();
+            assert_eq!(mode & 0o777, 0o644, "screenshots are readable by others");
+        }
     }
 }
