@@ -73,13 +73,14 @@ fn parse_comment(body: &str, line: usize, col: usize) -> Option<GeneratorCommand
     let mut words: Vec<String> = after[..=out_at].iter().map(|w| w.to_string()).collect();
     let output = words.last()?.clone();
     let mut note = None;
-    if words.len() > 1 && words[0].parse::<f64>().is_ok() {
-        if let Some(primitive) = primitive_from_name(&output) {
-            note = Some(format!(
-                "the command names no primitive; '{primitive}' taken from the file name {output}"
-            ));
-            words.insert(0, primitive.to_string());
-        }
+    if words.len() > 1
+        && words[0].parse::<f64>().is_ok()
+        && let Some(primitive) = primitive_from_name(&output)
+    {
+        note = Some(format!(
+            "the command names no primitive; '{primitive}' taken from the file name {output}"
+        ));
+        words.insert(0, primitive.to_string());
     }
     Some(GeneratorCommand {
         words,
