@@ -285,3 +285,44 @@ fn follow_camera_keeps_the_animated_box_in_the_centre() {
         );
     }
 }
+
+#[test]
+fn f12_saves_beside_the_scene_and_esc_quits() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    write(dir.path(), "keys.txt", "1 key F12\n3 key Esc\n");
+    // No --frames: only Esc ends this run.
+    let out = view(
+        &wrap,
+        dir.path(),
+        &[
+            "scene.xml",
+            "--script",
+            "keys.txt",
+            "--screenshot",
+            "last.png",
+        ],
+    );
+    assert_ok(&out, "cena view quit with Esc");
+    let text = stdout(&out);
+    let printed: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("screenshot: "))
+        .collect();
+    assert_eq!(printed.len(), 2, "{text}");
+    let f12 = std::path::Path::new(printed[0]);
+    let name = f12.file_name().unwrap().to_string_lossy().into_owned();
+    assert!(
+        name.starts_with("scene-") && name.ends_with(".png"),
+        "{name}"
+    );
+    assert_eq!(
+        f12.parent().unwrap(),
+        std::path::Path::new(""),
+        "beside scene.xml"
+    );
+    assert!(dir.path().join(f12).is_file());
+    assert_eq!(printed[1], "last.png");
+    assert!(coverage(&load(&dir.path().join("last.png"))) > 0.02);
+}

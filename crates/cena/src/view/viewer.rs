@@ -220,7 +220,9 @@ impl Viewer {
         let animated = |i: &&Instance| {
             let mut node = Some(i.node);
             while let Some(id) = node {
-                let n = &self.scene.nodes[id.0 as usize];
+                let Some(n) = self.scene.nodes.get(id.0 as usize) else {
+                    return false;
+                };
                 if n.transforms.iter().any(|t| {
                     matches!(
                         t,
@@ -339,9 +341,11 @@ impl Viewer {
     /// `group path, model N (file)` for the panel and the pick message.
     pub fn describe(&self, r: InstanceRef) -> String {
         let path = picking::node_path(&self.scene, r.node);
-        let file = self.scene.nodes[r.node.0 as usize]
-            .models
-            .get(r.model as usize)
+        let file = self
+            .scene
+            .nodes
+            .get(r.node.0 as usize)
+            .and_then(|n| n.models.get(r.model as usize))
             .and_then(|m| self.scene.meshes.get(m.mesh.0 as usize))
             .map_or("?", |f| f.written.as_str());
         format!("{path} · model {} ({file})", r.model + 1)
@@ -412,6 +416,18 @@ impl Viewer {
                 self.warnings = scene.warnings.iter().map(|w| w.to_string()).collect();
                 self.warnings.extend(renderer.warnings().iter().cloned());
                 self.scene = scene;
+                // Handles of the old scene may not exist in the new one.
+                self.scene
+                    .world_transforms_into(self.clock.time, &mut self.instances);
+                let exists = |r: &Option<InstanceRef>, v: &[Instance]| {
+                    r.is_some_and(|r| v.iter().any(|i| InstanceRef::of(i) == r))
+                };
+                if !exists(&self.selected, &self.instances) {
+                    self.selected = None;
+                }
+                if !exists(&self.follow, &self.instances) {
+                    self.follow = None;
+                }
                 if self.error.take().is_some() {
                     println!("reloaded {} (fixed)", names.join(", "));
                 } else {
