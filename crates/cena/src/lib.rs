@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod conformance;
 pub mod demo;
+pub mod export;
 pub mod generate;
 pub mod inspect;
 pub mod logging;

@@ -5,7 +5,7 @@
 
 use clap::{Parser, Subcommand};
 
-use cena::{bench, conformance, demo, generate, inspect, render_cmd, view};
+use cena::{bench, conformance, demo, export, generate, inspect, render_cmd, view};
 
 #[derive(Parser)]
 #[command(name = "cena", version, about = "A 3D scene engine and mesh generator")]
@@ -33,6 +33,8 @@ enum Command {
     Demo(demo::Args),
     /// Measure frame times of a scene without a window.
     Bench(bench::Args),
+    /// Write a whole scene, with its animation, as one glTF 2.0 binary.
+    Export(export::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -46,6 +48,7 @@ fn main() -> std::process::ExitCode {
         Command::View(a) => view::run(a),
         Command::Demo(a) => demo::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Export(a) => export::run(a),
     };
     cena::exit_code(result)
 }
