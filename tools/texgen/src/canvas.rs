@@ -95,20 +95,26 @@ fn to_u8(v: f32) -> u8 {
     (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
 }
 
-/// The direction for texture coordinate (u, v) of an equirectangular map:
-/// u runs once round the equator (longitude 0 at u = 0), v from the north
-/// pole (+Y, v = 0) to the south pole (v = 1).
+/// The direction for texture coordinate (u, v) of an equirectangular map,
+/// the same convention as cena's renderer uses for an equirectangular
+/// skybox: v runs from the north pole (+Y, v = 0) to the south pole (v = 1);
+/// u = 0.5 looks down −Z and u increases towards +X.
 pub fn equirect_direction(u: f32, v: f32) -> Vec3 {
-    let lon = u * TAU;
+    let lon = (u - 0.5) * TAU;
     let lat = PI * (0.5 - v);
-    Vec3::new(lat.cos() * lon.cos(), lat.sin(), lat.cos() * lon.sin())
+    Vec3::new(lat.cos() * lon.sin(), lat.sin(), -lat.cos() * lon.cos())
+}
+
+/// Longitude in radians (−π, π] of a direction, 0 towards −Z, in the
+/// convention of [`equirect_direction`].
+pub fn longitude(d: Vec3) -> f32 {
+    d.x.atan2(-d.z)
 }
 
 /// The inverse of [`equirect_direction`] for a unit vector.
 pub fn direction_to_equirect(d: Vec3) -> (f32, f32) {
-    let lon = d.z.atan2(d.x).rem_euclid(TAU);
     let lat = d.y.clamp(-1.0, 1.0).asin();
-    (lon / TAU, 0.5 - lat / PI)
+    ((longitude(d) / TAU + 0.5).rem_euclid(1.0), 0.5 - lat / PI)
 }
 
 /// A colour from 0–255 components, as palettes are easiest to write.

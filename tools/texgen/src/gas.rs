@@ -1,7 +1,7 @@
 //! Banded gas giants: colour is a function of latitude, bent by swirling
 //! noise and streaked along the bands, with optional oval storms.
 
-use crate::canvas::{Canvas, Rgba, mix, palette, rgb, smoothstep};
+use crate::canvas::{Canvas, Rgba, longitude, mix, palette, rgb, smoothstep};
 use crate::noise::Noise;
 use glam::Vec3;
 
@@ -60,7 +60,7 @@ impl GasGiant {
 impl Storm {
     fn paint(&self, n: Noise, d: Vec3, under: Rgba) -> Rgba {
         let lat = d.y.asin().to_degrees();
-        let lon = d.z.atan2(d.x).to_degrees();
+        let lon = longitude(d).to_degrees();
         let mut dlon = lon - self.lon_deg;
         dlon = (dlon + 540.0).rem_euclid(360.0) - 180.0;
         let dlon = dlon * lat.to_radians().cos();
@@ -187,15 +187,16 @@ mod tests {
     }
 
     #[test]
-    fn the_great_red_spot_is_redder_than_its_surroundings() {
+    fn the_great_red_spot_is_redder_than_its_latitude() {
         let c = jupiter().render(256, 128);
-        // lat -22 -> v = 0.5 + 22/180; lon 60 -> u = 60/360.
+        // lat -22 -> v = 0.5 + 22/180; lon 60 -> u = 0.5 + 60/360.
         let (x, y) = (
-            (256.0 * 60.0 / 360.0) as u32,
+            (256.0 * (0.5 + 60.0 / 360.0)) as u32,
             (128.0 * (0.5 + 22.0 / 180.0)) as u32,
         );
+        let redness = |p: Rgba| p.x - p.z;
         let spot = c.get(x, y);
-        let away = c.get(x + 128, y);
-        assert!(spot.x - spot.z > away.x - away.z, "spot {spot} away {away}");
+        let row = (0..256).map(|i| redness(c.get(i, y))).sum::<f32>() / 256.0;
+        assert!(redness(spot) > row + 0.15, "spot {spot}, row mean redness {row}");
     }
 }

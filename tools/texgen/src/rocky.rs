@@ -2,7 +2,7 @@
 //! noise, shaded by a fixed low sun so relief reads on a smooth sphere, and
 //! coloured by albedo noise, dark maria and polar caps.
 
-use crate::canvas::{Canvas, Rgba, equirect_direction, mix, rgb, smoothstep};
+use crate::canvas::{Canvas, Rgba, equirect_direction, longitude, mix, rgb, smoothstep};
 use crate::noise::Noise;
 use crate::rng::Rng;
 use glam::Vec3;
@@ -144,7 +144,7 @@ fn profile(x: f32) -> f32 {
 fn splat_crater(h: &mut [f32], width: u32, height: u32, c: Crater) {
     let reach = c.radius * EJECTA;
     let lat0 = c.centre.y.clamp(-1.0, 1.0).asin();
-    let lon0 = c.centre.z.atan2(c.centre.x);
+    let lon0 = longitude(c.centre);
     let row = |lat: f32| ((0.5 - lat / PI) * height as f32).floor() as i64;
     let y_lo = row((lat0 + reach).min(PI / 2.0)).max(0);
     let y_hi = row((lat0 - reach).max(-PI / 2.0)).min(height as i64 - 1);
@@ -157,7 +157,7 @@ fn splat_crater(h: &mut [f32], width: u32, height: u32, c: Crater) {
         } else {
             (reach.sin() / coslat).asin()
         };
-        let col = |lon: f32| (lon / std::f32::consts::TAU * width as f32).floor() as i64;
+        let col = |lon: f32| ((lon / std::f32::consts::TAU + 0.5) * width as f32).floor() as i64;
         let (x_lo, x_hi) = if half >= PI {
             (0, width as i64 - 1)
         } else {

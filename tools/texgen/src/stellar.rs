@@ -150,17 +150,19 @@ impl Face {
         Face::Back,
     ];
 
-    /// (forward, right, up) seen from inside the box: the viewer faces
-    /// `forward` (front is −Z, OpenGL's default view direction) with `right`
-    /// to the right of the image and `up` at its top.
+    /// (outward normal, right, up) of the face as cena's `box` primitive
+    /// builds it, seen from outside with the image's top towards `up`. The
+    /// skybox shows each image on that face, so painting each texel with the
+    /// sky in the direction of its point on the box makes the faces meet
+    /// without seams, and makes the six-face sky match the equirectangular one.
     pub fn basis(self) -> (Vec3, Vec3, Vec3) {
         match self {
-            Face::Front => (Vec3::NEG_Z, Vec3::X, Vec3::Y),
-            Face::Back => (Vec3::Z, Vec3::NEG_X, Vec3::Y),
-            Face::Left => (Vec3::NEG_X, Vec3::NEG_Z, Vec3::Y),
-            Face::Right => (Vec3::X, Vec3::Z, Vec3::Y),
-            Face::Top => (Vec3::Y, Vec3::X, Vec3::Z),
-            Face::Bottom => (Vec3::NEG_Y, Vec3::X, Vec3::NEG_Z),
+            Face::Top => (Vec3::Y, Vec3::X, Vec3::NEG_Z),
+            Face::Bottom => (Vec3::NEG_Y, Vec3::X, Vec3::Z),
+            Face::Left => (Vec3::NEG_X, Vec3::Z, Vec3::Y),
+            Face::Right => (Vec3::X, Vec3::NEG_Z, Vec3::Y),
+            Face::Front => (Vec3::Z, Vec3::X, Vec3::Y),
+            Face::Back => (Vec3::NEG_Z, Vec3::NEG_X, Vec3::Y),
         }
     }
 
@@ -208,21 +210,41 @@ mod tests {
 
     #[test]
     fn faces_meet_edge_to_edge() {
-        // The right edge of the front face is the left edge of the right face.
-        let a = Face::Front.direction(1.0, 0.5);
-        let b = Face::Right.direction(0.0, 0.5);
-        assert!(a.distance(b) < 1e-5, "{a} {b}");
-        // The top edge of the front face is the bottom edge of the top face.
-        let a = Face::Front.direction(0.5, 0.0);
-        let b = Face::Top.direction(0.5, 1.0);
-        assert!(a.distance(b) < 1e-5, "{a} {b}");
-        let a = Face::Back.direction(1.0, 0.5);
-        let b = Face::Left.direction(0.0, 0.5);
-        assert!(a.distance(b) < 1e-5, "{a} {b}");
+        // Seen from outside: the front's right edge is the right face's left
+        // edge, the front's top edge is the top face's bottom edge, and so on.
+        let pairs = [
+            (
+                Face::Front.direction(1.0, 0.5),
+                Face::Right.direction(0.0, 0.5),
+            ),
+            (
+                Face::Front.direction(0.5, 0.0),
+                Face::Top.direction(0.5, 1.0),
+            ),
+            (
+                Face::Front.direction(0.5, 1.0),
+                Face::Bottom.direction(0.5, 0.0),
+            ),
+            (
+                Face::Right.direction(1.0, 0.5),
+                Face::Back.direction(0.0, 0.5),
+            ),
+            (
+                Face::Back.direction(1.0, 0.5),
+                Face::Left.direction(0.0, 0.5),
+            ),
+            (
+                Face::Left.direction(1.0, 0.5),
+                Face::Front.direction(0.0, 0.5),
+            ),
+        ];
+        for (a, b) in pairs {
+            assert!(a.distance(b) < 1e-5, "{a} {b}");
+        }
     }
 
     #[test]
-    fn every_star_lands_on_exactly_one_face_centre_region() {
+    fn every_star_lands_on_exactly_one_face() {
         for s in catalogue().iter().take(200) {
             let hits = Face::ALL
                 .iter()
