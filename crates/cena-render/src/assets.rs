@@ -338,13 +338,14 @@ pub(crate) fn upload_texture(
     }
 }
 
-/// Decodes an image file, saying why it could not be.
-pub(crate) fn decode_image(path: &Path) -> Result<image::RgbaImage, String> {
-    let reader = image::ImageReader::open(path)
-        .map_err(|e| e.to_string())?
-        .with_guessed_format()
-        .map_err(|e| e.to_string())?;
-    Ok(reader.decode().map_err(|e| e.to_string())?.to_rgba8())
+/// Decodes an image file, saying why it could not be; an image above the
+/// GPU's maximum texture side comes back downscaled, with a warning.
+pub(crate) fn decode_image(
+    path: &Path,
+    gpu_max_side: u32,
+) -> Result<crate::texture_decode::DecodedTexture, String> {
+    let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
+    crate::texture_decode::decode_texture(&bytes, gpu_max_side)
 }
 
 /// Everything uploaded, by resolved path.

@@ -28,6 +28,7 @@ mod renderer;
 mod shaders;
 mod skybox;
 mod targets;
+pub mod texture_decode;
 
 pub use assets::MeshBounds;
 pub use error::RenderError;

@@ -230,15 +230,26 @@ impl SceneRenderer {
         let mut texture_paths = Vec::with_capacity(scene.textures.len());
         for file in &scene.textures {
             if !self.cache.textures.contains_key(&file.path) {
-                let tex = match assets::decode_image(&file.path) {
-                    Ok(img) => assets::upload_texture(
-                        &gpu.device,
-                        &gpu.queue,
-                        &self.pipelines.texture_layout,
-                        &self.samplers,
-                        img,
-                        &file.written,
-                    ),
+                let tex = match assets::decode_image(&file.path, gpu.caps.max_texture_side) {
+                    Ok(decoded) => {
+                        if let Some(w) = decoded.warning {
+                            self.warn(format!(
+                                "{}:{}:{}: texture {}: {w}",
+                                file.span.file.display(),
+                                file.span.line,
+                                file.span.col,
+                                file.path.display()
+                            ));
+                        }
+                        assets::upload_texture(
+                            &gpu.device,
+                            &gpu.queue,
+                            &self.pipelines.texture_layout,
+                            &self.samplers,
+                            decoded.image,
+                            &file.written,
+                        )
+                    }
                     Err(e) => {
                         self.warn(format!(
                             "{}:{}:{}: cannot load texture {}: {e}; showing a checkerboard",

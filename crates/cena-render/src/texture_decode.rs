@@ -1,0 +1,176 @@
+//! Texture files to pixels, with no GPU: the step a hostile or broken image
+//! reaches first, kept apart (it needs only `image` and `std`) so the fuzz
+//! target can include this very file and test what the renderer runs.
+
+use std::io::Cursor;
+
+/// No texture side above this is accepted, whatever the GPU allows: larger
+/// images are almost always a mistake, and decoding one would take gigabytes.
+pub const MAX_TEXTURE_SIDE: u32 = 32 * 1024;
+
+/// What decoding gave: the pixels, and a warning when they were shrunk to
+/// fit the GPU.
+pub struct DecodedTexture {
+    pub image: image::RgbaImage,
+    pub warning: Option<String>,
+}
+
+/// Decodes image bytes whatever their extension says (the format is guessed
+/// from the content). Images wider or taller than [`MAX_TEXTURE_SIDE`] are
+/// refused before their pixels are allocated; images above `gpu_max_side`
+/// (the adapter's maximum texture size) are downscaled, keeping the aspect
+/// ratio, with a warning.
+pub fn decode_texture(bytes: &[u8], gpu_max_side: u32) -> Result<DecodedTexture, String> {
+    let (w, h) = reader(bytes, header_limits())?
+        .into_dimensions()
+        .map_err(describe)?;
+    check_side(w, h)?;
+    let image = reader(bytes, limits_for(w, h))?
+        .decode()
+        .map_err(describe)?
+        .to_rgba8();
+    Ok(fit_to_gpu(image, gpu_max_side.clamp(1, MAX_TEXTURE_SIDE)))
+}
+
+/// A reader for `bytes` with the format guessed from their content.
+fn reader(
+    bytes: &[u8],
+    limits: image::Limits,
+) -> Result<image::ImageReader<Cursor<&[u8]>>, String> {
+    let mut reader = image::ImageReader::new(Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| e.to_string())?;
+    if reader.format().is_none() {
+        return Err("not a PNG or JPEG image (unknown format)".into());
+    }
+    reader.limits(limits);
+    Ok(reader)
+}
+
+fn header_limits() -> image::Limits {
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_TEXTURE_SIDE);
+    limits.max_image_height = Some(MAX_TEXTURE_SIDE);
+    limits.max_alloc = Some(1 << 26);
+    limits
+}
+
+fn describe(e: image::ImageError) -> String {
+    match e {
+        image::ImageError::Limits(_) => format!(
+            "the image is larger than {MAX_TEXTURE_SIDE}×{MAX_TEXTURE_SIDE} pixels \
+             (or needs more memory than its size allows), the most cena accepts"
+        ),
+        e => e.to_string(),
+    }
+}
+
+fn check_side(w: u32, h: u32) -> Result<(), String> {
+    if w == 0 || h == 0 {
+        return Err(format!(
+            "the image is {w}×{h} pixels; expected at least 1×1"
+        ));
+    }
+    if w > MAX_TEXTURE_SIDE || h > MAX_TEXTURE_SIDE {
+        return Err(format!(
+            "the image is {w}×{h} pixels, larger than {MAX_TEXTURE_SIDE}×{MAX_TEXTURE_SIDE}, \
+             the most cena accepts"
+        ));
+    }
+    Ok(())
+}
+
+/// Allocation limits for an image already known to be `w`×`h`: its RGBA
+/// pixels twice over (decode buffer and conversion), so a file cannot make
+/// the decoder allocate beyond what its header declared.
+fn limits_for(w: u32, h: u32) -> image::Limits {
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_TEXTURE_SIDE);
+    limits.max_image_height = Some(MAX_TEXTURE_SIDE);
+    let pixels = u64::from(w) * u64::from(h);
+    limits.max_alloc = Some(pixels.saturating_mul(16).max(1 << 20));
+    limits
+}
+
+/// Shrinks `image` so neither side exceeds `max_side`.
+fn fit_to_gpu(image: image::RgbaImage, max_side: u32) -> DecodedTexture {
+    let (w, h) = image.dimensions();
+    if w <= max_side && h <= max_side {
+        return DecodedTexture {
+            image,
+            warning: None,
+        };
+    }
+    let scale = f64::from(max_side) / f64::from(w.max(h));
+    let nw = ((f64::from(w) * scale).round() as u32).clamp(1, max_side);
+    let nh = ((f64::from(h) * scale).round() as u32).clamp(1, max_side);
+    let small = image::imageops::resize(&image, nw, nh, image::imageops::FilterType::Triangle);
+    DecodedTexture {
+        image: small,
+        warning: Some(format!(
+            "the image is {w}×{h} pixels, above this GPU's maximum texture size \
+             {max_side}; downscaled to {nw}×{nh}"
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn png(w: u32, h: u32) -> Vec<u8> {
+        let img = image::RgbaImage::from_pixel(w, h, image::Rgba([10, 20, 30, 255]));
+        let mut out = Vec::new();
+        img.write_to(&mut Cursor::new(&mut out), image::ImageFormat::Png)
+            .expect("encoding a small PNG in memory cannot fail");
+        out
+    }
+
+    #[test]
+    fn small_image_decodes_unchanged() {
+        let t = decode_texture(&png(4, 3), 8192).unwrap();
+        assert_eq!(t.image.dimensions(), (4, 3));
+        assert!(t.warning.is_none());
+    }
+
+    #[test]
+    fn image_above_gpu_max_is_downscaled_with_a_warning() {
+        let t = decode_texture(&png(64, 16), 32).unwrap();
+        assert_eq!(t.image.dimensions(), (32, 8));
+        let w = t.warning.expect("a warning");
+        assert!(w.contains("downscaled to 32×8"), "{w}");
+    }
+
+    #[test]
+    fn header_above_32k_is_refused_before_decoding() {
+        // A valid PNG header and IHDR claiming 40000×10 pixels, no data.
+        let mut bytes = png(1, 1);
+        bytes[16..20].copy_from_slice(&40_000u32.to_be_bytes());
+        let crc = crc32(&bytes[12..29]);
+        bytes[29..33].copy_from_slice(&crc.to_be_bytes());
+        let e = decode_texture(&bytes, 8192).err().expect("refused");
+        assert!(e.contains("32768"), "{e}");
+    }
+
+    /// The PNG chunk checksum, so an edited header is still well formed.
+    fn crc32(data: &[u8]) -> u32 {
+        let mut crc = !0u32;
+        for &b in data {
+            crc ^= u32::from(b);
+            for _ in 0..8 {
+                crc = if crc & 1 == 1 {
+                    (crc >> 1) ^ 0xEDB8_8320
+                } else {
+                    crc >> 1
+                };
+            }
+        }
+        !crc
+    }
+
+    #[test]
+    fn garbage_is_an_error() {
+        let e = decode_texture(b"this is not an image", 8192).err().unwrap();
+        assert!(e.contains("unknown format"), "{e}");
+    }
+}
