@@ -10,7 +10,7 @@ use std::path::Path;
 
 use serde_json::{Value, json};
 
-use crate::{Mesh, MeshError, Primitives, Vertex};
+use crate::{Mesh, MeshError, Vertex};
 
 const ARRAY_BUFFER: u32 = 34962;
 const ELEMENT_ARRAY_BUFFER: u32 = 34963;
@@ -27,6 +27,21 @@ pub struct GlbBuilder {
     materials: Vec<Value>,
     nodes: Vec<Value>,
     extensions_used: Vec<String>,
+    /// Other top-level arrays (images, textures, samplers, cameras,
+    /// animations), by their glTF key.
+    others: serde_json::Map<String, Value>,
+    /// Top-level `extensions` (e.g. KHR_lights_punctual's light list).
+    root_extensions: serde_json::Map<String, Value>,
+}
+
+/// The accessors of one mesh's geometry, so several glTF meshes (one per
+/// material) can share the same vertex and index data.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct GlbGeometry {
+    pub position: usize,
+    pub normal: usize,
+    pub uv: usize,
+    pub indices: usize,
 }
 
 impl GlbBuilder {
@@ -76,9 +91,61 @@ impl GlbBuilder {
         }
     }
 
+    /// Adds an object to the top-level array `key` (`"images"`,
+    /// `"textures"`, `"samplers"`, `"cameras"`, `"animations"`, …) and
+    /// returns its index there.
+    pub fn add_object(&mut self, key: &str, value: Value) -> usize {
+        let entry = self
+            .others
+            .entry(key.to_string())
+            .or_insert_with(|| Value::Array(Vec::new()));
+        let arr = entry
+            .as_array_mut()
+            .expect("only add_object inserts here, always arrays");
+        arr.push(value);
+        arr.len() - 1
+    }
+
+    /// Sets a top-level extension object and records its name as used.
+    pub fn set_extension(&mut self, name: &str, value: Value) {
+        self.use_extension(name);
+        self.root_extensions.insert(name.to_string(), value);
+    }
+
+    /// A node added earlier, to attach children or a mesh afterwards.
+    pub fn node_mut(&mut self, index: usize) -> Option<&mut Value> {
+        self.nodes.get_mut(index)
+    }
+
     /// Adds `mesh` as one indexed-triangle primitive with POSITION (with
     /// min/max), NORMAL and TEXCOORD_0; returns the glTF mesh index.
     pub fn add_mesh(&mut self, mesh: &Mesh, name: &str, material: Option<usize>) -> usize {
+        let geometry = self.add_geometry(mesh);
+        self.add_mesh_from(geometry, name, material)
+    }
+
+    /// A glTF mesh drawing `geometry` with `material`; many meshes may share
+    /// one geometry (the same model file with different colours).
+    pub fn add_mesh_from(
+        &mut self,
+        geometry: GlbGeometry,
+        name: &str,
+        material: Option<usize>,
+    ) -> usize {
+        let mut prim = json!({"attributes": {"POSITION": geometry.position,
+            "NORMAL": geometry.normal, "TEXCOORD_0": geometry.uv},
+            "indices": geometry.indices, "mode": 4});
+        if let Some(m) = material {
+            prim["material"] = json!(m);
+        }
+        self.meshes
+            .push(json!({"name": name, "primitives": [prim]}));
+        self.meshes.len() - 1
+    }
+
+    /// Writes `mesh`'s vertices (interleaved, v flipped) and triangle
+    /// indices once and returns their accessors.
+    pub fn add_geometry(&mut self, mesh: &Mesh) -> GlbGeometry {
         let mut interleaved: Vec<Vertex> = mesh.vertices.clone();
         for v in &mut interleaved {
             v.uv[1] = 1.0 - v.uv[1];
@@ -112,14 +179,12 @@ impl GlbBuilder {
             json!({"bufferView": iview, "byteOffset": 0, "componentType": UNSIGNED_INT,
             "count": tris.len(), "type": "SCALAR"}),
         );
-        let mut prim = json!({"attributes": {"POSITION": pos, "NORMAL": nrm, "TEXCOORD_0": uv},
-            "indices": idx, "mode": 4});
-        if let Some(m) = material {
-            prim["material"] = json!(m);
+        GlbGeometry {
+            position: pos,
+            normal: nrm,
+            uv,
+            indices: idx,
         }
-        self.meshes
-            .push(json!({"name": name, "primitives": [prim]}));
-        self.meshes.len() - 1
     }
 
     /// Lays out the GLB container: header, JSON chunk padded with spaces,
@@ -133,11 +198,21 @@ impl GlbBuilder {
             "asset": {"version": "2.0", "generator": "cena"},
             "scene": 0,
             "scenes": [{"nodes": roots}],
-            "nodes": self.nodes,
-            "meshes": self.meshes,
-            "accessors": self.accessors,
-            "bufferViews": self.views,
         });
+        // glTF forbids empty top-level arrays, so only present ones appear.
+        for (key, list) in [
+            ("nodes", self.nodes),
+            ("meshes", self.meshes),
+            ("accessors", self.accessors),
+            ("bufferViews", self.views),
+        ] {
+            if !list.is_empty() {
+                doc[key] = Value::Array(list);
+            }
+        }
+        if roots.is_empty() {
+            doc["scenes"] = json!([{}]);
+        }
         if !self.bin.is_empty() {
             doc["buffers"] = json!([{"byteLength": self.bin.len()}]);
         }
@@ -146,6 +221,12 @@ impl GlbBuilder {
         }
         if !self.extensions_used.is_empty() {
             doc["extensionsUsed"] = json!(self.extensions_used);
+        }
+        if !self.root_extensions.is_empty() {
+            doc["extensions"] = Value::Object(self.root_extensions);
+        }
+        for (key, value) in self.others {
+            doc[key] = value;
         }
         let mut text = serde_json::to_vec(&doc).expect("JSON values always serialise");
         while !text.len().is_multiple_of(4) {
@@ -194,83 +275,8 @@ pub fn mesh_to_glb(mesh: &Mesh) -> Vec<u8> {
     b.finish(&[node])
 }
 
-/// Reads every triangle primitive of every mesh (node transforms are not
-/// applied: this is a model reader, the scene loader handles scenes).
+/// Reads the default scene's triangle meshes, placed by their node
+/// transforms at rest, as one mesh (see [`super::gltf_read`]).
 pub fn read_gltf(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
-    let imported = if path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("gltf"))
-    {
-        gltf::import(path)
-    } else {
-        gltf::import_slice(bytes)
-    };
-    let (doc, buffers, _) =
-        imported.map_err(|e| MeshError::invalid(path, format!("not a readable glTF file: {e}")))?;
-    let mut vertices = Vec::new();
-    let mut indices = Vec::new();
-    let mut missing_normals = false;
-    for mesh in doc.meshes() {
-        for prim in mesh.primitives() {
-            if prim.mode() != gltf::mesh::Mode::Triangles {
-                return Err(MeshError::invalid(
-                    path,
-                    format!(
-                        "mesh '{}' uses {:?}; only triangles are read",
-                        mesh.name().unwrap_or(""),
-                        prim.mode()
-                    ),
-                ));
-            }
-            let r = prim.reader(|b| buffers.get(b.index()).map(|d| &d.0[..]));
-            let base = vertices.len() as u32;
-            let Some(pos) = r.read_positions() else {
-                continue;
-            };
-            let pos: Vec<[f32; 3]> = pos.collect();
-            let nrm: Option<Vec<[f32; 3]>> = r.read_normals().map(Iterator::collect);
-            missing_normals |= nrm.is_none();
-            let uv: Option<Vec<[f32; 2]>> = r.read_tex_coords(0).map(|t| t.into_f32().collect());
-            for (i, &p) in pos.iter().enumerate() {
-                let n = nrm
-                    .as_ref()
-                    .and_then(|n| n.get(i).copied())
-                    .unwrap_or([0.0; 3]);
-                let t = uv
-                    .as_ref()
-                    .and_then(|t| t.get(i).copied())
-                    .map_or([0.0; 2], |t| [t[0], 1.0 - t[1]]);
-                vertices.push(Vertex::new(p, n, t));
-            }
-            let count = pos.len() as u32;
-            match r.read_indices() {
-                Some(ix) => {
-                    for i in ix.into_u32() {
-                        if i >= count {
-                            return Err(MeshError::invalid(
-                                path,
-                                format!("index {i} out of range ({count} vertices)"),
-                            ));
-                        }
-                        indices.push(base + i);
-                    }
-                }
-                None => indices.extend(base..base + count),
-            }
-        }
-    }
-    if vertices.is_empty() {
-        return Err(MeshError::invalid(
-            path,
-            "the glTF file holds no triangle meshes",
-        ));
-    }
-    let mut out = Mesh {
-        vertices,
-        primitives: Primitives::Triangles(indices),
-    };
-    if missing_normals {
-        crate::normals::compute_smooth_normals(&mut out);
-    }
-    Ok(out)
+    super::gltf_read::read_gltf_posed(path, bytes, None)
 }

@@ -3,6 +3,7 @@
 //! is renamed into place, so a failed run never leaves a partial model.
 
 mod glb;
+mod gltf_read;
 mod obj;
 mod ply;
 mod scan;
@@ -13,7 +14,8 @@ mod threed_write;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-pub use glb::{GlbBuilder, mesh_to_glb, read_gltf};
+pub use glb::{GlbBuilder, GlbGeometry, mesh_to_glb, read_gltf};
+pub use gltf_read::read_gltf_posed;
 pub use obj::{read_obj, write_obj};
 pub use ply::{read_ply, write_ply};
 pub use threed_read::{ThreeDLayout, read_3d};

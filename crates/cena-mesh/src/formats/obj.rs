@@ -113,6 +113,10 @@ pub fn read_obj(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
         primitives: Primitives::Triangles(indices),
     };
     if any_missing_normals {
+        tracing::warn!(
+            "{}: the OBJ file has no normals (vn) for some faces; computed smooth ones",
+            path.display()
+        );
         compute_smooth_normals(&mut out);
     }
     Ok(out)

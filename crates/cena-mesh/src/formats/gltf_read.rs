@@ -1,0 +1,294 @@
+//! Reading a glTF scene as one cena model: every triangle primitive of every
+//! node of the default scene, placed by the node hierarchy's transforms and
+//! merged into one mesh, because a `<model>` in a scene is one mesh.
+//!
+//! The pose is the file's rest pose (each node's own TRS or matrix), or the
+//! pose of its animations at a time: the exporter writes each animated
+//! transform as its own looping animation, so every animation here loops
+//! with its own duration. That lets a test re-import an exported scene at
+//! t = 5 and compare it with the original.
+
+use std::path::Path;
+
+use glam::{Mat3, Mat4, Quat, Vec3};
+use gltf::animation::Interpolation;
+
+use crate::{Mesh, MeshError, Primitives, Vertex};
+
+/// A parsed glTF file with its buffers.
+struct Imported {
+    doc: gltf::Document,
+    buffers: Vec<gltf::buffer::Data>,
+}
+
+fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
+    let is_text = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("gltf"));
+    let imported = if is_text {
+        gltf::import(path)
+    } else {
+        gltf::import_slice(bytes)
+    };
+    let (doc, buffers, _) =
+        imported.map_err(|e| MeshError::invalid(path, format!("not a readable glTF file: {e}")))?;
+    Ok(Imported { doc, buffers })
+}
+
+/// Reads a `.glb` (from `bytes`) or `.gltf` (from `path`, with its external
+/// buffers) into one mesh in the coordinates of the scene root. `time`
+/// `None` gives the rest pose; `Some(t)` plays every animation to `t`
+/// seconds (each looping over its own length).
+pub fn read_gltf_posed(path: &Path, bytes: &[u8], time: Option<f32>) -> Result<Mesh, MeshError> {
+    let file = import(path, bytes)?;
+    let locals = local_matrices(&file, time);
+    let mut out = MeshSink::default();
+    for (node, world) in placed_nodes(&file.doc, &locals) {
+        if let Some(mesh) = node.mesh() {
+            for prim in mesh.primitives() {
+                out.append(path, &file, &mesh, &prim, world)?;
+            }
+        }
+    }
+    out.finish(path)
+}
+
+/// Each node's local matrix: its own transform, with animated channels
+/// replacing the parts they drive.
+fn local_matrices(file: &Imported, time: Option<f32>) -> Vec<Mat4> {
+    let mut trs: Vec<(Vec3, Quat, Vec3)> = file
+        .doc
+        .nodes()
+        .map(|n| {
+            let (t, r, s) = n.transform().decomposed();
+            (Vec3::from(t), Quat::from_array(r), Vec3::from(s))
+        })
+        .collect();
+    if let Some(t) = time {
+        for anim in file.doc.animations() {
+            apply_animation(file, &anim, t, &mut trs);
+        }
+    }
+    trs.into_iter()
+        .map(|(t, r, s)| Mat4::from_scale_rotation_translation(s, r.normalize(), t))
+        .collect()
+}
+
+/// Sets the channels of one animation, looped over its own length, at `t`.
+fn apply_animation(
+    file: &Imported,
+    anim: &gltf::Animation,
+    t: f32,
+    trs: &mut [(Vec3, Quat, Vec3)],
+) {
+    let buffers = |b: gltf::Buffer| file.buffers.get(b.index()).map(|d| &d.0[..]);
+    let duration = anim
+        .channels()
+        .filter_map(|c| c.reader(buffers).read_inputs()?.last())
+        .fold(0.0f32, f32::max);
+    let local = if duration > 0.0 {
+        (f64::from(t).rem_euclid(f64::from(duration))) as f32
+    } else {
+        0.0
+    };
+    for channel in anim.channels() {
+        let Some(slot) = trs.get_mut(channel.target().node().index()) else {
+            continue;
+        };
+        let reader = channel.reader(buffers);
+        let Some(inputs) = reader.read_inputs() else {
+            continue;
+        };
+        let inputs: Vec<f32> = inputs.collect();
+        let mode = channel.sampler().interpolation();
+        match reader.read_outputs() {
+            Some(gltf::animation::util::ReadOutputs::Translations(v)) => {
+                let v: Vec<Vec3> = v.map(Vec3::from).collect();
+                if let Some(p) = sample(&inputs, &v, mode, local, Vec3::lerp) {
+                    slot.0 = p;
+                }
+            }
+            Some(gltf::animation::util::ReadOutputs::Scales(v)) => {
+                let v: Vec<Vec3> = v.map(Vec3::from).collect();
+                if let Some(s) = sample(&inputs, &v, mode, local, Vec3::lerp) {
+                    slot.2 = s;
+                }
+            }
+            Some(gltf::animation::util::ReadOutputs::Rotations(v)) => {
+                let v: Vec<Quat> = v.into_f32().map(Quat::from_array).collect();
+                if let Some(q) = sample(&inputs, &v, mode, local, Quat::slerp) {
+                    slot.1 = q;
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// The value of a sampler at `t`: clamped outside the keys, STEP holds,
+/// LINEAR interpolates, CUBICSPLINE uses each key's value (its tangents are
+/// dropped, which is exact at the keys).
+fn sample<T: Copy>(
+    inputs: &[f32],
+    outputs: &[T],
+    mode: Interpolation,
+    t: f32,
+    mix: impl Fn(T, T, f32) -> T,
+) -> Option<T> {
+    let values: Vec<T> = if mode == Interpolation::CubicSpline {
+        outputs.iter().skip(1).step_by(3).copied().collect()
+    } else {
+        outputs.to_vec()
+    };
+    let n = inputs.len().min(values.len());
+    if n == 0 {
+        return None;
+    }
+    let k = inputs[..n].partition_point(|&x| x <= t);
+    if k == 0 {
+        return Some(values[0]);
+    }
+    if k >= n {
+        return Some(values[n - 1]);
+    }
+    let (t0, t1) = (inputs[k - 1], inputs[k]);
+    if mode == Interpolation::Step || t1 <= t0 {
+        return Some(values[k - 1]);
+    }
+    Some(mix(values[k - 1], values[k], (t - t0) / (t1 - t0)))
+}
+
+/// Every node reachable from the default scene (or, with no scene, every
+/// node that has no parent) with its world matrix. Iterative, and each node
+/// is visited at most once, so a malformed file with a cycle still ends.
+fn placed_nodes<'a>(doc: &'a gltf::Document, locals: &[Mat4]) -> Vec<(gltf::Node<'a>, Mat4)> {
+    let roots: Vec<gltf::Node> = match doc.default_scene().or_else(|| doc.scenes().next()) {
+        Some(scene) => scene.nodes().collect(),
+        None => {
+            let mut is_child = vec![false; doc.nodes().len()];
+            for n in doc.nodes() {
+                for c in n.children() {
+                    is_child[c.index()] = true;
+                }
+            }
+            doc.nodes().filter(|n| !is_child[n.index()]).collect()
+        }
+    };
+    let mut seen = vec![false; doc.nodes().len()];
+    let mut stack: Vec<(gltf::Node, Mat4)> = roots
+        .into_iter()
+        .rev()
+        .map(|n| (n, Mat4::IDENTITY))
+        .collect();
+    let mut out = Vec::new();
+    while let Some((node, parent)) = stack.pop() {
+        if std::mem::replace(&mut seen[node.index()], true) {
+            continue;
+        }
+        let world = parent * locals[node.index()];
+        stack.extend(node.children().map(|c| (c, world)));
+        out.push((node, world));
+    }
+    out
+}
+
+/// Collects transformed primitives into one triangle list.
+#[derive(Default)]
+struct MeshSink {
+    vertices: Vec<Vertex>,
+    indices: Vec<u32>,
+    missing_normals: bool,
+}
+
+impl MeshSink {
+    fn append(
+        &mut self,
+        path: &Path,
+        file: &Imported,
+        mesh: &gltf::Mesh,
+        prim: &gltf::Primitive,
+        world: Mat4,
+    ) -> Result<(), MeshError> {
+        if prim.mode() != gltf::mesh::Mode::Triangles {
+            return Err(MeshError::invalid(
+                path,
+                format!(
+                    "mesh '{}' uses {:?}; only triangle lists are read",
+                    mesh.name().unwrap_or(""),
+                    prim.mode()
+                ),
+            ));
+        }
+        let r = prim.reader(|b| file.buffers.get(b.index()).map(|d| &d.0[..]));
+        let Some(pos) = r.read_positions() else {
+            return Ok(());
+        };
+        let pos: Vec<[f32; 3]> = pos.collect();
+        let nrm: Option<Vec<[f32; 3]>> = r.read_normals().map(Iterator::collect);
+        self.missing_normals |= nrm.is_none();
+        let uv: Option<Vec<[f32; 2]>> = r.read_tex_coords(0).map(|t| t.into_f32().collect());
+        let normal_m = Mat3::from_mat4(world).inverse().transpose();
+        let normal_m = if normal_m.is_finite() {
+            normal_m
+        } else {
+            Mat3::IDENTITY
+        };
+        let base = self.vertices.len() as u32;
+        for (i, &p) in pos.iter().enumerate() {
+            let n = nrm.as_ref().and_then(|n| n.get(i).copied());
+            let n = n.map_or(Vec3::ZERO, |n| {
+                (normal_m * Vec3::from(n)).normalize_or_zero()
+            });
+            let t = uv
+                .as_ref()
+                .and_then(|t| t.get(i).copied())
+                .map_or([0.0; 2], |t| [t[0], 1.0 - t[1]]);
+            let p = world.transform_point3(Vec3::from(p));
+            self.vertices.push(Vertex::new(p.into(), n.into(), t));
+        }
+        let count = pos.len() as u32;
+        let list: Vec<u32> = match r.read_indices() {
+            Some(ix) => ix.into_u32().collect(),
+            None => (0..count).collect(),
+        };
+        if let Some(&bad) = list.iter().find(|&&i| i >= count) {
+            return Err(MeshError::invalid(
+                path,
+                format!(
+                    "mesh '{}': index {bad} out of range ({count} vertices)",
+                    mesh.name().unwrap_or("")
+                ),
+            ));
+        }
+        // A mirroring transform turns the winding round; swap two corners so
+        // the front faces still face out.
+        let mirrored = Mat3::from_mat4(world).determinant() < 0.0;
+        for tri in list.chunks_exact(3) {
+            let (a, b, c) = (tri[0] + base, tri[1] + base, tri[2] + base);
+            self.indices
+                .extend(if mirrored { [b, a, c] } else { [a, b, c] });
+        }
+        Ok(())
+    }
+
+    fn finish(self, path: &Path) -> Result<Mesh, MeshError> {
+        if self.vertices.is_empty() {
+            return Err(MeshError::invalid(
+                path,
+                "the glTF file holds no triangle meshes in its scene",
+            ));
+        }
+        let mut out = Mesh {
+            vertices: self.vertices,
+            primitives: Primitives::Triangles(self.indices),
+        };
+        if self.missing_normals {
+            tracing::warn!(
+                "{}: some meshes have no normals; computed smooth ones",
+                path.display()
+            );
+            crate::normals::compute_smooth_normals(&mut out);
+        }
+        Ok(out)
+    }
+}
