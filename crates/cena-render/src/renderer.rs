@@ -50,6 +50,8 @@ pub struct SceneRenderer {
     pub(crate) cache: AssetCache,
     /// Per `MeshId`: the cache key, or `None` where the model failed to load.
     pub(crate) mesh_paths: Vec<Option<PathBuf>>,
+    /// Per `MeshId`: its bounds, so the per-instance loop never hashes a path.
+    pub(crate) mesh_info: Vec<Option<MeshBounds>>,
     /// Per `TextureId`: the cache key (a failed one maps to a checkerboard).
     pub(crate) texture_paths: Vec<PathBuf>,
     pub(crate) white: GpuTexture,
@@ -146,6 +148,7 @@ impl SceneRenderer {
             pipelines,
             cache: AssetCache::default(),
             mesh_paths: Vec::new(),
+            mesh_info: Vec::new(),
             texture_paths: Vec::new(),
             white,
             checker,
@@ -269,6 +272,10 @@ impl SceneRenderer {
             .meshes
             .retain(|p, _| mesh_paths.iter().flatten().any(|q| q == p));
         self.cache.textures.retain(|p, _| texture_paths.contains(p));
+        self.mesh_info = mesh_paths
+            .iter()
+            .map(|p| Some(self.cache.meshes.get(p.as_ref()?)?.bounds))
+            .collect();
         self.mesh_paths = mesh_paths;
         self.texture_paths = texture_paths;
         self.groups.clear();
@@ -303,8 +310,7 @@ impl SceneRenderer {
 
     /// The bounds of a mesh in its own coordinates; `None` if it failed to load.
     pub fn mesh_bounds(&self, mesh: MeshId) -> Option<MeshBounds> {
-        let path = self.mesh_paths.get(mesh.0 as usize)?.as_ref()?;
-        Some(self.cache.meshes.get(path)?.bounds)
+        self.mesh_info.get(mesh.0 as usize).copied().flatten()
     }
 
     /// An instance's bounding sphere in world space (centre, radius), for

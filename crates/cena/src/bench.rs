@@ -1,10 +1,166 @@
-//! Placeholder until its issue lands.
+//! `cena bench`: frame times of a scene without a window (render plus
+//! readback, so the GPU's work is inside the measurement), with the CPU's
+//! share split into scene evaluation, frame preparation and encoding.
 
-/// Arguments of this subcommand.
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use anyhow::Context;
+use cena_render::{Frame, FrameStats, Gpu, LoadSettings, Offscreen, SceneRenderer};
+
+use crate::UsageError;
+use crate::render_cmd::LookArgs;
+
+/// Arguments of `cena bench`.
 #[derive(clap::Args, Debug)]
-pub struct Args {}
+pub struct Args {
+    /// The scene file.
+    pub scene: PathBuf,
+    #[arg(long, default_value_t = 1280)]
+    pub width: u32,
+    #[arg(long, default_value_t = 720)]
+    pub height: u32,
+    /// Frames measured (after the warm-up).
+    #[arg(long, default_value_t = 100)]
+    pub frames: u32,
+    /// Frames rendered first and not measured.
+    #[arg(long, default_value_t = 5)]
+    pub warmup: u32,
+    /// Scene time of the first frame; each frame advances 1/60 s.
+    #[arg(long, default_value_t = 0.0)]
+    pub time: f32,
+    /// Keep the scene still (every frame at --time).
+    #[arg(long)]
+    pub still: bool,
+    #[command(flatten)]
+    pub look: LookArgs,
+}
 
-/// Runs the subcommand.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+/// One measured frame.
+struct Sample {
+    total: Duration,
+    eval: Duration,
+    stats: FrameStats,
+}
+
+/// Runs `cena bench`.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    if args.frames == 0 || args.width == 0 || args.height == 0 {
+        return Err(UsageError("--frames, --width and --height must be at least 1".into()).into());
+    }
+    let load_start = Instant::now();
+    let scene = cena_scene::load(&args.scene)
+        .with_context(|| format!("cannot load scene {}", args.scene.display()))?;
+    let gpu = Gpu::headless()?;
+    let mut renderer = SceneRenderer::new(
+        &gpu,
+        &scene,
+        cena_render::OFFSCREEN_FORMAT,
+        &LoadSettings::default(),
+    )?;
+    let target = Offscreen::new(&gpu, args.width, args.height)?;
+    let load = load_start.elapsed();
+    let camera = args.look.camera(&scene);
+    let options = args.look.options(&gpu);
+    let aspect = args.width as f32 / args.height as f32;
+    let mut instances = Vec::new();
+    let mut samples = Vec::with_capacity(args.frames as usize);
+    for i in 0..args.warmup + args.frames {
+        let t = if args.still {
+            args.time
+        } else {
+            args.time + i as f32 / 60.0
+        };
+        let frame = Frame::from_scene_camera(&camera, aspect, t, options);
+        let start = Instant::now();
+        scene.world_transforms_into(t, &mut instances);
+        let eval = start.elapsed();
+        let stats = renderer.render_instances(&gpu, &target.target(), &scene, &instances, &frame);
+        target.read(&gpu)?;
+        if i >= args.warmup {
+            samples.push(Sample {
+                total: start.elapsed(),
+                eval,
+                stats,
+            });
+        }
+    }
+    print!("{}", report(&args, &gpu, load, instances.len(), &samples));
+    Ok(())
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}
+
+/// The value at fraction `q` of the sorted durations (nearest rank).
+fn quantile(sorted: &[Duration], q: f64) -> Duration {
+    let i = ((sorted.len() as f64 * q).ceil() as usize).clamp(1, sorted.len()) - 1;
+    sorted[i]
+}
+
+fn mean(samples: &[Sample], f: impl Fn(&Sample) -> Duration) -> Duration {
+    samples.iter().map(f).sum::<Duration>() / samples.len() as u32
+}
+
+fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]) -> String {
+    let mut totals: Vec<Duration> = s.iter().map(|x| x.total).collect();
+    totals.sort();
+    let median = quantile(&totals, 0.5);
+    let p95 = quantile(&totals, 0.95);
+    let last = s.last().map(|x| x.stats).unwrap_or_default();
+    let eval = mean(s, |x| x.eval);
+    let prepare = mean(s, |x| x.stats.cpu_prepare);
+    let encode = mean(s, |x| x.stats.cpu_encode);
+    let cpu = eval + prepare + encode;
+    let per_instance_ns = (eval + prepare).as_secs_f64() * 1e9 / instances.max(1) as f64;
+    let o = args.look.options(gpu);
+    format!(
+        "scene: {} ({}x{}, {}, msaa {}, {:?}{})\n\
+         load to first frame ready: {:.1} ms\n\
+         instances: {} drawn, {} culled; triangles: {} drawn, {} culled\n\
+         draw calls: {} models + {} overlays; lights: {}\n\
+         frame (render + readback): median {:.2} ms, p95 {:.2} ms over {} frames\n\
+         cpu per frame: {:.3} ms (scene {:.3} + prepare {:.3} + encode {:.3}); {:.0} ns per instance\n\
+         cpu share of the median frame: {:.0}%\n\
+         {:.1} fps\n",
+        args.scene.display(),
+        args.width,
+        args.height,
+        gpu.describe(),
+        o.msaa,
+        o.shading,
+        if o.wireframe { ", wireframe" } else { "" },
+        ms(load),
+        last.instances_drawn,
+        last.instances_culled,
+        last.triangles,
+        last.triangles_culled,
+        last.draw_calls,
+        last.overlay_draw_calls,
+        last.lights,
+        ms(median),
+        ms(p95),
+        s.len(),
+        ms(cpu),
+        ms(eval),
+        ms(prepare),
+        ms(encode),
+        per_instance_ns,
+        100.0 * cpu.as_secs_f64() / median.as_secs_f64().max(1e-12),
+        1.0 / median.as_secs_f64().max(1e-12),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantiles_use_the_nearest_rank() {
+        let v: Vec<Duration> = (1..=100).map(Duration::from_millis).collect();
+        assert_eq!(quantile(&v, 0.5), Duration::from_millis(50));
+        assert_eq!(quantile(&v, 0.95), Duration::from_millis(95));
+        assert_eq!(quantile(&v[..1], 0.95), Duration::from_millis(1));
+    }
 }
