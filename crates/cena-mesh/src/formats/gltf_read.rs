@@ -186,7 +186,8 @@ fn placed_nodes<'a>(doc: &'a gltf::Document, locals: &[Mat4]) -> Vec<(gltf::Node
             continue;
         }
         let world = parent * locals[node.index()];
-        stack.extend(node.children().map(|c| (c, world)));
+        let children: Vec<gltf::Node> = node.children().collect();
+        stack.extend(children.into_iter().rev().map(|c| (c, world)));
         out.push((node, world));
     }
     out
