@@ -196,7 +196,10 @@ fn gpu_indices(mesh: &Mesh, restart: bool) -> (Vec<u32>, bool, Vec<Range<u32>>) 
             }
             (idx, false, ranges)
         }
-        cena_mesh::Primitives::Triangles(t) => (t.clone(), false, vec![0..t.len() as u32]),
+        cena_mesh::Primitives::Triangles(t) => {
+            let whole = 0..t.len() as u32;
+            (t.clone(), false, std::iter::once(whole).collect())
+        }
     }
 }
 

@@ -102,8 +102,8 @@ pub(crate) fn six_blocks(strips: &[std::ops::Range<u32>]) -> Vec<std::ops::Range
     if n == 0 {
         return Vec::new();
     }
-    if n % 6 != 0 {
-        return vec![strips[0].start..strips[n - 1].end];
+    if !n.is_multiple_of(6) {
+        return std::iter::once(strips[0].start..strips[n - 1].end).collect();
     }
     let per = n / 6;
     (0..6)
@@ -128,6 +128,7 @@ mod tests {
     #[test]
     fn strips_that_do_not_divide_by_six_draw_whole() {
         let strips: Vec<_> = (0..7u32).map(|i| i * 5..i * 5 + 4).collect();
-        assert_eq!(six_blocks(&strips), vec![0..34]);
+        let whole: Vec<_> = std::iter::once(0..34).collect();
+        assert_eq!(six_blocks(&strips), whole);
     }
 }
