@@ -16,19 +16,26 @@ pub(crate) fn push_u32(out: &mut Vec<u8>, v: u32, buf: &mut itoa::Buffer) {
     out.extend_from_slice(buf.format(v).as_bytes());
 }
 
-/// Formats `items` in parallel blocks and hands each block's bytes to
-/// `sink` in order, so output is identical to a serial run but uses every
-/// core while memory stays bounded by one round of blocks.
+/// Formats `items` in blocks on worker threads and hands each block's bytes
+/// to `sink` in order, so output is identical to a serial run. Workers run
+/// ahead of the sink by a bounded number of blocks: writing overlaps
+/// formatting while memory stays at a few blocks.
 pub(crate) fn format_parallel<T: Sync>(
     items: &[T],
     block: usize,
     format: impl Fn(&[T], &mut Vec<u8>) + Sync,
     mut sink: impl FnMut(&[u8]) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    use std::sync::mpsc;
+
+    let block = block.max(1);
+    let blocks = items.len().div_ceil(block);
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
-        .min(8);
-    if threads == 1 || items.len() <= block {
+        .min(8)
+        .min(blocks);
+    if threads <= 1 {
         let mut buf = Vec::new();
         for chunk in items.chunks(block) {
             buf.clear();
@@ -37,22 +44,55 @@ pub(crate) fn format_parallel<T: Sync>(
         }
         return Ok(());
     }
-    let mut bufs: Vec<Vec<u8>> = vec![Vec::new(); threads];
-    for round in items.chunks(block * threads) {
-        std::thread::scope(|s| {
-            for (chunk, buf) in round.chunks(block).zip(bufs.iter_mut()) {
-                let format = &format;
-                s.spawn(move || {
+    let next = AtomicUsize::new(0);
+    let stop = AtomicBool::new(false);
+    let (done_tx, done_rx) = mpsc::sync_channel::<(usize, Vec<u8>)>(2 * threads);
+    let (free_tx, free_rx) = mpsc::channel::<Vec<u8>>();
+    let free_rx = std::sync::Mutex::new(free_rx);
+    std::thread::scope(|s| {
+        for _ in 0..threads {
+            let done_tx = done_tx.clone();
+            let (next, stop, free_rx, format) = (&next, &stop, &free_rx, &format);
+            s.spawn(move || {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    if i >= blocks || stop.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    let mut buf = free_rx
+                        .lock()
+                        .ok()
+                        .and_then(|rx| rx.try_recv().ok())
+                        .unwrap_or_default();
                     buf.clear();
-                    format(chunk, buf);
-                });
-            }
-        });
-        for buf in bufs.iter().take(round.len().div_ceil(block)) {
-            sink(buf)?;
+                    let end = ((i + 1) * block).min(items.len());
+                    format(&items[i * block..end], &mut buf);
+                    if done_tx.send((i, buf)).is_err() {
+                        return;
+                    }
+                }
+            });
         }
-    }
-    Ok(())
+        drop(done_tx);
+        // Blocks arrive out of order; hold early ones until their turn.
+        let mut pending = std::collections::BTreeMap::new();
+        let mut want = 0;
+        let mut result = Ok(());
+        for (i, buf) in done_rx.iter() {
+            pending.insert(i, buf);
+            while let Some(buf) = pending.remove(&want) {
+                if result.is_ok() {
+                    result = sink(&buf);
+                    if result.is_err() {
+                        stop.store(true, Ordering::Relaxed);
+                    }
+                }
+                let _ = free_tx.send(buf);
+                want += 1;
+            }
+        }
+        result
+    })
 }
 
 #[cfg(test)]

@@ -164,11 +164,17 @@ fn repair_normals(mesh: &mut Mesh, flagged: &[usize]) {
         .map(|&i| (key(mesh.vertices[i].position), [0.0; 3]))
         .collect();
     let pos = |i: u32| mesh.vertices[i as usize].position.map(f64::from);
+    // One hash lookup per vertex, then cheap tests per triangle.
+    let near: Vec<bool> = mesh
+        .vertices
+        .iter()
+        .map(|v| sums.contains_key(&key(v.position)))
+        .collect();
     for tri in mesh.triangles() {
-        let keys = tri.map(|i| key(mesh.vertices[i as usize].position));
-        if !keys.iter().any(|k| sums.contains_key(k)) {
+        if !tri.iter().any(|&i| near[i as usize]) {
             continue;
         }
+        let keys = tri.map(|i| key(mesh.vertices[i as usize].position));
         let (a, b, c) = (pos(tri[0]), pos(tri[1]), pos(tri[2]));
         let n = cross(
             [b[0] - a[0], b[1] - a[1], b[2] - a[2]],

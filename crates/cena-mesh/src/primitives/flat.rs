@@ -58,18 +58,23 @@ fn add_face(mesh: &mut Mesh, face: &Face, size: [f32; 3], tables: &[Vec<f32>; 3]
     let n = d as usize;
     let mut normal = [0.0; 3];
     normal[face.normal.0] = face.normal.1;
-    let pick = |axis: (usize, bool), i: usize| {
+    let along = |axis: (usize, bool)| -> Vec<f32> {
         let t = &tables[axis.0];
-        if axis.1 { t[i] } else { t[n - i] }
+        if axis.1 {
+            t.clone()
+        } else {
+            t.iter().rev().copied().collect()
+        }
     };
-    for iv in 0..=n {
-        for iu in 0..=n {
-            let mut p = [0.0; 3];
-            p[face.normal.0] = face.normal.1 * size[face.normal.0] * 0.5;
-            p[face.right.0] = pick(face.right, iu);
-            p[face.up.0] = pick(face.up, iv);
-            let uv = [frac(iu as u32, d), frac(iv as u32, d)];
-            mesh.vertices.push(Vertex::new(p, normal, uv));
+    let (rights, ups) = (along(face.right), along(face.up));
+    let uvs: Vec<f32> = (0..=d).map(|i| frac(i, d)).collect();
+    let mut p = [0.0; 3];
+    p[face.normal.0] = face.normal.1 * size[face.normal.0] * 0.5;
+    for (&up, &v) in ups.iter().zip(&uvs) {
+        p[face.up.0] = up;
+        for (&right, &u) in rights.iter().zip(&uvs) {
+            p[face.right.0] = right;
+            mesh.vertices.push(Vertex::new(p, normal, [u, v]));
         }
     }
     // The course screenshots split every quad from the corner with both
