@@ -12,7 +12,7 @@
     <projection fov="60" near="0.5" far="1000"/>
   </camera>
   <lights>
-    <light type="DIRECTIONAL" x="0.5" y="1" z="0.3" diffR="1" diffG="0.98039" diffB="0.94118" ambR="0" ambG="0" ambB="0" specR="0" specG="0" specB="0"/>
+    <light type="DIRECTIONAL" x="0.5" y="1" z="0.3" diffR="1" diffG="0.98039216" diffB="0.94117647" ambR="0" ambG="0" ambB="0" specR="0" specG="0" specB="0"/>
   </lights>
   <group name="swarm 1">
     <rotate time="200" axisX="0" axisY="1" axisZ="0"/>

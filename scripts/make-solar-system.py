@@ -17,7 +17,6 @@ import math
 import os
 import random
 import sys
-import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
@@ -44,9 +43,8 @@ def spin_period_s(days):
     return days * S.SECONDS_PER_DAY
 
 
-def phase(name):
-    """A fixed, name-derived starting longitude, so planets do not start in a line."""
-    return float(zlib.crc32(name.encode()) % 360)
+def phase(body):
+    return S.start_longitude(body)
 
 
 def sphere(texture, material, r, file="models/sphere.3d"):
@@ -56,9 +54,9 @@ def sphere(texture, material, r, file="models/sphere.3d"):
 def moon_group(planet, m):
     """A moon on a circular orbit; the orbit's rotation also turns the moon,
     so it keeps one face to its planet (all these moons are tidally locked)."""
-    d, r = S.moon_distance(planet, m), S.radius(m.radius_km)
+    d, r = S.moon_distance(planet, m), S.moon_radius(m)
     period = spin_period_s(m.orbit[1])
-    ts = [("rotate", phase(m.name), Y), ("spin", period, Y), ("translate", (d, 0, 0)),
+    ts = [("rotate", phase(m), Y), ("spin", period, Y), ("translate", (d, 0, 0)),
           ("scale", (r, r, r))]
     if getattr(m, "inclination_deg", 0.0):
         ts.insert(0, ("rotate", m.inclination_deg, (1, 0, 0)))
@@ -71,7 +69,7 @@ def planet_system(p):
     space, giving seasons), then the tilted spinning body, its moons, rings."""
     a, years = p.orbit
     d, r = S.distance(a), S.radius(p.radius_km)
-    period, ph = orbit_period_s(years), phase(p.name)
+    period, ph = orbit_period_s(years), phase(p)
     orbit = [("rotate", ph, Y), ("spin", period, Y), ("translate", (d, 0, 0)),
              ("spin", period, (0, -1, 0)), ("rotate", -ph, Y)]
     body = Group(p.name, [("rotate", p.tilt_deg, TILT_AXIS), ("spin", spin_period_s(p.rotation_days), Y)],
@@ -82,7 +80,7 @@ def planet_system(p):
     if p.name == "Saturn":
         rings = Group("Saturn rings", [("scale", (r, r, r))],
                       [Model("models/saturn-ring.3d", "textures/saturn-rings.jpg",
-                             Material((255, 255, 255), (40, 40, 40), (0, 0, 0), (0, 0, 0), 0))])
+                             Material((255, 255, 255), (110, 110, 110), (0, 0, 0), (0, 0, 0), 0))])
         equatorial.insert(0, rings)
     if equatorial:
         children.append(Group(f"{p.name} equator", [("rotate", p.tilt_deg, TILT_AXIS)],
@@ -156,9 +154,10 @@ def comet():
 
 
 def camera():
-    """An overview from above the ecliptic, out past Saturn's side: the inner
-    planets near the middle, Saturn and the ice giants towards the edges."""
-    return ((-40.0, 120.0, 200.0), (0.0, -12.0, 10.0), (0, 1, 0), 50.0, 0.5, 3000.0)
+    """An overview from above the ecliptic on the +Z side: the Sun in the
+    middle, the planets spread round its far side (see LONGITUDE_AT_README)
+    with their lit faces towards the camera, the belt arching round."""
+    return ((0.0, 45.0, 60.0), (0.0, -5.0, -50.0), (0, 1, 0), 60.0, 0.5, 3000.0)
 
 
 def build():
@@ -184,7 +183,7 @@ def table():
         rows.append(f"| {p.name} | {num(S.radius(p.radius_km), 2)} | {num(S.distance(p.orbit[0]), 2)} | "
                     f"{num(orbit_period_s(p.orbit[1]), 1)} | {num(spin_period_s(p.rotation_days), 2)} | {p.tilt_deg} |")
         for m in p.moons:
-            rows.append(f"| ↳ {m.name} | {num(S.radius(m.radius_km), 2)} | {num(S.moon_distance(p, m), 2)} "
+            rows.append(f"| ↳ {m.name} | {num(S.moon_radius(m), 2)} | {num(S.moon_distance(p, m), 2)} "
                         f"from {p.name} | {num(spin_period_s(m.orbit[1]), 2)} | (locked) | – |")
     return "\n".join(rows)
 

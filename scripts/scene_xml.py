@@ -82,7 +82,8 @@ def _rgb(tag, c):
 
 
 def _f01(prefix, c):
-    return " ".join(f'{prefix}{ch}="{num(v / 255.0, 5)}"' for ch, v in zip("RGB", c))
+    # Eight places: the value read back as f32 equals c / 255 computed in f32.
+    return " ".join(f'{prefix}{ch}="{num(v / 255.0, 8)}"' for ch, v in zip("RGB", c))
 
 
 def _camera(cam):

@@ -17,9 +17,12 @@ SECONDS_PER_DAY = 2.5  # local clock: one Earth day (sidereal)
 
 # --- Sizes ------------------------------------------------------------------
 # radius_scene = (radius_km / 6371) ** SIZE_POWER: the Earth is 1 unit, the
-# Sun 10.4, Jupiter 3.3, the Moon 0.52. Moonlets get at least MIN_RADIUS.
+# Sun 10.4, Jupiter 3.3. Moons are drawn MOON_SIZE times that (the Moon 0.31),
+# because their orbits are compressed harder than the planets' and would
+# otherwise touch; moonlets get at least MIN_RADIUS.
 SIZE_POWER = 0.5
-MIN_RADIUS = 0.15
+MOON_SIZE = 0.6
+MIN_RADIUS = 0.1
 
 # --- Distances ----------------------------------------------------------------
 # A Box-Cox power law between linear and logarithmic, anchored at Mercury:
@@ -27,14 +30,20 @@ MIN_RADIUS = 0.15
 # It spreads the crowded inner system and pulls in the outer planets, and
 # leaves room for each planet's moon system (checked by the generator).
 DIST_POWER = 0.25
-DIST_SCALE = 26.0
+DIST_SCALE = 20.0
 SUN_CLEARANCE = 5.0  # Mercury's orbit this far outside the Sun's surface
 
 # Moons: distance from the planet's centre, in units of the planet's scene
 # radius, is 1 + MOON_SPREAD * sqrt(a_moon / radius_planet_true).
-MOON_SPREAD = 0.55
+MOON_SPREAD = 0.38
 
-AU_KM = 149_597_870.7
+# Starting longitudes: chosen so that at README_TIME (the README frame) the
+# planets are spread round the far side of the Sun from the overview camera,
+# where it sees their lit faces. Longitude 90° is −Z (away from the camera),
+# 0° is +X. Moons start at longitudes derived from their names.
+README_TIME = 30.0
+LONGITUDE_AT_README = {"Mercury": 150.0, "Venus": 35.0, "Earth": 118.0, "Mars": 62.0,
+                       "Jupiter": 150.0, "Saturn": 28.0, "Uranus": 118.0, "Neptune": 65.0}
 
 
 class Body:
@@ -94,8 +103,22 @@ COMET = {"a_au": 3.2, "e": 0.88, "period_s": 120.0, "perihelion_t": 34.0,
          "size": 0.12}
 
 
+def start_longitude(body):
+    """Degrees about +Y at t = 0: planets from LONGITUDE_AT_README, moons
+    from a hash of their name (fixed, but not lined up)."""
+    import zlib
+    if body.name in LONGITUDE_AT_README:
+        years = body.orbit[1]
+        return (LONGITUDE_AT_README[body.name] - 360.0 * README_TIME / (years * SECONDS_PER_YEAR)) % 360.0
+    return float(zlib.crc32(body.name.encode()) % 360)
+
+
 def radius(radius_km):
-    return max((radius_km / 6371.0) ** SIZE_POWER, MIN_RADIUS)
+    return (radius_km / 6371.0) ** SIZE_POWER
+
+
+def moon_radius(m):
+    return max(MOON_SIZE * radius(m.radius_km), MIN_RADIUS)
 
 
 SUN_RADIUS = radius(SUN.radius_km)
@@ -123,7 +146,7 @@ def system_extent(planet):
     """How far from the planet's centre anything of its system reaches."""
     reach = max(radius(planet.radius_km), ring_outer(planet))
     for m in planet.moons:
-        reach = max(reach, moon_distance(planet, m) + radius(m.radius_km))
+        reach = max(reach, moon_distance(planet, m) + moon_radius(m))
     return reach
 
 
@@ -135,7 +158,7 @@ def check_layout():
         rp = radius(p.radius_km)
         prev_edge, prev_name = max(rp, ring_outer(p)), p.name
         for m in sorted(p.moons, key=lambda m: m.orbit[0]):
-            d, rm = moon_distance(p, m), radius(m.radius_km)
+            d, rm = moon_distance(p, m), moon_radius(m)
             if d - rm < prev_edge + 0.05:
                 problems.append(f"{m.name} ({d:.2f} ± {rm:.2f}) touches {prev_name} ({prev_edge:.2f})")
             prev_edge, prev_name = d + rm, m.name

@@ -9,7 +9,7 @@
     <rotate time="14.3608" axisX="0.11" axisY="0.4415" axisZ="0.1913"/>
     <scale x="0.1238" y="0.1185" z="0.1082"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -17,7 +17,7 @@
     <rotate time="4.1749" axisX="0.277" axisY="-0.0938" axisZ="0.3926"/>
     <scale x="0.1103" y="0.1037" z="0.1236"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -25,7 +25,7 @@
     <rotate time="13.1362" axisX="-0.2357" axisY="0.6794" axisZ="0.8137"/>
     <scale x="0.1459" y="0.151" z="0.1375"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -33,7 +33,7 @@
     <rotate time="3.6312" axisX="0.5165" axisY="0.1309" axisZ="0.6504"/>
     <scale x="0.0676" y="0.07" z="0.0321"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -41,7 +41,7 @@
     <rotate time="11.8787" axisX="-0.7335" axisY="-0.089" axisZ="-0.8945"/>
     <scale x="0.0474" y="0.0608" z="0.0405"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -49,7 +49,7 @@
     <rotate time="12.9957" axisX="0.079" axisY="-0.3523" axisZ="-0.8471"/>
     <scale x="0.0627" y="0.0822" z="0.0708"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -57,7 +57,7 @@
     <rotate time="12.4779" axisX="-0.8204" axisY="0.2107" axisZ="-0.5515"/>
     <scale x="0.0794" y="0.0668" z="0.0805"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -65,7 +65,7 @@
     <rotate time="4.8455" axisX="0.8658" axisY="0.5122" axisZ="0.9359"/>
     <scale x="0.0412" y="0.0509" z="0.0531"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -73,7 +73,7 @@
     <rotate time="3.8154" axisX="-0.0634" axisY="0.0409" axisZ="0.3564"/>
     <scale x="0.1027" y="0.1854" z="0.1785"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -81,7 +81,7 @@
     <rotate time="10.5769" axisX="-0.9911" axisY="0.2958" axisZ="0.5771"/>
     <scale x="0.15" y="0.0728" z="0.15"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -89,7 +89,7 @@
     <rotate time="8.0872" axisX="0.8728" axisY="-0.2785" axisZ="0.585"/>
     <scale x="0.1153" y="0.0672" z="0.1243"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -97,7 +97,7 @@
     <rotate time="11.275" axisX="0.3355" axisY="0.6065" axisZ="0.2116"/>
     <scale x="0.0604" y="0.1037" z="0.0613"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -105,7 +105,7 @@
     <rotate time="7.2069" axisX="-0.7987" axisY="-0.2594" axisZ="0.362"/>
     <scale x="0.0938" y="0.118" z="0.1188"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -113,7 +113,7 @@
     <rotate time="9.8161" axisX="0.7846" axisY="0.8496" axisZ="0.3013"/>
     <scale x="0.0499" y="0.0366" z="0.0458"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -121,7 +121,7 @@
     <rotate time="13.5929" axisX="-0.503" axisY="-0.9545" axisZ="-0.1018"/>
     <scale x="0.1223" y="0.1399" z="0.0805"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -129,7 +129,7 @@
     <rotate time="3.4685" axisX="-0.2918" axisY="-0.5752" axisZ="0.9695"/>
     <scale x="0.1847" y="0.1564" z="0.2011"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -137,7 +137,7 @@
     <rotate time="9.1221" axisX="-0.4516" axisY="0.767" axisZ="-0.3419"/>
     <scale x="0.0599" y="0.049" z="0.0443"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -145,7 +145,7 @@
     <rotate time="10.4436" axisX="-0.6305" axisY="0.2802" axisZ="0.9712"/>
     <scale x="0.0732" y="0.0904" z="0.1452"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -153,7 +153,7 @@
     <rotate time="7.0566" axisX="0.3856" axisY="-0.3592" axisZ="0.1369"/>
     <scale x="0.1123" y="0.0788" z="0.1372"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -161,7 +161,7 @@
     <rotate time="13.9411" axisX="-0.1659" axisY="0.9909" axisZ="0.6406"/>
     <scale x="0.0642" y="0.0742" z="0.1309"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -169,7 +169,7 @@
     <rotate time="14.7098" axisX="0.5283" axisY="-0.3586" axisZ="-0.6949"/>
     <scale x="0.0619" y="0.1011" z="0.109"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -177,7 +177,7 @@
     <rotate time="12.1022" axisX="0.0615" axisY="-0.0668" axisZ="0.4994"/>
     <scale x="0.0444" y="0.069" z="0.0757"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -185,7 +185,7 @@
     <rotate time="5.2386" axisX="0.8848" axisY="0.3621" axisZ="0.0007"/>
     <scale x="0.0785" y="0.1626" z="0.1505"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -193,7 +193,7 @@
     <rotate time="10.6332" axisX="0.9974" axisY="-0.3883" axisZ="-0.8623"/>
     <scale x="0.1949" y="0.1413" z="0.1098"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -201,7 +201,7 @@
     <rotate time="11.6522" axisX="-0.8176" axisY="0.5783" axisZ="0.4548"/>
     <scale x="0.2213" y="0.2027" z="0.1179"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -209,7 +209,7 @@
     <rotate time="4.9722" axisX="-0.3083" axisY="-0.6484" axisZ="0.4782"/>
     <scale x="0.0471" y="0.0607" z="0.0536"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -217,7 +217,7 @@
     <rotate time="7.7374" axisX="0.4108" axisY="-0.0769" axisZ="0.637"/>
     <scale x="0.0976" y="0.0568" z="0.0806"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -225,7 +225,7 @@
     <rotate time="8.8059" axisX="-0.427" axisY="-0.6782" axisZ="-0.1704"/>
     <scale x="0.1305" y="0.1472" z="0.116"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -233,7 +233,7 @@
     <rotate time="9.1459" axisX="0.9297" axisY="0.8216" axisZ="-0.3698"/>
     <scale x="0.1659" y="0.1554" z="0.1518"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -241,7 +241,7 @@
     <rotate time="7.8709" axisX="0.7106" axisY="-0.907" axisZ="0.1845"/>
     <scale x="0.0933" y="0.2052" z="0.0888"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -249,7 +249,7 @@
     <rotate time="4.9206" axisX="0.7207" axisY="0.2215" axisZ="-0.0374"/>
     <scale x="0.0313" y="0.0588" z="0.0593"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -257,7 +257,7 @@
     <rotate time="4.3234" axisX="-0.4168" axisY="-0.1647" axisZ="-0.4163"/>
     <scale x="0.0985" y="0.0633" z="0.0754"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -265,7 +265,7 @@
     <rotate time="14.3408" axisX="0.3728" axisY="0.2337" axisZ="-0.0083"/>
     <scale x="0.1737" y="0.1256" z="0.101"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -273,7 +273,7 @@
     <rotate time="14.2432" axisX="-0.3683" axisY="-0.3929" axisZ="0.5907"/>
     <scale x="0.0952" y="0.0736" z="0.1136"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -281,7 +281,7 @@
     <rotate time="9.8768" axisX="0.8788" axisY="-0.5615" axisZ="0.6761"/>
     <scale x="0.0638" y="0.0572" z="0.0708"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -289,7 +289,7 @@
     <rotate time="3.8579" axisX="0.1218" axisY="0.7915" axisZ="0.3954"/>
     <scale x="0.0859" y="0.0958" z="0.0695"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -297,7 +297,7 @@
     <rotate time="12.7229" axisX="0.856" axisY="0.8085" axisZ="0.0761"/>
     <scale x="0.0385" y="0.0653" z="0.0554"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -305,7 +305,7 @@
     <rotate time="12.314" axisX="0.7941" axisY="0.6402" axisZ="0.2646"/>
     <scale x="0.0648" y="0.0604" z="0.0432"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -313,7 +313,7 @@
     <rotate time="7.6932" axisX="0.0742" axisY="-0.4514" axisZ="0.0786"/>
     <scale x="0.1206" y="0.2229" z="0.1548"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -321,7 +321,7 @@
     <rotate time="6.4658" axisX="0.8158" axisY="0.6747" axisZ="0.2051"/>
     <scale x="0.0646" y="0.0438" z="0.0524"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -329,7 +329,7 @@
     <rotate time="11.9289" axisX="0.7284" axisY="-0.221" axisZ="-0.9193"/>
     <scale x="0.1548" y="0.1404" z="0.156"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -337,7 +337,7 @@
     <rotate time="11.8981" axisX="-0.0889" axisY="-0.1474" axisZ="0.6503"/>
     <scale x="0.0598" y="0.072" z="0.0452"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -345,7 +345,7 @@
     <rotate time="7.3528" axisX="0.4925" axisY="-0.7354" axisZ="-0.4979"/>
     <scale x="0.1026" y="0.1127" z="0.059"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -353,7 +353,7 @@
     <rotate time="14.7157" axisX="-0.2383" axisY="-0.819" axisZ="-0.3348"/>
     <scale x="0.0576" y="0.0578" z="0.0967"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -361,7 +361,7 @@
     <rotate time="11.4072" axisX="-0.0135" axisY="0.7433" axisZ="0.9594"/>
     <scale x="0.0463" y="0.0507" z="0.0627"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -369,7 +369,7 @@
     <rotate time="4.4766" axisX="0.9242" axisY="0.9065" axisZ="0.3104"/>
     <scale x="0.079" y="0.052" z="0.063"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -377,7 +377,7 @@
     <rotate time="7.011" axisX="-0.3569" axisY="0.2427" axisZ="0.2572"/>
     <scale x="0.0551" y="0.1002" z="0.0558"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -385,7 +385,7 @@
     <rotate time="9.5185" axisX="-0.6135" axisY="0.7055" axisZ="-0.2291"/>
     <scale x="0.1249" y="0.111" z="0.1504"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -393,7 +393,7 @@
     <rotate time="10.5155" axisX="0.1514" axisY="0.6211" axisZ="0.0099"/>
     <scale x="0.1516" y="0.1767" z="0.1189"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -401,7 +401,7 @@
     <rotate time="7.0267" axisX="-0.2634" axisY="0.2818" axisZ="0.592"/>
     <scale x="0.0831" y="0.0641" z="0.0565"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -409,7 +409,7 @@
     <rotate time="4.569" axisX="0.1013" axisY="-0.8529" axisZ="-0.0278"/>
     <scale x="0.0547" y="0.0747" z="0.0645"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -417,7 +417,7 @@
     <rotate time="12.904" axisX="0.5442" axisY="-0.4422" axisZ="-0.8464"/>
     <scale x="0.1008" y="0.1073" z="0.1054"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -425,7 +425,7 @@
     <rotate time="7.5505" axisX="-0.2024" axisY="0.1677" axisZ="-0.4734"/>
     <scale x="0.0439" y="0.0714" z="0.0645"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -433,7 +433,7 @@
     <rotate time="11.4098" axisX="-0.5806" axisY="-0.9588" axisZ="-0.0844"/>
     <scale x="0.1137" y="0.127" z="0.1238"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -441,7 +441,7 @@
     <rotate time="6.791" axisX="0.776" axisY="0.9467" axisZ="-0.7048"/>
     <scale x="0.0801" y="0.0648" z="0.0455"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -449,7 +449,7 @@
     <rotate time="14.2064" axisX="0.7427" axisY="0.1053" axisZ="0.3616"/>
     <scale x="0.0763" y="0.041" z="0.0416"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -457,7 +457,7 @@
     <rotate time="14.4421" axisX="-0.7728" axisY="-0.3311" axisZ="-0.1469"/>
     <scale x="0.048" y="0.0492" z="0.0553"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -465,7 +465,7 @@
     <rotate time="11.9349" axisX="0.8708" axisY="-0.0629" axisZ="0.3833"/>
     <scale x="0.0482" y="0.0586" z="0.0568"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -473,7 +473,7 @@
     <rotate time="9.2505" axisX="-0.1614" axisY="-0.8236" axisZ="0.5049"/>
     <scale x="0.0788" y="0.0587" z="0.0545"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -481,7 +481,7 @@
     <rotate time="13.3032" axisX="0.3913" axisY="0.812" axisZ="-0.0763"/>
     <scale x="0.0706" y="0.0393" z="0.0321"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -489,7 +489,7 @@
     <rotate time="14.5978" axisX="0.0052" axisY="-0.5252" axisZ="-0.7079"/>
     <scale x="0.0827" y="0.1123" z="0.0849"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -497,7 +497,7 @@
     <rotate time="8.5012" axisX="-0.2739" axisY="0.7911" axisZ="-0.2874"/>
     <scale x="0.0808" y="0.1362" z="0.0853"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -505,7 +505,7 @@
     <rotate time="8.9942" axisX="0.8521" axisY="0.6055" axisZ="-0.9345"/>
     <scale x="0.0454" y="0.0589" z="0.0713"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -513,7 +513,7 @@
     <rotate time="14.9633" axisX="-0.2756" axisY="0.4431" axisZ="-0.5753"/>
     <scale x="0.0928" y="0.0782" z="0.0626"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -521,7 +521,7 @@
     <rotate time="8.4965" axisX="-0.6161" axisY="-0.0986" axisZ="-0.5981"/>
     <scale x="0.1111" y="0.1185" z="0.1623"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -529,7 +529,7 @@
     <rotate time="12.8457" axisX="-0.1754" axisY="-0.0237" axisZ="0.4863"/>
     <scale x="0.0624" y="0.0818" z="0.0705"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -537,7 +537,7 @@
     <rotate time="3.7758" axisX="-0.7658" axisY="0.2062" axisZ="0.3709"/>
     <scale x="0.0381" y="0.0545" z="0.0402"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -545,7 +545,7 @@
     <rotate time="8.8487" axisX="0.1975" axisY="-0.9674" axisZ="-0.7153"/>
     <scale x="0.0613" y="0.0721" z="0.0549"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -553,7 +553,7 @@
     <rotate time="8.1943" axisX="-0.0989" axisY="0.7915" axisZ="0.4191"/>
     <scale x="0.0612" y="0.082" z="0.0893"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -561,7 +561,7 @@
     <rotate time="7.4764" axisX="-0.6624" axisY="0.5493" axisZ="-0.63"/>
     <scale x="0.0704" y="0.0314" z="0.0664"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -569,7 +569,7 @@
     <rotate time="7.0505" axisX="-0.8418" axisY="0.1792" axisZ="0.4647"/>
     <scale x="0.0333" y="0.0376" z="0.0603"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -577,7 +577,7 @@
     <rotate time="6.5819" axisX="0.1296" axisY="-0.1244" axisZ="0.2109"/>
     <scale x="0.1445" y="0.1636" z="0.0976"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -585,7 +585,7 @@
     <rotate time="13.3066" axisX="-0.4159" axisY="-0.8258" axisZ="-0.3814"/>
     <scale x="0.0438" y="0.0738" z="0.0828"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -593,7 +593,7 @@
     <rotate time="8.0351" axisX="-0.3421" axisY="0.821" axisZ="-0.9165"/>
     <scale x="0.1011" y="0.0665" z="0.0686"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -601,7 +601,7 @@
     <rotate time="8.7362" axisX="-0.5711" axisY="-0.3649" axisZ="0.8746"/>
     <scale x="0.0458" y="0.0364" z="0.0558"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -609,7 +609,7 @@
     <rotate time="7.6168" axisX="0.4298" axisY="-0.0218" axisZ="0.9168"/>
     <scale x="0.0668" y="0.0609" z="0.0445"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -617,7 +617,7 @@
     <rotate time="9.8488" axisX="0.2864" axisY="0.0175" axisZ="-0.4221"/>
     <scale x="0.1222" y="0.1119" z="0.1402"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -625,7 +625,7 @@
     <rotate time="3.2705" axisX="-0.8647" axisY="0.1951" axisZ="-0.8167"/>
     <scale x="0.1818" y="0.2073" z="0.1916"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -633,7 +633,7 @@
     <rotate time="9.6129" axisX="-0.5721" axisY="-0.6023" axisZ="-0.6842"/>
     <scale x="0.0553" y="0.0697" z="0.0655"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -641,7 +641,7 @@
     <rotate time="7.4871" axisX="-0.164" axisY="0.8912" axisZ="-0.3976"/>
     <scale x="0.1477" y="0.1164" z="0.1938"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -649,7 +649,7 @@
     <rotate time="3.6039" axisX="-0.622" axisY="-0.495" axisZ="-0.1621"/>
     <scale x="0.0498" y="0.0306" z="0.0317"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -657,7 +657,7 @@
     <rotate time="9.9367" axisX="-0.1055" axisY="-0.5581" axisZ="-0.3536"/>
     <scale x="0.0771" y="0.0886" z="0.0729"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -665,7 +665,7 @@
     <rotate time="6.0675" axisX="-0.038" axisY="-0.3843" axisZ="-0.4801"/>
     <scale x="0.1668" y="0.1366" z="0.1028"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -673,7 +673,7 @@
     <rotate time="9.4656" axisX="-0.7643" axisY="0.1022" axisZ="-0.5722"/>
     <scale x="0.0305" y="0.0695" z="0.0588"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -681,7 +681,7 @@
     <rotate time="14.9187" axisX="-0.9367" axisY="-0.3664" axisZ="0.0178"/>
     <scale x="0.1082" y="0.0715" z="0.0939"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -689,7 +689,7 @@
     <rotate time="10.7156" axisX="0.3785" axisY="0.1826" axisZ="0.0259"/>
     <scale x="0.0594" y="0.0532" z="0.0678"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -697,7 +697,7 @@
     <rotate time="7.1866" axisX="-0.8184" axisY="-0.2036" axisZ="-0.1192"/>
     <scale x="0.037" y="0.0665" z="0.0592"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -705,7 +705,7 @@
     <rotate time="13.5177" axisX="-0.4545" axisY="-0.4466" axisZ="-0.3319"/>
     <scale x="0.0577" y="0.1085" z="0.0818"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -713,7 +713,7 @@
     <rotate time="11.7879" axisX="-0.0605" axisY="-0.3839" axisZ="-0.5402"/>
     <scale x="0.0881" y="0.0675" z="0.1001"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -721,7 +721,7 @@
     <rotate time="9.2347" axisX="0.3613" axisY="0.6594" axisZ="0.4696"/>
     <scale x="0.0576" y="0.0404" z="0.0584"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -729,7 +729,7 @@
     <rotate time="10.5972" axisX="0.1057" axisY="-0.6025" axisZ="-0.4684"/>
     <scale x="0.0515" y="0.0886" z="0.1081"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -737,7 +737,7 @@
     <rotate time="10.116" axisX="0.7415" axisY="0.7209" axisZ="0.4671"/>
     <scale x="0.0615" y="0.0754" z="0.0549"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -745,7 +745,7 @@
     <rotate time="13.8001" axisX="-0.2092" axisY="0.2526" axisZ="-0.1187"/>
     <scale x="0.089" y="0.0779" z="0.081"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -753,7 +753,7 @@
     <rotate time="8.5017" axisX="-0.6557" axisY="-0.2157" axisZ="-0.4109"/>
     <scale x="0.0548" y="0.0828" z="0.1005"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -761,7 +761,7 @@
     <rotate time="13.0144" axisX="-0.1864" axisY="-0.183" axisZ="0.2385"/>
     <scale x="0.0947" y="0.0598" z="0.0904"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -769,7 +769,7 @@
     <rotate time="5.154" axisX="0.6225" axisY="0.7894" axisZ="0.0286"/>
     <scale x="0.0655" y="0.0529" z="0.0497"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -777,7 +777,7 @@
     <rotate time="4.0796" axisX="0.4047" axisY="0.6182" axisZ="0.5201"/>
     <scale x="0.168" y="0.1492" z="0.1432"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -785,7 +785,7 @@
     <rotate time="5.5254" axisX="-0.9094" axisY="-0.5315" axisZ="-0.7552"/>
     <scale x="0.0659" y="0.0551" z="0.0309"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -793,7 +793,7 @@
     <rotate time="9.9569" axisX="-0.6154" axisY="0.2271" axisZ="0.142"/>
     <scale x="0.1413" y="0.114" z="0.149"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
@@ -801,7 +801,7 @@
     <rotate time="5.2102" axisX="0.3917" axisY="0.4545" axisZ="0.559"/>
     <scale x="0.1319" y="0.162" z="0.1875"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686" ambG="0.15686" ambB="0.15686" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
 </scene>

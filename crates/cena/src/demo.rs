@@ -1,10 +1,192 @@
-//! Placeholder until its issue lands.
+//! `cena demo`: the solar system, the first thing a newcomer runs. With a
+//! display it opens the interactive viewer; without one (a server, CI, an
+//! SSH session) it renders a PNG instead and says where it went, so the
+//! command never just fails for want of a window.
 
-/// Arguments of this subcommand.
-#[derive(clap::Args, Debug)]
-pub struct Args {}
+use std::path::{Path, PathBuf};
 
-/// Runs the subcommand.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not implemented yet")
+use anyhow::Context as _;
+
+use crate::UsageError;
+use crate::render_cmd::{LookArgs, RenderRequest, image_size, render_scene_to_image};
+
+/// The demo scene, relative to the workspace root.
+const SCENE: &str = "scenes/solar-system.xml";
+
+/// Where the README image is taken: the comet is near perihelion.
+const DEFAULT_TIME: f32 = 30.0;
+
+/// Arguments of `cena demo`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct Args {
+    /// The scene to show instead of the solar system.
+    #[arg(long, value_name = "XML")]
+    pub scene: Option<PathBuf>,
+    /// Render to this PNG even when a display is available.
+    #[arg(short, long, value_name = "PNG")]
+    pub output: Option<PathBuf>,
+    /// Render a PNG (demo.png unless --output) instead of opening the viewer.
+    #[arg(long)]
+    pub png: bool,
+    /// Scene time in seconds: the viewer starts here, the PNG shows it.
+    #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_TIME)]
+    pub time: f32,
+    /// PNG width (default: the scene's <window>).
+    #[arg(long)]
+    pub width: Option<u32>,
+    /// PNG height (default: the scene's <window>).
+    #[arg(long)]
+    pub height: Option<u32>,
+}
+
+/// Runs the demo: the viewer when there is a display and no PNG was asked
+/// for, else a render.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    if !args.time.is_finite() || args.time < 0.0 {
+        return Err(UsageError(format!(
+            "--time {}: expected a number of seconds, 0 or more",
+            args.time
+        ))
+        .into());
+    }
+    let scene = match &args.scene {
+        Some(s) => s.clone(),
+        None => find_scene()?,
+    };
+    let wants_png = args.png || args.output.is_some();
+    match display() {
+        Some(_) if !wants_png => open_viewer(&scene, args.time),
+        found => {
+            let out = args
+                .output
+                .clone()
+                .unwrap_or_else(|| PathBuf::from("demo.png"));
+            let (w, h) = render_png(&scene, &out, &args)?;
+            let why = match found {
+                Some(_) => "as asked".to_string(),
+                None => format!("because there is no display ({})", no_display_reason()),
+            };
+            println!(
+                "Rendered {} at t = {} s to {} ({w}×{h}), {why}.",
+                scene.display(),
+                args.time,
+                out.display()
+            );
+            if found.is_none() {
+                println!(
+                    "On a desktop, `cena demo` opens the interactive viewer instead \
+                     (or run it under xvfb-run to try the viewer here)."
+                );
+            }
+            Ok(())
+        }
+    }
+}
+
+/// The demo scene: next to the sources this binary was built from, then
+/// beside the executable (an unpacked release), then in the current folder.
+pub fn find_scene() -> anyhow::Result<PathBuf> {
+    let mut tried = Vec::new();
+    for dir in scene_roots() {
+        let candidate = dir.join(SCENE);
+        if candidate.is_file() {
+            return Ok(candidate);
+        }
+        tried.push(candidate);
+    }
+    let list: Vec<String> = tried.iter().map(|p| p.display().to_string()).collect();
+    Err(UsageError(format!(
+        "cannot find the demo scene; looked for {} (pass --scene FILE.xml)",
+        list.join(", ")
+    ))
+    .into())
+}
+
+fn scene_roots() -> Vec<PathBuf> {
+    let mut roots = vec![Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")];
+    if let Ok(exe) = std::env::current_exe() {
+        // target/<profile>/cena → the workspace; <prefix>/bin/cena → <prefix>/share/cena.
+        for up in exe.ancestors().skip(1).take(3) {
+            roots.push(up.to_path_buf());
+            roots.push(up.join("share/cena"));
+        }
+    }
+    roots.push(PathBuf::from("."));
+    roots
+}
+
+/// The display the viewer would open, if any. On Linux and the BSDs winit
+/// needs an X server (`DISPLAY`) or Wayland; macOS and Windows always have one.
+fn display() -> Option<String> {
+    if cfg!(any(target_os = "macos", target_os = "windows")) {
+        return Some("desktop".into());
+    }
+    ["DISPLAY", "WAYLAND_DISPLAY"]
+        .iter()
+        .find_map(|v| std::env::var(v).ok().filter(|s| !s.is_empty()))
+}
+
+fn no_display_reason() -> &'static str {
+    "DISPLAY and WAYLAND_DISPLAY are not set"
+}
+
+fn open_viewer(scene: &Path, time: f32) -> anyhow::Result<()> {
+    println!(
+        "Opening {} in the viewer (H for help, Esc to quit).",
+        scene.display()
+    );
+    crate::view::run(crate::view::Args {
+        scene: scene.to_path_buf(),
+        frames: None,
+        screenshot: None,
+        script: None,
+        no_vsync: false,
+        report_fps: false,
+        time,
+        keep_going: false,
+        look: LookArgs::default(),
+    })
+}
+
+/// Renders the scene at `args.time` to `out`; returns the image size.
+fn render_png(scene_path: &Path, out: &Path, args: &Args) -> anyhow::Result<(u32, u32)> {
+    let scene = cena_scene::load(scene_path)
+        .with_context(|| format!("cannot load scene {}", scene_path.display()))?;
+    for w in &scene.warnings {
+        eprintln!(
+            "{}:{}:{}: warning: {}",
+            w.span.file.display(),
+            w.span.line,
+            w.span.col,
+            w.message
+        );
+    }
+    let (width, height) = image_size(&scene, args.width, args.height);
+    if width == 0 || height == 0 {
+        return Err(UsageError(format!("image size {width}x{height} must be at least 1x1")).into());
+    }
+    let gpu = cena_render::Gpu::headless().context(
+        "cannot render the demo: no GPU adapter (on Linux, install mesa-vulkan-drivers)",
+    )?;
+    let req = RenderRequest {
+        width,
+        height,
+        time: args.time,
+        look: LookArgs::default(),
+        keep_going: false,
+    };
+    let image = render_scene_to_image(&gpu, &scene, &req)?;
+    crate::render_cmd::write_png_atomic(&image, out)?;
+    Ok((width, height))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_demo_scene_is_found_from_the_sources() {
+        let p = find_scene().expect("scenes/solar-system.xml is committed");
+        assert!(p.ends_with(SCENE), "{}", p.display());
+    }
 }

@@ -197,6 +197,9 @@ mod tests {
         let redness = |p: Rgba| p.x - p.z;
         let spot = c.get(x, y);
         let row = (0..256).map(|i| redness(c.get(i, y))).sum::<f32>() / 256.0;
-        assert!(redness(spot) > row + 0.15, "spot {spot}, row mean redness {row}");
+        assert!(
+            redness(spot) > row + 0.15,
+            "spot {spot}, row mean redness {row}"
+        );
     }
 }

@@ -65,7 +65,7 @@ pub fn catalogue() -> Vec<Star> {
             // Squash towards the plane: remove most of the polar component.
             dir = (dir - pole * dir.dot(pole) * 0.85).normalize();
         }
-        let brightness = (0.12 * (1.0 - rng.unit()).max(1e-4).powf(-0.7)).min(3.0);
+        let brightness = (0.05 * (1.0 - rng.unit()).max(1e-4).powf(-0.8)).min(1.6);
         let colour = palette(&temps, rng.unit() * 0.999);
         stars.push(Star {
             dir,
@@ -83,7 +83,7 @@ fn glow(n: Noise, d: Vec3) -> Rgba {
     let band = (-(h / 0.16).powi(2)).exp();
     let mottle = 0.5 + 0.5 * n.fbm3(d * 5.0, 6);
     let dust = smoothstep(0.1, 0.5, n.derive(3).ridged3(d * 4.0, 4)) * (-(h / 0.05).powi(2)).exp();
-    let v = band * mottle * (1.0 - 0.7 * dust) * 0.16;
+    let v = band * mottle * (1.0 - 0.7 * dust) * 0.1;
     let c = mix(rgb(150, 160, 200), rgb(230, 210, 190), mottle);
     let mut c = c * v + Rgba::new(0.004, 0.004, 0.008, 0.0);
     c.w = 1.0;
@@ -93,7 +93,7 @@ fn glow(n: Noise, d: Vec3) -> Rgba {
 /// Adds a star as a small Gaussian at pixel (px, py); `xscale` widens it
 /// east–west where an equirectangular map stretches the sky.
 fn splat(c: &mut Canvas, px: f32, py: f32, xscale: f32, s: &Star) {
-    let sigma = 0.45 + 0.35 * s.brightness.sqrt();
+    let sigma = 0.4 + 0.25 * s.brightness.sqrt();
     let ry = (3.0 * sigma).ceil() as i64;
     let rx = ((3.0 * sigma * xscale).ceil() as i64).min(c.width as i64 / 2);
     let (cx, cy) = (px.floor() as i64, py.floor() as i64);
