@@ -6,8 +6,8 @@
 <scene>
   <window width="1280" height="720"/>
   <camera>
-    <position x="0" y="60" z="110"/>
-    <lookAt x="0" y="0" z="0"/>
+    <position x="0" y="38" z="62"/>
+    <lookAt x="0" y="-4" z="0"/>
     <up x="0" y="1" z="0"/>
     <projection fov="60" near="0.5" far="1000"/>
   </camera>

@@ -7,8 +7,8 @@
 <world>
   <window width="1280" height="720"/>
   <camera>
-    <position x="0" y="7.5" z="11.5"/>
-    <lookAt x="0" y="-0.3" z="0.3"/>
+    <position x="0" y="5" z="7.6"/>
+    <lookAt x="0" y="-0.3" z="0.2"/>
     <up x="0" y="1" z="0"/>
     <projection fov="50" near="0.5" far="100"/>
   </camera>

@@ -40,7 +40,7 @@ render $g/jupiter.png scenes/solar-system.xml --time 30 "${small[@]}" $(where Ju
 # shellcheck disable=SC2046
 render $g/saturn.png scenes/solar-system.xml --time 30 "${small[@]}" $(where Saturn 30)
 render $g/inner-system.png scenes/solar-system.xml --time 30 "${small[@]}" \
-    --camera-position 0,38,62 --camera-look-at 0,0,0 --fov 60
+    --camera-position=0,30,48 --camera-look-at=0,0,-6 --fov=60
 render $g/primitives.png scenes/primitives.xml --time 3 "${small[@]}"
 render $g/lights.png scenes/lights.xml --time 2 "${small[@]}"
 render $g/instancing-100k.png scenes/instancing-100k.xml --time 5 "${small[@]}"

@@ -3,7 +3,7 @@
 camera flags that frame it:
 
     scripts/solar_where.py Earth 30
-    --camera-position 12.1,3.4,-40.2 --camera-look-at 10.9,0,-36.3 --fov 30
+    --camera-position=12.1,3.4,-40.2 --camera-look-at=10.9,0,-36.3 --fov=40
 
 It uses the same data and laws as make-solar-system.py, so the gallery's
 close-ups follow the planets wherever the orbits take them.
@@ -41,7 +41,7 @@ def camera_for(name, t):
     back = 2.6 * reach + 2.0
     eye = (x - ux * back * 0.8 + uz * back * 0.45, back * 0.5, z - uz * back * 0.8 - ux * back * 0.45)
     fmt = lambda v: ",".join(f"{c:.3f}" for c in v)  # noqa: E731
-    return f"--camera-position {fmt(eye)} --camera-look-at {fmt((x, y, z))} --fov 40"
+    return f"--camera-position={fmt(eye)} --camera-look-at={fmt((x, y, z))} --fov=40"
 
 
 def main(argv):
