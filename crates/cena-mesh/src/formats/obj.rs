@@ -67,6 +67,12 @@ pub fn read_obj(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
         ignore_points: true,
         ignore_lines: true,
     };
+    if let Some((line, col, token)) = first_non_finite(bytes) {
+        return Err(MeshError::invalid(
+            path,
+            format!("line {line}:{col}: expected a finite number, found '{token}'"),
+        ));
+    }
     let mut reader = std::io::BufReader::new(bytes);
     let (models, _) =
         tobj::load_obj_buf(&mut reader, &opts, |_| Err(tobj::LoadError::OpenFileFailed))
@@ -120,4 +126,41 @@ pub fn read_obj(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
         compute_smooth_normals(&mut out);
     }
     Ok(out)
+}
+
+/// The first number of a `v`, `vn` or `vt` line that is NaN, infinite or
+/// beyond f32 (tobj accepts those, and they would reach the GPU), with its
+/// 1-based line and column.
+fn first_non_finite(bytes: &[u8]) -> Option<(usize, usize, String)> {
+    let text = String::from_utf8_lossy(bytes);
+    for (n, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        if !matches!(words.next(), Some("v" | "vn" | "vt")) {
+            continue;
+        }
+        for word in words {
+            if let Ok(x) = word.parse::<f32>()
+                && !x.is_finite()
+            {
+                let col = word.as_ptr() as usize - line.as_ptr() as usize + 1;
+                return Some((n + 1, col, word.to_string()));
+            }
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod finite_tests {
+    use super::*;
+
+    #[test]
+    fn nan_and_overflow_are_refused_with_their_place() {
+        let bytes = b"v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n";
+        let e = read_obj(Path::new("x.obj"), bytes).unwrap_err().to_string();
+        assert!(e.contains("line 2:5") && e.contains("'nan'"), "{e}");
+        let bytes = b"v 0 0 0\nv 1 0 0\nvt 0 1e39\nf 1 2 1\n";
+        let e = read_obj(Path::new("x.obj"), bytes).unwrap_err().to_string();
+        assert!(e.contains("line 3:6"), "{e}");
+    }
 }
