@@ -17,9 +17,10 @@ pub(crate) fn push_u32(out: &mut Vec<u8>, v: u32, buf: &mut itoa::Buffer) {
 }
 
 /// Formats `items` in blocks on worker threads and hands each block's bytes
-/// to `sink` in order, so output is identical to a serial run. Workers run
-/// ahead of the sink by a bounded number of blocks: writing overlaps
-/// formatting while memory stays at a few blocks.
+/// to `sink` in order, so output is identical to a serial run. Writing
+/// overlaps formatting; workers stall once the hand-over channel holds two
+/// blocks per thread, so memory stays at a handful of blocks unless one
+/// block is much slower than its successors.
 pub(crate) fn format_parallel<T: Sync>(
     items: &[T],
     block: usize,
