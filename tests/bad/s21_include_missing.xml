@@ -1,0 +1,5 @@
+<scene>
+  <group>
+    <input file="no_such_scene.xml"/>
+  </group>
+</scene>

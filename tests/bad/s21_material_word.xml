@@ -1,0 +1,7 @@
+<scene>
+  <group>
+    <models>
+      <model file="ok/tri.3d" diffR="lots"/>
+    </models>
+  </group>
+</scene>

@@ -1,0 +1,11 @@
+<world>
+  <group>
+    <transform>
+      <translate time="5">
+        <point x="0" y="0" z="0"/>
+        <point x="1" y="0" z="0"/>
+        <point x="0" y="1" z="0"/>
+      </translate>
+    </transform>
+  </group>
+</world>

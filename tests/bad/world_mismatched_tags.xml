@@ -1,0 +1,6 @@
+<world>
+  <group>
+    <transform>
+    </group>
+  </transform>
+</world>

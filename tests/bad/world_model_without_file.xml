@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model/>
+    </models>
+  </group>
+</world>

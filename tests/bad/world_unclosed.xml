@@ -1,0 +1,6 @@
+<world>
+  <group>
+    <models>
+      <model file="ok/tri.3d"/>
+  </group>
+</world>

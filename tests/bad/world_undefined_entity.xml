@@ -1,0 +1,3 @@
+<world>
+  <group>&nope;</group>
+</world>

@@ -1,0 +1,3 @@
+<world>
+  <window width="512" height="100000"/>
+</world>

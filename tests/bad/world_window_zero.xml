@@ -1,0 +1,3 @@
+<world>
+  <window width="0" height="512"/>
+</world>
