@@ -3,6 +3,11 @@
 # gltf-validator, pinned in scripts/gltf-validator/package-lock.json).
 #
 #   scripts/validate-gltf.sh FILE.glb...
+#   scripts/validate-gltf.sh --cena-outputs
+#
+# --cena-outputs validates what cena itself writes: scenes/solar-system.xml
+# through `cena export`, and every generator primitive as .glb. It uses the
+# binaries in $CENA_BIN (default target/release), building them if missing.
 #
 # Exits 1 if any file has a validation error, 2 on bad usage. Node.js is
 # needed: when it is missing the script installs it with apt-get (as root on
@@ -26,6 +31,44 @@ skip() {
   exit 0
 }
 
+if [ "$1" = "--cena-outputs" ]; then
+  root="$(cd "$here/.." && pwd)"
+  bin="${CENA_BIN:-$root/target/release}"
+  if [ ! -x "$bin/cena" ] || [ ! -x "$bin/generator" ]; then
+    (cd "$root" && cargo build --release -p cena --bin cena --bin generator)
+  fi
+  out="$(mktemp -d)"
+  trap 'rm -rf "$out"' EXIT
+  "$bin/cena" export "$root/scenes/solar-system.xml" -o "$out/solar-system.glb"
+  # A one-patch file, so the patch primitive needs no course files.
+  {
+    echo 1
+    echo "0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15"
+    echo 16
+    for z in 0 1 2 3; do for x in 0 1 2 3; do
+      y=0; if [ "$x" -gt 0 ] && [ "$x" -lt 3 ] && [ "$z" -gt 0 ] && [ "$z" -lt 3 ]; then y=2; fi
+      echo "$x, $y, $z"
+    done; done
+  } > "$out/bump.patch"
+  n=0
+  while read -r name args; do
+    n=$((n + 1))
+    # shellcheck disable=SC2086
+    "$bin/generator" $name $args "$out/$n-$name.glb"
+  done <<LIST
+plane 2 3
+box 2 3
+box 1 2 3 2
+sphere 1 10 10
+cone 1 2 10 4
+cylinder 1 2 12 3
+torus 1 0.3 16 8
+ring 0.5 1 12
+patch $out/bump.patch 8
+LIST
+  set -- "$out"/*.glb
+fi
+
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   if command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
     echo "node/npm not found; installing them with apt-get" >&2
@@ -42,4 +85,4 @@ if [ ! -d "$tool/node_modules/gltf-validator" ]; then
     || skip "npm ci could not install gltf-validator (no network?)"
 fi
 
-exec node "$tool/validate.mjs" "$@"
+node "$tool/validate.mjs" "$@"
