@@ -46,3 +46,9 @@ render $g/lights.png scenes/lights.xml --time 2 "${small[@]}"
 render $g/instancing-100k.png scenes/instancing-100k.xml --time 5 "${small[@]}"
 render $g/grid-32-animated.png scenes/bench/grid-32-animated.xml --time 1 "${small[@]}"
 render $g/grid-64-animated.png scenes/bench/grid-64-animated.xml --time 1 "${small[@]}"
+
+# The generator table in the README: one still scene per primitive.
+mkdir -p docs/images/primitives
+for p in plane box sphere cone cylinder torus ring teapot; do
+    render docs/images/primitives/$p.png scenes/primitives/$p.xml --msaa 4
+done

@@ -42,27 +42,7 @@ impl Pattern {
 /// Writes `image` as PNG through a temporary file in the same folder, then
 /// renames it into place, so a failure never leaves a partial file.
 pub fn write_png_atomic(image: &image::RgbaImage, path: &Path) -> anyhow::Result<()> {
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".cena-render-")
-        .suffix(".png.tmp")
-        .tempfile_in(dir)
-        .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
-    {
-        let mut writer = std::io::BufWriter::new(tmp.as_file_mut());
-        image
-            .write_to(&mut writer, image::ImageFormat::Png)
-            .with_context(|| format!("cannot encode PNG for {}", path.display()))?;
-        std::io::Write::flush(&mut writer)
-            .with_context(|| format!("cannot write {}", path.display()))?;
-    }
-    tmp.persist(path)
-        .map_err(|e| e.error)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
+    cena_compare::save_png(image, path).with_context(|| format!("cannot write {}", path.display()))
 }
 
 #[cfg(test)]
