@@ -24,6 +24,23 @@ pub struct MeshBounds {
     pub triangles: u32,
 }
 
+/// A coarser copy of a mesh on the GPU (see `lod.rs`).
+pub(crate) struct GpuLevel {
+    pub vertices: wgpu::Buffer,
+    pub indices: wgpu::Buffer,
+    pub index_count: u32,
+    pub strip: bool,
+}
+
+/// Per mesh: the geometric error and triangle count of each level, full
+/// mesh first, kept by `MeshId` so the per-instance loop never hashes.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct LodInfo {
+    pub count: usize,
+    pub errors: [f32; crate::lod::MAX_LEVELS],
+    pub triangles: [u32; crate::lod::MAX_LEVELS],
+}
+
 /// One mesh on the GPU.
 pub(crate) struct GpuMesh {
     pub vertices: wgpu::Buffer,
@@ -34,6 +51,9 @@ pub(crate) struct GpuMesh {
     /// Index range of each strip inside `indices` (the skybox splits these
     /// into six blocks).
     pub strip_ranges: Vec<Range<u32>>,
+    /// Coarser levels, finest first (level `i + 1` of [`LodInfo`]).
+    pub levels: Vec<GpuLevel>,
+    pub lod: LodInfo,
     /// Kept to build the wireframe and normal buffers when first needed.
     cpu: Mesh,
     wire: Option<(wgpu::Buffer, u32)>,
@@ -48,6 +68,27 @@ impl GpuMesh {
     /// Uploads `mesh`. Without `restart`, strips become a triangle list
     /// with the same triangles and windings.
     pub fn upload(device: &wgpu::Device, mesh: Mesh, name: &str, restart: bool) -> Self {
+        let mut lod = LodInfo {
+            count: 1,
+            triangles: [mesh.triangle_count() as u32; crate::lod::MAX_LEVELS],
+            ..LodInfo::default()
+        };
+        let levels = crate::lod::build_levels(&mesh)
+            .into_iter()
+            .map(|level| {
+                lod.errors[lod.count] = level.error;
+                lod.triangles[lod.count] = level.mesh.triangle_count() as u32;
+                lod.count += 1;
+                let (idx, strip, _) = gpu_indices(&level.mesh, restart);
+                let (vertices, indices) = mesh_buffers(device, &level.mesh, &idx, name);
+                GpuLevel {
+                    vertices,
+                    indices,
+                    index_count: idx.len() as u32,
+                    strip,
+                }
+            })
+            .collect();
         let (idx, strip, strip_ranges) = gpu_indices(&mesh, restart);
         let (lo, hi) = mesh.bounds().unwrap_or(([0.0; 3], [0.0; 3]));
         let (c, r) = mesh.bounding_sphere();
@@ -58,27 +99,7 @@ impl GpuMesh {
             radius: r,
             triangles: mesh.triangle_count() as u32,
         };
-        // Zero-sized buffers are invalid; an empty mesh gets one dummy element.
-        let vbytes: &[u8] = if mesh.vertices.is_empty() {
-            &[0u8; 32]
-        } else {
-            bytemuck::cast_slice(&mesh.vertices)
-        };
-        let ibytes: Vec<u8> = if idx.is_empty() {
-            vec![0u8; 4]
-        } else {
-            bytemuck::cast_slice(&idx).to_vec()
-        };
-        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(&format!("{name} vertices")),
-            contents: vbytes,
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(&format!("{name} indices")),
-            contents: &ibytes,
-            usage: wgpu::BufferUsages::INDEX,
-        });
+        let (vertices, indices) = mesh_buffers(device, &mesh, &idx, name);
         Self {
             vertices,
             indices,
@@ -86,6 +107,8 @@ impl GpuMesh {
             strip,
             bounds,
             strip_ranges,
+            levels,
+            lod,
             cpu: mesh,
             wire: None,
             normals: None,
@@ -159,6 +182,37 @@ impl GpuMesh {
             line_buffer(device, "bounds", bytemuck::cast_slice(&v))
         })
     }
+}
+
+/// The vertex and index buffers of `mesh` with indices `idx`.
+fn mesh_buffers(
+    device: &wgpu::Device,
+    mesh: &Mesh,
+    idx: &[u32],
+    name: &str,
+) -> (wgpu::Buffer, wgpu::Buffer) {
+    // Zero-sized buffers are invalid; an empty mesh gets one dummy element.
+    let vbytes: &[u8] = if mesh.vertices.is_empty() {
+        &[0u8; 32]
+    } else {
+        bytemuck::cast_slice(&mesh.vertices)
+    };
+    let ibytes: &[u8] = if idx.is_empty() {
+        &[0u8; 4]
+    } else {
+        bytemuck::cast_slice(idx)
+    };
+    let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(&format!("{name} vertices")),
+        contents: vbytes,
+        usage: wgpu::BufferUsages::VERTEX,
+    });
+    let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(&format!("{name} indices")),
+        contents: ibytes,
+        usage: wgpu::BufferUsages::INDEX,
+    });
+    (vertices, indices)
 }
 
 /// The index buffer contents, whether they are strips, and the index range

@@ -3,13 +3,11 @@
 use std::time::Instant;
 
 use cena_scene::{Instance, Scene};
-use glam::{Mat4, Vec3, Vec4};
 
 use crate::frame::{Frame, FrameStats, Shading};
 use crate::gpu::Gpu;
-use crate::gpu_types::{Globals, InstanceRaw};
 use crate::pipelines::{PipelineKey, PipelineKind};
-use crate::renderer::{Group, RenderTarget, SceneRenderer, world_sphere};
+use crate::renderer::{RenderTarget, SceneRenderer};
 use crate::targets::Targets;
 
 impl SceneRenderer {
@@ -39,142 +37,11 @@ impl SceneRenderer {
         instances: &[Instance],
         frame: &Frame<'_>,
     ) -> FrameStats {
-        let start = Instant::now();
-        let mut stats = self.prepare(gpu, scene, instances, frame);
+        let mut stats = self.prepare_frame(gpu, scene, instances, frame, target.height);
         let prepared = Instant::now();
-        stats.cpu_prepare = prepared - start;
         self.encode(gpu, target, scene, frame, &mut stats);
         stats.cpu_encode = prepared.elapsed();
         stats
-    }
-
-    /// Culls and groups instances, writes the instance, light, globals and
-    /// overlay buffers.
-    fn prepare(
-        &mut self,
-        gpu: &Gpu,
-        scene: &Scene,
-        instances: &[Instance],
-        frame: &Frame<'_>,
-    ) -> FrameStats {
-        let mut stats = FrameStats::default();
-        let view_proj = frame.view_proj();
-        let planes = frustum_planes(&view_proj);
-        for g in &mut self.groups {
-            g.raws.clear();
-        }
-        let mut last: Option<((cena_scene::MeshId, Option<cena_scene::TextureId>), usize)> = None;
-        for inst in instances {
-            let Some(bounds) = self.mesh_bounds(inst.mesh) else {
-                continue;
-            };
-            if frame.options.culling {
-                let (c, r) = world_sphere(&inst.world, bounds.center, bounds.radius);
-                if !sphere_visible(&planes, c, r) {
-                    stats.instances_culled += 1;
-                    stats.triangles_culled += bounds.triangles as u64;
-                    continue;
-                }
-            }
-            let key = (inst.mesh, inst.texture);
-            let gi = match last {
-                Some((k, i)) if k == key => i,
-                _ => {
-                    let groups = &mut self.groups;
-                    let i = *self.group_index.entry(key).or_insert_with(|| {
-                        groups.push(Group {
-                            mesh: key.0,
-                            texture: key.1,
-                            raws: Vec::new(),
-                            range: 0..0,
-                        });
-                        groups.len() - 1
-                    });
-                    last = Some((key, i));
-                    i
-                }
-            };
-            self.groups[gi]
-                .raws
-                .push(InstanceRaw::new(inst.world, inst.normal, &inst.material));
-            stats.instances_drawn += 1;
-            stats.triangles += bounds.triangles as u64;
-        }
-        self.staging.clear();
-        for g in &mut self.groups {
-            let start = self.staging.len() as u32;
-            self.staging.extend_from_slice(&g.raws);
-            g.range = start..self.staging.len() as u32;
-        }
-        self.ensure_instance_capacity(&gpu.device, self.staging.len());
-        if !self.staging.is_empty() {
-            gpu.queue
-                .write_buffer(&self.instance_buf, 0, bytemuck::cast_slice(&self.staging));
-        }
-        stats.lights = self.write_lights(gpu, scene, frame);
-        self.write_globals(gpu, frame, stats.lights);
-        self.write_overlay(gpu, scene, frame);
-        stats
-    }
-
-    fn write_lights(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) -> u32 {
-        let lights = frame.lights.unwrap_or(&scene.lights);
-        let mut scratch = std::mem::take(&mut self.light_scratch);
-        let dropped = crate::lights::pack(lights, frame.view, self.max_lights, &mut scratch);
-        if dropped > 0 && !self.warned_light_cap {
-            self.warned_light_cap = true;
-            tracing::warn!(
-                "{}: {} lights, but this adapter takes at most {}; the {dropped} dimmest are left out",
-                scene.source.display(),
-                lights.len(),
-                self.max_lights
-            );
-        }
-        self.ensure_light_capacity(&gpu.device, scratch.len());
-        if !scratch.is_empty() {
-            gpu.queue
-                .write_buffer(&self.lights_buf, 0, bytemuck::cast_slice(&scratch));
-        }
-        let n = scratch.len() as u32;
-        self.light_scratch = scratch;
-        n
-    }
-
-    fn write_globals(&self, gpu: &Gpu, frame: &Frame<'_>, light_count: u32) {
-        let mut rot = frame.view;
-        rot.w_axis = Vec4::W;
-        let o = &frame.options;
-        let globals = Globals {
-            view: frame.view.to_cols_array_2d(),
-            view_proj: frame.view_proj().to_cols_array_2d(),
-            sky_inv: (frame.proj * rot).inverse().to_cols_array_2d(),
-            global_ambient: o.global_ambient.extend(1.0).to_array(),
-            flags: [light_count, o.lighting as u32, 0, 0],
-        };
-        gpu.queue
-            .write_buffer(&self.globals_buf, 0, bytemuck::bytes_of(&globals));
-    }
-
-    /// The two overlay instances (identity, skybox) and the axes and curve lines.
-    fn write_overlay(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) {
-        let sky = self.skybox_matrix(scene, frame);
-        let raws = [InstanceRaw::plain(Mat4::IDENTITY), InstanceRaw::plain(sky)];
-        gpu.queue
-            .write_buffer(&self.overlay_instances, 0, bytemuck::cast_slice(&raws));
-        let mut lines = std::mem::take(&mut self.line_scratch);
-        lines.clear();
-        if frame.options.axes {
-            crate::overlay::axes(&mut lines);
-        }
-        if frame.options.curves {
-            crate::overlay::curves(&scene.curves(frame.time), &mut lines);
-        }
-        self.ensure_line_capacity(&gpu.device, lines.len());
-        if !lines.is_empty() {
-            gpu.queue
-                .write_buffer(&self.line_buf, 0, bytemuck::cast_slice(&lines));
-        }
-        self.line_scratch = lines;
     }
 
     fn encode(
@@ -262,10 +129,12 @@ impl SceneRenderer {
         let wire = frame.options.wireframe;
         let bary = wire && !gpu.caps.polygon_mode_line;
         let mut calls = 0;
-        for gi in 0..self.groups.len() {
-            let (mesh_id, texture, range) = {
+        let per_instance = !frame.options.instancing;
+        for oi in 0..self.draw_order.len() {
+            let gi = self.draw_order[oi];
+            let (mesh_id, level, texture, range) = {
                 let g = &self.groups[gi];
-                (g.mesh, g.texture, g.range.clone())
+                (g.mesh, g.level, g.texture, g.range.clone())
             };
             if range.is_empty() {
                 continue;
@@ -277,8 +146,22 @@ impl SceneRenderer {
             let Some(mesh) = self.mesh_mut(mesh_id) else {
                 continue;
             };
-            let strip = mesh.strip;
-            if mesh.index_count == 0 {
+            let (strip, vb, ib, count) = match level.checked_sub(1).and_then(|l| mesh.levels.get(l))
+            {
+                Some(l) => (
+                    l.strip,
+                    l.vertices.clone(),
+                    l.indices.clone(),
+                    l.index_count,
+                ),
+                None => (
+                    mesh.strip,
+                    mesh.vertices.clone(),
+                    mesh.indices.clone(),
+                    mesh.index_count,
+                ),
+            };
+            if count == 0 {
                 continue;
             }
             if bary {
@@ -289,13 +172,8 @@ impl SceneRenderer {
                 pass.set_bind_group(1, &bind, &[]);
                 pass.set_vertex_buffer(0, buf.slice(..));
                 pass.set_vertex_buffer(1, instances.slice(..));
-                pass.draw(0..n, range);
+                calls += draw_ranges(range, per_instance, |r| pass.draw(0..n, r));
             } else {
-                let (vb, ib, count) = (
-                    mesh.vertices.clone(),
-                    mesh.indices.clone(),
-                    mesh.index_count,
-                );
                 let kind = match (wire, frame.options.shading) {
                     (true, _) => PipelineKind::WireLine { strip },
                     (false, Shading::Gouraud) => PipelineKind::Gouraud { strip },
@@ -307,9 +185,8 @@ impl SceneRenderer {
                 pass.set_vertex_buffer(0, vb.slice(..));
                 pass.set_vertex_buffer(1, instances.slice(..));
                 pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..count, 0, range);
+                calls += draw_ranges(range, per_instance, |r| pass.draw_indexed(0..count, 0, r));
             }
-            calls += 1;
         }
         calls
     }
@@ -364,40 +241,21 @@ impl SceneRenderer {
     }
 }
 
-/// The six planes (xyz normal pointing in, w offset) of a depth-0..1
-/// projection, from the rows of the matrix.
-pub(crate) fn frustum_planes(m: &Mat4) -> [Vec4; 6] {
-    let r = [m.row(0), m.row(1), m.row(2), m.row(3)];
-    let norm = |p: Vec4| p / p.truncate().length().max(1e-20);
-    [
-        norm(r[3] + r[0]),
-        norm(r[3] - r[0]),
-        norm(r[3] + r[1]),
-        norm(r[3] - r[1]),
-        norm(r[2]),
-        norm(r[3] - r[2]),
-    ]
-}
-
-/// False only when the sphere is wholly outside one plane.
-pub(crate) fn sphere_visible(planes: &[Vec4; 6], c: Vec3, r: f32) -> bool {
-    planes.iter().all(|p| p.truncate().dot(c) + p.w >= -r)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn frustum_keeps_what_is_in_front_and_drops_what_is_behind() {
-        let view = crate::frame::look_at(Vec3::new(0.0, 0.0, 10.0), Vec3::ZERO, Vec3::Y);
-        let proj = crate::frame::perspective(60.0, 1.0, 1.0, 100.0);
-        let planes = frustum_planes(&(proj * view));
-        assert!(sphere_visible(&planes, Vec3::ZERO, 1.0));
-        assert!(!sphere_visible(&planes, Vec3::new(0.0, 0.0, 20.0), 1.0));
-        assert!(!sphere_visible(&planes, Vec3::new(100.0, 0.0, 0.0), 1.0));
-        assert!(sphere_visible(&planes, Vec3::new(0.0, 0.0, 9.5), 1.0));
-        assert!(!sphere_visible(&planes, Vec3::new(0.0, 0.0, 11.5), 1.0));
-        assert!(!sphere_visible(&planes, Vec3::new(0.0, 0.0, -200.0), 1.0));
+/// Issues `range` as one instanced draw, or one draw per instance when
+/// `per_instance`; returns the number of calls.
+fn draw_ranges(
+    range: std::ops::Range<u32>,
+    per_instance: bool,
+    mut draw: impl FnMut(std::ops::Range<u32>),
+) -> u32 {
+    if per_instance {
+        let n = range.len() as u32;
+        for i in range {
+            draw(i..i + 1);
+        }
+        n
+    } else {
+        draw(range);
+        1
     }
 }

@@ -50,6 +50,15 @@ pub struct RenderOptions {
     /// Off reads only the full-size image, which is closer to the course
     /// screenshots (see docs/rendering.md).
     pub mipmaps: bool,
+    /// Draw small instances with coarser copies of their mesh (never in
+    /// wireframe, which shows the mesh's own edges).
+    pub lod: bool,
+    /// Draw opaque instances nearest first, so hidden fragments fail the
+    /// depth test before shading.
+    pub sort: bool,
+    /// One draw call per mesh, level and texture; off draws each instance
+    /// on its own (for measuring what instancing saves).
+    pub instancing: bool,
 }
 
 impl Default for RenderOptions {
@@ -69,6 +78,9 @@ impl Default for RenderOptions {
             backface: true,
             global_ambient: Vec3::ONE,
             mipmaps: true,
+            lod: true,
+            sort: true,
+            instancing: true,
         }
     }
 }
@@ -158,6 +170,8 @@ pub struct FrameStats {
     pub triangles_culled: u64,
     pub instances_drawn: u32,
     pub instances_culled: u32,
+    /// Drawn instances at each level of detail (0 = the full mesh).
+    pub instances_per_level: [u32; crate::lod::MAX_LEVELS],
     /// Lights sent to the GPU (after the cap, if the scene had too many).
     pub lights: u32,
     /// CPU time spent grouping, culling and uploading instances.

@@ -1,7 +1,6 @@
 //! The scene renderer: loads a scene's meshes and textures once, then draws
 //! frames of it into any texture view.
 
-use std::collections::HashMap;
 use std::ops::Range;
 use std::path::PathBuf;
 
@@ -9,7 +8,7 @@ use cena_scene::{Instance, MeshId, Scene, TextureId};
 use glam::{Mat4, Vec3};
 use tracing::warn;
 
-use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, MeshBounds};
+use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, LodInfo, MeshBounds};
 use crate::error::RenderError;
 use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw, LightRaw, LineVertex};
@@ -35,11 +34,16 @@ pub struct RenderTarget<'a> {
     pub format: wgpu::TextureFormat,
 }
 
-/// The instances that share a mesh and a texture: one draw call.
+/// The instances that share a mesh, a level of detail and a texture: one
+/// draw call.
 pub(crate) struct Group {
     pub mesh: MeshId,
+    /// 0 is the full mesh; see `lod.rs`.
+    pub level: usize,
     pub texture: Option<TextureId>,
     pub raws: Vec<InstanceRaw>,
+    /// View depth of each entry of `raws`, for front-to-back sorting.
+    pub depths: Vec<f32>,
     pub range: Range<u32>,
 }
 
@@ -52,6 +56,8 @@ pub struct SceneRenderer {
     pub(crate) mesh_paths: Vec<Option<PathBuf>>,
     /// Per `MeshId`: its bounds, so the per-instance loop never hashes a path.
     pub(crate) mesh_info: Vec<Option<MeshBounds>>,
+    /// Per `MeshId`: its levels of detail (a single level for failed ones).
+    pub(crate) mesh_lods: Vec<LodInfo>,
     /// Per `TextureId`: the cache key (a failed one maps to a checkerboard).
     pub(crate) texture_paths: Vec<PathBuf>,
     pub(crate) white: GpuTexture,
@@ -74,7 +80,13 @@ pub struct SceneRenderer {
     // Per-frame scratch, kept to avoid allocating every frame.
     pub(crate) instances: Vec<Instance>,
     pub(crate) groups: Vec<Group>,
-    pub(crate) group_index: HashMap<(MeshId, Option<TextureId>), usize>,
+    /// Per `MeshId × level`: the groups of each texture, a short list
+    /// searched linearly so that grouping never hashes.
+    pub(crate) group_slots: Vec<Vec<(Option<TextureId>, usize)>>,
+    /// Group indices in drawing order (nearest first when sorting).
+    pub(crate) draw_order: Vec<usize>,
+    pub(crate) sort_scratch: Vec<(u32, u32)>,
+    pub(crate) nearest_scratch: Vec<(u32, usize)>,
     pub(crate) staging: Vec<InstanceRaw>,
     pub(crate) light_scratch: Vec<LightRaw>,
     pub(crate) line_scratch: Vec<LineVertex>,
@@ -149,6 +161,7 @@ impl SceneRenderer {
             cache: AssetCache::default(),
             mesh_paths: Vec::new(),
             mesh_info: Vec::new(),
+            mesh_lods: Vec::new(),
             texture_paths: Vec::new(),
             white,
             checker,
@@ -163,7 +176,10 @@ impl SceneRenderer {
             warnings: Vec::new(),
             instances: Vec::new(),
             groups: Vec::new(),
-            group_index: HashMap::new(),
+            group_slots: Vec::new(),
+            draw_order: Vec::new(),
+            sort_scratch: Vec::new(),
+            nearest_scratch: Vec::new(),
             staging: Vec::new(),
             light_scratch: Vec::new(),
             line_scratch: Vec::new(),
@@ -276,10 +292,20 @@ impl SceneRenderer {
             .iter()
             .map(|p| Some(self.cache.meshes.get(p.as_ref()?)?.bounds))
             .collect();
+        self.mesh_lods = mesh_paths
+            .iter()
+            .map(|p| {
+                p.as_ref()
+                    .and_then(|p| self.cache.meshes.get(p))
+                    .map_or(LodInfo::default(), |m| m.lod)
+            })
+            .collect();
         self.mesh_paths = mesh_paths;
         self.texture_paths = texture_paths;
         self.groups.clear();
-        self.group_index.clear();
+        self.group_slots.clear();
+        self.group_slots
+            .resize(self.mesh_paths.len() * crate::lod::MAX_LEVELS, Vec::new());
         Ok(())
     }
 

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use anyhow::Context;
-use cena_render::{Frame, FrameStats, Gpu, LoadSettings, Offscreen, SceneRenderer};
+use cena_render::{Frame, FrameStats, Gpu, LoadSettings, Offscreen, RenderOptions, SceneRenderer};
 
 use crate::UsageError;
 use crate::render_cmd::LookArgs;
@@ -34,6 +34,33 @@ pub struct Args {
     pub still: bool,
     #[command(flatten)]
     pub look: LookArgs,
+    #[command(flatten)]
+    pub levers: Levers,
+}
+
+/// The renderer's performance levers, each on by default, so a run can
+/// measure what each one buys.
+#[derive(clap::Args, Debug, Clone, Copy)]
+pub struct Levers {
+    /// Draw every instance with its own draw call.
+    #[arg(long)]
+    pub no_instancing: bool,
+    /// Draw every instance at full detail.
+    #[arg(long)]
+    pub no_lod: bool,
+    /// Draw in document order instead of nearest first.
+    #[arg(long)]
+    pub no_sort: bool,
+}
+
+impl Levers {
+    /// `options` with these levers applied.
+    pub fn apply(&self, mut options: RenderOptions) -> RenderOptions {
+        options.instancing &= !self.no_instancing;
+        options.lod &= !self.no_lod;
+        options.sort &= !self.no_sort;
+        options
+    }
 }
 
 /// One measured frame.
@@ -61,7 +88,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let target = Offscreen::new(&gpu, args.width, args.height)?;
     let load = load_start.elapsed();
     let camera = args.look.camera(&scene);
-    let options = args.look.options(&gpu);
+    let options = args.levers.apply(args.look.options(&gpu));
     let aspect = args.width as f32 / args.height as f32;
     let mut instances = Vec::new();
     let mut samples = Vec::with_capacity(args.frames as usize);
@@ -89,6 +116,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
+fn on(b: bool) -> &'static str {
+    if b { "on" } else { "off" }
+}
+
 fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
@@ -114,11 +145,18 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
     let encode = mean(s, |x| x.stats.cpu_encode);
     let cpu = eval + prepare + encode;
     let per_instance_ns = (eval + prepare).as_secs_f64() * 1e9 / instances.max(1) as f64;
-    let o = args.look.options(gpu);
+    let o = args.levers.apply(args.look.options(gpu));
+    let levels = last
+        .instances_per_level
+        .iter()
+        .map(|n| n.to_string())
+        .collect::<Vec<_>>()
+        .join("/");
     format!(
         "scene: {} ({}x{}, {}, msaa {}, {:?}{})\n\
+         levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}\n\
          load to first frame ready: {:.1} ms\n\
-         instances: {} drawn, {} culled; triangles: {} drawn, {} culled\n\
+         instances: {} drawn, {} culled; per level of detail {}; triangles: {} drawn, {} culled\n\
          draw calls: {} models + {} overlays; lights: {}\n\
          frame (render + readback): median {:.2} ms, p95 {:.2} ms over {} frames\n\
          cpu per frame: {:.3} ms (scene {:.3} + prepare {:.3} + encode {:.3}); {:.0} ns per instance\n\
@@ -131,9 +169,15 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
         o.msaa,
         o.shading,
         if o.wireframe { ", wireframe" } else { "" },
+        on(o.instancing),
+        on(o.culling),
+        on(o.backface),
+        on(o.sort),
+        on(o.lod && !o.wireframe),
         ms(load),
         last.instances_drawn,
         last.instances_culled,
+        levels,
         last.triangles,
         last.triangles_culled,
         last.draw_calls,

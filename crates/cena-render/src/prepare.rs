@@ -1,0 +1,281 @@
+//! Frame preparation on the CPU: culling, level-of-detail choice, grouping
+//! into draw calls, sorting, and the uploads of instances, lights, globals
+//! and overlays. Nothing here allocates once the scratch vectors have grown.
+
+use cena_scene::{Instance, Scene};
+use glam::{Mat4, Vec3, Vec4};
+
+use crate::frame::{Frame, FrameStats};
+use crate::gpu::Gpu;
+use crate::gpu_types::{Globals, InstanceRaw};
+use crate::lod::MAX_LEVELS;
+use crate::renderer::{Group, SceneRenderer, world_sphere};
+
+impl SceneRenderer {
+    /// Culls, picks levels, groups and uploads `instances` for a frame
+    /// `height` pixels tall, without encoding or submitting anything: what
+    /// [`SceneRenderer::render_instances`] does before drawing, public so a
+    /// benchmark can time the CPU side alone.
+    pub fn prepare_frame(
+        &mut self,
+        gpu: &Gpu,
+        scene: &Scene,
+        instances: &[Instance],
+        frame: &Frame<'_>,
+        height: u32,
+    ) -> FrameStats {
+        let start = std::time::Instant::now();
+        let mut stats = self.group_instances(instances, frame, height);
+        self.fill_staging(frame.options.sort);
+        self.ensure_instance_capacity(&gpu.device, self.staging.len());
+        if !self.staging.is_empty() {
+            gpu.queue
+                .write_buffer(&self.instance_buf, 0, bytemuck::cast_slice(&self.staging));
+        }
+        stats.lights = self.write_lights(gpu, scene, frame);
+        self.write_globals(gpu, frame, stats.lights);
+        self.write_overlay(gpu, scene, frame);
+        stats.cpu_prepare = start.elapsed();
+        stats
+    }
+
+    /// Culls each instance and files it under its (mesh, level, texture).
+    fn group_instances(
+        &mut self,
+        instances: &[Instance],
+        frame: &Frame<'_>,
+        height: u32,
+    ) -> FrameStats {
+        let mut stats = FrameStats::default();
+        let planes = frustum_planes(&frame.view_proj());
+        let o = frame.options;
+        // Pixels per world unit at view depth 1 (the projection's y scale).
+        let px_per_unit = frame.proj.y_axis.y.abs() * height.max(1) as f32 * 0.5;
+        // The wireframe shows a mesh's own edges, so it keeps every level 0.
+        let lod = o.lod && !o.wireframe;
+        let depth_row = frame.view.row(2);
+        for g in &mut self.groups {
+            g.raws.clear();
+            g.depths.clear();
+        }
+        let mut last: Option<(usize, Option<cena_scene::TextureId>, usize)> = None;
+        for inst in instances {
+            let mi = inst.mesh.0 as usize;
+            let Some(Some(bounds)) = self.mesh_info.get(mi) else {
+                continue;
+            };
+            let (c, r) = world_sphere(&inst.world, bounds.center, bounds.radius);
+            let level = if lod {
+                let lods = &self.mesh_lods[mi];
+                let depth = -(depth_row.truncate().dot(c) + depth_row.w);
+                if lods.count > 1 && depth > r {
+                    crate::lod::pick(&lods.errors[..lods.count], r * px_per_unit / depth)
+                } else {
+                    0
+                }
+            } else {
+                0
+            };
+            let triangles = self.mesh_lods[mi].triangles[level] as u64;
+            if o.culling && !sphere_visible(&planes, c, r) {
+                stats.instances_culled += 1;
+                stats.triangles_culled += triangles;
+                continue;
+            }
+            let slot = mi * MAX_LEVELS + level;
+            let gi = match last {
+                Some((s, t, i)) if s == slot && t == inst.texture => i,
+                _ => {
+                    let i = self.group_for(slot, inst);
+                    last = Some((slot, inst.texture, i));
+                    i
+                }
+            };
+            let g = &mut self.groups[gi];
+            g.raws
+                .push(InstanceRaw::new(inst.world, inst.normal, &inst.material));
+            if o.sort {
+                g.depths
+                    .push(-(depth_row.truncate().dot(c) + depth_row.w) - r);
+            }
+            stats.instances_drawn += 1;
+            stats.triangles += triangles;
+            stats.instances_per_level[level] += 1;
+        }
+        stats
+    }
+
+    /// The group of `inst`'s texture in `slot` (mesh × level), made on first use.
+    fn group_for(&mut self, slot: usize, inst: &Instance) -> usize {
+        if slot >= self.group_slots.len() {
+            self.group_slots.resize(slot + 1, Vec::new());
+        }
+        if let Some(&(_, i)) = self.group_slots[slot]
+            .iter()
+            .find(|(t, _)| *t == inst.texture)
+        {
+            return i;
+        }
+        let i = self.groups.len();
+        self.groups.push(Group {
+            mesh: inst.mesh,
+            level: slot % MAX_LEVELS,
+            texture: inst.texture,
+            raws: Vec::new(),
+            depths: Vec::new(),
+            range: 0..0,
+        });
+        self.group_slots[slot].push((inst.texture, i));
+        i
+    }
+
+    /// Lays the groups out in one buffer; with `sort`, each group's
+    /// instances nearest first and the groups by their nearest instance, so
+    /// the depth test rejects hidden fragments before they are shaded.
+    fn fill_staging(&mut self, sort: bool) {
+        self.staging.clear();
+        self.draw_order.clear();
+        let mut order = std::mem::take(&mut self.sort_scratch);
+        let mut nearest = std::mem::take(&mut self.nearest_scratch);
+        nearest.clear();
+        for (gi, g) in self.groups.iter_mut().enumerate() {
+            let start = self.staging.len() as u32;
+            if sort && g.depths.len() == g.raws.len() && !g.raws.is_empty() {
+                order.clear();
+                order.extend(
+                    g.depths
+                        .iter()
+                        .enumerate()
+                        .map(|(i, &d)| (depth_key(d), i as u32)),
+                );
+                order.sort_unstable();
+                self.staging
+                    .extend(order.iter().map(|&(_, i)| g.raws[i as usize]));
+                nearest.push((order[0].0, gi));
+            } else {
+                self.staging.extend_from_slice(&g.raws);
+                nearest.push((0, gi));
+            }
+            g.range = start..self.staging.len() as u32;
+        }
+        if sort {
+            nearest.sort_unstable();
+        }
+        self.draw_order.extend(nearest.iter().map(|&(_, gi)| gi));
+        self.sort_scratch = order;
+        self.nearest_scratch = nearest;
+    }
+
+    fn write_lights(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) -> u32 {
+        let lights = frame.lights.unwrap_or(&scene.lights);
+        let mut scratch = std::mem::take(&mut self.light_scratch);
+        let dropped = crate::lights::pack(lights, frame.view, self.max_lights, &mut scratch);
+        if dropped > 0 && !self.warned_light_cap {
+            self.warned_light_cap = true;
+            tracing::warn!(
+                "{}: {} lights, but this adapter takes at most {}; the {dropped} dimmest are left out",
+                scene.source.display(),
+                lights.len(),
+                self.max_lights
+            );
+        }
+        self.ensure_light_capacity(&gpu.device, scratch.len());
+        if !scratch.is_empty() {
+            gpu.queue
+                .write_buffer(&self.lights_buf, 0, bytemuck::cast_slice(&scratch));
+        }
+        let n = scratch.len() as u32;
+        self.light_scratch = scratch;
+        n
+    }
+
+    fn write_globals(&self, gpu: &Gpu, frame: &Frame<'_>, light_count: u32) {
+        let mut rot = frame.view;
+        rot.w_axis = Vec4::W;
+        let o = &frame.options;
+        let globals = Globals {
+            view: frame.view.to_cols_array_2d(),
+            view_proj: frame.view_proj().to_cols_array_2d(),
+            sky_inv: (frame.proj * rot).inverse().to_cols_array_2d(),
+            global_ambient: o.global_ambient.extend(1.0).to_array(),
+            flags: [light_count, o.lighting as u32, 0, 0],
+        };
+        gpu.queue
+            .write_buffer(&self.globals_buf, 0, bytemuck::bytes_of(&globals));
+    }
+
+    /// The two overlay instances (identity, skybox) and the axes and curve lines.
+    fn write_overlay(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) {
+        let sky = self.skybox_matrix(scene, frame);
+        let raws = [InstanceRaw::plain(Mat4::IDENTITY), InstanceRaw::plain(sky)];
+        gpu.queue
+            .write_buffer(&self.overlay_instances, 0, bytemuck::cast_slice(&raws));
+        let mut lines = std::mem::take(&mut self.line_scratch);
+        lines.clear();
+        if frame.options.axes {
+            crate::overlay::axes(&mut lines);
+        }
+        if frame.options.curves {
+            crate::overlay::curves(&scene.curves(frame.time), &mut lines);
+        }
+        self.ensure_line_capacity(&gpu.device, lines.len());
+        if !lines.is_empty() {
+            gpu.queue
+                .write_buffer(&self.line_buf, 0, bytemuck::cast_slice(&lines));
+        }
+        self.line_scratch = lines;
+    }
+}
+
+/// An f32 as a u32 that sorts in the same order (negatives included).
+fn depth_key(d: f32) -> u32 {
+    let b = d.to_bits();
+    if b >> 31 == 1 { !b } else { b | (1 << 31) }
+}
+
+/// The six planes (xyz normal pointing in, w offset) of a depth-0..1
+/// projection, from the rows of the matrix.
+pub(crate) fn frustum_planes(m: &Mat4) -> [Vec4; 6] {
+    let r = [m.row(0), m.row(1), m.row(2), m.row(3)];
+    let norm = |p: Vec4| p / p.truncate().length().max(1e-20);
+    [
+        norm(r[3] + r[0]),
+        norm(r[3] - r[0]),
+        norm(r[3] + r[1]),
+        norm(r[3] - r[1]),
+        norm(r[2]),
+        norm(r[3] - r[2]),
+    ]
+}
+
+/// False only when the sphere is wholly outside one plane.
+pub(crate) fn sphere_visible(planes: &[Vec4; 6], c: Vec3, r: f32) -> bool {
+    planes.iter().all(|p| p.truncate().dot(c) + p.w >= -r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frustum_keeps_what_is_in_front_and_drops_what_is_behind() {
+        let view = crate::frame::look_at(Vec3::new(0.0, 0.0, 10.0), Vec3::ZERO, Vec3::Y);
+        let proj = crate::frame::perspective(60.0, 1.0, 1.0, 100.0);
+        let planes = frustum_planes(&(proj * view));
+        assert!(sphere_visible(&planes, Vec3::ZERO, 1.0));
+        assert!(!sphere_visible(&planes, Vec3::new(0.0, 0.0, 20.0), 1.0));
+        assert!(!sphere_visible(&planes, Vec3::new(100.0, 0.0, 0.0), 1.0));
+        assert!(sphere_visible(&planes, Vec3::new(0.0, 0.0, 9.5), 1.0));
+        assert!(!sphere_visible(&planes, Vec3::new(0.0, 0.0, 11.5), 1.0));
+        assert!(!sphere_visible(&planes, Vec3::new(0.0, 0.0, -200.0), 1.0));
+    }
+
+    #[test]
+    fn depth_keys_sort_like_the_floats() {
+        let mut v = [3.5f32, -2.0, 0.0, -0.5, 100.0, 1e-3];
+        let mut keys: Vec<(u32, f32)> = v.iter().map(|&d| (depth_key(d), d)).collect();
+        keys.sort_unstable_by_key(|k| k.0);
+        v.sort_by(f32::total_cmp);
+        assert_eq!(keys.iter().map(|k| k.1).collect::<Vec<_>>(), v);
+    }
+}
