@@ -13,28 +13,21 @@ fn edited() -> String {
 #[test]
 fn an_edited_scene_file_is_picked_up() {
     let Some(wrap) = display() else { return };
-    let dir = models();
-    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let dir = front_scene();
     write(dir.path(), "v2.xml", &edited());
     write(
         dir.path(),
         "keys.txt",
         "0 key Space\n2 screenshot before.png\n3 edit scene.xml with v2.xml\n4 wait-reload 5000\n",
     );
-    let out = view(
+    let out = view_scripted(
         &wrap,
         dir.path(),
-        &[
-            "scene.xml",
-            "--frames",
-            "6",
-            "--script",
-            "keys.txt",
-            "--screenshot",
-            "after.png",
-        ],
+        6,
+        "keys.txt",
+        "after.png",
+        "cena view with an edit",
     );
-    assert_ok(&out, "cena view with an edit");
     assert!(
         stdout(&out).contains("reloaded scene.xml"),
         "{}",
@@ -79,20 +72,14 @@ fn a_broken_edit_shows_the_error_and_keeps_the_last_good_frame() {
          6 edit scene.xml with fixed.xml\n\
          7 wait-reload 5000\n",
     );
-    let out = view(
+    let out = view_scripted(
         &wrap,
         dir.path(),
-        &[
-            "scene.xml",
-            "--frames",
-            "9",
-            "--script",
-            "keys.txt",
-            "--screenshot",
-            "fixed.png",
-        ],
+        9,
+        "keys.txt",
+        "fixed.png",
+        "cena view through a broken edit",
     );
-    assert_ok(&out, "cena view through a broken edit");
     let err = stderr(&out);
     assert!(
         err.contains("scene.xml:16:") && err.contains("keeping the last good scene"),
@@ -134,27 +121,20 @@ fn a_broken_edit_shows_the_error_and_keeps_the_last_good_frame() {
 #[test]
 fn an_edited_model_file_is_picked_up() {
     let Some(wrap) = display() else { return };
-    let dir = models();
-    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let dir = front_scene();
     write(
         dir.path(),
         "keys.txt",
         "0 key Space\n2 edit box.3d with sphere.3d\n3 wait-reload 5000\n",
     );
-    let out = view(
+    let out = view_scripted(
         &wrap,
         dir.path(),
-        &[
-            "scene.xml",
-            "--frames",
-            "5",
-            "--script",
-            "keys.txt",
-            "--screenshot",
-            "after.png",
-        ],
+        5,
+        "keys.txt",
+        "after.png",
+        "cena view with a model edit",
     );
-    assert_ok(&out, "cena view with a model edit");
     assert!(stdout(&out).contains("reloaded box.3d"), "{}", stdout(&out));
     // Rendered after the edit, so box.3d is now a sphere on disk.
     let expected = render(dir.path(), "scene.xml", "ref.png", &[]);

@@ -9,8 +9,7 @@ use viewer_support::*;
 #[test]
 fn frames_and_screenshot_match_cena_render_at_the_same_time() {
     let Some(wrap) = display() else { return };
-    let dir = models();
-    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let dir = front_scene();
     let out = view(
         &wrap,
         dir.path(),
@@ -65,27 +64,20 @@ fn frames_and_screenshot_match_cena_render_at_the_same_time() {
 #[test]
 fn f_key_toggles_wireframe() {
     let Some(wrap) = display() else { return };
-    let dir = models();
-    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let dir = front_scene();
     write(
         dir.path(),
         "keys.txt",
         "0 key Space  # pause at t = 0\n1 key F\n",
     );
-    let out = view(
+    view_scripted(
         &wrap,
         dir.path(),
-        &[
-            "scene.xml",
-            "--frames",
-            "3",
-            "--script",
-            "keys.txt",
-            "--screenshot",
-            "wire.png",
-        ],
+        3,
+        "keys.txt",
+        "wire.png",
+        "cena view with F pressed",
     );
-    assert_ok(&out, "cena view with F pressed");
     let shot = load(&dir.path().join("wire.png"));
     let wire = render(dir.path(), "scene.xml", "wire-ref.png", &["--wireframe"]);
     let solid = render(dir.path(), "scene.xml", "solid-ref.png", &[]);
@@ -98,20 +90,14 @@ fn f_key_toggles_wireframe() {
 
     // Pressing F again goes back to solid.
     write(dir.path(), "keys2.txt", "0 key Space\n1 key F\n2 key F\n");
-    let out = view(
+    view_scripted(
         &wrap,
         dir.path(),
-        &[
-            "scene.xml",
-            "--frames",
-            "3",
-            "--script",
-            "keys2.txt",
-            "--screenshot",
-            "solid.png",
-        ],
+        3,
+        "keys2.txt",
+        "solid.png",
+        "cena view with F pressed twice",
     );
-    assert_ok(&out, "cena view with F pressed twice");
     assert_matches(
         "FF-solid",
         &load(&dir.path().join("solid.png")),
@@ -123,8 +109,7 @@ fn f_key_toggles_wireframe() {
 #[test]
 fn left_drag_orbits_the_camera_around_the_look_at_point() {
     let Some(wrap) = display() else { return };
-    let dir = models();
-    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let dir = front_scene();
     // 64 px right in a 256 px window is a quarter of half a turn: the eye
     // goes from +Z a quarter-pi towards -X (the world turns with the mouse).
     write(
@@ -132,20 +117,14 @@ fn left_drag_orbits_the_camera_around_the_look_at_point() {
         "keys.txt",
         "0 key Space\n1 drag 100,128 164,128 button=left\n",
     );
-    let out = view(
+    view_scripted(
         &wrap,
         dir.path(),
-        &[
-            "scene.xml",
-            "--frames",
-            "3",
-            "--script",
-            "keys.txt",
-            "--screenshot",
-            "drag.png",
-        ],
+        3,
+        "keys.txt",
+        "drag.png",
+        "cena view with a drag",
     );
-    assert_ok(&out, "cena view with a drag");
     let shot = load(&dir.path().join("drag.png"));
     let a = std::f32::consts::FRAC_PI_4;
     let eye = format!("{},0,{}", -10.0 * a.sin(), 10.0 * a.cos());
@@ -206,18 +185,9 @@ fn clicking_a_model_names_its_group() {
 #[test]
 fn engine_opens_the_viewer_and_renders_with_render() {
     let Some(wrap) = display() else { return };
-    let dir = models();
-    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let dir = front_scene();
     let engine = env!("CARGO_BIN_EXE_engine");
-    let mut cmd = match wrap.split_first() {
-        Some((first, rest)) => {
-            let mut c = std::process::Command::new(first);
-            c.args(rest).arg(engine);
-            c
-        }
-        None => std::process::Command::new(engine),
-    };
-    let out = cmd
+    let out = on_display(&wrap, engine)
         .current_dir(dir.path())
         .args([
             "scene.xml",
@@ -254,24 +224,17 @@ fn engine_opens_the_viewer_and_renders_with_render() {
 #[test]
 fn follow_camera_keeps_the_animated_box_in_the_centre() {
     let Some(wrap) = display() else { return };
-    let dir = models();
-    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let dir = front_scene();
     // C twice: orbit → free-fly → follow (the first animated model: the box).
     write(dir.path(), "keys.txt", "1 key C\n2 key C\n");
-    let out = view(
+    let out = view_scripted(
         &wrap,
         dir.path(),
-        &[
-            "scene.xml",
-            "--frames",
-            "90",
-            "--script",
-            "keys.txt",
-            "--screenshot",
-            "f.png",
-        ],
+        90,
+        "keys.txt",
+        "f.png",
+        "cena view following the box",
     );
-    assert_ok(&out, "cena view following the box");
     assert!(stdout(&out).contains("camera: follow"), "{}", stdout(&out));
     let shot = load(&dir.path().join("f.png"));
     // After 1.5 s the box has moved a quarter turn and more, yet sits in
@@ -289,8 +252,7 @@ fn follow_camera_keeps_the_animated_box_in_the_centre() {
 #[test]
 fn f12_saves_beside_the_scene_and_esc_quits() {
     let Some(wrap) = display() else { return };
-    let dir = models();
-    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
+    let dir = front_scene();
     write(dir.path(), "keys.txt", "1 key F12\n3 key Esc\n");
     // No --frames: only Esc ends this run.
     let out = view(

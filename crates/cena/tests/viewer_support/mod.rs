@@ -51,24 +51,59 @@ pub fn cena() -> &'static str {
     env!("CARGO_BIN_EXE_cena")
 }
 
+/// A command for `program` on the display `wrap` (from [`display`]): the
+/// program itself, or `xvfb-run ... program`.
+pub fn on_display(wrap: &[String], program: &str) -> Command {
+    match wrap.split_first() {
+        Some((first, rest)) => {
+            let mut c = Command::new(first);
+            c.args(rest).arg(program);
+            c
+        }
+        None => Command::new(program),
+    }
+}
+
 /// Runs `cena view ARGS` in `dir` on the display; the output is returned
 /// whatever the exit status.
 pub fn view(wrap: &[String], dir: &Path, args: &[&str]) -> Output {
     let _one = WINDOW.lock().unwrap_or_else(|e| e.into_inner());
-    let mut cmd = match wrap.split_first() {
-        Some((first, rest)) => {
-            let mut c = Command::new(first);
-            c.args(rest).arg(cena());
-            c
-        }
-        None => Command::new(cena()),
-    };
-    cmd.current_dir(dir)
+    on_display(wrap, cena())
+        .current_dir(dir)
         .arg("view")
         .args(args)
         .arg("--no-vsync")
         .output()
         .expect("cannot start cena view")
+}
+
+/// Runs `cena view scene.xml` in `dir` for `frames` frames, driven by the
+/// input script `script` (a file in `dir`), saving the last frame as
+/// `screenshot`, and insists on success (`what` names the run when not).
+pub fn view_scripted(
+    wrap: &[String],
+    dir: &Path,
+    frames: u32,
+    script: &str,
+    screenshot: &str,
+    what: &str,
+) -> Output {
+    let frames = frames.to_string();
+    let out = view(
+        wrap,
+        dir,
+        &[
+            "scene.xml",
+            "--frames",
+            &frames,
+            "--script",
+            script,
+            "--screenshot",
+            screenshot,
+        ],
+    );
+    assert_ok(&out, what);
+    out
 }
 
 /// Runs `cena ARGS` (no window) in `dir` and insists on success.
@@ -109,6 +144,13 @@ pub fn models() -> tempfile::TempDir {
         &["generate", "sphere", "1", "16", "12", "sphere.3d"],
     );
     cena_ok(dir.path(), &["generate", "box", "1", "2", "box.3d"]);
+    dir
+}
+
+/// [`models`] plus `scene.xml`: the [`scene_xml`] scene seen from [`FRONT`].
+pub fn front_scene() -> tempfile::TempDir {
+    let dir = models();
+    write(dir.path(), "scene.xml", &scene_xml(FRONT, ""));
     dir
 }
 
