@@ -5,22 +5,6 @@ use std::path::{Path, PathBuf};
 
 use cena_compare::{ClientArea, RgbaImage, find_client_area, load_rgba};
 
-fn course_dir() -> Option<PathBuf> {
-    let shared = std::env::var_os("CENA_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
-    let course = shared.join("course");
-    if course.is_dir() {
-        Some(course)
-    } else {
-        eprintln!(
-            "skipping: no course folder at {} (set CENA_SHARED)",
-            course.display()
-        );
-        None
-    }
-}
-
 fn pngs(dir: &Path, out: &mut Vec<PathBuf>) {
     let mut entries: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
@@ -83,7 +67,9 @@ fn fit(img: &RgbaImage, main: usize) -> Option<(f64, f64)> {
 
 #[test]
 fn every_reference_has_its_client_area_found() {
-    let Some(course) = course_dir() else { return };
+    let Some(course) = cena_testkit::course() else {
+        return;
+    };
     let mut files = Vec::new();
     pngs(&course, &mut files);
     assert!(

@@ -21,10 +21,7 @@ const CASES: [&str; 4] = [
 ];
 
 fn teapot() -> Option<PathBuf> {
-    let dir = std::env::var_os("CENA_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
-    let p = dir.join("course/teapot.patch");
+    let p = cena_testkit::shared_dir().join("course/teapot.patch");
     p.exists().then_some(p)
 }
 

@@ -85,12 +85,13 @@ fn draw(mesh: &Mesh, group_of_strip: impl Fn(usize) -> usize) -> RgbImage {
 /// The course texture `name`, scaled into the drawing's unit square, when
 /// the course folder is present.
 fn course_texture(name: &str) -> Option<RgbImage> {
-    let dir = std::env::var_os("CENA_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
-    let tex = image::open(dir.join("course/test_files_phase_4").join(name))
-        .ok()?
-        .to_rgb8();
+    let tex = image::open(
+        cena_testkit::shared_dir()
+            .join("course/test_files_phase_4")
+            .join(name),
+    )
+    .ok()?
+    .to_rgb8();
     let inner = SIZE - 2 * MARGIN;
     let scaled = image::imageops::resize(&tex, inner, inner, image::imageops::FilterType::Triangle);
     let mut img = RgbImage::from_pixel(SIZE, SIZE, Rgb([24, 24, 32]));

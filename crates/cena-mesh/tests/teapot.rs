@@ -1,22 +1,7 @@
 //! The course teapot: tessellation checked against an independent de
 //! Casteljau evaluation, and the orientation checked from outside.
 
-use std::path::PathBuf;
-
 use cena_mesh::patch::{PatchSet, parse_patch_file, tessellate};
-
-fn shared() -> Option<PathBuf> {
-    let dir = std::env::var_os("CENA_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
-    let teapot = dir.join("course/teapot.patch");
-    if teapot.exists() {
-        Some(teapot)
-    } else {
-        eprintln!("skipping: {} not found (set CENA_SHARED)", teapot.display());
-        None
-    }
-}
 
 type P = [f64; 3];
 
@@ -60,7 +45,9 @@ fn cross(a: P, b: P) -> P {
 
 #[test]
 fn teapot_at_10_matches_de_casteljau() {
-    let Some(path) = shared() else { return };
+    let Some(path) = cena_testkit::course_file("teapot.patch") else {
+        return;
+    };
     let set = parse_patch_file(&path).unwrap();
     assert_eq!((set.patches.len(), set.points.len()), (32, 290));
     let mesh = tessellate(&set, 10);
@@ -100,7 +87,9 @@ fn teapot_at_10_matches_de_casteljau() {
 
 #[test]
 fn teapot_normals_are_unit_and_point_outward() {
-    let Some(path) = shared() else { return };
+    let Some(path) = cena_testkit::course_file("teapot.patch") else {
+        return;
+    };
     let set = parse_patch_file(&path).unwrap();
     let mesh = tessellate(&set, 10);
     for (i, v) in mesh.vertices.iter().enumerate() {

@@ -1,12 +1,10 @@
 //! Every official course scene loads, and what it says is what we parsed.
 
-mod common;
-
 use cena_scene::{Dialect, LightKind, LoadOptions, Scene, Transform};
 use glam::Vec3;
 
 fn load(name: &str) -> Option<Scene> {
-    let course = common::course()?;
+    let course = cena_testkit::course()?;
     let phase = &name[5..6];
     let path = course.join(format!("test_files_phase_{phase}")).join(name);
     let opts = LoadOptions { check_files: false };
@@ -15,7 +13,7 @@ fn load(name: &str) -> Option<Scene> {
 
 #[test]
 fn every_course_file_loads() {
-    let Some(course) = common::course() else {
+    let Some(course) = cena_testkit::course() else {
         return;
     };
     let mut count = 0;

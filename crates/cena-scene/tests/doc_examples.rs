@@ -1,11 +1,9 @@
 //! Every ```xml example in docs/scene-format.md loads with no error and no
 //! warning, so the documentation cannot drift from the loader.
 
-mod common;
-
 #[test]
 fn every_doc_example_loads_cleanly() {
-    let path = common::workspace().join("docs/scene-format.md");
+    let path = cena_testkit::workspace_root().join("docs/scene-format.md");
     let doc = std::fs::read_to_string(&path).expect("docs/scene-format.md");
     let mut examples = Vec::new();
     let mut current: Option<(usize, String)> = None;
@@ -27,7 +25,7 @@ fn every_doc_example_loads_cleanly() {
     );
     for (line, xml) in &examples {
         // As if the example sat next to the test scenes, so includes resolve.
-        let at = common::workspace().join("scenes/tests/2021/doc-example.xml");
+        let at = cena_testkit::workspace_root().join("scenes/tests/2021/doc-example.xml");
         let opts = cena_scene::LoadOptions { check_files: false };
         let scene = cena_scene::load_str_with(xml, &at, &opts)
             .unwrap_or_else(|e| panic!("the example at docs/scene-format.md:{line} fails: {e}"));

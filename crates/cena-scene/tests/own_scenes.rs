@@ -1,13 +1,13 @@
 //! Our own scenes in `scenes/tests/`: every element and attribute of the
 //! 2021 dialect, and the `<world>` extensions.
 
-mod common;
-
 use cena_scene::{Culling, Dialect, LightKind, Material, Scene, Skybox, Transform};
 use glam::Vec3;
 
 fn load(rel: &str) -> Scene {
-    let path = common::workspace().join("scenes/tests").join(rel);
+    let path = cena_testkit::workspace_root()
+        .join("scenes/tests")
+        .join(rel);
     cena_scene::load(&path).unwrap_or_else(|e| panic!("{}", e.render()))
 }
 

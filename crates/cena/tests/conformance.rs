@@ -8,32 +8,13 @@ use std::path::{Path, PathBuf};
 
 use cena::conformance::{Backend, open_gpu, run_suite};
 
-fn course() -> Option<PathBuf> {
-    let shared = std::env::var_os("CENA_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
-    let dir = shared.join("course");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "skipping: no course files at {} (set CENA_SHARED)",
-            dir.display()
-        );
-        None
-    }
-}
-
 #[test]
 fn every_course_test_meets_its_bar() {
-    let Some(course) = course() else { return };
-    let gpu = match open_gpu(Backend::Auto) {
-        Ok(gpu) => gpu,
-        Err(e) if std::env::var_os("CENA_REQUIRE_GPU").is_none() => {
-            eprintln!("skipping: no GPU adapter ({e:#}); set CENA_REQUIRE_GPU to fail instead");
-            return;
-        }
-        Err(e) => panic!("no GPU adapter: {e:#}"),
+    let Some(course) = cena_testkit::course() else {
+        return;
+    };
+    let Some(gpu) = cena_testkit::gpu_or_skip(open_gpu(Backend::Auto)) else {
+        return;
     };
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("conformance");
     let report = run_suite(&gpu, &course, &out, (512, 512), None, 1).unwrap();

@@ -134,14 +134,9 @@ fn errors_show_the_line_and_a_caret() {
 
 #[test]
 fn course_scene_if_present() {
-    let shared = std::env::var_os("CENA_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join("../shared"));
-    let path = shared.join("course/test_files_phase_4/test_4_5.xml");
-    if !path.is_file() {
-        eprintln!("skipping: no course files at {}", path.display());
+    let Some(path) = cena_testkit::course_file("test_files_phase_4/test_4_5.xml") else {
         return;
-    }
+    };
     let out = inspect(&[path.to_str().unwrap(), "--json"]);
     assert!(out.status.success());
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();

@@ -7,22 +7,6 @@ use std::process::Command;
 use cena::render_cmd::{LookArgs, RenderRequest, render_scene_to_image};
 use glam::Vec3;
 
-fn course() -> Option<PathBuf> {
-    let shared = std::env::var_os("CENA_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
-    let dir = shared.join("course");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "skipping: no course files at {} (set CENA_SHARED)",
-            dir.display()
-        );
-        None
-    }
-}
-
 /// The phase-4 folder copied to a temporary one, with our generator's models.
 fn phase4(course: &Path) -> tempfile::TempDir {
     let tmp = tempfile::tempdir().expect("temp dir");
@@ -112,7 +96,9 @@ fn out(name: &str) -> PathBuf {
 /// the screenshot's textures look sampled without mipmaps.
 #[test]
 fn textured_models_use_the_default_material_and_match_4_6() {
-    let Some(course) = course() else { return };
+    let Some(course) = cena_testkit::course() else {
+        return;
+    };
     let Ok(gpu) = cena_render::Gpu::headless() else {
         eprintln!("skipping: no GPU adapter");
         return;
@@ -158,7 +144,9 @@ fn textured_models_use_the_default_material_and_match_4_6() {
 /// the bars: IoU ≥ 0.90 and mean RGB error ≤ 0.08.
 #[test]
 fn every_phase_4_scene_meets_the_surface_bars() {
-    let Some(course) = course() else { return };
+    let Some(course) = cena_testkit::course() else {
+        return;
+    };
     let Ok(gpu) = cena_render::Gpu::headless() else {
         eprintln!("skipping: no GPU adapter");
         return;

@@ -1,31 +1,9 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use cena_scene::{LoadOptions, Scene, SceneError};
-
-/// The workspace root, two levels above this crate.
-pub fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-/// The shared course folder, or `None` (with a message) when absent.
-pub fn course() -> Option<PathBuf> {
-    let shared = std::env::var_os("CENA_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join("../shared"));
-    let course = shared.join("course");
-    if course.is_dir() {
-        Some(course)
-    } else {
-        eprintln!(
-            "skipping: no course files at {} (set CENA_SHARED)",
-            course.display()
-        );
-        None
-    }
-}
 
 /// Loads a string as `name` in a temporary-free way, without file checks.
 pub fn parse(xml: &str) -> Result<Scene, SceneError> {

@@ -51,14 +51,7 @@ pub fn load_clean(path: &Path) -> Scene {
 /// The headless GPU, or `None` (after saying so) when there is no adapter,
 /// unless `CENA_REQUIRE_GPU` is set.
 pub fn gpu() -> Option<cena_render::Gpu> {
-    match cena_render::Gpu::headless() {
-        Ok(g) => Some(g),
-        Err(e) if std::env::var_os("CENA_REQUIRE_GPU").is_none() => {
-            eprintln!("skipping: no GPU adapter ({e}); set CENA_REQUIRE_GPU to fail instead");
-            None
-        }
-        Err(e) => panic!("no GPU adapter: {e}"),
-    }
+    cena_testkit::gpu_or_skip(cena_render::Gpu::headless())
 }
 
 /// Where failing image tests leave their evidence.
