@@ -106,6 +106,28 @@ def _comment(text):
 class _Writer:
     """Shared walking; the dialect classes say how each piece is spelled."""
 
+    # How each dialect spells a rotation's axis and a curve's "face along
+    # the path" flag; everything else about a transform is the same.
+    AXIS = ("x", "y", "z")
+    ALIGN = "align"
+
+    @classmethod
+    def transform(cls, t):
+        kind = t[0]
+        if kind == "translate":
+            return f"<translate {_xyz(t[1])}/>"
+        if kind == "rotate":
+            return f'<rotate angle="{num(t[1])}" {_xyz(t[2], cls.AXIS)}/>'
+        if kind == "spin":
+            return f'<rotate time="{num(t[1])}" {_xyz(t[2], cls.AXIS)}/>'
+        if kind == "scale":
+            return f"<scale {_xyz(t[1])}/>"
+        if kind == "curve":
+            pts = "".join(f"<point {_xyz(p)}/>" for p in t[2])
+            align = f' {cls.ALIGN}="true"' if t[3] else ""
+            return f'<translate time="{num(t[1])}"{align}>{pts}</translate>'
+        raise ValueError(kind)
+
     def group(self, g, depth, out, compact=False, line_start=True):
         """Writes `g`; a compact group goes on one line with its descendants."""
         ind = "  " * depth if line_start else ""
@@ -134,23 +156,6 @@ class WorldWriter(_Writer):
             return
         parts = [self.transform(t) for t in ts]
         out.append(f"{ind}<transform>{''.join(parts)}</transform>{nl}")
-
-    @staticmethod
-    def transform(t):
-        kind = t[0]
-        if kind == "translate":
-            return f"<translate {_xyz(t[1])}/>"
-        if kind == "rotate":
-            return f'<rotate angle="{num(t[1])}" {_xyz(t[2])}/>'
-        if kind == "spin":
-            return f'<rotate time="{num(t[1])}" {_xyz(t[2])}/>'
-        if kind == "scale":
-            return f"<scale {_xyz(t[1])}/>"
-        if kind == "curve":
-            pts = "".join(f"<point {_xyz(p)}/>" for p in t[2])
-            align = ' align="true"' if t[3] else ""
-            return f'<translate time="{num(t[1])}"{align}>{pts}</translate>'
-        raise ValueError(kind)
 
     @staticmethod
     def model(m):
@@ -197,27 +202,12 @@ class Scene2021Writer(_Writer):
     """The 2021 dialect: `<scene>`, transforms directly in `<group>`,
     materials as 0–1 attributes, lights as attributes."""
 
+    AXIS = ("axisX", "axisY", "axisZ")
+    ALIGN = "fwd"
+
     def transforms(self, ts, ind, nl, out):
         for t in ts:
             out.append(f"{ind}{self.transform(t)}{nl}")
-
-    @staticmethod
-    def transform(t):
-        kind = t[0]
-        axis = ("axisX", "axisY", "axisZ")
-        if kind == "translate":
-            return f"<translate {_xyz(t[1])}/>"
-        if kind == "rotate":
-            return f'<rotate angle="{num(t[1])}" {_xyz(t[2], axis)}/>'
-        if kind == "spin":
-            return f'<rotate time="{num(t[1])}" {_xyz(t[2], axis)}/>'
-        if kind == "scale":
-            return f"<scale {_xyz(t[1])}/>"
-        if kind == "curve":
-            pts = "".join(f"<point {_xyz(p)}/>" for p in t[2])
-            fwd = ' fwd="true"' if t[3] else ""
-            return f'<translate time="{num(t[1])}"{fwd}>{pts}</translate>'
-        raise ValueError(kind)
 
     @staticmethod
     def model(m):
