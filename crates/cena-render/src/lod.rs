@@ -78,7 +78,7 @@ pub(crate) fn generator_sphere(mesh: &Mesh) -> Option<(f32, u32, u32)> {
     }
     // (stacks - 1) * (slices + 1) + 2 * slices vertices.
     let rings = v - 2 * slices;
-    if rings % (slices + 1) != 0 {
+    if !rings.is_multiple_of(slices + 1) {
         return None;
     }
     let stacks = rings / (slices + 1) + 1;
@@ -153,6 +153,9 @@ fn cluster_levels(mesh: &Mesh) -> Vec<Level> {
         .collect()
 }
 
+/// Sums of position, normal and uv of one cell's vertices, and their count.
+type CellSum = ([f32; 3], [f32; 3], [f32; 2], f32);
+
 /// Every vertex snaps to the average of its cell; triangles whose corners
 /// fall into fewer than three cells disappear.
 fn cluster(mesh: &Mesh, lo: glam::Vec3, size: f32, cells: u32) -> Mesh {
@@ -163,7 +166,7 @@ fn cluster(mesh: &Mesh, lo: glam::Vec3, size: f32, cells: u32) -> Mesh {
         k(c.x) + n * (k(c.y) + n * k(c.z))
     };
     let mut slot = vec![u32::MAX; n * n * n];
-    let mut sums: Vec<([f32; 3], [f32; 3], [f32; 2], f32)> = Vec::new();
+    let mut sums: Vec<CellSum> = Vec::new();
     let remap: Vec<u32> = mesh
         .vertices
         .iter()

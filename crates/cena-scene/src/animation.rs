@@ -15,8 +15,6 @@
 //! It never flips (every step is a small rotation), stays orthonormal, and
 //! `t` and `t + time` give the same matrix.
 
-use std::collections::HashMap;
-
 use glam::{Mat4, Quat, Vec3, Vec4};
 
 use crate::model::{Node, NodeId, Transform};
@@ -263,35 +261,44 @@ pub fn aligned_matrix(pos: Vec3, x: Vec3, y: Vec3) -> Mat4 {
     )
 }
 
-/// The up tables of every aligned curve of a scene, keyed by node and the
-/// index of the transform in that node.
+/// The up tables of every aligned curve of a scene, indexed by node (a
+/// plain vector, so evaluating an instance never hashes), each with the
+/// index of its transform in that node.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct AnimationTables {
-    tables: HashMap<(NodeId, u32), UpTable>,
+    by_node: Vec<Vec<(u32, UpTable)>>,
 }
 
 impl AnimationTables {
     /// Builds a table for every aligned Catmull-Rom transform in `nodes`.
     pub fn build(nodes: &[Node]) -> AnimationTables {
-        let mut tables = HashMap::new();
-        for (i, node) in nodes.iter().enumerate() {
-            for (j, tr) in node.transforms.iter().enumerate() {
-                if let Transform::CatmullRom {
-                    points,
-                    align: true,
-                    ..
-                } = tr
-                {
-                    tables.insert((NodeId(i as u32), j as u32), UpTable::build(points));
-                }
-            }
-        }
-        AnimationTables { tables }
+        let by_node = nodes
+            .iter()
+            .map(|node| {
+                node.transforms
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(j, tr)| match tr {
+                        Transform::CatmullRom {
+                            points,
+                            align: true,
+                            ..
+                        } => Some((j as u32, UpTable::build(points))),
+                        _ => None,
+                    })
+                    .collect()
+            })
+            .collect();
+        AnimationTables { by_node }
     }
 
     /// The table of transform `index` of `node`, if one was built.
     pub fn get(&self, node: NodeId, index: u32) -> Option<&UpTable> {
-        self.tables.get(&(node, index))
+        self.by_node
+            .get(node.0 as usize)?
+            .iter()
+            .find(|(j, _)| *j == index)
+            .map(|(_, t)| t)
     }
 }
 

@@ -156,6 +156,37 @@ fn finite_or(m: Mat4, fallback: Mat4) -> Mat4 {
 /// that plane's normal), so we scale the cofactors to unit size instead.
 /// Only a matrix of rank below 2 falls back to the identity.
 pub fn normal_matrix(world: Mat4) -> Mat3 {
+    // Fast path for the common well-conditioned matrix (rotations, sane
+    // scales): f32 is exact enough there, and this runs once per instance
+    // per frame.
+    let m = Mat3::from_mat4(world);
+    let cof = Mat3::from_cols(
+        m.y_axis.cross(m.z_axis),
+        m.z_axis.cross(m.x_axis),
+        m.x_axis.cross(m.y_axis),
+    );
+    let det = m.x_axis.dot(cof.x_axis);
+    let largest = cof
+        .x_axis
+        .abs()
+        .max(cof.y_axis.abs())
+        .max(cof.z_axis.abs())
+        .max_element();
+    if det.is_finite()
+        && largest > 1e-12
+        && largest < 1e12
+        && det.abs() > 1e-3 * largest * largest.sqrt()
+    {
+        let out = cof * (1.0 / det);
+        if out.is_finite() {
+            return out;
+        }
+    }
+    normal_matrix_f64(world)
+}
+
+/// The careful path of [`normal_matrix`], for singular and extreme matrices.
+fn normal_matrix_f64(world: Mat4) -> Mat3 {
     let m = Mat3::from_mat4(world).as_dmat3();
     let cof = DMat3::from_cols(
         m.y_axis.cross(m.z_axis),

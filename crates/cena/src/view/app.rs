@@ -414,7 +414,7 @@ impl Running {
                 .paint(&self.gpu.device, &self.gpu.queue, capture.view(), (w, h));
         }
         let img = capture.read(&self.gpu)?;
-        screenshot::save_png(&img, path)?;
+        crate::render_cmd::write_png_atomic(&img, path)?;
         println!("screenshot: {}", path.display());
         Ok(())
     }
@@ -429,6 +429,10 @@ impl Running {
         }
         if s.report_fps {
             println!("{}", fps_report(&self.frame_times));
+            // The same last line as `cena bench`, for scripts that read either.
+            if let Some(fps) = median_fps(&self.frame_times) {
+                println!("{fps:.1} fps");
+            }
         }
         Ok(())
     }
@@ -441,6 +445,14 @@ fn map_button(b: MouseButton) -> Option<Button> {
         MouseButton::Middle => Some(Button::Middle),
         _ => None,
     }
+}
+
+/// Frames per second of the median frame time, as `cena bench` reports it.
+pub fn median_fps(times: &[f32]) -> Option<f32> {
+    let mut sorted: Vec<f32> = times.iter().copied().filter(|t| *t > 0.0).collect();
+    sorted.sort_by(f32::total_cmp);
+    let median = *sorted.get(sorted.len().checked_sub(1)? / 2)?;
+    Some(1.0 / median)
 }
 
 /// `frames: N, mean X ms (Y fps), min A ms, max B ms` over wall-clock frame times.
