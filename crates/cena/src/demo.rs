@@ -161,10 +161,7 @@ fn render_png(scene_path: &Path, out: &Path, args: &Args) -> anyhow::Result<(u32
             w.message
         );
     }
-    let (width, height) = image_size(&scene, args.width, args.height);
-    if width == 0 || height == 0 {
-        return Err(UsageError(format!("image size {width}x{height} must be at least 1x1")).into());
-    }
+    let (width, height) = image_size(&scene, args.width, args.height)?;
     let gpu = cena_render::Gpu::headless().context(
         "cannot render the demo: no GPU adapter (on Linux, install mesa-vulkan-drivers)",
     )?;

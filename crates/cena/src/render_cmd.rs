@@ -197,11 +197,18 @@ pub fn render_scene_to_image(
 }
 
 /// The image size: flags, else the scene's <window> (800×600 when absent).
-pub fn image_size(scene: &Scene, width: Option<u32>, height: Option<u32>) -> (u32, u32) {
-    (
-        width.unwrap_or(scene.window.width),
-        height.unwrap_or(scene.window.height),
-    )
+/// A zero side is the user's mistake (a usage error), not a render failure.
+pub fn image_size(
+    scene: &Scene,
+    width: Option<u32>,
+    height: Option<u32>,
+) -> anyhow::Result<(u32, u32)> {
+    let width = width.unwrap_or(scene.window.width);
+    let height = height.unwrap_or(scene.window.height);
+    if width == 0 || height == 0 {
+        return Err(UsageError(format!("image size {width}x{height} must be at least 1x1")).into());
+    }
+    Ok((width, height))
 }
 
 /// Runs `cena render`.
@@ -222,10 +229,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             w.message
         );
     }
-    let (width, height) = image_size(&scene, args.width, args.height);
-    if width == 0 || height == 0 {
-        return Err(UsageError(format!("image size {width}x{height} must be at least 1x1")).into());
-    }
+    let (width, height) = image_size(&scene, args.width, args.height)?;
     let gpu = Gpu::headless()?;
     tracing::info!("rendering on {}", gpu.describe());
     let settings = LoadSettings {
