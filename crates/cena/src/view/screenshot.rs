@@ -4,7 +4,6 @@
 
 use anyhow::Context as _;
 use cena_render::{Gpu, RenderTarget};
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::{SystemTime, UNIX_EPOCH};
 
@@ -134,36 +133,6 @@ impl Capture {
     }
 }
 
-/// Writes a PNG through a temporary file in the same folder, so a failure
-/// (disk full, a killed process) never leaves a truncated image behind.
-pub fn save_png(img: &image::RgbaImage, path: &Path) -> anyhow::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::NamedTempFile::new_in(dir)
-        .with_context(|| format!("cannot write a screenshot in {}", dir.display()))?;
-    let mut bytes = Vec::new();
-    img.write_to(
-        &mut std::io::Cursor::new(&mut bytes),
-        image::ImageFormat::Png,
-    )
-    .context("cannot encode the screenshot as PNG")?;
-    tmp.write_all(&bytes)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    // Temporary files are created private (0600); a screenshot is not.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt as _;
-        let _ = tmp
-            .as_file()
-            .set_permissions(std::fs::Permissions::from_mode(0o644));
-    }
-    tmp.persist(path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
-}
-
 /// `<scene>-YYYYMMDD-HHMMSS-mmm.png` (UTC) beside the scene file, with a
 /// counter added if that name is taken.
 pub fn timestamped_path(scene: &Path, now: SystemTime) -> PathBuf {
@@ -228,7 +197,7 @@ mod tests {
         let first = timestamped_path(&scene, now);
         assert_eq!(first, dir.path().join("solar-19700101-000100-000.png"));
         let img = image::RgbaImage::from_pixel(2, 2, image::Rgba([1, 2, 3, 255]));
-        save_png(&img, &first).unwrap();
+        crate::render_cmd::write_png_atomic(&img, &first).unwrap();
         let second = timestamped_path(&scene, now);
         assert_ne!(first, second);
         let back = image::open(&first).unwrap().to_rgba8();
