@@ -181,6 +181,27 @@ impl Cx<'_> {
         out
     }
 
+    /// Runs `each` on every `<item>` child of a list element such as
+    /// `<lights>` or `<models>` (which takes no attributes), warning about
+    /// anything else in document order, as it is reached.
+    pub fn each_item<'a, 'i>(
+        &mut self,
+        list: XNode<'a, 'i>,
+        item: &str,
+        mut each: impl FnMut(&mut Self, XNode<'a, 'i>) -> Result<(), SceneError>,
+    ) -> Result<(), SceneError> {
+        self.known_attrs(list, &[]);
+        let parent = tag(list);
+        for c in self.children(list) {
+            if tag(c) == item {
+                each(self, c)?;
+            } else {
+                self.unknown_element(c, &parent, item);
+            }
+        }
+        Ok(())
+    }
+
     /// Warns that `n` is not understood where it is.
     pub fn unknown_element(&mut self, n: XNode, parent: &str, expected: &str) {
         let span = self.span(n);

@@ -201,40 +201,41 @@ fn models(
     color: Option<Vec3>,
     out: &mut Vec<Model>,
 ) -> Result<(), SceneError> {
-    cx.known_attrs(m, &[]);
-    for c in cx.children(m) {
-        if tag(c) != "model" {
-            cx.unknown_element(c, "models", "model");
-            continue;
-        }
-        cx.known_attrs(c, &MODEL_ATTRS);
-        let file = cx.required(c, "file", "the model file, such as sphere.3d")?;
-        let span = cx.span(c);
-        let mesh = cx.mesh(&file, span.clone())?;
-        let texture = match cx.attr(c, "texture") {
-            Some(a) => Some(cx.texture(&a)?),
-            None => None,
-        };
-        let mut base = Material::GL_DEFAULT;
-        if let Some(col) = color {
-            base.diffuse = col;
-        }
-        let material = material(cx, c, base)?;
-        for k in cx.children(c) {
-            cx.unknown_element(
-                k,
-                "model",
-                "no child elements (the 2021 dialect uses attributes)",
-            );
-        }
-        out.push(Model {
-            mesh,
-            texture,
-            material,
-            span,
-        });
+    cx.each_item(m, "model", |cx, c| {
+        out.push(model(cx, c, color)?);
+        Ok(())
+    })
+}
+
+/// One `<model file texture .../>`; `color` (the group's, when given) is
+/// the diffuse colour its material starts from.
+fn model(cx: &mut Cx, c: XNode, color: Option<Vec3>) -> Result<Model, SceneError> {
+    cx.known_attrs(c, &MODEL_ATTRS);
+    let file = cx.required(c, "file", "the model file, such as sphere.3d")?;
+    let span = cx.span(c);
+    let mesh = cx.mesh(&file, span.clone())?;
+    let texture = match cx.attr(c, "texture") {
+        Some(a) => Some(cx.texture(&a)?),
+        None => None,
+    };
+    let mut base = Material::GL_DEFAULT;
+    if let Some(col) = color {
+        base.diffuse = col;
     }
-    Ok(())
+    let material = material(cx, c, base)?;
+    for k in cx.children(c) {
+        cx.unknown_element(
+            k,
+            "model",
+            "no child elements (the 2021 dialect uses attributes)",
+        );
+    }
+    Ok(Model {
+        mesh,
+        texture,
+        material,
+        span,
+    })
 }
 
 /// The material attributes of a 2021 `<model>`, 0–1 floats.
@@ -292,15 +293,10 @@ fn unit_color(cx: &mut Cx, c: XNode, what: &str, v: Vec3) -> Result<Vec3, SceneE
 
 /// `<lights>` with attribute-form `<light>` children.
 fn lights(cx: &mut Cx, ls: XNode, out: &mut Vec<Light>) -> Result<(), SceneError> {
-    cx.known_attrs(ls, &[]);
-    for c in cx.children(ls) {
-        if tag(c) != "light" {
-            cx.unknown_element(c, "lights", "light");
-            continue;
-        }
+    cx.each_item(ls, "light", |cx, c| {
         out.push(light(cx, c)?);
-    }
-    Ok(())
+        Ok(())
+    })
 }
 
 /// The attributes a 2021 `<light>` may carry.

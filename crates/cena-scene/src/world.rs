@@ -210,36 +210,36 @@ pub(crate) fn rotate(cx: &mut Cx, c: XNode, axis: [&str; 3]) -> Result<Transform
 /// `<models>` with `<model file>` children, each with an optional
 /// `<texture file>` and `<color>`.
 fn models(cx: &mut Cx, m: XNode, out: &mut Vec<Model>) -> Result<(), SceneError> {
-    cx.known_attrs(m, &[]);
-    for c in cx.children(m) {
-        if tag(c) != "model" {
-            cx.unknown_element(c, "models", "model");
-            continue;
-        }
-        cx.known_attrs(c, &["file"]);
-        let file = cx.required(c, "file", "the model file, such as sphere.3d")?;
-        let span = cx.span(c);
-        let mesh = cx.mesh(&file, span.clone())?;
-        let mut model = Model {
-            mesh,
-            texture: None,
-            material: Material::WORLD_DEFAULT,
-            span,
-        };
-        for k in cx.children(c) {
-            match tag(k).as_str() {
-                "texture" => {
-                    cx.known_attrs(k, &["file"]);
-                    let f = cx.required(k, "file", "the image file, such as earth.jpg")?;
-                    model.texture = Some(cx.texture(&f)?);
-                }
-                "color" => model.material = color(cx, k)?,
-                _ => cx.unknown_element(k, "model", "texture or color"),
+    cx.each_item(m, "model", |cx, c| {
+        out.push(model(cx, c)?);
+        Ok(())
+    })
+}
+
+/// One `<model file>` with its optional `<texture>` and `<color>`.
+fn model(cx: &mut Cx, c: XNode) -> Result<Model, SceneError> {
+    cx.known_attrs(c, &["file"]);
+    let file = cx.required(c, "file", "the model file, such as sphere.3d")?;
+    let span = cx.span(c);
+    let mesh = cx.mesh(&file, span.clone())?;
+    let mut model = Model {
+        mesh,
+        texture: None,
+        material: Material::WORLD_DEFAULT,
+        span,
+    };
+    for k in cx.children(c) {
+        match tag(k).as_str() {
+            "texture" => {
+                cx.known_attrs(k, &["file"]);
+                let f = cx.required(k, "file", "the image file, such as earth.jpg")?;
+                model.texture = Some(cx.texture(&f)?);
             }
+            "color" => model.material = color(cx, k)?,
+            _ => cx.unknown_element(k, "model", "texture or color"),
         }
-        out.push(model);
     }
-    Ok(())
+    Ok(model)
 }
 
 /// `<color>` with diffuse, ambient, specular, emissive (R G B of 0–255)
@@ -298,15 +298,10 @@ fn rgb255(cx: &mut Cx, c: XNode, default: Vec3) -> Result<Vec3, SceneError> {
 
 /// `<lights>` with `<light type=...>` children.
 fn lights(cx: &mut Cx, ls: XNode, out: &mut Vec<Light>) -> Result<(), SceneError> {
-    cx.known_attrs(ls, &[]);
-    for c in cx.children(ls) {
-        if tag(c) != "light" {
-            cx.unknown_element(c, "lights", "light");
-            continue;
-        }
+    cx.each_item(ls, "light", |cx, c| {
         out.push(light(cx, c)?);
-    }
-    Ok(())
+        Ok(())
+    })
 }
 
 /// One world light: `type` point, directional or spot(light), positions and
