@@ -265,3 +265,38 @@ fn include_cycle_shows_the_chain() {
         "{missing}"
     );
 }
+
+#[test]
+fn stray_children_of_lists_warn_in_document_order() {
+    for (root, light) in [
+        (
+            "world",
+            r#"<light type="point" posx="0" posy="0" posz="0" bogus="1"/>"#,
+        ),
+        (
+            "scene",
+            r#"<light type="point" x="0" y="0" z="0" bogus="1"/>"#,
+        ),
+    ] {
+        let s = ok(&format!(
+            r#"<{root}><lights a="1">{light}<lamp/></lights><group><models><mesh/></models></group></{root}>"#
+        ));
+        let w: Vec<String> = s
+            .warnings
+            .iter()
+            .map(|w| w.message.clone())
+            .filter(|m| !m.contains("<camera>"))
+            .collect();
+        assert_eq!(w.len(), 4, "<{root}>: {w:#?}");
+        assert!(w[0].contains("unknown attribute `a` on <lights>"), "{w:#?}");
+        assert!(w[1].contains("unknown attribute `bogus`"), "{w:#?}");
+        assert!(
+            w[2].contains("unknown element <lamp> in <lights> ignored (expected light)"),
+            "{w:#?}"
+        );
+        assert!(
+            w[3].contains("unknown element <mesh> in <models> ignored (expected model)"),
+            "{w:#?}"
+        );
+    }
+}
