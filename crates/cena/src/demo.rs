@@ -153,13 +153,8 @@ fn render_png(scene_path: &Path, out: &Path, args: &Args) -> anyhow::Result<(u32
     let scene = cena_scene::load(scene_path)
         .with_context(|| format!("cannot load scene {}", scene_path.display()))?;
     for w in &scene.warnings {
-        eprintln!(
-            "{}:{}:{}: warning: {}",
-            w.span.file.display(),
-            w.span.line,
-            w.span.col,
-            w.message
-        );
+        // `file:line:col: warning: message`.
+        eprintln!("{w}");
     }
     let (width, height) = image_size(&scene, args.width, args.height)?;
     let gpu = cena_render::Gpu::headless().context(

@@ -221,13 +221,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let scene = cena_scene::load_with(&args.scene, &opts)
         .with_context(|| format!("cannot load scene {}", args.scene.display()))?;
     for w in &scene.warnings {
-        tracing::warn!(
-            "{}:{}:{}: {}",
-            w.span.file.display(),
-            w.span.line,
-            w.span.col,
-            w.message
-        );
+        tracing::warn!("{}: {}", w.span, w.message);
     }
     let (width, height) = image_size(&scene, args.width, args.height)?;
     let gpu = Gpu::headless()?;
