@@ -99,8 +99,7 @@ fn textured_models_use_the_default_material_and_match_4_6() {
     let Some(course) = cena_testkit::course() else {
         return;
     };
-    let Ok(gpu) = cena_render::Gpu::headless() else {
-        eprintln!("skipping: no GPU adapter");
+    let Some(gpu) = cena_testkit::gpu_or_skip(cena_render::Gpu::headless()) else {
         return;
     };
     let dir = phase4(&course);
@@ -147,8 +146,7 @@ fn every_phase_4_scene_meets_the_surface_bars() {
     let Some(course) = cena_testkit::course() else {
         return;
     };
-    let Ok(gpu) = cena_render::Gpu::headless() else {
-        eprintln!("skipping: no GPU adapter");
+    let Some(gpu) = cena_testkit::gpu_or_skip(cena_render::Gpu::headless()) else {
         return;
     };
     let dir = phase4(&course);
