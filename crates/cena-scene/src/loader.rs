@@ -202,6 +202,20 @@ impl Cx<'_> {
         Ok(())
     }
 
+    /// The empty node for a `<group>` (both dialects: an optional `name`,
+    /// nothing else as attributes); the caller fills in its contents.
+    pub fn group_node(&mut self, g: XNode) -> Node {
+        self.known_attrs(g, &["name"]);
+        Node {
+            name: self.attr(g, "name").map(|a| a.value().to_string()),
+            parent: None,
+            transforms: Vec::new(),
+            models: Vec::new(),
+            children: Vec::new(),
+            span: self.span(g),
+        }
+    }
+
     /// Warns that `n` is not understood where it is.
     pub fn unknown_element(&mut self, n: XNode, parent: &str, expected: &str) {
         let span = self.span(n);

@@ -74,15 +74,7 @@ fn group<'a, 'i>(
     g: XNode<'a, 'i>,
     inherited: Option<Vec3>,
 ) -> Result<(Node, Vec<XNode<'a, 'i>>, Option<Vec3>), SceneError> {
-    cx.known_attrs(g, &["name"]);
-    let mut node = Node {
-        name: cx.attr(g, "name").map(|a| a.value().to_string()),
-        parent: None,
-        transforms: Vec::new(),
-        models: Vec::new(),
-        children: Vec::new(),
-        span: cx.span(g),
-    };
+    let mut node = cx.group_node(g);
     let mut color = inherited;
     let mut children = Vec::new();
     let mut model_els = Vec::new();

@@ -62,15 +62,7 @@ pub(crate) fn groups_of(
 
 /// One `<group>`: its transforms and models, and its child groups to visit.
 fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<(Node, Vec<XNode<'a, 'i>>), SceneError> {
-    cx.known_attrs(g, &["name"]);
-    let mut node = Node {
-        name: cx.attr(g, "name").map(|a| a.value().to_string()),
-        parent: None,
-        transforms: Vec::new(),
-        models: Vec::new(),
-        children: Vec::new(),
-        span: cx.span(g),
-    };
+    let mut node = cx.group_node(g);
     let mut children = Vec::new();
     let mut seen_transform = false;
     for c in cx.children(g) {
