@@ -128,6 +128,16 @@ class _Writer:
             return f'<translate time="{num(t[1])}"{align}>{pts}</translate>'
         raise ValueError(kind)
 
+    def lights_and_groups(self, s, root, out):
+        """Ends a whole scene: its lights, its groups, the closing root tag."""
+        out.append("  <lights>\n")
+        out.extend(f"    {self.light(li)}\n" for li in s.lights)
+        out.append("  </lights>\n")
+        for g in s.groups:
+            self.group(g, 1, out)
+        out.append(f"</{root}>\n")
+        return "".join(out)
+
     def group(self, g, depth, out, compact=False, line_start=True):
         """Writes `g`; a compact group goes on one line with its descendants."""
         ind = "  " * depth if line_start else ""
@@ -189,13 +199,7 @@ class WorldWriter(_Writer):
                f'  <window width="{s.window[0]}" height="{s.window[1]}"/>\n', _camera(s.camera)]
         if s.skybox_equirect:
             out.append(f'  <skybox file="{s.skybox_equirect}"/>\n')
-        out.append("  <lights>\n")
-        out.extend(f"    {self.light(li)}\n" for li in s.lights)
-        out.append("  </lights>\n")
-        for g in s.groups:
-            self.group(g, 1, out)
-        out.append("</world>\n")
-        return "".join(out)
+        return self.lights_and_groups(s, "world", out)
 
 
 class Scene2021Writer(_Writer):
@@ -248,13 +252,7 @@ class Scene2021Writer(_Writer):
             names = " ".join(f'{k}="{faces[k]}"' for k in
                              ("top", "bottom", "left", "right", "front", "back"))
             out.append(f'  <skybox model="{model}" culling="inverted" {names}/>\n')
-        out.append("  <lights>\n")
-        out.extend(f"    {self.light(li)}\n" for li in s.lights)
-        out.append("  </lights>\n")
-        for g in s.groups:
-            self.group(g, 1, out)
-        out.append("</scene>\n")
-        return "".join(out)
+        return self.lights_and_groups(s, "scene", out)
 
 
 def write(path, text):
