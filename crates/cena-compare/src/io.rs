@@ -39,26 +39,15 @@ fn temp_beside(path: &Path) -> std::io::Result<tempfile::NamedTempFile> {
 /// Writes `bytes` at `path` atomically (temp file + rename): for the HTML
 /// and text reports that accompany the images.
 pub fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> Result<(), CompareError> {
-    let write_err = |message: String| CompareError::Write {
-        path: path.to_path_buf(),
-        message,
-    };
-    let mut tmp = temp_beside(path).map_err(|e| write_err(e.to_string()))?;
-    tmp.write_all(bytes).map_err(|e| write_err(e.to_string()))?;
-    tmp.persist(path)
-        .map_err(|e| write_err(e.error.to_string()))?;
-    Ok(())
+    write_atomic(path, |mut file| {
+        file.write_all(bytes).map_err(|e| e.to_string())
+    })
 }
 
 /// Writes `img` as PNG at `path` atomically (temp file + rename).
 pub fn save_png(img: &RgbaImage, path: &Path) -> Result<(), CompareError> {
-    let write_err = |message: String| CompareError::Write {
-        path: path.to_path_buf(),
-        message,
-    };
-    let tmp = temp_beside(path).map_err(|e| write_err(e.to_string()))?;
-    {
-        let mut out = BufWriter::new(tmp.as_file());
+    write_atomic(path, |file| {
+        let mut out = BufWriter::new(file);
         PngEncoder::new(&mut out)
             .write_image(
                 img.as_raw(),
@@ -66,9 +55,24 @@ pub fn save_png(img: &RgbaImage, path: &Path) -> Result<(), CompareError> {
                 img.height(),
                 ExtendedColorType::Rgba8,
             )
-            .map_err(|e| write_err(e.to_string()))?;
-        out.flush().map_err(|e| write_err(e.to_string()))?;
-    }
+            .map_err(|e| e.to_string())?;
+        out.flush().map_err(|e| e.to_string())
+    })
+}
+
+/// Runs `fill` on a temporary file beside `path`, then renames it over
+/// `path`; on any failure the temporary file is removed and the error
+/// names `path`.
+fn write_atomic(
+    path: &Path,
+    fill: impl FnOnce(&std::fs::File) -> Result<(), String>,
+) -> Result<(), CompareError> {
+    let write_err = |message: String| CompareError::Write {
+        path: path.to_path_buf(),
+        message,
+    };
+    let tmp = temp_beside(path).map_err(|e| write_err(e.to_string()))?;
+    fill(tmp.as_file()).map_err(write_err)?;
     tmp.persist(path)
         .map_err(|e| write_err(e.error.to_string()))?;
     Ok(())
