@@ -12,9 +12,9 @@
 use cena_mesh::{Mesh, Primitives, Vertex};
 
 /// How far, in pixels, a coarser level's surface may stray from the mesh's.
-/// One pixel: below what the renderer's image comparisons can tell apart
+/// Half a pixel: below what the renderer's image comparisons can tell apart
 /// on a small object, far below what the eye sees on a moving one.
-pub const LOD_TOLERANCE_PX: f32 = 1.0;
+pub const LOD_TOLERANCE_PX: f32 = 0.5;
 
 /// Levels per mesh, the full mesh included.
 pub const MAX_LEVELS: usize = 5;
@@ -263,8 +263,8 @@ mod tests {
     fn pick_keeps_full_detail_on_large_objects() {
         let errors = [0.0, 0.05, 0.1, 0.3];
         assert_eq!(pick(&errors, 500.0), 0);
-        assert_eq!(pick(&errors, 15.0), 1);
-        assert_eq!(pick(&errors, 8.0), 2);
-        assert_eq!(pick(&errors, 2.0), 3);
+        assert_eq!(pick(&errors, 8.0), 1);
+        assert_eq!(pick(&errors, 4.0), 2);
+        assert_eq!(pick(&errors, 1.0), 3);
     }
 }

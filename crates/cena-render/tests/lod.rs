@@ -1,0 +1,109 @@
+//! Level of detail: small instances drawn with coarser meshes look the same
+//! as at full detail, within the tolerance below; large ones are untouched.
+
+mod common;
+
+use cena_compare::{Tolerance, check_match};
+use cena_render::{Frame, Offscreen, RenderOptions};
+use cena_scene::Transform;
+use common::{SceneBuilder, gpu, material, out_dir};
+use glam::Vec3;
+
+/// A 16×16 grid of `sphere 1 20 20`, 3 units apart, seen from `distance`.
+fn grid(distance: f32) -> SceneBuilder {
+    let eye = Vec3::new(0.0, distance * 0.7, distance * 0.7);
+    let mut b = SceneBuilder::new(eye, Vec3::ZERO, Vec3::Y, 60.0);
+    b.scene.camera.far = 1000.0;
+    let mesh = b.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, 20, 20));
+    for i in 0..256 {
+        let at = Vec3::new(
+            (i % 16) as f32 * 3.0 - 22.5,
+            0.0,
+            (i / 16) as f32 * 3.0 - 22.5,
+        );
+        b.model(
+            mesh,
+            vec![Transform::Translate(at)],
+            material(Vec3::new(0.8, 0.6, 0.3), Vec3::splat(0.2)),
+            None,
+        );
+    }
+    b.scene
+        .lights
+        .push(common::directional(Vec3::new(0.3, 1.0, 0.5), Vec3::ONE));
+    b
+}
+
+/// Per-level instance counts of one frame at `size`².
+fn levels(b: &SceneBuilder, size: u32, options: RenderOptions) -> [u32; cena_render::LOD_LEVELS] {
+    let gpu = gpu().expect("checked by the caller");
+    let mut r = b.renderer(&gpu);
+    let target = Offscreen::new(&gpu, size, size).expect("offscreen target");
+    let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, options);
+    let stats = r.render(&gpu, &target.target(), &b.scene, &frame);
+    stats.instances_per_level
+}
+
+/// Spheres 2–4 px across: silhouette pixels move (the coarse levels stray
+/// at most `LOD_TOLERANCE_PX` = 0.5 px) and Gouraud lighting is sampled at
+/// fewer vertices, so up to 5% of all pixels (about a fifth of the lit
+/// ones) may differ by more than 24/255, and the mean by at most 1%.
+/// Measured: 4.4% and 0.93%.
+const SMALL_OBJECTS: Tolerance = Tolerance {
+    max_mean_abs: 0.01,
+    max_fraction_differing: 0.05,
+    channel_slack: 24,
+};
+
+#[test]
+fn far_grid_uses_coarse_levels_and_looks_the_same() {
+    let Some(gpu) = gpu() else { return };
+    let b = grid(110.0);
+    let on = RenderOptions::default();
+    let off = RenderOptions { lod: false, ..on };
+    let per_level = levels(&b, 256, on);
+    assert!(
+        per_level[1..].iter().sum::<u32>() > 200,
+        "most far spheres should use a coarser level: {per_level:?}"
+    );
+    assert_eq!(levels(&b, 256, off)[0], 256);
+    let with = b.render(&gpu, 256, on);
+    let without = b.render(&gpu, 256, off);
+    check_match("lod_far_grid", &with, &without, &SMALL_OBJECTS, &out_dir())
+        .unwrap_or_else(|e| panic!("{e}"));
+}
+
+#[test]
+fn near_spheres_keep_full_detail_and_identical_pixels() {
+    let Some(gpu) = gpu() else { return };
+    let mut b = SceneBuilder::new(Vec3::new(0.0, 1.0, 4.0), Vec3::ZERO, Vec3::Y, 60.0);
+    let mesh = b.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, 20, 20));
+    b.model(
+        mesh,
+        vec![],
+        material(Vec3::splat(0.7), Vec3::splat(0.2)),
+        None,
+    );
+    b.scene
+        .lights
+        .push(common::directional(Vec3::ONE, Vec3::ONE));
+    let on = RenderOptions::default();
+    assert_eq!(levels(&b, 512, on)[0], 1);
+    let with = b.render(&gpu, 512, on);
+    let without = b.render(&gpu, 512, RenderOptions { lod: false, ..on });
+    check_match("lod_near", &with, &without, &Tolerance::EXACT, &out_dir())
+        .unwrap_or_else(|e| panic!("{e}"));
+}
+
+#[test]
+fn wireframe_never_changes_level() {
+    if gpu().is_none() {
+        return;
+    }
+    let b = grid(110.0);
+    let wire = RenderOptions {
+        wireframe: true,
+        ..RenderOptions::default()
+    };
+    assert_eq!(levels(&b, 256, wire)[0], 256);
+}
