@@ -228,6 +228,16 @@ impl MeshSink {
         let nrm: Option<Vec<[f32; 3]>> = r.read_normals().map(Iterator::collect);
         self.missing_normals |= nrm.is_none();
         let uv: Option<Vec<[f32; 2]>> = r.read_tex_coords(0).map(|t| t.into_f32().collect());
+        let name = mesh.name().unwrap_or("");
+        let flat = |v: &[[f32; 3]]| v.iter().flatten().copied().collect::<Vec<f32>>();
+        finite(path, name, "POSITION", &flat(&pos))?;
+        if let Some(n) = &nrm {
+            finite(path, name, "NORMAL", &flat(n))?;
+        }
+        if let Some(t) = &uv {
+            let t: Vec<f32> = t.iter().flatten().copied().collect();
+            finite(path, name, "TEXCOORD_0", &t)?;
+        }
         let normal_m = Mat3::from_mat4(world).inverse().transpose();
         let normal_m = if normal_m.is_finite() {
             normal_m
@@ -245,6 +255,15 @@ impl MeshSink {
                 .and_then(|t| t.get(i).copied())
                 .map_or([0.0; 2], |t| [t[0], 1.0 - t[1]]);
             let p = world.transform_point3(Vec3::from(p));
+            if !p.is_finite() {
+                return Err(MeshError::invalid(
+                    path,
+                    format!(
+                        "mesh '{name}': vertex {i} is not finite once placed by its node's \
+                         transform (expected finite node matrices)"
+                    ),
+                ));
+            }
             self.vertices.push(Vertex::new(p.into(), n.into(), t));
         }
         let count = pos.len() as u32;
@@ -291,5 +310,77 @@ impl MeshSink {
             crate::normals::compute_smooth_normals(&mut out);
         }
         Ok(out)
+    }
+}
+
+/// Refuses NaN and infinite attribute values, naming the attribute and the
+/// vertex: they would reach the GPU and make the model's pixels NaN.
+fn finite(path: &Path, mesh: &str, attribute: &str, values: &[f32]) -> Result<(), MeshError> {
+    let width = match attribute {
+        "TEXCOORD_0" => 2,
+        _ => 3,
+    };
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(k) => Err(MeshError::invalid(
+            path,
+            format!(
+                "mesh '{mesh}': {attribute} of vertex {} is {}, expected a finite number",
+                k / width,
+                values[k]
+            ),
+        )),
+    }
+}
+
+#[cfg(test)]
+mod finite_tests {
+    use super::*;
+
+    fn triangle(bad: Option<(usize, f32)>) -> Mesh {
+        let mut v = [
+            Vertex::new([0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0]),
+            Vertex::new([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0]),
+            Vertex::new([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0]),
+        ];
+        if let Some((i, x)) = bad {
+            v[i].position[1] = x;
+        }
+        Mesh {
+            vertices: v.to_vec(),
+            primitives: Primitives::Triangles(vec![0, 1, 2]),
+        }
+    }
+
+    #[test]
+    fn nan_and_infinite_positions_are_refused_naming_the_vertex() {
+        let path = Path::new("m.glb");
+        let glb = crate::formats::mesh_to_glb(&triangle(Some((2, f32::NAN))));
+        let e = read_gltf_posed(path, &glb, None)
+            .expect_err("a NaN position")
+            .to_string();
+        assert!(
+            e.contains("m.glb") && e.contains("POSITION of vertex 2"),
+            "{e}"
+        );
+        assert!(e.contains("expected a finite number"), "{e}");
+        // Our writer puts an infinite bound into the JSON as null, which the
+        // glTF parser refuses before the data is read: refused either way.
+        for x in [f32::INFINITY, f32::NEG_INFINITY] {
+            let glb = crate::formats::mesh_to_glb(&triangle(Some((1, x))));
+            let e = read_gltf_posed(path, &glb, None).expect_err("an infinite position");
+            assert!(e.to_string().contains("m.glb"), "{x}: {e}");
+        }
+        let good = crate::formats::mesh_to_glb(&triangle(None));
+        assert!(read_gltf_posed(path, &good, None).is_ok());
+    }
+
+    #[test]
+    fn the_fuzz_finding_is_refused() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fuzz/regressions/model_glb-nonfinite-vertex");
+        let bytes = std::fs::read(&path).expect("the fuzz regression input");
+        let e = read_gltf_posed(&path, &bytes, None).expect_err("a non-finite vertex");
+        assert!(e.to_string().contains("finite"), "{e}");
     }
 }

@@ -257,7 +257,7 @@ pub fn read_ply(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
             vertices.reserve(e.count);
         }
         let mut vals = vec![0.0f64; e.props.len()];
-        for _ in 0..e.count {
+        for item in 0..e.count {
             let mut list = Vec::new();
             for (k, p) in e.props.iter().enumerate() {
                 if let Some(ct) = p.list {
@@ -278,6 +278,7 @@ pub fn read_ply(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
                 }
             }
             if e.name == "vertex" {
+                check_finite(e, item, &vals).map_err(err)?;
                 let g = |s: Option<usize>| s.map_or(0.0, |s| vals[s] as f32);
                 vertices.push(Vertex::new(pos.map(g), nrm.map(g), uv.map(g)));
             } else if e.name == "face" {
@@ -306,4 +307,57 @@ pub fn read_ply(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
         compute_smooth_normals(&mut mesh);
     }
     Ok(mesh)
+}
+
+/// Refuses a vertex with a NaN, infinite or beyond-f32 value: such a value
+/// would reach the GPU and turn the model's pixels (or the whole frame's
+/// bounds) into NaN. Lists and non-vertex properties are left alone.
+fn check_finite(e: &Element, item: usize, vals: &[f64]) -> Result<(), String> {
+    for (p, v) in e.props.iter().zip(vals) {
+        if p.list.is_none() && !(*v as f32).is_finite() {
+            return Err(format!(
+                "vertex {item}: property '{}' is {v}, expected a finite number",
+                p.name
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod finite_tests {
+    use super::*;
+
+    fn ascii(value: &str) -> Vec<u8> {
+        format!(
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+             property float z\nelement face 1\nproperty list uchar int vertex_indices\n\
+             end_header\n0 0 0\n1 {value} 0\n0 1 0\n3 0 1 2\n"
+        )
+        .into_bytes()
+    }
+
+    #[test]
+    fn nan_infinity_and_overflow_are_refused_naming_the_vertex() {
+        for bad in ["nan", "inf", "-inf", "1e39"] {
+            let e = read_ply(Path::new("m.ply"), &ascii(bad))
+                .expect_err(bad)
+                .to_string();
+            assert!(
+                e.contains("m.ply") && e.contains("vertex 1") && e.contains("'y'"),
+                "{bad}: {e}"
+            );
+            assert!(e.contains("expected a finite number"), "{bad}: {e}");
+        }
+        assert!(read_ply(Path::new("m.ply"), &ascii("2.5")).is_ok());
+    }
+
+    #[test]
+    fn the_fuzz_finding_is_refused() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fuzz/regressions/model_ply-nonfinite-vertex");
+        let bytes = std::fs::read(&path).expect("the fuzz regression input");
+        let e = read_ply(&path, &bytes).expect_err("a non-finite vertex");
+        assert!(e.to_string().contains("expected a finite number"), "{e}");
+    }
 }
