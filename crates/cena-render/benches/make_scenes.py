@@ -3,7 +3,7 @@
 
     make_scenes.py OUT_DIR
 
-OUT_DIR gets instances_10000.xml and instances_100000.xml (a square grid of
+OUT_DIR gets instances_10000.xml, instances_100000.xml and instances_1000000.xml (a square grid of
 `sphere 1 32 32`, 3 units apart, all in view), and lights_N.xml for N in
 1, 8, 64, 256 (one sphere lit by N point lights around it). Make the model
 with `cena generate sphere 1 32 32 OUT_DIR/sphere_1_32_32.3d`.
@@ -55,7 +55,7 @@ def main() -> None:
         sys.exit(__doc__)
     out = Path(sys.argv[1])
     out.mkdir(parents=True, exist_ok=True)
-    for count in (10_000, 100_000):
+    for count in (10_000, 100_000, 1_000_000):
         (out / f"instances_{count}.xml").write_text(grid(count))
     for n in (1, 8, 64, 256):
         (out / f"lights_{n}.xml").write_text(lights(n))
