@@ -8,6 +8,12 @@ use std::io::Cursor;
 /// images are almost always a mistake, and decoding one would take gigabytes.
 pub const MAX_TEXTURE_SIDE: u32 = 32 * 1024;
 
+/// The most RGBA bytes a texture may decode to (2^28, 256 MiB: 8192×8192
+/// pixels, or any shape with as many). The side limit alone lets a 2.5 KB
+/// JPEG claim 15578×20467 pixels (1.3 GB and many seconds to decode); this
+/// budget is checked from the header, before any pixel is allocated.
+pub const MAX_DECODED_BYTES: u64 = 1 << 28;
+
 /// What decoding gave: the pixels, and a warning when they were shrunk to
 /// fit the GPU.
 pub struct DecodedTexture {
@@ -77,6 +83,15 @@ fn check_side(w: u32, h: u32) -> Result<(), String> {
              the most cena accepts"
         ));
     }
+    let bytes = u64::from(w) * u64::from(h) * 4;
+    if bytes > MAX_DECODED_BYTES {
+        return Err(format!(
+            "the image is {w}×{h} pixels ({} MiB decoded), more than the {} MiB \
+             (8192×8192 pixels) cena decodes for a texture; shrink it",
+            bytes >> 20,
+            MAX_DECODED_BYTES >> 20
+        ));
+    }
     Ok(())
 }
 
@@ -88,7 +103,8 @@ fn limits_for(w: u32, h: u32) -> image::Limits {
     limits.max_image_width = Some(MAX_TEXTURE_SIDE);
     limits.max_image_height = Some(MAX_TEXTURE_SIDE);
     let pixels = u64::from(w) * u64::from(h);
-    limits.max_alloc = Some(pixels.saturating_mul(16).max(1 << 20));
+    let cap = MAX_DECODED_BYTES * 4;
+    limits.max_alloc = Some(pixels.saturating_mul(16).clamp(1 << 20, cap));
     limits
 }
 
@@ -150,6 +166,29 @@ mod tests {
         bytes[29..33].copy_from_slice(&crc.to_be_bytes());
         let e = decode_texture(&bytes, 8192).err().expect("refused");
         assert!(e.contains("32768"), "{e}");
+    }
+
+    #[test]
+    fn a_small_file_claiming_a_huge_image_is_refused_from_its_header() {
+        // A fuzz finding: a 2.5 KB JPEG that declares 15578×20467 pixels
+        // (within the side limit) and took over 10 s to decode.
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fuzz/regressions/texture-slow-large-image");
+        let bytes = std::fs::read(&path).expect("the fuzz regression input");
+        let e = decode_texture(&bytes, 8192).err().expect("refused");
+        assert!(e.contains("15578×20467") && e.contains("256 MiB"), "{e}");
+    }
+
+    #[test]
+    fn the_budget_is_the_decoded_size_not_the_side() {
+        // Sides both within 32k but 8193×8192 pixels: just over the budget.
+        assert!(check_side(8192, 8192).is_ok());
+        let e = check_side(8193, 8192).expect_err("over the budget");
+        assert!(e.contains("8193×8192"), "{e}");
+        assert!(
+            check_side(32_768, 2048).is_ok(),
+            "a long strip within budget"
+        );
     }
 
     /// The PNG chunk checksum, so an edited header is still well formed.
