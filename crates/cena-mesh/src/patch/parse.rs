@@ -65,6 +65,21 @@ impl<'a> Reader<'a> {
         self.lines.last().map_or(1, |l| l.0)
     }
 
+    /// The error for a declared count that the lines left cannot hold,
+    /// placed where the count was written.
+    fn too_few(&self, n: usize, what: &str, at: (usize, usize)) -> MeshError {
+        MeshError::syntax(
+            self.path,
+            at.0,
+            at.1,
+            format!(
+                "the file says {n} {what} but has only {} more lines (it ends at line {})",
+                self.remaining(),
+                self.end_line()
+            ),
+        )
+    }
+
     /// The next non-empty line with exactly `n` tokens.
     fn line(&mut self, n: usize, what: &str) -> Result<(usize, Vec<Token<'a>>), MeshError> {
         let Some(&(no, text)) = self.lines.get(self.next) else {
@@ -93,16 +108,22 @@ impl<'a> Reader<'a> {
         Ok((no, t))
     }
 
-    fn count(&mut self, what: &str) -> Result<usize, MeshError> {
+    /// A count line: the value, with the line and column it was written at
+    /// (for a message when the data that follows falls short).
+    fn count(&mut self, what: &str) -> Result<(usize, usize, usize), MeshError> {
         let (no, t) = self.line(1, what)?;
-        t[0].text.parse::<usize>().map_err(|_| {
-            MeshError::syntax(
-                self.path,
-                no,
-                t[0].col,
-                format!("expected {what} (a whole number), found '{}'", t[0].text),
-            )
-        })
+        let col = t[0].col;
+        t[0].text
+            .parse::<usize>()
+            .map(|n| (n, no, col))
+            .map_err(|_| {
+                MeshError::syntax(
+                    self.path,
+                    no,
+                    t[0].col,
+                    format!("expected {what} (a whole number), found '{}'", t[0].text),
+                )
+            })
     }
 }
 
@@ -122,15 +143,9 @@ pub fn parse_patch_file(path: &Path) -> Result<PatchSet, MeshError> {
 /// Parses `.patch` text; `path` is only used in messages.
 pub fn parse_patch_str(path: &Path, text: &str) -> Result<PatchSet, MeshError> {
     let mut r = Reader::new(path, text);
-    let n = r.count("the number of patches")?;
+    let (n, no, col) = r.count("the number of patches")?;
     if n > r.remaining() {
-        return Err(MeshError::invalid(
-            path,
-            format!(
-                "the file says {n} patches but has only {} more lines",
-                r.remaining()
-            ),
-        ));
+        return Err(r.too_few(n, "patches", (no, col)));
     }
     let mut raw = Vec::with_capacity(n);
     for p in 0..n {
@@ -154,15 +169,9 @@ pub fn parse_patch_str(path: &Path, text: &str) -> Result<PatchSet, MeshError> {
         }
         raw.push((no, t.iter().map(|t| t.col).collect::<Vec<_>>(), idx));
     }
-    let m = r.count("the number of control points")?;
+    let (m, no, col) = r.count("the number of control points")?;
     if m > r.remaining() {
-        return Err(MeshError::invalid(
-            path,
-            format!(
-                "the file says {m} control points but has only {} more lines",
-                r.remaining()
-            ),
-        ));
+        return Err(r.too_few(m, "control points", (no, col)));
     }
     let mut points = Vec::with_capacity(m);
     for k in 0..m {
@@ -261,5 +270,23 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains(":19:") && e.contains("control point 15"), "{e}");
+    }
+
+    #[test]
+    fn short_data_is_placed_at_the_declared_count() {
+        let e = parse("7\n1,2\n").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "t.patch:1:1: the file says 7 patches but has only 1 more lines (it ends at line 2)"
+        );
+        // 16 points given, 20 declared: with a blank line added before it,
+        // the count sits on line 4, column 2, and the message points there.
+        let text = with_points(ONE).replacen("\n16\n", "\n\n 20\n", 1);
+        let e = parse(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "t.patch:4:2: the file says 20 control points but has only 16 more lines \
+             (it ends at line 20)"
+        );
     }
 }
