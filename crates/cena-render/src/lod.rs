@@ -214,7 +214,9 @@ mod tests {
     #[test]
     fn generator_spheres_are_recognised_with_their_parameters() {
         let m = cena_mesh::primitives::sphere(2.5, 20, 12);
-        assert_eq!(generator_sphere(&m), Some((2.5, 20, 12)));
+        let (r, slices, stacks) = generator_sphere(&m).expect("a generator sphere");
+        assert!((r - 2.5).abs() < 1e-5, "radius {r}");
+        assert_eq!((slices, stacks), (20, 12));
         let cone = cena_mesh::primitives::cone(1.0, 2.0, 20, 12);
         assert_eq!(generator_sphere(&cone), None);
     }

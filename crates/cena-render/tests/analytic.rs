@@ -163,7 +163,12 @@ fn ten_thousand_instances_of_one_mesh_are_one_draw_call() {
     }
     let mut r = b.renderer(&gpu);
     let target = cena_render::Offscreen::new(&gpu, 128, 128).unwrap();
-    let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, RenderOptions::default());
+    // Level of detail would split the far spheres into one call per level.
+    let options = RenderOptions {
+        lod: false,
+        ..RenderOptions::default()
+    };
+    let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, options);
     let stats = target.render(&gpu, &mut r, &b.scene, &frame);
     assert_eq!(stats.draw_calls, 1, "{stats:?}");
     assert_eq!(stats.instances_drawn, 10_000, "{stats:?}");
