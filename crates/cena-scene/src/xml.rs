@@ -10,8 +10,9 @@ use crate::error::SceneError;
 use crate::model::{Span, Warning};
 
 /// The most XML nodes one file may hold; a guard against pathological input
-/// rather than a limit any real scene meets.
-const NODES_LIMIT: u32 = 2_000_000;
+/// rather than a limit any real scene meets (a million-instance benchmark
+/// scene holds about ten million nodes).
+const NODES_LIMIT: u32 = 50_000_000;
 
 /// A scene file's text with a line index for turning offsets into spans.
 pub(crate) struct SourceText {
