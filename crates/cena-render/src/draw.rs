@@ -146,25 +146,38 @@ impl SceneRenderer {
             let Some(mesh) = self.mesh_mut(mesh_id) else {
                 continue;
             };
-            let (strip, vb, ib, count) = match level.checked_sub(1).and_then(|l| mesh.levels.get(l))
-            {
-                Some(l) => (
-                    l.strip,
-                    l.vertices.clone(),
-                    l.indices.clone(),
-                    l.index_count,
-                ),
-                None => (
-                    mesh.strip,
-                    mesh.vertices.clone(),
-                    mesh.indices.clone(),
-                    mesh.index_count,
-                ),
-            };
+            let (strip, vb, ib, count, pulled) =
+                match level.checked_sub(1).and_then(|l| mesh.levels.get(l)) {
+                    Some(l) => (
+                        l.strip,
+                        l.vertices.clone(),
+                        l.indices.clone(),
+                        l.index_count,
+                        l.pulled.clone(),
+                    ),
+                    None => (
+                        mesh.strip,
+                        mesh.vertices.clone(),
+                        mesh.indices.clone(),
+                        mesh.index_count,
+                        mesh.pulled.clone(),
+                    ),
+                };
             if count == 0 {
                 continue;
             }
+            let pull = !wire && frame.options.pulling && !per_instance;
+            if pull && let Some(corners) = pulled.as_ref() {
+                let phong = frame.options.shading == Shading::Phong;
+                if self.draw_pulled(gpu, pass, key, &bind, corners, range.clone(), phong) {
+                    calls += 1;
+                    continue;
+                }
+            }
             if bary {
+                let Some(mesh) = self.mesh_mut(mesh_id) else {
+                    continue;
+                };
                 let (buf, n) = mesh.wire_buffer(&gpu.device);
                 let buf = buf.clone();
                 let p = self.pipelines.get(&gpu.device, key(PipelineKind::WireBary));
@@ -189,6 +202,38 @@ impl SceneRenderer {
             }
         }
         calls
+    }
+
+    /// One non-instanced draw of the group `range` through vertex pulling
+    /// (`pulling.rs`); false where this group keeps the instanced draw.
+    #[allow(clippy::too_many_arguments)]
+    fn draw_pulled(
+        &mut self,
+        gpu: &Gpu,
+        pass: &mut wgpu::RenderPass<'static>,
+        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        bind: &wgpu::BindGroup,
+        corners: &wgpu::Buffer,
+        range: std::ops::Range<u32>,
+        phong: bool,
+    ) -> bool {
+        let Some(pulling) = self.pulling.as_mut() else {
+            return false;
+        };
+        if self.instance_buf.size() > pulling.max_binding {
+            return false;
+        }
+        let n = (corners.size() / std::mem::size_of::<cena_mesh::Vertex>() as u64) as u32;
+        let Some(vertices) = crate::pulling::pulled_vertices(&range, n) else {
+            return false;
+        };
+        let p = pulling.get(&gpu.device, key(PipelineKind::Lines), phong);
+        let group = pulling.bind_group(&gpu.device, &self.instance_buf, corners);
+        pass.set_pipeline(&p);
+        pass.set_bind_group(1, bind, &[]);
+        pass.set_bind_group(2, &group, &[]);
+        pass.draw(vertices, 0..1);
+        true
     }
 
     fn draw_overlays(

@@ -59,6 +59,14 @@ pub struct RenderOptions {
     /// One draw call per mesh, level and texture; off draws each instance
     /// on its own (for measuring what instancing saves).
     pub instancing: bool,
+    /// Draw big groups of a small mesh (at most 384 triangle-list corners,
+    /// at least 64 instances) as one non-instanced draw whose vertex shader
+    /// reads instance and corner from storage buffers. Off by default: on
+    /// lavapipe it was measured slower than instancing (it shades every
+    /// corner, with no vertex reuse), see docs/performance.md; kept so other
+    /// drivers can be measured. Ignored where the adapter cannot read
+    /// storage buffers in the vertex stage, and when `instancing` is off.
+    pub pulling: bool,
 }
 
 impl Default for RenderOptions {
@@ -81,6 +89,7 @@ impl Default for RenderOptions {
             lod: true,
             sort: true,
             instancing: true,
+            pulling: false,
         }
     }
 }

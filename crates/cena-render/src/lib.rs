@@ -26,6 +26,7 @@ mod offscreen;
 mod overlay;
 mod pipelines;
 mod prepare;
+mod pulling;
 mod renderer;
 mod shaders;
 mod skybox;

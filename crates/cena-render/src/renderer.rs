@@ -13,6 +13,7 @@ use crate::error::RenderError;
 use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw, LightRaw, LineVertex};
 use crate::pipelines::Pipelines;
+use crate::pulling::Pulling;
 use crate::shaders::LightBinding;
 use crate::targets::Targets;
 
@@ -91,6 +92,8 @@ pub struct SceneRenderer {
     pub(crate) light_scratch: Vec<LightRaw>,
     pub(crate) line_scratch: Vec<LineVertex>,
     pub(crate) warned_light_cap: bool,
+    /// Vertex pulling, where the adapter supports it.
+    pub(crate) pulling: Option<Pulling>,
 }
 
 const LIGHT_SIZE: u64 = std::mem::size_of::<LightRaw>() as u64;
@@ -116,6 +119,7 @@ impl SceneRenderer {
             (LightBinding::Uniform(n), n as usize)
         };
         let pipelines = Pipelines::new(device, binding);
+        let pulling = Pulling::supported(gpu, binding).then(|| Pulling::new(device, &pipelines));
         let sampler = device.create_sampler(&sampler_desc());
         let base_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("cena repeat sampler, base level only"),
@@ -184,6 +188,7 @@ impl SceneRenderer {
             light_scratch: Vec::new(),
             line_scratch: Vec::new(),
             warned_light_cap: false,
+            pulling,
         };
         renderer.sync(gpu, scene)?;
         renderer.warm_up(gpu, target_format);
@@ -352,6 +357,13 @@ impl SceneRenderer {
         &self.instances
     }
 
+    /// Whether big groups of small meshes can be drawn by vertex pulling
+    /// here (`RenderOptions::pulling`), so tests and benchmarks can say
+    /// which path they measured.
+    pub fn supports_pulling(&self) -> bool {
+        self.pulling.is_some()
+    }
+
     /// How many lights reach the shader at most on this adapter.
     pub fn max_lights(&self) -> usize {
         self.max_lights
@@ -448,7 +460,10 @@ fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("cena instances"),
         size: INSTANCE_SIZE * capacity.max(1) as u64,
-        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        // STORAGE too: vertex pulling reads the instances as an array.
+        usage: wgpu::BufferUsages::VERTEX
+            | wgpu::BufferUsages::STORAGE
+            | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     })
 }

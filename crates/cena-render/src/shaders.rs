@@ -8,6 +8,7 @@ const LIT: &str = include_str!("shaders/lit.wgsl");
 const WIRE: &str = include_str!("shaders/wire.wgsl");
 const LINES: &str = include_str!("shaders/lines.wgsl");
 const SKY: &str = include_str!("shaders/sky.wgsl");
+const PULL: &str = include_str!("shaders/pull.wgsl");
 
 /// How the shaders see the light list.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -53,20 +54,30 @@ pub(crate) fn source(kind: ShaderKind, lights: LightBinding) -> String {
     }
 }
 
+/// The lit shaders with the vertex-pulling entry points (`pulling.rs`);
+/// pulling is only used where the lights are a storage array.
+pub(crate) fn pull_source() -> String {
+    format!("{}\n{PULL}", source(ShaderKind::Lit, LightBinding::Storage))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn validate(kind: ShaderKind, lights: LightBinding) {
-        let src = source(kind, lights);
+        check(&format!("{kind:?}"), &source(kind, lights));
+    }
+
+    fn check(kind: &str, src: &str) {
+        let src = src.to_string();
         let module = naga::front::wgsl::parse_str(&src)
-            .unwrap_or_else(|e| panic!("{kind:?} does not parse:\n{}", e.emit_to_string(&src)));
+            .unwrap_or_else(|e| panic!("{kind} does not parse:\n{}", e.emit_to_string(&src)));
         naga::valid::Validator::new(
             naga::valid::ValidationFlags::all(),
             naga::valid::Capabilities::all(),
         )
         .validate(&module)
-        .unwrap_or_else(|e| panic!("{kind:?} is invalid:\n{}", e.emit_to_string(&src)));
+        .unwrap_or_else(|e| panic!("{kind} is invalid:\n{}", e.emit_to_string(&src)));
     }
 
     #[test]
@@ -74,6 +85,11 @@ mod tests {
         for kind in ShaderKind::ALL {
             validate(kind, LightBinding::Storage);
         }
+    }
+
+    #[test]
+    fn the_pulling_shader_parses_and_validates() {
+        check("pull", &pull_source());
     }
 
     #[test]

@@ -51,6 +51,11 @@ pub struct Levers {
     /// Draw in document order instead of nearest first.
     #[arg(long)]
     pub no_sort: bool,
+    /// Draw big groups of small meshes by vertex pulling (one
+    /// non-instanced draw reading instances from storage buffers) instead
+    /// of instanced; off by default, as it measured slower on lavapipe.
+    #[arg(long)]
+    pub pulling: bool,
 }
 
 impl Levers {
@@ -59,6 +64,7 @@ impl Levers {
         options.instancing &= !self.no_instancing;
         options.lod &= !self.no_lod;
         options.sort &= !self.no_sort;
+        options.pulling |= self.pulling;
         options
     }
 }
@@ -154,7 +160,7 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
         .join("/");
     format!(
         "scene: {} ({}x{}, {}, msaa {}, {:?}{})\n\
-         levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}\n\
+         levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}, pulling {}\n\
          load to first frame ready: {:.1} ms\n\
          instances: {} drawn, {} culled; per level of detail {}; triangles: {} drawn, {} culled\n\
          draw calls: {} models + {} overlays; lights: {}\n\
@@ -174,6 +180,7 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
         on(o.backface),
         on(o.sort),
         on(o.lod && !o.wireframe),
+        on(o.pulling && o.instancing && !o.wireframe),
         ms(load),
         last.instances_drawn,
         last.instances_culled,

@@ -1,0 +1,60 @@
+// Vertex pulling: many instances of a small mesh in one non-instanced draw.
+// Software Vulkan (lavapipe) runs its vertex pipeline once per instance of an
+// instanced draw, so thousands of tiny instances cost far more than their
+// triangles. Here vertex `k` of the draw is corner `k % n` of instance
+// `k / n`, both read from storage buffers, and then lit exactly as the
+// instanced path lights it (`to_eye`, `shade`, `material` from lit.wgsl).
+
+// The same layout as `InstanceRaw` and the instanced attributes.
+struct InstanceStore {
+    m0: vec4<f32>,
+    m1: vec4<f32>,
+    m2: vec4<f32>,
+    m3: vec4<f32>,
+    n0: vec4<f32>,
+    n1: vec4<f32>,
+    n2: vec4<f32>,
+    diffuse: vec4<f32>,
+    ambient: vec4<f32>,
+    specular: vec4<f32>,
+    emissive: vec4<f32>,
+};
+
+@group(2) @binding(0) var<storage, read> pull_instances: array<InstanceStore>;
+// Two vec4 per corner: (px, py, pz, nx), (ny, nz, u, v), as `cena_mesh::Vertex`.
+@group(2) @binding(1) var<storage, read> pull_corners: array<vec4<f32>>;
+
+// Corner `k % n` of the level, as the vertex stage would have fetched it.
+fn pull_vertex(k: u32) -> VertexIn {
+    let n = arrayLength(&pull_corners) / 2u;
+    let corner = k % n;
+    let a = pull_corners[2u * corner];
+    let b = pull_corners[2u * corner + 1u];
+    return VertexIn(a.xyz, vec3<f32>(a.w, b.x, b.y), b.zw);
+}
+
+// Instance `k / n`, as the instanced attributes would have given it.
+fn pull_instance(k: u32) -> InstanceIn {
+    let n = arrayLength(&pull_corners) / 2u;
+    let s = pull_instances[k / n];
+    return InstanceIn(
+        s.m0, s.m1, s.m2, s.m3, s.n0, s.n1, s.n2,
+        s.diffuse, s.ambient, s.specular, s.emissive,
+    );
+}
+
+@vertex
+fn vs_pull_gouraud(@builtin(vertex_index) k: u32) -> GouraudOut {
+    let v = pull_vertex(k);
+    let i = pull_instance(k);
+    let e = to_eye(v, i);
+    return GouraudOut(e.clip, shade(e.p, e.n, material(i)), v.uv);
+}
+
+@vertex
+fn vs_pull_phong(@builtin(vertex_index) k: u32) -> PhongOut {
+    let v = pull_vertex(k);
+    let i = pull_instance(k);
+    let e = to_eye(v, i);
+    return PhongOut(e.clip, e.p, e.n, v.uv, i.diffuse, i.ambient, i.specular, i.emissive);
+}
