@@ -15,6 +15,8 @@
 //! It never flips (every step is a small rotation), stays orthonormal, and
 //! `t` and `t + time` give the same matrix.
 
+use std::collections::HashMap;
+
 use glam::{Mat4, Quat, Vec3, Vec4};
 
 use crate::model::{Node, NodeId, Transform};
@@ -36,8 +38,12 @@ pub fn loop_fraction(t: f32, period: f32) -> f32 {
     if period.is_nan() || period <= 0.0 || !period.is_finite() || !t.is_finite() {
         return 0.0;
     }
-    let f = (f64::from(t) / f64::from(period)).rem_euclid(1.0);
-    // rem_euclid can return exactly 1.0 after rounding; fold it to 0.
+    // `x - floor(x)` rounds the same exact fraction that `rem_euclid(1.0)`
+    // does, without a call to `fmod` (this runs per animated transform per
+    // frame).
+    let x = f64::from(t) / f64::from(period);
+    let f = x - x.floor();
+    // The subtraction can round to exactly 1.0 for tiny negative x; fold it to 0.
     let f = f as f32;
     if f >= 1.0 { 0.0 } else { f }
 }
@@ -58,7 +64,9 @@ pub fn catmull_rom(points: &[Vec3], u: f32) -> (Vec3, Vec3) {
     if n == 0 {
         return (Vec3::ZERO, Vec3::ZERO);
     }
-    let u = if u.is_finite() {
+    let u = if (0.0..1.0).contains(&u) {
+        u
+    } else if u.is_finite() {
         u.rem_euclid(1.0)
     } else {
         0.0
@@ -130,7 +138,13 @@ pub fn rotation(angle_deg: f32, axis: Vec3) -> Mat4 {
 
 /// Sine and cosine of an angle in degrees, exact at multiples of 90°.
 fn sin_cos_deg(deg: f32) -> (f32, f32) {
-    let d = f64::from(deg).rem_euclid(360.0);
+    let d = f64::from(deg);
+    // Timed rotations are already in [0, 360): skip the `fmod` for them.
+    let d = if (0.0..360.0).contains(&d) {
+        d
+    } else {
+        d.rem_euclid(360.0)
+    };
     match d {
         0.0 => (0.0, 1.0),
         90.0 => (1.0, 0.0),
@@ -199,7 +213,15 @@ impl UpTable {
             .try_normalize()
             .or_else(|| xa.lerp(xb, w).try_normalize())
             .unwrap_or(xa);
-        let y = ya.lerp(yb, w).try_normalize().unwrap_or(ya);
+        let blend = ya.lerp(yb, w);
+        // Fast path: `carry(x, y)` for unit x is `y` with its x component
+        // removed, normalised; one square root instead of three.
+        let g = blend - x * x.dot(blend);
+        let len2 = g.length_squared();
+        if len2 > 1e-12 && len2.is_finite() {
+            return (x, g * len2.sqrt().recip());
+        }
+        let y = blend.try_normalize().unwrap_or(ya);
         (x, carry(x, y))
     }
 }
@@ -263,42 +285,57 @@ pub fn aligned_matrix(pos: Vec3, x: Vec3, y: Vec3) -> Mat4 {
 
 /// The up tables of every aligned curve of a scene, indexed by node (a
 /// plain vector, so evaluating an instance never hashes), each with the
-/// index of its transform in that node.
+/// index of its transform in that node. Curves with the same control points
+/// (a generated grid of identical loops) share one table, which keeps a
+/// 100,000-instance scene's tables small and in cache.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct AnimationTables {
-    by_node: Vec<Vec<(u32, UpTable)>>,
+    /// Per node: (transform index, index into `tables`).
+    by_node: Vec<Vec<(u32, u32)>>,
+    tables: Vec<UpTable>,
 }
 
 impl AnimationTables {
     /// Builds a table for every aligned Catmull-Rom transform in `nodes`.
     pub fn build(nodes: &[Node]) -> AnimationTables {
-        let by_node = nodes
-            .iter()
-            .map(|node| {
-                node.transforms
+        let mut tables = Vec::new();
+        let mut seen: HashMap<Vec<[u32; 3]>, u32> = HashMap::new();
+        let mut by_node = Vec::with_capacity(nodes.len());
+        for node in nodes {
+            let mut own = Vec::new();
+            for (j, tr) in node.transforms.iter().enumerate() {
+                let Transform::CatmullRom {
+                    points,
+                    align: true,
+                    ..
+                } = tr
+                else {
+                    continue;
+                };
+                // Exact bits: only identical curves share a table.
+                let key: Vec<[u32; 3]> = points
                     .iter()
-                    .enumerate()
-                    .filter_map(|(j, tr)| match tr {
-                        Transform::CatmullRom {
-                            points,
-                            align: true,
-                            ..
-                        } => Some((j as u32, UpTable::build(points))),
-                        _ => None,
-                    })
-                    .collect()
-            })
-            .collect();
-        AnimationTables { by_node }
+                    .map(|p| p.to_array().map(f32::to_bits))
+                    .collect();
+                let slot = *seen.entry(key).or_insert_with(|| {
+                    tables.push(UpTable::build(points));
+                    (tables.len() - 1) as u32
+                });
+                own.push((j as u32, slot));
+            }
+            by_node.push(own);
+        }
+        AnimationTables { by_node, tables }
     }
 
     /// The table of transform `index` of `node`, if one was built.
     pub fn get(&self, node: NodeId, index: u32) -> Option<&UpTable> {
-        self.by_node
+        let &(_, slot) = self
+            .by_node
             .get(node.0 as usize)?
             .iter()
-            .find(|(j, _)| *j == index)
-            .map(|(_, t)| t)
+            .find(|(j, _)| *j == index)?;
+        self.tables.get(slot as usize)
     }
 }
 

@@ -79,12 +79,25 @@ impl Scene {
         let Some(node) = self.nodes.get(id.0 as usize) else {
             return Mat4::IDENTITY;
         };
-        node.transforms
-            .iter()
-            .enumerate()
-            .fold(Mat4::IDENTITY, |m, (j, tr)| {
-                m * self.transform_matrix(id, j, tr, t)
-            })
+        let mut transforms = node.transforms.iter().enumerate();
+        // Identity × the first matrix is the first matrix: skip that product.
+        let first = match transforms.next() {
+            Some((j, tr)) => self.transform_matrix(id, j, tr, t),
+            None => return Mat4::IDENTITY,
+        };
+        transforms.fold(first, |m, (j, tr)| self.compose(m, id, j, tr, t))
+    }
+
+    /// `m` times one transform's matrix at `t`. A translation only changes
+    /// the last column, `m · (v, 1)`, which is exactly the column the full
+    /// product would give, for a quarter of the work.
+    fn compose(&self, m: Mat4, id: NodeId, index: usize, tr: &Transform, t: f32) -> Mat4 {
+        match tr {
+            Transform::Translate(v) => {
+                Mat4::from_cols(m.x_axis, m.y_axis, m.z_axis, m * v.extend(1.0))
+            }
+            _ => m * self.transform_matrix(id, index, tr, t),
+        }
     }
 
     /// One transform's matrix at `t`.
