@@ -42,10 +42,21 @@ pub fn loop_fraction(t: f32, period: f32) -> f32 {
     // does, without a call to `fmod` (this runs per animated transform per
     // frame).
     let x = f64::from(t) / f64::from(period);
-    let f = x - x.floor();
+    let f = x - floor_f64(x);
     // The subtraction can round to exactly 1.0 for tiny negative x; fold it to 0.
     let f = f as f32;
     if f >= 1.0 { 0.0 } else { f }
+}
+
+/// `x.floor()` without the libm call that baseline x86-64 (no SSE4.1)
+/// makes for it: truncation is exact below 2^52, and fixes up negatives.
+fn floor_f64(x: f64) -> f64 {
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let i = x as i64 as f64;
+        if i > x { i - 1.0 } else { i }
+    } else {
+        x.floor()
+    }
 }
 
 /// The angle in degrees of a timed rotation: 360° every `period` seconds.
@@ -59,6 +70,7 @@ pub fn timed_angle_deg(t: f32, period: f32) -> f32 {
 /// derivative is with respect to the segment's own parameter, as in the
 /// course's code, so at a control point it is half the chord of its two
 /// neighbours. Fewer than one point gives the origin; one point stays put.
+#[inline]
 pub fn catmull_rom(points: &[Vec3], u: f32) -> (Vec3, Vec3) {
     let n = points.len();
     if n == 0 {
@@ -72,14 +84,27 @@ pub fn catmull_rom(points: &[Vec3], u: f32) -> (Vec3, Vec3) {
         0.0
     };
     let g = u * n as f32;
-    let seg = (g.floor() as usize).min(n - 1);
+    // `g` is not negative, so the cast truncates to its floor.
+    let seg = (g as usize).min(n - 1);
     let local = (g - seg as f32).clamp(0.0, 1.0);
-    let p = [
-        points[(seg + n - 1) % n],
-        points[seg],
-        points[(seg + 1) % n],
-        points[(seg + 2) % n],
-    ];
+    // Wrap by subtraction: an integer division per point costs more than
+    // the rest of the evaluation.
+    let wrap = |i: usize| if i >= n { i - n } else { i };
+    let p = if n >= 3 {
+        [
+            points[if seg == 0 { n - 1 } else { seg - 1 }],
+            points[seg],
+            points[wrap(seg + 1)],
+            points[wrap(seg + 2)],
+        ]
+    } else {
+        [
+            points[(seg + n - 1) % n],
+            points[seg],
+            points[(seg + 1) % n],
+            points[(seg + 2) % n],
+        ]
+    };
     let pos_w = weights([local * local * local, local * local, local, 1.0]);
     let der_w = weights([3.0 * local * local, 2.0 * local, 1.0, 0.0]);
     let combine = |w: [f32; 4]| p[0] * w[0] + p[1] * w[1] + p[2] * w[2] + p[3] * w[3];
@@ -106,6 +131,7 @@ pub fn sample_loop(points: &[Vec3], count: usize) -> Vec<Vec3> {
 /// which the loader rejects, gives the identity). Multiples of 90° get exact
 /// zeros and ones, so `rotate angle="-90"` leaves no 6e-9 residue in the
 /// matrix that `inspect` prints.
+#[inline]
 pub fn rotation(angle_deg: f32, axis: Vec3) -> Mat4 {
     let Some(a) = axis.try_normalize() else {
         return Mat4::IDENTITY;
@@ -198,6 +224,7 @@ impl UpTable {
 
     /// The frame (X, Y) at loop fraction `u`, with X replaced by the exact
     /// unit `tangent` when there is one.
+    #[inline]
     pub fn frame_at(&self, u: f32, tangent: Vec3) -> (Vec3, Vec3) {
         let len = self.frames.len();
         if len == 0 {
@@ -205,10 +232,11 @@ impl UpTable {
             return (x, perpendicular_up(x, Vec3::Y));
         }
         let f = u.clamp(0.0, 1.0) * len as f32;
-        let k = (f.floor() as usize).min(len - 1);
+        // Not negative (NaN casts to 0), so the cast is the floor.
+        let k = (f as usize).min(len - 1);
         let w = f - k as f32;
         let (xa, ya) = self.frames[k];
-        let (xb, yb) = self.frames[(k + 1) % len];
+        let (xb, yb) = self.frames[if k + 1 == len { 0 } else { k + 1 }];
         let x = tangent
             .try_normalize()
             .or_else(|| xa.lerp(xb, w).try_normalize())

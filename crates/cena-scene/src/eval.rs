@@ -91,6 +91,7 @@ impl Scene {
     /// `m` times one transform's matrix at `t`. A translation only changes
     /// the last column, `m · (v, 1)`, which is exactly the column the full
     /// product would give, for a quarter of the work.
+    #[inline(always)]
     fn compose(&self, m: Mat4, id: NodeId, index: usize, tr: &Transform, t: f32) -> Mat4 {
         match tr {
             Transform::Translate(v) => {
@@ -101,6 +102,7 @@ impl Scene {
     }
 
     /// One transform's matrix at `t`.
+    #[inline(always)]
     fn transform_matrix(&self, id: NodeId, index: usize, tr: &Transform, t: f32) -> Mat4 {
         match tr {
             Transform::Translate(v) => Mat4::from_translation(*v),
@@ -148,7 +150,15 @@ impl Scene {
                 break;
             }
             budget -= 1;
-            let world = finite_or(parent * self.local_matrix(id, t), parent);
+            // Each transform multiplies onto the parent's matrix directly
+            // (one product fewer per node than building the local matrix
+            // first; the same up to rounding order).
+            let world = node
+                .transforms
+                .iter()
+                .enumerate()
+                .fold(parent, |m, (j, tr)| self.compose(m, id, j, tr, t));
+            let world = finite_or(world, parent);
             visit(id, node, parent, world);
             stack.extend(node.children.iter().rev().map(|&c| (c, world)));
         }
