@@ -133,8 +133,15 @@ pub fn sample_loop(points: &[Vec3], count: usize) -> Vec<Vec3> {
 /// matrix that `inspect` prints.
 #[inline]
 pub fn rotation(angle_deg: f32, axis: Vec3) -> Mat4 {
-    let Some(a) = axis.try_normalize() else {
-        return Mat4::IDENTITY;
+    // An axis of exactly unit length (the usual `x="0" y="1" z="0"`) is
+    // its own normalisation: skip the square root and division.
+    let a = if axis.length_squared() == 1.0 {
+        axis
+    } else {
+        match axis.try_normalize() {
+            Some(a) => a,
+            None => return Mat4::IDENTITY,
+        }
     };
     if !angle_deg.is_finite() {
         return Mat4::IDENTITY;

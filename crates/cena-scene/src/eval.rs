@@ -4,7 +4,7 @@
 //! Traversal uses an explicit stack, so a scene nested thousands of groups
 //! deep does not overflow the thread's stack.
 
-use glam::{DMat3, Mat3, Mat4, Vec3};
+use glam::{DMat3, Mat3, Mat4, Vec3, Vec4};
 
 use crate::animation::{self, UpTable};
 use crate::model::{Instance, Node, NodeId, Scene, Transform};
@@ -97,7 +97,7 @@ impl Scene {
             Transform::Translate(v) => {
                 Mat4::from_cols(m.x_axis, m.y_axis, m.z_axis, m * v.extend(1.0))
             }
-            _ => m * self.transform_matrix(id, index, tr, t),
+            _ => mul_affine(m, self.transform_matrix(id, index, tr, t)),
         }
     }
 
@@ -133,16 +133,15 @@ impl Scene {
     /// Visits every reachable node once, depth first in document order,
     /// with its parent's world matrix and its own.
     fn walk(&self, t: f32, mut visit: impl FnMut(NodeId, &Node, Mat4, Mat4)) {
-        let mut stack: Vec<(NodeId, Mat4)> = self
-            .roots
-            .iter()
-            .rev()
-            .map(|&r| (r, Mat4::IDENTITY))
-            .collect();
+        // The stack holds a node and the slot of its parent's world matrix
+        // in `worlds` (8 bytes, not 80): a group of thousands of children
+        // stores its matrix once instead of once per child.
+        let mut worlds: Vec<Mat4> = vec![Mat4::IDENTITY];
+        let mut stack: Vec<(NodeId, u32)> = self.roots.iter().rev().map(|&r| (r, 0)).collect();
         // A scene built by hand could share or loop nodes; visiting at most
         // as many nodes as exist keeps that finite.
         let mut budget = self.nodes.len();
-        while let Some((id, parent)) = stack.pop() {
+        while let Some((id, slot)) = stack.pop() {
             let Some(node) = self.nodes.get(id.0 as usize) else {
                 continue;
             };
@@ -150,6 +149,7 @@ impl Scene {
                 break;
             }
             budget -= 1;
+            let parent = worlds[slot as usize];
             // Each transform multiplies onto the parent's matrix directly
             // (one product fewer per node than building the local matrix
             // first; the same up to rounding order).
@@ -160,9 +160,27 @@ impl Scene {
                 .fold(parent, |m, (j, tr)| self.compose(m, id, j, tr, t));
             let world = finite_or(world, parent);
             visit(id, node, parent, world);
-            stack.extend(node.children.iter().rev().map(|&c| (c, world)));
+            if !node.children.is_empty() {
+                let own = worlds.len() as u32;
+                worlds.push(world);
+                stack.extend(node.children.iter().rev().map(|&c| (c, own)));
+            }
         }
     }
+}
+
+/// `m · a` for an `a` whose last row is (0, 0, 0, 1), as every transform's
+/// matrix is: its first three columns have w = 0, so their products skip
+/// `m`'s last column (equal to the full product up to the sign of a zero).
+#[inline(always)]
+fn mul_affine(m: Mat4, a: Mat4) -> Mat4 {
+    let linear = |c: Vec4| m.x_axis * c.x + m.y_axis * c.y + m.z_axis * c.z;
+    Mat4::from_cols(
+        linear(a.x_axis),
+        linear(a.y_axis),
+        linear(a.z_axis),
+        m * a.w_axis,
+    )
 }
 
 /// `m` if every entry is finite, else `fallback`: extreme but finite scales
@@ -198,7 +216,8 @@ pub fn normal_matrix(world: Mat4) -> Mat3 {
     if det.is_finite()
         && largest > 1e-12
         && largest < 1e12
-        && det.abs() > 1e-3 * largest * largest.sqrt()
+        // |det| > 1e-3 · largest^1.5, squared to spare a square root.
+        && det * det > 1e-6 * largest * largest * largest
     {
         let out = cof * (1.0 / det);
         if out.is_finite() {
