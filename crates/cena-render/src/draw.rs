@@ -167,10 +167,11 @@ impl SceneRenderer {
                 continue;
             }
             let pull = !wire && frame.options.pulling && !per_instance;
-            if pull && let Some(corners) = pulled.as_ref() {
+            if pull && let Some(mesh) = pulled.as_ref() {
                 let phong = frame.options.shading == Shading::Phong;
-                if self.draw_pulled(gpu, pass, key, &bind, corners, range.clone(), phong) {
-                    calls += 1;
+                let n = self.draw_pulled(gpu, pass, key, &bind, mesh, range.clone(), phong);
+                if n > 0 {
+                    calls += n;
                     continue;
                 }
             }
@@ -205,7 +206,8 @@ impl SceneRenderer {
     }
 
     /// One non-instanced draw of the group `range` through vertex pulling
-    /// (`pulling.rs`); false where this group keeps the instanced draw.
+    /// (`pulling.rs`), one per chunk; returns the draw calls, 0 where this
+    /// group keeps the instanced draw.
     #[allow(clippy::too_many_arguments)]
     fn draw_pulled(
         &mut self,
@@ -213,27 +215,33 @@ impl SceneRenderer {
         pass: &mut wgpu::RenderPass<'static>,
         key: &dyn Fn(PipelineKind) -> PipelineKey,
         bind: &wgpu::BindGroup,
-        corners: &wgpu::Buffer,
+        mesh: &crate::pulling::PulledMesh,
         range: std::ops::Range<u32>,
         phong: bool,
-    ) -> bool {
+    ) -> u32 {
         let Some(pulling) = self.pulling.as_mut() else {
-            return false;
+            return 0;
         };
         if self.instance_buf.size() > pulling.max_binding {
-            return false;
+            return 0;
         }
-        let n = (corners.size() / std::mem::size_of::<cena_mesh::Vertex>() as u64) as u32;
-        let Some(vertices) = crate::pulling::pulled_vertices(&range, n) else {
-            return false;
+        let n = mesh.indices.len() as u32;
+        let Some(draws) = crate::pulling::chunk_draws(range, n, mesh.vertex_count()) else {
+            return 0;
         };
+        let merged = pulling.merged(&gpu.device, mesh);
         let p = pulling.get(&gpu.device, key(PipelineKind::Lines), phong);
-        let group = pulling.bind_group(&gpu.device, &self.instance_buf, corners);
+        let group = pulling.bind_group(&gpu.device, &self.instance_buf, &mesh.vertices);
         pass.set_pipeline(&p);
         pass.set_bind_group(1, bind, &[]);
         pass.set_bind_group(2, &group, &[]);
-        pass.draw(vertices, 0..1);
-        true
+        pass.set_index_buffer(merged.slice(..), wgpu::IndexFormat::Uint32);
+        let mut calls = 0;
+        for (indices, base) in draws {
+            pass.draw_indexed(indices, base, 0..1);
+            calls += 1;
+        }
+        calls
     }
 
     fn draw_overlays(

@@ -59,12 +59,11 @@ pub struct RenderOptions {
     /// One draw call per mesh, level and texture; off draws each instance
     /// on its own (for measuring what instancing saves).
     pub instancing: bool,
-    /// Draw big groups of a small mesh (at most 384 triangle-list corners,
-    /// at least 64 instances) as one non-instanced draw whose vertex shader
-    /// reads instance and corner from storage buffers. Off by default: on
-    /// lavapipe it was measured slower than instancing (it shades every
-    /// corner, with no vertex reuse), see docs/performance.md; kept so other
-    /// drivers can be measured. Ignored where the adapter cannot read
+    /// Draw big groups of a small mesh (at most 384 triangle-list indices,
+    /// at least 64 instances) without instancing, as indexed draws whose
+    /// vertex shader reads instance and vertex from storage buffers. Off by
+    /// default: on lavapipe it measured at par with instancing, see
+    /// docs/performance.md; kept so other drivers can be measured. Ignored where the adapter cannot read
     /// storage buffers in the vertex stage, and when `instancing` is off.
     pub pulling: bool,
 }

@@ -1,13 +1,14 @@
-//! Vertex pulling: a group of many instances of a small mesh drawn as ONE
-//! non-instanced draw of `instances × corners` vertices.
+//! Vertex pulling: a group of many instances of a small mesh drawn without
+//! instancing, as indexed draws over a merged index buffer (one copy of the
+//! mesh's indices per instance, offset by the instance's vertices).
 //!
 //! Why: lavapipe (Mesa's CPU Vulkan) runs its whole vertex pipeline once
-//! per instance of an instanced draw, about 15 µs each, so 4,096 instances of
-//! a 100-triangle sphere cost ~60 ms however few triangles they have. One
-//! long non-instanced draw amortises that setup; the vertex shader
-//! (`shaders/pull.wgsl`) finds its instance and corner from the vertex index
-//! and reads both from storage buffers, then lights them with the instanced
-//! path's own functions, so the picture is the same.
+//! per instance of an instanced draw, so thousands of small instances pay a
+//! set-up cost each. The vertex shader (`shaders/pull.wgsl`) finds its
+//! instance and vertex from the vertex index and reads both from storage
+//! buffers, then lights them with the instanced path's own functions, so the
+//! picture is the same. Measured on the 4,096-sphere grid it is only at par
+//! with instancing (docs/performance.md), so it is off by default.
 
 use std::collections::HashMap;
 
@@ -18,40 +19,56 @@ use crate::gpu::Gpu;
 use crate::pipelines::{DEPTH_FORMAT, PipelineKey, Pipelines};
 use crate::shaders::{self, LightBinding};
 
-/// Meshes (levels) of at most this many triangle-list corners are pulled;
+/// Meshes (levels) of at most this many triangle-list indices are pulled;
 /// bigger ones gain little, as their cost is already in their triangles.
 pub const MAX_CORNERS: usize = 384;
+
+/// Instances per pulled draw: the merged index buffer holds this many
+/// copies of a level's indices (at most 256 × 384 × 4 bytes = 384 KiB), and
+/// longer groups take one draw per chunk.
+pub const CHUNK: u32 = 256;
 
 /// Groups of fewer instances keep the instanced draw, whose per-instance
 /// cost is then small next to the rest of the frame.
 pub const MIN_INSTANCES: u32 = 64;
 
-/// The triangle-list corners of `mesh` (each triangle's three vertices, in
-/// the winding the instanced path draws) in a storage buffer, or `None`
-/// when the mesh is empty or over [`MAX_CORNERS`].
-pub(crate) fn corner_buffer(device: &wgpu::Device, mesh: &Mesh) -> Option<wgpu::Buffer> {
-    if mesh.triangle_count() * 3 > MAX_CORNERS {
+/// `mesh` as vertex pulling reads it, or `None` when it is empty or its
+/// triangle list is over [`MAX_CORNERS`] indices.
+pub(crate) fn pulled_mesh(device: &wgpu::Device, mesh: &Mesh) -> Option<PulledMesh> {
+    if mesh.triangle_count() * 3 > MAX_CORNERS || mesh.vertices.is_empty() {
         return None;
     }
-    let corners: Vec<cena_mesh::Vertex> = mesh
-        .triangles()
-        .iter()
-        .flat_map(|t| t.map(|i| mesh.vertices[i as usize]))
-        .collect();
-    if corners.is_empty() {
+    let indices: Vec<u32> = mesh.triangles().iter().flatten().copied().collect();
+    if indices.is_empty() {
         return None;
     }
-    Some(
-        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("cena pulled corners"),
-            contents: bytemuck::cast_slice(&corners),
+    Some(PulledMesh {
+        vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("cena pulled vertices"),
+            contents: bytemuck::cast_slice(&mesh.vertices),
             usage: wgpu::BufferUsages::STORAGE,
         }),
-    )
+        indices: std::sync::Arc::new(indices),
+    })
+}
+
+/// A small mesh level as vertex pulling reads it: its vertices in a
+/// storage buffer, and its triangle-list indices (winding as the instanced
+/// path draws them) to build the merged index buffer from.
+#[derive(Clone)]
+pub(crate) struct PulledMesh {
+    pub vertices: wgpu::Buffer,
+    pub indices: std::sync::Arc<Vec<u32>>,
+}
+
+impl PulledMesh {
+    pub fn vertex_count(&self) -> u32 {
+        (self.vertices.size() / std::mem::size_of::<cena_mesh::Vertex>() as u64) as u32
+    }
 }
 
 /// The pulling pipelines and their bind group layout (group 2: instances,
-/// corners). Made only where the vertex stage can read enough storage
+/// vertices). Made only where the vertex stage can read enough storage
 /// buffers; see [`Pulling::supported`].
 pub(crate) struct Pulling {
     pub layout: wgpu::BindGroupLayout,
@@ -60,6 +77,10 @@ pub(crate) struct Pulling {
     cache: HashMap<PipelineKey, wgpu::RenderPipeline>,
     /// Largest instance buffer that can be bound whole as storage.
     pub max_binding: u64,
+    /// Per pulled mesh (by its vertex buffer): the merged index buffer.
+    /// Entries of meshes dropped by a reload stay until the renderer goes;
+    /// each is at most 384 KiB.
+    merged: HashMap<wgpu::Buffer, wgpu::Buffer>,
 }
 
 impl Pulling {
@@ -105,11 +126,12 @@ impl Pulling {
             module,
             cache: HashMap::new(),
             max_binding: device.limits().max_storage_buffer_binding_size,
+            merged: HashMap::new(),
         }
     }
 
     /// The pipeline for `key`'s target, samples and culling, Phong or
-    /// Gouraud per `phong` (`key.kind` is replaced: pulled corners are
+    /// Gouraud per `phong` (`key.kind` is replaced: pulled meshes are
     /// always a triangle list), built on first use.
     pub fn get(
         &mut self,
@@ -182,12 +204,33 @@ impl Pulling {
         })
     }
 
-    /// Group 2 for one draw: the frame's instances and one level's corners.
+    /// The merged index buffer of `m`: [`CHUNK`] copies of its indices,
+    /// copy `j` offset by `j` instances' vertices, built on first use.
+    pub fn merged(&mut self, device: &wgpu::Device, m: &PulledMesh) -> wgpu::Buffer {
+        if let Some(b) = self.merged.get(&m.vertices) {
+            return b.clone();
+        }
+        let v = m.vertex_count();
+        let cap = CHUNK;
+        let mut all = Vec::with_capacity(cap as usize * m.indices.len());
+        for j in 0..cap {
+            all.extend(m.indices.iter().map(|i| j * v + i));
+        }
+        let b = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("cena pulled indices"),
+            contents: bytemuck::cast_slice(&all),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        self.merged.insert(m.vertices.clone(), b.clone());
+        b
+    }
+
+    /// Group 2 for one draw: the frame's instances and one level's vertices.
     pub fn bind_group(
         &self,
         device: &wgpu::Device,
         instances: &wgpu::Buffer,
-        corners: &wgpu::Buffer,
+        vertices: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("cena pulling"),
@@ -199,24 +242,36 @@ impl Pulling {
                 },
                 wgpu::BindGroupEntry {
                     binding: 1,
-                    resource: corners.as_entire_binding(),
+                    resource: vertices.as_entire_binding(),
                 },
             ],
         })
     }
 }
 
-/// The vertex range of a pulled draw of instances `range` with `corners`
-/// corners each, or `None` where the group should keep the instanced draw
-/// (too few instances, or more vertices than a u32 counts).
-pub(crate) fn pulled_vertices(
-    range: &std::ops::Range<u32>,
-    corners: u32,
-) -> Option<std::ops::Range<u32>> {
-    if range.len() < MIN_INSTANCES as usize || corners == 0 {
+/// The pulled draws of instances `range` of a mesh with `indices` list
+/// indices and `vertices` vertices: per chunk of at most [`CHUNK`]
+/// instances, its index range in the merged buffer and its base vertex
+/// (the first instance's first vertex, which the shader divides back into
+/// an instance). `None` where the group keeps the instanced draw: too few
+/// instances, or a base vertex beyond `i32`.
+pub(crate) fn chunk_draws(
+    range: std::ops::Range<u32>,
+    indices: u32,
+    vertices: u32,
+) -> Option<impl Iterator<Item = (std::ops::Range<u32>, i32)>> {
+    if range.len() < MIN_INSTANCES as usize || indices == 0 {
         return None;
     }
-    Some(range.start.checked_mul(corners)?..range.end.checked_mul(corners)?)
+    i32::try_from(u64::from(range.end) * u64::from(vertices)).ok()?;
+    Some(
+        (range.start..range.end)
+            .step_by(CHUNK as usize)
+            .map(move |s| {
+                let count = (range.end - s).min(CHUNK);
+                (0..count * indices, (s * vertices) as i32)
+            }),
+    )
 }
 
 #[cfg(test)]
@@ -225,9 +280,18 @@ mod tests {
 
     #[test]
     fn small_groups_and_overflowing_ranges_stay_instanced() {
-        assert_eq!(pulled_vertices(&(0..63), 96), None);
-        assert_eq!(pulled_vertices(&(10..74), 96), Some(960..7104));
-        assert_eq!(pulled_vertices(&(0..u32::MAX), 384), None);
+        assert!(chunk_draws(0..63, 96, 30).is_none());
+        assert!(chunk_draws(0..u32::MAX, 384, 100).is_none());
+        let draws: Vec<_> = chunk_draws(10..10 + CHUNK + 64, 96, 30)
+            .expect("pulled")
+            .collect();
+        assert_eq!(
+            draws,
+            vec![
+                (0..CHUNK * 96, 300),
+                (0..64 * 96, ((10 + CHUNK) * 30) as i32)
+            ]
+        );
     }
 
     /// wgpu-core checks the pipelines against the shader and group 2's

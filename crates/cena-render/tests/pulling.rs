@@ -9,16 +9,17 @@ use cena_scene::Transform;
 use common::{SceneBuilder, gpu, material, out_dir};
 use glam::Vec3;
 
-/// A 12×12 grid of `sphere 1 8 8` (336 corners: pulled), each turned and
-/// coloured differently, so a wrong instance or corner index shows.
+/// A 20×20 grid of `sphere 1 8 8` (336 list indices: pulled; 400 instances:
+/// two chunks of `CHUNK` = 256, so base vertices are exercised), each
+/// turned and coloured differently, so a wrong instance or vertex shows.
 fn grid() -> SceneBuilder {
-    let mut b = SceneBuilder::new(Vec3::new(0.0, 14.0, 22.0), Vec3::ZERO, Vec3::Y, 60.0);
+    let mut b = SceneBuilder::new(Vec3::new(0.0, 22.0, 34.0), Vec3::ZERO, Vec3::Y, 60.0);
     b.scene.camera.far = 1000.0;
     let mesh = b.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, 8, 8));
-    for i in 0..144 {
-        let (x, z) = ((i % 12) as f32, (i / 12) as f32);
+    for i in 0..400 {
+        let (x, z) = ((i % 20) as f32, (i / 20) as f32);
         let mut m = material(
-            Vec3::new(x / 11.0, z / 11.0, 0.5),
+            Vec3::new(x / 19.0, z / 19.0, 0.5),
             Vec3::new(0.1, 0.1, (i % 5) as f32 * 0.05),
         );
         m.specular = Vec3::splat(0.6);
@@ -26,7 +27,7 @@ fn grid() -> SceneBuilder {
         b.model(
             mesh,
             vec![
-                Transform::Translate(Vec3::new(x * 2.5 - 13.75, 0.0, z * 2.5 - 13.75)),
+                Transform::Translate(Vec3::new(x * 2.5 - 23.75, 0.0, z * 2.5 - 23.75)),
                 Transform::Rotate {
                     angle_deg: i as f32 * 17.0,
                     axis: Vec3::new(1.0, 1.0, 0.0),
@@ -44,8 +45,8 @@ fn grid() -> SceneBuilder {
 }
 
 /// The same triangles in the same windings through the same lighting code:
-/// only the order of a strip triangle's corners may differ (the list starts
-/// odd triangles at another corner), which can move a rare edge pixel by
+/// only the order of a strip triangle's vertices may differ (the list starts
+/// odd triangles at another vertex), which can move a rare edge pixel by
 /// one rounding step.
 const SAME_PICTURE: Tolerance = Tolerance {
     max_mean_abs: 0.0005,

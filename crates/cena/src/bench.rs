@@ -53,7 +53,7 @@ pub struct Levers {
     pub no_sort: bool,
     /// Draw big groups of small meshes by vertex pulling (one
     /// non-instanced draw reading instances from storage buffers) instead
-    /// of instanced; off by default, as it measured slower on lavapipe.
+    /// of instanced; off by default, as it measured no faster on lavapipe.
     #[arg(long)]
     pub pulling: bool,
 }

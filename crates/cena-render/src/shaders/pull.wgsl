@@ -1,9 +1,12 @@
-// Vertex pulling: many instances of a small mesh in one non-instanced draw.
-// Software Vulkan (lavapipe) runs its vertex pipeline once per instance of an
-// instanced draw, so thousands of tiny instances cost far more than their
-// triangles. Here vertex `k` of the draw is corner `k % n` of instance
-// `k / n`, both read from storage buffers, and then lit exactly as the
-// instanced path lights it (`to_eye`, `shade`, `material` from lit.wgsl).
+// Vertex pulling: many instances of a small mesh in one indexed draw with
+// no instancing. Software Vulkan (lavapipe) runs its vertex pipeline once per
+// instance of an instanced draw; here the merged index buffer holds one copy
+// of the mesh's indices per instance, copy `j` offset by `j × n` (n = the
+// mesh's vertex count), and the draw's base vertex adds the chunk's first
+// instance. So vertex index `k` is vertex `k % n` of instance `k / n`, both
+// read from storage buffers and lit exactly as the instanced path lights
+// them (`to_eye`, `shade`, `material` from lit.wgsl). Indexed, so the
+// driver's vertex cache still shades a shared vertex once.
 
 // The same layout as `InstanceRaw` and the instanced attributes.
 struct InstanceStore {
@@ -21,28 +24,27 @@ struct InstanceStore {
 };
 
 @group(2) @binding(0) var<storage, read> pull_instances: array<InstanceStore>;
-// Two vec4 per corner: (px, py, pz, nx), (ny, nz, u, v), as `cena_mesh::Vertex`.
-@group(2) @binding(1) var<storage, read> pull_corners: array<vec4<f32>>;
+// Two vec4 per vertex: (px, py, pz, nx), (ny, nz, u, v), as `cena_mesh::Vertex`.
+@group(2) @binding(1) var<storage, read> pull_vertices: array<vec4<f32>>;
 
-// Corner `k % n` of the level, as the vertex stage would have fetched it.
+// Vertex `k % n` of the mesh, as the vertex stage would have fetched it.
 fn pull_vertex(k: u32) -> VertexIn {
-    let n = arrayLength(&pull_corners) / 2u;
-    let corner = k % n;
-    let a = pull_corners[2u * corner];
-    let b = pull_corners[2u * corner + 1u];
+    let n = arrayLength(&pull_vertices) / 2u;
+    let j = k % n;
+    let a = pull_vertices[2u * j];
+    let b = pull_vertices[2u * j + 1u];
     return VertexIn(a.xyz, vec3<f32>(a.w, b.x, b.y), b.zw);
 }
 
 // Instance `k / n`, as the instanced attributes would have given it.
 fn pull_instance(k: u32) -> InstanceIn {
-    let n = arrayLength(&pull_corners) / 2u;
+    let n = arrayLength(&pull_vertices) / 2u;
     let s = pull_instances[k / n];
     return InstanceIn(
         s.m0, s.m1, s.m2, s.m3, s.n0, s.n1, s.n2,
         s.diffuse, s.ambient, s.specular, s.emissive,
     );
 }
-
 @vertex
 fn vs_pull_gouraud(@builtin(vertex_index) k: u32) -> GouraudOut {
     let v = pull_vertex(k);
