@@ -184,8 +184,10 @@ fn sin_cos_deg(deg: f32) -> (f32, f32) {
         180.0 => (0.0, -1.0),
         270.0 => (-1.0, 0.0),
         _ => {
-            let (s, c) = d.to_radians().sin_cos();
-            (s as f32, c as f32)
+            // The reduction to [0, 360) is done in f64; on the reduced angle
+            // f32 sine and cosine are within an ulp of the f64 ones rounded,
+            // for about half the cost (this runs per timed rotation per frame).
+            (d.to_radians() as f32).sin_cos()
         }
     }
 }
@@ -325,8 +327,12 @@ pub fn aligned_matrix(pos: Vec3, x: Vec3, y: Vec3) -> Mat4 {
 /// 100,000-instance scene's tables small and in cache.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct AnimationTables {
-    /// Per node: (transform index, index into `tables`).
-    by_node: Vec<Vec<(u32, u32)>>,
+    /// Node `i`'s entries are `entries[starts[i]..starts[i + 1]]`: one flat
+    /// array rather than a small allocation per node, so looking a table up
+    /// touches two adjacent cache lines, not scattered heap blocks.
+    starts: Vec<u32>,
+    /// (transform index, index into `tables`).
+    entries: Vec<(u32, u32)>,
     tables: Vec<UpTable>,
 }
 
@@ -335,9 +341,10 @@ impl AnimationTables {
     pub fn build(nodes: &[Node]) -> AnimationTables {
         let mut tables = Vec::new();
         let mut seen: HashMap<Vec<[u32; 3]>, u32> = HashMap::new();
-        let mut by_node = Vec::with_capacity(nodes.len());
+        let mut starts = Vec::with_capacity(nodes.len() + 1);
+        let mut entries = Vec::new();
         for node in nodes {
-            let mut own = Vec::new();
+            starts.push(entries.len() as u32);
             for (j, tr) in node.transforms.iter().enumerate() {
                 let Transform::CatmullRom {
                     points,
@@ -356,18 +363,24 @@ impl AnimationTables {
                     tables.push(UpTable::build(points));
                     (tables.len() - 1) as u32
                 });
-                own.push((j as u32, slot));
+                entries.push((j as u32, slot));
             }
-            by_node.push(own);
         }
-        AnimationTables { by_node, tables }
+        starts.push(entries.len() as u32);
+        AnimationTables {
+            starts,
+            entries,
+            tables,
+        }
     }
 
     /// The table of transform `index` of `node`, if one was built.
     pub fn get(&self, node: NodeId, index: u32) -> Option<&UpTable> {
+        let i = node.0 as usize;
+        let (&start, &end) = (self.starts.get(i)?, self.starts.get(i + 1)?);
         let &(_, slot) = self
-            .by_node
-            .get(node.0 as usize)?
+            .entries
+            .get(start as usize..end as usize)?
             .iter()
             .find(|(j, _)| *j == index)?;
         self.tables.get(slot as usize)
