@@ -37,8 +37,14 @@ impl Scene {
     /// viewer evaluating every frame does not allocate.
     pub fn world_transforms_into(&self, t: f32, out: &mut Vec<Instance>) {
         out.clear();
-        self.walk(t, |id, node, _parent, world| {
-            let normal = normal_matrix(world);
+        self.walk(t, |id, node, _parent, world, rigid| {
+            // A rigid chain's upper 3×3 is orthonormal: its own
+            // inverse-transpose, without the cofactors and division.
+            let normal = if rigid {
+                Mat3::from_mat4(world)
+            } else {
+                normal_matrix(world)
+            };
             for (i, m) in node.models.iter().enumerate() {
                 out.push(Instance {
                     node: id,
@@ -56,7 +62,7 @@ impl Scene {
     /// The animation paths at time `t`, one per Catmull-Rom translate.
     pub fn curves(&self, t: f32) -> Vec<Curve> {
         let mut curves = Vec::new();
-        self.walk(t, |id, node, parent, _world| {
+        self.walk(t, |id, node, parent, _world, _rigid| {
             let mut m = parent;
             for (j, tr) in node.transforms.iter().enumerate() {
                 if let Transform::CatmullRom { points, .. } = tr {
@@ -132,11 +138,14 @@ impl Scene {
 
     /// Visits every reachable node once, depth first in document order,
     /// with its parent's world matrix and its own.
-    fn walk(&self, t: f32, mut visit: impl FnMut(NodeId, &Node, Mat4, Mat4)) {
+    /// `rigid` says the world matrix is made only of translations,
+    /// rotations, aligned frames and unit scales (up to sign), so its upper
+    /// 3×3 is orthonormal.
+    fn walk(&self, t: f32, mut visit: impl FnMut(NodeId, &Node, Mat4, Mat4, bool)) {
         // The stack holds a node and the slot of its parent's world matrix
         // in `worlds` (8 bytes, not 80): a group of thousands of children
         // stores its matrix once instead of once per child.
-        let mut worlds: Vec<Mat4> = vec![Mat4::IDENTITY];
+        let mut worlds: Vec<(Mat4, bool)> = vec![(Mat4::IDENTITY, true)];
         let mut stack: Vec<(NodeId, u32)> = self.roots.iter().rev().map(|&r| (r, 0)).collect();
         // A scene built by hand could share or loop nodes; visiting at most
         // as many nodes as exist keeps that finite.
@@ -149,7 +158,7 @@ impl Scene {
                 break;
             }
             budget -= 1;
-            let parent = worlds[slot as usize];
+            let (parent, parent_rigid) = worlds[slot as usize];
             // Each transform multiplies onto the parent's matrix directly
             // (one product fewer per node than building the local matrix
             // first; the same up to rounding order).
@@ -158,11 +167,15 @@ impl Scene {
                 .iter()
                 .enumerate()
                 .fold(parent, |m, (j, tr)| self.compose(m, id, j, tr, t));
-            let world = finite_or(world, parent);
-            visit(id, node, parent, world);
+            let (world, rigid) = if world.is_finite() {
+                (world, parent_rigid && node.transforms.iter().all(is_rigid))
+            } else {
+                (parent, parent_rigid)
+            };
+            visit(id, node, parent, world, rigid);
             if !node.children.is_empty() {
                 let own = worlds.len() as u32;
-                worlds.push(world);
+                worlds.push((world, rigid));
                 stack.extend(node.children.iter().rev().map(|&c| (c, own)));
             }
         }
@@ -181,6 +194,15 @@ fn mul_affine(m: Mat4, a: Mat4) -> Mat4 {
         linear(a.z_axis),
         m * a.w_axis,
     )
+}
+
+/// Whether a transform keeps lengths and angles (its matrix's upper 3×3 is
+/// orthonormal). A scale counts only when every factor is exactly ±1.
+fn is_rigid(tr: &Transform) -> bool {
+    match tr {
+        Transform::Scale(v) => v.abs() == Vec3::ONE,
+        _ => true,
+    }
 }
 
 /// `m` if every entry is finite, else `fallback`: extreme but finite scales

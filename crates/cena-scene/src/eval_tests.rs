@@ -158,3 +158,31 @@ fn hand_built_cycles_terminate() {
     s.nodes[0].children.push(NodeId(7));
     assert_eq!(s.world_transforms(0.0).len(), 1);
 }
+
+#[test]
+fn rigid_and_scaled_chains_get_the_inverse_transpose() {
+    // Rigid chains (translate, aligned curve, timed rotate, scale -1) take
+    // the orthonormal shortcut; a non-unit scale below them must not.
+    let s = scene(
+        r#"<world><group><transform><translate x="3" y="0" z="1"/>
+        <translate time="4" align="true"><point x="0.8" y="0.3" z="0"/><point x="0" y="0" z="0.8"/>
+        <point x="-0.8" y="-0.2" z="0"/><point x="0" y="0.1" z="-0.8"/></translate>
+        <rotate time="3" x="0.2" y="1" z="0"/><scale x="-1" y="1" z="1"/></transform>
+        <models><model file="a.3d"/></models>
+        <group><transform><scale x="2" y="0.5" z="3"/></transform><models><model file="a.3d"/></models></group>
+        </group></world>"#,
+    );
+    for t in [0.0, 0.7, 1.9, 3.3, 123.4] {
+        let inst = s.world_transforms(t);
+        assert_eq!(inst.len(), 2);
+        for i in &inst {
+            let want = Mat3::from_mat4(i.world).inverse().transpose();
+            assert!(
+                i.normal.abs_diff_eq(want, 1e-5),
+                "t = {t}, node {:?}: normal {} vs inverse-transpose {want}",
+                i.node,
+                i.normal
+            );
+        }
+    }
+}
