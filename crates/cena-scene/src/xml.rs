@@ -4,6 +4,7 @@
 //! Repairs keep the text's length (a stray `<>` becomes two spaces), so every
 //! offset roxmltree reports is an offset into what the user wrote.
 
+use std::cell::Cell;
 use std::path::{Path, PathBuf};
 
 use crate::error::SceneError;
@@ -19,6 +20,10 @@ pub(crate) struct SourceText {
     pub path: PathBuf,
     pub text: String,
     line_starts: Vec<usize>,
+    /// The last column computed, as (byte offset, 1-based column). Spans are
+    /// asked for in document order, so counting on from the last one keeps a
+    /// scene written on one long line linear rather than quadratic.
+    last_col: Cell<(usize, usize)>,
 }
 
 impl SourceText {
@@ -48,6 +53,7 @@ impl SourceText {
             path: path.to_path_buf(),
             text,
             line_starts,
+            last_col: Cell::new((0, 1)),
         }
     }
 
@@ -57,11 +63,18 @@ impl SourceText {
         let pos = pos.min(self.text.len());
         let line = self.line_starts.partition_point(|&s| s <= pos).max(1);
         let start = self.line_starts[line - 1];
+        let (last_pos, last_col) = self.last_col.get();
+        let (from, base) = if last_pos >= start && last_pos <= pos {
+            (last_pos, last_col)
+        } else {
+            (start, 1)
+        };
         let col = self
             .text
-            .get(start..pos)
-            .map_or(pos - start, |s| s.chars().count())
-            + 1;
+            .get(from..pos)
+            .map_or(pos - from, |s| s.chars().count())
+            + base;
+        self.last_col.set((pos, col));
         Span {
             file: self.path.clone(),
             line: line as u32,
@@ -162,6 +175,25 @@ mod tests {
         let sp = s.span_at(s.text.find('d').unwrap());
         assert_eq!((sp.line, sp.col), (2, 5), "{sp}");
         assert_eq!((s.span_at(0).line, s.span_at(0).col), (1, 1));
+    }
+
+    #[test]
+    fn columns_do_not_depend_on_the_order_spans_are_asked_for() {
+        let text = "<a>é<b/>\t<c/>é<d/></a>\n<e/>é<f/>".to_string();
+        let offsets: Vec<usize> = text.match_indices('<').map(|(i, _)| i).collect();
+        let fresh = |pos| {
+            let s = SourceText::new(Path::new("a.xml"), text.clone());
+            let sp = s.span_at(pos);
+            (sp.line, sp.col)
+        };
+        let shared = SourceText::new(Path::new("a.xml"), text.clone());
+        let mut order = offsets.clone();
+        order.extend(offsets.iter().rev());
+        order.extend([offsets[3], offsets[1], offsets[6], offsets[2]]);
+        for pos in order {
+            let sp = shared.span_at(pos);
+            assert_eq!((sp.line, sp.col), fresh(pos), "offset {pos}");
+        }
     }
 
     #[test]
