@@ -17,6 +17,7 @@ pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unor
 pub struct Offscreen {
     pub width: u32,
     pub height: u32,
+    pub format: wgpu::TextureFormat,
     texture: wgpu::Texture,
     view: wgpu::TextureView,
     readback: wgpu::Buffer,
@@ -25,6 +26,31 @@ pub struct Offscreen {
 
 impl Offscreen {
     pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<Self, RenderError> {
+        Self::with_format(gpu, width, height, OFFSCREEN_FORMAT)
+    }
+
+    /// Whether [`Offscreen::read`] can turn pixels of this format into RGBA8.
+    pub fn can_read(format: wgpu::TextureFormat) -> bool {
+        use wgpu::TextureFormat as F;
+        matches!(
+            format,
+            F::Rgba8Unorm | F::Rgba8UnormSrgb | F::Bgra8Unorm | F::Bgra8UnormSrgb
+        )
+    }
+
+    /// A target in another readable format: the viewer's screenshots use the
+    /// window's format, so its egui overlay can be drawn into them too.
+    pub fn with_format(
+        gpu: &Gpu,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+    ) -> Result<Self, RenderError> {
+        if !Self::can_read(format) {
+            return Err(RenderError::Readback(format!(
+                "cannot read back pixels of format {format:?}"
+            )));
+        }
         let max = gpu.caps.max_texture_side;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::BadSize { width, height, max });
@@ -39,7 +65,7 @@ impl Offscreen {
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
-            format: OFFSCREEN_FORMAT,
+            format,
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         });
@@ -55,6 +81,7 @@ impl Offscreen {
         Ok(Self {
             width,
             height,
+            format,
             texture,
             view,
             readback,
@@ -68,8 +95,13 @@ impl Offscreen {
             view: &self.view,
             width: self.width,
             height: self.height,
-            format: OFFSCREEN_FORMAT,
+            format: self.format,
         }
+    }
+
+    /// The texture's view, for drawing more (an overlay) before [`Offscreen::read`].
+    pub fn view(&self) -> &wgpu::TextureView {
+        &self.view
     }
 
     /// Renders one frame into the texture (no readback).
@@ -135,6 +167,14 @@ impl Offscreen {
             }
         }
         self.readback.unmap();
+        if matches!(
+            self.format,
+            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+        ) {
+            for px in pixels.chunks_exact_mut(4) {
+                px.swap(0, 2);
+            }
+        }
         image::RgbaImage::from_raw(self.width, self.height, pixels)
             .ok_or_else(|| RenderError::Readback("pixel buffer has the wrong size".into()))
     }

@@ -6,10 +6,10 @@ use super::hot_reload::FileWatcher;
 use super::input_script::Script;
 use super::keymap::Key;
 use super::panel::{self, UiAction};
-use super::screenshot::{self, Capture};
 use super::viewer::{self, Button, Viewer};
 use super::{clock::Clock, surface};
 use anyhow::Context as _;
+use cena_render::Offscreen;
 use cena_render::{Gpu, LoadSettings, RenderTarget, SceneRenderer};
 use cena_scene::Scene;
 use glam::Vec2;
@@ -54,7 +54,7 @@ pub(super) struct Running {
     pub viewer: Viewer,
     pub watcher: Option<FileWatcher>,
     last: Instant,
-    capture: Option<Capture>,
+    capture: Option<Offscreen>,
     timer: Option<super::gpu_timer::GpuTimer>,
     frame_times: Vec<f32>,
     gpu_label: String,
@@ -386,7 +386,7 @@ impl Running {
     /// overlay) and saves it as PNG, printing the path.
     pub(super) fn save_screenshot(&mut self, path: &std::path::Path) -> anyhow::Result<()> {
         let (w, h) = (self.config.width, self.config.height);
-        let format = if screenshot::readable(self.config.format) {
+        let format = if Offscreen::can_read(self.config.format) {
             self.config.format
         } else {
             cena_render::OFFSCREEN_FORMAT
@@ -396,7 +396,7 @@ impl Running {
             .as_ref()
             .is_some_and(|c| c.width == w && c.height == h && c.format == format);
         if !reuse {
-            self.capture = Some(Capture::new(&self.gpu.device, w, h, format));
+            self.capture = Some(Offscreen::with_format(&self.gpu, w, h, format)?);
         }
         let Some(capture) = self.capture.as_ref() else {
             return Ok(());
