@@ -25,14 +25,46 @@ fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
     let is_text = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("gltf"));
-    let imported = if is_text {
-        gltf::import(path)
-    } else {
-        gltf::import_slice(bytes)
-    };
+    let imported = without_panicking(|| {
+        if is_text {
+            gltf::import(path)
+        } else {
+            gltf::import_slice(bytes)
+        }
+    })
+    .ok_or_else(|| {
+        MeshError::invalid(
+            path,
+            "not a readable glTF file: its JSON refers to objects that do not exist",
+        )
+    })?;
     let (doc, buffers, _) =
         imported.map_err(|e| MeshError::invalid(path, format!("not a readable glTF file: {e}")))?;
     Ok(Imported { doc, buffers })
+}
+
+thread_local! {
+    static QUIET_PANICS: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f`, turning a panic into `None` without printing it. The gltf crate
+/// (1.4) indexes some arrays during validation before checking the index, so
+/// a hostile file can make it panic (found by fuzzing); bad input must give
+/// an error, not a crash or a panic message.
+fn without_panicking<T>(f: impl FnOnce() -> T) -> Option<T> {
+    static HOOK: std::sync::Once = std::sync::Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if !QUIET_PANICS.with(std::cell::Cell::get) {
+                previous(info);
+            }
+        }));
+    });
+    QUIET_PANICS.with(|q| q.set(true));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).ok();
+    QUIET_PANICS.with(|q| q.set(false));
+    result
 }
 
 /// Reads a `.glb` (from `bytes`) or `.gltf` (from `path`, with its external
@@ -382,5 +414,16 @@ mod finite_tests {
         let bytes = std::fs::read(&path).expect("the fuzz regression input");
         let e = read_gltf_posed(&path, &bytes, None).expect_err("a non-finite vertex");
         assert!(e.to_string().contains("finite"), "{e}");
+    }
+
+    #[test]
+    fn a_file_that_makes_the_gltf_crate_panic_is_an_error() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fuzz/regressions/model_glb-accessor-index-panic");
+        let bytes = std::fs::read(&path).expect("the fuzz regression input");
+        let e = read_gltf_posed(&path, &bytes, None).expect_err("a broken accessor index");
+        assert!(e.to_string().contains("not a readable glTF file"), "{e}");
+        // Panics outside the glTF reader still reach the default hook.
+        assert!(std::panic::catch_unwind(|| panic!("still loud")).is_err());
     }
 }
