@@ -10,6 +10,40 @@ use crate::shaders::{self, LightBinding, ShaderKind};
 /// The depth buffer format of every pass.
 pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
+/// The one opaque colour target every pipeline draws into.
+pub(crate) fn color_target(format: wgpu::TextureFormat) -> wgpu::ColorTargetState {
+    wgpu::ColorTargetState {
+        format,
+        blend: None,
+        write_mask: wgpu::ColorWrites::ALL,
+    }
+}
+
+/// Depth testing shared by every pipeline: nearer wins where depth is
+/// written; the skybox, which writes none, is drawn first and always passes.
+pub(crate) fn depth_state(write: bool) -> wgpu::DepthStencilState {
+    wgpu::DepthStencilState {
+        format: DEPTH_FORMAT,
+        depth_write_enabled: Some(write),
+        depth_compare: Some(if write {
+            wgpu::CompareFunction::Less
+        } else {
+            wgpu::CompareFunction::Always
+        }),
+        stencil: Default::default(),
+        bias: Default::default(),
+    }
+}
+
+/// Plain multisampling at the frame's sample count.
+pub(crate) fn multisample(samples: u32) -> wgpu::MultisampleState {
+    wgpu::MultisampleState {
+        count: samples,
+        mask: !0,
+        alpha_to_coverage_enabled: false,
+    }
+}
+
 /// What a pipeline draws. `strip` picks TriangleStrip with u32 primitive
 /// restart over TriangleList, because the topology is baked into a pipeline.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -169,11 +203,7 @@ impl Pipelines {
         if spec.vertices != Vertices::None {
             buffers.push(Some(InstanceRaw::layout()));
         }
-        let targets = [Some(wgpu::ColorTargetState {
-            format: key.format,
-            blend: None,
-            write_mask: wgpu::ColorWrites::ALL,
-        })];
+        let targets = [Some(color_target(key.format))];
         device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(&format!("cena {:?}", key.kind)),
             layout: Some(&self.layout),
@@ -184,22 +214,8 @@ impl Pipelines {
                 buffers: &buffers,
             },
             primitive: spec.primitive,
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(spec.depth_write),
-                depth_compare: Some(if spec.depth_write {
-                    wgpu::CompareFunction::Less
-                } else {
-                    wgpu::CompareFunction::Always
-                }),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState {
-                count: key.samples,
-                mask: !0,
-                alpha_to_coverage_enabled: false,
-            },
+            depth_stencil: Some(depth_state(spec.depth_write)),
+            multisample: multisample(key.samples),
             fragment: Some(wgpu::FragmentState {
                 module,
                 entry_point: Some(spec.fs),

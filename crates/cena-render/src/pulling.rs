@@ -16,7 +16,7 @@ use cena_mesh::Mesh;
 use wgpu::util::DeviceExt;
 
 use crate::gpu::Gpu;
-use crate::pipelines::{DEPTH_FORMAT, PipelineKey, Pipelines};
+use crate::pipelines::{PipelineKey, Pipelines, color_target, depth_state, multisample};
 use crate::shaders::{self, LightBinding};
 
 /// Meshes (levels) of at most this many triangle-list indices are pulled;
@@ -161,11 +161,7 @@ impl Pulling {
         } else {
             ("vs_pull_gouraud", "fs_gouraud")
         };
-        let targets = [Some(wgpu::ColorTargetState {
-            format: key.format,
-            blend: None,
-            write_mask: wgpu::ColorWrites::ALL,
-        })];
+        let targets = [Some(color_target(key.format))];
         device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("cena pulled"),
             layout: Some(&self.pipeline_layout),
@@ -181,18 +177,8 @@ impl Pulling {
                 cull_mode: key.backface.then_some(wgpu::Face::Back),
                 ..Default::default()
             },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState {
-                count: key.samples,
-                mask: !0,
-                alpha_to_coverage_enabled: false,
-            },
+            depth_stencil: Some(depth_state(true)),
+            multisample: multisample(key.samples),
             fragment: Some(wgpu::FragmentState {
                 module: &self.module,
                 entry_point: Some(fs),
