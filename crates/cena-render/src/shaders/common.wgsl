@@ -1,6 +1,13 @@
 // Declarations every cena shader shares: the per-frame uniforms, the
 // per-instance attributes and the model's texture.
 
+// A mesh vertex, as cena_mesh::Vertex lays it out.
+struct VertexIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) uv: vec2<f32>,
+};
+
 struct Globals {
     view: mat4x4<f32>,
     view_proj: mat4x4<f32>,

@@ -1,11 +1,5 @@
 // Lit models: Gouraud (per-vertex, as the references) and Phong (per-pixel).
 
-struct VertexIn {
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) uv: vec2<f32>,
-};
-
 fn material(i: InstanceIn) -> Material {
     return Material(i.diffuse.xyz, i.ambient.xyz, i.specular.xyz, i.emissive.xyz, i.specular.w);
 }

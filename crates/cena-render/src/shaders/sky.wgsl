@@ -1,12 +1,6 @@
 // Skyboxes, drawn first without depth writes: the 2021 six-texture box
 // centred on the camera, or one equirectangular image.
 
-struct VertexIn {
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) uv: vec2<f32>,
-};
-
 struct SkyOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) uv: vec2<f32>,

@@ -2,12 +2,6 @@
 // rasteriser draws lines (PolygonMode::Line) or, where it cannot, the edges
 // are found from barycentric coordinates on an expanded triangle list.
 
-struct VertexIn {
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-    @location(2) uv: vec2<f32>,
-};
-
 @vertex
 fn vs_wire(v: VertexIn, i: InstanceIn) -> @builtin(position) vec4<f32> {
     return globals.view_proj * (model_matrix(i) * vec4<f32>(v.position, 1.0));
