@@ -42,6 +42,8 @@ pub(crate) struct LodInfo {
     pub count: usize,
     pub errors: [f32; crate::lod::MAX_LEVELS],
     pub triangles: [u32; crate::lod::MAX_LEVELS],
+    /// Where the mesh is a generator sphere: what its impostor needs.
+    pub sphere: Option<crate::impostor::SphereShape>,
 }
 
 /// One mesh on the GPU.
@@ -78,7 +80,9 @@ impl GpuMesh {
             triangles: [mesh.triangle_count() as u32; crate::lod::MAX_LEVELS],
             ..LodInfo::default()
         };
-        let levels = crate::lod::build_levels(&mesh)
+        let sphere = crate::lod::generator_sphere(&mesh);
+        lod.sphere = sphere.map(crate::impostor::SphereShape::of);
+        let levels = crate::lod::levels_of(&mesh, sphere)
             .into_iter()
             .map(|level| {
                 lod.errors[lod.count] = level.error;

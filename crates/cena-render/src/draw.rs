@@ -142,6 +142,11 @@ impl SceneRenderer {
             let bind = self
                 .texture_bind_group(texture, frame.options.mipmaps)
                 .clone();
+            if level == crate::impostor::LEVEL {
+                let textured = texture.is_some();
+                calls += self.draw_impostors(gpu, pass, key, &bind, range, per_instance, textured);
+                continue;
+            }
             let instances = self.instance_buf.clone();
             let Some(mesh) = self.mesh_mut(mesh_id) else {
                 continue;
@@ -203,6 +208,36 @@ impl SceneRenderer {
             }
         }
         calls
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    /// Sphere impostors for instances `range`: one non-instanced draw whose
+    /// vertex shader reads each quad's instance from storage where the
+    /// adapter can, else one instanced draw of a quad.
+    fn draw_impostors(
+        &mut self,
+        gpu: &Gpu,
+        pass: &mut wgpu::RenderPass<'static>,
+        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        bind: &wgpu::BindGroup,
+        range: std::ops::Range<u32>,
+        per_instance: bool,
+        textured: bool,
+    ) -> u32 {
+        use crate::impostor::CORNERS;
+        let pulled = !per_instance && self.impostors.pulls(&self.instance_buf);
+        let p = self
+            .impostors
+            .get(&gpu.device, key(PipelineKind::Lines), pulled, textured);
+        pass.set_pipeline(&p);
+        pass.set_bind_group(1, bind, &[]);
+        if pulled && let Some(group) = self.impostors.bind_group(&gpu.device, &self.instance_buf) {
+            pass.set_bind_group(2, &group, &[]);
+            pass.draw(range.start * CORNERS..range.end * CORNERS, 0..1);
+            return 1;
+        }
+        pass.set_vertex_buffer(0, self.instance_buf.slice(..));
+        draw_ranges(range, per_instance, |r| pass.draw(0..CORNERS, r))
     }
 
     /// One non-instanced draw of the group `range` through vertex pulling

@@ -66,6 +66,11 @@ pub struct RenderOptions {
     /// docs/performance.md; kept so other drivers can be measured. Ignored where the adapter cannot read
     /// storage buffers in the vertex stage, and when `instancing` is off.
     pub pulling: bool,
+    /// Draw generator spheres too small to show their facets as one
+    /// camera-facing quad that ray-casts the exact sphere (`impostor.rs`):
+    /// two triangles instead of dozens. Part of the level of detail, so
+    /// `lod` off turns it off too; never with MSAA or in wireframe.
+    pub impostors: bool,
 }
 
 impl Default for RenderOptions {
@@ -89,6 +94,7 @@ impl Default for RenderOptions {
             sort: true,
             instancing: true,
             pulling: false,
+            impostors: true,
         }
     }
 }
@@ -180,6 +186,8 @@ pub struct FrameStats {
     pub instances_culled: u32,
     /// Drawn instances at each level of detail (0 = the full mesh).
     pub instances_per_level: [u32; crate::lod::MAX_LEVELS],
+    /// Drawn instances that were sphere impostors (not in `instances_per_level`).
+    pub instances_impostor: u32,
     /// Lights sent to the GPU (after the cap, if the scene had too many).
     pub lights: u32,
     /// CPU time spent grouping, culling and uploading instances.

@@ -77,6 +77,8 @@ pub(crate) struct Globals {
     pub global_ambient: [f32; 4],
     /// x light count, y lighting on (1/0), z, w unused.
     pub flags: [u32; 4],
+    /// Eye to clip.
+    pub proj: [[f32; 4]; 4],
 }
 
 /// A light in eye space, as the shader reads it.
@@ -167,7 +169,7 @@ mod tests {
     fn sizes_match_the_wgsl_structs() {
         assert_eq!(std::mem::size_of::<InstanceRaw>(), 11 * 16);
         assert_eq!(std::mem::size_of::<LightRaw>(), 6 * 16);
-        assert_eq!(std::mem::size_of::<Globals>(), 3 * 64 + 2 * 16);
+        assert_eq!(std::mem::size_of::<Globals>(), 4 * 64 + 2 * 16);
         assert_eq!(std::mem::size_of::<cena_mesh::Vertex>(), 32);
     }
 }

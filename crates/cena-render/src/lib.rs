@@ -19,6 +19,7 @@ pub mod error;
 pub mod frame;
 pub mod gpu;
 mod gpu_types;
+mod impostor;
 mod lights;
 mod lod;
 mod mesh_source;

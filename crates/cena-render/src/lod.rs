@@ -29,12 +29,19 @@ pub(crate) struct Level {
 
 /// The coarser levels of `mesh` (the full mesh not included), finest first,
 /// each with well under the previous level's triangles.
+#[cfg(test)]
 pub(crate) fn build_levels(mesh: &Mesh) -> Vec<Level> {
+    levels_of(mesh, generator_sphere(mesh))
+}
+
+/// [`build_levels`] for a mesh already checked with [`generator_sphere`]
+/// (the check regenerates the sphere, which is worth doing once).
+pub(crate) fn levels_of(mesh: &Mesh, sphere: Option<(f32, u32, u32)>) -> Vec<Level> {
     let full = mesh.triangle_count();
     if full < 16 {
         return Vec::new();
     }
-    let candidates = match generator_sphere(mesh) {
+    let candidates = match sphere {
         Some((r, slices, stacks)) => sphere_levels(r, slices, stacks),
         None => cluster_levels(mesh),
     };
@@ -110,6 +117,12 @@ fn arc_error(n: u32) -> f32 {
     1.0 - (std::f32::consts::PI / n as f32).cos()
 }
 
+/// How far a generator sphere of `slices` and `stacks` strays from the true
+/// sphere, over its radius: the larger of its two chord errors.
+pub(crate) fn sphere_mesh_error(slices: u32, stacks: u32) -> f32 {
+    arc_error(slices).max(arc_error(2 * stacks))
+}
+
 /// Spheres of two thirds the slices of the one before, stacks at half the
 /// slices (which balances the two errors), down to an octahedron.
 fn sphere_levels(radius: f32, slices: u32, stacks: u32) -> Vec<Level> {
@@ -124,7 +137,7 @@ fn sphere_levels(radius: f32, slices: u32, stacks: u32) -> Vec<Level> {
         let t = s.div_ceil(2).clamp(2, stacks);
         out.push(Level {
             mesh: cena_mesh::primitives::sphere(radius, s, t),
-            error: arc_error(s).max(arc_error(2 * t)),
+            error: sphere_mesh_error(s, t),
         });
     }
     out

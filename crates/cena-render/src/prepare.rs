@@ -8,7 +8,7 @@ use glam::{Mat4, Vec3, Vec4};
 use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw};
-use crate::lod::MAX_LEVELS;
+use crate::impostor::{self, LEVEL_SLOTS};
 use crate::renderer::{Group, SceneRenderer, world_sphere};
 
 impl SceneRenderer {
@@ -53,6 +53,8 @@ impl SceneRenderer {
         let px_per_unit = frame.proj.y_axis.y.abs() * height.max(1) as f32 * 0.5;
         // The wireframe shows a mesh's own edges, so it keeps every level 0.
         let lod = o.lod && !o.wireframe;
+        let impostors = lod && o.impostors && o.msaa <= 1;
+        let gouraud = o.lighting && o.shading == crate::frame::Shading::Gouraud;
         let depth_row = frame.view.row(2);
         for g in &mut self.groups {
             g.raws.clear();
@@ -65,24 +67,33 @@ impl SceneRenderer {
                 continue;
             };
             let (c, r) = world_sphere(&inst.world, bounds.center, bounds.radius);
-            let level = if lod {
-                let lods = &self.mesh_lods[mi];
+            let lods = &self.mesh_lods[mi];
+            let mut level = 0;
+            let mut sphere = None;
+            if lod {
                 let depth = -(depth_row.truncate().dot(c) + depth_row.w);
-                if lods.count > 1 && depth > r {
-                    crate::lod::pick(&lods.errors[..lods.count], r * px_per_unit / depth)
-                } else {
-                    0
+                let r_px = r * px_per_unit / depth;
+                if let Some(shape) = lods.sphere.filter(|&s| {
+                    impostors
+                        && impostor::chosen(s, r_px, depth, (r, frame.near), gouraud)
+                        && impostor::is_similarity(&inst.world)
+                }) {
+                    level = impostor::LEVEL;
+                    sphere = Some(shape);
+                } else if lods.count > 1 && depth > r {
+                    level = crate::lod::pick(&lods.errors[..lods.count], r_px);
                 }
-            } else {
-                0
-            };
-            let triangles = self.mesh_lods[mi].triangles[level] as u64;
+            }
+            let triangles = match sphere {
+                Some(_) => impostor::TRIANGLES,
+                None => lods.triangles[level],
+            } as u64;
             if o.culling && !sphere_visible(&planes, c, r) {
                 stats.instances_culled += 1;
                 stats.triangles_culled += triangles;
                 continue;
             }
-            let slot = mi * MAX_LEVELS + level;
+            let slot = mi * LEVEL_SLOTS + level;
             let gi = match last {
                 Some((s, t, i)) if s == slot && t == inst.texture => i,
                 _ => {
@@ -92,15 +103,21 @@ impl SceneRenderer {
                 }
             };
             let g = &mut self.groups[gi];
-            g.raws
-                .push(InstanceRaw::new(inst.world, inst.normal, &inst.material));
+            let raw = InstanceRaw::new(inst.world, inst.normal, &inst.material);
+            g.raws.push(match sphere {
+                Some(shape) => impostor::tag(raw, shape),
+                None => raw,
+            });
             if o.sort {
                 g.depths
                     .push(-(depth_row.truncate().dot(c) + depth_row.w) - r);
             }
             stats.instances_drawn += 1;
             stats.triangles += triangles;
-            stats.instances_per_level[level] += 1;
+            match sphere {
+                Some(_) => stats.instances_impostor += 1,
+                None => stats.instances_per_level[level] += 1,
+            }
         }
         stats
     }
@@ -119,7 +136,7 @@ impl SceneRenderer {
         let i = self.groups.len();
         self.groups.push(Group {
             mesh: inst.mesh,
-            level: slot % MAX_LEVELS,
+            level: slot % LEVEL_SLOTS,
             texture: inst.texture,
             raws: Vec::new(),
             depths: Vec::new(),
@@ -199,6 +216,7 @@ impl SceneRenderer {
             sky_inv: (frame.proj * rot).inverse().to_cols_array_2d(),
             global_ambient: o.global_ambient.extend(1.0).to_array(),
             flags: [light_count, o.lighting as u32, 0, 0],
+            proj: frame.proj.to_cols_array_2d(),
         };
         gpu.queue
             .write_buffer(&self.globals_buf, 0, bytemuck::bytes_of(&globals));

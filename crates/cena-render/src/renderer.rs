@@ -12,6 +12,7 @@ use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, LodInfo, MeshBounds};
 use crate::error::RenderError;
 use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw, LightRaw, LineVertex};
+use crate::impostor::Impostors;
 use crate::pipelines::Pipelines;
 use crate::pulling::Pulling;
 use crate::shaders::LightBinding;
@@ -39,7 +40,8 @@ pub struct RenderTarget<'a> {
 /// draw call.
 pub(crate) struct Group {
     pub mesh: MeshId,
-    /// 0 is the full mesh; see `lod.rs`.
+    /// 0 is the full mesh, then the coarser levels (`lod.rs`);
+    /// `impostor::LEVEL` draws sphere impostors.
     pub level: usize,
     pub texture: Option<TextureId>,
     pub raws: Vec<InstanceRaw>,
@@ -94,6 +96,8 @@ pub struct SceneRenderer {
     pub(crate) warned_light_cap: bool,
     /// Vertex pulling, where the adapter supports it.
     pub(crate) pulling: Option<Pulling>,
+    /// Sphere impostors (`impostor.rs`), the last level of generator spheres.
+    pub(crate) impostors: Impostors,
 }
 
 const LIGHT_SIZE: u64 = std::mem::size_of::<LightRaw>() as u64;
@@ -120,6 +124,7 @@ impl SceneRenderer {
         };
         let pipelines = Pipelines::new(device, binding);
         let pulling = Pulling::supported(gpu, binding).then(|| Pulling::new(device, &pipelines));
+        let impostors = Impostors::new(gpu, &pipelines);
         let sampler = device.create_sampler(&sampler_desc());
         let base_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("cena repeat sampler, base level only"),
@@ -189,6 +194,7 @@ impl SceneRenderer {
             line_scratch: Vec::new(),
             warned_light_cap: false,
             pulling,
+            impostors,
         };
         renderer.sync(gpu, scene)?;
         renderer.warm_up(gpu, target_format);

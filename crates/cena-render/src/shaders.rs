@@ -9,6 +9,8 @@ const WIRE: &str = include_str!("shaders/wire.wgsl");
 const LINES: &str = include_str!("shaders/lines.wgsl");
 const SKY: &str = include_str!("shaders/sky.wgsl");
 const PULL: &str = include_str!("shaders/pull.wgsl");
+const IMPOSTOR: &str = include_str!("shaders/impostor.wgsl");
+const IMPOSTOR_PULL: &str = include_str!("shaders/impostor_pull.wgsl");
 
 /// How the shaders see the light list.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -60,6 +62,18 @@ pub(crate) fn pull_source() -> String {
     format!("{}\n{PULL}", source(ShaderKind::Lit, LightBinding::Storage))
 }
 
+/// The lit shaders with the sphere-impostor entry points (`impostor.rs`);
+/// `pulled` adds the storage-buffer vertex stage, which only adapters that
+/// read storage buffers there may compile.
+pub(crate) fn impostor_source(lights: LightBinding, pulled: bool) -> String {
+    let lit = source(ShaderKind::Lit, lights);
+    if pulled {
+        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_PULL}")
+    } else {
+        format!("{lit}\n{IMPOSTOR}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -90,6 +104,18 @@ mod tests {
     #[test]
     fn the_pulling_shader_parses_and_validates() {
         check("pull", &pull_source());
+    }
+
+    #[test]
+    fn the_impostor_shaders_parse_and_validate() {
+        check(
+            "impostor",
+            &impostor_source(LightBinding::Uniform(170), false),
+        );
+        check(
+            "impostor pulled",
+            &impostor_source(LightBinding::Storage, true),
+        );
     }
 
     #[test]

@@ -59,7 +59,12 @@ const SMALL_OBJECTS: Tolerance = Tolerance {
 fn far_grid_uses_coarse_levels_and_looks_the_same() {
     let Some(gpu) = gpu() else { return };
     let b = grid(110.0);
-    let on = RenderOptions::default();
+    // Mesh levels only: sphere impostors, the last level, have their own
+    // tests (impostor.rs).
+    let on = RenderOptions {
+        impostors: false,
+        ..RenderOptions::default()
+    };
     let off = RenderOptions { lod: false, ..on };
     let per_level = levels(&b, 256, on);
     assert!(

@@ -56,6 +56,10 @@ pub struct Levers {
     /// of instanced; off by default, as it measured no faster on lavapipe.
     #[arg(long)]
     pub pulling: bool,
+    /// Draw small generator spheres as meshes instead of sphere impostors
+    /// (a camera-facing quad that ray-casts the exact sphere).
+    #[arg(long)]
+    pub no_impostors: bool,
 }
 
 impl Levers {
@@ -65,6 +69,7 @@ impl Levers {
         options.lod &= !self.no_lod;
         options.sort &= !self.no_sort;
         options.pulling |= self.pulling;
+        options.impostors &= !self.no_impostors;
         options
     }
 }
@@ -160,9 +165,9 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
         .join("/");
     format!(
         "scene: {} ({}x{}, {}, msaa {}, {:?}{})\n\
-         levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}, pulling {}\n\
+         levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}, impostors {}, pulling {}\n\
          load to first frame ready: {:.1} ms\n\
-         instances: {} drawn, {} culled; per level of detail {}; triangles: {} drawn, {} culled\n\
+         instances: {} drawn, {} culled; per level of detail {}, impostors {}; triangles: {} drawn, {} culled\n\
          draw calls: {} models + {} overlays; lights: {}\n\
          frame (render + readback): median {:.2} ms, p95 {:.2} ms over {} frames\n\
          cpu per frame: {:.3} ms (scene {:.3} + prepare {:.3} + encode {:.3}); {:.0} ns per instance\n\
@@ -180,11 +185,13 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
         on(o.backface),
         on(o.sort),
         on(o.lod && !o.wireframe),
+        on(o.lod && o.impostors && !o.wireframe && o.msaa <= 1),
         on(o.pulling && o.instancing && !o.wireframe),
         ms(load),
         last.instances_drawn,
         last.instances_culled,
         levels,
+        last.instances_impostor,
         last.triangles,
         last.triangles_culled,
         last.draw_calls,

@@ -15,6 +15,8 @@ struct Globals {
     global_ambient: vec4<f32>,
     // x: light count, y: lighting on (1) or off (0).
     flags: vec4<u32>,
+    // Eye to clip, for shaders that place points in eye space (impostors).
+    proj: mat4x4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;

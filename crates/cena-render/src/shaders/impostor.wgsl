@@ -1,0 +1,138 @@
+// Sphere impostors: a generator sphere that covers a few pixels is drawn as
+// one camera-facing quad, and each fragment intersects its eye ray with the
+// exact sphere (position, normal, depth and, for textured models, the
+// generator's texture coordinates), then lights the hit point per pixel
+// with the mesh path's own `shade`. Two triangles instead of dozens; see
+// impostor.rs for when it is chosen. Everything is in eye space, so a
+// fragment does no matrix products but the depth's.
+//
+// Appended to the lit module (common.wgsl, lighting.wgsl, lit.wgsl).
+
+// False for untextured models: the pipeline then skips the texture
+// coordinates (two inverse trigonometric functions and a sample per pixel).
+override IMPOSTOR_TEXTURED: bool = true;
+
+struct ImpostorOut {
+    @builtin(position) clip: vec4<f32>,
+    // The quad corner in eye space; interpolated, it lies on the
+    // fragment's eye ray (the eye is the origin).
+    @location(0) on_ray: vec3<f32>,
+    // xyz eye-space centre, w radius.
+    @location(1) @interpolate(flat) sphere: vec4<f32>,
+    // The object's axes in eye space, unit length: eye to object is their
+    // transpose.
+    @location(2) @interpolate(flat) axis_x: vec3<f32>,
+    @location(3) @interpolate(flat) axis_y: vec3<f32>,
+    @location(4) @interpolate(flat) axis_z: vec3<f32>,
+    @location(5) @interpolate(flat) diffuse: vec4<f32>,
+    @location(6) @interpolate(flat) ambient: vec4<f32>,
+    @location(7) @interpolate(flat) specular: vec4<f32>,
+    @location(8) @interpolate(flat) emissive: vec4<f32>,
+};
+
+// Corner `k % 6` of the quad of instance `i`. Its sphere is centred at the
+// object's origin; the renderer puts the object-space radius in the unused
+// w of the first normal-matrix column of impostor instances.
+fn impostor_vertex(k: u32, i: InstanceIn) -> ImpostorOut {
+    let m = model_matrix(i);
+    let scale = length(m[0].xyz);
+    let radius = i.n0.w * scale;
+    let centre = (globals.view * m[3]).xyz;
+    let d = length(centre);
+    let dir = centre / d;
+    var helper = vec3<f32>(0.0, 1.0, 0.0);
+    if abs(dir.y) > 0.9 {
+        helper = vec3<f32>(1.0, 0.0, 0.0);
+    }
+    let u = normalize(cross(dir, helper));
+    let v = cross(u, dir);
+    // The cone of eye rays tangent to the sphere cuts the plane through its
+    // centre in a circle of this radius; the quad circumscribes it.
+    let h = radius * d / sqrt(max(d * d - radius * radius, 1e-12));
+    let corner = k % 6u;
+    var sx = -1.0;
+    var sy = -1.0;
+    if corner == 1u || corner == 2u || corner == 4u {
+        sx = 1.0;
+    }
+    if corner == 2u || corner == 4u || corner == 5u {
+        sy = 1.0;
+    }
+    let p = centre + h * (sx * u + sy * v);
+    let to_eye = globals.view * (m * (1.0 / scale));
+    return ImpostorOut(
+        globals.proj * vec4<f32>(p, 1.0),
+        p,
+        vec4<f32>(centre, radius),
+        to_eye[0].xyz,
+        to_eye[1].xyz,
+        to_eye[2].xyz,
+        i.diffuse,
+        i.ambient,
+        i.specular,
+        i.emissive,
+    );
+}
+
+@vertex
+fn vs_impostor(@builtin(vertex_index) k: u32, i: InstanceIn) -> ImpostorOut {
+    return impostor_vertex(k, i);
+}
+
+struct ImpostorFragment {
+    @location(0) color: vec4<f32>,
+    @builtin(frag_depth) depth: f32,
+};
+
+const TAU: f32 = 6.283185307179586;
+const PI: f32 = 3.141592653589793;
+
+// The generator's equirectangular mapping of an object-space direction:
+// u = 0 at +Z turning towards +X, v = 0 at the south pole.
+fn sphere_uv(o: vec3<f32>) -> vec2<f32> {
+    return vec2<f32>(
+        fract(atan2(o.x, o.z) / TAU + 1.0),
+        1.0 - acos(clamp(o.y, -1.0, 1.0)) / PI,
+    );
+}
+
+@fragment
+fn fs_impostor(f: ImpostorOut) -> ImpostorFragment {
+    let ray = normalize(f.on_ray);
+    let centre = f.sphere.xyz;
+    let radius = f.sphere.w;
+    // Distance along the ray to the point nearest the centre, and the
+    // squared miss distance: well conditioned however far the sphere is.
+    let along = dot(ray, centre);
+    let miss = centre - along * ray;
+    let inside = radius * radius - dot(miss, miss);
+    // Everything below runs for every fragment (derivatives need uniform
+    // control flow); a ray that misses takes its nearest point and is
+    // discarded at the end.
+    let hit = (along - sqrt(max(inside, 0.0))) * ray;
+    let n = (hit - centre) / radius;
+    var t = vec3<f32>(1.0);
+    if IMPOSTOR_TEXTURED {
+        let uv = sphere_uv(vec3<f32>(dot(f.axis_x, n), dot(f.axis_y, n), dot(f.axis_z, n)));
+        // u jumps by 1 across the seam; keep the mip choice smooth there.
+        var dx = dpdx(uv);
+        var dy = dpdy(uv);
+        dx.x -= round(dx.x);
+        dy.x -= round(dy.x);
+        t = textureSampleGrad(
+            model_texture,
+            model_sampler,
+            vec2<f32>(uv.x, 1.0 - uv.y),
+            vec2<f32>(dx.x, -dx.y),
+            vec2<f32>(dy.x, -dy.y),
+        ).rgb;
+    }
+    let m = Material(f.diffuse.xyz, f.ambient.xyz, f.specular.xyz, f.emissive.xyz, f.specular.w);
+    let c = shade(hit, safe_normalize(n), m);
+    let p = globals.proj;
+    let depth = (p[2].z * hit.z + p[3].z) / (p[2].w * hit.z + p[3].w);
+    if inside < 0.0 {
+        discard;
+    }
+    return ImpostorFragment(vec4<f32>(c * t, 1.0), depth);
+}
