@@ -78,11 +78,68 @@ pub fn read_gltf_posed(path: &Path, bytes: &[u8], time: Option<f32>) -> Result<M
     for (node, world) in placed_nodes(&file.doc, &locals) {
         if let Some(mesh) = node.mesh() {
             for prim in mesh.primitives() {
-                out.append(path, &file, &mesh, &prim, world)?;
+                check_accessors(path, &mesh, &prim)?;
+                // The accessor checks above cover what the gltf crate's
+                // readers assume; this is the net for anything they miss.
+                without_panicking(|| out.append(path, &file, &mesh, &prim, world)).ok_or_else(
+                    || {
+                        MeshError::invalid(
+                            path,
+                            "not a readable glTF file: a mesh's data is malformed",
+                        )
+                    },
+                )??;
             }
         }
     }
     out.finish(path)
+}
+
+/// The accessor types a primitive's readers assume, checked before reading:
+/// the gltf crate (1.4) hits `unreachable!` on, say, a TEXCOORD_0 of u32
+/// (found by fuzzing).
+fn check_accessors(
+    path: &Path,
+    mesh: &gltf::Mesh,
+    prim: &gltf::Primitive,
+) -> Result<(), MeshError> {
+    use gltf::accessor::{DataType as D, Dimensions as N};
+    let name = mesh.name().unwrap_or("");
+    for (semantic, accessor) in prim.attributes() {
+        let (dt, dim) = (accessor.data_type(), accessor.dimensions());
+        let norm = accessor.normalized();
+        let (ok, expected) = match semantic {
+            gltf::Semantic::Positions | gltf::Semantic::Normals => {
+                (dt == D::F32 && dim == N::Vec3, "VEC3 of floats")
+            }
+            gltf::Semantic::TexCoords(_) => (
+                dim == N::Vec2 && (dt == D::F32 || (norm && matches!(dt, D::U8 | D::U16))),
+                "VEC2 of floats or of normalized unsigned bytes or shorts",
+            ),
+            _ => continue,
+        };
+        if !ok {
+            return Err(MeshError::invalid(
+                path,
+                format!(
+                    "mesh '{name}': attribute {semantic:?} is {dim:?} of {dt:?} (expected {expected})"
+                ),
+            ));
+        }
+    }
+    if let Some(ix) = prim.indices() {
+        let dt = ix.data_type();
+        if ix.dimensions() != N::Scalar || !matches!(dt, D::U8 | D::U16 | D::U32) {
+            return Err(MeshError::invalid(
+                path,
+                format!(
+                    "mesh '{name}': indices are {:?} of {dt:?} (expected scalar unsigned bytes, shorts or ints)",
+                    ix.dimensions()
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Each node's local matrix: its own transform, with animated channels
@@ -425,5 +482,17 @@ mod finite_tests {
         assert!(e.to_string().contains("not a readable glTF file"), "{e}");
         // Panics outside the glTF reader still reach the default hook.
         assert!(std::panic::catch_unwind(|| panic!("still loud")).is_err());
+    }
+
+    /// A TEXCOORD_0 accessor of u32 made the gltf crate's reader hit
+    /// `unreachable!` (fuzz finding): refused, naming the attribute and type.
+    #[test]
+    fn an_attribute_of_the_wrong_type_is_refused_before_reading() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fuzz/regressions/model_glb-texcoord-u32-unreachable");
+        let bytes = std::fs::read(&path).expect("the fuzz regression input");
+        let e = read_gltf_posed(&path, &bytes, None).expect_err("a u32 TEXCOORD_0");
+        let msg = e.to_string();
+        assert!(msg.contains("TexCoords(0)") && msg.contains("U32"), "{msg}");
     }
 }
