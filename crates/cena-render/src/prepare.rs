@@ -108,7 +108,9 @@ impl SceneRenderer {
                 Some(shape) => impostor::tag(raw, shape),
                 None => raw,
             });
-            if o.sort {
+            // Impostors write their depth per fragment, so the depth test
+            // cannot reject their fragments early: sorting them buys nothing.
+            if o.sort && sphere.is_none() {
                 g.depths
                     .push(-(depth_row.truncate().dot(c) + depth_row.w) - r);
             }
