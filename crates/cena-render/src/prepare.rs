@@ -11,6 +11,10 @@ use crate::gpu_types::{Globals, InstanceRaw};
 use crate::impostor::{self, LEVEL_SLOTS};
 use crate::renderer::{Group, SceneRenderer, world_sphere};
 
+/// The upload belt's chunk size; a frame with more instances than fit gets
+/// a chunk of its own size, which later frames then reuse.
+const UPLOAD_CHUNK: u64 = 1 << 20;
+
 impl SceneRenderer {
     /// Culls, picks levels, groups and uploads `instances` for a frame
     /// `height` pixels tall, without encoding or submitting anything: what
@@ -26,12 +30,7 @@ impl SceneRenderer {
     ) -> FrameStats {
         let start = std::time::Instant::now();
         let mut stats = self.group_instances(instances, frame, height);
-        self.fill_staging(frame.options.sort);
-        self.ensure_instance_capacity(&gpu.device, self.staging.len());
-        if !self.staging.is_empty() {
-            gpu.queue
-                .write_buffer(&self.instance_buf, 0, bytemuck::cast_slice(&self.staging));
-        }
+        self.upload_instances(gpu, frame.options.sort);
         stats.lights = self.write_lights(gpu, scene, frame);
         self.write_globals(gpu, frame, stats.lights);
         self.write_overlay(gpu, scene, frame);
@@ -148,17 +147,57 @@ impl SceneRenderer {
         i
     }
 
-    /// Lays the groups out in one buffer; with `sort`, each group's
-    /// instances nearest first and the groups by their nearest instance, so
-    /// the depth test rejects hidden fragments before they are shaded.
-    fn fill_staging(&mut self, sort: bool) {
-        self.staging.clear();
+    /// Writes every group's instances straight into a mapped staging chunk
+    /// of the upload belt, which is reused frame after frame (no staging
+    /// allocation, no page faults, one copy of each instance), then has the
+    /// GPU copy it into the instance buffer.
+    fn upload_instances(&mut self, gpu: &Gpu, sort: bool) {
+        let total: usize = self.groups.iter().map(|g| g.raws.len()).sum();
+        self.ensure_instance_capacity(&gpu.device, total);
+        let bytes = total as u64 * std::mem::size_of::<InstanceRaw>() as u64;
+        let Some(size) = wgpu::BufferSize::new(bytes) else {
+            self.lay_out(sort, &mut |_, _| {});
+            return;
+        };
+        // Runs the map callbacks of chunks the GPU has finished copying, so
+        // they return to the belt instead of new ones being made (a
+        // benchmark that never draws would otherwise never poll).
+        let _ = gpu.device.poll(wgpu::PollType::Poll);
+        let mut belt = self
+            .upload_belt
+            .take()
+            .unwrap_or_else(|| wgpu::util::StagingBelt::new(gpu.device.clone(), UPLOAD_CHUNK));
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("cena instance upload"),
+            });
+        {
+            const N: usize = std::mem::size_of::<InstanceRaw>();
+            let mut view = belt.write_buffer(&mut encoder, &self.instance_buf, 0, size);
+            self.lay_out(sort, &mut |i, raw| {
+                view.slice(i * N..(i + 1) * N)
+                    .copy_from_slice(bytemuck::bytes_of(raw));
+            });
+        }
+        belt.finish();
+        gpu.queue.submit([encoder.finish()]);
+        belt.recall();
+        self.upload_belt = Some(belt);
+    }
+
+    /// Lays the groups out one after another, `put(slot, instance)` each;
+    /// with `sort`, each group's instances nearest first and the groups by
+    /// their nearest instance, so the depth test rejects hidden fragments
+    /// before they are shaded.
+    fn lay_out(&mut self, sort: bool, put: &mut dyn FnMut(usize, &InstanceRaw)) {
         self.draw_order.clear();
         let mut order = std::mem::take(&mut self.sort_scratch);
         let mut nearest = std::mem::take(&mut self.nearest_scratch);
         nearest.clear();
+        let mut at = 0usize;
         for (gi, g) in self.groups.iter_mut().enumerate() {
-            let start = self.staging.len() as u32;
+            let start = at as u32;
             if sort && g.depths.len() == g.raws.len() && !g.raws.is_empty() {
                 order.clear();
                 order.extend(
@@ -168,14 +207,19 @@ impl SceneRenderer {
                         .map(|(i, &d)| (depth_key(d), i as u32)),
                 );
                 order.sort_unstable();
-                self.staging
-                    .extend(order.iter().map(|&(_, i)| g.raws[i as usize]));
+                for &(_, i) in &order {
+                    put(at, &g.raws[i as usize]);
+                    at += 1;
+                }
                 nearest.push((order[0].0, gi));
             } else {
-                self.staging.extend_from_slice(&g.raws);
+                for raw in &g.raws {
+                    put(at, raw);
+                    at += 1;
+                }
                 nearest.push((0, gi));
             }
-            g.range = start..self.staging.len() as u32;
+            g.range = start..at as u32;
         }
         if sort {
             nearest.sort_unstable();

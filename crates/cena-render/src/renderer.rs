@@ -90,7 +90,8 @@ pub struct SceneRenderer {
     pub(crate) draw_order: Vec<usize>,
     pub(crate) sort_scratch: Vec<(u32, u32)>,
     pub(crate) nearest_scratch: Vec<(u32, usize)>,
-    pub(crate) staging: Vec<InstanceRaw>,
+    /// Mapped staging chunks for the instance upload, reused every frame.
+    pub(crate) upload_belt: Option<wgpu::util::StagingBelt>,
     pub(crate) light_scratch: Vec<LightRaw>,
     pub(crate) line_scratch: Vec<LineVertex>,
     pub(crate) warned_light_cap: bool,
@@ -189,7 +190,7 @@ impl SceneRenderer {
             draw_order: Vec::new(),
             sort_scratch: Vec::new(),
             nearest_scratch: Vec::new(),
-            staging: Vec::new(),
+            upload_belt: None,
             light_scratch: Vec::new(),
             line_scratch: Vec::new(),
             warned_light_cap: false,
