@@ -21,44 +21,35 @@ struct Material {
 };
 
 // GL defines x^0 = 1 (even for x = 0) and clamps the base at 0.
+// Written with `select` rather than `if`, as is the rest of this file: a
+// SIMD rasteriser (llvmpipe) runs both sides of a divergent branch under a
+// mask anyway, and straight-line code is cheaper for it.
 fn gl_pow(x: f32, e: f32) -> f32 {
-    if e == 0.0 {
-        return 1.0;
-    }
-    if x <= 0.0 {
-        return 0.0;
-    }
-    return pow(x, e);
+    let p = pow(max(x, 1e-30), e);
+    return select(select(p, 0.0, x <= 0.0), 1.0, e == 0.0);
+}
+
+// safe_normalize without its branch.
+fn unit_or_z(v: vec3<f32>) -> vec3<f32> {
+    let len2 = dot(v, v);
+    return select(vec3<f32>(0.0, 0.0, 1.0), v * inverseSqrt(max(len2, 1e-24)), len2 > 1e-24);
 }
 
 fn light_contribution(light: Light, p: vec3<f32>, n: vec3<f32>, m: Material) -> vec3<f32> {
-    var l: vec3<f32>;
-    var attenuation = 1.0;
-    if light.position.w == 0.0 {
-        l = safe_normalize(light.position.xyz);
-    } else {
-        let d = light.position.xyz - p;
-        let dist = length(d);
-        l = safe_normalize(d);
-        let a = light.attenuation;
-        attenuation = 1.0 / max(a.x + a.y * dist + a.z * dist * dist, 1e-20);
-    }
-    var spot = 1.0;
-    if light.spot.w >= -1.0 {
-        let cos_angle = dot(-l, light.spot.xyz);
-        if cos_angle < light.spot.w {
-            spot = 0.0;
-        } else {
-            spot = gl_pow(cos_angle, light.attenuation.w);
-        }
-    }
-    var c = light.ambient.xyz * m.ambient;
+    let directional = light.position.w == 0.0;
+    let d = light.position.xyz - p;
+    let l = unit_or_z(select(d, light.position.xyz, directional));
+    let dist = length(d);
+    let a = light.attenuation;
+    let attenuation = select(1.0 / max(a.x + a.y * dist + a.z * dist * dist, 1e-20), 1.0, directional);
+    let cos_angle = dot(-l, light.spot.xyz);
+    let cone = select(gl_pow(cos_angle, a.w), 0.0, cos_angle < light.spot.w);
+    let spot = select(1.0, cone, light.spot.w >= -1.0);
     let n_dot_l = dot(n, l);
-    if n_dot_l > 0.0 {
-        c += light.diffuse.xyz * m.diffuse * n_dot_l;
-        let h = safe_normalize(l + vec3<f32>(0.0, 0.0, 1.0));
-        c += light.specular.xyz * m.specular * gl_pow(max(dot(n, h), 0.0), m.shininess);
-    }
+    let h = unit_or_z(l + vec3<f32>(0.0, 0.0, 1.0));
+    let lit = light.diffuse.xyz * m.diffuse * n_dot_l
+        + light.specular.xyz * m.specular * gl_pow(max(dot(n, h), 0.0), m.shininess);
+    let c = light.ambient.xyz * m.ambient + select(vec3<f32>(0.0), lit, n_dot_l > 0.0);
     return attenuation * spot * c;
 }
 
