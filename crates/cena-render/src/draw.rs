@@ -66,11 +66,13 @@ impl SceneRenderer {
         {
             self.targets = Some(Targets::new(&gpu.device, w, h, samples, target.format));
         }
+        let lights = crate::pipelines::light_count_key(stats.lights);
         let key = |kind| PipelineKey {
             kind,
             format: target.format,
             samples,
             backface: o.backface,
+            lights,
         };
         let mut encoder = gpu
             .device

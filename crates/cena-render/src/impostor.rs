@@ -201,7 +201,10 @@ impl Impostors {
         device: &wgpu::Device,
         (key, pulled, textured): (PipelineKey, bool, bool),
     ) -> wgpu::RenderPipeline {
-        let constants = [("IMPOSTOR_TEXTURED", if textured { 1.0 } else { 0.0 })];
+        let constants = [
+            ("IMPOSTOR_TEXTURED", if textured { 1.0 } else { 0.0 }),
+            crate::pipelines::light_constant(&key),
+        ];
         let options = wgpu::PipelineCompilationOptions {
             constants: &constants,
             ..Default::default()

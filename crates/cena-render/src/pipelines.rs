@@ -98,6 +98,30 @@ pub(crate) struct PipelineKey {
     pub format: wgpu::TextureFormat,
     pub samples: u32,
     pub backface: bool,
+    /// The light count lit shaders are specialised for, or
+    /// [`LIGHTS_DYNAMIC`]; see [`light_count_key`].
+    pub lights: u32,
+}
+
+/// Lit pipelines made for "as many lights as the frame says".
+pub(crate) const LIGHTS_DYNAMIC: u32 = u32::MAX;
+
+/// Frames with at most this many lights get pipelines specialised for their
+/// count; more lights share the dynamic loop.
+pub(crate) const MAX_SPECIALISED_LIGHTS: u32 = 8;
+
+/// The `lights` of a pipeline key for a frame with `count` lights.
+pub(crate) fn light_count_key(count: u32) -> u32 {
+    if count <= MAX_SPECIALISED_LIGHTS {
+        count
+    } else {
+        LIGHTS_DYNAMIC
+    }
+}
+
+/// The pipeline-overridable constant every lit shader module declares.
+pub(crate) fn light_constant(key: &PipelineKey) -> (&'static str, f64) {
+    ("LIGHT_COUNT", f64::from(key.lights))
 }
 
 /// Layouts, shader modules and the pipeline cache.
@@ -204,13 +228,22 @@ impl Pipelines {
             buffers.push(Some(InstanceRaw::layout()));
         }
         let targets = [Some(color_target(key.format))];
+        let lit = [light_constant(&key)];
+        let options = wgpu::PipelineCompilationOptions {
+            constants: if spec.shader == ShaderKind::Lit {
+                &lit
+            } else {
+                &[]
+            },
+            ..Default::default()
+        };
         device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(&format!("cena {:?}", key.kind)),
             layout: Some(&self.layout),
             vertex: wgpu::VertexState {
                 module,
                 entry_point: Some(spec.vs),
-                compilation_options: Default::default(),
+                compilation_options: options.clone(),
                 buffers: &buffers,
             },
             primitive: spec.primitive,
@@ -219,7 +252,7 @@ impl Pipelines {
             fragment: Some(wgpu::FragmentState {
                 module,
                 entry_point: Some(spec.fs),
-                compilation_options: Default::default(),
+                compilation_options: options,
                 targets: &targets,
             }),
             multiview_mask: None,
@@ -367,12 +400,15 @@ mod tests {
                     wgpu::TextureFormat::Rgba8Unorm,
                     wgpu::TextureFormat::Bgra8Unorm,
                 ] {
-                    for (samples, backface) in [(1, true), (4, false)] {
+                    for (samples, backface, lights) in
+                        [(1, true, 0), (4, false, 3), (1, true, LIGHTS_DYNAMIC)]
+                    {
                         let key = PipelineKey {
                             kind,
                             format,
                             samples,
                             backface,
+                            lights,
                         };
                         let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
                         pipelines.get(&gpu.device, key);

@@ -162,13 +162,18 @@ impl Pulling {
             ("vs_pull_gouraud", "fs_gouraud")
         };
         let targets = [Some(color_target(key.format))];
+        let constants = [crate::pipelines::light_constant(&key)];
+        let options = wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            ..Default::default()
+        };
         device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("cena pulled"),
             layout: Some(&self.pipeline_layout),
             vertex: wgpu::VertexState {
                 module: &self.module,
                 entry_point: Some(vs),
-                compilation_options: Default::default(),
+                compilation_options: options.clone(),
                 buffers: &[],
             },
             primitive: wgpu::PrimitiveState {
@@ -182,7 +187,7 @@ impl Pulling {
             fragment: Some(wgpu::FragmentState {
                 module: &self.module,
                 entry_point: Some(fs),
-                compilation_options: Default::default(),
+                compilation_options: options,
                 targets: &targets,
             }),
             multiview_mask: None,
@@ -294,6 +299,11 @@ mod tests {
                     format: wgpu::TextureFormat::Rgba8Unorm,
                     samples,
                     backface,
+                    lights: if backface {
+                        1
+                    } else {
+                        crate::pipelines::LIGHTS_DYNAMIC
+                    },
                 };
                 let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
                 pulling.get(&gpu.device, key, phong);

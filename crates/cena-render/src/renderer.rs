@@ -198,7 +198,7 @@ impl SceneRenderer {
             impostors,
         };
         renderer.sync(gpu, scene)?;
-        renderer.warm_up(gpu, target_format);
+        renderer.warm_up(gpu, target_format, scene.lights.len());
         Ok(renderer)
     }
 
@@ -327,14 +327,16 @@ impl SceneRenderer {
     }
 
     /// Builds the pipelines the first frame will need, so it is not slow.
-    fn warm_up(&mut self, gpu: &Gpu, format: wgpu::TextureFormat) {
+    fn warm_up(&mut self, gpu: &Gpu, format: wgpu::TextureFormat, lights: usize) {
         use crate::pipelines::{PipelineKey, PipelineKind};
+        let lights = crate::pipelines::light_count_key(lights.min(self.max_lights) as u32);
         for strip in [true, false] {
             let key = PipelineKey {
                 kind: PipelineKind::Gouraud { strip },
                 format,
                 samples: 1,
                 backface: true,
+                lights,
             };
             self.pipelines.get(&gpu.device, key);
         }

@@ -12,6 +12,11 @@ struct Light {
 
 //LIGHTS_DECL
 
+// The frame's light count where the pipeline was specialised for it
+// (`pipelines::light_count_key`), else LIGHTS_DYNAMIC: read from globals.
+const LIGHTS_DYNAMIC: u32 = 4294967295u;
+override LIGHT_COUNT: u32 = LIGHTS_DYNAMIC;
+
 struct Material {
     diffuse: vec3<f32>,
     ambient: vec3<f32>,
@@ -59,9 +64,18 @@ fn shade(p: vec3<f32>, n: vec3<f32>, m: Material) -> vec3<f32> {
         return m.diffuse;
     }
     var c = m.emissive + globals.global_ambient.xyz * m.ambient;
-    let count = globals.flags.x;
-    for (var i = 0u; i < count; i++) {
-        c += light_contribution(lights[i], p, n, m);
+    if LIGHT_COUNT != LIGHTS_DYNAMIC {
+        // A count fixed when the pipeline is made: the compiler unrolls the
+        // loop, which a software rasteriser runs far faster (by a third of
+        // the frame on the impostor grid) than one bounded by a uniform.
+        for (var i = 0u; i < LIGHT_COUNT; i++) {
+            c += light_contribution(lights[i], p, n, m);
+        }
+    } else {
+        let count = globals.flags.x;
+        for (var i = 0u; i < count; i++) {
+            c += light_contribution(lights[i], p, n, m);
+        }
     }
     return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
 }
