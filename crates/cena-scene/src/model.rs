@@ -121,12 +121,28 @@ pub enum Transform {
     },
 }
 
+/// Where a model's material came from. A model file that carries its own
+/// materials (glTF) keeps them unless the XML gave one, so the renderer has
+/// to know whether `material` was written or is the dialect's default.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MaterialSource {
+    /// Nothing in the XML: the dialect's default (course: diffuse 200,
+    /// ambient 50; 2021: OpenGL's).
+    #[default]
+    Default,
+    /// A `<color>` (course dialect), or material attributes or an inherited
+    /// group `<color>` (2021 dialect).
+    Xml,
+}
+
 /// A model placed in a group.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
     pub mesh: MeshId,
     pub texture: Option<TextureId>,
     pub material: Material,
+    /// Whether `material` was written in the XML; see [`MaterialSource`].
+    pub material_source: MaterialSource,
     /// Where the `<model>` element is, for errors about its file.
     pub span: Span,
 }

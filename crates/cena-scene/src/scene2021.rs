@@ -8,7 +8,9 @@ use glam::Vec3;
 use crate::common::{self, invalid, nonzero};
 use crate::error::SceneError;
 use crate::loader::{Cx, XNode, tag};
-use crate::model::{Camera, Light, LightKind, Material, Model, Node, NodeId, Transform};
+use crate::model::{
+    Camera, Light, LightKind, Material, MaterialSource, Model, Node, NodeId, Transform,
+};
 use crate::parts::{self, Parts};
 use crate::world;
 
@@ -215,6 +217,11 @@ fn model(cx: &mut Cx, c: XNode, color: Option<Vec3>) -> Result<Model, SceneError
         base.diffuse = col;
     }
     let material = material(cx, c, base)?;
+    let material_source = if color.is_some() || writes_material(cx, c) {
+        MaterialSource::Xml
+    } else {
+        MaterialSource::Default
+    };
     for k in cx.children(c) {
         cx.unknown_element(
             k,
@@ -226,8 +233,17 @@ fn model(cx: &mut Cx, c: XNode, color: Option<Vec3>) -> Result<Model, SceneError
         mesh,
         texture,
         material,
+        material_source,
         span,
     })
+}
+
+/// Whether a 2021 `<model>` sets any part of its material (every attribute
+/// after `file`, `texture` and `description`, up to the name ones).
+fn writes_material(cx: &Cx, c: XNode) -> bool {
+    MODEL_ATTRS[3..MODEL_ATTRS.len() - 2]
+        .iter()
+        .any(|a| cx.attr(c, a).is_some())
 }
 
 /// The material attributes of a 2021 `<model>`, 0–1 floats.

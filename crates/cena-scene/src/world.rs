@@ -6,7 +6,7 @@ use glam::Vec3;
 use crate::common::{self, attr_invalid, invalid, nonzero};
 use crate::error::SceneError;
 use crate::loader::{Cx, XNode, tag};
-use crate::model::{Light, LightKind, Material, Model, Node, NodeId, Transform};
+use crate::model::{Light, LightKind, Material, MaterialSource, Model, Node, NodeId, Transform};
 use crate::parts::Parts;
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
@@ -218,6 +218,7 @@ fn model(cx: &mut Cx, c: XNode) -> Result<Model, SceneError> {
         mesh,
         texture: None,
         material: Material::WORLD_DEFAULT,
+        material_source: MaterialSource::Default,
         span,
     };
     for k in cx.children(c) {
@@ -227,7 +228,10 @@ fn model(cx: &mut Cx, c: XNode) -> Result<Model, SceneError> {
                 let f = cx.required(k, "file", "the image file, such as earth.jpg")?;
                 model.texture = Some(cx.texture(&f)?);
             }
-            "color" => model.material = color(cx, k)?,
+            "color" => {
+                model.material = color(cx, k)?;
+                model.material_source = MaterialSource::Xml;
+            }
             _ => cx.unknown_element(k, "model", "texture or color"),
         }
     }

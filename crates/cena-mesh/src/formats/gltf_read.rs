@@ -1,6 +1,8 @@
 //! Reading a glTF scene as one cena model: every triangle primitive of every
 //! node of the default scene, placed by the node hierarchy's transforms and
-//! merged into one mesh, because a `<model>` in a scene is one mesh.
+//! merged into one mesh (for the generator, export and inspect, which want
+//! one mesh), or kept as one part per material ([`super::gltf_parts`], for
+//! the renderer).
 //!
 //! The pose is the file's rest pose (each node's own TRS or matrix), or the
 //! pose of its animations at a time: the exporter writes each animated
@@ -15,22 +17,34 @@ use gltf::animation::Interpolation;
 
 use crate::{Mesh, MeshError, Primitives, Vertex};
 
-/// A parsed glTF file with its buffers.
-struct Imported {
-    doc: gltf::Document,
-    buffers: Vec<gltf::buffer::Data>,
+/// A parsed glTF file with its buffers (images are not decoded here: the
+/// renderer decodes the ones it uses, under its own size limits).
+pub(super) struct Imported {
+    pub doc: gltf::Document,
+    pub buffers: Vec<gltf::buffer::Data>,
+    /// The folder external buffers and images are resolved against.
+    pub base: std::path::PathBuf,
 }
 
-fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
+pub(super) fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
     let is_text = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("gltf"));
+    let owned;
+    let bytes = if is_text && bytes.is_empty() {
+        owned = std::fs::read(path).map_err(|e| MeshError::io(path, e))?;
+        &owned[..]
+    } else {
+        bytes
+    };
+    let base = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
     let imported = without_panicking(|| {
-        if is_text {
-            gltf::import(path)
-        } else {
-            gltf::import_slice(bytes)
-        }
+        let gltf::Gltf { document, blob } = gltf::Gltf::from_slice(bytes)?;
+        let buffers = gltf::import_buffers(&document, Some(&base), blob)?;
+        Ok::<_, gltf::Error>((document, buffers))
     })
     .ok_or_else(|| {
         MeshError::invalid(
@@ -38,9 +52,9 @@ fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
             "not a readable glTF file: its JSON refers to objects that do not exist",
         )
     })?;
-    let (doc, buffers, _) =
+    let (doc, buffers) =
         imported.map_err(|e| MeshError::invalid(path, format!("not a readable glTF file: {e}")))?;
-    Ok(Imported { doc, buffers })
+    Ok(Imported { doc, buffers, base })
 }
 
 thread_local! {
@@ -73,16 +87,45 @@ fn without_panicking<T>(f: impl FnOnce() -> T) -> Option<T> {
 /// seconds (each looping over its own length).
 pub fn read_gltf_posed(path: &Path, bytes: &[u8], time: Option<f32>) -> Result<Mesh, MeshError> {
     let file = import(path, bytes)?;
-    let locals = local_matrices(&file, time);
     let mut out = MeshSink::default();
+    each_primitive(&file, time, |mesh, prim, world| {
+        out.append(path, &file, mesh, prim, world)
+    })?;
+    match out.finish() {
+        Some((mesh, computed)) => {
+            if computed {
+                tracing::warn!(
+                    "{}: some meshes have no normals; computed smooth ones",
+                    path.display()
+                );
+            }
+            Ok(mesh)
+        }
+        None => Err(no_triangles(path)),
+    }
+}
+
+/// The error for a file with nothing to draw.
+pub(super) fn no_triangles(path: &Path) -> MeshError {
+    MeshError::invalid(path, "the glTF file holds no triangle meshes in its scene")
+}
+
+/// Calls `visit` with every primitive of every placed node (see
+/// [`placed_nodes`]) and the node's world matrix at `time`.
+pub(super) fn each_primitive(
+    file: &Imported,
+    time: Option<f32>,
+    mut visit: impl FnMut(&gltf::Mesh, &gltf::Primitive, Mat4) -> Result<(), MeshError>,
+) -> Result<(), MeshError> {
+    let locals = local_matrices(file, time);
     for (node, world) in placed_nodes(&file.doc, &locals) {
         if let Some(mesh) = node.mesh() {
             for prim in mesh.primitives() {
-                out.append(path, &file, &mesh, &prim, world)?;
+                visit(&mesh, &prim, world)?;
             }
         }
     }
-    out.finish(path)
+    Ok(())
 }
 
 /// Each node's local matrix: its own transform, with animated channels
@@ -227,14 +270,14 @@ fn placed_nodes<'a>(doc: &'a gltf::Document, locals: &[Mat4]) -> Vec<(gltf::Node
 
 /// Collects transformed primitives into one triangle list.
 #[derive(Default)]
-struct MeshSink {
-    vertices: Vec<Vertex>,
+pub(super) struct MeshSink {
+    pub vertices: Vec<Vertex>,
     indices: Vec<u32>,
     missing_normals: bool,
 }
 
 impl MeshSink {
-    fn append(
+    pub fn append(
         &mut self,
         path: &Path,
         file: &Imported,
@@ -323,25 +366,20 @@ impl MeshSink {
         Ok(())
     }
 
-    fn finish(self, path: &Path) -> Result<Mesh, MeshError> {
+    /// The mesh, and whether its normals were computed (some primitive had
+    /// none); `None` when nothing was appended.
+    pub fn finish(self) -> Option<(Mesh, bool)> {
         if self.vertices.is_empty() {
-            return Err(MeshError::invalid(
-                path,
-                "the glTF file holds no triangle meshes in its scene",
-            ));
+            return None;
         }
         let mut out = Mesh {
             vertices: self.vertices,
             primitives: Primitives::Triangles(self.indices),
         };
         if self.missing_normals {
-            tracing::warn!(
-                "{}: some meshes have no normals; computed smooth ones",
-                path.display()
-            );
             crate::normals::compute_smooth_normals(&mut out);
         }
-        Ok(out)
+        Some((out, self.missing_normals))
     }
 }
 

@@ -3,6 +3,8 @@
 //! is renamed into place, so a failed run never leaves a partial model.
 
 mod glb;
+mod gltf_material;
+mod gltf_parts;
 mod gltf_read;
 mod obj;
 mod ply;
@@ -15,6 +17,11 @@ use std::io::{BufWriter, Write};
 use std::path::Path;
 
 pub use glb::{GlbBuilder, GlbGeometry, mesh_to_glb, read_gltf};
+pub use gltf_material::{
+    AMBIENT_FRACTION, DIELECTRIC_F0, GlMaterial, GltfMaterial, GltfTexture, TextureWrap,
+    shininess_for_roughness, uv_matrix,
+};
+pub use gltf_parts::{GltfImage, GltfModel, GltfPart, read_gltf_parts, wrap_name};
 pub use gltf_read::read_gltf_posed;
 pub use obj::{read_obj, write_obj};
 pub use ply::{read_ply, write_ply};
