@@ -24,6 +24,7 @@ mod lod;
 mod mesh_source;
 mod offscreen;
 mod overlay;
+mod parts;
 mod pipelines;
 mod prepare;
 mod pulling;

@@ -25,7 +25,10 @@ impl SceneRenderer {
         height: u32,
     ) -> FrameStats {
         let start = std::time::Instant::now();
+        let mut parts_scratch = std::mem::take(&mut self.parts.scratch);
+        let instances = self.parts.expand(scene, instances, &mut parts_scratch);
         let mut stats = self.group_instances(instances, frame, height);
+        self.parts.scratch = parts_scratch;
         self.fill_staging(frame.options.sort);
         self.ensure_instance_capacity(&gpu.device, self.staging.len());
         if !self.staging.is_empty() {

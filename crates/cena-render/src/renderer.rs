@@ -62,8 +62,8 @@ pub struct SceneRenderer {
     /// Per `TextureId`: the cache key (a failed one maps to a checkerboard).
     pub(crate) texture_paths: Vec<PathBuf>,
     pub(crate) white: GpuTexture,
-    checker: GpuTexture,
-    samplers: assets::Samplers,
+    pub(crate) checker: GpuTexture,
+    pub(crate) samplers: assets::Samplers,
     pub(crate) globals_buf: wgpu::Buffer,
     pub(crate) lights_buf: wgpu::Buffer,
     pub(crate) lights_capacity: usize,
@@ -94,6 +94,8 @@ pub struct SceneRenderer {
     pub(crate) warned_light_cap: bool,
     /// Vertex pulling, where the adapter supports it.
     pub(crate) pulling: Option<Pulling>,
+    /// glTF models drawn as one mesh per material (`parts.rs`).
+    pub(crate) parts: crate::parts::PartTable,
 }
 
 const LIGHT_SIZE: u64 = std::mem::size_of::<LightRaw>() as u64;
@@ -189,6 +191,7 @@ impl SceneRenderer {
             line_scratch: Vec::new(),
             warned_light_cap: false,
             pulling,
+            parts: Default::default(),
         };
         renderer.sync(gpu, scene)?;
         renderer.warm_up(gpu, target_format);
@@ -205,6 +208,7 @@ impl SceneRenderer {
         changed: &[PathBuf],
     ) -> Result<(), RenderError> {
         let mut removed_meshes = Vec::new();
+        let stale_parts = self.parts.forget(changed);
         for path in changed {
             if let Some(m) = self.cache.meshes.remove(path) {
                 removed_meshes.push((path.clone(), m));
@@ -217,6 +221,7 @@ impl SceneRenderer {
                 for (path, m) in removed_meshes {
                     self.cache.meshes.entry(path).or_insert(m);
                 }
+                self.parts.restore(stale_parts);
                 Err(e)
             }
         }
@@ -226,13 +231,17 @@ impl SceneRenderer {
     fn sync(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), RenderError> {
         self.warnings.clear();
         let mut mesh_paths = Vec::with_capacity(scene.meshes.len());
-        for file in &scene.meshes {
-            if !self.cache.meshes.contains_key(&file.path) {
-                match crate::mesh_source::load_mesh(&file.path) {
-                    Ok(mesh) => {
+        for (i, file) in scene.meshes.iter().enumerate() {
+            if !self.cache.meshes.contains_key(&file.path) && !self.parts.has(&file.path) {
+                let merged = crate::parts::is_skybox_model(scene, i);
+                match crate::parts::load_model(&file.path, merged) {
+                    Ok(crate::parts::LoadedModel::Mesh(mesh)) => {
                         let restart = gpu.caps.primitive_restart;
                         let gpu_mesh = GpuMesh::upload(&gpu.device, mesh, &file.written, restart);
                         self.cache.meshes.insert(file.path.clone(), gpu_mesh);
+                    }
+                    Ok(crate::parts::LoadedModel::Parts(model)) => {
+                        self.add_parts(gpu, file, model)?;
                     }
                     Err(message) => {
                         let err = RenderError::Model {
@@ -289,6 +298,7 @@ impl SceneRenderer {
             }
             texture_paths.push(file.path.clone());
         }
+        self.layout_parts(scene, &mut mesh_paths, &mut texture_paths);
         self.cache
             .meshes
             .retain(|p, _| mesh_paths.iter().flatten().any(|q| q == p));
@@ -307,6 +317,7 @@ impl SceneRenderer {
             .collect();
         self.mesh_paths = mesh_paths;
         self.texture_paths = texture_paths;
+        self.fill_part_bounds();
         self.groups.clear();
         self.group_slots.clear();
         self.group_slots
@@ -314,7 +325,7 @@ impl SceneRenderer {
         Ok(())
     }
 
-    fn warn(&mut self, message: String) {
+    pub(crate) fn warn(&mut self, message: String) {
         warn!("{message}");
         self.warnings.push(message);
     }
@@ -430,7 +441,7 @@ pub(crate) fn world_sphere(world: &Mat4, center: Vec3, radius: f32) -> (Vec3, f3
 }
 
 /// Repeat wrapping, trilinear filtering.
-fn sampler_desc() -> wgpu::SamplerDescriptor<'static> {
+pub(crate) fn sampler_desc() -> wgpu::SamplerDescriptor<'static> {
     wgpu::SamplerDescriptor {
         label: Some("cena repeat sampler"),
         address_mode_u: wgpu::AddressMode::Repeat,

@@ -131,6 +131,7 @@ impl SceneBuilder {
                 mesh,
                 texture,
                 material,
+                material_source: cena_scene::MaterialSource::Xml,
                 span: span.clone(),
             }],
             children: Vec::new(),
