@@ -3,7 +3,10 @@
 //! - scene → `cena export` → the .glb as the one model of an otherwise
 //!   empty scene → render equals the original scene's render, at t = 0 (the
 //!   file's rest pose) and at t = 5 (its animations played to 5 s by
-//!   cena-mesh's glTF reader and the posed mesh rendered).
+//!   cena-mesh's glTF reader and the posed mesh rendered);
+//! - the same with a different material and a texture on each model: the
+//!   re-imported file's own materials (kept by `extras.cena`) and embedded
+//!   texture give the original's look with no `<color>` in the XML.
 //!
 //! On a mismatch the images are left in target/test-images/.
 
@@ -129,8 +132,10 @@ fn obj_models_render_like_3d_models() {
     eprintln!("obj vs 3d: {stats:?}");
 }
 
-/// The scene exported and re-imported: default material everywhere, so a
-/// model that becomes one merged mesh keeps its look.
+/// The scene exported and re-imported: default material everywhere. At
+/// t = 0 the file is drawn with its own materials (the exporter's
+/// `extras.cena`, here the default); at t = 5 the posed mesh is written
+/// without materials and takes the XML default, which is the same look.
 const ANIMATED: &str = r#"<group><transform><rotate time="7" x="0" y="1" z="0"/>
     <translate x="2" y="0" z="0"/><scale x="1" y="0.6" z="1"/></transform>
     <models><model file="sphere.3d"/></models>
@@ -193,4 +198,63 @@ fn an_exported_scene_reimported_as_one_model_renders_the_same_at_t0_and_t5() {
         .unwrap_or_else(|e| panic!("{e}"));
         eprintln!("reimport at t={time}: {stats:?}");
     }
+}
+
+/// Every model a different look: a texture, a specular highlight, an
+/// emissive glow with its own ambient.
+const LOOKS: &str = r#"<group><transform><translate x="-2" y="0" z="0"/></transform>
+    <models><model file="sphere.3d"><texture file="tex.png"/>
+      <color><diffuse R="230" G="230" B="200"/></color></model></models></group>
+  <group><transform><rotate angle="30" x="0" y="1" z="0"/></transform>
+    <models><model file="box.3d"><color><diffuse R="40" G="200" B="90"/>
+      <ambient R="10" G="60" B="20"/><specular R="255" G="255" B="255"/>
+      <shininess value="40"/></color></model></models></group>
+  <group><transform><translate x="2" y="0.5" z="0"/></transform>
+    <models><model file="cone.3d"><color><diffuse R="120" G="40" B="160"/>
+      <emissive R="60" G="0" B="20"/><ambient R="0" G="0" B="0"/></color></model></models></group>"#;
+
+#[test]
+fn an_exported_scene_reimported_keeps_its_materials_and_textures() {
+    let Some(gpu) = gpu() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    generator(d, &["sphere", "1", "16", "12", "sphere.3d"]);
+    generator(d, &["box", "1.2", "2", "box.3d"]);
+    generator(d, &["cone", "0.8", "1.5", "16", "3", "cone.3d"]);
+    write_texture(&d.join("tex.png"));
+    std::fs::write(d.join("looks.xml"), world(LOOKS)).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_cena"))
+        .args(["export", "looks.xml", "-o", "looks.glb"])
+        .current_dir(d)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let xml = world(r#"<group><models><model file="looks.glb"/></models></group>"#);
+    std::fs::write(d.join("looks-reimport.xml"), xml).unwrap();
+    let original = render(&gpu, &d.join("looks.xml"), 0.0);
+    let reimported = render(&gpu, &d.join("looks-reimport.xml"), 0.0);
+    let n = lit(&original);
+    assert!(n > 2000, "the models are drawn ({n} lit pixels)");
+    let stats = check_match(
+        "interop_reimport_looks",
+        &reimported,
+        &original,
+        &REIMPORT,
+        &evidence_dir(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    eprintln!("reimport with materials: {stats:?}");
+    // The same file under an XML colour is one colour: the override holds.
+    let xml = world(
+        r#"<group><models><model file="looks.glb"><color><diffuse R="255" G="0" B="0"/>
+        <ambient R="0" G="0" B="0"/></color></model></models></group>"#,
+    );
+    std::fs::write(d.join("looks-red.xml"), xml).unwrap();
+    let red = render(&gpu, &d.join("looks-red.xml"), 0.0);
+    let not_red = red.pixels().filter(|p| p.0[1] > 8 || p.0[2] > 8).count();
+    assert!(
+        not_red < 50,
+        "{not_red} pixels with green or blue under an all-red XML colour (the texture stays: \
+         it is multiplied by red)"
+    );
 }
