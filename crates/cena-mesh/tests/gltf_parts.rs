@@ -354,3 +354,18 @@ fn base64(bytes: &[u8]) -> String {
     }
     out
 }
+
+#[test]
+fn a_glb_may_not_read_other_files() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("next.png"), png_2x2()).unwrap();
+    let mut b = GlbBuilder::new();
+    let mut m = pbr([1.0; 4], 0.0, 1.0);
+    m["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 0});
+    b.add_object("images", json!({"uri": "next.png"}));
+    b.add_object("textures", json!({"source": 0}));
+    let bytes = glb(&mut b, &[Some(m)]);
+    let model = read_gltf_parts(&dir.path().join("x.glb"), &bytes, None).unwrap();
+    let why = model.images[0].bytes.as_ref().unwrap_err();
+    assert!(why.contains("must embed its images"), "{why}");
+}

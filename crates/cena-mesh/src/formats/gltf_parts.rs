@@ -194,21 +194,27 @@ fn read_image(file: &Imported, image: &gltf::Image) -> GltfImage {
             }
         }
         gltf::image::Source::Uri { uri, .. } => {
-            gltf::buffer::Data::from_source(gltf::buffer::Source::Uri(uri), Some(&file.base))
+            gltf::buffer::Data::from_source(gltf::buffer::Source::Uri(uri), file.base.as_deref())
                 .map(|d| d.0)
-                .map_err(|e| describe_uri_error(uri, &file.base, e))
+                .map_err(|e| describe_uri_error(uri, file.base.as_deref(), e))
         }
     };
     GltfImage { label, bytes }
 }
 
-fn describe_uri_error(uri: &str, base: &Path, e: gltf::Error) -> String {
+fn describe_uri_error(uri: &str, base: Option<&Path>, e: gltf::Error) -> String {
     if uri.starts_with("data:") {
         return format!("its data: URI does not decode ({e})");
     }
-    match e {
-        gltf::Error::Io(io) => format!("cannot read {}: {io}", base.join(uri).display()),
-        e => format!("cannot read '{uri}': {e}"),
+    match (e, base) {
+        (gltf::Error::Io(io), Some(base)) => {
+            format!("cannot read {}: {io}", base.join(uri).display())
+        }
+        (_, None) => format!(
+            "it names the file '{uri}', but a .glb must embed its images (a buffer view or \
+             a data: URI)"
+        ),
+        (e, _) => format!("cannot read '{uri}': {e}"),
     }
 }
 

@@ -22,8 +22,11 @@ use crate::{Mesh, MeshError, Primitives, Vertex};
 pub(super) struct Imported {
     pub doc: gltf::Document,
     pub buffers: Vec<gltf::buffer::Data>,
-    /// The folder external buffers and images are resolved against.
-    pub base: std::path::PathBuf,
+    /// The folder a `.gltf`'s external buffers and images are resolved
+    /// against; `None` for a `.glb`, which must hold (or `data:`-encode)
+    /// everything it uses, so bytes from anywhere cannot make cena read
+    /// other files.
+    pub base: Option<std::path::PathBuf>,
 }
 
 pub(super) fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
@@ -37,13 +40,13 @@ pub(super) fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
     } else {
         bytes
     };
-    let base = match path.parent() {
+    let base = is_text.then(|| match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => std::path::PathBuf::from("."),
-    };
+    });
     let imported = without_panicking(|| {
         let gltf::Gltf { document, blob } = gltf::Gltf::from_slice(bytes)?;
-        let buffers = gltf::import_buffers(&document, Some(&base), blob)?;
+        let buffers = gltf::import_buffers(&document, base.as_deref(), blob)?;
         Ok::<_, gltf::Error>((document, buffers))
     })
     .ok_or_else(|| {
