@@ -8,6 +8,8 @@
 # --cena-outputs validates what cena itself writes: scenes/solar-system.xml
 # through `cena export`, and every generator primitive as .glb. It uses the
 # binaries in $CENA_BIN (default target/release), building them if missing.
+# It then loads the exported solar system with three.js
+# (scripts/threejs-check.sh) and checks it against cena.
 #
 # Exits 1 if any file has a validation error, 2 on bad usage. Node.js is
 # needed: when it is missing the script installs it with apt-get (as root on
@@ -31,7 +33,9 @@ skip() {
   exit 0
 }
 
+cena_outputs=0
 if [ "$1" = "--cena-outputs" ]; then
+  cena_outputs=1
   root="$(cd "$here/.." && pwd)"
   bin="${CENA_BIN:-$root/target/release}"
   if [ ! -x "$bin/cena" ] || [ ! -x "$bin/generator" ]; then
@@ -85,4 +89,12 @@ if [ ! -d "$tool/node_modules/gltf-validator" ]; then
     || skip "npm ci could not install gltf-validator (no network?)"
 fi
 
-node "$tool/validate.mjs" "$@"
+status=0
+node "$tool/validate.mjs" "$@" || status=$?
+if [ "$cena_outputs" = 1 ]; then
+  three=0
+  CENA_BIN="$bin" "$here/threejs-check.sh" "$root/scenes/solar-system.xml" "$out/solar-system.glb" \
+    || three=$?
+  if [ "$status" = 0 ]; then status=$three; fi
+fi
+exit "$status"

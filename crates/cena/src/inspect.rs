@@ -123,6 +123,7 @@ pub fn to_json(scene: &Scene, t: f32) -> Value {
         },
         "lights": scene.lights.iter().map(light_json).collect::<Vec<_>>(),
         "skybox": skybox_json(scene),
+        "animations": animations_json(scene),
         "instances": instances,
         "warnings": scene.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
     })
@@ -153,12 +154,30 @@ fn light_json(l: &Light) -> Value {
     };
     let extra = json!({
         "ambient": v3(l.ambient), "diffuse": v3(l.diffuse), "specular": v3(l.specular),
-        "attenuation": l.attenuation.map(num).to_vec(),
+        "attenuation": l.attenuation.map(num).to_vec(), "enabled": l.enabled,
     });
     if let (Some(obj), Value::Object(more)) = (v.as_object_mut(), extra) {
         obj.extend(more);
     }
     v
+}
+
+/// Every timed transform (what `cena export` turns into an animation), in
+/// node order, so a tool can check an exported file's animations.
+fn animations_json(scene: &Scene) -> Value {
+    let mut out = Vec::new();
+    for node in &scene.nodes {
+        for tr in &node.transforms {
+            let (kind, period, align) = match tr {
+                Transform::RotateTimed { period, .. } => ("rotate", *period, false),
+                Transform::CatmullRom { period, align, .. } => ("translate", *period, *align),
+                _ => continue,
+            };
+            out.push(json!({"group": node.name, "transform": kind,
+                "period": num(period), "align": align}));
+        }
+    }
+    Value::Array(out)
 }
 
 fn skybox_json(scene: &Scene) -> Value {
