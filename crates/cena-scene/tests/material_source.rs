@@ -1,0 +1,49 @@
+//! Whether a model's material was written in the XML: a glTF model keeps
+//! its own materials unless it was (see docs/interop.md).
+
+use cena_scene::{LoadOptions, MaterialSource, Scene};
+
+fn load(xml: &str) -> Scene {
+    let opts = LoadOptions { check_files: false };
+    cena_scene::load_str_with(xml, "s.xml".as_ref(), &opts).expect("loads")
+}
+
+fn sources(scene: &Scene) -> Vec<MaterialSource> {
+    scene
+        .nodes
+        .iter()
+        .flat_map(|n| n.models.iter().map(|m| m.material_source))
+        .collect()
+}
+
+#[test]
+fn course_dialect_color_is_written_and_its_absence_is_the_default() {
+    let s = load(
+        r#"<world><group><models>
+      <model file="a.glb"/>
+      <model file="a.glb"><texture file="t.png"/></model>
+      <model file="a.glb"><color><diffuse R="10" G="20" B="30"/></color></model>
+      <model file="a.glb"><color></color></model>
+    </models></group></world>"#,
+    );
+    use MaterialSource::{Default, Xml};
+    assert_eq!(sources(&s), [Default, Default, Xml, Xml]);
+}
+
+#[test]
+fn dialect_2021_material_attributes_and_group_colours_are_written() {
+    let s = load(
+        r#"<scene><group><models>
+      <model file="a.glb"/>
+      <model file="a.glb" texture="t.png" description="x"/>
+      <model file="a.glb" diffR="0.5"/>
+      <model file="a.glb" shine="10"/>
+      <model file="a.glb" specular="ambient"/>
+    </models>
+    <group><color r="1" g="0" b="0"/><models><model file="b.glb"/></models>
+      <group><models><model file="c.glb"/></models></group></group>
+    </group></scene>"#,
+    );
+    use MaterialSource::{Default, Xml};
+    assert_eq!(sources(&s), [Default, Default, Xml, Xml, Xml, Xml, Xml]);
+}
