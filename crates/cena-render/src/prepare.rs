@@ -29,7 +29,10 @@ impl SceneRenderer {
         height: u32,
     ) -> FrameStats {
         let start = std::time::Instant::now();
+        let mut parts_scratch = std::mem::take(&mut self.parts.scratch);
+        let instances = self.parts.expand(scene, instances, &mut parts_scratch);
         let mut stats = self.group_instances(instances, frame, height);
+        self.parts.scratch = parts_scratch;
         self.upload_instances(gpu, frame.options.sort);
         stats.lights = self.write_lights(gpu, scene, frame);
         self.write_globals(gpu, frame, stats.lights);
