@@ -35,6 +35,21 @@ pub(crate) fn depth_state(write: bool) -> wgpu::DepthStencilState {
     }
 }
 
+/// A read-only storage buffer the vertex stage reads by index (instances
+/// and vertices for vertex pulling and impostors).
+pub(crate) fn vertex_storage_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
 /// Plain multisampling at the frame's sample count.
 pub(crate) fn multisample(samples: u32) -> wgpu::MultisampleState {
     wgpu::MultisampleState {

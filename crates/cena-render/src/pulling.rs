@@ -93,16 +93,7 @@ impl Pulling {
     }
 
     pub fn new(device: &wgpu::Device, pipelines: &Pipelines) -> Self {
-        let entry = |binding| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::VERTEX,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only: true },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
+        let entry = crate::pipelines::vertex_storage_entry;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("cena pulling"),
             entries: &[entry(0), entry(1)],

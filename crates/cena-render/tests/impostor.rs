@@ -6,41 +6,17 @@
 mod common;
 
 use cena_compare::{Tolerance, check_match};
-use cena_render::{Frame, FrameStats, Offscreen, RenderOptions, Shading};
+use cena_render::{FrameStats, RenderOptions, Shading};
 use cena_scene::Transform;
 use common::{SceneBuilder, gpu, material, out_dir};
 use glam::Vec3;
 
-/// A 16×16 grid of `sphere 1 8 8`, 3 units apart, seen from `distance`.
 fn grid(distance: f32) -> SceneBuilder {
-    let eye = Vec3::new(0.0, distance * 0.7, distance * 0.7);
-    let mut b = SceneBuilder::new(eye, Vec3::ZERO, Vec3::Y, 60.0);
-    let mesh = b.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, 8, 8));
-    for i in 0..256 {
-        let at = Vec3::new(
-            (i % 16) as f32 * 3.0 - 22.5,
-            0.0,
-            (i / 16) as f32 * 3.0 - 22.5,
-        );
-        b.model(
-            mesh,
-            vec![Transform::Translate(at)],
-            material(Vec3::new(0.8, 0.6, 0.3), Vec3::splat(0.2)),
-            None,
-        );
-    }
-    b.scene
-        .lights
-        .push(common::directional(Vec3::new(0.3, 1.0, 0.5), Vec3::ONE));
-    b
+    common::sphere_grid(distance, 8, 8)
 }
 
 fn stats(b: &SceneBuilder, size: u32, options: RenderOptions) -> FrameStats {
-    let gpu = gpu().expect("checked by the caller");
-    let mut r = b.renderer(&gpu);
-    let target = Offscreen::new(&gpu, size, size).expect("offscreen target");
-    let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, options);
-    r.render(&gpu, &target.target(), &b.scene, &frame)
+    common::frame_stats(b, size, options)
 }
 
 fn meshes_only(o: RenderOptions) -> RenderOptions {

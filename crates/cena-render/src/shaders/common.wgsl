@@ -36,6 +36,30 @@ struct InstanceIn {
     @location(13) emissive: vec4<f32>,
 };
 
+// `InstanceRaw` as a storage buffer holds it, for the paths that read
+// instances by index instead of as instanced attributes (pull.wgsl,
+// impostor_pull.wgsl).
+struct InstanceStore {
+    m0: vec4<f32>,
+    m1: vec4<f32>,
+    m2: vec4<f32>,
+    m3: vec4<f32>,
+    n0: vec4<f32>,
+    n1: vec4<f32>,
+    n2: vec4<f32>,
+    diffuse: vec4<f32>,
+    ambient: vec4<f32>,
+    specular: vec4<f32>,
+    emissive: vec4<f32>,
+};
+
+fn instance_from_store(s: InstanceStore) -> InstanceIn {
+    return InstanceIn(
+        s.m0, s.m1, s.m2, s.m3, s.n0, s.n1, s.n2,
+        s.diffuse, s.ambient, s.specular, s.emissive,
+    );
+}
+
 @group(1) @binding(0) var model_texture: texture_2d<f32>;
 @group(1) @binding(1) var model_sampler: sampler;
 

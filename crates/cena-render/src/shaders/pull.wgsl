@@ -8,21 +8,6 @@
 // them (`to_eye`, `shade`, `material` from lit.wgsl). Indexed, so the
 // driver's vertex cache still shades a shared vertex once.
 
-// The same layout as `InstanceRaw` and the instanced attributes.
-struct InstanceStore {
-    m0: vec4<f32>,
-    m1: vec4<f32>,
-    m2: vec4<f32>,
-    m3: vec4<f32>,
-    n0: vec4<f32>,
-    n1: vec4<f32>,
-    n2: vec4<f32>,
-    diffuse: vec4<f32>,
-    ambient: vec4<f32>,
-    specular: vec4<f32>,
-    emissive: vec4<f32>,
-};
-
 @group(2) @binding(0) var<storage, read> pull_instances: array<InstanceStore>;
 // Two vec4 per vertex: (px, py, pz, nx), (ny, nz, u, v), as `cena_mesh::Vertex`.
 @group(2) @binding(1) var<storage, read> pull_vertices: array<vec4<f32>>;
@@ -39,11 +24,7 @@ fn pull_vertex(k: u32) -> VertexIn {
 // Instance `k / n`, as the instanced attributes would have given it.
 fn pull_instance(k: u32) -> InstanceIn {
     let n = arrayLength(&pull_vertices) / 2u;
-    let s = pull_instances[k / n];
-    return InstanceIn(
-        s.m0, s.m1, s.m2, s.m3, s.n0, s.n1, s.n2,
-        s.diffuse, s.ambient, s.specular, s.emissive,
-    );
+    return instance_from_store(pull_instances[k / n]);
 }
 @vertex
 fn vs_pull_gouraud(@builtin(vertex_index) k: u32) -> GouraudOut {

@@ -25,6 +25,41 @@ pub fn gpu() -> Option<Gpu> {
     }
 }
 
+/// A 16×16 grid of `sphere 1 slices stacks`, 3 units apart on the XZ
+/// plane, lit by one directional light, seen from `distance` at 45°: the
+/// level-of-detail and impostor tests' small spheres.
+pub fn sphere_grid(distance: f32, slices: u32, stacks: u32) -> SceneBuilder {
+    let eye = Vec3::new(0.0, distance * 0.7, distance * 0.7);
+    let mut b = SceneBuilder::new(eye, Vec3::ZERO, Vec3::Y, 60.0);
+    let mesh = b.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, slices, stacks));
+    for i in 0..256 {
+        let at = Vec3::new(
+            (i % 16) as f32 * 3.0 - 22.5,
+            0.0,
+            (i / 16) as f32 * 3.0 - 22.5,
+        );
+        b.model(
+            mesh,
+            vec![Transform::Translate(at)],
+            material(Vec3::new(0.8, 0.6, 0.3), Vec3::splat(0.2)),
+            None,
+        );
+    }
+    b.scene
+        .lights
+        .push(directional(Vec3::new(0.3, 1.0, 0.5), Vec3::ONE));
+    b
+}
+
+/// What one frame of `b` at `size`² drew (levels, impostors, triangles).
+pub fn frame_stats(b: &SceneBuilder, size: u32, options: RenderOptions) -> cena_render::FrameStats {
+    let gpu = gpu().expect("checked by the caller");
+    let mut r = b.renderer(&gpu);
+    let target = cena_render::Offscreen::new(&gpu, size, size).expect("offscreen target");
+    let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, options);
+    r.render(&gpu, &target.target(), &b.scene, &frame)
+}
+
 /// A scene under construction, with its files in a temporary folder.
 pub struct SceneBuilder {
     pub scene: Scene,
