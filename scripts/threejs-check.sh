@@ -17,6 +17,9 @@
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+SKIP_WHAT="three.js load check"
+# shellcheck source=scripts/node-tools.sh
+. "$here/node-tools.sh"
 tool="$here/threejs-check"
 root="$(cd "$here/.." && pwd)"
 
@@ -26,13 +29,6 @@ if [ "$#" -lt 1 ] || [ "$#" -gt 2 ]; then
 fi
 scene="$1"
 
-skip() {
-  echo "==================================================================" >&2
-  echo "SKIPPED three.js load check: $1" >&2
-  echo "==================================================================" >&2
-  if [ "${CENA_REQUIRE_VALIDATOR:-0}" = 1 ]; then exit 3; fi
-  exit 0
-}
 
 bin="${CENA_BIN:-$root/target/release}"
 if [ ! -x "$bin/cena" ]; then
@@ -47,20 +43,8 @@ fi
 "$bin/cena" inspect "$scene" --json --time 0 > "$out/t0.json"
 "$bin/cena" inspect "$scene" --json --time 5 > "$out/t5.json"
 
-if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
-  if command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
-    echo "node/npm not found; installing them with apt-get" >&2
-    { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs npm; } >&2 \
-      || skip "apt-get could not install nodejs and npm"
-  else
-    skip "node and npm are not installed (and apt-get as root is not available)"
-  fi
-fi
+need_node
 
-if [ ! -d "$tool/node_modules/three" ]; then
-  echo "installing three into $tool/node_modules" >&2
-  (cd "$tool" && npm ci --no-audit --no-fund --silent) >&2 \
-    || skip "npm ci could not install three (no network?)"
-fi
+need_package "$tool" three
 
 node "$tool/check.mjs" "$glb" "$out/t0.json" "$out/t5.json"

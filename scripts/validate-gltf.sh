@@ -18,6 +18,9 @@
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+SKIP_WHAT="glTF validation"
+# shellcheck source=scripts/node-tools.sh
+. "$here/node-tools.sh"
 tool="$here/gltf-validator"
 
 if [ "$#" -eq 0 ]; then
@@ -25,13 +28,6 @@ if [ "$#" -eq 0 ]; then
   exit 2
 fi
 
-skip() {
-  echo "==================================================================" >&2
-  echo "SKIPPED glTF validation: $1" >&2
-  echo "==================================================================" >&2
-  if [ "${CENA_REQUIRE_VALIDATOR:-0}" = 1 ]; then exit 3; fi
-  exit 0
-}
 
 cena_outputs=0
 if [ "$1" = "--cena-outputs" ]; then
@@ -73,21 +69,9 @@ LIST
   set -- "$out"/*.glb
 fi
 
-if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
-  if command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
-    echo "node/npm not found; installing them with apt-get" >&2
-    { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs npm; } >&2 \
-      || skip "apt-get could not install nodejs and npm"
-  else
-    skip "node and npm are not installed (and apt-get as root is not available)"
-  fi
-fi
+need_node
 
-if [ ! -d "$tool/node_modules/gltf-validator" ]; then
-  echo "installing gltf-validator into $tool/node_modules" >&2
-  (cd "$tool" && npm ci --no-audit --no-fund --silent) >&2 \
-    || skip "npm ci could not install gltf-validator (no network?)"
-fi
+need_package "$tool" gltf-validator
 
 status=0
 node "$tool/validate.mjs" "$@" || status=$?
