@@ -367,20 +367,29 @@ fn a_broken_embedded_image_is_an_error_naming_it_or_a_checkerboard_with_keep_goi
     assert!(magenta > 100, "{magenta} magenta pixels");
 }
 
+/// A renderer of `scene` and the frame its camera sees, default options.
+fn renderer_and_frame(
+    gpu: &cena_render::Gpu,
+    scene: &cena_scene::Scene,
+) -> (SceneRenderer, Frame<'static>) {
+    let r = SceneRenderer::new(
+        gpu,
+        scene,
+        cena_render::OFFSCREEN_FORMAT,
+        &LoadSettings::default(),
+    )
+    .unwrap();
+    let frame = Frame::from_scene_camera(&scene.camera, 1.0, 0.0, RenderOptions::default());
+    (r, frame)
+}
+
 #[test]
 fn a_reload_of_a_changed_gltf_reads_its_new_materials() {
     let Some(gpu) = gpu() else { return };
     let f = Fixture::new();
     let path = f.write("two.glb", &two_materials());
     let scene = f.scene(&world(r#"<model file="two.glb"/>"#));
-    let mut r = SceneRenderer::new(
-        &gpu,
-        &scene,
-        cena_render::OFFSCREEN_FORMAT,
-        &LoadSettings::default(),
-    )
-    .unwrap();
-    let frame = Frame::from_scene_camera(&scene.camera, 1.0, 0.0, RenderOptions::default());
+    let (mut r, frame) = renderer_and_frame(&gpu, &scene);
     // Swap the two materials in the file and reload it.
     let mut b = GlbBuilder::new();
     let l = b.add_geometry(&quad(-1.2, -0.2, -0.5, 0.5));
@@ -407,14 +416,7 @@ fn instances_and_culling_count_parts() {
     let models = r#"<model file="two.glb"/></models></group>
       <group><transform><translate x="0" y="1.2" z="0"/></transform><models><model file="two.glb"/>"#;
     let scene = f.scene(&world(models));
-    let mut r = SceneRenderer::new(
-        &gpu,
-        &scene,
-        cena_render::OFFSCREEN_FORMAT,
-        &LoadSettings::default(),
-    )
-    .unwrap();
-    let frame = Frame::from_scene_camera(&scene.camera, 1.0, 0.0, RenderOptions::default());
+    let (mut r, frame) = renderer_and_frame(&gpu, &scene);
     let target = cena_render::Offscreen::new(&gpu, SIZE, SIZE).unwrap();
     let stats = r.render(&gpu, &target.target(), &scene, &frame);
     assert_eq!(
