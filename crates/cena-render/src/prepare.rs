@@ -70,10 +70,10 @@ impl SceneRenderer {
             };
             let (c, r) = world_sphere(&inst.world, bounds.center, bounds.radius);
             let lods = &self.mesh_lods[mi];
+            let depth = -(depth_row.truncate().dot(c) + depth_row.w);
             let mut level = 0;
             let mut sphere = None;
             if lod {
-                let depth = -(depth_row.truncate().dot(c) + depth_row.w);
                 let r_px = r * px_per_unit / depth;
                 if let Some(shape) = lods.sphere.filter(|&s| {
                     impostors
@@ -113,8 +113,7 @@ impl SceneRenderer {
             // Impostors write their depth per fragment, so the depth test
             // cannot reject their fragments early: sorting them buys nothing.
             if o.sort && sphere.is_none() {
-                g.depths
-                    .push(-(depth_row.truncate().dot(c) + depth_row.w) - r);
+                g.depths.push(depth - r);
             }
             stats.instances_drawn += 1;
             stats.triangles += triangles;

@@ -72,13 +72,11 @@ fn normal_matrix(i: InstanceIn) -> mat3x3<f32> {
 }
 
 // A unit vector, or +Z for a zero one (degenerate normals must not turn
-// into NaNs that blank a whole triangle).
+// into NaNs that blank a whole triangle). A select, not an if: SIMD
+// rasterisers run both sides of a divergent branch anyway.
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
     let len2 = dot(v, v);
-    if len2 > 1e-24 {
-        return v * inverseSqrt(len2);
-    }
-    return vec3<f32>(0.0, 0.0, 1.0);
+    return select(vec3<f32>(0.0, 0.0, 1.0), v * inverseSqrt(max(len2, 1e-24)), len2 > 1e-24);
 }
 
 // The .3d files follow OpenGL: t = 0 is the bottom row of the image.

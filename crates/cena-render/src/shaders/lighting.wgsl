@@ -34,16 +34,10 @@ fn gl_pow(x: f32, e: f32) -> f32 {
     return select(select(p, 0.0, x <= 0.0), 1.0, e == 0.0);
 }
 
-// safe_normalize without its branch.
-fn unit_or_z(v: vec3<f32>) -> vec3<f32> {
-    let len2 = dot(v, v);
-    return select(vec3<f32>(0.0, 0.0, 1.0), v * inverseSqrt(max(len2, 1e-24)), len2 > 1e-24);
-}
-
 fn light_contribution(light: Light, p: vec3<f32>, n: vec3<f32>, m: Material) -> vec3<f32> {
     let directional = light.position.w == 0.0;
     let d = light.position.xyz - p;
-    let l = unit_or_z(select(d, light.position.xyz, directional));
+    let l = safe_normalize(select(d, light.position.xyz, directional));
     let dist = length(d);
     let a = light.attenuation;
     let attenuation = select(1.0 / max(a.x + a.y * dist + a.z * dist * dist, 1e-20), 1.0, directional);
@@ -51,7 +45,7 @@ fn light_contribution(light: Light, p: vec3<f32>, n: vec3<f32>, m: Material) -> 
     let cone = select(gl_pow(cos_angle, a.w), 0.0, cos_angle < light.spot.w);
     let spot = select(1.0, cone, light.spot.w >= -1.0);
     let n_dot_l = dot(n, l);
-    let h = unit_or_z(l + vec3<f32>(0.0, 0.0, 1.0));
+    let h = safe_normalize(l + vec3<f32>(0.0, 0.0, 1.0));
     let lit = light.diffuse.xyz * m.diffuse * n_dot_l
         + light.specular.xyz * m.specular * gl_pow(max(dot(n, h), 0.0), m.shininess);
     let c = light.ambient.xyz * m.ambient + select(vec3<f32>(0.0), lit, n_dot_l > 0.0);
