@@ -134,9 +134,9 @@ impl SceneRenderer {
         let per_instance = !frame.options.instancing;
         for oi in 0..self.draw_order.len() {
             let gi = self.draw_order[oi];
-            let (mesh_id, level, texture, range) = {
+            let (mesh_id, level, texture, range, specular) = {
                 let g = &self.groups[gi];
-                (g.mesh, g.level, g.texture, g.range.clone())
+                (g.mesh, g.level, g.texture, g.range.clone(), g.specular)
             };
             if range.is_empty() {
                 continue;
@@ -144,9 +144,13 @@ impl SceneRenderer {
             let bind = self
                 .texture_bind_group(texture, frame.options.mipmaps)
                 .clone();
-            if level == crate::impostor::LEVEL {
-                let textured = texture.is_some();
-                calls += self.draw_impostors(gpu, pass, key, &bind, range, per_instance, textured);
+            if let Some(far) = crate::impostor::impostor_level(level) {
+                let variant = crate::impostor::Variant {
+                    textured: texture.is_some(),
+                    far,
+                    specular,
+                };
+                calls += self.draw_impostors(gpu, pass, key, &bind, range, per_instance, variant);
                 continue;
             }
             let instances = self.instance_buf.clone();
@@ -213,9 +217,10 @@ impl SceneRenderer {
     }
 
     #[allow(clippy::too_many_arguments)]
-    /// Sphere impostors for instances `range`: one non-instanced draw whose
-    /// vertex shader reads each quad's instance from storage where the
-    /// adapter can, else one instanced draw of a quad.
+    /// Sphere impostors for instances `range`: non-instanced draws of
+    /// [`crate::impostor::PER_DRAW`] quads whose vertex shader reads each
+    /// quad's instance from storage where the adapter can, else one
+    /// instanced draw of a quad.
     fn draw_impostors(
         &mut self,
         gpu: &Gpu,
@@ -224,19 +229,26 @@ impl SceneRenderer {
         bind: &wgpu::BindGroup,
         range: std::ops::Range<u32>,
         per_instance: bool,
-        textured: bool,
+        variant: crate::impostor::Variant,
     ) -> u32 {
-        use crate::impostor::CORNERS;
+        use crate::impostor::{CORNERS, PER_DRAW};
         let pulled = !per_instance && self.impostors.pulls(&self.instance_buf);
         let p = self
             .impostors
-            .get(&gpu.device, key(PipelineKind::Lines), pulled, textured);
+            .get(&gpu.device, key(PipelineKind::Lines), pulled, variant);
         pass.set_pipeline(&p);
         pass.set_bind_group(1, bind, &[]);
         if pulled && let Some(group) = self.impostors.bind_group(&gpu.device, &self.instance_buf) {
             pass.set_bind_group(2, &group, &[]);
-            pass.draw(range.start * CORNERS..range.end * CORNERS, 0..1);
-            return 1;
+            let mut calls = 0;
+            let mut start = range.start;
+            while start < range.end {
+                let end = range.end.min(start.saturating_add(PER_DRAW));
+                pass.draw(start * CORNERS..end * CORNERS, 0..1);
+                calls += 1;
+                start = end;
+            }
+            return calls;
         }
         pass.set_vertex_buffer(0, self.instance_buf.slice(..));
         draw_ranges(range, per_instance, |r| pass.draw(0..CORNERS, r))

@@ -71,6 +71,11 @@ pub struct RenderOptions {
     /// two triangles instead of dozens. Part of the level of detail, so
     /// `lod` off turns it off too; never with MSAA or in wireframe.
     pub impostors: bool,
+    /// Light an impostor far from every light (`impostor::FarLights`) with
+    /// each light's direction and attenuation taken once at its centre,
+    /// leaving a dot product per light to each pixel; off lights every
+    /// impostor pixel in full.
+    pub far_lighting: bool,
 }
 
 impl Default for RenderOptions {
@@ -95,6 +100,7 @@ impl Default for RenderOptions {
             instancing: true,
             pulling: false,
             impostors: true,
+            far_lighting: true,
         }
     }
 }
@@ -188,6 +194,8 @@ pub struct FrameStats {
     pub instances_per_level: [u32; crate::lod::MAX_LEVELS],
     /// Drawn instances that were sphere impostors (not in `instances_per_level`).
     pub instances_impostor: u32,
+    /// Of those, the ones lit from afar (`impostor::FarLights`).
+    pub instances_impostor_far: u32,
     /// Lights sent to the GPU (after the cap, if the scene had too many).
     pub lights: u32,
     /// CPU time spent grouping, culling and uploading instances.

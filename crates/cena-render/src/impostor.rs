@@ -26,9 +26,30 @@ use crate::shaders::{self, LightBinding};
 /// The level number of impostors in draw groups, after the mesh levels.
 pub(crate) const LEVEL: usize = crate::lod::MAX_LEVELS;
 
+/// The level number of impostors lit from afar (`FarLights`).
+pub(crate) const FAR_LEVEL: usize = LEVEL + 1;
+
 /// Level slots per mesh in the grouping tables: the mesh levels and the
-/// impostor.
-pub(crate) const LEVEL_SLOTS: usize = LEVEL + 1;
+/// two kinds of impostor.
+pub(crate) const LEVEL_SLOTS: usize = FAR_LEVEL + 1;
+
+/// Whether draw-group level `level` is an impostor, and lit from afar.
+pub(crate) fn impostor_level(level: usize) -> Option<bool> {
+    match level {
+        LEVEL => Some(false),
+        FAR_LEVEL => Some(true),
+        _ => None,
+    }
+}
+
+/// Impostors per draw call. Mesa's draw module (lavapipe, llvmpipe) runs a
+/// non-indexed draw through its primitive pipeline in runs of up to 4,096
+/// vertices and, each time its small vertex buffer fills (every few
+/// triangles), resets the id of every vertex of the run: a cost quadratic
+/// in the run's length that was a third of the 4,096-sphere grid's frame
+/// as one draw. 256 quads (1,536 vertices) per draw measured fastest
+/// there; a draw call costs little more.
+pub(crate) const PER_DRAW: u32 = 256;
 
 /// Vertices per impostor: two triangles.
 pub(crate) const CORNERS: u32 = 6;
@@ -106,6 +127,69 @@ pub(crate) fn chosen(
         && depth > 2.0 * radius
 }
 
+/// How far from a point light, in radii of the sphere, an impostor is lit
+/// from afar: the light's direction then turns by at most asin(1/64) =
+/// 0.9° over the sphere (n·l off by under 1/64, 4/255 of the lit colour),
+/// and its distance by 1/64 either way (attenuation within about 3%).
+pub(crate) const FAR_RATIO: f32 = 64.0;
+
+/// The most lights the far-lit impostor shader takes (`FAR_LIGHTS` in
+/// shaders/impostor_far.wgsl).
+pub(crate) const FAR_LIGHTS: usize = 2;
+
+/// What the far-lit path needs of a frame's lights: the world positions of
+/// its point lights (directional lights are far from everything). `None`
+/// where the frame has more than [`FAR_LIGHTS`] lights or a spot light with
+/// a cone, whose edge can cross a sphere: those impostors are lit per pixel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct FarLights {
+    points: [glam::Vec3; FAR_LIGHTS],
+    count: usize,
+}
+
+impl FarLights {
+    /// For the enabled `lights` of a frame (`lighting` false: none count).
+    pub fn of(lights: &[cena_scene::Light], lighting: bool) -> Option<Self> {
+        use cena_scene::LightKind;
+        let mut far = Self {
+            points: [glam::Vec3::ZERO; FAR_LIGHTS],
+            count: 0,
+        };
+        if !lighting {
+            return Some(far);
+        }
+        let mut enabled = 0;
+        for l in lights.iter().filter(|l| l.enabled) {
+            enabled += 1;
+            if enabled > FAR_LIGHTS {
+                return None;
+            }
+            let at = match l.kind {
+                LightKind::Directional { .. } => continue,
+                LightKind::Point { position } => position,
+                LightKind::Spot {
+                    position,
+                    cutoff_deg,
+                    ..
+                } if cutoff_deg >= 180.0 => position,
+                LightKind::Spot { .. } => return None,
+            };
+            far.points[far.count] = at;
+            far.count += 1;
+        }
+        Some(far)
+    }
+
+    /// Whether a sphere at world `centre` with world `radius` is far from
+    /// every point light.
+    pub fn lights(&self, centre: glam::Vec3, radius: f32) -> bool {
+        let min2 = (FAR_RATIO * radius) * (FAR_RATIO * radius);
+        self.points[..self.count]
+            .iter()
+            .all(|p| p.distance_squared(centre) >= min2)
+    }
+}
+
 /// `raw` with the impostor's object-space radius where the shader reads it.
 pub(crate) fn tag(mut raw: InstanceRaw, shape: SphereShape) -> InstanceRaw {
     raw.normal[0][3] = shape.radius;
@@ -118,8 +202,20 @@ pub(crate) struct Impostors {
     instanced_module: wgpu::ShaderModule,
     instanced_layout: wgpu::PipelineLayout,
     pulled: Option<Pulled>,
-    /// By (target, pulled, textured).
-    cache: HashMap<(PipelineKey, bool, bool), wgpu::RenderPipeline>,
+    /// By (target, pulled, variant).
+    cache: HashMap<(PipelineKey, bool, Variant), wgpu::RenderPipeline>,
+}
+
+/// Which impostor shader a group needs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) struct Variant {
+    /// With the texture lookup.
+    pub textured: bool,
+    /// Lit from afar (`FarLights`), else per pixel.
+    pub far: bool,
+    /// Some instance has a specular colour (the far shader skips the power
+    /// otherwise).
+    pub specular: bool,
 }
 
 struct Pulled {
@@ -174,20 +270,20 @@ impl Impostors {
     }
 
     /// The pipeline for `key`'s target and samples, pulled or instanced,
-    /// with or without the texture lookup.
+    /// of shader `variant`.
     pub fn get(
         &mut self,
         device: &wgpu::Device,
         key: PipelineKey,
         pulled: bool,
-        textured: bool,
+        variant: Variant,
     ) -> wgpu::RenderPipeline {
         let key = PipelineKey {
             kind: crate::pipelines::PipelineKind::Lines,
             backface: false,
             ..key
         };
-        let full = (key, pulled && self.pulled.is_some(), textured);
+        let full = (key, pulled && self.pulled.is_some(), variant);
         if let Some(p) = self.cache.get(&full) {
             return p.clone();
         }
@@ -199,12 +295,23 @@ impl Impostors {
     fn build(
         &self,
         device: &wgpu::Device,
-        (key, pulled, textured): (PipelineKey, bool, bool),
+        (key, pulled, variant): (PipelineKey, bool, Variant),
     ) -> wgpu::RenderPipeline {
+        let flag = |b: bool| if b { 1.0 } else { 0.0 };
         let constants = [
-            ("IMPOSTOR_TEXTURED", if textured { 1.0 } else { 0.0 }),
+            ("IMPOSTOR_TEXTURED", flag(variant.textured)),
+            ("IMPOSTOR_SPECULAR", flag(variant.specular)),
             crate::pipelines::light_constant(&key),
         ];
+        let (vs_pulled, vs_instanced, fs) = if variant.far {
+            (
+                "vs_impostor_far_pulled",
+                "vs_impostor_far",
+                "fs_impostor_far",
+            )
+        } else {
+            ("vs_impostor_pulled", "vs_impostor", "fs_impostor")
+        };
         let options = wgpu::PipelineCompilationOptions {
             constants: &constants,
             ..Default::default()
@@ -212,11 +319,11 @@ impl Impostors {
         let instance_layout = [Some(InstanceRaw::layout())];
         let (module, layout, vs, buffers): (_, _, _, &[Option<wgpu::VertexBufferLayout>]) =
             match (&self.pulled, pulled) {
-                (Some(p), true) => (&p.module, &p.layout, "vs_impostor_pulled", &[]),
+                (Some(p), true) => (&p.module, &p.layout, vs_pulled, &[]),
                 _ => (
                     &self.instanced_module,
                     &self.instanced_layout,
-                    "vs_impostor",
+                    vs_instanced,
                     &instance_layout,
                 ),
             };
@@ -239,7 +346,7 @@ impl Impostors {
             multisample: multisample(key.samples),
             fragment: Some(wgpu::FragmentState {
                 module,
-                entry_point: Some("fs_impostor"),
+                entry_point: Some(fs),
                 compilation_options: options,
                 targets: &targets,
             }),
@@ -338,6 +445,42 @@ mod tests {
         // Too near: the eye inside or at the sphere, or it crosses the near plane.
         assert!(!chosen(s, 3.0, 1.5, (1.0, 0.1), false));
         assert!(!chosen(s, 3.0, 2.5, (1.0, 2.0), false));
+    }
+
+    #[test]
+    fn far_lighting_needs_every_point_light_64_radii_away_and_no_spot_cone() {
+        use cena_scene::{Light, LightKind};
+        let light = |kind| Light {
+            kind,
+            ambient: Vec3::ZERO,
+            diffuse: Vec3::ONE,
+            specular: Vec3::ONE,
+            attenuation: [1.0, 0.0, 0.0],
+            enabled: true,
+        };
+        let point = light(LightKind::Point {
+            position: Vec3::new(0.0, 100.0, 0.0),
+        });
+        let sun = light(LightKind::Directional { direction: Vec3::Y });
+        let far = FarLights::of(&[point, sun], true).expect("two lights");
+        assert!(far.lights(Vec3::ZERO, 1.0));
+        assert!(far.lights(Vec3::new(0.0, 36.0, 0.0), 1.0));
+        assert!(!far.lights(Vec3::new(0.0, 36.1, 0.0), 1.0));
+        assert!(!far.lights(Vec3::ZERO, 2.0));
+        assert!(FarLights::of(&[point, sun, sun], true).is_none());
+        assert!(
+            FarLights::of(&[point, sun, sun], false).is_some_and(|f| f.lights(Vec3::Y * 99.0, 1.0))
+        );
+        let spot = |cutoff_deg| {
+            light(LightKind::Spot {
+                position: Vec3::Y * 1e3,
+                direction: -Vec3::Y,
+                cutoff_deg,
+                exponent: 1.0,
+            })
+        };
+        assert!(FarLights::of(&[spot(45.0)], true).is_none());
+        assert!(FarLights::of(&[spot(180.0)], true).is_some_and(|f| f.lights(Vec3::ZERO, 1.0)));
     }
 
     #[test]

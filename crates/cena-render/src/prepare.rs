@@ -31,7 +31,10 @@ impl SceneRenderer {
         let start = std::time::Instant::now();
         let mut parts_scratch = std::mem::take(&mut self.parts.scratch);
         let instances = self.parts.expand(scene, instances, &mut parts_scratch);
-        let mut stats = self.group_instances(instances, frame, height);
+        let lights = frame.lights.unwrap_or(&scene.lights);
+        let far = impostor::FarLights::of(lights, frame.options.lighting)
+            .filter(|_| frame.options.far_lighting);
+        let mut stats = self.group_instances(instances, frame, height, far);
         self.parts.scratch = parts_scratch;
         self.upload_instances(gpu, frame.options.sort);
         stats.lights = self.write_lights(gpu, scene, frame);
@@ -47,6 +50,7 @@ impl SceneRenderer {
         instances: &[Instance],
         frame: &Frame<'_>,
         height: u32,
+        far: Option<impostor::FarLights>,
     ) -> FrameStats {
         let mut stats = FrameStats::default();
         let planes = frustum_planes(&frame.view_proj());
@@ -61,6 +65,7 @@ impl SceneRenderer {
         for g in &mut self.groups {
             g.raws.clear();
             g.depths.clear();
+            g.specular = false;
         }
         let mut last: Option<(usize, Option<cena_scene::TextureId>, usize)> = None;
         for inst in instances {
@@ -80,7 +85,10 @@ impl SceneRenderer {
                         && impostor::chosen(s, r_px, depth, (r, frame.near), gouraud)
                         && impostor::is_similarity(&inst.world)
                 }) {
-                    level = impostor::LEVEL;
+                    level = match far {
+                        Some(f) if f.lights(c, r) => impostor::FAR_LEVEL,
+                        _ => impostor::LEVEL,
+                    };
                     sphere = Some(shape);
                 } else if lods.count > 1 && depth > r {
                     level = crate::lod::pick(&lods.errors[..lods.count], r_px);
@@ -105,6 +113,7 @@ impl SceneRenderer {
                 }
             };
             let g = &mut self.groups[gi];
+            g.specular |= inst.material.specular != Vec3::ZERO;
             let raw = InstanceRaw::new(inst.world, inst.normal, &inst.material);
             g.raws.push(match sphere {
                 Some(shape) => impostor::tag(raw, shape),
@@ -117,6 +126,7 @@ impl SceneRenderer {
             }
             stats.instances_drawn += 1;
             stats.triangles += triangles;
+            stats.instances_impostor_far += u32::from(level == impostor::FAR_LEVEL);
             match sphere {
                 Some(_) => stats.instances_impostor += 1,
                 None => stats.instances_per_level[level] += 1,
@@ -141,6 +151,7 @@ impl SceneRenderer {
             mesh: inst.mesh,
             level: slot % LEVEL_SLOTS,
             texture: inst.texture,
+            specular: false,
             raws: Vec::new(),
             depths: Vec::new(),
             range: 0..0,

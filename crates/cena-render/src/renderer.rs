@@ -41,9 +41,12 @@ pub struct RenderTarget<'a> {
 pub(crate) struct Group {
     pub mesh: MeshId,
     /// 0 is the full mesh, then the coarser levels (`lod.rs`);
-    /// `impostor::LEVEL` draws sphere impostors.
+    /// `impostor::LEVEL` and `FAR_LEVEL` draw sphere impostors.
     pub level: usize,
     pub texture: Option<TextureId>,
+    /// Some instance this frame has a specular colour (for the far-lit
+    /// impostor shader, which leaves the power out otherwise).
+    pub specular: bool,
     pub raws: Vec<InstanceRaw>,
     /// View depth of each entry of `raws`, for front-to-back sorting.
     pub depths: Vec<f32>,

@@ -10,6 +10,7 @@ const LINES: &str = include_str!("shaders/lines.wgsl");
 const SKY: &str = include_str!("shaders/sky.wgsl");
 const PULL: &str = include_str!("shaders/pull.wgsl");
 const IMPOSTOR: &str = include_str!("shaders/impostor.wgsl");
+const IMPOSTOR_FAR: &str = include_str!("shaders/impostor_far.wgsl");
 const IMPOSTOR_PULL: &str = include_str!("shaders/impostor_pull.wgsl");
 
 /// How the shaders see the light list.
@@ -68,9 +69,9 @@ pub(crate) fn pull_source() -> String {
 pub(crate) fn impostor_source(lights: LightBinding, pulled: bool) -> String {
     let lit = source(ShaderKind::Lit, lights);
     if pulled {
-        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_PULL}")
+        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_FAR}\n{IMPOSTOR_PULL}")
     } else {
-        format!("{lit}\n{IMPOSTOR}")
+        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_FAR}")
     }
 }
 

@@ -60,6 +60,10 @@ pub struct Levers {
     /// (a camera-facing quad that ray-casts the exact sphere).
     #[arg(long)]
     pub no_impostors: bool,
+    /// Light every sphere impostor pixel in full, even far from every
+    /// light (where its centre's light direction serves the whole sphere).
+    #[arg(long)]
+    pub no_far_lighting: bool,
 }
 
 impl Levers {
@@ -70,6 +74,7 @@ impl Levers {
         options.sort &= !self.no_sort;
         options.pulling |= self.pulling;
         options.impostors &= !self.no_impostors;
+        options.far_lighting &= !self.no_far_lighting;
         options
     }
 }
@@ -165,9 +170,9 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
         .join("/");
     format!(
         "scene: {} ({}x{}, {}, msaa {}, {:?}{})\n\
-         levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}, impostors {}, pulling {}\n\
+         levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}, impostors {}, far lighting {}, pulling {}\n\
          load to first frame ready: {:.1} ms\n\
-         instances: {} drawn, {} culled; per level of detail {}, impostors {}; triangles: {} drawn, {} culled\n\
+         instances: {} drawn, {} culled; per level of detail {}, impostors {} ({} lit from afar); triangles: {} drawn, {} culled\n\
          draw calls: {} models + {} overlays; lights: {}\n\
          frame (render + readback): median {:.2} ms, p95 {:.2} ms over {} frames\n\
          cpu per frame: {:.3} ms (scene {:.3} + prepare {:.3} + encode {:.3}); {:.0} ns per instance\n\
@@ -186,12 +191,14 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
         on(o.sort),
         on(o.lod && !o.wireframe),
         on(o.lod && o.impostors && !o.wireframe && o.msaa <= 1),
+        on(o.far_lighting),
         on(o.pulling && o.instancing && !o.wireframe),
         ms(load),
         last.instances_drawn,
         last.instances_culled,
         levels,
         last.instances_impostor,
+        last.instances_impostor_far,
         last.triangles,
         last.triangles_culled,
         last.draw_calls,

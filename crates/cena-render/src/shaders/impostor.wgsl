@@ -30,10 +30,20 @@ struct ImpostorOut {
     @location(8) @interpolate(flat) emissive: vec4<f32>,
 };
 
+// One corner of an impostor quad, before anything is lit.
+struct Quad {
+    clip: vec4<f32>,
+    on_ray: vec3<f32>,
+    sphere: vec4<f32>,
+    axis_x: vec3<f32>,
+    axis_y: vec3<f32>,
+    axis_z: vec3<f32>,
+};
+
 // Corner `k % 6` of the quad of instance `i`. Its sphere is centred at the
 // object's origin; the renderer puts the object-space radius in the unused
 // w of the first normal-matrix column of impostor instances.
-fn impostor_vertex(k: u32, i: InstanceIn) -> ImpostorOut {
+fn impostor_quad(k: u32, i: InstanceIn) -> Quad {
     let m = model_matrix(i);
     let scale = length(m[0].xyz);
     let radius = i.n0.w * scale;
@@ -60,17 +70,21 @@ fn impostor_vertex(k: u32, i: InstanceIn) -> ImpostorOut {
     }
     let p = centre + h * (sx * u + sy * v);
     let to_eye = globals.view * (m * (1.0 / scale));
-    return ImpostorOut(
+    return Quad(
         globals.proj * vec4<f32>(p, 1.0),
         p,
         vec4<f32>(centre, radius),
         to_eye[0].xyz,
         to_eye[1].xyz,
         to_eye[2].xyz,
-        i.diffuse,
-        i.ambient,
-        i.specular,
-        i.emissive,
+    );
+}
+
+fn impostor_vertex(k: u32, i: InstanceIn) -> ImpostorOut {
+    let q = impostor_quad(k, i);
+    return ImpostorOut(
+        q.clip, q.on_ray, q.sphere, q.axis_x, q.axis_y, q.axis_z,
+        i.diffuse, i.ambient, i.specular, i.emissive,
     );
 }
 
@@ -96,42 +110,63 @@ fn sphere_uv(o: vec3<f32>) -> vec2<f32> {
     );
 }
 
-@fragment
-fn fs_impostor(f: ImpostorOut) -> ImpostorFragment {
-    let ray = normalize(f.on_ray);
-    let centre = f.sphere.xyz;
-    let radius = f.sphere.w;
+// Where a fragment's eye ray meets the sphere, its unit normal there, and
+// whether it meets it at all (`hit` is false for the quad's corners).
+struct RayHit {
+    point: vec3<f32>,
+    normal: vec3<f32>,
+    hit: bool,
+};
+
+fn ray_hit(on_ray: vec3<f32>, sphere: vec4<f32>) -> RayHit {
+    let ray = normalize(on_ray);
+    let centre = sphere.xyz;
+    let radius = sphere.w;
     // Distance along the ray to the point nearest the centre, and the
     // squared miss distance: well conditioned however far the sphere is.
     let along = dot(ray, centre);
     let miss = centre - along * ray;
     let inside = radius * radius - dot(miss, miss);
-    // Everything below runs for every fragment (derivatives need uniform
-    // control flow); a ray that misses takes its nearest point and is
-    // discarded at the end.
-    let hit = (along - sqrt(max(inside, 0.0))) * ray;
-    let n = (hit - centre) / radius;
-    var t = vec3<f32>(1.0);
-    if IMPOSTOR_TEXTURED {
-        let uv = sphere_uv(vec3<f32>(dot(f.axis_x, n), dot(f.axis_y, n), dot(f.axis_z, n)));
-        // u jumps by 1 across the seam; keep the mip choice smooth there.
-        var dx = dpdx(uv);
-        var dy = dpdy(uv);
-        dx.x -= round(dx.x);
-        dy.x -= round(dy.x);
-        t = textureSampleGrad(
-            model_texture,
-            model_sampler,
-            vec2<f32>(uv.x, 1.0 - uv.y),
-            vec2<f32>(dx.x, -dx.y),
-            vec2<f32>(dy.x, -dy.y),
-        ).rgb;
+    // Everything runs for every fragment (derivatives need uniform control
+    // flow); a ray that misses takes its nearest point and is discarded.
+    let point = (along - sqrt(max(inside, 0.0))) * ray;
+    return RayHit(point, (point - centre) / radius, inside >= 0.0);
+}
+
+// The model texture at the generator's coordinates of eye-space normal `n`
+// (white for untextured pipelines).
+fn impostor_texel(n: vec3<f32>, axis_x: vec3<f32>, axis_y: vec3<f32>, axis_z: vec3<f32>) -> vec3<f32> {
+    if !IMPOSTOR_TEXTURED {
+        return vec3<f32>(1.0);
     }
-    let m = Material(f.diffuse.xyz, f.ambient.xyz, f.specular.xyz, f.emissive.xyz, f.specular.w);
-    let c = shade(hit, safe_normalize(n), m);
+    let uv = sphere_uv(vec3<f32>(dot(axis_x, n), dot(axis_y, n), dot(axis_z, n)));
+    // u jumps by 1 across the seam; keep the mip choice smooth there.
+    var dx = dpdx(uv);
+    var dy = dpdy(uv);
+    dx.x -= round(dx.x);
+    dy.x -= round(dy.x);
+    return textureSampleGrad(
+        model_texture,
+        model_sampler,
+        vec2<f32>(uv.x, 1.0 - uv.y),
+        vec2<f32>(dx.x, -dx.y),
+        vec2<f32>(dy.x, -dy.y),
+    ).rgb;
+}
+
+fn impostor_depth(hit: vec3<f32>) -> f32 {
     let p = globals.proj;
-    let depth = (p[2].z * hit.z + p[3].z) / (p[2].w * hit.z + p[3].w);
-    if inside < 0.0 {
+    return (p[2].z * hit.z + p[3].z) / (p[2].w * hit.z + p[3].w);
+}
+
+@fragment
+fn fs_impostor(f: ImpostorOut) -> ImpostorFragment {
+    let r = ray_hit(f.on_ray, f.sphere);
+    let t = impostor_texel(r.normal, f.axis_x, f.axis_y, f.axis_z);
+    let m = Material(f.diffuse.xyz, f.ambient.xyz, f.specular.xyz, f.emissive.xyz, f.specular.w);
+    let c = shade(r.point, safe_normalize(r.normal), m);
+    let depth = impostor_depth(r.point);
+    if !r.hit {
         discard;
     }
     return ImpostorFragment(vec4<f32>(c * t, 1.0), depth);
