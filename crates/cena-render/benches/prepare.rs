@@ -102,16 +102,18 @@ fn prepare(bencher: Bencher, n: usize) {
     });
 }
 
-/// Scene evaluation then `prepare_frame`: the CPU's whole share of a frame
+/// Scene evaluation (on the machine's threads, as `cena bench` and the
+/// viewer do) then `prepare_frame`: the CPU's whole share of a frame
 /// before encoding.
 #[divan::bench(args = [4_096, 100_000], sample_count = 30)]
 fn evaluate_and_prepare(bencher: Bencher, n: usize) {
     let mut s = setup(n);
     let mut instances = Vec::new();
+    let plan = s.scene.eval_plan(None);
     let mut t = 0.0f32;
     bencher.counter(ItemsCount::new(n)).bench_local(|| {
         t += 1.0 / 60.0;
-        s.scene.world_transforms_into(t, &mut instances);
+        s.scene.world_transforms_parallel(t, &plan, &mut instances);
         let f = frame(&s.scene, t);
         let stats = s
             .renderer

@@ -35,8 +35,8 @@ impl SceneRenderer {
         let far = impostor::FarLights::of(lights, frame.options.lighting)
             .filter(|_| frame.options.far_lighting);
         let mut stats = self.group_instances(instances, frame, height, far);
+        self.upload_instances(gpu, instances, frame.options.sort);
         self.parts.scratch = parts_scratch;
-        self.upload_instances(gpu, frame.options.sort);
         stats.lights = self.write_lights(gpu, scene, frame);
         self.write_globals(gpu, frame, stats.lights);
         self.write_overlay(gpu, scene, frame);
@@ -63,12 +63,12 @@ impl SceneRenderer {
         let gouraud = o.lighting && o.shading == crate::frame::Shading::Gouraud;
         let depth_row = frame.view.row(2);
         for g in &mut self.groups {
-            g.raws.clear();
+            g.members.clear();
             g.depths.clear();
             g.specular = false;
         }
         let mut last: Option<(usize, Option<cena_scene::TextureId>, usize)> = None;
-        for inst in instances {
+        for (index, inst) in instances.iter().enumerate() {
             let mi = inst.mesh.0 as usize;
             let Some(Some(bounds)) = self.mesh_info.get(mi) else {
                 continue;
@@ -114,11 +114,7 @@ impl SceneRenderer {
             };
             let g = &mut self.groups[gi];
             g.specular |= inst.material.specular != Vec3::ZERO;
-            let raw = InstanceRaw::new(inst.world, inst.normal, &inst.material);
-            g.raws.push(match sphere {
-                Some(shape) => impostor::tag(raw, shape),
-                None => raw,
-            });
+            g.members.push(index as u32);
             // Impostors write their depth per fragment, so the depth test
             // cannot reject their fragments early: sorting them buys nothing.
             if o.sort && sphere.is_none() {
@@ -152,7 +148,7 @@ impl SceneRenderer {
             level: slot % LEVEL_SLOTS,
             texture: inst.texture,
             specular: false,
-            raws: Vec::new(),
+            members: Vec::new(),
             depths: Vec::new(),
             range: 0..0,
         });
@@ -164,12 +160,12 @@ impl SceneRenderer {
     /// of the upload belt, which is reused frame after frame (no staging
     /// allocation, no page faults, one copy of each instance), then has the
     /// GPU copy it into the instance buffer.
-    fn upload_instances(&mut self, gpu: &Gpu, sort: bool) {
-        let total: usize = self.groups.iter().map(|g| g.raws.len()).sum();
+    fn upload_instances(&mut self, gpu: &Gpu, instances: &[Instance], sort: bool) {
+        let total: usize = self.groups.iter().map(|g| g.members.len()).sum();
         self.ensure_instance_capacity(&gpu.device, total);
         let bytes = total as u64 * std::mem::size_of::<InstanceRaw>() as u64;
         let Some(size) = wgpu::BufferSize::new(bytes) else {
-            self.lay_out(sort, &mut |_, _| {});
+            self.lay_out(instances, sort, &mut |_, _| {});
             return;
         };
         // Runs the map callbacks of chunks the GPU has finished copying, so
@@ -188,7 +184,7 @@ impl SceneRenderer {
         {
             const N: usize = std::mem::size_of::<InstanceRaw>();
             let mut view = belt.write_buffer(&mut encoder, &self.instance_buf, 0, size);
-            self.lay_out(sort, &mut |i, raw| {
+            self.lay_out(instances, sort, &mut |i, raw| {
                 view.slice(i * N..(i + 1) * N)
                     .copy_from_slice(bytemuck::bytes_of(raw));
             });
@@ -203,7 +199,12 @@ impl SceneRenderer {
     /// with `sort`, each group's instances nearest first and the groups by
     /// their nearest instance, so the depth test rejects hidden fragments
     /// before they are shaded.
-    fn lay_out(&mut self, sort: bool, put: &mut dyn FnMut(usize, &InstanceRaw)) {
+    fn lay_out(
+        &mut self,
+        instances: &[Instance],
+        sort: bool,
+        put: &mut dyn FnMut(usize, &InstanceRaw),
+    ) {
         self.draw_order.clear();
         let mut order = std::mem::take(&mut self.sort_scratch);
         let mut nearest = std::mem::take(&mut self.nearest_scratch);
@@ -211,7 +212,17 @@ impl SceneRenderer {
         let mut at = 0usize;
         for (gi, g) in self.groups.iter_mut().enumerate() {
             let start = at as u32;
-            if sort && g.depths.len() == g.raws.len() && !g.raws.is_empty() {
+            // Impostors carry their sphere's radius in the instance.
+            let shape = impostor::impostor_level(g.level)
+                .and_then(|_| self.mesh_lods.get(g.mesh.0 as usize))
+                .and_then(|l| l.sphere);
+            let mut emit = |index: u32| {
+                let inst = &instances[index as usize];
+                let raw = InstanceRaw::new(inst.world, inst.normal, &inst.material);
+                put(at, &shape.map_or(raw, |s| impostor::tag(raw, s)));
+                at += 1;
+            };
+            if sort && g.depths.len() == g.members.len() && !g.members.is_empty() {
                 order.clear();
                 order.extend(
                     g.depths
@@ -221,14 +232,12 @@ impl SceneRenderer {
                 );
                 order.sort_unstable();
                 for &(_, i) in &order {
-                    put(at, &g.raws[i as usize]);
-                    at += 1;
+                    emit(g.members[i as usize]);
                 }
                 nearest.push((order[0].0, gi));
             } else {
-                for raw in &g.raws {
-                    put(at, raw);
-                    at += 1;
+                for &index in &g.members {
+                    emit(index);
                 }
                 nearest.push((0, gi));
             }

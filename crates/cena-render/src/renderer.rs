@@ -47,8 +47,11 @@ pub(crate) struct Group {
     /// Some instance this frame has a specular colour (for the far-lit
     /// impostor shader, which leaves the power out otherwise).
     pub specular: bool,
-    pub raws: Vec<InstanceRaw>,
-    /// View depth of each entry of `raws`, for front-to-back sorting.
+    /// This frame's instances in the group, as indices into the frame's
+    /// instance slice (the upload builds each `InstanceRaw` once, straight
+    /// into mapped memory).
+    pub members: Vec<u32>,
+    /// View depth of each entry of `members`, for front-to-back sorting.
     pub depths: Vec<f32>,
     pub range: Range<u32>,
 }

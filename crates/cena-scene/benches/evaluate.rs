@@ -46,6 +46,22 @@ fn grid(dir: &Path, n: usize, animated: bool) -> cena_scene::Scene {
     cena_scene::load_str(&xml, &dir.join("grid.xml")).expect("the grid scene is valid")
 }
 
+/// The same on the machine's threads ([`cena_scene::EvalPlan`]; 4,096 is
+/// under the threshold and stays serial).
+#[divan::bench(args = [4_096, 100_000])]
+fn animated_grid_parallel(bencher: Bencher, n: usize) {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let scene = grid(dir.path(), n, true);
+    let plan = scene.eval_plan(None);
+    let mut out = Vec::new();
+    let mut t = 0.0f32;
+    bencher.counter(ItemsCount::new(n)).bench_local(|| {
+        t += 1.0 / 60.0;
+        scene.world_transforms_parallel(divan::black_box(t), &plan, &mut out);
+        out.len()
+    });
+}
+
 #[divan::bench(args = [4_096, 100_000])]
 fn animated_grid(bencher: Bencher, n: usize) {
     let dir = tempfile::tempdir().expect("temp dir");

@@ -38,24 +38,7 @@ impl Scene {
     pub fn world_transforms_into(&self, t: f32, out: &mut Vec<Instance>) {
         out.clear();
         self.walk(t, |id, node, _parent, world, rigid| {
-            // A rigid chain's upper 3×3 is orthonormal: its own
-            // inverse-transpose, without the cofactors and division.
-            let normal = if rigid {
-                Mat3::from_mat4(world)
-            } else {
-                normal_matrix(world)
-            };
-            for (i, m) in node.models.iter().enumerate() {
-                out.push(Instance {
-                    node: id,
-                    model: i as u32,
-                    mesh: m.mesh,
-                    texture: m.texture,
-                    material: m.material,
-                    world,
-                    normal,
-                });
-            }
+            out.extend(Self::node_instances(id, node, world, rigid));
         });
     }
 
@@ -141,12 +124,24 @@ impl Scene {
     /// `rigid` says the world matrix is made only of translations,
     /// rotations, aligned frames and unit scales (up to sign), so its upper
     /// 3×3 is orthonormal.
-    fn walk(&self, t: f32, mut visit: impl FnMut(NodeId, &Node, Mat4, Mat4, bool)) {
+    fn walk(&self, t: f32, visit: impl FnMut(NodeId, &Node, Mat4, Mat4, bool)) {
+        self.walk_from(t, &self.roots, (Mat4::IDENTITY, true), visit);
+    }
+
+    /// [`Scene::walk`] over the subtrees of `roots`, whose parent's world
+    /// matrix and rigidity are `parent`.
+    pub(crate) fn walk_from(
+        &self,
+        t: f32,
+        roots: &[NodeId],
+        parent: (Mat4, bool),
+        mut visit: impl FnMut(NodeId, &Node, Mat4, Mat4, bool),
+    ) {
         // The stack holds a node and the slot of its parent's world matrix
         // in `worlds` (8 bytes, not 80): a group of thousands of children
         // stores its matrix once instead of once per child.
-        let mut worlds: Vec<(Mat4, bool)> = vec![(Mat4::IDENTITY, true)];
-        let mut stack: Vec<(NodeId, u32)> = self.roots.iter().rev().map(|&r| (r, 0)).collect();
+        let mut worlds: Vec<(Mat4, bool)> = vec![parent];
+        let mut stack: Vec<(NodeId, u32)> = roots.iter().rev().map(|&r| (r, 0)).collect();
         // A scene built by hand could share or loop nodes; visiting at most
         // as many nodes as exist keeps that finite.
         let mut budget = self.nodes.len();
@@ -158,27 +153,68 @@ impl Scene {
                 break;
             }
             budget -= 1;
-            let (parent, parent_rigid) = worlds[slot as usize];
-            // Each transform multiplies onto the parent's matrix directly
-            // (one product fewer per node than building the local matrix
-            // first; the same up to rounding order).
-            let world = node
-                .transforms
-                .iter()
-                .enumerate()
-                .fold(parent, |m, (j, tr)| self.compose(m, id, j, tr, t));
-            let (world, rigid) = if world.is_finite() {
-                (world, parent_rigid && node.transforms.iter().all(is_rigid))
-            } else {
-                (parent, parent_rigid)
-            };
-            visit(id, node, parent, world, rigid);
+            let parent = worlds[slot as usize];
+            let (world, rigid) = self.node_world(id, node, parent, t);
+            visit(id, node, parent.0, world, rigid);
             if !node.children.is_empty() {
                 let own = worlds.len() as u32;
                 worlds.push((world, rigid));
                 stack.extend(node.children.iter().rev().map(|&c| (c, own)));
             }
         }
+    }
+
+    /// One node's world matrix and rigidity from its parent's. Each
+    /// transform multiplies onto the parent's matrix directly (one product
+    /// fewer per node than building the local matrix first; the same up to
+    /// rounding order). A matrix that is not finite falls back to the
+    /// parent's.
+    #[inline(always)]
+    pub(crate) fn node_world(
+        &self,
+        id: NodeId,
+        node: &Node,
+        (parent, parent_rigid): (Mat4, bool),
+        t: f32,
+    ) -> (Mat4, bool) {
+        let world = node
+            .transforms
+            .iter()
+            .enumerate()
+            .fold(parent, |m, (j, tr)| self.compose(m, id, j, tr, t));
+        if world.is_finite() {
+            (world, parent_rigid && node.transforms.iter().all(is_rigid))
+        } else {
+            (parent, parent_rigid)
+        }
+    }
+
+    /// The instances of `node`'s models given its world matrix, in order.
+    #[inline(always)]
+    pub(crate) fn node_instances(
+        id: NodeId,
+        node: &Node,
+        world: Mat4,
+        rigid: bool,
+    ) -> impl Iterator<Item = Instance> + '_ {
+        // A rigid chain's upper 3×3 is orthonormal: its own
+        // inverse-transpose, without the cofactors and division.
+        let normal = if node.models.is_empty() {
+            Mat3::IDENTITY
+        } else if rigid {
+            Mat3::from_mat4(world)
+        } else {
+            normal_matrix(world)
+        };
+        node.models.iter().enumerate().map(move |(i, m)| Instance {
+            node: id,
+            model: i as u32,
+            mesh: m.mesh,
+            texture: m.texture,
+            material: m.material,
+            world,
+            normal,
+        })
     }
 }
 

@@ -19,6 +19,7 @@ pub mod animation;
 mod common;
 pub mod error;
 pub mod eval;
+mod eval_parallel;
 mod loader;
 pub mod model;
 mod parts;
@@ -31,6 +32,7 @@ use std::path::Path;
 pub use common::DEFAULT_WINDOW;
 pub use error::SceneError;
 pub use eval::{CURVE_SAMPLES, Curve, normal_matrix};
+pub use eval_parallel::{EvalPlan, PARALLEL_MIN_INSTANCES};
 pub use loader::LoadOptions;
 pub use model::*;
 

@@ -107,6 +107,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let options = args.levers.apply(args.look.options(&gpu));
     let aspect = args.width as f32 / args.height as f32;
     let mut instances = Vec::new();
+    let plan = scene.eval_plan(None);
     let mut samples = Vec::with_capacity(args.frames as usize);
     for i in 0..args.warmup + args.frames {
         let t = if args.still {
@@ -116,7 +117,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         };
         let frame = Frame::from_scene_camera(&camera, aspect, t, options);
         let start = Instant::now();
-        scene.world_transforms_into(t, &mut instances);
+        scene.world_transforms_parallel(t, &plan, &mut instances);
         let eval = start.elapsed();
         let stats = renderer.render_instances(&gpu, &target.target(), &scene, &instances, &frame);
         target.read(&gpu)?;

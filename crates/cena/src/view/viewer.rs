@@ -77,6 +77,8 @@ pub struct Viewer {
     pub reloads: u64,
     /// This frame's instances, evaluated at `clock.time`.
     pub instances: Vec<Instance>,
+    /// How the scene's evaluation is shared between threads (remade on reload).
+    eval_plan: cena_scene::EvalPlan,
     held: HashSet<Key>,
     press: Option<Press>,
     pointer: Vec2,
@@ -142,6 +144,7 @@ impl Viewer {
             screenshots: Vec::new(),
             reloads: 0,
             instances: Vec::new(),
+            eval_plan: scene.eval_plan(None),
             scene,
             held: HashSet::new(),
             press: None,
@@ -363,7 +366,7 @@ impl Viewer {
             self.frame_time * 0.9 + wall_dt * 0.1
         };
         self.scene
-            .world_transforms_into(self.clock.time, &mut self.instances);
+            .world_transforms_parallel(self.clock.time, &self.eval_plan, &mut self.instances);
         let subject = self.follow.and_then(|r| self.subject(r, renderer));
         if subject.is_none() {
             self.follow = None;
@@ -415,10 +418,14 @@ impl Viewer {
                 self.lights = scene.lights.clone();
                 self.warnings = scene.warnings.iter().map(|w| w.to_string()).collect();
                 self.warnings.extend(renderer.warnings().iter().cloned());
+                self.eval_plan = scene.eval_plan(None);
                 self.scene = scene;
                 // Handles of the old scene may not exist in the new one.
-                self.scene
-                    .world_transforms_into(self.clock.time, &mut self.instances);
+                self.scene.world_transforms_parallel(
+                    self.clock.time,
+                    &self.eval_plan,
+                    &mut self.instances,
+                );
                 let exists = |r: &Option<InstanceRef>, v: &[Instance]| {
                     r.is_some_and(|r| v.iter().any(|i| InstanceRef::of(i) == r))
                 };
