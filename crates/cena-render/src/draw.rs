@@ -149,6 +149,11 @@ impl SceneRenderer {
                     textured: texture.is_some(),
                     far,
                     specular,
+                    lights: if far && frame.options.lighting {
+                        key(PipelineKind::Lines).lights
+                    } else {
+                        0
+                    },
                 };
                 calls += self.draw_impostors(gpu, pass, key, &bind, range, per_instance, variant);
                 continue;

@@ -127,69 +127,6 @@ pub(crate) fn chosen(
         && depth > 2.0 * radius
 }
 
-/// How far from a point light, in radii of the sphere, an impostor is lit
-/// from afar: the light's direction then turns by at most asin(1/64) =
-/// 0.9° over the sphere (n·l off by under 1/64, 4/255 of the lit colour),
-/// and its distance by 1/64 either way (attenuation within about 3%).
-pub(crate) const FAR_RATIO: f32 = 64.0;
-
-/// The most lights the far-lit impostor shader takes (`FAR_LIGHTS` in
-/// shaders/impostor_far.wgsl).
-pub(crate) const FAR_LIGHTS: usize = 2;
-
-/// What the far-lit path needs of a frame's lights: the world positions of
-/// its point lights (directional lights are far from everything). `None`
-/// where the frame has more than [`FAR_LIGHTS`] lights or a spot light with
-/// a cone, whose edge can cross a sphere: those impostors are lit per pixel.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct FarLights {
-    points: [glam::Vec3; FAR_LIGHTS],
-    count: usize,
-}
-
-impl FarLights {
-    /// For the enabled `lights` of a frame (`lighting` false: none count).
-    pub fn of(lights: &[cena_scene::Light], lighting: bool) -> Option<Self> {
-        use cena_scene::LightKind;
-        let mut far = Self {
-            points: [glam::Vec3::ZERO; FAR_LIGHTS],
-            count: 0,
-        };
-        if !lighting {
-            return Some(far);
-        }
-        let mut enabled = 0;
-        for l in lights.iter().filter(|l| l.enabled) {
-            enabled += 1;
-            if enabled > FAR_LIGHTS {
-                return None;
-            }
-            let at = match l.kind {
-                LightKind::Directional { .. } => continue,
-                LightKind::Point { position } => position,
-                LightKind::Spot {
-                    position,
-                    cutoff_deg,
-                    ..
-                } if cutoff_deg >= 180.0 => position,
-                LightKind::Spot { .. } => return None,
-            };
-            far.points[far.count] = at;
-            far.count += 1;
-        }
-        Some(far)
-    }
-
-    /// Whether a sphere at world `centre` with world `radius` is far from
-    /// every point light.
-    pub fn lights(&self, centre: glam::Vec3, radius: f32) -> bool {
-        let min2 = (FAR_RATIO * radius) * (FAR_RATIO * radius);
-        self.points[..self.count]
-            .iter()
-            .all(|p| p.distance_squared(centre) >= min2)
-    }
-}
-
 /// `raw` with the impostor's object-space radius where the shader reads it.
 pub(crate) fn tag(mut raw: InstanceRaw, shape: SphereShape) -> InstanceRaw {
     raw.normal[0][3] = shape.radius;
@@ -216,6 +153,8 @@ pub(crate) struct Variant {
     /// Some instance has a specular colour (the far shader skips the power
     /// otherwise).
     pub specular: bool,
+    /// Lights the far shader takes (0 with lighting off); 0 when not far.
+    pub lights: u32,
 }
 
 struct Pulled {
@@ -304,13 +243,13 @@ impl Impostors {
             crate::pipelines::light_constant(&key),
         ];
         let (vs_pulled, vs_instanced, fs) = if variant.far {
-            (
-                "vs_impostor_far_pulled",
-                "vs_impostor_far",
-                "fs_impostor_far",
-            )
+            crate::impostor_far::entry_points(variant.textured, variant.lights)
         } else {
-            ("vs_impostor_pulled", "vs_impostor", "fs_impostor")
+            (
+                "vs_impostor_pulled".to_string(),
+                "vs_impostor".to_string(),
+                "fs_impostor".to_string(),
+            )
         };
         let options = wgpu::PipelineCompilationOptions {
             constants: &constants,
@@ -319,11 +258,11 @@ impl Impostors {
         let instance_layout = [Some(InstanceRaw::layout())];
         let (module, layout, vs, buffers): (_, _, _, &[Option<wgpu::VertexBufferLayout>]) =
             match (&self.pulled, pulled) {
-                (Some(p), true) => (&p.module, &p.layout, vs_pulled, &[]),
+                (Some(p), true) => (&p.module, &p.layout, vs_pulled.as_str(), &[]),
                 _ => (
                     &self.instanced_module,
                     &self.instanced_layout,
-                    vs_instanced,
+                    vs_instanced.as_str(),
                     &instance_layout,
                 ),
             };
@@ -346,7 +285,7 @@ impl Impostors {
             multisample: multisample(key.samples),
             fragment: Some(wgpu::FragmentState {
                 module,
-                entry_point: Some(fs),
+                entry_point: Some(fs.as_str()),
                 compilation_options: options,
                 targets: &targets,
             }),
@@ -445,42 +384,6 @@ mod tests {
         // Too near: the eye inside or at the sphere, or it crosses the near plane.
         assert!(!chosen(s, 3.0, 1.5, (1.0, 0.1), false));
         assert!(!chosen(s, 3.0, 2.5, (1.0, 2.0), false));
-    }
-
-    #[test]
-    fn far_lighting_needs_every_point_light_64_radii_away_and_no_spot_cone() {
-        use cena_scene::{Light, LightKind};
-        let light = |kind| Light {
-            kind,
-            ambient: Vec3::ZERO,
-            diffuse: Vec3::ONE,
-            specular: Vec3::ONE,
-            attenuation: [1.0, 0.0, 0.0],
-            enabled: true,
-        };
-        let point = light(LightKind::Point {
-            position: Vec3::new(0.0, 100.0, 0.0),
-        });
-        let sun = light(LightKind::Directional { direction: Vec3::Y });
-        let far = FarLights::of(&[point, sun], true).expect("two lights");
-        assert!(far.lights(Vec3::ZERO, 1.0));
-        assert!(far.lights(Vec3::new(0.0, 36.0, 0.0), 1.0));
-        assert!(!far.lights(Vec3::new(0.0, 36.1, 0.0), 1.0));
-        assert!(!far.lights(Vec3::ZERO, 2.0));
-        assert!(FarLights::of(&[point, sun, sun], true).is_none());
-        assert!(
-            FarLights::of(&[point, sun, sun], false).is_some_and(|f| f.lights(Vec3::Y * 99.0, 1.0))
-        );
-        let spot = |cutoff_deg| {
-            light(LightKind::Spot {
-                position: Vec3::Y * 1e3,
-                direction: -Vec3::Y,
-                cutoff_deg,
-                exponent: 1.0,
-            })
-        };
-        assert!(FarLights::of(&[spot(45.0)], true).is_none());
-        assert!(FarLights::of(&[spot(180.0)], true).is_some_and(|f| f.lights(Vec3::ZERO, 1.0)));
     }
 
     #[test]

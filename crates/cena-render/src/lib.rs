@@ -20,6 +20,7 @@ pub mod frame;
 pub mod gpu;
 mod gpu_types;
 mod impostor;
+mod impostor_far;
 mod lights;
 mod lod;
 mod mesh_source;

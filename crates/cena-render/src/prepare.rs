@@ -32,7 +32,7 @@ impl SceneRenderer {
         let mut parts_scratch = std::mem::take(&mut self.parts.scratch);
         let instances = self.parts.expand(scene, instances, &mut parts_scratch);
         let lights = frame.lights.unwrap_or(&scene.lights);
-        let far = impostor::FarLights::of(lights, frame.options.lighting)
+        let far = crate::impostor_far::FarLights::of(lights, frame.options.lighting)
             .filter(|_| frame.options.far_lighting);
         let mut stats = self.group_instances(instances, frame, height, far);
         self.upload_instances(gpu, instances, frame.options.sort);
@@ -50,7 +50,7 @@ impl SceneRenderer {
         instances: &[Instance],
         frame: &Frame<'_>,
         height: u32,
-        far: Option<impostor::FarLights>,
+        far: Option<crate::impostor_far::FarLights>,
     ) -> FrameStats {
         let mut stats = FrameStats::default();
         let planes = frustum_planes(&frame.view_proj());

@@ -69,9 +69,11 @@ pub(crate) fn pull_source() -> String {
 pub(crate) fn impostor_source(lights: LightBinding, pulled: bool) -> String {
     let lit = source(ShaderKind::Lit, lights);
     if pulled {
-        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_FAR}\n{IMPOSTOR_PULL}")
+        let far = crate::impostor_far::wgsl(true);
+        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_FAR}\n{IMPOSTOR_PULL}\n{far}")
     } else {
-        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_FAR}")
+        let far = crate::impostor_far::wgsl(false);
+        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_FAR}\n{far}")
     }
 }
 

@@ -9,8 +9,3 @@
 fn vs_impostor_pulled(@builtin(vertex_index) k: u32) -> ImpostorOut {
     return impostor_vertex(k, instance_from_store(impostor_instances[k / 6u]));
 }
-
-@vertex
-fn vs_impostor_far_pulled(@builtin(vertex_index) k: u32) -> FarOut {
-    return impostor_far_vertex(k, instance_from_store(impostor_instances[k / 6u]));
-}
