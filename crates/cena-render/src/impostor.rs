@@ -238,17 +238,21 @@ impl Impostors {
     ) -> wgpu::RenderPipeline {
         let flag = |b: bool| if b { 1.0 } else { 0.0 };
         let constants = [
-            ("IMPOSTOR_TEXTURED", flag(variant.textured)),
             ("IMPOSTOR_SPECULAR", flag(variant.specular)),
             crate::pipelines::light_constant(&key),
         ];
         let (vs_pulled, vs_instanced, fs) = if variant.far {
             crate::impostor_far::entry_points(variant.textured, variant.lights)
         } else {
+            let name = if variant.textured {
+                "impostor"
+            } else {
+                "impostor_plain"
+            };
             (
-                "vs_impostor_pulled".to_string(),
-                "vs_impostor".to_string(),
-                "fs_impostor".to_string(),
+                format!("vs_{name}_pulled"),
+                format!("vs_{name}"),
+                format!("fs_{name}"),
             )
         };
         let options = wgpu::PipelineCompilationOptions {

@@ -8,9 +8,6 @@
 //
 // Appended to the lit module (common.wgsl, lighting.wgsl, lit.wgsl).
 
-// False for untextured models: the pipeline then skips the texture
-// coordinates (two inverse trigonometric functions and a sample per pixel).
-override IMPOSTOR_TEXTURED: bool = true;
 
 struct ImpostorOut {
     @builtin(position) clip: vec4<f32>,
@@ -134,11 +131,8 @@ fn ray_hit(on_ray: vec3<f32>, sphere: vec4<f32>) -> RayHit {
 }
 
 // The model texture at the generator's coordinates of eye-space normal `n`
-// (white for untextured pipelines).
+// (untextured models use entry points without it).
 fn impostor_texel(n: vec3<f32>, axis_x: vec3<f32>, axis_y: vec3<f32>, axis_z: vec3<f32>) -> vec3<f32> {
-    if !IMPOSTOR_TEXTURED {
-        return vec3<f32>(1.0);
-    }
     let uv = sphere_uv(vec3<f32>(dot(axis_x, n), dot(axis_y, n), dot(axis_z, n)));
     // u jumps by 1 across the seam; keep the mip choice smooth there.
     var dx = dpdx(uv);
@@ -170,4 +164,38 @@ fn fs_impostor(f: ImpostorOut) -> ImpostorFragment {
         discard;
     }
     return ImpostorFragment(vec4<f32>(c * t, 1.0), depth);
+}
+
+// The same for untextured models, without the texture axes: a varying
+// costs a software rasteriser whether it is read or not.
+struct PlainOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) on_ray: vec3<f32>,
+    @location(1) @interpolate(flat) sphere: vec4<f32>,
+    @location(2) @interpolate(flat) diffuse: vec4<f32>,
+    @location(3) @interpolate(flat) ambient: vec4<f32>,
+    @location(4) @interpolate(flat) specular: vec4<f32>,
+    @location(5) @interpolate(flat) emissive: vec4<f32>,
+};
+
+fn impostor_plain_vertex(k: u32, i: InstanceIn) -> PlainOut {
+    let q = impostor_quad(k, i);
+    return PlainOut(q.clip, q.on_ray, q.sphere, i.diffuse, i.ambient, i.specular, i.emissive);
+}
+
+@vertex
+fn vs_impostor_plain(@builtin(vertex_index) k: u32, i: InstanceIn) -> PlainOut {
+    return impostor_plain_vertex(k, i);
+}
+
+@fragment
+fn fs_impostor_plain(f: PlainOut) -> ImpostorFragment {
+    let r = ray_hit(f.on_ray, f.sphere);
+    let m = Material(f.diffuse.xyz, f.ambient.xyz, f.specular.xyz, f.emissive.xyz, f.specular.w);
+    let c = shade(r.point, safe_normalize(r.normal), m);
+    let depth = impostor_depth(r.point);
+    if !r.hit {
+        discard;
+    }
+    return ImpostorFragment(vec4<f32>(c, 1.0), depth);
 }

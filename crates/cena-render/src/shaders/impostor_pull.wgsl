@@ -9,3 +9,8 @@
 fn vs_impostor_pulled(@builtin(vertex_index) k: u32) -> ImpostorOut {
     return impostor_vertex(k, instance_from_store(impostor_instances[k / 6u]));
 }
+
+@vertex
+fn vs_impostor_plain_pulled(@builtin(vertex_index) k: u32) -> PlainOut {
+    return impostor_plain_vertex(k, instance_from_store(impostor_instances[k / 6u]));
+}
