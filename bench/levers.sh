@@ -9,7 +9,7 @@ frames="${1:-12}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cena="$root/target/release/cena"
 [ -x "$cena" ] || cargo build --release -p cena --manifest-path "$root/Cargo.toml"
-levers=("" --no-lod --no-impostors --no-instancing --no-frustum-culling
+levers=("" --no-lod --no-impostors --no-far-lighting --no-instancing --no-frustum-culling
         --no-backface-culling --no-sort "--msaa 4")
 cell() { # scene, frames, time, lever
   local out
