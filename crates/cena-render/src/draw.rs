@@ -246,12 +246,10 @@ impl SceneRenderer {
         if pulled && let Some(group) = self.impostors.bind_group(&gpu.device, &self.instance_buf) {
             pass.set_bind_group(2, &group, &[]);
             let mut calls = 0;
-            let mut start = range.start;
-            while start < range.end {
+            for start in range.clone().step_by(PER_DRAW as usize) {
                 let end = range.end.min(start.saturating_add(PER_DRAW));
                 pass.draw(start * CORNERS..end * CORNERS, 0..1);
                 calls += 1;
-                start = end;
             }
             return calls;
         }

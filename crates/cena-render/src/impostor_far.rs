@@ -67,7 +67,7 @@ impl FarLights {
 
     /// Whether a sphere at world `centre` with world `radius` is far from
     /// every point light.
-    pub fn lights(&self, centre: Vec3, radius: f32) -> bool {
+    pub fn far_from(&self, centre: Vec3, radius: f32) -> bool {
         let min2 = (FAR_RATIO * radius) * (FAR_RATIO * radius);
         self.points[..self.count]
             .iter()
@@ -213,13 +213,14 @@ mod tests {
         });
         let sun = light(LightKind::Directional { direction: Vec3::Y });
         let far = FarLights::of(&[point, sun], true).expect("two lights");
-        assert!(far.lights(Vec3::ZERO, 1.0));
-        assert!(far.lights(Vec3::new(0.0, 36.0, 0.0), 1.0));
-        assert!(!far.lights(Vec3::new(0.0, 36.1, 0.0), 1.0));
-        assert!(!far.lights(Vec3::ZERO, 2.0));
+        assert!(far.far_from(Vec3::ZERO, 1.0));
+        assert!(far.far_from(Vec3::new(0.0, 36.0, 0.0), 1.0));
+        assert!(!far.far_from(Vec3::new(0.0, 36.1, 0.0), 1.0));
+        assert!(!far.far_from(Vec3::ZERO, 2.0));
         assert!(FarLights::of(&[point, sun, sun], true).is_none());
         assert!(
-            FarLights::of(&[point, sun, sun], false).is_some_and(|f| f.lights(Vec3::Y * 99.0, 1.0))
+            FarLights::of(&[point, sun, sun], false)
+                .is_some_and(|f| f.far_from(Vec3::Y * 99.0, 1.0))
         );
         let spot = |cutoff_deg| {
             light(LightKind::Spot {
@@ -230,7 +231,7 @@ mod tests {
             })
         };
         assert!(FarLights::of(&[spot(45.0)], true).is_none());
-        assert!(FarLights::of(&[spot(180.0)], true).is_some_and(|f| f.lights(Vec3::ZERO, 1.0)));
+        assert!(FarLights::of(&[spot(180.0)], true).is_some_and(|f| f.far_from(Vec3::ZERO, 1.0)));
     }
 
     #[test]

@@ -86,7 +86,7 @@ impl SceneRenderer {
                         && impostor::is_similarity(&inst.world)
                 }) {
                     level = match far {
-                        Some(f) if f.lights(c, r) => impostor::FAR_LEVEL,
+                        Some(f) if f.far_from(c, r) => impostor::FAR_LEVEL,
                         _ => impostor::LEVEL,
                     };
                     sphere = Some(shape);
