@@ -79,6 +79,8 @@ impl SceneRenderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("cena frame"),
             });
+        let sky_copied = self.sky_from_cache(gpu, &mut encoder, target, scene, frame, &key);
+        stats.sky_reused = sky_copied;
         {
             let targets = self.targets.as_ref().expect("made above");
             let (view, resolve) = match &targets.msaa {
@@ -94,7 +96,11 @@ impl SceneRenderer {
                         depth_slice: None,
                         resolve_target: resolve,
                         ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                            load: if sky_copied {
+                                wgpu::LoadOp::Load
+                            } else {
+                                wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a })
+                            },
                             store: wgpu::StoreOp::Store,
                         },
                     })],
@@ -112,7 +118,7 @@ impl SceneRenderer {
                 })
                 .forget_lifetime();
             pass.set_bind_group(0, &self.globals_bg, &[]);
-            if o.skybox {
+            if o.skybox && !sky_copied {
                 stats.overlay_draw_calls += self.draw_skybox(gpu, &mut pass, scene, &key);
             }
             stats.draw_calls += self.draw_models(gpu, &mut pass, frame, &key);

@@ -196,6 +196,8 @@ pub struct FrameStats {
     pub instances_impostor: u32,
     /// Of those, the ones lit from afar (`impostor::FarLights`).
     pub instances_impostor_far: u32,
+    /// The sky was copied from the last still frame's (`skybox.rs`), not drawn.
+    pub sky_reused: bool,
     /// Lights sent to the GPU (after the cap, if the scene had too many).
     pub lights: u32,
     /// CPU time spent grouping, culling and uploading instances.

@@ -34,6 +34,10 @@ pub struct RenderTarget<'a> {
     pub width: u32,
     pub height: u32,
     pub format: wgpu::TextureFormat,
+    /// The texture behind `view`, where the caller has it: with
+    /// `COPY_DST` usage, an unchanged sky is copied in instead of drawn
+    /// again (`skybox.rs`).
+    pub texture: Option<&'a wgpu::Texture>,
 }
 
 /// The instances that share a mesh, a level of detail and a texture: one
@@ -84,6 +88,8 @@ pub struct SceneRenderer {
     pub(crate) line_buf: wgpu::Buffer,
     pub(crate) line_capacity: usize,
     pub(crate) targets: Option<Targets>,
+    /// The last still camera's equirectangular sky (`skybox.rs`).
+    pub(crate) sky_cache: crate::skybox::SkyCache,
     pub(crate) settings: LoadSettings,
     pub(crate) warnings: Vec<String>,
     // Per-frame scratch, kept to avoid allocating every frame.
@@ -190,6 +196,7 @@ impl SceneRenderer {
             globals_bg,
             max_lights,
             targets: None,
+            sky_cache: Default::default(),
             settings: *settings,
             warnings: Vec::new(),
             instances: Vec::new(),

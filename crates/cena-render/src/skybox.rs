@@ -94,6 +94,152 @@ impl SceneRenderer {
     }
 }
 
+/// An equirectangular sky depends only on the camera's rotation and lens,
+/// not on time: while they stay, the sky of the last frame is copied in
+/// instead of being drawn again (on a software rasteriser its per-pixel
+/// direction, inverse trigonometry and texture sample were half the
+/// solar system's frame). A camera that turns every frame draws the sky
+/// directly: the cache is filled only once the same view has come twice
+/// in a row.
+#[derive(Default)]
+pub(crate) struct SkyCache {
+    kept: Option<(SkyKey, wgpu::Texture)>,
+    /// The view of the last frame that missed.
+    last_miss: Option<SkyKey>,
+}
+
+/// Everything the sky's pixels depend on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SkyKey {
+    rotation: [f32; 9],
+    proj: [f32; 16],
+    size: (u32, u32),
+    format: wgpu::TextureFormat,
+    texture: cena_scene::TextureId,
+}
+
+impl SceneRenderer {
+    /// Puts the sky into `target` through `encoder` from the cache (drawing
+    /// it there first when the view has held still); true when done, false
+    /// when the main pass must draw it (no equirectangular sky, MSAA, a
+    /// target that cannot be copied into, or a moving camera).
+    pub(crate) fn sky_from_cache(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &crate::renderer::RenderTarget<'_>,
+        scene: &Scene,
+        frame: &Frame<'_>,
+        key: &dyn Fn(PipelineKind) -> PipelineKey,
+    ) -> bool {
+        let (Some(Skybox::Equirect { texture }), Some(dst)) = (&scene.skybox, target.texture)
+        else {
+            return false;
+        };
+        if !frame.options.skybox
+            || key(PipelineKind::Equirect).samples > 1
+            || !dst.usage().contains(wgpu::TextureUsages::COPY_DST)
+        {
+            return false;
+        }
+        let want = SkyKey {
+            rotation: glam::Mat3::from_mat4(frame.view).to_cols_array(),
+            proj: frame.proj.to_cols_array(),
+            size: (target.width, target.height),
+            format: target.format,
+            texture: *texture,
+        };
+        let hit = self
+            .sky_cache
+            .kept
+            .as_ref()
+            .is_some_and(|(k, _)| *k == want);
+        if !hit {
+            if self.sky_cache.last_miss != Some(want) {
+                self.sky_cache.last_miss = Some(want);
+                return false;
+            }
+            let sky = self.draw_sky_into_cache(gpu, encoder, *texture, target, key);
+            self.sky_cache.kept = Some((want, sky));
+        }
+        let Some((_, sky)) = &self.sky_cache.kept else {
+            return false;
+        };
+        encoder.copy_texture_to_texture(
+            sky.as_image_copy(),
+            dst.as_image_copy(),
+            wgpu::Extent3d {
+                width: target.width,
+                height: target.height,
+                depth_or_array_layers: 1,
+            },
+        );
+        true
+    }
+
+    fn draw_sky_into_cache(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        texture: cena_scene::TextureId,
+        target: &crate::renderer::RenderTarget<'_>,
+        key: &dyn Fn(PipelineKind) -> PipelineKey,
+    ) -> wgpu::Texture {
+        let reuse = self.sky_cache.kept.take().map(|(_, t)| t).filter(|t| {
+            (t.width(), t.height(), t.format()) == (target.width, target.height, target.format)
+        });
+        let sky = reuse.unwrap_or_else(|| {
+            gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("cena sky cache"),
+                size: wgpu::Extent3d {
+                    width: target.width,
+                    height: target.height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: target.format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            })
+        });
+        let view = sky.create_view(&Default::default());
+        let depth = &self.targets.as_ref().expect("made before encoding").depth;
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("cena sky"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            // The sky's pipeline is made for the main pass, which has depth.
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        let p = self.pipelines.get(&gpu.device, key(PipelineKind::Equirect));
+        pass.set_pipeline(&p);
+        pass.set_bind_group(0, &self.globals_bg, &[]);
+        pass.set_bind_group(1, self.texture_bind_group(Some(texture), true), &[]);
+        pass.draw(0..3, 0..1);
+        drop(pass);
+        sky
+    }
+}
+
 /// Index ranges of the six equal blocks of strips (top, bottom, left,
 /// right, front, back). A model whose strips do not split in six draws
 /// whole with the first texture.

@@ -98,3 +98,65 @@ fn skybox_is_behind_models_and_can_be_switched_off() {
     );
     assert_eq!(off.get_pixel(2, 2).0[..3], [0, 0, 0], "no sky when off");
 }
+
+/// A sky with detail everywhere: hue by longitude, brightness by latitude.
+fn panorama(b: &mut SceneBuilder) -> cena_scene::TextureId {
+    let (tex, path) = b.texture("pano.png");
+    image::RgbaImage::from_fn(256, 128, |x, y| {
+        let v = (y * 2) as u8;
+        image::Rgba([(x as u8).wrapping_mul(3), v, 255 - (x as u8), 255])
+    })
+    .save(&path)
+    .unwrap();
+    tex
+}
+
+/// While the camera's rotation and lens hold still (time and the models
+/// move on), the equirectangular sky is copied from the last frame's
+/// instead of drawn again: every such frame must equal one drawn afresh,
+/// and a turned camera must draw its own sky.
+#[test]
+fn a_still_camera_reuses_its_sky_and_a_turned_one_draws_it_again() {
+    let Some(gpu) = gpu() else { return };
+    let mut b = SceneBuilder::new(Vec3::new(0.0, 1.0, 6.0), Vec3::ZERO, Vec3::Y, 60.0);
+    let sphere = b.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, 16, 16));
+    let spin = cena_scene::Transform::RotateTimed {
+        period: 4.0,
+        axis: Vec3::Y,
+    };
+    b.model(
+        sphere,
+        vec![spin],
+        material(Vec3::ONE, Vec3::splat(0.2)),
+        None,
+    );
+    let tex = panorama(&mut b);
+    b.scene.skybox = Some(Skybox::Equirect { texture: tex });
+    let size = 96;
+    let target = cena_render::Offscreen::new(&gpu, size, size).unwrap();
+    let mut kept = b.renderer(&gpu);
+    let fresh = |camera: &cena_scene::Camera, t: f32| {
+        let frame = Frame::from_scene_camera(camera, 1.0, t, RenderOptions::default());
+        let mut r = b.renderer(&gpu);
+        cena_render::render_to_image(&gpu, &mut r, &b.scene, (size, size), &frame).unwrap()
+    };
+    let mut camera = b.scene.camera;
+    let mut reused = Vec::new();
+    for (i, t) in [0.0f32, 0.5, 1.0, 1.5, 2.0].into_iter().enumerate() {
+        if i == 3 {
+            camera.look_at = Vec3::new(2.0, 0.5, 0.0);
+        }
+        let frame = Frame::from_scene_camera(&camera, 1.0, t, RenderOptions::default());
+        let stats = kept.render(&gpu, &target.target(), &b.scene, &frame);
+        reused.push(stats.sky_reused);
+        let got = target.read(&gpu).unwrap();
+        let want = fresh(&camera, t);
+        if got != want {
+            save(&got, &format!("sky_cache_{i}_actual"));
+            save(&want, &format!("sky_cache_{i}_expected"));
+            panic!("frame {i} (t = {t}) differs from one drawn afresh");
+        }
+    }
+    // Drawn, then kept and reused; turned: drawn, then kept again.
+    assert_eq!(reused, [false, true, true, false, true]);
+}

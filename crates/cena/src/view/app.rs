@@ -166,7 +166,9 @@ impl Running {
             .context("the window surface is not supported by the adapter")?;
         config.format = format;
         config.present_mode = surface::present_mode(s.vsync);
-        config.usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        // Copying in lets an unchanged sky be reused (SceneRenderer's sky cache).
+        config.usage =
+            wgpu::TextureUsages::RENDER_ATTACHMENT | (caps.usages & wgpu::TextureUsages::COPY_DST);
         surface.configure(&gpu.device, &config);
         tracing::info!("window surface {format:?}, {:?}", config.present_mode);
         let renderer = SceneRenderer::new(
@@ -354,6 +356,7 @@ impl Running {
             width: self.config.width,
             height: self.config.height,
             format: self.config.format,
+            texture: Some(&texture.texture),
         };
         let timed = self.timer.as_mut().is_some_and(|t| t.begin(&self.gpu));
         let frame = self.viewer.frame();
