@@ -8,6 +8,7 @@ use crate::frame::{Frame, FrameStats, Shading};
 use crate::gpu::Gpu;
 use crate::pipelines::{PipelineKey, PipelineKind};
 use crate::renderer::{RenderTarget, SceneRenderer};
+use crate::skybox::CachedSky;
 use crate::targets::Targets;
 
 impl SceneRenderer {
@@ -79,8 +80,9 @@ impl SceneRenderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("cena frame"),
             });
-        let sky_copied = self.sky_from_cache(gpu, &mut encoder, target, scene, frame, &key);
-        stats.sky_reused = sky_copied;
+        let sky = self.sky_from_cache(gpu, &mut encoder, target, scene, frame, &key);
+        let sky_copied = matches!(sky, CachedSky::Copied);
+        stats.sky_reused = !matches!(sky, CachedSky::No);
         {
             let targets = self.targets.as_ref().expect("made above");
             let (view, resolve) = match &targets.msaa {
@@ -118,9 +120,12 @@ impl SceneRenderer {
                 })
                 .forget_lifetime();
             pass.set_bind_group(0, &self.globals_bg, &[]);
-            if o.skybox && !sky_copied {
-                stats.overlay_draw_calls += self.draw_skybox(gpu, &mut pass, scene, &key);
-            }
+            stats.overlay_draw_calls += match &sky {
+                CachedSky::Copied => 0,
+                CachedSky::DrawBack(bind) => self.draw_sky_back(gpu, &mut pass, bind, &key),
+                CachedSky::No if o.skybox => self.draw_skybox(gpu, &mut pass, scene, &key),
+                CachedSky::No => 0,
+            };
             stats.draw_calls += self.draw_models(gpu, &mut pass, frame, &key);
             stats.overlay_draw_calls += self.draw_overlays(gpu, &mut pass, frame, &key);
         }

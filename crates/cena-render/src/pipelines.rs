@@ -82,6 +82,8 @@ pub(crate) enum PipelineKind {
         clockwise_front: bool,
     },
     Equirect,
+    /// The sky cache drawn back pixel for pixel, where it cannot be copied.
+    SkyCopy,
 }
 
 impl PipelineKind {
@@ -102,7 +104,7 @@ impl PipelineKind {
                 });
             }
         }
-        v.extend([Self::WireBary, Self::Lines, Self::Equirect]);
+        v.extend([Self::WireBary, Self::Lines, Self::Equirect, Self::SkyCopy]);
         v
     }
 }
@@ -389,6 +391,14 @@ impl Spec {
                 S::Sky,
                 "vs_full",
                 "fs_equirect",
+                Vertices::None,
+                wgpu::PrimitiveState::default(),
+                false,
+            ),
+            K::SkyCopy => spec(
+                S::Sky,
+                "vs_full",
+                "fs_sky_copy",
                 Vertices::None,
                 wgpu::PrimitiveState::default(),
                 false,

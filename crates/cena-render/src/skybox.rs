@@ -95,17 +95,25 @@ impl SceneRenderer {
 }
 
 /// An equirectangular sky depends only on the camera's rotation and lens,
-/// not on time: while they stay, the sky of the last frame is copied in
+/// not on time: while they stay, the sky of the last frame is reused
 /// instead of being drawn again (on a software rasteriser its per-pixel
 /// direction, inverse trigonometry and texture sample were half the
-/// solar system's frame). A camera that turns every frame draws the sky
-/// directly: the cache is filled only once the same view has come twice
-/// in a row.
+/// solar system's frame). It is copied into targets that allow it, else
+/// drawn back one texel per pixel (a GL window's surface only takes
+/// drawing). A camera that turns every frame draws the sky directly: the
+/// cache is filled only once the same view has come twice in a row.
 #[derive(Default)]
 pub(crate) struct SkyCache {
-    kept: Option<(SkyKey, wgpu::Texture)>,
+    kept: Option<KeptSky>,
     /// The view of the last frame that missed.
     last_miss: Option<SkyKey>,
+}
+
+struct KeptSky {
+    key: SkyKey,
+    texture: wgpu::Texture,
+    /// The texture as group 1 of the `SkyCopy` pipeline.
+    bind: wgpu::BindGroup,
 }
 
 /// Everything the sky's pixels depend on.
@@ -118,11 +126,21 @@ struct SkyKey {
     texture: cena_scene::TextureId,
 }
 
+/// How this frame's sky gets into the target.
+pub(crate) enum CachedSky {
+    /// Not from the cache: the main pass draws it.
+    No,
+    /// Copied in before the main pass, which must load it.
+    Copied,
+    /// The main pass draws this cached sky back first.
+    DrawBack(wgpu::BindGroup),
+}
+
 impl SceneRenderer {
     /// Puts the sky into `target` through `encoder` from the cache (drawing
-    /// it there first when the view has held still); true when done, false
-    /// when the main pass must draw it (no equirectangular sky, MSAA, a
-    /// target that cannot be copied into, or a moving camera).
+    /// it there first when the view has held still), or says to draw the
+    /// cache back; [`CachedSky::No`] without an equirectangular sky, with
+    /// MSAA or for a moving camera.
     pub(crate) fn sky_from_cache(
         &mut self,
         gpu: &Gpu,
@@ -131,16 +149,12 @@ impl SceneRenderer {
         scene: &Scene,
         frame: &Frame<'_>,
         key: &dyn Fn(PipelineKind) -> PipelineKey,
-    ) -> bool {
-        let (Some(Skybox::Equirect { texture }), Some(dst)) = (&scene.skybox, target.texture)
-        else {
-            return false;
+    ) -> CachedSky {
+        let Some(Skybox::Equirect { texture }) = &scene.skybox else {
+            return CachedSky::No;
         };
-        if !frame.options.skybox
-            || key(PipelineKind::Equirect).samples > 1
-            || !dst.usage().contains(wgpu::TextureUsages::COPY_DST)
-        {
-            return false;
+        if !frame.options.skybox || key(PipelineKind::Equirect).samples > 1 {
+            return CachedSky::No;
         }
         let want = SkyKey {
             rotation: glam::Mat3::from_mat4(frame.view).to_cols_array(),
@@ -149,24 +163,25 @@ impl SceneRenderer {
             format: target.format,
             texture: *texture,
         };
-        let hit = self
-            .sky_cache
-            .kept
-            .as_ref()
-            .is_some_and(|(k, _)| *k == want);
-        if !hit {
+        if !self.sky_cache.kept.as_ref().is_some_and(|k| k.key == want) {
             if self.sky_cache.last_miss != Some(want) {
                 self.sky_cache.last_miss = Some(want);
-                return false;
+                return CachedSky::No;
             }
-            let sky = self.draw_sky_into_cache(gpu, encoder, *texture, target, key);
-            self.sky_cache.kept = Some((want, sky));
+            let kept = self.draw_sky_into_cache(gpu, encoder, want, target, key);
+            self.sky_cache.kept = Some(kept);
         }
-        let Some((_, sky)) = &self.sky_cache.kept else {
-            return false;
+        let Some(kept) = &self.sky_cache.kept else {
+            return CachedSky::No;
+        };
+        let Some(dst) = target
+            .texture
+            .filter(|t| t.usage().contains(wgpu::TextureUsages::COPY_DST))
+        else {
+            return CachedSky::DrawBack(kept.bind.clone());
         };
         encoder.copy_texture_to_texture(
-            sky.as_image_copy(),
+            kept.texture.as_image_copy(),
             dst.as_image_copy(),
             wgpu::Extent3d {
                 width: target.width,
@@ -174,37 +189,42 @@ impl SceneRenderer {
                 depth_or_array_layers: 1,
             },
         );
-        true
+        CachedSky::Copied
+    }
+
+    /// Draws the cached sky back as the main pass's first draw.
+    pub(crate) fn draw_sky_back(
+        &mut self,
+        gpu: &Gpu,
+        pass: &mut wgpu::RenderPass<'static>,
+        bind: &wgpu::BindGroup,
+        key: &dyn Fn(PipelineKind) -> PipelineKey,
+    ) -> u32 {
+        let p = self.pipelines.get(&gpu.device, key(PipelineKind::SkyCopy));
+        pass.set_pipeline(&p);
+        pass.set_bind_group(1, bind, &[]);
+        pass.draw(0..3, 0..1);
+        1
     }
 
     fn draw_sky_into_cache(
         &mut self,
         gpu: &Gpu,
         encoder: &mut wgpu::CommandEncoder,
-        texture: cena_scene::TextureId,
+        want: SkyKey,
         target: &crate::renderer::RenderTarget<'_>,
         key: &dyn Fn(PipelineKind) -> PipelineKey,
-    ) -> wgpu::Texture {
-        let reuse = self.sky_cache.kept.take().map(|(_, t)| t).filter(|t| {
-            (t.width(), t.height(), t.format()) == (target.width, target.height, target.format)
-        });
-        let sky = reuse.unwrap_or_else(|| {
-            gpu.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("cena sky cache"),
-                size: wgpu::Extent3d {
-                    width: target.width,
-                    height: target.height,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: target.format,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-                view_formats: &[],
-            })
-        });
-        let view = sky.create_view(&Default::default());
+    ) -> KeptSky {
+        let reuse = self
+            .sky_cache
+            .kept
+            .take()
+            .filter(|k| (k.key.size, k.key.format) == (want.size, want.format));
+        let (texture, bind) = match reuse {
+            Some(k) => (k.texture, k.bind),
+            None => self.sky_cache_texture(gpu, target),
+        };
+        let view = texture.create_view(&Default::default());
         let depth = &self.targets.as_ref().expect("made before encoding").depth;
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("cena sky"),
@@ -233,10 +253,58 @@ impl SceneRenderer {
         let p = self.pipelines.get(&gpu.device, key(PipelineKind::Equirect));
         pass.set_pipeline(&p);
         pass.set_bind_group(0, &self.globals_bg, &[]);
-        pass.set_bind_group(1, self.texture_bind_group(Some(texture), true), &[]);
+        pass.set_bind_group(1, self.texture_bind_group(Some(want.texture), true), &[]);
         pass.draw(0..3, 0..1);
         drop(pass);
-        sky
+        KeptSky {
+            key: want,
+            texture,
+            bind,
+        }
+    }
+
+    /// A texture the size and format of `target` for the sky cache, and its
+    /// bind group for drawing it back.
+    fn sky_cache_texture(
+        &self,
+        gpu: &Gpu,
+        target: &crate::renderer::RenderTarget<'_>,
+    ) -> (wgpu::Texture, wgpu::BindGroup) {
+        let device = &gpu.device;
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("cena sky cache"),
+            size: wgpu::Extent3d {
+                width: target.width,
+                height: target.height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: target.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor::default());
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("cena sky cache"),
+            layout: &self.pipelines.texture_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(
+                        &texture.create_view(&Default::default()),
+                    ),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(&sampler),
+                },
+            ],
+        });
+        (texture, bind)
     }
 }
 

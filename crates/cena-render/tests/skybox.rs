@@ -112,12 +112,19 @@ fn panorama(b: &mut SceneBuilder) -> cena_scene::TextureId {
 }
 
 /// While the camera's rotation and lens hold still (time and the models
-/// move on), the equirectangular sky is copied from the last frame's
-/// instead of drawn again: every such frame must equal one drawn afresh,
-/// and a turned camera must draw its own sky.
+/// move on), the equirectangular sky is reused from the last frame's
+/// instead of drawn again — copied into a target that allows it, else
+/// drawn back texel for texel: every such frame must equal one drawn
+/// afresh, and a turned camera must draw its own sky.
 #[test]
 fn a_still_camera_reuses_its_sky_and_a_turned_one_draws_it_again() {
     let Some(gpu) = gpu() else { return };
+    for copyable in [true, false] {
+        sky_reuse_matches_fresh_frames(&gpu, copyable);
+    }
+}
+
+fn sky_reuse_matches_fresh_frames(gpu: &cena_render::Gpu, copyable: bool) {
     let mut b = SceneBuilder::new(Vec3::new(0.0, 1.0, 6.0), Vec3::ZERO, Vec3::Y, 60.0);
     let sphere = b.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, 16, 16));
     let spin = cena_scene::Transform::RotateTimed {
@@ -133,12 +140,12 @@ fn a_still_camera_reuses_its_sky_and_a_turned_one_draws_it_again() {
     let tex = panorama(&mut b);
     b.scene.skybox = Some(Skybox::Equirect { texture: tex });
     let size = 96;
-    let target = cena_render::Offscreen::new(&gpu, size, size).unwrap();
-    let mut kept = b.renderer(&gpu);
+    let target = cena_render::Offscreen::new(gpu, size, size).unwrap();
+    let mut kept = b.renderer(gpu);
     let fresh = |camera: &cena_scene::Camera, t: f32| {
         let frame = Frame::from_scene_camera(camera, 1.0, t, RenderOptions::default());
-        let mut r = b.renderer(&gpu);
-        cena_render::render_to_image(&gpu, &mut r, &b.scene, (size, size), &frame).unwrap()
+        let mut r = b.renderer(gpu);
+        cena_render::render_to_image(gpu, &mut r, &b.scene, (size, size), &frame).unwrap()
     };
     let mut camera = b.scene.camera;
     let mut reused = Vec::new();
@@ -147,16 +154,25 @@ fn a_still_camera_reuses_its_sky_and_a_turned_one_draws_it_again() {
             camera.look_at = Vec3::new(2.0, 0.5, 0.0);
         }
         let frame = Frame::from_scene_camera(&camera, 1.0, t, RenderOptions::default());
-        let stats = kept.render(&gpu, &target.target(), &b.scene, &frame);
+        // Without its texture the target cannot be copied into.
+        let into = cena_render::RenderTarget {
+            texture: target.target().texture.filter(|_| copyable),
+            ..target.target()
+        };
+        let stats = kept.render(gpu, &into, &b.scene, &frame);
         reused.push(stats.sky_reused);
-        let got = target.read(&gpu).unwrap();
+        let got = target.read(gpu).unwrap();
         let want = fresh(&camera, t);
         if got != want {
-            save(&got, &format!("sky_cache_{i}_actual"));
-            save(&want, &format!("sky_cache_{i}_expected"));
-            panic!("frame {i} (t = {t}) differs from one drawn afresh");
+            save(&got, &format!("sky_cache_{copyable}_{i}_actual"));
+            save(&want, &format!("sky_cache_{copyable}_{i}_expected"));
+            panic!("frame {i} (t = {t}, copied: {copyable}) differs from one drawn afresh");
         }
     }
     // Drawn, then kept and reused; turned: drawn, then kept again.
-    assert_eq!(reused, [false, true, true, false, true]);
+    assert_eq!(
+        reused,
+        [false, true, true, false, true],
+        "copied: {copyable}"
+    );
 }

@@ -40,3 +40,10 @@ fn fs_equirect(f: FullOut) -> @location(0) vec4<f32> {
     let v = acos(clamp(d.y, -1.0, 1.0)) / PI;
     return vec4<f32>(textureSampleLevel(model_texture, model_sampler, vec2<f32>(u, v), 0.0).rgb, 1.0);
 }
+
+// The sky cache (skybox.rs) drawn back one texel per pixel, for targets
+// that cannot be copied into (a GL window's surface).
+@fragment
+fn fs_sky_copy(f: FullOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(textureLoad(model_texture, vec2<i32>(f.clip.xy), 0).rgb, 1.0);
+}
