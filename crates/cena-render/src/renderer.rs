@@ -227,6 +227,8 @@ impl SceneRenderer {
         scene: &Scene,
         changed: &[PathBuf],
     ) -> Result<(), RenderError> {
+        // A changed sky image keeps its `TextureId`: the kept sky is stale.
+        self.sky_cache = Default::default();
         let mut removed_meshes = Vec::new();
         let stale_parts = self.parts.forget(changed);
         for path in changed {

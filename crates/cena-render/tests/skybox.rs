@@ -176,3 +176,40 @@ fn sky_reuse_matches_fresh_frames(gpu: &cena_render::Gpu, copyable: bool) {
         "copied: {copyable}"
     );
 }
+
+/// A sky image changed on disk (hot reload) keeps its texture handle: the
+/// kept sky must not outlive it.
+#[test]
+fn a_reloaded_sky_image_replaces_the_kept_sky() {
+    let Some(gpu) = gpu() else { return };
+    let mut b = SceneBuilder::new(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, Vec3::Y, 60.0);
+    let (tex, path) = b.texture("pano.png");
+    let paint = |c: [u8; 3]| {
+        image::RgbaImage::from_pixel(8, 4, image::Rgba([c[0], c[1], c[2], 255]))
+            .save(&path)
+            .unwrap()
+    };
+    paint([0, 0, 200]);
+    b.scene.skybox = Some(Skybox::Equirect { texture: tex });
+    let target = cena_render::Offscreen::new(&gpu, 16, 16).unwrap();
+    let mut r = b.renderer(&gpu);
+    let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, RenderOptions::default());
+    let mut draw = |r: &mut cena_render::SceneRenderer| {
+        let stats = r.render(&gpu, &target.target(), &b.scene, &frame);
+        (
+            stats.sky_reused,
+            target.read(&gpu).unwrap().get_pixel(8, 8).0,
+        )
+    };
+    assert_eq!(draw(&mut r), (false, [0, 0, 200, 255]));
+    assert_eq!(draw(&mut r), (true, [0, 0, 200, 255]));
+    paint([200, 100, 0]);
+    r.reload(
+        &gpu,
+        &b.scene,
+        &[b.scene.textures[tex.0 as usize].path.clone()],
+    )
+    .expect("reload");
+    let (_, after) = draw(&mut r);
+    assert_eq!(after, [200, 100, 0, 255], "the new sky, not the kept one");
+}
