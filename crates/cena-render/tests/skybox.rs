@@ -194,7 +194,7 @@ fn a_reloaded_sky_image_replaces_the_kept_sky() {
     let target = cena_render::Offscreen::new(&gpu, 16, 16).unwrap();
     let mut r = b.renderer(&gpu);
     let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, RenderOptions::default());
-    let mut draw = |r: &mut cena_render::SceneRenderer| {
+    let draw = |r: &mut cena_render::SceneRenderer| {
         let stats = r.render(&gpu, &target.target(), &b.scene, &frame);
         (
             stats.sky_reused,
