@@ -109,6 +109,13 @@ pub(crate) fn wgsl(pulled: bool) -> String {
 fn variant(out: &mut String, textured: bool, lights: u32, pulled: bool) {
     let name = variant_name(textured, lights);
     let ty = format!("Out_{name}");
+    varyings(out, &ty, textured, lights);
+    vertex_stages(out, &name, &ty, textured, lights, pulled);
+    fragment_stage(out, &name, &ty, textured, lights);
+}
+
+/// The variant's vertex-to-fragment struct: only what its fragment reads.
+fn varyings(out: &mut String, ty: &str, textured: bool, lights: u32) {
     let _ = write!(
         out,
         "struct {ty} {{\n    @builtin(position) clip: vec4<f32>,\n    \
@@ -136,7 +143,17 @@ fn variant(out: &mut String, textured: bool, lights: u32, pulled: bool) {
         }
     }
     out.push_str("};\n\n");
+}
 
+/// The shared vertex function and its instanced and pulled entry points.
+fn vertex_stages(
+    out: &mut String,
+    name: &str,
+    ty: &str,
+    textured: bool,
+    lights: u32,
+    pulled: bool,
+) {
     let _ = write!(
         out,
         "fn {name}_vertex(k: u32, i: InstanceIn) -> {ty} {{\n    \
@@ -173,7 +190,10 @@ fn variant(out: &mut String, textured: bool, lights: u32, pulled: bool) {
              return {name}_vertex(k, instance_from_store(impostor_instances[k / 6u]));\n}}\n\n"
         );
     }
+}
 
+/// The fragment entry point: the ray cast, one term per light, the texel.
+fn fragment_stage(out: &mut String, name: &str, ty: &str, textured: bool, lights: u32) {
     let _ = write!(
         out,
         "@fragment\nfn fs_{name}(f: {ty}) -> ImpostorFragment {{\n    \
