@@ -238,14 +238,7 @@ impl SceneRenderer {
                 },
             })],
             // The sky's pipeline is made for the main pass, which has depth.
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: depth,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
+            depth_stencil_attachment: Some(crate::targets::cleared_depth(depth)),
             timestamp_writes: None,
             occlusion_query_set: None,
             multiview_mask: None,

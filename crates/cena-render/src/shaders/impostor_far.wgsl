@@ -31,12 +31,9 @@ struct FarLight {
 
 fn far_light(j: u32, c: vec3<f32>, m: Material) -> FarLight {
     let light = lights[j];
-    let directional = light.position.w == 0.0;
-    let d = light.position.xyz - c;
-    let l = safe_normalize(select(d, light.position.xyz, directional));
-    let dist = length(d);
-    let a = light.attenuation;
-    let att = select(1.0 / max(a.x + a.y * dist + a.z * dist * dist, 1e-20), 1.0, directional);
+    let at = light_at(light, c);
+    let l = at.l;
+    let att = at.attenuation;
     let kd = att * light.diffuse.xyz * m.diffuse;
     return FarLight(
         vec4<f32>(l, kd.r),

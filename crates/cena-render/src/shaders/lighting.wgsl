@@ -34,15 +34,30 @@ fn gl_pow(x: f32, e: f32) -> f32 {
     return select(select(p, 0.0, x <= 0.0), 1.0, e == 0.0);
 }
 
-fn light_contribution(light: Light, p: vec3<f32>, n: vec3<f32>, m: Material) -> vec3<f32> {
+// The unit direction from eye-space point `p` to `light`, and the light's
+// distance attenuation there (none for a directional light).
+struct LightAt {
+    l: vec3<f32>,
+    attenuation: f32,
+};
+
+fn light_at(light: Light, p: vec3<f32>) -> LightAt {
     let directional = light.position.w == 0.0;
     let d = light.position.xyz - p;
-    let l = safe_normalize(select(d, light.position.xyz, directional));
     let dist = length(d);
     let a = light.attenuation;
-    let attenuation = select(1.0 / max(a.x + a.y * dist + a.z * dist * dist, 1e-20), 1.0, directional);
+    return LightAt(
+        safe_normalize(select(d, light.position.xyz, directional)),
+        select(1.0 / max(a.x + a.y * dist + a.z * dist * dist, 1e-20), 1.0, directional),
+    );
+}
+
+fn light_contribution(light: Light, p: vec3<f32>, n: vec3<f32>, m: Material) -> vec3<f32> {
+    let at = light_at(light, p);
+    let l = at.l;
+    let attenuation = at.attenuation;
     let cos_angle = dot(-l, light.spot.xyz);
-    let cone = select(gl_pow(cos_angle, a.w), 0.0, cos_angle < light.spot.w);
+    let cone = select(gl_pow(cos_angle, light.attenuation.w), 0.0, cos_angle < light.spot.w);
     let spot = select(1.0, cone, light.spot.w >= -1.0);
     let n_dot_l = dot(n, l);
     let h = safe_normalize(l + vec3<f32>(0.0, 0.0, 1.0));
