@@ -220,14 +220,7 @@ mod tests {
     #[test]
     fn far_lighting_needs_every_point_light_64_radii_away_and_no_spot_cone() {
         use cena_scene::{Light, LightKind};
-        let light = |kind| Light {
-            kind,
-            ambient: Vec3::ZERO,
-            diffuse: Vec3::ONE,
-            specular: Vec3::ONE,
-            attenuation: [1.0, 0.0, 0.0],
-            enabled: true,
-        };
+        let light = Light::gl_default;
         let point = light(LightKind::Point {
             position: Vec3::new(0.0, 100.0, 0.0),
         });
