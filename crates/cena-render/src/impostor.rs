@@ -157,6 +157,16 @@ pub(crate) struct Variant {
     pub lights: u32,
 }
 
+/// The (pulled vertex, instanced vertex, fragment) entry points of the
+/// impostor shader variant `name`.
+pub(crate) fn entry_points(name: &str) -> (String, String, String) {
+    (
+        format!("vs_{name}_pulled"),
+        format!("vs_{name}"),
+        format!("fs_{name}"),
+    )
+}
+
 struct Pulled {
     module: wgpu::ShaderModule,
     layout: wgpu::PipelineLayout,
@@ -241,20 +251,12 @@ impl Impostors {
             ("IMPOSTOR_SPECULAR", flag(variant.specular)),
             crate::pipelines::light_constant(&key),
         ];
-        let (vs_pulled, vs_instanced, fs) = if variant.far {
-            crate::impostor_far::entry_points(variant.textured, variant.lights)
-        } else {
-            let name = if variant.textured {
-                "impostor"
-            } else {
-                "impostor_plain"
-            };
-            (
-                format!("vs_{name}_pulled"),
-                format!("vs_{name}"),
-                format!("fs_{name}"),
-            )
+        let name = match (variant.far, variant.textured) {
+            (true, textured) => crate::impostor_far::variant_name(textured, variant.lights),
+            (false, true) => "impostor".to_string(),
+            (false, false) => "impostor_plain".to_string(),
         };
+        let (vs_pulled, vs_instanced, fs) = entry_points(&name);
         let options = wgpu::PipelineCompilationOptions {
             constants: &constants,
             ..Default::default()

@@ -75,18 +75,9 @@ impl FarLights {
     }
 }
 
-/// The (pulled vertex, instanced vertex, fragment) entry points of the
-/// variant for `textured` models under `lights` lights.
-pub(crate) fn entry_points(textured: bool, lights: u32) -> (String, String, String) {
-    let name = variant_name(textured, lights);
-    (
-        format!("vs_{name}_pulled"),
-        format!("vs_{name}"),
-        format!("fs_{name}"),
-    )
-}
-
-fn variant_name(textured: bool, lights: u32) -> String {
+/// The name of the variant for `textured` models under `lights` lights
+/// (its entry points: `impostor::entry_points`).
+pub(crate) fn variant_name(textured: bool, lights: u32) -> String {
     format!(
         "far_{}{lights}",
         if textured { "textured" } else { "plain" }
@@ -252,7 +243,8 @@ mod tests {
         let src = wgsl(true);
         for textured in [false, true] {
             for lights in 0..=FAR_LIGHTS as u32 {
-                let (pulled, instanced, fragment) = entry_points(textured, lights);
+                let (pulled, instanced, fragment) =
+                    crate::impostor::entry_points(&variant_name(textured, lights));
                 for e in [pulled, instanced, fragment] {
                     assert!(src.contains(&format!("fn {e}(")), "{e}");
                 }

@@ -37,19 +37,28 @@ impl SceneRenderer {
     ) -> u32 {
         match &scene.skybox {
             None => 0,
-            Some(Skybox::Equirect { texture }) => {
-                let p = self.pipelines.get(&gpu.device, key(PipelineKind::Equirect));
-                pass.set_pipeline(&p);
-                pass.set_bind_group(1, self.texture_bind_group(Some(*texture), true), &[]);
-                pass.draw(0..3, 0..1);
-                1
-            }
+            Some(Skybox::Equirect { texture }) => self.draw_equirect(gpu, pass, *texture, key),
             Some(Skybox::SixFaces {
                 model,
                 culling,
                 faces,
             }) => self.draw_six_faces(gpu, pass, *model, *culling, faces, key),
         }
+    }
+
+    /// The equirectangular sky: one triangle over the screen.
+    fn draw_equirect(
+        &mut self,
+        gpu: &Gpu,
+        pass: &mut wgpu::RenderPass<'_>,
+        texture: cena_scene::TextureId,
+        key: &dyn Fn(PipelineKind) -> PipelineKey,
+    ) -> u32 {
+        let p = self.pipelines.get(&gpu.device, key(PipelineKind::Equirect));
+        pass.set_pipeline(&p);
+        pass.set_bind_group(1, self.texture_bind_group(Some(texture), true), &[]);
+        pass.draw(0..3, 0..1);
+        1
     }
 
     fn draw_six_faces(
@@ -225,7 +234,12 @@ impl SceneRenderer {
             None => self.sky_cache_texture(gpu, target),
         };
         let view = texture.create_view(&Default::default());
-        let depth = &self.targets.as_ref().expect("made before encoding").depth;
+        let depth = self
+            .targets
+            .as_ref()
+            .expect("made before encoding")
+            .depth
+            .clone();
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("cena sky"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -238,16 +252,13 @@ impl SceneRenderer {
                 },
             })],
             // The sky's pipeline is made for the main pass, which has depth.
-            depth_stencil_attachment: Some(crate::targets::cleared_depth(depth)),
+            depth_stencil_attachment: Some(crate::targets::cleared_depth(&depth)),
             timestamp_writes: None,
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        let p = self.pipelines.get(&gpu.device, key(PipelineKind::Equirect));
-        pass.set_pipeline(&p);
         pass.set_bind_group(0, &self.globals_bg, &[]);
-        pass.set_bind_group(1, self.texture_bind_group(Some(want.texture), true), &[]);
-        pass.draw(0..3, 0..1);
+        self.draw_equirect(gpu, &mut pass, want.texture, key);
         drop(pass);
         KeptSky {
             key: want,
