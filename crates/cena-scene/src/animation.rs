@@ -83,14 +83,29 @@ pub fn catmull_rom(points: &[Vec3], u: f32) -> (Vec3, Vec3) {
     } else {
         0.0
     };
+    let (seg, local) = segment_at(n, u);
+    on_segment(&segment_cubic(segment_points(points, seg)), local)
+}
+
+/// The segment of a closed loop of `n > 0` points that loop fraction `u`
+/// (in `[0, 1)`) falls in, and the parameter within it.
+#[inline(always)]
+pub(crate) fn segment_at(n: usize, u: f32) -> (usize, f32) {
     let g = u * n as f32;
     // `g` is not negative, so the cast truncates to its floor.
     let seg = (g as usize).min(n - 1);
-    let local = (g - seg as f32).clamp(0.0, 1.0);
+    (seg, (g - seg as f32).clamp(0.0, 1.0))
+}
+
+/// The four control points that shape segment `seg` of the closed loop
+/// through `points` (not empty).
+#[inline(always)]
+pub(crate) fn segment_points(points: &[Vec3], seg: usize) -> [Vec3; 4] {
+    let n = points.len();
     // Wrap by subtraction: an integer division per point costs more than
     // the rest of the evaluation.
     let wrap = |i: usize| if i >= n { i - n } else { i };
-    let p = if n >= 3 {
+    if n >= 3 {
         [
             points[if seg == 0 { n - 1 } else { seg - 1 }],
             points[seg],
@@ -104,20 +119,24 @@ pub fn catmull_rom(points: &[Vec3], u: f32) -> (Vec3, Vec3) {
             points[(seg + 1) % n],
             points[(seg + 2) % n],
         ]
-    };
-    let pos_w = weights([local * local * local, local * local, local, 1.0]);
-    let der_w = weights([3.0 * local * local, 2.0 * local, 1.0, 0.0]);
-    let combine = |w: [f32; 4]| p[0] * w[0] + p[1] * w[1] + p[2] * w[2] + p[3] * w[3];
-    (combine(pos_w), combine(der_w))
+    }
 }
 
-/// `row · BASIS`: the weight of each of the four control points.
-fn weights(row: [f32; 4]) -> [f32; 4] {
-    let mut w = [0.0; 4];
-    for (j, wj) in w.iter_mut().enumerate() {
-        *wj = (0..4).map(|i| row[i] * BASIS[i][j]).sum();
-    }
-    w
+/// A segment's cubic `a·l³ + b·l² + c·l + d` as `[a, b, c, d]`: the basis
+/// applied to its four control points once, so that a compiled scene
+/// (`eval_program`) can keep it and evaluate with a few multiply-adds.
+#[inline(always)]
+pub(crate) fn segment_cubic(p: [Vec3; 4]) -> [Vec3; 4] {
+    let row = |r: [f32; 4]| p[0] * r[0] + p[1] * r[1] + p[2] * r[2] + p[3] * r[3];
+    [row(BASIS[0]), row(BASIS[1]), row(BASIS[2]), row(BASIS[3])]
+}
+
+/// Position and derivative of a segment's cubic at `l`, by Horner's rule.
+#[inline(always)]
+pub(crate) fn on_segment(c: &[Vec3; 4], l: f32) -> (Vec3, Vec3) {
+    let pos = ((c[0] * l + c[1]) * l + c[2]) * l + c[3];
+    let der = (c[0] * (3.0 * l) + c[1] * 2.0) * l + c[2];
+    (pos, der)
 }
 
 /// `count` points evenly spaced in parameter around the loop, for drawing it.

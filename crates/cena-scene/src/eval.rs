@@ -77,15 +77,21 @@ impl Scene {
         transforms.fold(first, |m, (j, tr)| self.compose(m, id, j, tr, t))
     }
 
-    /// `m` times one transform's matrix at `t`. A translation only changes
-    /// the last column, `m · (v, 1)`, which is exactly the column the full
-    /// product would give, for a quarter of the work.
+    /// `m` times one transform's matrix at `t`. A translation (written, or
+    /// along a curve without align) only changes the last column.
+    /// `eval_program` repeats these exact steps, so both give the same bits.
     #[inline(always)]
     fn compose(&self, m: Mat4, id: NodeId, index: usize, tr: &Transform, t: f32) -> Mat4 {
         match tr {
-            Transform::Translate(v) => {
-                Mat4::from_cols(m.x_axis, m.y_axis, m.z_axis, m * v.extend(1.0))
-            }
+            Transform::Translate(v) => translated(m, *v),
+            Transform::CatmullRom {
+                points,
+                period,
+                align: false,
+            } => translated(
+                m,
+                animation::catmull_rom(points, animation::loop_fraction(t, *period)).0,
+            ),
             _ => mul_affine(m, self.transform_matrix(id, index, tr, t)),
         }
     }
@@ -218,11 +224,19 @@ impl Scene {
     }
 }
 
+/// `m` times a translation by `v`: only the last column changes, to
+/// `m · (v, 1)`, exactly the column the full product would give, for a
+/// quarter of the work.
+#[inline(always)]
+pub(crate) fn translated(m: Mat4, v: Vec3) -> Mat4 {
+    Mat4::from_cols(m.x_axis, m.y_axis, m.z_axis, m * v.extend(1.0))
+}
+
 /// `m · a` for an `a` whose last row is (0, 0, 0, 1), as every transform's
 /// matrix is: its first three columns have w = 0, so their products skip
 /// `m`'s last column (equal to the full product up to the sign of a zero).
 #[inline(always)]
-fn mul_affine(m: Mat4, a: Mat4) -> Mat4 {
+pub(crate) fn mul_affine(m: Mat4, a: Mat4) -> Mat4 {
     let linear = |c: Vec4| m.x_axis * c.x + m.y_axis * c.y + m.z_axis * c.z;
     Mat4::from_cols(
         linear(a.x_axis),
@@ -234,7 +248,7 @@ fn mul_affine(m: Mat4, a: Mat4) -> Mat4 {
 
 /// Whether a transform keeps lengths and angles (its matrix's upper 3×3 is
 /// orthonormal). A scale counts only when every factor is exactly ±1.
-fn is_rigid(tr: &Transform) -> bool {
+pub(crate) fn is_rigid(tr: &Transform) -> bool {
     match tr {
         Transform::Scale(v) => v.abs() == Vec3::ONE,
         _ => true,

@@ -1,19 +1,21 @@
 //! Evaluating a big scene on several threads, with the same result, in the
 //! same order, as [`Scene::world_transforms_into`].
 //!
-//! An [`EvalPlan`] is made once per scene: it counts the instances under
-//! every node, then cuts the tree into a small top part, evaluated first on
-//! the calling thread, and subtrees below it, each of which fills its own
-//! stretch of the output (document order fixes where every instance goes,
-//! so no merging is needed). The stretches are shared out in contiguous,
-//! equal-sized runs between scoped threads. A scene that is not a tree (a
-//! hand-built one sharing a node) or is too small to pay for a thread is
-//! evaluated serially.
+//! An [`EvalPlan`] is made once per scene: it compiles the tree
+//! (`eval_program`), counts the instances under every item, then cuts the
+//! tree into a small top part, evaluated first on the calling thread, and
+//! subtrees below it, each of which fills its own stretch of the output
+//! (document order fixes where every instance goes, so no merging is
+//! needed). The subtrees are shared out in contiguous, equal-sized runs
+//! between scoped threads; a thread starts from a copy of the stack of
+//! parents' matrices as the top part left it. A scene too small to pay for
+//! a thread is evaluated by the compiled program on one thread.
 
 use std::num::NonZeroUsize;
 
 use glam::{Mat3, Mat4};
 
+use crate::eval_program::{Item, Program, World};
 use crate::model::{Instance, MeshId, NodeId, Scene};
 
 /// Below this many instances a frame is evaluated on one thread: a thread
@@ -23,43 +25,76 @@ pub const PARALLEL_MIN_INSTANCES: usize = 16_384;
 /// Subtrees per thread: enough that uneven subtrees still share out evenly.
 const TASKS_PER_THREAD: usize = 8;
 
-/// How [`Scene::world_transforms_parallel`] splits one scene.
-#[derive(Debug, Clone, Default)]
+/// How [`Scene::world_transforms_parallel`] evaluates one scene: the
+/// scene's tree compiled (`eval_program`), and how it splits between
+/// threads.
+///
+/// A plan is a snapshot: it holds the scene's transforms and materials as
+/// they were when planned. Plan again after editing the scene; a plan for a
+/// scene whose node count has changed is not used at all.
+#[derive(Clone, Default)]
 pub struct EvalPlan {
-    /// The scene's node count when planned (a changed scene is evaluated
-    /// serially rather than trusted).
+    /// The scene's node count when planned.
     nodes: usize,
-    /// Instances in the whole scene.
-    total: usize,
-    /// Nodes evaluated first, in document order, with the index in this
-    /// list of their parent (`None` for a root) and where their own models'
-    /// instances go.
-    top: Vec<TopNode>,
-    /// Subtrees below `top`, in document order.
-    tasks: Vec<Task>,
-    /// Runs of consecutive tasks, one per thread.
-    runs: Vec<std::ops::Range<usize>>,
+    program: Option<Program>,
+    /// What the calling thread evaluates first, in order: the items above
+    /// the threads' subtrees (each with where its instances go), and where
+    /// the stack of parents' matrices is copied for the threads (`Snapshot`).
+    top: Vec<Step>,
+    /// One per thread: its spans of consecutive subtrees.
+    runs: Vec<Vec<Span>>,
 }
 
-#[derive(Debug, Clone, Copy)]
-struct TopNode {
-    id: NodeId,
-    parent: Option<u32>,
-    offset: usize,
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Step {
+    Top { item: u32, offset: usize },
+    Snapshot,
 }
 
-#[derive(Debug, Clone, Copy)]
-struct Task {
-    root: NodeId,
-    parent: Option<u32>,
+/// Consecutive subtrees that hang from items evaluated in the top part,
+/// all below the same snapshot of the stack (nothing of the top part is
+/// evaluated between them).
+#[derive(Debug, Clone, PartialEq)]
+struct Span {
+    snapshot: u32,
+    items: std::ops::Range<u32>,
     offset: usize,
     count: usize,
+}
+
+/// A subtree of the plan: its items, and its instances' place in the output.
+#[derive(Debug, Clone, Copy)]
+struct Task {
+    snapshot: u32,
+    items: (u32, u32),
+    offset: usize,
+    count: usize,
+}
+
+impl std::fmt::Debug for EvalPlan {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("EvalPlan")
+            .field("nodes", &self.nodes)
+            .field("items", &self.program.as_ref().map(|p| p.items.len()))
+            .field("top", &self.top)
+            .field("runs", &self.runs)
+            .finish()
+    }
 }
 
 impl EvalPlan {
     /// Threads this plan uses (1: serial).
     pub fn threads(&self) -> usize {
         self.runs.len().max(1)
+    }
+
+    /// Items of the tree evaluated on the calling thread before the others start.
+    #[cfg(test)]
+    fn top_items(&self) -> usize {
+        self.top
+            .iter()
+            .filter(|s| matches!(s, Step::Top { .. }))
+            .count()
     }
 }
 
@@ -76,184 +111,153 @@ impl Scene {
     /// [`Scene::eval_plan`] for `threads` threads, serial below
     /// `min_instances`.
     fn plan_with(&self, threads: usize, min_instances: usize) -> EvalPlan {
+        let program = Program::compile(self);
+        let total = program.instances;
         let mut plan = EvalPlan {
             nodes: self.nodes.len(),
             ..EvalPlan::default()
         };
-        let Some(counts) = self.subtree_counts() else {
-            return plan;
-        };
-        plan.total = self.roots.iter().map(|r| counts[r.0 as usize]).sum();
-        if threads < 2 || plan.total < min_instances {
-            return plan;
-        }
-        // Split every subtree bigger than a task's share, top down.
-        let share = plan.total.div_ceil(threads * TASKS_PER_THREAD).max(1);
-        let mut offset = 0;
-        let mut stack: Vec<(NodeId, Option<u32>)> =
-            self.roots.iter().rev().map(|&r| (r, None)).collect();
-        while let Some((id, parent)) = stack.pop() {
-            let node = &self.nodes[id.0 as usize];
-            let count = counts[id.0 as usize];
-            if count == 0 {
-                continue;
+        if threads >= 2 && total >= min_instances {
+            let tasks = split(&program, &mut plan.top, total.div_ceil(threads * TASKS_PER_THREAD));
+            plan.runs = share_out(&tasks, threads);
+            if plan.runs.len() < 2 {
+                plan.top.clear();
+                plan.runs.clear();
             }
-            if count <= share || node.children.is_empty() {
-                plan.tasks.push(Task {
-                    root: id,
-                    parent,
-                    offset,
-                    count,
-                });
-                offset += count;
-                continue;
-            }
-            let own = plan.top.len() as u32;
-            plan.top.push(TopNode { id, parent, offset });
-            offset += node.models.len();
-            stack.extend(node.children.iter().rev().map(|&c| (c, Some(own))));
         }
-        plan.runs = share_out(&plan.tasks, threads);
+        plan.program = Some(program);
         plan
     }
 
-    /// Instances under each node, models of the node included; `None` when
-    /// a node is reachable twice (not a tree) or an id is out of range.
-    fn subtree_counts(&self) -> Option<Vec<usize>> {
-        let n = self.nodes.len();
-        let mut counts = vec![0usize; n];
-        let mut seen = vec![false; n];
-        let mut order = Vec::with_capacity(n);
-        let mut stack: Vec<NodeId> = self.roots.clone();
-        while let Some(id) = stack.pop() {
-            let i = id.0 as usize;
-            if i >= n || std::mem::replace(&mut seen[i], true) {
-                return None;
-            }
-            order.push(i);
-            stack.extend(self.nodes[i].children.iter().copied());
-        }
-        // Children come after their parent in `order`: sum back to front.
-        for &i in order.iter().rev() {
-            let node = &self.nodes[i];
-            counts[i] = node.models.len()
-                + node
-                    .children
-                    .iter()
-                    .map(|c| counts[c.0 as usize])
-                    .sum::<usize>();
-        }
-        Some(counts)
-    }
-
-    /// [`Scene::world_transforms_into`] on the threads of `plan` (made by
-    /// [`Scene::eval_plan`] for this scene): the same instances in the same
-    /// order. Falls back to one thread when the plan is serial or the scene
-    /// has changed since it was made.
+    /// [`Scene::world_transforms_into`] by `plan` (made by
+    /// [`Scene::eval_plan`] for this scene, unchanged since): the same
+    /// instances in the same order, bit for bit, on the plan's threads. A
+    /// scene with more or fewer nodes than when planned is walked serially.
     pub fn world_transforms_parallel(&self, t: f32, plan: &EvalPlan, out: &mut Vec<Instance>) {
-        if plan.runs.len() < 2
-            || plan.nodes != self.nodes.len()
-            || !self.fill_parallel(t, plan, out)
-        {
+        let Some(program) = plan.program.as_ref().filter(|_| plan.nodes == self.nodes.len())
+        else {
             self.world_transforms_into(t, out);
-        }
-    }
-
-    /// Fills `out` by `plan`; false where a subtree no longer holds the
-    /// planned number of instances (the scene was edited).
-    fn fill_parallel(&self, t: f32, plan: &EvalPlan, out: &mut Vec<Instance>) -> bool {
-        out.resize(plan.total, PLACEHOLDER);
-        let mut worlds: Vec<(Mat4, bool)> = Vec::with_capacity(plan.top.len());
-        for top in &plan.top {
-            let parent = top
-                .parent
-                .map_or((Mat4::IDENTITY, true), |p| worlds[p as usize]);
-            let node = &self.nodes[top.id.0 as usize];
-            let (world, rigid) = self.node_world(top.id, node, parent, t);
-            worlds.push((world, rigid));
-            let slots = out.get_mut(top.offset..top.offset + node.models.len());
-            let Some(slots) = slots else { return false };
-            for (slot, inst) in slots
-                .iter_mut()
-                .zip(Self::node_instances(top.id, node, world, rigid))
-            {
-                *slot = inst;
-            }
-        }
-        // One slice per task, in order; the top nodes' slots lie between.
-        let mut slices: Vec<&mut [Instance]> = Vec::with_capacity(plan.tasks.len());
-        let mut rest: &mut [Instance] = out;
-        let mut at = 0;
-        for task in &plan.tasks {
-            let Some(tail) = rest.get_mut(task.offset - at..) else {
-                return false;
-            };
-            if tail.len() < task.count {
-                return false;
-            }
-            let (mine, tail) = tail.split_at_mut(task.count);
-            slices.push(mine);
-            rest = tail;
-            at = task.offset + task.count;
-        }
-        let worlds = &worlds;
-        let run = |tasks: &[Task], slices: Vec<&mut [Instance]>| -> bool {
-            tasks.iter().zip(slices).all(|(task, slice)| {
-                let parent = task
-                    .parent
-                    .map_or((Mat4::IDENTITY, true), |p| worlds[p as usize]);
-                self.fill_subtree(t, task.root, parent, slice)
-            })
+            return;
         };
-        let mut slices = slices.into_iter();
-        let mut work: Vec<(&[Task], Vec<&mut [Instance]>)> = plan
-            .runs
-            .iter()
-            .map(|r| {
-                (
-                    &plan.tasks[r.clone()],
-                    slices.by_ref().take(r.len()).collect(),
-                )
-            })
-            .collect();
-        let (first_tasks, first_slices) = work.remove(0);
-        std::thread::scope(|s| {
-            let handles: Vec<_> = work
-                .into_iter()
-                .map(|(tasks, slices)| s.spawn(move || run(tasks, slices)))
-                .collect();
-            let mine = run(first_tasks, first_slices);
-            handles
-                .into_iter()
-                .fold(mine, |ok, h| h.join().unwrap_or(false) && ok)
-        })
-    }
-
-    /// Evaluates the subtree of `root` into `slots`, which it must fill
-    /// exactly.
-    fn fill_subtree(
-        &self,
-        t: f32,
-        root: NodeId,
-        parent: (Mat4, bool),
-        slots: &mut [Instance],
-    ) -> bool {
-        let mut at = 0;
-        let mut overflow = false;
-        self.walk_from(t, &[root], parent, |id, node, _parent, world, rigid| {
-            for inst in Self::node_instances(id, node, world, rigid) {
-                match slots.get_mut(at) {
-                    Some(slot) => *slot = inst,
-                    None => overflow = true,
-                }
-                at += 1;
-            }
-        });
-        !overflow && at == slots.len()
+        if out.len() != program.instances {
+            out.clear();
+            out.resize(program.instances, PLACEHOLDER);
+        }
+        if plan.runs.len() < 2 {
+            program.run(t, &program.items, &mut program.stack(), out);
+        } else {
+            fill_parallel(program, t, plan, out);
+        }
     }
 }
 
-/// Filler for the output's slots before the threads overwrite them all.
+/// Cuts the tree into a top part (pushed on `top`, with a snapshot before
+/// each stretch of subtrees) and subtrees of at most `share` instances.
+fn split(program: &Program, top: &mut Vec<Step>, share: usize) -> Vec<Task> {
+    let items = &program.items;
+    // Instances before each item, and where each item's subtree ends.
+    let mut before = Vec::with_capacity(items.len() + 1);
+    let mut sum = 0usize;
+    for item in items {
+        before.push(sum);
+        sum += (item.models.1 - item.models.0) as usize;
+    }
+    before.push(sum);
+    let mut ends = vec![items.len(); items.len()];
+    let mut open: Vec<usize> = Vec::new();
+    for (j, item) in items.iter().enumerate() {
+        while let Some(&i) = open.last().filter(|&&i| items[i].depth >= item.depth) {
+            ends[i] = j;
+            open.pop();
+        }
+        open.push(j);
+    }
+    let share = share.max(1);
+    let mut tasks = Vec::new();
+    let mut snapshots = 0u32;
+    let mut fresh = true;
+    let mut i = 0;
+    while i < items.len() {
+        let end = ends[i];
+        let count = before[end] - before[i];
+        if count == 0 {
+            i = end;
+        } else if count <= share || end == i + 1 {
+            if fresh {
+                top.push(Step::Snapshot);
+                snapshots += 1;
+                fresh = false;
+            }
+            tasks.push(Task {
+                snapshot: snapshots - 1,
+                items: (i as u32, end as u32),
+                offset: before[i],
+                count,
+            });
+            i = end;
+        } else {
+            top.push(Step::Top {
+                item: i as u32,
+                offset: before[i],
+            });
+            fresh = true;
+            i += 1;
+        }
+    }
+    tasks
+}
+
+/// Evaluates the top part, then the runs on scoped threads.
+fn fill_parallel(program: &Program, t: f32, plan: &EvalPlan, out: &mut [Instance]) {
+    let mut stack = program.stack();
+    let mut snapshots: Vec<Vec<World>> = Vec::new();
+    for step in &plan.top {
+        match *step {
+            Step::Top { item, offset } => {
+                let item = std::slice::from_ref(&program.items[item as usize]);
+                let n = (item[0].models.1 - item[0].models.0) as usize;
+                program.run(t, item, &mut stack, &mut out[offset..offset + n]);
+            }
+            Step::Snapshot => snapshots.push(stack.clone()),
+        }
+    }
+    // One output slice per span, in order; the top items' instances lie between.
+    let mut work: Vec<Vec<(&Span, &mut [Instance])>> = Vec::with_capacity(plan.runs.len());
+    let mut rest: &mut [Instance] = out;
+    let mut at = 0;
+    for run in &plan.runs {
+        let mut mine = Vec::with_capacity(run.len());
+        for span in run {
+            let tail = std::mem::take(&mut rest).split_at_mut(span.offset - at).1;
+            let (slice, tail) = tail.split_at_mut(span.count);
+            mine.push((span, slice));
+            rest = tail;
+            at = span.offset + span.count;
+        }
+        work.push(mine);
+    }
+    let snapshots = &snapshots;
+    let go = |spans: Vec<(&Span, &mut [Instance])>| {
+        let mut stack = program.stack();
+        for (span, slice) in spans {
+            stack.copy_from_slice(&snapshots[span.snapshot as usize]);
+            let items: &[Item] = &program.items[span.items.start as usize..span.items.end as usize];
+            program.run(t, items, &mut stack, slice);
+        }
+    };
+    let mut work = work.into_iter();
+    let first = work.next();
+    std::thread::scope(|s| {
+        for spans in work {
+            s.spawn(move || go(spans));
+        }
+        if let Some(spans) = first {
+            go(spans);
+        }
+    });
+}
+
+/// Filler for the output's slots before they are all overwritten.
 const PLACEHOLDER: Instance = Instance {
     node: NodeId(0),
     model: 0,
@@ -271,8 +275,9 @@ const PLACEHOLDER: Instance = Instance {
 };
 
 /// Contiguous runs of `tasks`, one per thread, of about equal instance
-/// counts (empty runs dropped).
-fn share_out(tasks: &[Task], threads: usize) -> Vec<std::ops::Range<usize>> {
+/// counts (empty runs dropped), each as spans: consecutive tasks under the
+/// same snapshot merged, as their items and instances are contiguous.
+fn share_out(tasks: &[Task], threads: usize) -> Vec<Vec<Span>> {
     let total: usize = tasks.iter().map(|t| t.count).sum();
     let mut runs = Vec::with_capacity(threads);
     let mut start = 0;
@@ -285,11 +290,30 @@ fn share_out(tasks: &[Task], threads: usize) -> Vec<std::ops::Range<usize>> {
             end += 1;
         }
         if end > start {
-            runs.push(start..end);
+            runs.push(spans(&tasks[start..end]));
         }
         start = end;
     }
     runs
+}
+
+fn spans(tasks: &[Task]) -> Vec<Span> {
+    let mut spans: Vec<Span> = Vec::new();
+    for task in tasks {
+        match spans.last_mut() {
+            Some(s) if s.snapshot == task.snapshot && s.items.end == task.items.0 => {
+                s.items.end = task.items.1;
+                s.count += task.count;
+            }
+            _ => spans.push(Span {
+                snapshot: task.snapshot,
+                items: task.items.0..task.items.1,
+                offset: task.offset,
+                count: task.count,
+            }),
+        }
+    }
+    spans
 }
 
 #[cfg(test)]

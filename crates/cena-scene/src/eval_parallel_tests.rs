@@ -87,7 +87,7 @@ fn models_of_inner_groups_between_subtrees_match() {
     for threads in [2, 4] {
         let plan = same_as_serial(&s, threads, 2.5);
         assert_eq!(plan.threads(), threads, "{plan:?}");
-        assert!(plan.top.len() >= 5, "{plan:?}");
+        assert!(plan.top_items() >= 5, "{plan:?}");
     }
 }
 
@@ -99,20 +99,49 @@ fn small_scenes_and_one_thread_stay_serial() {
 }
 
 #[test]
-fn a_shared_node_or_an_edited_scene_falls_back_to_serial() {
+fn a_shared_node_is_evaluated_as_often_as_the_walk_visits_it() {
     let mut s = scene(&tree_xml(&[(0, 3), (1, 0), (2, 0), (1, 0)]));
-    let plan = s.plan_with(2, 1);
-    assert_eq!(plan.threads(), 2);
-    // Models added after planning: the plan no longer fits.
-    let model = s.nodes[1].models[0].clone();
-    s.nodes[1].models.push(model);
-    let mut out = Vec::new();
-    s.world_transforms_parallel(0.5, &plan, &mut out);
-    assert_eq!(out, s.world_transforms(0.5));
-    // A node reachable twice: no parallel plan at all.
     let shared = s.nodes[0].children[0];
     s.nodes[0].children.push(shared);
-    assert_eq!(s.plan_with(2, 1).threads(), 1);
+    same_as_serial(&s, 2, 0.5);
+    // With a node to spare the walk reaches the second visit too.
+    s.nodes.push(s.nodes[3].clone());
+    let plan = same_as_serial(&s, 2, 0.5);
+    assert_eq!(plan.threads(), 2, "{plan:?}");
+}
+
+#[test]
+fn a_plan_is_a_snapshot_and_a_changed_node_count_walks_afresh() {
+    let mut s = scene(&tree_xml(&[(0, 3), (1, 0), (2, 0), (1, 0)]));
+    let plan = s.plan_with(2, 1);
+    let before = s.world_transforms(0.5);
+    // An edit that keeps the node count: the plan still gives the scene as planned.
+    s.nodes[1].models[0].material.diffuse = glam::Vec3::X;
+    let mut out = Vec::new();
+    s.world_transforms_parallel(0.5, &plan, &mut out);
+    assert_eq!(out, before);
+    // Planned again, it sees the edit.
+    s.world_transforms_parallel(0.5, &s.plan_with(2, 1), &mut out);
+    assert_eq!(out, s.world_transforms(0.5));
+    // Nodes added: the old plan is not used.
+    let mut node = s.nodes[1].clone();
+    node.children.clear();
+    s.nodes.push(node);
+    let id = NodeId(s.nodes.len() as u32 - 1);
+    s.nodes[0].children.push(id);
+    s.world_transforms_parallel(0.5, &plan, &mut out);
+    assert_eq!(out, s.world_transforms(0.5));
+}
+
+#[test]
+fn an_empty_scene_and_the_default_plan_give_nothing_or_the_walk() {
+    let s = scene("<world/>");
+    let mut out = vec![s.world_transforms(0.0); 0].concat();
+    s.world_transforms_parallel(1.0, &s.eval_plan(None), &mut out);
+    assert!(out.is_empty());
+    let s = scene(&tree_xml(&[(2, 0)]));
+    s.world_transforms_parallel(1.0, &EvalPlan::default(), &mut out);
+    assert_eq!(out, s.world_transforms(1.0));
 }
 
 proptest! {

@@ -20,6 +20,7 @@ mod common;
 pub mod error;
 pub mod eval;
 mod eval_parallel;
+mod eval_program;
 mod loader;
 pub mod model;
 mod parts;

@@ -1,5 +1,6 @@
 //! The fuzz target's invariants on stable Rust: random and mutated input
-//! never panics, and whatever loads evaluates to finite matrices.
+//! never panics, and whatever loads evaluates to finite matrices, the same
+//! walked or compiled (`EvalPlan`).
 
 mod common;
 
@@ -12,7 +13,12 @@ fn check(xml: &str) -> Result<(), TestCaseError> {
             let _ = e.render_with(Some(("t.xml".as_ref(), xml)));
         }
         Ok(scene) => {
+            let plan = scene.eval_plan(None);
+            let mut compiled = Vec::new();
             for t in [0.0, 1.0e6] {
+                // The compiled plan gives the walk's instances exactly.
+                scene.world_transforms_parallel(t, &plan, &mut compiled);
+                prop_assert_eq!(&compiled, &scene.world_transforms(t), "t={} for {:?}", t, xml);
                 for i in scene.world_transforms(t) {
                     prop_assert!(i.world.is_finite(), "world at t={} for {:?}", t, xml);
                     prop_assert!(i.normal.is_finite(), "normal at t={} for {:?}", t, xml);
