@@ -165,7 +165,7 @@ impl SceneRenderer {
         self.ensure_instance_capacity(&gpu.device, total);
         let bytes = total as u64 * std::mem::size_of::<InstanceRaw>() as u64;
         let Some(size) = wgpu::BufferSize::new(bytes) else {
-            self.lay_out(instances, sort, &mut |_, _| {});
+            self.lay_out(instances, sort, |_| {});
             return;
         };
         // Runs the map callbacks of chunks the GPU has finished copying, so
@@ -184,9 +184,13 @@ impl SceneRenderer {
         {
             const N: usize = std::mem::size_of::<InstanceRaw>();
             let mut view = belt.write_buffer(&mut encoder, &self.instance_buf, 0, size);
-            self.lay_out(instances, sort, &mut |i, raw| {
-                view.slice(i * N..(i + 1) * N)
-                    .copy_from_slice(bytemuck::bytes_of(raw));
+            // Whole instances, written in order: each a plain 176-byte store
+            // rather than a bounds-checked slice and a copy call.
+            let mut slots = view.slice(..).into_chunks::<N>().0.into_iter();
+            self.lay_out(instances, sort, |raw| {
+                if let Some(slot) = slots.next() {
+                    slot.write(bytemuck::cast(raw));
+                }
             });
         }
         belt.finish();
@@ -195,16 +199,11 @@ impl SceneRenderer {
         self.upload_belt = Some(belt);
     }
 
-    /// Lays the groups out one after another, `put(slot, instance)` each;
-    /// with `sort`, each group's instances nearest first and the groups by
-    /// their nearest instance, so the depth test rejects hidden fragments
-    /// before they are shaded.
-    fn lay_out(
-        &mut self,
-        instances: &[Instance],
-        sort: bool,
-        put: &mut dyn FnMut(usize, &InstanceRaw),
-    ) {
+    /// Lays the groups out one after another, `put` each instance in
+    /// order; with `sort`, each group's instances nearest first and the
+    /// groups by their nearest instance, so the depth test rejects hidden
+    /// fragments before they are shaded.
+    fn lay_out(&mut self, instances: &[Instance], sort: bool, mut put: impl FnMut(InstanceRaw)) {
         self.draw_order.clear();
         let mut order = std::mem::take(&mut self.sort_scratch);
         let mut nearest = std::mem::take(&mut self.nearest_scratch);
@@ -219,7 +218,7 @@ impl SceneRenderer {
             let mut emit = |index: u32| {
                 let inst = &instances[index as usize];
                 let raw = InstanceRaw::new(inst.world, inst.normal, &inst.material);
-                put(at, &shape.map_or(raw, |s| impostor::tag(raw, s)));
+                put(shape.map_or(raw, |s| impostor::tag(raw, s)));
                 at += 1;
             };
             if sort && g.depths.len() == g.members.len() && !g.members.is_empty() {

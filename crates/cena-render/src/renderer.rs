@@ -455,12 +455,15 @@ impl SceneRenderer {
 /// largest axis scale (so non-uniform scales stay conservative).
 pub(crate) fn world_sphere(world: &Mat4, center: Vec3, radius: f32) -> (Vec3, f32) {
     let c = world.transform_point3(center);
+    // The square root of the largest square: the largest length, exactly
+    // (the root is monotonic and correctly rounded), for one root, not three.
     let s = world
         .x_axis
         .truncate()
-        .length()
-        .max(world.y_axis.truncate().length())
-        .max(world.z_axis.truncate().length());
+        .length_squared()
+        .max(world.y_axis.truncate().length_squared())
+        .max(world.z_axis.truncate().length_squared())
+        .sqrt();
     (c, radius * s)
 }
 

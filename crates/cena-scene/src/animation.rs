@@ -17,7 +17,7 @@
 
 use std::collections::HashMap;
 
-use glam::{Mat4, Quat, Vec3, Vec4};
+use glam::{Mat4, Quat, Vec3, Vec3A, Vec4};
 
 use crate::model::{Node, NodeId, Transform};
 
@@ -84,7 +84,8 @@ pub fn catmull_rom(points: &[Vec3], u: f32) -> (Vec3, Vec3) {
         0.0
     };
     let (seg, local) = segment_at(n, u);
-    on_segment(&segment_cubic(segment_points(points, seg)), local)
+    let (pos, der) = on_segment(&segment_cubic(segment_points(points, seg)), local);
+    (pos.into(), der.into())
 }
 
 /// The segment of a closed loop of `n > 0` points that loop fraction `u`
@@ -125,15 +126,17 @@ pub(crate) fn segment_points(points: &[Vec3], seg: usize) -> [Vec3; 4] {
 /// A segment's cubic `a·l³ + b·l² + c·l + d` as `[a, b, c, d]`: the basis
 /// applied to its four control points once, so that a compiled scene
 /// (`eval_program`) can keep it and evaluate with a few multiply-adds.
+/// Four lanes wide (`Vec3A`): each lane rounds as the scalar sum would.
 #[inline(always)]
-pub(crate) fn segment_cubic(p: [Vec3; 4]) -> [Vec3; 4] {
+pub(crate) fn segment_cubic(p: [Vec3; 4]) -> [Vec3A; 4] {
+    let p = p.map(Vec3A::from);
     let row = |r: [f32; 4]| p[0] * r[0] + p[1] * r[1] + p[2] * r[2] + p[3] * r[3];
     [row(BASIS[0]), row(BASIS[1]), row(BASIS[2]), row(BASIS[3])]
 }
 
 /// Position and derivative of a segment's cubic at `l`, by Horner's rule.
 #[inline(always)]
-pub(crate) fn on_segment(c: &[Vec3; 4], l: f32) -> (Vec3, Vec3) {
+pub(crate) fn on_segment(c: &[Vec3A; 4], l: f32) -> (Vec3A, Vec3A) {
     let pos = ((c[0] * l + c[1]) * l + c[2]) * l + c[3];
     let der = (c[0] * (3.0 * l) + c[1] * 2.0) * l + c[2];
     (pos, der)
@@ -152,6 +155,24 @@ pub fn sample_loop(points: &[Vec3], count: usize) -> Vec<Vec3> {
 /// matrix that `inspect` prints.
 #[inline]
 pub fn rotation(angle_deg: f32, axis: Vec3) -> Mat4 {
+    if !angle_deg.is_finite() {
+        return Mat4::IDENTITY;
+    }
+    rotation_by(sin_cos_deg(angle_deg), axis)
+}
+
+/// A timed rotation's matrix at `t`: 360° every `period` seconds about
+/// `axis`, as [`rotation`] of [`timed_angle_deg`] but with the sine and
+/// cosine taken from the turn's fraction directly ([`sin_cos_turns`]),
+/// which runs per timed rotation per frame.
+#[inline]
+pub fn timed_rotation(t: f32, period: f32, axis: Vec3) -> Mat4 {
+    rotation_by(sin_cos_turns(loop_fraction(t, period)), axis)
+}
+
+/// The rotation with sine `s` and cosine `c` about `axis`.
+#[inline(always)]
+fn rotation_by((s, c): (f32, f32), axis: Vec3) -> Mat4 {
     // An axis of exactly unit length (the usual `x="0" y="1" z="0"`) is
     // its own normalisation: skip the square root and division.
     let a = if axis.length_squared() == 1.0 {
@@ -162,10 +183,6 @@ pub fn rotation(angle_deg: f32, axis: Vec3) -> Mat4 {
             None => return Mat4::IDENTITY,
         }
     };
-    if !angle_deg.is_finite() {
-        return Mat4::IDENTITY;
-    }
-    let (s, c) = sin_cos_deg(angle_deg);
     let t = 1.0 - c;
     let col = |x: f32, y: f32, z: f32| Vec4::new(x, y, z, 0.0);
     Mat4::from_cols(
@@ -191,7 +208,6 @@ pub fn rotation(angle_deg: f32, axis: Vec3) -> Mat4 {
 /// Sine and cosine of an angle in degrees, exact at multiples of 90°.
 fn sin_cos_deg(deg: f32) -> (f32, f32) {
     let d = f64::from(deg);
-    // Timed rotations are already in [0, 360): skip the `fmod` for them.
     let d = if (0.0..360.0).contains(&d) {
         d
     } else {
@@ -202,12 +218,41 @@ fn sin_cos_deg(deg: f32) -> (f32, f32) {
         90.0 => (1.0, 0.0),
         180.0 => (0.0, -1.0),
         270.0 => (-1.0, 0.0),
-        _ => {
-            // The reduction to [0, 360) is done in f64; on the reduced angle
-            // f32 sine and cosine are within an ulp of the f64 ones rounded,
-            // for about half the cost (this runs per timed rotation per frame).
-            (d.to_radians() as f32).sin_cos()
-        }
+        _ => (d.to_radians() as f32).sin_cos(),
+    }
+}
+
+/// Sine and cosine of `u` whole turns (2πu radians), correctly rounded
+/// but for rare last-bit ties, and exact at quarter turns.
+///
+/// A timed rotation knows its angle as a fraction of a turn, so the
+/// reduction that a library `sinf` does for angles beyond π/4 (most of a
+/// turn, and most of its cost) is exact here: the nearest quarter turn is
+/// split off in f64, leaving at most an eighth of a turn, where short
+/// Taylor series in f64 are accurate far beyond f32.
+pub fn sin_cos_turns(u: f32) -> (f32, f32) {
+    if !u.is_finite() {
+        return (0.0, 1.0);
+    }
+    let q = f64::from(u) * 4.0;
+    let k = floor_f64(q + 0.5);
+    // |r| ≤ 1/2, exact (q and k are close); y within ±π/4.
+    let r = q - k;
+    let y = r * std::f64::consts::FRAC_PI_2;
+    let y2 = y * y;
+    // Remainders below y^11/11! and y^12/12! (2e-9 and 1e-10 at π/4).
+    let sin =
+        y * (1.0 + y2 * (-1.0 / 6.0 + y2 * (1.0 / 120.0 + y2 * (-1.0 / 5040.0 + y2 / 362_880.0))));
+    let cos = 1.0
+        + y2 * (-0.5
+            + y2 * (1.0 / 24.0 + y2 * (-1.0 / 720.0 + y2 * (1.0 / 40_320.0 - y2 / 3_628_800.0))));
+    let (s, c) = (sin as f32, cos as f32);
+    // Adding 0 turns a -0 into +0, so quarter turns give clean zeros.
+    match (k as i64).rem_euclid(4) {
+        0 => (s + 0.0, c + 0.0),
+        1 => (c + 0.0, -s + 0.0),
+        2 => (-s + 0.0, -c + 0.0),
+        _ => (-c + 0.0, s + 0.0),
     }
 }
 
@@ -215,7 +260,8 @@ fn sin_cos_deg(deg: f32) -> (f32, f32) {
 /// module documentation). Each entry is an orthonormal pair (X, Y).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct UpTable {
-    frames: Vec<(Vec3, Vec3)>,
+    /// Four lanes wide, so a lookup blends and orthonormalises in SIMD.
+    frames: Vec<(Vec3A, Vec3A)>,
 }
 
 /// Steps per curve segment when carrying the up vector.
@@ -243,10 +289,15 @@ impl UpTable {
         // One more step back to the start measures the twist of the loop.
         let end = carry(x0, prev);
         let twist = x0.dot(y0.cross(end)).atan2(y0.dot(end));
-        for (k, (x, y)) in frames.iter_mut().enumerate() {
-            let undo = -twist * k as f32 / steps as f32;
-            *y = (Quat::from_axis_angle(*x, undo) * *y).normalize_or(*y);
-        }
+        let frames = frames
+            .into_iter()
+            .enumerate()
+            .map(|(k, (x, y))| {
+                let undo = -twist * k as f32 / steps as f32;
+                let y = (Quat::from_axis_angle(x, undo) * y).normalize_or(y);
+                (Vec3A::from(x), Vec3A::from(y))
+            })
+            .collect();
         UpTable { frames }
     }
 
@@ -254,10 +305,17 @@ impl UpTable {
     /// unit `tangent` when there is one.
     #[inline]
     pub fn frame_at(&self, u: f32, tangent: Vec3) -> (Vec3, Vec3) {
+        let (x, y) = self.frame_at_a(u, tangent.into());
+        (x.into(), y.into())
+    }
+
+    /// [`UpTable::frame_at`] four lanes wide (each lane rounds as scalar code would).
+    #[inline]
+    pub(crate) fn frame_at_a(&self, u: f32, tangent: Vec3A) -> (Vec3A, Vec3A) {
         let len = self.frames.len();
         if len == 0 {
-            let x = tangent.try_normalize().unwrap_or(Vec3::X);
-            return (x, perpendicular_up(x, Vec3::Y));
+            let x = tangent.try_normalize().unwrap_or(Vec3A::X);
+            return (x, perpendicular_up(x.into(), Vec3::Y).into());
         }
         let f = u.clamp(0.0, 1.0) * len as f32;
         // Not negative (NaN casts to 0), so the cast is the floor.
@@ -278,7 +336,7 @@ impl UpTable {
             return (x, g * len2.sqrt().recip());
         }
         let y = blend.try_normalize().unwrap_or(ya);
-        (x, carry(x, y))
+        (x, carry(x.into(), y.into()).into())
     }
 }
 
@@ -330,13 +388,14 @@ fn perpendicular_up(x: Vec3, seed: Vec3) -> Vec3 {
 /// The matrix placing a model at `pos` with its X axis along `x` and Y along
 /// `y` (both unit and perpendicular): the course's `glMultMatrixf(X, Y, Z, p)`.
 pub fn aligned_matrix(pos: Vec3, x: Vec3, y: Vec3) -> Mat4 {
+    aligned_matrix_a(pos.into(), x.into(), y.into())
+}
+
+/// [`aligned_matrix`] four lanes wide.
+#[inline(always)]
+pub(crate) fn aligned_matrix_a(pos: Vec3A, x: Vec3A, y: Vec3A) -> Mat4 {
     let z = x.cross(y);
-    Mat4::from_cols(
-        x.extend(0.0),
-        y.extend(0.0),
-        z.extend(0.0),
-        Vec4::from((pos, 1.0)),
-    )
+    Mat4::from_cols(x.extend(0.0), y.extend(0.0), z.extend(0.0), pos.extend(1.0))
 }
 
 /// The up tables of every aligned curve of a scene, indexed by node (a

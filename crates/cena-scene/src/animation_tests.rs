@@ -182,3 +182,50 @@ fn coincident_points_give_a_finite_frame() {
     let m = aligned_matrix(Vec3::ONE, Vec3::X, Vec3::Y);
     assert_eq!(m.z_axis.truncate(), Vec3::Z);
 }
+
+#[test]
+fn sine_and_cosine_of_turns_are_within_an_ulp_and_exact_at_quarters() {
+    let ulp = |a: f32, b: f32| (a.to_bits() as i64 - b.to_bits() as i64).abs();
+    for i in 0..=100_000 {
+        let u = i as f32 / 100_000.0 - 0.25;
+        let (s, c) = sin_cos_turns(u);
+        let angle = f64::from(u) * std::f64::consts::TAU;
+        let (ws, wc) = (angle.sin() as f32, angle.cos() as f32);
+        // Near a zero an ulp of the result is tiny; compare absolutely there.
+        for (got, want) in [(s, ws), (c, wc)] {
+            assert!(
+                ulp(got, want) <= 1 || (got - want).abs() < 1e-9,
+                "u = {u}: {got} against {want}"
+            );
+        }
+    }
+    for (u, want) in [
+        (0.0, (0.0, 1.0)),
+        (0.25, (1.0, 0.0)),
+        (0.5, (0.0, -1.0)),
+        (0.75, (-1.0, 0.0)),
+        (-0.25, (-1.0, 0.0)),
+    ] {
+        let got = sin_cos_turns(u);
+        assert_eq!(got, want, "u = {u}");
+        // Clean zeros: no -0 in a quarter-turn matrix.
+        let minus_zero = (-0.0f32).to_bits();
+        assert!(
+            got.0.to_bits() != minus_zero && got.1.to_bits() != minus_zero,
+            "u = {u}"
+        );
+    }
+    assert_eq!(sin_cos_turns(f32::NAN), (0.0, 1.0));
+}
+
+#[test]
+fn a_timed_rotation_is_the_rotation_by_its_angle() {
+    let axis = Vec3::new(1.0, 2.0, -0.5);
+    for t in [0.0, 0.4, 1.0, 2.9, 3.0, 1e5 + 0.3] {
+        let got = timed_rotation(t, 3.0, axis);
+        let want = rotation(timed_angle_deg(t, 3.0), axis);
+        assert!(got.abs_diff_eq(want, 2e-6), "t = {t}: {got} against {want}");
+    }
+    assert_eq!(timed_rotation(1.0, -2.0, axis), Mat4::IDENTITY);
+    assert_eq!(timed_rotation(1.0, 2.0, Vec3::ZERO), Mat4::IDENTITY);
+}

@@ -103,9 +103,7 @@ impl Scene {
             Transform::Translate(v) => Mat4::from_translation(*v),
             Transform::Scale(v) => Mat4::from_scale(*v),
             Transform::Rotate { angle_deg, axis } => animation::rotation(*angle_deg, *axis),
-            Transform::RotateTimed { period, axis } => {
-                animation::rotation(animation::timed_angle_deg(t, *period), *axis)
-            }
+            Transform::RotateTimed { period, axis } => animation::timed_rotation(t, *period, *axis),
             Transform::CatmullRom {
                 points,
                 period,
@@ -117,10 +115,10 @@ impl Scene {
                     return Mat4::from_translation(pos);
                 }
                 let (x, y) = match self.animation.get(id, index as u32) {
-                    Some(table) => table.frame_at(u, der),
-                    None => UpTable::build(points).frame_at(u, der),
+                    Some(table) => table.frame_at_a(u, der.into()),
+                    None => UpTable::build(points).frame_at_a(u, der.into()),
                 };
-                animation::aligned_matrix(pos, x, y)
+                animation::aligned_matrix_a(pos.into(), x, y)
             }
         }
     }

@@ -118,7 +118,11 @@ impl Scene {
             ..EvalPlan::default()
         };
         if threads >= 2 && total >= min_instances {
-            let tasks = split(&program, &mut plan.top, total.div_ceil(threads * TASKS_PER_THREAD));
+            let tasks = split(
+                &program,
+                &mut plan.top,
+                total.div_ceil(threads * TASKS_PER_THREAD),
+            );
             plan.runs = share_out(&tasks, threads);
             if plan.runs.len() < 2 {
                 plan.top.clear();
@@ -134,7 +138,10 @@ impl Scene {
     /// instances in the same order, bit for bit, on the plan's threads. A
     /// scene with more or fewer nodes than when planned is walked serially.
     pub fn world_transforms_parallel(&self, t: f32, plan: &EvalPlan, out: &mut Vec<Instance>) {
-        let Some(program) = plan.program.as_ref().filter(|_| plan.nodes == self.nodes.len())
+        let Some(program) = plan
+            .program
+            .as_ref()
+            .filter(|_| plan.nodes == self.nodes.len())
         else {
             self.world_transforms_into(t, out);
             return;

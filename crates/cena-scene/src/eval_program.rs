@@ -17,7 +17,7 @@
 
 use std::collections::HashMap;
 
-use glam::{Mat3, Mat4, Vec3};
+use glam::{Mat3, Mat4, Vec3, Vec3A};
 
 use crate::animation::{self, UpTable};
 use crate::eval::{is_rigid, mul_affine, normal_matrix, translated};
@@ -32,7 +32,7 @@ pub(crate) struct Program {
     /// Still rotations and scales, multiplied out at compile time.
     matrices: Vec<Mat4>,
     /// Segment cubics of every distinct curve (`animation::segment_cubic`).
-    cubics: Vec<[Vec3; 4]>,
+    cubics: Vec<[Vec3A; 4]>,
     /// Up tables of the aligned curves, one per distinct curve.
     tables: Vec<UpTable>,
     models: Vec<ModelRef>,
@@ -165,10 +165,9 @@ impl Program {
             m = match *op {
                 Op::Translate(v) => translated(m, v),
                 Op::Matrix(i) => mul_affine(m, self.matrices[i as usize]),
-                Op::RotateTimed { period, axis } => mul_affine(
-                    m,
-                    animation::rotation(animation::timed_angle_deg(t, period), axis),
-                ),
+                Op::RotateTimed { period, axis } => {
+                    mul_affine(m, animation::timed_rotation(t, period, axis))
+                }
                 Op::Curve {
                     cubics,
                     segments,
@@ -186,19 +185,24 @@ impl Program {
 
     /// `m` times a curve's matrix at `t`: `Scene::compose` for a Catmull-Rom.
     #[inline(always)]
-    fn curve(&self, m: Mat4, t: f32, (cubics, segments, period, table): (u32, u32, f32, u32)) -> Mat4 {
+    fn curve(
+        &self,
+        m: Mat4,
+        t: f32,
+        (cubics, segments, period, table): (u32, u32, f32, u32),
+    ) -> Mat4 {
         let u = animation::loop_fraction(t, period);
         let (pos, der) = if segments == 0 {
-            (Vec3::ZERO, Vec3::ZERO)
+            (Vec3A::ZERO, Vec3A::ZERO)
         } else {
             let (seg, local) = animation::segment_at(segments as usize, u);
             animation::on_segment(&self.cubics[cubics as usize + seg], local)
         };
         if table == NOT_ALIGNED {
-            return translated(m, pos);
+            return translated(m, pos.into());
         }
-        let (x, y) = self.tables[table as usize].frame_at(u, der);
-        mul_affine(m, animation::aligned_matrix(pos, x, y))
+        let (x, y) = self.tables[table as usize].frame_at_a(u, der);
+        mul_affine(m, animation::aligned_matrix_a(pos, x, y))
     }
 }
 
@@ -282,16 +286,14 @@ impl Builder<'_> {
 
     fn cubics(&mut self, points: &[Vec3]) -> u32 {
         let cubics = &mut self.program.cubics;
-        *self
-            .cubic_starts
-            .entry(bits(points))
-            .or_insert_with(|| {
-                let start = cubics.len() as u32;
-                cubics.extend((0..points.len()).map(|seg| {
-                    animation::segment_cubic(animation::segment_points(points, seg))
-                }));
-                start
-            })
+        *self.cubic_starts.entry(bits(points)).or_insert_with(|| {
+            let start = cubics.len() as u32;
+            cubics.extend(
+                (0..points.len())
+                    .map(|seg| animation::segment_cubic(animation::segment_points(points, seg))),
+            );
+            start
+        })
     }
 
     /// The up table `Scene::transform_matrix` would use: the loader's, or

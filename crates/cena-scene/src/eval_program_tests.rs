@@ -74,7 +74,9 @@ fn a_hand_built_scene_without_up_tables_and_a_shared_node_match() {
     // Loops the loader refuses (fewer than four points), and a period it
     // refuses, built by hand.
     for (n, align) in [(0, true), (1, true), (2, false), (3, true), (2, true)] {
-        let points = (0..n).map(|k| Vec3::new(k as f32, 1.0, -(k as f32))).collect();
+        let points = (0..n)
+            .map(|k| Vec3::new(k as f32, 1.0, -(k as f32)))
+            .collect();
         s.nodes[2].transforms.push(Transform::CatmullRom {
             points,
             period: 3.0,

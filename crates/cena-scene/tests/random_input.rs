@@ -18,7 +18,13 @@ fn check(xml: &str) -> Result<(), TestCaseError> {
             for t in [0.0, 1.0e6] {
                 // The compiled plan gives the walk's instances exactly.
                 scene.world_transforms_parallel(t, &plan, &mut compiled);
-                prop_assert_eq!(&compiled, &scene.world_transforms(t), "t={} for {:?}", t, xml);
+                prop_assert_eq!(
+                    &compiled,
+                    &scene.world_transforms(t),
+                    "t={} for {:?}",
+                    t,
+                    xml
+                );
                 for i in scene.world_transforms(t) {
                     prop_assert!(i.world.is_finite(), "world at t={} for {:?}", t, xml);
                     prop_assert!(i.normal.is_finite(), "normal at t={} for {:?}", t, xml);
