@@ -136,7 +136,7 @@ fn a_plan_is_a_snapshot_and_a_changed_node_count_walks_afresh() {
 #[test]
 fn an_empty_scene_and_the_default_plan_give_nothing_or_the_walk() {
     let s = scene("<world/>");
-    let mut out = vec![s.world_transforms(0.0); 0].concat();
+    let mut out = Vec::new();
     s.world_transforms_parallel(1.0, &s.eval_plan(None), &mut out);
     assert!(out.is_empty());
     let s = scene(&tree_xml(&[(2, 0)]));
