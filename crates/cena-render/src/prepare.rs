@@ -73,7 +73,13 @@ impl SceneRenderer {
             let Some(Some(bounds)) = self.mesh_info.get(mi) else {
                 continue;
             };
-            let (c, r) = world_sphere(&inst.world, bounds.center, bounds.radius);
+            // A rigid instance's axes have unit length: its sphere keeps its
+            // radius, and it is a similarity (below) without the checks.
+            let (c, r) = if inst.rigid {
+                (inst.world.transform_point3(bounds.center), bounds.radius)
+            } else {
+                world_sphere(&inst.world, bounds.center, bounds.radius)
+            };
             let lods = &self.mesh_lods[mi];
             let depth = -(depth_row.truncate().dot(c) + depth_row.w);
             let mut level = 0;
@@ -83,7 +89,7 @@ impl SceneRenderer {
                 if let Some(shape) = lods.sphere.filter(|&s| {
                     impostors
                         && impostor::chosen(s, r_px, depth, (r, frame.near), gouraud)
-                        && impostor::is_similarity(&inst.world)
+                        && (inst.rigid || impostor::is_similarity(&inst.world))
                 }) {
                     level = match far {
                         Some(f) if f.far_from(c, r) => impostor::FAR_LEVEL,
@@ -161,11 +167,11 @@ impl SceneRenderer {
     /// allocation, no page faults, one copy of each instance), then has the
     /// GPU copy it into the instance buffer.
     fn upload_instances(&mut self, gpu: &Gpu, instances: &[Instance], sort: bool) {
+        self.arrange(sort);
         let total: usize = self.groups.iter().map(|g| g.members.len()).sum();
         self.ensure_instance_capacity(&gpu.device, total);
         let bytes = total as u64 * std::mem::size_of::<InstanceRaw>() as u64;
         let Some(size) = wgpu::BufferSize::new(bytes) else {
-            self.lay_out(instances, sort, |_| {});
             return;
         };
         // Runs the map callbacks of chunks the GPU has finished copying, so
@@ -182,16 +188,14 @@ impl SceneRenderer {
                 label: Some("cena instance upload"),
             });
         {
-            const N: usize = std::mem::size_of::<InstanceRaw>();
             let mut view = belt.write_buffer(&mut encoder, &self.instance_buf, 0, size);
-            // Whole instances, written in order: each a plain 176-byte store
-            // rather than a bounds-checked slice and a copy call.
-            let mut slots = view.slice(..).into_chunks::<N>().0.into_iter();
-            self.lay_out(instances, sort, |raw| {
-                if let Some(slot) = slots.next() {
-                    slot.write(bytemuck::cast(raw));
-                }
-            });
+            let slots = view.slice(..).into_chunks::<RAW_SIZE>().0;
+            let writer = RawWriter {
+                groups: &self.groups,
+                lods: &self.mesh_lods,
+                instances,
+            };
+            writer.write_all(slots, total);
         }
         belt.finish();
         gpu.queue.submit([encoder.finish()]);
@@ -199,28 +203,18 @@ impl SceneRenderer {
         self.upload_belt = Some(belt);
     }
 
-    /// Lays the groups out one after another, `put` each instance in
-    /// order; with `sort`, each group's instances nearest first and the
-    /// groups by their nearest instance, so the depth test rejects hidden
-    /// fragments before they are shaded.
-    fn lay_out(&mut self, instances: &[Instance], sort: bool, mut put: impl FnMut(InstanceRaw)) {
+    /// Orders each group's members (with `sort`, nearest first), gives the
+    /// groups consecutive ranges of the instance buffer, and sets the draw
+    /// order (with `sort`, the groups by their nearest instance, so the
+    /// depth test rejects hidden fragments before they are shaded).
+    fn arrange(&mut self, sort: bool) {
         self.draw_order.clear();
         let mut order = std::mem::take(&mut self.sort_scratch);
         let mut nearest = std::mem::take(&mut self.nearest_scratch);
+        let mut sorted = std::mem::take(&mut self.member_scratch);
         nearest.clear();
-        let mut at = 0usize;
+        let mut at = 0u32;
         for (gi, g) in self.groups.iter_mut().enumerate() {
-            let start = at as u32;
-            // Impostors carry their sphere's radius in the instance.
-            let shape = impostor::impostor_level(g.level)
-                .and_then(|_| self.mesh_lods.get(g.mesh.0 as usize))
-                .and_then(|l| l.sphere);
-            let mut emit = |index: u32| {
-                let inst = &instances[index as usize];
-                let raw = InstanceRaw::new(inst.world, inst.normal, &inst.material);
-                put(shape.map_or(raw, |s| impostor::tag(raw, s)));
-                at += 1;
-            };
             if sort && g.depths.len() == g.members.len() && !g.members.is_empty() {
                 order.clear();
                 order.extend(
@@ -230,17 +224,16 @@ impl SceneRenderer {
                         .map(|(i, &d)| (depth_key(d), i as u32)),
                 );
                 order.sort_unstable();
-                for &(_, i) in &order {
-                    emit(g.members[i as usize]);
-                }
+                sorted.clear();
+                sorted.extend(order.iter().map(|&(_, i)| g.members[i as usize]));
+                std::mem::swap(&mut g.members, &mut sorted);
                 nearest.push((order[0].0, gi));
             } else {
-                for &index in &g.members {
-                    emit(index);
-                }
                 nearest.push((0, gi));
             }
-            g.range = start..at as u32;
+            let n = g.members.len() as u32;
+            g.range = at..at + n;
+            at += n;
         }
         if sort {
             nearest.sort_unstable();
@@ -248,6 +241,7 @@ impl SceneRenderer {
         self.draw_order.extend(nearest.iter().map(|&(_, gi)| gi));
         self.sort_scratch = order;
         self.nearest_scratch = nearest;
+        self.member_scratch = sorted;
     }
 
     fn write_lights(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) -> u32 {
@@ -309,6 +303,79 @@ impl SceneRenderer {
                 .write_buffer(&self.line_buf, 0, bytemuck::cast_slice(&lines));
         }
         self.line_scratch = lines;
+    }
+}
+
+/// Bytes of one instance in the upload.
+const RAW_SIZE: usize = std::mem::size_of::<InstanceRaw>();
+
+/// Below this many instances one thread writes the upload: a thread costs
+/// tens of microseconds to start.
+const PARALLEL_UPLOAD_MIN: usize = 16_384;
+
+/// The second half of the upload, for the thread that writes it.
+struct SendSlots<'a>(wgpu::WriteOnly<'a, [[u8; RAW_SIZE]]>);
+
+// SAFETY: a `WriteOnly` slice is a unique pointer to memory that is only
+// written through it, as `&mut [T]` is, which is `Send` for `T: Send`.
+// wgpu's own `Send` impl has a `T: Send` bound whose implied `Sized`
+// leaves slices out; `[u8; N]` is `Send`.
+unsafe impl Send for SendSlots<'_> {}
+
+/// What writing the arranged instances reads: shared, so two threads can
+/// each write half.
+struct RawWriter<'a> {
+    groups: &'a [Group],
+    lods: &'a [crate::assets::LodInfo],
+    instances: &'a [Instance],
+}
+
+impl RawWriter<'_> {
+    /// Writes all `total` instances into `slots`: on two threads where
+    /// there are enough, as the upload is bound by memory and the two
+    /// halves share nothing.
+    fn write_all(&self, slots: wgpu::WriteOnly<'_, [[u8; RAW_SIZE]]>, total: usize) {
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        if total < PARALLEL_UPLOAD_MIN || threads < 2 {
+            self.write(0..total, slots);
+            return;
+        }
+        let half = total / 2;
+        let (first, second) = slots.split_at(half);
+        let second = SendSlots(second);
+        std::thread::scope(|s| {
+            s.spawn(move || {
+                let second = second;
+                self.write(half..total, second.0)
+            });
+            self.write(0..half, first);
+        });
+    }
+
+    /// Writes the instances at upload positions `range` into `slots`, the
+    /// part of the upload that `range` covers.
+    fn write(&self, range: std::ops::Range<usize>, slots: wgpu::WriteOnly<'_, [[u8; RAW_SIZE]]>) {
+        let mut slots = slots.into_iter();
+        for g in self.groups {
+            let (start, end) = (g.range.start as usize, g.range.end as usize);
+            if end <= range.start || start >= range.end {
+                continue;
+            }
+            // Impostors carry their sphere's radius in the instance.
+            let shape = impostor::impostor_level(g.level)
+                .and_then(|_| self.lods.get(g.mesh.0 as usize))
+                .and_then(|l| l.sphere);
+            let from = range.start.max(start) - start;
+            let to = range.end.min(end) - start;
+            for &index in &g.members[from..to] {
+                let inst = &self.instances[index as usize];
+                let raw = InstanceRaw::new(inst.world, inst.normal_matrix(), &inst.material);
+                let raw = shape.map_or(raw, |s| impostor::tag(raw, s));
+                if let Some(slot) = slots.next() {
+                    slot.write(bytemuck::cast(raw));
+                }
+            }
+        }
     }
 }
 

@@ -102,6 +102,8 @@ pub struct SceneRenderer {
     pub(crate) draw_order: Vec<usize>,
     pub(crate) sort_scratch: Vec<(u32, u32)>,
     pub(crate) nearest_scratch: Vec<(u32, usize)>,
+    /// A group's members in sorted order, swapped in for them.
+    pub(crate) member_scratch: Vec<u32>,
     /// Mapped staging chunks for the instance upload, reused every frame.
     pub(crate) upload_belt: Option<wgpu::util::StagingBelt>,
     pub(crate) light_scratch: Vec<LightRaw>,
@@ -205,6 +207,7 @@ impl SceneRenderer {
             draw_order: Vec::new(),
             sort_scratch: Vec::new(),
             nearest_scratch: Vec::new(),
+            member_scratch: Vec::new(),
             upload_belt: None,
             light_scratch: Vec::new(),
             line_scratch: Vec::new(),

@@ -25,7 +25,9 @@ pub struct Curve {
 }
 
 impl Scene {
-    /// Every model instance's world and normal matrix at time `t` seconds,
+    /// Every model instance's world matrix (and whether it is rigid, which
+    /// gives its normal matrix: [`Instance::normal_matrix`]) at time `t`
+    /// seconds,
     /// in document order.
     pub fn world_transforms(&self, t: f32) -> Vec<Instance> {
         let mut out = Vec::new();
@@ -201,15 +203,6 @@ impl Scene {
         world: Mat4,
         rigid: bool,
     ) -> impl Iterator<Item = Instance> + '_ {
-        // A rigid chain's upper 3×3 is orthonormal: its own
-        // inverse-transpose, without the cofactors and division.
-        let normal = if node.models.is_empty() {
-            Mat3::IDENTITY
-        } else if rigid {
-            Mat3::from_mat4(world)
-        } else {
-            normal_matrix(world)
-        };
         node.models.iter().enumerate().map(move |(i, m)| Instance {
             node: id,
             model: i as u32,
@@ -217,7 +210,7 @@ impl Scene {
             texture: m.texture,
             material: m.material,
             world,
-            normal,
+            rigid,
         })
     }
 }

@@ -13,7 +13,7 @@
 
 use std::num::NonZeroUsize;
 
-use glam::{Mat3, Mat4};
+use glam::Mat4;
 
 use crate::eval_program::{Item, Program, World};
 use crate::model::{Instance, MeshId, NodeId, Scene};
@@ -278,7 +278,7 @@ const PLACEHOLDER: Instance = Instance {
         shininess: 0.0,
     },
     world: Mat4::IDENTITY,
-    normal: Mat3::IDENTITY,
+    rigid: true,
 };
 
 /// Contiguous runs of `tasks`, one per thread, of about equal instance

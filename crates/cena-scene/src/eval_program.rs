@@ -17,10 +17,10 @@
 
 use std::collections::HashMap;
 
-use glam::{Mat3, Mat4, Vec3, Vec3A};
+use glam::{Mat4, Vec3, Vec3A};
 
 use crate::animation::{self, UpTable};
-use crate::eval::{is_rigid, mul_affine, normal_matrix, translated};
+use crate::eval::{is_rigid, mul_affine, translated};
 use crate::model::{Instance, Material, MeshId, NodeId, Scene, TextureId, Transform};
 
 /// A compiled copy of a scene's tree, made by [`Program::compile`].
@@ -137,11 +137,6 @@ impl Program {
                 continue;
             }
             let (world, rigid) = world;
-            let normal = if rigid {
-                Mat3::from_mat4(world)
-            } else {
-                normal_matrix(world)
-            };
             for (slot, m) in out[at..at + models.len()].iter_mut().zip(models) {
                 *slot = Instance {
                     node: item.node,
@@ -150,7 +145,7 @@ impl Program {
                     texture: m.texture,
                     material: m.material,
                     world,
-                    normal,
+                    rigid,
                 };
             }
             at += models.len();

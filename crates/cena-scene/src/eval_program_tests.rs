@@ -16,7 +16,8 @@ fn bits_of(instances: &[Instance]) -> Vec<(NodeId, u32, Vec<u32>)> {
         .iter()
         .map(|i| {
             let mut f: Vec<f32> = i.world.to_cols_array().to_vec();
-            f.extend(i.normal.to_cols_array());
+            f.extend(i.normal_matrix().to_cols_array());
+            f.push(f32::from(u8::from(i.rigid)));
             (i.node, i.model, f.into_iter().map(f32::to_bits).collect())
         })
         .collect()

@@ -131,7 +131,7 @@ fn overflowing_scales_stay_finite() {
     xml.push_str("</world>");
     let s = scene(&xml);
     let i = s.world_transforms(0.0)[0];
-    assert!(i.world.is_finite() && i.normal.is_finite());
+    assert!(i.world.is_finite() && i.normal_matrix().is_finite());
 }
 
 #[test]
@@ -178,10 +178,10 @@ fn rigid_and_scaled_chains_get_the_inverse_transpose() {
         for i in &inst {
             let want = Mat3::from_mat4(i.world).inverse().transpose();
             assert!(
-                i.normal.abs_diff_eq(want, 1e-5),
+                i.normal_matrix().abs_diff_eq(want, 1e-5),
                 "t = {t}, node {:?}: normal {} vs inverse-transpose {want}",
                 i.node,
-                i.normal
+                i.normal_matrix()
             );
         }
     }

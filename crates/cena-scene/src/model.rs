@@ -229,6 +229,23 @@ pub struct Instance {
     pub texture: Option<TextureId>,
     pub material: Material,
     pub world: Mat4,
-    /// Inverse-transpose of the world matrix's upper 3×3, so scale does not skew normals.
-    pub normal: Mat3,
+    /// The world matrix is made only of translations, rotations, aligned
+    /// frames and unit scales (up to sign): its upper 3×3 is orthonormal,
+    /// its own inverse-transpose. Kept instead of the normal matrix, which
+    /// [`Instance::normal_matrix`] makes where it is needed (the instance
+    /// is 36 bytes smaller, and evaluation writes it every frame).
+    pub rigid: bool,
+}
+
+impl Instance {
+    /// Inverse-transpose of the world matrix's upper 3×3, so scale does not
+    /// skew normals (`eval::normal_matrix`; the 3×3 itself when rigid).
+    #[inline]
+    pub fn normal_matrix(&self) -> Mat3 {
+        if self.rigid {
+            Mat3::from_mat4(self.world)
+        } else {
+            crate::eval::normal_matrix(self.world)
+        }
+    }
 }

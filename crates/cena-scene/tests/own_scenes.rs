@@ -238,7 +238,7 @@ fn full_2021_evaluates() {
     let inst = s.world_transforms(3.0);
     assert_eq!(inst.len(), 7);
     for i in &inst {
-        assert!(i.world.is_finite() && i.normal.is_finite());
+        assert!(i.world.is_finite() && i.normal_matrix().is_finite());
     }
     // The earth at t = 3 (a quarter of its 12 s loop) sits on the second
     // point, inside the sun's group rotated by 54° (3/20 of a turn) and scaled by 2.

@@ -27,7 +27,12 @@ fn check(xml: &str) -> Result<(), TestCaseError> {
                 );
                 for i in scene.world_transforms(t) {
                     prop_assert!(i.world.is_finite(), "world at t={} for {:?}", t, xml);
-                    prop_assert!(i.normal.is_finite(), "normal at t={} for {:?}", t, xml);
+                    prop_assert!(
+                        i.normal_matrix().is_finite(),
+                        "normal at t={} for {:?}",
+                        t,
+                        xml
+                    );
                 }
                 for c in scene.curves(t) {
                     prop_assert!(
