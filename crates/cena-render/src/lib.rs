@@ -14,6 +14,7 @@
 //! ```
 
 mod assets;
+mod choose;
 mod draw;
 pub mod error;
 pub mod frame;

@@ -2,14 +2,15 @@
 //! into draw calls, sorting, and the uploads of instances, lights, globals
 //! and overlays. Nothing here allocates once the scratch vectors have grown.
 
-use cena_scene::{Instance, Scene};
+use cena_scene::{Instance, MeshId, Scene, TextureId};
 use glam::{Mat4, Vec3, Vec4};
 
+use crate::choose::{Chooser, PARALLEL_CHOICE_MIN, Partial, add_stats};
 use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw};
 use crate::impostor::{self, LEVEL_SLOTS};
-use crate::renderer::{Group, SceneRenderer, world_sphere};
+use crate::renderer::{Group, SceneRenderer};
 
 /// The upload belt's chunk size; a frame with more instances than fit gets
 /// a chunk of its own size, which later frames then reuse.
@@ -44,7 +45,10 @@ impl SceneRenderer {
         stats
     }
 
-    /// Culls each instance and files it under its (mesh, level, texture).
+    /// Culls each instance and files it under its (mesh, level, texture):
+    /// on two threads for a big frame, each filling groups of its own for
+    /// its half, appended in order (the same groups and members as one
+    /// thread gives).
     fn group_instances(
         &mut self,
         instances: &[Instance],
@@ -52,113 +56,60 @@ impl SceneRenderer {
         height: u32,
         far: Option<crate::impostor_far::FarLights>,
     ) -> FrameStats {
-        let mut stats = FrameStats::default();
-        let planes = frustum_planes(&frame.view_proj());
-        let o = frame.options;
-        // Pixels per world unit at view depth 1 (the projection's y scale).
-        let px_per_unit = frame.proj.y_axis.y.abs() * height.max(1) as f32 * 0.5;
-        // The wireframe shows a mesh's own edges, so it keeps every level 0.
-        let lod = o.lod && !o.wireframe;
-        let impostors = lod && o.impostors && o.msaa <= 1;
-        let gouraud = o.lighting && o.shading == crate::frame::Shading::Gouraud;
-        let depth_row = frame.view.row(2);
+        let chooser = Chooser::new(frame, height, far, &self.mesh_info, &self.mesh_lods);
+        let mut partials = std::mem::take(&mut self.partials);
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let parallel = instances.len() >= PARALLEL_CHOICE_MIN && threads >= 2;
+        partials.resize_with(if parallel { 2 } else { 1 }, Partial::default);
+        if let [first, second] = partials.as_mut_slice() {
+            let half = instances.len() / 2;
+            let chooser = &chooser;
+            std::thread::scope(|s| {
+                s.spawn(|| second.fill(chooser, &instances[half..], half));
+                first.fill(chooser, &instances[..half], 0);
+            });
+        } else {
+            partials[0].fill(&chooser, instances, 0);
+        }
         for g in &mut self.groups {
             g.members.clear();
             g.depths.clear();
             g.specular = false;
         }
-        let mut last: Option<(usize, Option<cena_scene::TextureId>, usize)> = None;
-        for (index, inst) in instances.iter().enumerate() {
-            let mi = inst.mesh.0 as usize;
-            let Some(Some(bounds)) = self.mesh_info.get(mi) else {
-                continue;
-            };
-            // A rigid instance's axes have unit length: its sphere keeps its
-            // radius, and it is a similarity (below) without the checks.
-            let (c, r) = if inst.rigid {
-                (inst.world.transform_point3(bounds.center), bounds.radius)
-            } else {
-                world_sphere(&inst.world, bounds.center, bounds.radius)
-            };
-            let lods = &self.mesh_lods[mi];
-            let depth = -(depth_row.truncate().dot(c) + depth_row.w);
-            let mut level = 0;
-            let mut sphere = None;
-            if lod {
-                let r_px = r * px_per_unit / depth;
-                if let Some(shape) = lods.sphere.filter(|&s| {
-                    impostors
-                        && impostor::chosen(s, r_px, depth, (r, frame.near), gouraud)
-                        && (inst.rigid || impostor::is_similarity(&inst.world))
-                }) {
-                    level = match far {
-                        Some(f) if f.far_from(c, r) => impostor::FAR_LEVEL,
-                        _ => impostor::LEVEL,
-                    };
-                    sphere = Some(shape);
-                } else if lods.count > 1 && depth > r {
-                    level = crate::lod::pick(&lods.errors[..lods.count], r_px);
-                }
-            }
-            let triangles = match sphere {
-                Some(_) => impostor::TRIANGLES,
-                None => lods.triangles[level],
-            } as u64;
-            if o.culling && !sphere_visible(&planes, c, r) {
-                stats.instances_culled += 1;
-                stats.triangles_culled += triangles;
-                continue;
-            }
-            let slot = mi * LEVEL_SLOTS + level;
-            let gi = match last {
-                Some((s, t, i)) if s == slot && t == inst.texture => i,
-                _ => {
-                    let i = self.group_for(slot, inst);
-                    last = Some((slot, inst.texture, i));
-                    i
-                }
-            };
-            let g = &mut self.groups[gi];
-            g.specular |= inst.material.specular != Vec3::ZERO;
-            g.members.push(index as u32);
-            // Impostors write their depth per fragment, so the depth test
-            // cannot reject their fragments early: sorting them buys nothing.
-            if o.sort && sphere.is_none() {
-                g.depths.push(depth - r);
-            }
-            stats.instances_drawn += 1;
-            stats.triangles += triangles;
-            stats.instances_impostor_far += u32::from(level == impostor::FAR_LEVEL);
-            match sphere {
-                Some(_) => stats.instances_impostor += 1,
-                None => stats.instances_per_level[level] += 1,
+        let mut stats = FrameStats::default();
+        for partial in &partials {
+            add_stats(&mut stats, &partial.stats);
+            for pg in partial.groups.iter().filter(|g| !g.members.is_empty()) {
+                let gi = self.group_for(pg.slot, pg.mesh, pg.texture);
+                let g = &mut self.groups[gi];
+                g.specular |= pg.specular;
+                g.members.extend_from_slice(&pg.members);
+                g.depths.extend_from_slice(&pg.depths);
             }
         }
+        self.partials = partials;
         stats
     }
 
-    /// The group of `inst`'s texture in `slot` (mesh × level), made on first use.
-    fn group_for(&mut self, slot: usize, inst: &Instance) -> usize {
+    /// The group of `texture` in `slot` (mesh × level), made on first use.
+    fn group_for(&mut self, slot: usize, mesh: MeshId, texture: Option<TextureId>) -> usize {
         if slot >= self.group_slots.len() {
             self.group_slots.resize(slot + 1, Vec::new());
         }
-        if let Some(&(_, i)) = self.group_slots[slot]
-            .iter()
-            .find(|(t, _)| *t == inst.texture)
-        {
+        if let Some(&(_, i)) = self.group_slots[slot].iter().find(|(t, _)| *t == texture) {
             return i;
         }
         let i = self.groups.len();
         self.groups.push(Group {
-            mesh: inst.mesh,
+            mesh,
             level: slot % LEVEL_SLOTS,
-            texture: inst.texture,
+            texture,
             specular: false,
             members: Vec::new(),
             depths: Vec::new(),
             range: 0..0,
         });
-        self.group_slots[slot].push((inst.texture, i));
+        self.group_slots[slot].push((texture, i));
         i
     }
 

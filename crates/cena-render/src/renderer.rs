@@ -104,6 +104,8 @@ pub struct SceneRenderer {
     pub(crate) nearest_scratch: Vec<(u32, usize)>,
     /// A group's members in sorted order, swapped in for them.
     pub(crate) member_scratch: Vec<u32>,
+    /// Each choosing thread's groups (`choose::Partial`), kept for their capacity.
+    pub(crate) partials: Vec<crate::choose::Partial>,
     /// Mapped staging chunks for the instance upload, reused every frame.
     pub(crate) upload_belt: Option<wgpu::util::StagingBelt>,
     pub(crate) light_scratch: Vec<LightRaw>,
@@ -208,6 +210,7 @@ impl SceneRenderer {
             sort_scratch: Vec::new(),
             nearest_scratch: Vec::new(),
             member_scratch: Vec::new(),
+            partials: Vec::new(),
             upload_belt: None,
             light_scratch: Vec::new(),
             line_scratch: Vec::new(),
