@@ -231,7 +231,7 @@ mod tests {
             (f * 1.7) % 9.0,
             (f * 3.1) % 300.0 - 150.0,
         );
-        let scale = if i % 5 == 0 { 1.5 } else { 1.0 };
+        let scale = if i.is_multiple_of(5) { 1.5 } else { 1.0 };
         let mut material = Material {
             diffuse: Vec3::ONE,
             ambient: Vec3::ZERO,
@@ -239,14 +239,14 @@ mod tests {
             emissive: Vec3::ZERO,
             shininess: 0.0,
         };
-        if i % 11 == 0 {
+        if i.is_multiple_of(11) {
             material.specular = Vec3::ONE;
         }
         Instance {
             node: NodeId(i),
             model: 0,
             mesh: MeshId(i % 3),
-            texture: (i % 4 == 0).then_some(TextureId(0)),
+            texture: i.is_multiple_of(4).then_some(TextureId(0)),
             material,
             world: Mat4::from_translation(pos) * Mat4::from_scale(Vec3::splat(scale)),
             rigid: scale == 1.0,
