@@ -34,14 +34,33 @@ const BASIS: [[f32; 4]; 4] = [
 /// in `[0, 1)`. Worked in f64 so that large `t` (hours of running) keeps its
 /// precision. A non-positive or non-finite period (only possible in a scene
 /// built by hand; the loader rejects them) counts as "not moving".
+#[inline]
 pub fn loop_fraction(t: f32, period: f32) -> f32 {
-    if period.is_nan() || period <= 0.0 || !period.is_finite() || !t.is_finite() {
+    loop_fraction_at(t, loop_rate(period))
+}
+
+/// Loops per second of a loop of `period` seconds, in f64; 0 for a period
+/// that does not move. A compiled scene (`eval_program`) keeps it, so a
+/// frame multiplies where it would divide.
+#[inline(always)]
+pub(crate) fn loop_rate(period: f32) -> f64 {
+    if period.is_nan() || period <= 0.0 || !period.is_finite() {
+        0.0
+    } else {
+        1.0 / f64::from(period)
+    }
+}
+
+/// [`loop_fraction`] at `rate` loops per second ([`loop_rate`]).
+#[inline(always)]
+pub(crate) fn loop_fraction_at(t: f32, rate: f64) -> f32 {
+    if rate == 0.0 || !t.is_finite() {
         return 0.0;
     }
     // `x - floor(x)` rounds the same exact fraction that `rem_euclid(1.0)`
     // does, without a call to `fmod` (this runs per animated transform per
     // frame).
-    let x = f64::from(t) / f64::from(period);
+    let x = f64::from(t) * rate;
     let f = x - floor_f64(x);
     // The subtraction can round to exactly 1.0 for tiny negative x; fold it to 0.
     let f = f as f32;
@@ -167,7 +186,13 @@ pub fn rotation(angle_deg: f32, axis: Vec3) -> Mat4 {
 /// which runs per timed rotation per frame.
 #[inline]
 pub fn timed_rotation(t: f32, period: f32, axis: Vec3) -> Mat4 {
-    rotation_by(sin_cos_turns(loop_fraction(t, period)), axis)
+    timed_rotation_at(t, loop_rate(period), axis)
+}
+
+/// [`timed_rotation`] at `rate` turns per second ([`loop_rate`]).
+#[inline(always)]
+pub(crate) fn timed_rotation_at(t: f32, rate: f64, axis: Vec3) -> Mat4 {
+    rotation_by(sin_cos_turns(loop_fraction_at(t, rate)), axis)
 }
 
 /// The rotation with sine `s` and cosine `c` about `axis`.

@@ -18,9 +18,10 @@ use glam::Mat4;
 use crate::eval_program::{Item, Program, World};
 use crate::model::{Instance, MeshId, NodeId, Scene};
 
-/// Below this many instances a frame is evaluated on one thread: a thread
-/// costs tens of microseconds to start, a few thousand instances' worth.
-pub const PARALLEL_MIN_INSTANCES: usize = 16_384;
+/// Below this many instances a frame is evaluated on one thread: starting a
+/// thread costs tens of microseconds, a few hundred instances' worth (at
+/// 2,048 the two measured even, at 4,096 two threads took 0.28 ms, one 0.41).
+pub const PARALLEL_MIN_INSTANCES: usize = 4_096;
 
 /// Subtrees per thread: enough that uneven subtrees still share out evenly.
 const TASKS_PER_THREAD: usize = 8;

@@ -60,8 +60,9 @@ enum Op {
     Translate(Vec3),
     /// A still rotation or scale: `matrices[i]`.
     Matrix(u32),
+    /// `rate`: turns per second (`animation::loop_rate`).
     RotateTimed {
-        period: f32,
+        rate: f64,
         axis: Vec3,
     },
     /// A closed Catmull-Rom loop of `segments` segments whose cubics start at
@@ -69,7 +70,7 @@ enum Op {
     Curve {
         cubics: u32,
         segments: u32,
-        period: f32,
+        rate: f64,
         table: u32,
     },
 }
@@ -160,15 +161,15 @@ impl Program {
             m = match *op {
                 Op::Translate(v) => translated(m, v),
                 Op::Matrix(i) => mul_affine(m, self.matrices[i as usize]),
-                Op::RotateTimed { period, axis } => {
-                    mul_affine(m, animation::timed_rotation(t, period, axis))
+                Op::RotateTimed { rate, axis } => {
+                    mul_affine(m, animation::timed_rotation_at(t, rate, axis))
                 }
                 Op::Curve {
                     cubics,
                     segments,
-                    period,
+                    rate,
                     table,
-                } => self.curve(m, t, (cubics, segments, period, table)),
+                } => self.curve(m, t, (cubics, segments, rate, table)),
             };
         }
         if m.is_finite() {
@@ -184,9 +185,9 @@ impl Program {
         &self,
         m: Mat4,
         t: f32,
-        (cubics, segments, period, table): (u32, u32, f32, u32),
+        (cubics, segments, rate, table): (u32, u32, f64, u32),
     ) -> Mat4 {
-        let u = animation::loop_fraction(t, period);
+        let u = animation::loop_fraction_at(t, rate);
         let (pos, der) = if segments == 0 {
             (Vec3A::ZERO, Vec3A::ZERO)
         } else {
@@ -254,7 +255,7 @@ impl Builder<'_> {
                 self.matrix(animation::rotation(*angle_deg, *axis))
             }
             Transform::RotateTimed { period, axis } => Op::RotateTimed {
-                period: *period,
+                rate: animation::loop_rate(*period),
                 axis: *axis,
             },
             Transform::CatmullRom {
@@ -264,7 +265,7 @@ impl Builder<'_> {
             } => Op::Curve {
                 cubics: self.cubics(points),
                 segments: points.len() as u32,
-                period: *period,
+                rate: animation::loop_rate(*period),
                 table: if *align {
                     self.table(id, j, points)
                 } else {
