@@ -3,15 +3,17 @@
 
 use bytemuck::{Pod, Zeroable};
 use cena_scene::Material;
-use glam::{Mat3, Mat4, Vec3};
+use glam::{Mat4, Vec3};
 
-/// Per-instance vertex data: world matrix, normal matrix, material.
+/// Per-instance vertex data: world matrix and material. The shaders derive
+/// the normal matrix from the world matrix (`normal_matrix` in
+/// common.wgsl), so an instance is 128 bytes, not 176, of what the CPU
+/// writes every frame.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
 pub(crate) struct InstanceRaw {
     pub model: [[f32; 4]; 4],
-    /// Columns of the world normal matrix (xyz; w unused).
-    pub normal: [[f32; 4]; 3],
+    /// xyz diffuse; w 1, or the object-space radius of an impostor's sphere.
     pub diffuse: [f32; 4],
     pub ambient: [f32; 4],
     /// xyz specular, w shininess.
@@ -20,15 +22,10 @@ pub(crate) struct InstanceRaw {
 }
 
 impl InstanceRaw {
-    pub fn new(world: Mat4, normal: Mat3, m: &Material) -> Self {
+    pub fn new(world: Mat4, m: &Material) -> Self {
         let v4 = |v: Vec3, w: f32| [v.x, v.y, v.z, w];
         Self {
             model: world.to_cols_array_2d(),
-            normal: [
-                v4(normal.x_axis, 0.0),
-                v4(normal.y_axis, 0.0),
-                v4(normal.z_axis, 0.0),
-            ],
             diffuse: v4(m.diffuse, 1.0),
             ambient: v4(m.ambient, 1.0),
             specular: v4(m.specular, m.shininess),
@@ -46,14 +43,13 @@ impl InstanceRaw {
             emissive: Vec3::ZERO,
             shininess: 0.0,
         };
-        Self::new(world, Mat3::from_mat4(world).inverse().transpose(), &white)
+        Self::new(world, &white)
     }
 
-    /// Vertex attributes at shader locations 3..=13.
-    pub const ATTRIBUTES: [wgpu::VertexAttribute; 11] = wgpu::vertex_attr_array![
+    /// Vertex attributes at shader locations 3..=10.
+    pub const ATTRIBUTES: [wgpu::VertexAttribute; 8] = wgpu::vertex_attr_array![
         3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4,
-        7 => Float32x4, 8 => Float32x4, 9 => Float32x4,
-        10 => Float32x4, 11 => Float32x4, 12 => Float32x4, 13 => Float32x4
+        7 => Float32x4, 8 => Float32x4, 9 => Float32x4, 10 => Float32x4
     ];
 
     pub fn layout() -> wgpu::VertexBufferLayout<'static> {
@@ -167,7 +163,7 @@ mod tests {
 
     #[test]
     fn sizes_match_the_wgsl_structs() {
-        assert_eq!(std::mem::size_of::<InstanceRaw>(), 11 * 16);
+        assert_eq!(std::mem::size_of::<InstanceRaw>(), 8 * 16);
         assert_eq!(std::mem::size_of::<LightRaw>(), 6 * 16);
         assert_eq!(std::mem::size_of::<Globals>(), 4 * 64 + 2 * 16);
         assert_eq!(std::mem::size_of::<cena_mesh::Vertex>(), 32);

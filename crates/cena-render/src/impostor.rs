@@ -129,7 +129,7 @@ pub(crate) fn chosen(
 
 /// `raw` with the impostor's object-space radius where the shader reads it.
 pub(crate) fn tag(mut raw: InstanceRaw, shape: SphereShape) -> InstanceRaw {
-    raw.normal[0][3] = shape.radius;
+    raw.diffuse[3] = shape.radius;
     raw
 }
 

@@ -320,7 +320,7 @@ impl RawWriter<'_> {
             let to = range.end.min(end) - start;
             for &index in &g.members[from..to] {
                 let inst = &self.instances[index as usize];
-                let raw = InstanceRaw::new(inst.world, inst.normal_matrix(), &inst.material);
+                let raw = InstanceRaw::new(inst.world, &inst.material);
                 let raw = shape.map_or(raw, |s| impostor::tag(raw, s));
                 if let Some(slot) = slots.next() {
                     slot.write(bytemuck::cast(raw));

@@ -195,3 +195,58 @@ fn frustum_culling_counts_what_it_skips() {
     let stats = target.render(&gpu, &mut r, &b.scene, &frame);
     assert_eq!((stats.instances_drawn, stats.instances_culled), (3, 0));
 }
+
+/// The shaders derive each instance's normal matrix from its model matrix:
+/// under a non-uniform scale (and a mirror) a tilted plane's colour follows
+/// the inverse-transpose normal, not the naively scaled one.
+#[test]
+fn scaled_and_mirrored_planes_are_lit_by_their_inverse_transpose_normals() {
+    let Some(gpu) = gpu() else { return };
+    let tilt = Transform::Rotate {
+        angle_deg: 45.0,
+        axis: Vec3::Z,
+    };
+    for scale in [
+        Vec3::new(1.0, 3.0, 1.0),
+        Vec3::new(-1.0, 3.0, 1.0),
+        Vec3::new(1e-3, 3e-3, 1e-3),
+    ] {
+        let world = glam::Mat4::from_scale(scale) * cena_scene::animation::rotation(45.0, Vec3::Z);
+        let normal = (cena_scene::normal_matrix(world) * Vec3::Y).normalize();
+        let towards = (normal + Vec3::Z * 0.5).normalize();
+        // Seen from its front: a mirror turns the winding over, so that is
+        // the side its normal points away from (as in OpenGL).
+        let mirrored = scale.x * scale.y * scale.z < 0.0;
+        let side = if mirrored { -normal } else { normal };
+        let eye = side * 5.0 * scale.abs().max_element();
+        let up = if normal.y.abs() > 0.9 {
+            Vec3::X
+        } else {
+            Vec3::Y
+        };
+        let mut b = SceneBuilder::new(eye, Vec3::ZERO, up, 60.0);
+        b.scene.camera.near = eye.length() * 0.1;
+        b.scene.camera.far = eye.length() * 10.0;
+        let mesh = b.mesh("plane.3d", &cena_mesh::primitives::plane(4.0, 2));
+        let m = material(Vec3::new(0.9, 0.6, 0.3), Vec3::ZERO);
+        b.model(mesh, vec![Transform::Scale(scale), tilt.clone()], m, None);
+        b.scene.lights.push(directional(towards, Vec3::ONE));
+        let n_dot_l = normal.dot(towards).max(0.0);
+        let expected = m.diffuse * n_dot_l * 255.0;
+        for shading in [Shading::Gouraud, Shading::Phong] {
+            let opts = RenderOptions {
+                shading,
+                ..RenderOptions::default()
+            };
+            let img = b.render(&gpu, 64, opts);
+            let p = img.get_pixel(32, 32).0;
+            let got = Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
+            if (got - expected).abs().max_element() > 2.0 {
+                let path = save(&img, "scaled_plane_normal");
+                panic!(
+                    "scale {scale}, {shading:?}: centre pixel {got}, n·l {n_dot_l:.3} gives {expected}; image {path:?}"
+                );
+            }
+        }
+    }
+}

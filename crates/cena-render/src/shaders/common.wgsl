@@ -21,19 +21,20 @@ struct Globals {
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 
+// No normal matrix: `normal_matrix` derives it from the model matrix, which
+// keeps each instance 128 bytes instead of 176 (the CPU writes every one
+// every frame).
 struct InstanceIn {
     @location(3) m0: vec4<f32>,
     @location(4) m1: vec4<f32>,
     @location(5) m2: vec4<f32>,
     @location(6) m3: vec4<f32>,
-    @location(7) n0: vec4<f32>,
-    @location(8) n1: vec4<f32>,
-    @location(9) n2: vec4<f32>,
-    @location(10) diffuse: vec4<f32>,
-    @location(11) ambient: vec4<f32>,
+    // xyz diffuse; w the sphere's object-space radius for impostor instances.
+    @location(7) diffuse: vec4<f32>,
+    @location(8) ambient: vec4<f32>,
     // xyz specular, w shininess.
-    @location(12) specular: vec4<f32>,
-    @location(13) emissive: vec4<f32>,
+    @location(9) specular: vec4<f32>,
+    @location(10) emissive: vec4<f32>,
 };
 
 // `InstanceRaw` as a storage buffer holds it, for the paths that read
@@ -44,9 +45,6 @@ struct InstanceStore {
     m1: vec4<f32>,
     m2: vec4<f32>,
     m3: vec4<f32>,
-    n0: vec4<f32>,
-    n1: vec4<f32>,
-    n2: vec4<f32>,
     diffuse: vec4<f32>,
     ambient: vec4<f32>,
     specular: vec4<f32>,
@@ -55,8 +53,7 @@ struct InstanceStore {
 
 fn instance_from_store(s: InstanceStore) -> InstanceIn {
     return InstanceIn(
-        s.m0, s.m1, s.m2, s.m3, s.n0, s.n1, s.n2,
-        s.diffuse, s.ambient, s.specular, s.emissive,
+        s.m0, s.m1, s.m2, s.m3, s.diffuse, s.ambient, s.specular, s.emissive,
     );
 }
 
@@ -67,8 +64,25 @@ fn model_matrix(i: InstanceIn) -> mat4x4<f32> {
     return mat4x4<f32>(i.m0, i.m1, i.m2, i.m3);
 }
 
+// A matrix that turns normals the way the inverse-transpose of the model's
+// 3×3 does, up to length (every caller normalises after it): the 3×3's
+// cofactors, times the sign of its determinant so a mirror keeps normals
+// outward. The columns are first scaled so the largest entry is 1, so huge
+// and tiny scales neither overflow nor vanish; a model flattened by a zero
+// scale gets its plane's normal.
 fn normal_matrix(i: InstanceIn) -> mat3x3<f32> {
-    return mat3x3<f32>(i.n0.xyz, i.n1.xyz, i.n2.xyz);
+    let big = max(max(max_abs(i.m0.xyz), max_abs(i.m1.xyz)), max_abs(i.m2.xyz));
+    let k = 1.0 / max(big, 1e-30);
+    let a = i.m0.xyz * k;
+    let b = i.m1.xyz * k;
+    let c = i.m2.xyz * k;
+    let cof = mat3x3<f32>(cross(b, c), cross(c, a), cross(a, b));
+    return cof * select(1.0, -1.0, dot(a, cof[0]) < 0.0);
+}
+
+fn max_abs(v: vec3<f32>) -> f32 {
+    let a = abs(v);
+    return max(max(a.x, a.y), a.z);
 }
 
 // A unit vector, or +Z for a zero one (degenerate normals must not turn

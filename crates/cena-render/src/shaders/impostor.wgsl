@@ -39,11 +39,11 @@ struct Quad {
 
 // Corner `k % 6` of the quad of instance `i`. Its sphere is centred at the
 // object's origin; the renderer puts the object-space radius in the unused
-// w of the first normal-matrix column of impostor instances.
+// w of the diffuse colour of impostor instances.
 fn impostor_quad(k: u32, i: InstanceIn) -> Quad {
     let m = model_matrix(i);
     let scale = length(m[0].xyz);
-    let radius = i.n0.w * scale;
+    let radius = i.diffuse.w * scale;
     let centre = (globals.view * m[3]).xyz;
     let d = length(centre);
     let dir = centre / d;
