@@ -6,16 +6,16 @@
 //! tree into a small top part, evaluated first on the calling thread, and
 //! subtrees below it, each of which fills its own stretch of the output
 //! (document order fixes where every instance goes, so no merging is
-//! needed). The subtrees are shared out in contiguous, equal-sized runs
-//! between scoped threads; a thread starts from a copy of the stack of
-//! parents' matrices as the top part left it. A scene too small to pay for
+//! needed). The subtrees are cut into contiguous, equal-sized runs, a few
+//! per thread, which scoped threads take in turn; each run starts from a
+//! copy of the stack of parents' matrices as the top part left it. A scene too small to pay for
 //! a thread is evaluated by the compiled program on one thread.
 
 use std::num::NonZeroUsize;
 
 use glam::Mat4;
 
-use crate::eval_program::{Item, Program, World};
+use crate::eval_program::{Program, World};
 use crate::model::{Instance, MeshId, NodeId, Scene};
 
 /// Below this many instances a frame is evaluated on one thread: starting a
@@ -42,9 +42,17 @@ pub struct EvalPlan {
     /// the threads' subtrees (each with where its instances go), and where
     /// the stack of parents' matrices is copied for the threads (`Snapshot`).
     top: Vec<Step>,
-    /// One per thread: its spans of consecutive subtrees.
+    /// Threads that share the runs.
+    threads: usize,
+    /// Pieces of work, a few per thread, each spans of consecutive
+    /// subtrees; the threads take them in turn, so one that starts late
+    /// (a thread is started per frame) takes fewer instead of holding the
+    /// frame up.
     runs: Vec<Vec<Span>>,
 }
+
+/// Runs per thread.
+const RUNS_PER_THREAD: usize = 4;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Step {
@@ -86,7 +94,7 @@ impl std::fmt::Debug for EvalPlan {
 impl EvalPlan {
     /// Threads this plan uses (1: serial).
     pub fn threads(&self) -> usize {
-        self.runs.len().max(1)
+        if self.runs.len() < 2 { 1 } else { self.threads }
     }
 
     /// Items of the tree evaluated on the calling thread before the others start.
@@ -124,7 +132,8 @@ impl Scene {
                 &mut plan.top,
                 total.div_ceil(threads * TASKS_PER_THREAD),
             );
-            plan.runs = share_out(&tasks, threads);
+            plan.runs = share_out(&tasks, threads * RUNS_PER_THREAD);
+            plan.threads = threads.min(plan.runs.len());
             if plan.runs.len() < 2 {
                 plan.top.clear();
                 plan.runs.clear();
@@ -245,23 +254,24 @@ fn fill_parallel(program: &Program, t: f32, plan: &EvalPlan, out: &mut [Instance
         work.push(mine);
     }
     let snapshots = &snapshots;
-    let go = |spans: Vec<(&Span, &mut [Instance])>| {
+    let work = std::sync::Mutex::new(work.into_iter());
+    let work = &work;
+    let go = || {
         let mut stack = program.stack();
-        for (span, slice) in spans {
-            stack.copy_from_slice(&snapshots[span.snapshot as usize]);
-            let items: &[Item] = &program.items[span.items.start as usize..span.items.end as usize];
-            program.run(t, items, &mut stack, slice);
+        // A poisoned lock means another thread panicked; stop taking work.
+        while let Some(spans) = work.lock().ok().and_then(|mut w| w.next()) {
+            for (span, slice) in spans {
+                stack.copy_from_slice(&snapshots[span.snapshot as usize]);
+                let items = &program.items[span.items.start as usize..span.items.end as usize];
+                program.run(t, items, &mut stack, slice);
+            }
         }
     };
-    let mut work = work.into_iter();
-    let first = work.next();
     std::thread::scope(|s| {
-        for spans in work {
-            s.spawn(move || go(spans));
+        for _ in 1..plan.threads {
+            s.spawn(go);
         }
-        if let Some(spans) = first {
-            go(spans);
-        }
+        go();
     });
 }
 
@@ -282,18 +292,18 @@ const PLACEHOLDER: Instance = Instance {
     rigid: true,
 };
 
-/// Contiguous runs of `tasks`, one per thread, of about equal instance
+/// `count` contiguous runs of `tasks`, of about equal instance
 /// counts (empty runs dropped), each as spans: consecutive tasks under the
 /// same snapshot merged, as their items and instances are contiguous.
-fn share_out(tasks: &[Task], threads: usize) -> Vec<Vec<Span>> {
+fn share_out(tasks: &[Task], count: usize) -> Vec<Vec<Span>> {
     let total: usize = tasks.iter().map(|t| t.count).sum();
-    let mut runs = Vec::with_capacity(threads);
+    let mut runs = Vec::with_capacity(count);
     let mut start = 0;
     let mut done = 0;
-    for k in 1..=threads {
-        let goal = total * k / threads;
+    for k in 1..=count {
+        let goal = total * k / count;
         let mut end = start;
-        while end < tasks.len() && (done < goal || k == threads) {
+        while end < tasks.len() && (done < goal || k == count) {
             done += tasks[end].count;
             end += 1;
         }
