@@ -1,8 +1,9 @@
 //! The per-instance choice of a frame: culled or drawn, at which level of
 //! detail or as which impostor, and so in which group; and, for a big
-//! frame, the same on two threads, each filing its half of the instances
-//! into groups of its own that are then appended in order, so the groups
-//! hold the same members in the same order as on one thread.
+//! frame, the same in pieces shared between threads, each piece filing its
+//! stretch of the instances into groups of its own that are then appended
+//! in order, so the groups hold the same members in the same order as on
+//! one thread.
 
 use cena_scene::{Instance, MeshId, TextureId};
 use glam::{Vec3, Vec4};

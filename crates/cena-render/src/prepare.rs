@@ -11,6 +11,7 @@ use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw};
 use crate::impostor::{self, LEVEL_SLOTS};
 use crate::renderer::{Group, SceneRenderer};
+use crate::work;
 
 /// The upload belt's chunk size; a frame with more instances than fit gets
 /// a chunk of its own size, which later frames then reuse.
@@ -46,9 +47,9 @@ impl SceneRenderer {
     }
 
     /// Culls each instance and files it under its (mesh, level, texture):
-    /// on two threads for a big frame, each filling groups of its own for
-    /// its half, appended in order (the same groups and members as one
-    /// thread gives).
+    /// for a big frame in pieces shared between threads (`work`), each
+    /// piece filling groups of its own, appended in piece order (the same
+    /// groups and members as one thread gives).
     fn group_instances(
         &mut self,
         instances: &[Instance],
@@ -58,19 +59,18 @@ impl SceneRenderer {
     ) -> FrameStats {
         let chooser = Chooser::new(frame, height, far, &self.mesh_info, &self.mesh_lods);
         let mut partials = std::mem::take(&mut self.partials);
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let parallel = instances.len() >= PARALLEL_CHOICE_MIN && threads >= 2;
-        partials.resize_with(if parallel { 2 } else { 1 }, Partial::default);
-        if let [first, second] = partials.as_mut_slice() {
-            let half = instances.len() / 2;
-            let chooser = &chooser;
-            std::thread::scope(|s| {
-                s.spawn(|| second.fill(chooser, &instances[half..], half));
-                first.fill(chooser, &instances[..half], 0);
-            });
+        let threads = work::threads_for(instances.len(), PARALLEL_CHOICE_MIN);
+        let count = if threads > 1 {
+            threads * work::PIECES_PER_THREAD
         } else {
-            partials[0].fill(&chooser, instances, 0);
-        }
+            1
+        };
+        let pieces = work::cut(instances.len(), count);
+        partials.resize_with(pieces.len(), Partial::default);
+        let jobs: Vec<_> = partials.iter_mut().zip(pieces).collect();
+        work::share(jobs, threads, |(partial, range)| {
+            partial.fill(&chooser, &instances[range.clone()], range.start);
+        });
         for g in &mut self.groups {
             g.members.clear();
             g.depths.clear();
@@ -264,7 +264,7 @@ const RAW_SIZE: usize = std::mem::size_of::<InstanceRaw>();
 /// tens of microseconds to start.
 const PARALLEL_UPLOAD_MIN: usize = 16_384;
 
-/// The second half of the upload, for the thread that writes it.
+/// A piece of the upload, for the thread that writes it.
 struct SendSlots<'a>(wgpu::WriteOnly<'a, [[u8; RAW_SIZE]]>);
 
 // SAFETY: a `WriteOnly` slice is a unique pointer to memory that is only
@@ -282,24 +282,24 @@ struct RawWriter<'a> {
 }
 
 impl RawWriter<'_> {
-    /// Writes all `total` instances into `slots`: on two threads where
-    /// there are enough, as the upload is bound by memory and the two
-    /// halves share nothing.
+    /// Writes all `total` instances into `slots`: shared between threads
+    /// where there are enough, as the upload is bound by memory and its
+    /// pieces share nothing.
     fn write_all(&self, slots: wgpu::WriteOnly<'_, [[u8; RAW_SIZE]]>, total: usize) {
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-        if total < PARALLEL_UPLOAD_MIN || threads < 2 {
+        let threads = work::threads_for(total, PARALLEL_UPLOAD_MIN);
+        if threads < 2 {
             self.write(0..total, slots);
             return;
         }
-        let half = total / 2;
-        let (first, second) = slots.split_at(half);
-        let second = SendSlots(second);
-        std::thread::scope(|s| {
-            s.spawn(move || {
-                let second = second;
-                self.write(half..total, second.0)
-            });
-            self.write(0..half, first);
+        let mut rest = slots;
+        let mut pieces = Vec::new();
+        for range in work::cut(total, threads * work::PIECES_PER_THREAD) {
+            let (piece, tail) = rest.split_at(range.len());
+            pieces.push((range, SendSlots(piece)));
+            rest = tail;
+        }
+        work::share(pieces, threads, |(range, piece)| {
+            self.write(range, piece.0);
         });
     }
 
