@@ -5,6 +5,7 @@
 use cena_scene::{Instance, MeshId, Scene, TextureId};
 use glam::{Mat4, Vec3, Vec4};
 
+use crate::assets::LodInfo;
 use crate::choose::{Chooser, PARALLEL_CHOICE_MIN, Partial, add_stats};
 use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
@@ -277,7 +278,7 @@ unsafe impl Send for SendSlots<'_> {}
 /// each write half.
 struct RawWriter<'a> {
     groups: &'a [Group],
-    lods: &'a [crate::assets::LodInfo],
+    lods: &'a [LodInfo],
     instances: &'a [Instance],
 }
 
@@ -359,6 +360,70 @@ pub(crate) fn sphere_visible(planes: &[Vec4; 6], c: Vec3, r: f32) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use cena_scene::{Material, NodeId};
+
+    /// The upload written in pieces by several threads holds exactly what
+    /// one thread writes: every group's members, in order, at its range.
+    #[test]
+    fn the_upload_in_pieces_is_the_upload_in_one() {
+        let total = PARALLEL_UPLOAD_MIN * 2 + 123;
+        let instances: Vec<Instance> = (0..total as u32)
+            .map(|i| Instance {
+                node: NodeId(i),
+                model: 0,
+                mesh: MeshId(i % 2),
+                texture: None,
+                material: Material {
+                    diffuse: Vec3::splat(i as f32),
+                    ambient: Vec3::ZERO,
+                    specular: Vec3::ZERO,
+                    emissive: Vec3::ZERO,
+                    shininess: 0.0,
+                },
+                world: Mat4::from_translation(Vec3::new(i as f32, 0.0, 0.0)),
+                rigid: true,
+            })
+            .collect();
+        // Two groups, the second's members reversed (as sorting would).
+        let group = |mesh: u32, members: Vec<u32>, start: u32| Group {
+            mesh: MeshId(mesh),
+            level: 0,
+            texture: None,
+            specular: false,
+            range: start..start + members.len() as u32,
+            members,
+            depths: Vec::new(),
+        };
+        let evens: Vec<u32> = (0..total as u32).step_by(2).collect();
+        let odds: Vec<u32> = (1..total as u32).step_by(2).rev().collect();
+        let groups = [
+            group(0, evens.clone(), 0),
+            group(1, odds.clone(), evens.len() as u32),
+        ];
+        let lods = [LodInfo::default(); 2];
+        let writer = RawWriter {
+            groups: &groups,
+            lods: &lods,
+            instances: &instances,
+        };
+        let mut serial = vec![[0u8; RAW_SIZE]; total];
+        writer.write(0..total, wgpu::WriteOnly::from(&mut serial[..]));
+        let mut shared = vec![[0u8; RAW_SIZE]; total];
+        writer.write_all(wgpu::WriteOnly::from(&mut shared[..]), total);
+        let order: Vec<u32> = evens.into_iter().chain(odds).collect();
+        for (k, (a, b)) in serial.iter().zip(&shared).enumerate() {
+            let want = InstanceRaw::new(
+                instances[order[k] as usize].world,
+                &instances[order[k] as usize].material,
+            );
+            assert_eq!(a, b, "slot {k}");
+            assert_eq!(
+                a,
+                &bytemuck::cast::<InstanceRaw, [u8; RAW_SIZE]>(want),
+                "slot {k}"
+            );
+        }
+    }
 
     #[test]
     fn frustum_keeps_what_is_in_front_and_drops_what_is_behind() {
