@@ -304,24 +304,41 @@ pub(crate) fn mip_chain(base: image::RgbaImage) -> Vec<image::RgbaImage> {
         if w == 1 && h == 1 {
             break;
         }
-        let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
-        let next = image::RgbaImage::from_fn(nw, nh, |x, y| {
-            let mut sum = [0u32; 4];
-            let xs = [(2 * x).min(w - 1), (2 * x + 1).min(w - 1)];
-            let ys = [(2 * y).min(h - 1), (2 * y + 1).min(h - 1)];
-            for &sy in &ys {
-                for &sx in &xs {
-                    let p = prev.get_pixel(sx, sy).0;
-                    for k in 0..4 {
-                        sum[k] += p[k] as u32;
-                    }
-                }
-            }
-            image::Rgba(sum.map(|s| ((s + 2) / 4) as u8))
-        });
-        levels.push(next);
+        levels.push(half_size(prev));
     }
     levels
+}
+
+/// The next mip level: each texel the rounded mean of a 2×2 block (an odd
+/// last row or column repeats itself). Works on whole rows of bytes: a
+/// texture's whole chain is made at load, and per-pixel accessors made it
+/// a twentieth of the solar system's load time.
+fn half_size(prev: &image::RgbaImage) -> image::RgbaImage {
+    let (w, h) = prev.dimensions();
+    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+    let row_bytes = 4 * w as usize;
+    let src = prev.as_raw();
+    let mut out = vec![0u8; 4 * (nw * nh) as usize];
+    for (y, dst) in out.chunks_exact_mut(4 * nw as usize).enumerate() {
+        let y0 = (2 * y).min(h as usize - 1);
+        let y1 = (2 * y + 1).min(h as usize - 1);
+        let (r0, r1) = (
+            &src[y0 * row_bytes..(y0 + 1) * row_bytes],
+            &src[y1 * row_bytes..(y1 + 1) * row_bytes],
+        );
+        for (x, texel) in dst.chunks_exact_mut(4).enumerate() {
+            let x0 = 4 * (2 * x).min(w as usize - 1);
+            let x1 = 4 * (2 * x + 1).min(w as usize - 1);
+            for k in 0..4 {
+                let sum = u32::from(r0[x0 + k])
+                    + u32::from(r0[x1 + k])
+                    + u32::from(r1[x0 + k])
+                    + u32::from(r1[x1 + k]);
+                texel[k] = ((sum + 2) / 4) as u8;
+            }
+        }
+    }
+    image::RgbaImage::from_raw(nw, nh, out).expect("the buffer is nw × nh texels")
 }
 
 /// A magenta and black checkerboard: impossible to mistake for a real texture.
@@ -345,7 +362,18 @@ pub(crate) fn upload_texture(
     image: image::RgbaImage,
     name: &str,
 ) -> GpuTexture {
-    let levels = mip_chain(image);
+    upload_levels(device, queue, layout, samplers, &mip_chain(image), name)
+}
+
+/// [`upload_texture`] of a mip chain already made ([`decode_textures`]).
+pub(crate) fn upload_levels(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    layout: &wgpu::BindGroupLayout,
+    samplers: &Samplers,
+    levels: &[image::RgbaImage],
+    name: &str,
+) -> GpuTexture {
     let (w, h) = levels[0].dimensions();
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some(name),
@@ -406,6 +434,35 @@ pub(crate) fn upload_texture(
     }
 }
 
+/// A texture file decoded, with its mip chain made.
+pub(crate) struct DecodedLevels {
+    pub levels: Vec<image::RgbaImage>,
+    /// Set when the image was shrunk to fit the GPU.
+    pub warning: Option<String>,
+}
+
+/// Decodes `paths` and makes their mip chains on the machine's threads, in
+/// the order given: textures are independent, and decoding them is most
+/// of a textured scene's load time. The caller passes a few at a time so
+/// that only those are held in memory at once.
+pub(crate) fn decode_textures(
+    paths: &[&Path],
+    gpu_max_side: u32,
+) -> Vec<Result<DecodedLevels, String>> {
+    let mut out: Vec<Option<Result<DecodedLevels, String>>> = paths.iter().map(|_| None).collect();
+    let jobs: Vec<_> = paths.iter().zip(out.iter_mut()).collect();
+    let threads = crate::work::threads_for(paths.len(), 2);
+    crate::work::share(jobs, threads, |(path, slot)| {
+        *slot = Some(decode_image(path, gpu_max_side).map(|d| DecodedLevels {
+            levels: mip_chain(d.image),
+            warning: d.warning,
+        }));
+    });
+    out.into_iter()
+        .map(|r| r.unwrap_or_else(|| Err("not decoded (a decoding thread failed)".into())))
+        .collect()
+}
+
 /// Decodes an image file, saying why it could not be; an image above the
 /// GPU's maximum texture side comes back downscaled, with a warning.
 pub(crate) fn decode_image(
@@ -450,5 +507,31 @@ mod tests {
         let dims: Vec<_> = levels.iter().map(|l| l.dimensions()).collect();
         assert_eq!(dims, vec![(4, 2), (2, 1), (1, 1)]);
         assert_eq!(levels[2].get_pixel(0, 0).0, [100, 0, 0, 255]);
+    }
+
+    #[test]
+    fn odd_sizes_average_their_blocks_and_repeat_the_last_row_and_column() {
+        let img = image::RgbaImage::from_fn(7, 3, |x, y| {
+            let v = (x * 37 + y * 91) as u8;
+            image::Rgba([v, v.wrapping_mul(3), 255 - v, (x * y) as u8])
+        });
+        let next = half_size(&img);
+        assert_eq!(next.dimensions(), (3, 1));
+        for (x, y, p) in next.enumerate_pixels() {
+            for k in 0..4 {
+                let at = |sx: u32, sy: u32| u32::from(img.get_pixel(sx.min(6), sy.min(2)).0[k]);
+                let sum = at(2 * x, 2 * y)
+                    + at(2 * x + 1, 2 * y)
+                    + at(2 * x, 2 * y + 1)
+                    + at(2 * x + 1, 2 * y + 1);
+                assert_eq!(
+                    u32::from(p.0[k]),
+                    (sum + 2) / 4,
+                    "texel ({x}, {y}) channel {k}"
+                );
+            }
+        }
+        let tall = half_size(&image::RgbaImage::new(1, 5));
+        assert_eq!(tall.dimensions(), (1, 2));
     }
 }

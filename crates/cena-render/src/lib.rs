@@ -36,6 +36,7 @@ mod shaders;
 mod skybox;
 mod targets;
 pub mod texture_decode;
+mod texture_load;
 mod work;
 
 pub use assets::MeshBounds;

@@ -288,44 +288,9 @@ impl SceneRenderer {
             }
             mesh_paths.push(Some(file.path.clone()));
         }
-        let mut texture_paths = Vec::with_capacity(scene.textures.len());
-        for file in &scene.textures {
-            if !self.cache.textures.contains_key(&file.path) {
-                let tex = match assets::decode_image(&file.path, gpu.caps.max_texture_side) {
-                    Ok(decoded) => {
-                        if let Some(w) = decoded.warning {
-                            self.warn(format!(
-                                "{}:{}:{}: texture {}: {w}",
-                                file.span.file.display(),
-                                file.span.line,
-                                file.span.col,
-                                file.path.display()
-                            ));
-                        }
-                        assets::upload_texture(
-                            &gpu.device,
-                            &gpu.queue,
-                            &self.pipelines.texture_layout,
-                            &self.samplers,
-                            decoded.image,
-                            &file.written,
-                        )
-                    }
-                    Err(e) => {
-                        self.warn(format!(
-                            "{}:{}:{}: cannot load texture {}: {e}; showing a checkerboard",
-                            file.span.file.display(),
-                            file.span.line,
-                            file.span.col,
-                            file.path.display()
-                        ));
-                        self.checker.clone()
-                    }
-                };
-                self.cache.textures.insert(file.path.clone(), tex);
-            }
-            texture_paths.push(file.path.clone());
-        }
+        self.load_textures(gpu, scene);
+        let mut texture_paths: Vec<PathBuf> =
+            scene.textures.iter().map(|f| f.path.clone()).collect();
         self.layout_parts(scene, &mut mesh_paths, &mut texture_paths);
         self.cache
             .meshes

@@ -1,0 +1,62 @@
+//! Loading a scene's textures: decoded and their mip chains made on the
+//! machine's threads, a few at a time, then uploaded in order.
+
+use crate::assets;
+use crate::gpu::Gpu;
+use crate::renderer::SceneRenderer;
+use cena_scene::Scene;
+
+impl SceneRenderer {
+    /// Decodes and uploads the scene's textures not yet in the cache, a few
+    /// at a time on the machine's threads (`assets::decode_textures`); one
+    /// that cannot be read warns and shows the checkerboard.
+    pub(crate) fn load_textures(&mut self, gpu: &Gpu, scene: &Scene) {
+        let mut missing: Vec<&cena_scene::FileRef> = Vec::new();
+        for file in &scene.textures {
+            if !self.cache.textures.contains_key(&file.path)
+                && !missing.iter().any(|m| m.path == file.path)
+            {
+                missing.push(file);
+            }
+        }
+        let batch = 2 * std::thread::available_parallelism().map_or(1, |n| n.get());
+        for files in missing.chunks(batch) {
+            let paths: Vec<&std::path::Path> = files.iter().map(|f| f.path.as_path()).collect();
+            let decoded = assets::decode_textures(&paths, gpu.caps.max_texture_side);
+            for (file, result) in files.iter().zip(decoded) {
+                let tex = match result {
+                    Ok(d) => {
+                        if let Some(w) = d.warning {
+                            self.warn(format!(
+                                "{}:{}:{}: texture {}: {w}",
+                                file.span.file.display(),
+                                file.span.line,
+                                file.span.col,
+                                file.path.display()
+                            ));
+                        }
+                        assets::upload_levels(
+                            &gpu.device,
+                            &gpu.queue,
+                            &self.pipelines.texture_layout,
+                            &self.samplers,
+                            &d.levels,
+                            &file.written,
+                        )
+                    }
+                    Err(e) => {
+                        self.warn(format!(
+                            "{}:{}:{}: cannot load texture {}: {e}; showing a checkerboard",
+                            file.span.file.display(),
+                            file.span.line,
+                            file.span.col,
+                            file.path.display()
+                        ));
+                        self.checker.clone()
+                    }
+                };
+                self.cache.textures.insert(file.path.clone(), tex);
+            }
+        }
+    }
+}
