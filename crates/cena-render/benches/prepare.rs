@@ -103,12 +103,33 @@ fn prepare(bencher: Bencher, n: usize) {
 }
 
 /// Scene evaluation (on the machine's threads, as `cena bench` and the
-/// viewer do) then `prepare_frame`: the CPU's whole share of a frame
-/// before encoding. Each frame starts with the GPU idle, untimed: on a
-/// software adapter the GPU's copy of the last upload otherwise runs on a
-/// CPU thread beside the evaluation and is counted as its cost.
-#[divan::bench(args = [4_096, 100_000], sample_count = 60, sample_size = 1)]
+/// viewer do) then `prepare_frame`, frame after frame: the CPU's whole
+/// share of a frame before encoding, as a frame loop sees it. On a
+/// software adapter the GPU's copy of the last upload runs on a CPU thread
+/// beside the evaluation and is counted in it; `evaluate_and_prepare_idle`
+/// leaves it out.
+#[divan::bench(args = [4_096, 100_000], sample_count = 60)]
 fn evaluate_and_prepare(bencher: Bencher, n: usize) {
+    let mut s = setup(n);
+    let mut instances = Vec::new();
+    let plan = s.scene.eval_plan(None);
+    let mut t = 0.0f32;
+    bencher.counter(ItemsCount::new(n)).bench_local(|| {
+        t += 1.0 / 60.0;
+        s.scene.world_transforms_parallel(t, &plan, &mut instances);
+        let f = frame(&s.scene, t);
+        let stats = s
+            .renderer
+            .prepare_frame(&s.gpu, &s.scene, &instances, &f, 768);
+        stats.instances_drawn
+    });
+}
+
+/// [`evaluate_and_prepare`] with each frame started with the GPU idle,
+/// untimed: the CPU's share alone (a small frame then starts with the
+/// caches and cores cold, which costs it more than the copy did).
+#[divan::bench(args = [4_096, 100_000], sample_count = 60, sample_size = 1)]
+fn evaluate_and_prepare_idle(bencher: Bencher, n: usize) {
     let mut s = setup(n);
     let mut instances = Vec::new();
     let plan = s.scene.eval_plan(None);
