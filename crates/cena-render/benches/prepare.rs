@@ -116,12 +116,13 @@ fn evaluate_and_prepare(bencher: Bencher, n: usize) {
     let mut t = 0.0f32;
     bencher.counter(ItemsCount::new(n)).bench_local(|| {
         t += 1.0 / 60.0;
-        s.scene.world_transforms_parallel(t, &plan, &mut instances);
-        let f = frame(&s.scene, t);
-        let stats = s
-            .renderer
-            .prepare_frame(&s.gpu, &s.scene, &instances, &f, 768);
-        stats.instances_drawn
+        cpu_frame(
+            &mut s.renderer,
+            (&s.gpu, &s.scene),
+            &plan,
+            &mut instances,
+            t,
+        )
     });
 }
 
@@ -143,11 +144,22 @@ fn evaluate_and_prepare_idle(bencher: Bencher, n: usize) {
             frames as f32 / 60.0
         })
         .bench_local_values(|t| {
-            s.scene.world_transforms_parallel(t, &plan, &mut instances);
-            let f = frame(&s.scene, t);
-            let stats = s
-                .renderer
-                .prepare_frame(&s.gpu, &s.scene, &instances, &f, 768);
-            stats.instances_drawn
+            cpu_frame(&mut s.renderer, (gpu, &s.scene), &plan, &mut instances, t)
         });
+}
+
+/// The CPU's share of one frame at `t`: evaluation by `plan`, then
+/// `prepare_frame`.
+fn cpu_frame(
+    renderer: &mut SceneRenderer,
+    (gpu, scene): (&Gpu, &cena_scene::Scene),
+    plan: &cena_scene::EvalPlan,
+    instances: &mut Vec<cena_scene::Instance>,
+    t: f32,
+) -> u32 {
+    scene.world_transforms_parallel(t, plan, instances);
+    let f = frame(scene, t);
+    renderer
+        .prepare_frame(gpu, scene, instances, &f, 768)
+        .instances_drawn
 }

@@ -13,7 +13,7 @@ use crate::frame::{Frame, FrameStats};
 use crate::impostor::{self, LEVEL_SLOTS};
 use crate::impostor_far::FarLights;
 use crate::prepare::{frustum_planes, sphere_visible};
-use crate::renderer::world_sphere;
+use crate::renderer::{Group, world_sphere};
 
 /// Below this many instances one thread chooses: a thread costs tens of
 /// microseconds to start.
@@ -131,24 +131,61 @@ impl<'a> Chooser<'a> {
     }
 }
 
-/// One thread's groups for its stretch of a frame's instances, kept from
-/// frame to frame so their vectors keep their capacity.
+/// Groups by mesh × level and texture, in the order first met, with an
+/// index by slot (a short list of textures each, searched linearly, so
+/// that grouping never hashes). The renderer keeps the frame's table, each
+/// choosing piece one of its own; both persist so their vectors keep their
+/// capacity.
 #[derive(Debug, Default)]
-pub(crate) struct Partial {
-    pub groups: Vec<PartialGroup>,
-    /// By slot: the groups of that mesh × level, with their texture.
+pub(crate) struct GroupTable {
+    pub groups: Vec<Group>,
     by_slot: Vec<Vec<(Option<TextureId>, usize)>>,
-    pub stats: FrameStats,
 }
 
-#[derive(Debug)]
-pub(crate) struct PartialGroup {
-    pub slot: usize,
-    pub mesh: MeshId,
-    pub texture: Option<TextureId>,
-    pub specular: bool,
-    pub members: Vec<u32>,
-    pub depths: Vec<f32>,
+impl GroupTable {
+    /// The group of `texture` in `slot` (`mesh * LEVEL_SLOTS + level`),
+    /// made on first use.
+    pub fn group_for(&mut self, slot: usize, mesh: MeshId, texture: Option<TextureId>) -> usize {
+        if slot >= self.by_slot.len() {
+            self.by_slot.resize(slot + 1, Vec::new());
+        }
+        if let Some(&(_, i)) = self.by_slot[slot].iter().find(|(t, _)| *t == texture) {
+            return i;
+        }
+        self.by_slot[slot].push((texture, self.groups.len()));
+        self.groups.push(Group {
+            mesh,
+            level: slot % LEVEL_SLOTS,
+            texture,
+            specular: false,
+            members: Vec::new(),
+            depths: Vec::new(),
+            range: 0..0,
+        });
+        self.groups.len() - 1
+    }
+
+    /// Empties every group for a new frame, keeping the groups.
+    pub fn clear_members(&mut self) {
+        for g in &mut self.groups {
+            g.members.clear();
+            g.depths.clear();
+            g.specular = false;
+        }
+    }
+
+    /// Forgets every group (the scene's meshes changed).
+    pub fn clear(&mut self) {
+        self.groups.clear();
+        self.by_slot.clear();
+    }
+}
+
+/// One piece's groups for its stretch of a frame's instances.
+#[derive(Debug, Default)]
+pub(crate) struct Partial {
+    pub table: GroupTable,
+    pub stats: FrameStats,
 }
 
 impl Partial {
@@ -156,11 +193,7 @@ impl Partial {
     /// into this partial's groups.
     pub fn fill(&mut self, chooser: &Chooser<'_>, instances: &[Instance], first: usize) {
         self.stats = FrameStats::default();
-        for g in &mut self.groups {
-            g.members.clear();
-            g.depths.clear();
-            g.specular = false;
-        }
+        self.table.clear_members();
         let mut last: Option<(usize, Option<TextureId>, usize)> = None;
         for (k, inst) in instances.iter().enumerate() {
             let Some(choice) = chooser.choose(inst, &mut self.stats) else {
@@ -169,37 +202,18 @@ impl Partial {
             let gi = match last {
                 Some((s, t, i)) if s == choice.slot && t == inst.texture => i,
                 _ => {
-                    let i = self.group_for(choice.slot, inst);
+                    let i = self.table.group_for(choice.slot, inst.mesh, inst.texture);
                     last = Some((choice.slot, inst.texture, i));
                     i
                 }
             };
-            let g = &mut self.groups[gi];
+            let g = &mut self.table.groups[gi];
             g.specular |= inst.material.specular != Vec3::ZERO;
             g.members.push((first + k) as u32);
             if let Some(d) = choice.depth {
                 g.depths.push(d);
             }
         }
-    }
-
-    fn group_for(&mut self, slot: usize, inst: &Instance) -> usize {
-        if slot >= self.by_slot.len() {
-            self.by_slot.resize(slot + 1, Vec::new());
-        }
-        if let Some(&(_, i)) = self.by_slot[slot].iter().find(|(t, _)| *t == inst.texture) {
-            return i;
-        }
-        self.by_slot[slot].push((inst.texture, self.groups.len()));
-        self.groups.push(PartialGroup {
-            slot,
-            mesh: inst.mesh,
-            texture: inst.texture,
-            specular: false,
-            members: Vec::new(),
-            depths: Vec::new(),
-        });
-        self.groups.len() - 1
     }
 }
 
@@ -259,8 +273,8 @@ mod tests {
     fn groups_of(parts: &[&Partial]) -> Vec<(Key, bool, Vec<u32>, Vec<u32>)> {
         let mut out: Vec<(Key, bool, Vec<u32>, Vec<u32>)> = Vec::new();
         for p in parts {
-            for g in p.groups.iter().filter(|g| !g.members.is_empty()) {
-                let key = (g.slot, g.texture);
+            for g in p.table.groups.iter().filter(|g| !g.members.is_empty()) {
+                let key = (g.mesh.0 as usize * LEVEL_SLOTS + g.level, g.texture);
                 let depths = g.depths.iter().map(|d| d.to_bits());
                 match out.iter_mut().find(|e| e.0 == key) {
                     Some(e) => {

@@ -139,7 +139,7 @@ impl SceneRenderer {
         for oi in 0..self.draw_order.len() {
             let gi = self.draw_order[oi];
             let (mesh_id, level, texture, range, specular) = {
-                let g = &self.groups[gi];
+                let g = &self.group_table.groups[gi];
                 (g.mesh, g.level, g.texture, g.range.clone(), g.specular)
             };
             if range.is_empty() {
@@ -324,8 +324,11 @@ impl SceneRenderer {
         if o.normals || o.bounds {
             let instances = self.instance_buf.clone();
             pass.set_vertex_buffer(1, instances.slice(..));
-            for gi in 0..self.groups.len() {
-                let (mesh_id, range) = (self.groups[gi].mesh, self.groups[gi].range.clone());
+            for gi in 0..self.group_table.groups.len() {
+                let (mesh_id, range) = (
+                    self.group_table.groups[gi].mesh,
+                    self.group_table.groups[gi].range.clone(),
+                );
                 if range.is_empty() {
                     continue;
                 }

@@ -2,7 +2,7 @@
 //! into draw calls, sorting, and the uploads of instances, lights, globals
 //! and overlays. Nothing here allocates once the scratch vectors have grown.
 
-use cena_scene::{Instance, MeshId, Scene, TextureId};
+use cena_scene::{Instance, Scene};
 use glam::{Mat4, Vec3, Vec4};
 
 use crate::assets::LodInfo;
@@ -72,17 +72,19 @@ impl SceneRenderer {
         work::share(jobs, threads, |(partial, range)| {
             partial.fill(&chooser, &instances[range.clone()], range.start);
         });
-        for g in &mut self.groups {
-            g.members.clear();
-            g.depths.clear();
-            g.specular = false;
-        }
+        self.group_table.clear_members();
         let mut stats = FrameStats::default();
         for partial in &partials {
             add_stats(&mut stats, &partial.stats);
-            for pg in partial.groups.iter().filter(|g| !g.members.is_empty()) {
-                let gi = self.group_for(pg.slot, pg.mesh, pg.texture);
-                let g = &mut self.groups[gi];
+            for pg in partial
+                .table
+                .groups
+                .iter()
+                .filter(|g| !g.members.is_empty())
+            {
+                let slot = pg.mesh.0 as usize * LEVEL_SLOTS + pg.level;
+                let gi = self.group_table.group_for(slot, pg.mesh, pg.texture);
+                let g = &mut self.group_table.groups[gi];
                 g.specular |= pg.specular;
                 g.members.extend_from_slice(&pg.members);
                 g.depths.extend_from_slice(&pg.depths);
@@ -92,35 +94,18 @@ impl SceneRenderer {
         stats
     }
 
-    /// The group of `texture` in `slot` (mesh × level), made on first use.
-    fn group_for(&mut self, slot: usize, mesh: MeshId, texture: Option<TextureId>) -> usize {
-        if slot >= self.group_slots.len() {
-            self.group_slots.resize(slot + 1, Vec::new());
-        }
-        if let Some(&(_, i)) = self.group_slots[slot].iter().find(|(t, _)| *t == texture) {
-            return i;
-        }
-        let i = self.groups.len();
-        self.groups.push(Group {
-            mesh,
-            level: slot % LEVEL_SLOTS,
-            texture,
-            specular: false,
-            members: Vec::new(),
-            depths: Vec::new(),
-            range: 0..0,
-        });
-        self.group_slots[slot].push((texture, i));
-        i
-    }
-
     /// Writes every group's instances straight into a mapped staging chunk
     /// of the upload belt, which is reused frame after frame (no staging
     /// allocation, no page faults, one copy of each instance), then has the
     /// GPU copy it into the instance buffer.
     fn upload_instances(&mut self, gpu: &Gpu, instances: &[Instance], sort: bool) {
         self.arrange(sort);
-        let total: usize = self.groups.iter().map(|g| g.members.len()).sum();
+        let total: usize = self
+            .group_table
+            .groups
+            .iter()
+            .map(|g| g.members.len())
+            .sum();
         self.ensure_instance_capacity(&gpu.device, total);
         let bytes = total as u64 * std::mem::size_of::<InstanceRaw>() as u64;
         let Some(size) = wgpu::BufferSize::new(bytes) else {
@@ -143,7 +128,7 @@ impl SceneRenderer {
             let mut view = belt.write_buffer(&mut encoder, &self.instance_buf, 0, size);
             let slots = view.slice(..).into_chunks::<RAW_SIZE>().0;
             let writer = RawWriter {
-                groups: &self.groups,
+                groups: &self.group_table.groups,
                 lods: &self.mesh_lods,
                 instances,
             };
@@ -166,7 +151,7 @@ impl SceneRenderer {
         let mut sorted = std::mem::take(&mut self.member_scratch);
         nearest.clear();
         let mut at = 0u32;
-        for (gi, g) in self.groups.iter_mut().enumerate() {
+        for (gi, g) in self.group_table.groups.iter_mut().enumerate() {
             if sort && g.depths.len() == g.members.len() && !g.members.is_empty() {
                 order.clear();
                 order.extend(
@@ -360,7 +345,7 @@ pub(crate) fn sphere_visible(planes: &[Vec4; 6], c: Vec3, r: f32) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cena_scene::{Material, NodeId};
+    use cena_scene::{Material, MeshId, NodeId};
 
     /// The upload written in pieces by several threads holds exactly what
     /// one thread writes: every group's members, in order, at its range.

@@ -42,6 +42,7 @@ pub struct RenderTarget<'a> {
 
 /// The instances that share a mesh, a level of detail and a texture: one
 /// draw call.
+#[derive(Debug)]
 pub(crate) struct Group {
     pub mesh: MeshId,
     /// 0 is the full mesh, then the coarser levels (`lod.rs`);
@@ -94,10 +95,8 @@ pub struct SceneRenderer {
     pub(crate) warnings: Vec<String>,
     // Per-frame scratch, kept to avoid allocating every frame.
     pub(crate) instances: Vec<Instance>,
-    pub(crate) groups: Vec<Group>,
-    /// Per `MeshId × level`: the groups of each texture, a short list
-    /// searched linearly so that grouping never hashes.
-    pub(crate) group_slots: Vec<Vec<(Option<TextureId>, usize)>>,
+    /// This frame's groups (mesh × level × texture), kept across frames.
+    pub(crate) group_table: crate::choose::GroupTable,
     /// Group indices in drawing order (nearest first when sorting).
     pub(crate) draw_order: Vec<usize>,
     pub(crate) sort_scratch: Vec<(u32, u32)>,
@@ -204,8 +203,7 @@ impl SceneRenderer {
             settings: *settings,
             warnings: Vec::new(),
             instances: Vec::new(),
-            groups: Vec::new(),
-            group_slots: Vec::new(),
+            group_table: Default::default(),
             draw_order: Vec::new(),
             sort_scratch: Vec::new(),
             nearest_scratch: Vec::new(),
@@ -311,10 +309,7 @@ impl SceneRenderer {
         self.mesh_paths = mesh_paths;
         self.texture_paths = texture_paths;
         self.fill_part_bounds();
-        self.groups.clear();
-        self.group_slots.clear();
-        self.group_slots
-            .resize(self.mesh_paths.len() * crate::lod::MAX_LEVELS, Vec::new());
+        self.group_table.clear();
         Ok(())
     }
 

@@ -62,17 +62,31 @@ fn head_on_face_colour_matches_the_lighting_equation() {
         + light.specular * m.specular)
         .clamp(Vec3::ZERO, Vec3::ONE)
         * 255.0;
+    centre_pixel_is(&gpu, &b, expected, 1.5, "head_on_face", "equation");
+}
+
+/// Under both Gouraud and Phong shading the centre pixel of a 64 px render
+/// is `expected` (0–255) within `tolerance`; `what` says where the figure
+/// came from, in the message.
+fn centre_pixel_is(
+    gpu: &cena_render::Gpu,
+    b: &SceneBuilder,
+    expected: Vec3,
+    tolerance: f32,
+    name: &str,
+    what: &str,
+) {
     for shading in [Shading::Gouraud, Shading::Phong] {
         let opts = RenderOptions {
             shading,
             ..RenderOptions::default()
         };
-        let img = b.render(&gpu, 64, opts);
+        let img = b.render(gpu, 64, opts);
         let p = img.get_pixel(32, 32).0;
         let got = Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
-        if (got - expected).abs().max_element() > 1.5 {
-            let path = save(&img, "head_on_face");
-            panic!("{shading:?}: centre pixel {got}, equation {expected}; image {path:?}");
+        if (got - expected).abs().max_element() > tolerance {
+            let path = save(&img, name);
+            panic!("{shading:?}: centre pixel {got}, {what} {expected}; image {path:?}");
         }
     }
 }
@@ -233,20 +247,7 @@ fn scaled_and_mirrored_planes_are_lit_by_their_inverse_transpose_normals() {
         b.scene.lights.push(directional(towards, Vec3::ONE));
         let n_dot_l = normal.dot(towards).max(0.0);
         let expected = m.diffuse * n_dot_l * 255.0;
-        for shading in [Shading::Gouraud, Shading::Phong] {
-            let opts = RenderOptions {
-                shading,
-                ..RenderOptions::default()
-            };
-            let img = b.render(&gpu, 64, opts);
-            let p = img.get_pixel(32, 32).0;
-            let got = Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
-            if (got - expected).abs().max_element() > 2.0 {
-                let path = save(&img, "scaled_plane_normal");
-                panic!(
-                    "scale {scale}, {shading:?}: centre pixel {got}, n·l {n_dot_l:.3} gives {expected}; image {path:?}"
-                );
-            }
-        }
+        let what = format!("scale {scale}: n·l {n_dot_l:.3} gives");
+        centre_pixel_is(&gpu, &b, expected, 2.0, "scaled_plane_normal", &what);
     }
 }
