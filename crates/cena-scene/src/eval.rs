@@ -143,15 +143,37 @@ impl Scene {
         parent: (Mat4, bool),
         mut visit: impl FnMut(NodeId, &Node, Mat4, Mat4, bool),
     ) {
-        // The stack holds a node and the slot of its parent's world matrix
-        // in `worlds` (8 bytes, not 80): a group of thousands of children
+        // Each node carries the slot of its parent's world matrix in
+        // `worlds` (4 bytes, not 80): a group of thousands of children
         // stores its matrix once instead of once per child.
         let mut worlds: Vec<(Mat4, bool)> = vec![parent];
-        let mut stack: Vec<(NodeId, u32)> = roots.iter().rev().map(|&r| (r, 0)).collect();
-        // A scene built by hand could share or loop nodes; visiting at most
-        // as many nodes as exist keeps that finite.
+        self.visit_tree(roots, 0, |id, node, slot| {
+            let parent = worlds[slot as usize];
+            let (world, rigid) = self.node_world(id, node, parent, t);
+            visit(id, node, parent.0, world, rigid);
+            if node.children.is_empty() {
+                return slot;
+            }
+            worlds.push((world, rigid));
+            worlds.len() as u32 - 1
+        });
+    }
+
+    /// Visits the nodes under `roots` depth first in document order, the
+    /// one order every evaluation uses (the compiled program lays its items
+    /// out by it): ids out of range are skipped, and a scene built by hand
+    /// that shares or loops nodes stays finite, as at most as many visits
+    /// as there are nodes are made. Each node gets the tag its parent's
+    /// `visit` returned (`root_tag` for the roots).
+    pub(crate) fn visit_tree(
+        &self,
+        roots: &[NodeId],
+        root_tag: u32,
+        mut visit: impl FnMut(NodeId, &Node, u32) -> u32,
+    ) {
+        let mut stack: Vec<(NodeId, u32)> = roots.iter().rev().map(|&r| (r, root_tag)).collect();
         let mut budget = self.nodes.len();
-        while let Some((id, slot)) = stack.pop() {
+        while let Some((id, tag)) = stack.pop() {
             let Some(node) = self.nodes.get(id.0 as usize) else {
                 continue;
             };
@@ -159,14 +181,8 @@ impl Scene {
                 break;
             }
             budget -= 1;
-            let parent = worlds[slot as usize];
-            let (world, rigid) = self.node_world(id, node, parent, t);
-            visit(id, node, parent.0, world, rigid);
-            if !node.children.is_empty() {
-                let own = worlds.len() as u32;
-                worlds.push((world, rigid));
-                stack.extend(node.children.iter().rev().map(|&c| (c, own)));
-            }
+            let child_tag = visit(id, node, tag);
+            stack.extend(node.children.iter().rev().map(|&c| (c, child_tag)));
         }
     }
 

@@ -100,19 +100,10 @@ impl Program {
             cubic_starts: HashMap::new(),
             table_slots: HashMap::new(),
         };
-        let mut stack: Vec<(NodeId, u32)> = scene.roots.iter().rev().map(|&r| (r, 1)).collect();
-        let mut budget = scene.nodes.len();
-        while let Some((id, depth)) = stack.pop() {
-            let Some(node) = scene.nodes.get(id.0 as usize) else {
-                continue;
-            };
-            if budget == 0 {
-                break;
-            }
-            budget -= 1;
+        scene.visit_tree(&scene.roots, 1, |id, _, depth| {
             b.item(id, depth);
-            stack.extend(node.children.iter().rev().map(|&c| (c, depth + 1)));
-        }
+            depth + 1
+        });
         b.program
     }
 
