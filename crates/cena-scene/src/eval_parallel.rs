@@ -7,9 +7,10 @@
 //! subtrees below it, each of which fills its own stretch of the output
 //! (document order fixes where every instance goes, so no merging is
 //! needed). The subtrees are cut into contiguous, equal-sized runs, a few
-//! per thread, which scoped threads take in turn; each run starts from a
-//! copy of the stack of parents' matrices as the top part left it. A scene too small to pay for
-//! a thread is evaluated by the compiled program on one thread.
+//! per thread, which the calling thread and rayon's persistent workers take
+//! in turn; each run starts from a copy of the stack of parents' matrices
+//! as the top part left it. A scene too small to pay for a second thread is
+//! evaluated by the compiled program on one thread.
 
 use std::num::NonZeroUsize;
 
@@ -18,9 +19,10 @@ use glam::Mat4;
 use crate::eval_program::{Program, World};
 use crate::model::{Instance, MeshId, NodeId, Scene};
 
-/// Below this many instances a frame is evaluated on one thread: starting a
-/// thread costs tens of microseconds, a few hundred instances' worth (at
-/// 2,048 the two measured even, at 4,096 two threads took 0.28 ms, one 0.41).
+/// Below this many instances a frame is evaluated on one thread: handing
+/// work to another thread costs tens of microseconds, a few hundred
+/// instances' worth (at 2,048 the two measured even, at 4,096 two threads
+/// took 0.28 ms, one 0.41).
 pub const PARALLEL_MIN_INSTANCES: usize = 4_096;
 
 /// Subtrees per thread: enough that uneven subtrees still share out evenly.
@@ -46,7 +48,7 @@ pub struct EvalPlan {
     threads: usize,
     /// Pieces of work, a few per thread, each spans of consecutive
     /// subtrees; the threads take them in turn, so one that starts late
-    /// (a thread is started per frame) takes fewer instead of holding the
+    /// (a worker woken late) takes fewer instead of holding the
     /// frame up.
     runs: Vec<Vec<Span>>,
 }
@@ -224,7 +226,7 @@ fn split(program: &Program, top: &mut Vec<Step>, share: usize) -> Vec<Task> {
     tasks
 }
 
-/// Evaluates the top part, then the runs on scoped threads.
+/// Evaluates the top part, then the runs on the calling thread and rayon's workers.
 fn fill_parallel(program: &Program, t: f32, plan: &EvalPlan, out: &mut [Instance]) {
     let mut stack = program.stack();
     let mut snapshots: Vec<Vec<World>> = Vec::new();
@@ -267,9 +269,9 @@ fn fill_parallel(program: &Program, t: f32, plan: &EvalPlan, out: &mut [Instance
             }
         }
     };
-    std::thread::scope(|s| {
+    rayon::in_place_scope(|s| {
         for _ in 1..plan.threads {
-            s.spawn(go);
+            s.spawn(|_| go());
         }
         go();
     });
