@@ -24,12 +24,13 @@ pub enum CompareError {
         expected_width: u32,
         expected_height: u32,
     },
-    /// An image file could not be opened or decoded.
-    #[error("{}: cannot read image: {source}", path.display())]
+    /// An image file could not be opened or decoded. The decoder's reason
+    /// is part of the message, not a separate cause, so a report that prints
+    /// the chain of causes says it once.
+    #[error("{}: cannot read image: {reason}", path.display())]
     Read {
         path: PathBuf,
-        #[source]
-        source: image::ImageError,
+        reason: image::ImageError,
     },
     /// An image could not be written (folder missing, disk full, encoder error).
     #[error("{}: cannot write image: {message}", path.display())]

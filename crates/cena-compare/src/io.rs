@@ -13,9 +13,9 @@ use crate::CompareError;
 
 /// Opens any PNG or JPEG as 8-bit RGBA, the one pixel type this crate uses.
 pub fn load_rgba(path: &Path) -> Result<RgbaImage, CompareError> {
-    let img = image::open(path).map_err(|source| CompareError::Read {
+    let img = image::open(path).map_err(|reason| CompareError::Read {
         path: path.to_path_buf(),
-        source,
+        reason,
     })?;
     Ok(img.to_rgba8())
 }
@@ -34,6 +34,26 @@ fn temp_beside(path: &Path) -> std::io::Result<tempfile::NamedTempFile> {
         builder.permissions(std::fs::Permissions::from_mode(0o644));
     }
     builder.tempfile_in(dir)
+}
+
+/// Why no file could be made beside `path`, naming its folder rather than
+/// the temporary file's invented name.
+fn folder_problem(path: &Path, e: &std::io::Error) -> String {
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    match e.kind() {
+        std::io::ErrorKind::NotFound => format!("the folder {} does not exist", folder.display()),
+        std::io::ErrorKind::PermissionDenied => {
+            format!("no permission to create files in {}", folder.display())
+        }
+        kind => format!(
+            "cannot create a file in {}: {}",
+            folder.display(),
+            std::io::Error::from(kind)
+        ),
+    }
 }
 
 /// Writes `bytes` at `path` atomically (temp file + rename): for the HTML
@@ -71,7 +91,7 @@ fn write_atomic(
         path: path.to_path_buf(),
         message,
     };
-    let tmp = temp_beside(path).map_err(|e| write_err(e.to_string()))?;
+    let tmp = temp_beside(path).map_err(|e| write_err(folder_problem(path, &e)))?;
     fill(tmp.as_file()).map_err(write_err)?;
     tmp.persist(path)
         .map_err(|e| write_err(e.error.to_string()))?;
@@ -98,6 +118,17 @@ mod tests {
             let mode = std::fs::metadata(&path).unwrap().permissions().mode();
             assert_eq!(mode & 0o044, 0o044, "outputs are readable by others");
         }
+    }
+
+    #[test]
+    fn a_missing_folder_is_named_not_the_temporary_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("gone/a.png");
+        let e = save_png(&RgbaImage::new(1, 1), &path)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("does not exist") && e.contains("gone"), "{e}");
+        assert!(!e.contains("gone/.tmp"), "{e}");
     }
 
     #[test]

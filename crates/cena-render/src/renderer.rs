@@ -262,6 +262,12 @@ impl SceneRenderer {
                 let merged = crate::parts::is_skybox_model(scene, i);
                 match crate::parts::load_model(&file.path, merged) {
                     Ok(crate::parts::LoadedModel::Mesh(mesh)) => {
+                        if mesh.triangle_count() == 0 {
+                            self.warn(format!(
+                                "{}: model {} has no triangles; nothing of it is drawn",
+                                file.span, file.written
+                            ));
+                        }
                         let restart = gpu.caps.primitive_restart;
                         let gpu_mesh = GpuMesh::upload(&gpu.device, mesh, &file.written, restart);
                         self.cache.meshes.insert(file.path.clone(), gpu_mesh);

@@ -27,7 +27,7 @@ pub struct Args {
     #[arg(long, default_value_t = 5)]
     pub warmup: u32,
     /// Scene time of the first frame; each frame advances 1/60 s.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_parser = crate::parse_seconds)]
     pub time: f32,
     /// Keep the scene still (every frame at --time).
     #[arg(long)]
@@ -103,7 +103,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     )?;
     let target = Offscreen::new(&gpu, args.width, args.height)?;
     let load = load_start.elapsed();
-    let camera = args.look.camera(&scene);
+    let camera = args.look.camera(&scene)?;
     let options = args.levers.apply(args.look.options(&gpu));
     let aspect = args.width as f32 / args.height as f32;
     let mut instances = Vec::new();

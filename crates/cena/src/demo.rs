@@ -29,7 +29,7 @@ pub struct Args {
     #[arg(long)]
     pub png: bool,
     /// Scene time in seconds: the viewer starts here, the PNG shows it.
-    #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_TIME)]
+    #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_TIME, allow_negative_numbers = true, value_parser = crate::parse_seconds)]
     pub time: f32,
     /// PNG width (default: the scene's <window>).
     #[arg(long)]
@@ -152,10 +152,7 @@ fn open_viewer(scene: &Path, time: f32) -> anyhow::Result<()> {
 fn render_png(scene_path: &Path, out: &Path, args: &Args) -> anyhow::Result<(u32, u32)> {
     let scene = cena_scene::load(scene_path)
         .with_context(|| format!("cannot load scene {}", scene_path.display()))?;
-    for w in &scene.warnings {
-        // `file:line:col: warning: message`.
-        eprintln!("{w}");
-    }
+    crate::logging::print_scene_warnings(&scene);
     let (width, height) = image_size(&scene, args.width, args.height)?;
     let gpu = cena_render::Gpu::headless().context(
         "cannot render the demo: no GPU adapter (on Linux, install mesa-vulkan-drivers)",

@@ -50,9 +50,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .into());
     }
     let scene = cena_scene::load(&args.scene)?;
-    for w in &scene.warnings {
-        tracing::warn!("{}: {}", w.span, w.message);
-    }
+    crate::logging::print_scene_warnings(&scene);
     let export = scene_to_glb(&scene)?;
     for w in &export.warnings {
         tracing::warn!("{w}");
@@ -76,6 +74,7 @@ pub fn scene_to_glb(scene: &Scene) -> anyhow::Result<Exported> {
         b: GlbBuilder::new(),
         geometry: HashMap::new(),
         meshes: HashMap::new(),
+        empty: std::collections::HashSet::new(),
         looks: looks::Looks::default(),
         warnings: Vec::new(),
     };
@@ -102,6 +101,8 @@ struct Exporter<'a> {
     b: GlbBuilder,
     geometry: HashMap<MeshId, GlbGeometry>,
     meshes: HashMap<(MeshId, usize), usize>,
+    /// Model files found to have no triangles, warned about once each.
+    empty: std::collections::HashSet<MeshId>,
     looks: looks::Looks,
     warnings: Vec<String>,
 }
@@ -171,7 +172,9 @@ impl Exporter<'_> {
             let material =
                 self.looks
                     .material(&mut self.b, self.scene, &model.material, model.texture);
-            let mesh = self.mesh(model.mesh, material, &model.span)?;
+            let Some(mesh) = self.mesh(model.mesh, material, &model.span)? else {
+                continue;
+            };
             if single {
                 if let Some(n) = self.b.node_mut(at) {
                     n["mesh"] = json!(mesh);
@@ -185,15 +188,17 @@ impl Exporter<'_> {
     }
 
     /// The glTF mesh drawing model file `id` with `material`; the vertex
-    /// data is written once per file.
+    /// data is written once per file. `None` for a model with no
+    /// triangles: glTF has no valid empty primitive, so it is left out,
+    /// with a warning naming the `<model>`.
     fn mesh(
         &mut self,
         id: MeshId,
         material: usize,
         span: &cena_scene::Span,
-    ) -> anyhow::Result<usize> {
+    ) -> anyhow::Result<Option<usize>> {
         if let Some(&m) = self.meshes.get(&(id, material)) {
-            return Ok(m);
+            return Ok(Some(m));
         }
         let file = &self.scene.meshes[id.0 as usize];
         let geometry = match self.geometry.get(&id) {
@@ -201,6 +206,15 @@ impl Exporter<'_> {
             None => {
                 let mesh = cena_mesh::read_model(&file.path)
                     .with_context(|| format!("{span}: model {}", file.written))?;
+                if mesh.triangle_count() == 0 {
+                    if self.empty.insert(id) {
+                        self.warnings.push(format!(
+                            "{span}: model {} has no triangles; it is left out of the export",
+                            file.written
+                        ));
+                    }
+                    return Ok(None);
+                }
                 let g = self.b.add_geometry(&mesh);
                 self.geometry.insert(id, g);
                 g
@@ -210,7 +224,7 @@ impl Exporter<'_> {
             .b
             .add_mesh_from(geometry, &file.written, Some(material));
         self.meshes.insert((id, material), m);
-        Ok(m)
+        Ok(Some(m))
     }
 }
 

@@ -80,6 +80,13 @@ fn split_output(args: &[String]) -> Result<(&[String], PathBuf), UsageError> {
             "'{out}': expected a primitive, its parameters and an output file (see generator --help)"
         )));
     }
+    if out.trim().parse::<f64>().is_ok() {
+        return Err(UsageError(format!(
+            "the output file is missing: the last word, '{out}', is a number; \
+             end the command with the file to write, such as {}.3d",
+            args.join("_")
+        )));
+    }
     let path = PathBuf::from(out);
     match cena_mesh::ModelFormat::from_path(&path) {
         Some(cena_mesh::ModelFormat::Gltf) | None => Err(UsageError(format!(

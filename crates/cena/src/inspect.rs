@@ -20,7 +20,7 @@ pub struct Args {
     /// The scene file (`<world>` or `<scene>` XML).
     pub scene: PathBuf,
     /// Time in seconds at which animated transforms are evaluated.
-    #[arg(long, short, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, short, default_value_t = 0.0, allow_negative_numbers = true, value_parser = crate::parse_seconds)]
     pub time: f32,
     /// Print one JSON object instead of the tree.
     #[arg(long)]
@@ -39,9 +39,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut scene = cena_scene::load_with(&args.scene, &LoadOptions { check_files: false })
         .map_err(|e| anyhow::Error::msg(e.render()))?;
     add_missing_file_warnings(&mut scene);
-    for w in &scene.warnings {
-        eprintln!("{}", w.render());
-    }
+    crate::logging::print_scene_warnings(&scene);
     let out = if args.json {
         serde_json::to_string(&to_json(&scene, args.time))?
     } else {

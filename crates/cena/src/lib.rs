@@ -26,6 +26,23 @@ impl std::fmt::Display for UsageError {
 
 impl std::error::Error for UsageError {}
 
+/// A `--time` in seconds: any number an `f32` holds (clap alone would turn
+/// `1e300` into infinity and let the command fail later, far from the cause).
+pub fn parse_seconds(s: &str) -> Result<f32, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a number of seconds, found {s:?}"))?;
+    let t = v as f32;
+    if t.is_finite() {
+        Ok(t)
+    } else {
+        Err(format!(
+            "expected a number of seconds, found {s}, which is too large (at most about 3.4e38)"
+        ))
+    }
+}
+
 /// Prints an error on one line (with its causes) and maps it to an exit code.
 pub fn exit_code(result: anyhow::Result<()>) -> ExitCode {
     match result {

@@ -11,7 +11,7 @@ use cena_render::{Frame, Gpu, LoadSettings, Offscreen, RenderOptions, SceneRende
 use cena_scene::Scene;
 use glam::Vec3;
 
-pub use output::{Pattern, write_png_atomic};
+pub use output::{Pattern, check_png_output, write_png_atomic};
 
 use crate::UsageError;
 
@@ -24,7 +24,7 @@ pub struct Args {
     #[arg(short, long)]
     pub output: PathBuf,
     /// Scene time in seconds (the first frame's, with --frames).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_parser = crate::parse_seconds)]
     pub time: f32,
     /// Image width (default: the scene's <window>, else 800).
     #[arg(long)]
@@ -93,8 +93,8 @@ pub struct LookArgs {
     /// Camera look-at point X,Y,Z instead of the scene's.
     #[arg(long, value_parser = parse_vec3)]
     pub camera_look_at: Option<Vec3>,
-    /// Vertical field of view in degrees instead of the scene's.
-    #[arg(long)]
+    /// Vertical field of view in degrees instead of the scene's (between 0 and 180).
+    #[arg(long, value_parser = parse_fov, allow_negative_numbers = true)]
     pub fov: Option<f32>,
 }
 
@@ -114,6 +114,17 @@ fn parse_vec3(s: &str) -> Result<Vec3, String> {
     match parts[..] {
         [x, y, z] if parts.iter().all(|v| v.is_finite()) => Ok(Vec3::new(x, y, z)),
         _ => Err(format!("expected three numbers X,Y,Z, found {s:?}")),
+    }
+}
+
+/// A field of view the projection can use: the scene file's own rule.
+fn parse_fov(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(f) if f > 0.0 && f < 180.0 => Ok(f),
+        Ok(_) => Err(format!(
+            "expected a vertical field of view between 0 and 180 degrees, found {s}"
+        )),
+        Err(_) => Err(format!("expected a number of degrees, found {s:?}")),
     }
 }
 
@@ -147,8 +158,10 @@ impl LookArgs {
         }
     }
 
-    /// The scene's camera with the overrides applied.
-    pub fn camera(&self, scene: &Scene) -> cena_scene::Camera {
+    /// The scene's camera with the overrides applied; a usage error when
+    /// they leave it looking nowhere (position on its look-at point), which
+    /// the scene file's own camera is refused for too.
+    pub fn camera(&self, scene: &Scene) -> anyhow::Result<cena_scene::Camera> {
         let mut c = scene.camera;
         if let Some(p) = self.camera_position {
             c.position = p;
@@ -159,7 +172,17 @@ impl LookArgs {
         if let Some(f) = self.fov {
             c.fov_deg = f;
         }
-        c
+        if (self.camera_position.is_some() || self.camera_look_at.is_some())
+            && c.position == c.look_at
+        {
+            return Err(UsageError(format!(
+                "--camera-position and --camera-look-at leave the camera at the point it looks at \
+                 ({}, {}, {}); expected two different points",
+                c.position.x, c.position.y, c.position.z
+            ))
+            .into());
+        }
+        Ok(c)
     }
 }
 
@@ -184,7 +207,7 @@ pub fn render_scene_to_image(
         keep_going: req.keep_going,
     };
     let mut renderer = SceneRenderer::new(gpu, scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
-    let camera = req.look.camera(scene);
+    let camera = req.look.camera(scene)?;
     let aspect = req.width as f32 / req.height.max(1) as f32;
     let frame = Frame::from_scene_camera(&camera, aspect, req.time, req.look.options(gpu));
     Ok(cena_render::render_to_image(
@@ -220,10 +243,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let scene = cena_scene::load_with(&args.scene, &opts)
         .with_context(|| format!("cannot load scene {}", args.scene.display()))?;
-    for w in &scene.warnings {
-        tracing::warn!("{}: {}", w.span, w.message);
-    }
+    crate::logging::print_scene_warnings(&scene);
     let (width, height) = image_size(&scene, args.width, args.height)?;
+    let camera = args.look.camera(&scene)?;
     let gpu = Gpu::headless()?;
     tracing::info!("rendering on {}", gpu.describe());
     let settings = LoadSettings {
@@ -231,7 +253,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let mut renderer = SceneRenderer::new(&gpu, &scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
     let target = Offscreen::new(&gpu, width, height)?;
-    let camera = args.look.camera(&scene);
     let options = args.look.options(&gpu);
     let aspect = width as f32 / height as f32;
     let frame_at = |t| Frame::from_scene_camera(&camera, aspect, t, options);
@@ -273,5 +294,10 @@ fn check_args(args: &Args) -> anyhow::Result<()> {
     if !args.time.is_finite() {
         return Err(UsageError(format!("--time must be a number, got {}", args.time)).into());
     }
+    let first = match (args.frames, Pattern::parse(&args.output.to_string_lossy())) {
+        (Some(_), Some(p)) => p.path(0),
+        _ => args.output.clone(),
+    };
+    check_png_output("--output", &first)?;
     Ok(())
 }

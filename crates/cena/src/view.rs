@@ -44,7 +44,7 @@ pub struct Args {
     #[arg(long)]
     pub report_fps: bool,
     /// Scene time in seconds at the first frame.
-    #[arg(long, value_name = "SECONDS", default_value_t = 0.0)]
+    #[arg(long, value_name = "SECONDS", default_value_t = 0.0, allow_negative_numbers = true, value_parser = crate::parse_seconds)]
     pub time: f32,
     /// Warn about missing or broken models and show the scene without them.
     #[arg(long)]
@@ -62,6 +62,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             args.time
         ))
         .into());
+    }
+    if let Some(path) = &args.screenshot {
+        crate::render_cmd::check_png_output("--screenshot", path)?;
     }
     if args.frames == Some(0) {
         return Err(crate::UsageError("--frames 0: expected at least 1 frame".into()).into());
@@ -82,9 +85,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
     }
     let scene = cena_scene::load(&args.scene).map_err(|e| anyhow::anyhow!(e.render()))?;
-    for w in &scene.warnings {
-        eprintln!("{}", w.render());
-    }
+    crate::logging::print_scene_warnings(&scene);
     let settings = app::Settings {
         scene_path: args.scene.clone(),
         frames: args.frames,

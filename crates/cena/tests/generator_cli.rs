@@ -65,7 +65,7 @@ fn course_command_lines_write_readable_models() {
 #[test]
 fn bad_arguments_exit_2_with_one_line_and_no_file() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&[&str], &str); 15] = [
+    let cases: [(&[&str], &str); 18] = [
         (
             &["sphere", "1", "10", "out.3d"],
             "wrong number of parameters",
@@ -96,6 +96,9 @@ fn bad_arguments_exit_2_with_one_line_and_no_file() {
             ".3d, .obj, .ply or .glb",
         ),
         (&["sphere", "1", "20000", "20000", "out.3d"], "--force"),
+        (&["sphere", "1e40", "10", "10", "out.3d"], "too large"),
+        (&["plane", "2", "3"], "the output file is missing"),
+        (&["sphere", "1", "10", "10"], "such as sphere_1_10_10.3d"),
     ];
     for (args, needle) in cases {
         let out = generator(args, dir.path());

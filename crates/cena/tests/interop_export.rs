@@ -227,3 +227,43 @@ fn the_cli_writes_a_glb_and_refuses_other_extensions_and_broken_models() {
     assert!(err.contains("box.3d"), "the message names the model: {err}");
     assert!(!dir.path().join("broken.glb").exists(), "no partial file");
 }
+
+#[test]
+fn models_without_triangles_are_left_out_with_a_warning() {
+    let dir = tempfile::tempdir().unwrap();
+    // Nothing at all, vertices without strips, and a strip too short for a triangle.
+    std::fs::write(dir.path().join("zero.3d"), "0\n0\n").unwrap();
+    std::fs::write(
+        dir.path().join("short.3d"),
+        "2\n1\n0 0 0 0 1 0 0 0\n1 0 0 0 1 0 0 0\n0 1\n",
+    )
+    .unwrap();
+    let scene = write_scene(
+        dir.path(),
+        r#"<world><group><models><model file="zero.3d"/><model file="sphere.3d"/>
+        <model file="short.3d"/><model file="zero.3d"/></models></group></world>"#,
+    );
+    let ex = scene_to_glb(&scene).expect("exports");
+    let empty: Vec<_> = ex
+        .warnings
+        .iter()
+        .filter(|w| w.contains("has no triangles"))
+        .collect();
+    assert_eq!(
+        empty.len(),
+        2,
+        "one warning per empty file: {:?}",
+        ex.warnings
+    );
+    assert!(
+        empty[0].contains("zero.3d") && empty[0].contains("scene.xml:1:"),
+        "{empty:?}"
+    );
+    let json = gltf_json(&ex.bytes);
+    let meshes = json["meshes"].as_array().expect("the sphere's mesh");
+    assert_eq!(meshes.len(), 1, "only the sphere is a mesh: {meshes:?}");
+    for a in json["accessors"].as_array().unwrap() {
+        assert!(a["count"].as_u64().unwrap() > 0, "an empty accessor: {a}");
+    }
+    assert!(json["buffers"].as_array().is_some_and(|b| !b.is_empty()));
+}

@@ -115,6 +115,43 @@ fn frames_without_a_pattern_is_a_usage_error() {
 }
 
 #[test]
+fn camera_overrides_and_outputs_are_checked_before_rendering() {
+    let dir = scene_dir("sphere.3d");
+    let cases: [(&[&str], &str); 8] = [
+        (&["--fov", "0"], "between 0 and 180"),
+        (&["--fov", "200"], "between 0 and 180"),
+        (&["--fov=-30"], "between 0 and 180"),
+        (&["--fov", "nan"], "between 0 and 180"),
+        (
+            &["--camera-position", "0,0,0"],
+            "expected two different points",
+        ),
+        (&["--time", "1e300"], "too large"),
+        (&["-o", "out.jpg"], "ending in .png"),
+        (&["-o", "missing/out.png"], "does not exist"),
+    ];
+    for (extra, needle) in cases {
+        let mut args = vec!["render", "scene.xml"];
+        if extra[0] != "-o" {
+            args.extend(["-o", "out.png"]);
+        }
+        args.extend_from_slice(extra);
+        let o = cena(&args, dir.path());
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.contains(needle), "{extra:?}: {err:?} lacks {needle:?}");
+        assert!(
+            !dir.path().join("out.png").exists(),
+            "{extra:?} wrote a file"
+        );
+        assert!(
+            !dir.path().join("out.jpg").exists(),
+            "{extra:?} wrote a file"
+        );
+    }
+}
+
+#[test]
 fn a_missing_model_fails_with_its_line_and_leaves_no_file() {
     if !has_gpu() {
         return;

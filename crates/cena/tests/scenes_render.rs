@@ -23,7 +23,7 @@ fn render_times(gpu: &Gpu, scene: &Scene, look: &LookArgs, times: &[f32]) -> Vec
     let mut r = SceneRenderer::new(gpu, scene, cena_render::OFFSCREEN_FORMAT, &settings)
         .unwrap_or_else(|e| panic!("{}: {e}", scene.source.display()));
     let target = Offscreen::new(gpu, SIZE.0, SIZE.1).expect("offscreen target");
-    let camera = look.camera(scene);
+    let camera = look.camera(scene).expect("no camera overrides");
     let aspect = SIZE.0 as f32 / SIZE.1 as f32;
     let images = times
         .iter()

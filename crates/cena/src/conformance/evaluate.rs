@@ -162,7 +162,7 @@ impl<'g> Shots<'g> {
         let renderer = SceneRenderer::new(gpu, &scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
         Ok(Self {
             gpu,
-            camera: req.look.camera(&scene),
+            camera: req.look.camera(&scene)?,
             options: req.look.options(gpu),
             target: Offscreen::new(gpu, size.0, size.1)?,
             renderer,

@@ -11,8 +11,21 @@ use crate::UsageError;
 const PRIMITIVES: &str = "plane, box, sphere, cone, cylinder, torus, ring, patch or bezier";
 
 fn size(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
-    match word.trim().parse::<f32>() {
-        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+    let too_large = || {
+        UsageError(format!(
+            "{primitive}: {name} must be a number greater than 0 and at most about 3.4e38, got '{word}', which is too large"
+        ))
+    };
+    match word.trim().parse::<f64>() {
+        Ok(v) if v.is_infinite() && v > 0.0 => Err(too_large()),
+        Ok(v) if v > 0.0 => {
+            let v32 = v as f32;
+            if v32.is_finite() {
+                Ok(v32)
+            } else {
+                Err(too_large())
+            }
+        }
         _ => Err(UsageError(format!(
             "{primitive}: {name} must be a number greater than 0, got '{word}'"
         ))),

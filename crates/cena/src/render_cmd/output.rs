@@ -39,6 +39,33 @@ impl Pattern {
     }
 }
 
+/// Checks, before any rendering, that `path` can take a PNG: it ends in
+/// `.png` (the image is always PNG, so `-o shot.jpg` would mislabel it) and
+/// its folder exists.
+pub fn check_png_output(flag: &str, path: &Path) -> Result<(), crate::UsageError> {
+    let is_png = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !is_png {
+        return Err(crate::UsageError(format!(
+            "{flag} {}: expected a file name ending in .png (cena writes PNG images)",
+            path.display()
+        )));
+    }
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => return Ok(()),
+    };
+    if !folder.is_dir() {
+        return Err(crate::UsageError(format!(
+            "{flag} {}: the folder {} does not exist",
+            path.display(),
+            folder.display()
+        )));
+    }
+    Ok(())
+}
+
 /// Writes `image` as PNG through a temporary file in the same folder, then
 /// renames it into place, so a failure never leaves a partial file.
 pub fn write_png_atomic(image: &image::RgbaImage, path: &Path) -> anyhow::Result<()> {
@@ -57,6 +84,25 @@ mod tests {
         assert_eq!(p.path(12), PathBuf::from("f12.png"));
         assert_eq!(Pattern::parse("plain.png"), None);
         assert_eq!(Pattern::parse("100%.png"), None);
+    }
+
+    #[test]
+    fn outputs_must_be_png_files_in_existing_folders() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let ok = dir.path().join("a.PNG");
+        assert!(check_png_output("-o", &ok).is_ok());
+        assert!(check_png_output("-o", Path::new("plain.png")).is_ok());
+        let jpg = check_png_output("-o", &dir.path().join("a.jpg")).unwrap_err();
+        assert!(jpg.0.contains("ending in .png"), "{}", jpg.0);
+        let bare = check_png_output("-o", Path::new("a")).unwrap_err();
+        assert!(bare.0.contains("ending in .png"), "{}", bare.0);
+        let lost = dir.path().join("nowhere/a.png");
+        let e = check_png_output("-o", &lost).unwrap_err();
+        assert!(
+            e.0.contains("does not exist") && e.0.contains("nowhere"),
+            "{}",
+            e.0
+        );
     }
 
     #[test]

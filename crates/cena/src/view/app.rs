@@ -132,7 +132,7 @@ impl ApplicationHandler for App {
 
 impl Running {
     fn start(event_loop: &ActiveEventLoop, s: &Settings, mut scene: Scene) -> anyhow::Result<Self> {
-        scene.camera = s.look.camera(&scene);
+        scene.camera = s.look.camera(&scene)?;
         let file = s
             .scene_path
             .file_name()
