@@ -45,13 +45,20 @@ impl SceneRenderer {
                         )
                     }
                     Err(e) => {
-                        self.warn(format!(
+                        let message = format!(
                             "{}:{}:{}: cannot load texture {}: {e}; showing a checkerboard",
                             file.span.file.display(),
                             file.span.line,
                             file.span.col,
                             file.path.display()
-                        ));
+                        );
+                        // A file the loader already warned about (not found)
+                        // is kept for the viewer's list but not printed twice.
+                        if scene.warnings.iter().any(|w| w.span == file.span) {
+                            self.warnings.push(message);
+                        } else {
+                            self.warn(message);
+                        }
                         self.checker.clone()
                     }
                 };

@@ -13,11 +13,64 @@ pub fn init(verbose: u8) {
     let _ = tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_writer(std::io::stderr)
-        // Colour codes only for a terminal, not in a log file or a pipe.
-        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
-        .with_target(false)
-        .without_time()
+        .event_format(Plain)
         .try_init();
+}
+
+/// Log lines in the form the scene's own warnings take: `FILE:LINE:COL:
+/// warning: …` when the message starts with a place, else `warning: …`;
+/// info lines bare. No colour codes, no level column, so a log file or a
+/// grep reads the same as the terminal.
+struct Plain;
+
+impl<S, N> tracing_subscriber::fmt::FormatEvent<S, N> for Plain
+where
+    S: tracing::Subscriber + for<'a> tracing_subscriber::registry::LookupSpan<'a>,
+    N: for<'a> tracing_subscriber::fmt::FormatFields<'a> + 'static,
+{
+    fn format_event(
+        &self,
+        ctx: &tracing_subscriber::fmt::FmtContext<'_, S, N>,
+        mut writer: tracing_subscriber::fmt::format::Writer<'_>,
+        event: &tracing::Event<'_>,
+    ) -> std::fmt::Result {
+        let mut message = String::new();
+        ctx.field_format().format_fields(
+            tracing_subscriber::fmt::format::Writer::new(&mut message),
+            event,
+        )?;
+        writeln!(
+            writer,
+            "{}",
+            with_level(*event.metadata().level(), &message)
+        )
+    }
+}
+
+/// `message` with its level word, after its leading `file:line:col: ` if any.
+fn with_level(level: tracing::Level, message: &str) -> String {
+    let word = match level {
+        tracing::Level::ERROR => "error",
+        tracing::Level::WARN => "warning",
+        tracing::Level::INFO => return message.to_string(),
+        tracing::Level::DEBUG => "debug",
+        tracing::Level::TRACE => "trace",
+    };
+    match leading_place(message) {
+        Some(end) => format!("{}: {word}: {}", &message[..end], &message[end + 2..]),
+        None => format!("{word}: {message}"),
+    }
+}
+
+/// The length of a leading `path:LINE:COL` followed by `": "`.
+fn leading_place(message: &str) -> Option<usize> {
+    let end = message.find(": ")?;
+    let mut parts = message[..end].rsplitn(3, ':');
+    let col = parts.next()?;
+    let line = parts.next()?;
+    let path = parts.next()?;
+    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    (digits(col) && digits(line) && !path.is_empty() && !path.contains(' ')).then_some(end)
 }
 
 /// Prints a scene's load warnings the one way every command does:
@@ -63,6 +116,28 @@ mod tests {
             },
             message: format!("{file} {line}"),
         }
+    }
+
+    #[test]
+    fn log_lines_put_the_level_after_the_place() {
+        use tracing::Level;
+        assert_eq!(
+            with_level(Level::WARN, "s.xml:3:46: cannot load texture"),
+            "s.xml:3:46: warning: cannot load texture"
+        );
+        assert_eq!(
+            with_level(Level::WARN, "lights: 300, but at most 256"),
+            "warning: lights: 300, but at most 256"
+        );
+        assert_eq!(
+            with_level(Level::INFO, "rendering on lavapipe"),
+            "rendering on lavapipe"
+        );
+        assert_eq!(with_level(Level::ERROR, "a:1:2: b"), "a:1:2: error: b");
+        assert_eq!(
+            with_level(Level::WARN, "in 12:30: late"),
+            "warning: in 12:30: late"
+        );
     }
 
     #[test]

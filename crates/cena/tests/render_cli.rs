@@ -185,3 +185,28 @@ fn a_missing_model_fails_with_its_line_and_leaves_no_file() {
     );
     assert!(dir.path().join("out.png").is_file());
 }
+
+#[test]
+fn a_missing_texture_is_warned_about_once_with_its_line() {
+    if !has_gpu() {
+        return;
+    }
+    let dir = scene_dir("sphere.3d\"><texture file=\"nope.jpg\"/></model><model file=\"sphere.3d");
+    let o = cena(&["render", "scene.xml", "-o", "out.png"], dir.path());
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    let mentions: Vec<_> = err
+        .lines()
+        .filter(|l| l.contains("nope.jpg") && l.contains("warning:"))
+        .collect();
+    assert_eq!(mentions.len(), 1, "one warning, not one per stage: {err}");
+    assert!(
+        mentions[0].starts_with("scene.xml:10:") && mentions[0].contains("warning:"),
+        "{err}"
+    );
+    assert!(
+        !err.contains('\u{1b}'),
+        "no colour codes when stderr is not a terminal: {err:?}"
+    );
+    assert!(dir.path().join("out.png").exists());
+}
