@@ -104,6 +104,42 @@ pub fn primitive_from_name(file: &str) -> Option<&'static str> {
         .map(|&(_, word)| word)
 }
 
+/// The command a course-style model name spells out, for a model that no
+/// comment makes and no file provides: `box_2_3.3d` is `box 2 3`,
+/// `sphere_1_10_10.3d` is `sphere 1 10 10`, `bezier_10.3d` is
+/// `patch teapot.patch 10`. Every word after the prefix must be a number;
+/// `line`/`col` are the `<model>`'s, for messages.
+pub fn from_file_name(written: &str, line: usize, col: usize) -> Option<GeneratorCommand> {
+    let name = Path::new(written).file_name()?.to_str()?;
+    let stem = name
+        .len()
+        .checked_sub(3)
+        .filter(|&n| name[n..].eq_ignore_ascii_case(".3d"))
+        .map(|n| &name[..n])?;
+    let mut parts = stem.split('_');
+    let primitive = primitive_from_name(parts.next()?)?;
+    let params: Vec<&str> = parts.collect();
+    if params.is_empty() || params.iter().any(|p| p.parse::<f64>().is_err()) {
+        return None;
+    }
+    let mut words = vec![primitive.to_string()];
+    if primitive == "patch" {
+        words.push("teapot.patch".into());
+    }
+    words.extend(params.iter().map(|p| p.to_string()));
+    words.push(written.to_string());
+    let spelled = words[..words.len() - 1].join(" ");
+    Some(GeneratorCommand {
+        note: Some(format!(
+            "no generator command in the comments for {written}; `generator {spelled}` read from its name"
+        )),
+        words,
+        output: written.to_string(),
+        line,
+        col,
+    })
+}
+
 /// Finds a `.patch` file a command names: in the test's folder first, then
 /// in each folder above it (the course keeps `teapot.patch` at the top).
 pub fn find_patch(written: &str, test_dir: &Path) -> Option<PathBuf> {
@@ -157,6 +193,30 @@ mod tests {
             words(&cmds[0]),
             ["patch", "teapot.patch", "10", "bezier_10.3d"]
         );
+    }
+
+    #[test]
+    fn course_model_names_spell_their_commands() {
+        let c = from_file_name("box_2_3.3d", 4, 9).expect("a course name");
+        assert_eq!(words(&c), ["box", "2", "3", "box_2_3.3d"]);
+        assert_eq!((c.line, c.col), (4, 9));
+        assert!(c.note.as_deref().unwrap().contains("generator box 2 3"));
+        let c = from_file_name("models/Sphere_0.5_10_10.3D", 1, 1).unwrap();
+        assert_eq!(
+            words(&c),
+            ["sphere", "0.5", "10", "10", "models/Sphere_0.5_10_10.3D"]
+        );
+        let c = from_file_name("bezier_10.3d", 1, 1).unwrap();
+        assert_eq!(words(&c), ["patch", "teapot.patch", "10", "bezier_10.3d"]);
+        for not_one in [
+            "box.3d",
+            "planet_earth.3d",
+            "box_2_3.obj",
+            "thing_1_2.3d",
+            "_1.3d",
+        ] {
+            assert_eq!(from_file_name(not_one, 1, 1), None, "{not_one}");
+        }
     }
 
     #[test]

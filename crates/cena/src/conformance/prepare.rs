@@ -56,6 +56,18 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
             }
             None if mesh.path.is_file() => copy(&mesh.path, &dest)?,
             None => {
+                let by_name = commands::from_file_name(
+                    &mesh.written,
+                    mesh.span.line as usize,
+                    mesh.span.col as usize,
+                );
+                if let Some(cmd) = by_name {
+                    if let Some(n) = &cmd.note {
+                        notes.push(format!("{}:{}: {n}", cmd.line, cmd.col));
+                    }
+                    generate(&cmd, &dest, src_dir, &case.xml)?;
+                    continue;
+                }
                 return Err(anyhow!(
                     "{}:{}:{}: model {} has no generator command in the comments and no file",
                     case.xml.display(),

@@ -62,6 +62,30 @@ fn a_model_without_command_or_file_is_an_error_naming_it() {
 }
 
 #[test]
+fn a_model_named_the_course_way_is_generated_from_its_name() {
+    let root = tempfile::tempdir().unwrap();
+    let xml = root.path().join("test_2_1.xml");
+    std::fs::write(
+        &xml,
+        "<world><group><models>\n<model file=\"box_2_3.3d\"/></models></group></world>",
+    )
+    .unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let prepared = prepare(&case(xml), out.path()).expect("prepares");
+    let made = out.path().join("test_4_9").join("box_2_3.3d");
+    let mesh = cena_mesh::read_model(&made).expect("the box was generated");
+    assert_eq!(mesh.triangle_count(), 6 * 3 * 3 * 2);
+    assert!(
+        prepared
+            .notes
+            .iter()
+            .any(|n| n.starts_with("2:") && n.contains("generator box 2 3")),
+        "{:?}",
+        prepared.notes
+    );
+}
+
+#[test]
 fn a_missing_patch_file_says_where_it_looked() {
     let root = tempfile::tempdir().unwrap();
     let xml = root.path().join("test_3_1.xml");
