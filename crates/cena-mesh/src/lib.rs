@@ -8,6 +8,7 @@
 
 pub mod error;
 pub mod formats;
+mod input;
 pub mod mesh;
 pub mod normals;
 pub mod patch;

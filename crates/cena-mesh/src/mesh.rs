@@ -94,6 +94,21 @@ impl Mesh {
         self.triangles().len()
     }
 
+    /// Whether the GPU would draw anything: false for a model with no
+    /// strips, only strips of fewer than 3 indices, or only degenerate
+    /// triangles (all of which read without error), so a caller can warn
+    /// about an empty model. Cheaper than [`Mesh::triangle_count`]: it
+    /// stops at the first triangle.
+    pub fn has_triangles(&self) -> bool {
+        let distinct = |a: u32, b: u32, c: u32| a != b && b != c && a != c;
+        match &self.primitives {
+            Primitives::Strips(strips) => strips
+                .iter()
+                .any(|s| s.windows(3).any(|w| distinct(w[0], w[1], w[2]))),
+            Primitives::Triangles(idx) => idx.chunks_exact(3).any(|t| distinct(t[0], t[1], t[2])),
+        }
+    }
+
     /// Indices for one GPU draw: strips joined with [`STRIP_RESTART`], or the
     /// list as is. The flag says whether they are strips.
     pub fn gpu_indices(&self) -> (Vec<u32>, bool) {
@@ -182,6 +197,24 @@ mod tests {
             let p = |i: u32| glam::Vec3::from(m.vertices[i as usize].position);
             let n = (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0]));
             assert!(n.z > 0.0, "triangle {t:?} winds clockwise");
+        }
+    }
+
+    #[test]
+    fn has_triangles_agrees_with_the_triangle_count() {
+        let mut m = quad_strip();
+        let cases = [
+            (Primitives::Strips(vec![vec![0, 1, 2, 3]]), true),
+            (Primitives::Strips(vec![]), false),
+            (Primitives::Strips(vec![vec![0, 1], vec![], vec![2]]), false),
+            (Primitives::Strips(vec![vec![0, 0, 1, 1]]), false),
+            (Primitives::Triangles(vec![0, 1]), false),
+            (Primitives::Triangles(vec![0, 0, 1, 1, 2, 3]), true),
+        ];
+        for (p, want) in cases {
+            m.primitives = p;
+            assert_eq!(m.has_triangles(), want, "{:?}", m.primitives);
+            assert_eq!(m.triangle_count() > 0, want, "{:?}", m.primitives);
         }
     }
 

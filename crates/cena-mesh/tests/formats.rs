@@ -141,12 +141,53 @@ fn bad_files_say_where_and_why() {
     assert!(e.starts_with("m.3d:4:7: expected nx"), "{e}");
 }
 
+const PIECES: [&str; 24] = [
+    "v 0 0 0\n",
+    "vt 0 0\n",
+    "vn 0 1 0\n",
+    "f",
+    "l",
+    " ",
+    "1",
+    "-1",
+    "0",
+    "/",
+    "//",
+    "9",
+    "\\\n",
+    "\n",
+    "\r\n",
+    "99999999999999999999",
+    "9223372036854775807",
+    "-9223372036854775808",
+    "1,5",
+    "\u{feff}",
+    "3 ",
+    "nan",
+    "vn 0 0 0\n",
+    "usemtl\n",
+];
+
 proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig { cases: 256, ..Default::default() })]
     /// Arbitrary bytes never panic the reader.
     #[test]
     fn reader_never_panics(bytes in proptest::collection::vec(proptest::prelude::any::<u8>(), 0..200)) {
         let _ = read_3d(Path::new("f.3d"), &bytes);
+    }
+
+    /// OBJ and PLY text built from the pieces that trip readers up (index
+    /// 0, negative and huge indices, continuations, decimal commas, a BOM)
+    /// never panics, even with debug overflow checks in tobj.
+    #[test]
+    fn obj_and_ply_readers_never_panic(pieces in proptest::collection::vec(0usize..PIECES.len(), 0..60)) {
+        let text: String = pieces.iter().map(|&i| PIECES[i]).collect();
+        let _ = cena_mesh::formats::read_obj(Path::new("f.obj"), text.as_bytes());
+        let ply = format!("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n\
+            property float y\nproperty float z\nproperty float nx\nelement face 2\n\
+            property list uchar int vertex_indices\nend_header\n{text}");
+        let _ = cena_mesh::formats::read_ply(Path::new("f.ply"), ply.as_bytes());
+        let _ = read_3d(Path::new("f.3d"), text.as_bytes());
     }
 
     /// Corrupting a valid file at any byte gives a result or an error, never a panic.

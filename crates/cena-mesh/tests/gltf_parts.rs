@@ -369,3 +369,24 @@ fn a_glb_may_not_read_other_files() {
     let why = model.images[0].bytes.as_ref().unwrap_err();
     assert!(why.contains("must embed its images"), "{why}");
 }
+
+#[test]
+fn zero_normals_in_a_gltf_are_repaired_and_reported() {
+    let mut m = quad(0.0, 1.0);
+    m.vertices[1].normal = [0.0; 3];
+    m.vertices[2].normal = [0.0; 3];
+    let glb = cena_mesh::formats::mesh_to_glb(&m);
+    let back = read_gltf(Path::new("z.glb"), &glb).unwrap();
+    for (i, v) in back.vertices.iter().enumerate() {
+        assert_eq!(v.normal, [0.0, 0.0, 1.0], "vertex {i}");
+    }
+    let parts = read_gltf_parts(Path::new("z.glb"), &glb, None).unwrap();
+    assert_eq!(
+        parts.warnings,
+        vec![
+            "2 of 4 vertex normals were zero or not finite; replaced them with the normals \
+             of their triangles"
+                .to_string()
+        ]
+    );
+}

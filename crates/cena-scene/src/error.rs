@@ -128,7 +128,9 @@ fn snippet(span: &Span, text: Option<(&Path, &str)>) -> String {
         Some((p, t)) if p == span.file => t,
         _ => match std::fs::read(&span.file) {
             Ok(bytes) => {
-                owned = String::from_utf8_lossy(&bytes).into_owned();
+                // Decoded as the loader did, so a UTF-16 or Latin-1 line
+                // shows as text rather than as raw bytes.
+                owned = crate::encoding::decode(&bytes).text;
                 &owned
             }
             Err(_) => return String::new(),

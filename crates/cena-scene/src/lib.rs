@@ -15,8 +15,11 @@
 //! assert_eq!(instances[0].world.w_axis.x, 1.0);
 //! ```
 
+mod after_root;
 pub mod animation;
 mod common;
+mod curve_limits;
+mod encoding;
 pub mod error;
 pub mod eval;
 mod eval_parallel;
@@ -24,6 +27,8 @@ mod eval_program;
 mod loader;
 pub mod model;
 mod parts;
+mod paths;
+mod repair;
 mod scene2021;
 mod world;
 mod xml;
@@ -36,6 +41,7 @@ pub use eval::{CURVE_SAMPLES, Curve, normal_matrix};
 pub use eval_parallel::{EvalPlan, PARALLEL_MIN_INSTANCES};
 pub use loader::LoadOptions;
 pub use model::*;
+pub use paths::{Located, locate_file};
 
 /// Loads the scene file at `path`, checking that its model files exist.
 pub fn load(path: &Path) -> Result<Scene, SceneError> {

@@ -295,33 +295,53 @@ impl Cx<'_> {
         }
     }
 
-    /// A path as written, resolved against this file's folder.
+    /// A path as written, resolved against this file's folder (the key
+    /// under which each file gets its id).
     pub fn resolve(&self, written: &str) -> PathBuf {
         normalize(&self.dir.join(written.trim()))
     }
 
+    /// The file the path in attribute `a` names ([`crate::locate_file`]),
+    /// warning at the attribute when it had to forgive a `\` or the case.
+    pub fn locate(&mut self, a: &Attribute) -> PathBuf {
+        let found = crate::paths::locate_file(&self.dir, a.value());
+        if let Some(note) = found.note {
+            let span = self.attr_span(a);
+            self.warn(span, note);
+        }
+        found.path
+    }
+
     /// The shared id of the model file named by `a`, checking it exists.
     pub fn mesh(&mut self, a: &Attribute, span: Span) -> Result<MeshId, SceneError> {
-        let path = self.resolve(a.value());
-        if let Some(&id) = self.l.mesh_ids.get(&path) {
+        let key = self.resolve(a.value());
+        if let Some(&id) = self.l.mesh_ids.get(&key) {
             return Ok(id);
         }
         if a.value().trim().is_empty() {
             return Err(self.bad_value(a, "a model file name such as sphere.3d"));
         }
-        if self.l.opts.check_files && !path.is_file() {
-            return Err(SceneError::MissingFile {
-                span: self.attr_span(a),
-                what: "model",
-                path,
-            });
-        }
-        let id = MeshId(self.l.meshes.len() as u32);
-        self.l.meshes.push(FileRef {
-            written: a.value().trim().to_string(),
-            path: path.clone(),
-            span,
-        });
+        let path = self.locate(a);
+        let id = match self.l.mesh_ids.get(&path) {
+            Some(&id) => id,
+            None => {
+                if self.l.opts.check_files && !path.is_file() {
+                    return Err(SceneError::MissingFile {
+                        span: self.attr_span(a),
+                        what: "model",
+                        path,
+                    });
+                }
+                let id = MeshId(self.l.meshes.len() as u32);
+                self.l.meshes.push(FileRef {
+                    written: a.value().trim().to_string(),
+                    path: path.clone(),
+                    span,
+                });
+                id
+            }
+        };
+        self.l.mesh_ids.insert(key, id);
         self.l.mesh_ids.insert(path, id);
         Ok(id)
     }
@@ -329,13 +349,25 @@ impl Cx<'_> {
     /// The shared id of the texture named by `a`; a missing file is a
     /// warning, since the renderer can still draw a placeholder.
     pub fn texture(&mut self, a: &Attribute) -> Result<TextureId, SceneError> {
-        let path = self.resolve(a.value());
-        if let Some(&id) = self.l.texture_ids.get(&path) {
+        let key = self.resolve(a.value());
+        if let Some(&id) = self.l.texture_ids.get(&key) {
             return Ok(id);
         }
         if a.value().trim().is_empty() {
             return Err(self.bad_value(a, "an image file name such as earth.jpg"));
         }
+        let path = self.locate(a);
+        let id = match self.l.texture_ids.get(&path) {
+            Some(&id) => id,
+            None => self.new_texture(a, path.clone()),
+        };
+        self.l.texture_ids.insert(key, id);
+        self.l.texture_ids.insert(path, id);
+        Ok(id)
+    }
+
+    /// Records a texture not seen before, warning when it does not exist.
+    fn new_texture(&mut self, a: &Attribute, path: PathBuf) -> TextureId {
         let span = self.attr_span(a);
         if self.l.opts.check_files && !path.is_file() {
             self.warn(
@@ -349,11 +381,10 @@ impl Cx<'_> {
         let id = TextureId(self.l.textures.len() as u32);
         self.l.textures.push(FileRef {
             written: a.value().trim().to_string(),
-            path: path.clone(),
+            path,
             span,
         });
-        self.l.texture_ids.insert(path, id);
-        Ok(id)
+        id
     }
 }
 

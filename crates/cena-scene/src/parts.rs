@@ -7,9 +7,9 @@ use crate::animation::AnimationTables;
 use crate::common::DEFAULT_WINDOW;
 use crate::error::SceneError;
 use crate::loader::{Cx, LoadOptions, Loader, XNode, tag};
-use crate::model::{Camera, Dialect, Light, NodeId, Scene, Skybox, Window};
+use crate::model::{Camera, Dialect, Light, NodeId, Scene, Skybox, Span, Window};
 use crate::xml::{self, SourceText};
-use crate::{scene2021, world};
+use crate::{repair, scene2021, world};
 
 /// What the root element's children said, before defaults are filled in.
 #[derive(Default)]
@@ -31,9 +31,10 @@ pub(crate) fn load_source(
     l.warnings.append(&mut warnings);
     l.note_source(&src.path);
     l.include_chain.push(include_key(&src.path));
-    let (repaired, mut w) = xml::repair(&src);
+    let (repaired, mut w) = repair::repair(&src);
     l.warnings.append(&mut w);
-    let doc = xml::parse(&src, &repaired)?;
+    let mut spare = String::new();
+    let doc = xml::parse_forgiving(&src, &repaired, &mut spare, &mut l.warnings)?;
     let mut parts = Parts::default();
     let root = doc.root_element();
     let dialect = {
@@ -94,19 +95,12 @@ pub(crate) fn include(
 ) -> Result<Vec<NodeId>, SceneError> {
     cx.known_attrs(n, &["file"]);
     let file = cx.required(n, "file", "the scene file to include, such as planet.xml")?;
-    let path = cx.resolve(file.value());
+    if file.value().trim().is_empty() {
+        return Err(cx.bad_value(&file, "the scene file to include, such as planet.xml"));
+    }
+    let path = cx.locate(&file);
     let span = cx.attr_span(&file);
-    let bytes = std::fs::read(&path).map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => SceneError::MissingFile {
-            span: span.clone(),
-            what: "included scene",
-            path: path.clone(),
-        },
-        _ => SceneError::Io {
-            path: path.clone(),
-            source: e,
-        },
-    })?;
+    let bytes = read_include(cx, n, &path, span.clone())?;
     cx.l.enter_include(include_key(&path), &span)?;
     cx.l.note_source(&path);
     let mut warnings = Vec::new();
@@ -117,14 +111,44 @@ pub(crate) fn include(
     result
 }
 
+/// The bytes of an included file; a missing file, a folder or an
+/// unreadable file is an error at the `<input>` that names it.
+fn read_include(cx: &Cx, n: XNode, path: &Path, span: Span) -> Result<Vec<u8>, SceneError> {
+    if path.is_dir() {
+        return Err(SceneError::Invalid {
+            span: cx.span(n),
+            message: format!(
+                "<input> names the folder {} (expected a scene file, such as {}/planet.xml)",
+                path.display(),
+                path.display()
+            ),
+        });
+    }
+    std::fs::read(path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => SceneError::MissingFile {
+            span,
+            what: "included scene",
+            path: path.to_path_buf(),
+        },
+        _ => SceneError::Invalid {
+            span: cx.span(n),
+            message: format!(
+                "cannot read the included scene file {}: {e} (expected a readable scene file)",
+                path.display()
+            ),
+        },
+    })
+}
+
 fn include_source(
     l: &mut Loader,
     src: &SourceText,
     parent: Option<NodeId>,
 ) -> Result<Vec<NodeId>, SceneError> {
-    let (repaired, mut w) = xml::repair(src);
+    let (repaired, mut w) = repair::repair(src);
     l.warnings.append(&mut w);
-    let doc = xml::parse(src, &repaired)?;
+    let mut spare = String::new();
+    let doc = xml::parse_forgiving(src, &repaired, &mut spare, &mut l.warnings)?;
     let root = doc.root_element();
     let mut cx = Cx::new(l, src);
     let name = tag(root);
@@ -134,14 +158,16 @@ fn include_source(
     cx.known_attrs(root, &[]);
     let mut groups = Vec::new();
     for c in cx.children(root) {
-        if tag(c) == "group" {
+        if matches!(tag(c).as_str(), "group" | "input") {
             groups.push(c);
         } else {
             let span = cx.span(c);
             let what = c.tag_name().name().to_string();
             cx.warn(
                 span,
-                format!("<{what}> in an included file ignored (only its groups are used)"),
+                format!(
+                    "<{what}> in an included file ignored (only its groups and includes are used)"
+                ),
             );
         }
     }

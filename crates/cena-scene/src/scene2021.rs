@@ -82,7 +82,11 @@ fn group<'a, 'i>(
     let mut model_els = Vec::new();
     for c in cx.children(g) {
         let name = tag(c);
-        if matches!(name.as_str(), "translate" | "rotate" | "scale") && !model_els.is_empty() {
+        if matches!(
+            name.as_str(),
+            "translate" | "rotate" | "scale" | "transform"
+        ) && !model_els.is_empty()
+        {
             let span = cx.span(c);
             cx.warn(
                 span,
@@ -93,6 +97,7 @@ fn group<'a, 'i>(
             "translate" => node.transforms.push(world::translate(cx, c, "fwd")?),
             "rotate" => node.transforms.push(rotate(cx, c)?),
             "scale" => node.transforms.push(scale(cx, c)?),
+            "transform" => world_form(cx, c, &mut node.transforms)?,
             "color" => color = Some(group_color(cx, c)?),
             "models" => model_els.push(c),
             "group" | "input" => children.push(c),
@@ -109,9 +114,32 @@ fn group<'a, 'i>(
     Ok((node, children, color))
 }
 
+/// A `<transform>` block, as the course's `<world>` dialect writes
+/// transforms. The intent is plain, so its children apply in document order
+/// (with `<scene>`'s defaults, as if written directly in the group), with a
+/// warning naming the form.
+fn world_form(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), SceneError> {
+    let span = cx.span(t);
+    cx.warn(
+        span,
+        "<transform> is the course <world> dialect's form (in <scene> transforms sit directly \
+         in <group>); its transforms are applied in document order",
+    );
+    cx.known_attrs(t, &[]);
+    for c in cx.children(t) {
+        match tag(c).as_str() {
+            "translate" => out.push(world::translate(cx, c, "fwd")?),
+            "rotate" => out.push(rotate(cx, c)?),
+            "scale" => out.push(scale(cx, c)?),
+            _ => cx.unknown_element(c, "transform", "translate, rotate or scale"),
+        }
+    }
+    Ok(())
+}
+
 /// `<rotate angle x y z/>` or `<rotate time axisX axisY axisZ/>`; either
 /// spelling of the axis works with either form.
-fn rotate(cx: &mut Cx, c: XNode) -> Result<Transform, SceneError> {
+pub(crate) fn rotate(cx: &mut Cx, c: XNode) -> Result<Transform, SceneError> {
     let long = ["axisx", "axisy", "axisz"];
     let uses_long = long.iter().any(|n| cx.attr(c, n).is_some());
     if uses_long {

@@ -5,7 +5,7 @@ use glam::Vec3;
 
 use crate::common::{self, attr_invalid, invalid, nonzero};
 use crate::error::SceneError;
-use crate::loader::{Cx, XNode, tag};
+use crate::loader::{Cx, XNode, parse_number, tag};
 use crate::model::{Light, LightKind, Material, MaterialSource, Model, Node, NodeId, Transform};
 use crate::parts::Parts;
 
@@ -23,8 +23,8 @@ pub(crate) fn world(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), S
             }
             "lights" => lights(cx, c, &mut parts.lights)?,
             "skybox" => parts.skybox = Some(common::skybox(cx, c)?),
-            "group" => groups.push(c),
-            _ => cx.unknown_element(c, "world", "window, camera, lights, skybox or group"),
+            "group" | "input" => groups.push(c),
+            _ => cx.unknown_element(c, "world", "window, camera, lights, skybox, group or input"),
         }
     }
     if parts.camera.is_none() {
@@ -38,9 +38,10 @@ pub(crate) fn world(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), S
     Ok(())
 }
 
-/// Reads `<group>` elements and all their descendants into nodes under
-/// `parent`, iteratively so deep nesting cannot overflow the stack.
-/// Returns the ids of the nodes made directly from `groups`.
+/// Reads `<group>` (and `<input>`) elements and all their descendants into
+/// nodes under `parent`, iteratively so deep nesting cannot overflow the
+/// stack. Returns the ids of the nodes made directly under `parent`, in
+/// document order.
 pub(crate) fn groups_of(
     cx: &mut Cx,
     groups: Vec<XNode>,
@@ -50,6 +51,13 @@ pub(crate) fn groups_of(
     let mut stack: Vec<(XNode, Option<NodeId>)> =
         groups.into_iter().rev().map(|g| (g, parent)).collect();
     while let Some((g, p)) = stack.pop() {
+        if tag(g) == "input" {
+            let ids = crate::parts::include(cx, g, p)?;
+            if p == parent {
+                top.extend(ids);
+            }
+            continue;
+        }
         let (node, children) = group(cx, g)?;
         let id = cx.l.add_node(node, p);
         if p == parent {
@@ -60,7 +68,9 @@ pub(crate) fn groups_of(
     Ok(top)
 }
 
-/// One `<group>`: its transforms and models, and its child groups to visit.
+/// One `<group>`: its transforms and models, and its child groups and
+/// includes to visit. Transforms written the 2021 way, directly in the
+/// group, apply in document order too, with a warning.
 fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<(Node, Vec<XNode<'a, 'i>>), SceneError> {
     let mut node = cx.group_node(g);
     let mut children = Vec::new();
@@ -75,12 +85,36 @@ fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<(Node, Vec<XNode<'a, '
                 seen_transform = true;
                 transforms(cx, c, &mut node.transforms)?;
             }
+            "translate" | "rotate" | "scale" => node.transforms.push(scene_form(cx, c)?),
             "models" => models(cx, c, &mut node.models)?,
-            "group" => children.push(c),
-            _ => cx.unknown_element(c, "group", "transform, models or group"),
+            "group" | "input" => children.push(c),
+            _ => cx.unknown_element(c, "group", "transform, models, group or input"),
         }
     }
     Ok((node, children))
+}
+
+/// A transform written directly in a `<group>`, as the 2021 dialect does.
+/// The intent is plain, so it applies (with `<world>`'s defaults: a missing
+/// scale factor is 1) with a warning naming the form.
+fn scene_form(cx: &mut Cx, c: XNode) -> Result<Transform, SceneError> {
+    let name = c.tag_name().name();
+    let span = cx.span(c);
+    cx.warn(
+        span,
+        format!(
+            "<{name}> directly in <group> is the 2021 <scene> dialect's form (in <world> it goes \
+             inside <transform>); applied in document order"
+        ),
+    );
+    match tag(c).as_str() {
+        "translate" => translate(cx, c, "align"),
+        "rotate" => crate::scene2021::rotate(cx, c),
+        _ => {
+            cx.known_attrs(c, &XYZ);
+            Ok(Transform::Scale(cx.vec3(c, XYZ, Vec3::ONE)?))
+        }
+    }
 }
 
 /// The children of `<transform>`, in document order.
@@ -156,6 +190,9 @@ pub(crate) fn translate(cx: &mut Cx, c: XNode, align_name: &str) -> Result<Trans
                 points.len()
             ),
         ));
+    }
+    if let Some(problem) = crate::curve_limits::curve_problem(&points, align) {
+        return Err(invalid(cx, c, &problem));
     }
     Ok(Transform::CatmullRom {
         points,
@@ -284,12 +321,45 @@ pub(crate) fn shininess(
 fn rgb255(cx: &mut Cx, c: XNode, default: Vec3) -> Result<Vec3, SceneError> {
     cx.known_attrs(c, &["r", "g", "b"]);
     let v = cx.vec3(c, ["r", "g", "b"], default * 255.0)?;
+    warn_if_unit_colour(cx, c);
     let clamped = v.clamp(Vec3::ZERO, Vec3::splat(255.0));
     if clamped != v {
         let span = cx.span(c);
         cx.warn(span, "colour components are 0–255; clamped");
     }
     Ok(clamped / 255.0)
+}
+
+/// Warns when every component written on a colour element is 0–1 and one
+/// is above 0, as the 2021 dialect and most tools write colours: in
+/// `<world>` that is nearly black. The value is kept as written.
+fn warn_if_unit_colour(cx: &mut Cx, c: XNode) {
+    let written: Vec<(String, &str, f32)> = ["r", "g", "b"]
+        .iter()
+        .filter_map(|n| cx.attr(c, n))
+        .filter_map(|a| Some((a.name().to_string(), a.value(), parse_number(a.value())?)))
+        .collect();
+    let unit = written.iter().all(|(_, _, v)| (0.0..=1.0).contains(v));
+    if written.is_empty() || !unit || written.iter().all(|(_, _, v)| *v == 0.0) {
+        return;
+    }
+    let as_written: Vec<String> = written
+        .iter()
+        .map(|(n, raw, _)| format!("{n}=\"{}\"", raw.trim()))
+        .collect();
+    let meant: Vec<String> = written
+        .iter()
+        .map(|(n, _, v)| format!("{n}=\"{}\"", (v * 255.0).round()))
+        .collect();
+    let span = cx.span(c);
+    cx.warn(
+        span,
+        format!(
+            "colours in <world> are 0–255, so {} reads as nearly black; did you mean {}? (kept as written)",
+            as_written.join(" "),
+            meant.join(" ")
+        ),
+    );
 }
 
 /// `<lights>` with `<light type=...>` children.

@@ -1,8 +1,8 @@
 //! Reading a scene file's text into an XML tree, forgiving the slips real
 //! files contain, and mapping byte offsets to `line:col`.
 //!
-//! Repairs keep the text's length (a stray `<>` becomes two spaces), so every
-//! offset roxmltree reports is an offset into what the user wrote.
+//! Repairs ([`crate::repair`], [`crate::after_root`]) keep the text's length,
+//! so every offset roxmltree reports is an offset into what the user wrote.
 
 use std::cell::Cell;
 use std::path::{Path, PathBuf};
@@ -27,22 +27,19 @@ pub(crate) struct SourceText {
 }
 
 impl SourceText {
-    /// Decodes `bytes`: UTF-8 (a BOM is dropped), or Latin-1 with a warning,
-    /// since course files written on Windows are often in that encoding.
+    /// Decodes `bytes` ([`crate::encoding::decode`]), with a warning when
+    /// the encoding was guessed or is unusual for a scene file.
     pub fn decode(path: &Path, bytes: &[u8], warnings: &mut Vec<Warning>) -> SourceText {
-        let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
-        let text = match std::str::from_utf8(bytes) {
-            Ok(s) => s.to_owned(),
-            Err(e) => {
-                let src = SourceText::new(path, String::from_utf8_lossy(bytes).into_owned());
-                warnings.push(Warning {
-                    span: src.span_at(e.valid_up_to()),
-                    message: "the file is not UTF-8; read it as Latin-1 (ISO-8859-1)".into(),
-                });
-                bytes.iter().map(|&b| b as char).collect()
-            }
-        };
-        SourceText::new(path, text)
+        let decoded = crate::encoding::decode(bytes);
+        if let Some(note) = decoded.note {
+            // Where an editor showing the file as UTF-8 puts the offending byte.
+            let shown = SourceText::new(path, String::from_utf8_lossy(bytes).into_owned());
+            warnings.push(Warning {
+                span: shown.span_at(note.at),
+                message: note.message,
+            });
+        }
+        SourceText::new(path, decoded.text)
     }
 
     /// Wraps text that is already a string (for [`crate::load_str`]).
@@ -92,45 +89,6 @@ impl SourceText {
     }
 }
 
-/// Blanks out `<>` outside comments, CDATA and processing instructions; such
-/// an empty tag has no meaning, and roxmltree would reject the whole file.
-/// Returns the repaired text and a warning per repair.
-pub(crate) fn repair(src: &SourceText) -> (String, Vec<Warning>) {
-    let text = &src.text;
-    let mut out = String::with_capacity(text.len());
-    let mut warnings = Vec::new();
-    let mut i = 0;
-    let b = text.as_bytes();
-    while i < b.len() {
-        let rest = &text[i..];
-        let skip_to = if rest.starts_with("<!--") {
-            rest.find("-->").map(|e| e + 3)
-        } else if rest.starts_with("<![CDATA[") {
-            rest.find("]]>").map(|e| e + 3)
-        } else if rest.starts_with("<?") {
-            rest.find("?>").map(|e| e + 2)
-        } else {
-            None
-        };
-        if let Some(n) = skip_to {
-            out.push_str(&rest[..n]);
-            i += n;
-        } else if rest.starts_with("<>") {
-            warnings.push(Warning {
-                span: src.span_at(i),
-                message: "stray `<>` ignored".into(),
-            });
-            out.push_str("  ");
-            i += 2;
-        } else {
-            let c = rest.chars().next().unwrap_or('\0');
-            out.push(c);
-            i += c.len_utf8().max(1);
-        }
-    }
-    (out, warnings)
-}
-
 /// Parses repaired text; an error names the line and column roxmltree found.
 pub(crate) fn parse<'i>(
     src: &SourceText,
@@ -145,6 +103,30 @@ pub(crate) fn parse<'i>(
         span: src.span_of_pos(e.pos()),
         message: xml_message(&e),
     })
+}
+
+/// Parses repaired text, forgiving what follows the root element
+/// ([`crate::after_root`]): when the text does not parse and the blanked
+/// text would, the blanked text is kept in `spare` and parsed instead, with
+/// its warnings added to `warnings`.
+pub(crate) fn parse_forgiving<'i>(
+    src: &SourceText,
+    repaired: &'i str,
+    spare: &'i mut String,
+    warnings: &mut Vec<Warning>,
+) -> Result<roxmltree::Document<'i>, SceneError> {
+    let first = match parse(src, repaired) {
+        Ok(doc) => return Ok(doc),
+        Err(e) => e,
+    };
+    let Some((blanked, mut w)) = crate::after_root::blank_after_root(src, repaired)? else {
+        return Err(first);
+    };
+    *spare = blanked;
+    let spare: &'i String = spare;
+    let doc = parse(src, spare)?;
+    warnings.append(&mut w);
+    Ok(doc)
 }
 
 /// roxmltree's message without its trailing "at line:col", which our span
@@ -194,16 +176,6 @@ mod tests {
             let sp = shared.span_at(pos);
             assert_eq!((sp.line, sp.col), fresh(pos), "offset {pos}");
         }
-    }
-
-    #[test]
-    fn empty_tag_is_blanked_but_comments_are_kept() {
-        let s = SourceText::new(Path::new("a.xml"), "<a><!-- <> --><>\n</a>".into());
-        let (fixed, w) = repair(&s);
-        assert_eq!(fixed, "<a><!-- <> -->  \n</a>");
-        assert_eq!(w.len(), 1);
-        assert_eq!((w[0].span.line, w[0].span.col), (1, 15));
-        assert!(parse(&s, &fixed).is_ok());
     }
 
     #[test]

@@ -109,8 +109,9 @@ pub fn read_gltf_parts(
     })?;
     let mut parts = Vec::with_capacity(sinks.len());
     for (key, sink) in sinks {
-        if let Some((mesh, computed)) = sink.finish() {
+        if let Some((mesh, computed, repair)) = sink.finish() {
             missing_normals |= computed;
+            warnings.extend(repair.message(mesh.vertices.len()));
             parts.push(GltfPart {
                 mesh,
                 material: key.map(|k| materials[k].clone()),

@@ -15,6 +15,7 @@ use std::path::Path;
 use glam::{Mat3, Mat4, Quat, Vec3};
 use gltf::animation::Interpolation;
 
+use crate::normals::NormalRepair;
 use crate::{Mesh, MeshError, Primitives, Vertex};
 
 /// A parsed glTF file with its buffers (images are not decoded here: the
@@ -95,13 +96,14 @@ pub fn read_gltf_posed(path: &Path, bytes: &[u8], time: Option<f32>) -> Result<M
         out.append(path, &file, mesh, prim, world)
     })?;
     match out.finish() {
-        Some((mesh, computed)) => {
+        Some((mesh, computed, repair)) => {
             if computed {
                 tracing::warn!(
                     "{}: some meshes have no normals; computed smooth ones",
                     path.display()
                 );
             }
+            super::warn_repaired(path, repair, mesh.vertices.len());
             Ok(mesh)
         }
         None => Err(no_triangles(path)),
@@ -423,8 +425,8 @@ impl MeshSink {
     }
 
     /// The mesh, and whether its normals were computed (some primitive had
-    /// none); `None` when nothing was appended.
-    pub fn finish(self) -> Option<(Mesh, bool)> {
+    /// none) or else which were repaired; `None` when nothing was appended.
+    pub fn finish(self) -> Option<(Mesh, bool, NormalRepair)> {
         if self.vertices.is_empty() {
             return None;
         }
@@ -432,10 +434,13 @@ impl MeshSink {
             vertices: self.vertices,
             primitives: Primitives::Triangles(self.indices),
         };
+        let mut repair = NormalRepair::default();
         if self.missing_normals {
             crate::normals::compute_smooth_normals(&mut out);
+        } else {
+            repair = crate::normals::repair_normals(&mut out);
         }
-        Some((out, self.missing_normals))
+        Some((out, self.missing_normals, repair))
     }
 }
 

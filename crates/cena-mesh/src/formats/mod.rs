@@ -7,7 +7,9 @@ mod gltf_material;
 mod gltf_parts;
 mod gltf_read;
 mod obj;
+mod obj_check;
 mod ply;
+mod ply_data;
 mod scan;
 mod text;
 mod threed_read;
@@ -52,6 +54,15 @@ impl ModelFormat {
             "gltf" => ModelFormat::Gltf,
             _ => return None,
         })
+    }
+}
+
+/// Logs what [`crate::normals::repair_normals`] changed in a model read
+/// from `path` (the readers have no warning list; the engine shows
+/// `tracing` warnings to the user).
+pub(crate) fn warn_repaired(path: &Path, repair: crate::normals::NormalRepair, vertices: usize) {
+    if let Some(m) = repair.message(vertices) {
+        tracing::warn!("{}: {m}", path.display());
     }
 }
 

@@ -5,8 +5,10 @@
 use std::io::Write;
 use std::path::Path;
 
+use super::obj_check::ObjText;
 use super::text::{format_parallel, push_f32, push_u32};
-use crate::normals::compute_smooth_normals;
+use super::warn_repaired;
+use crate::normals::{compute_smooth_normals, repair_normals};
 use crate::{Mesh, MeshError, Primitives, Vertex};
 
 fn format_lines(vs: &[Vertex], out: &mut Vec<u8>) {
@@ -58,8 +60,10 @@ pub fn write_obj<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
 }
 
 /// Reads every object of an OBJ file into one triangle mesh. Missing
-/// normals are computed (smooth); missing UVs are zero. Materials are
-/// ignored: the scene file gives those.
+/// normals are computed (smooth), bad ones repaired (see
+/// [`repair_normals`]); missing UVs are zero. Materials are ignored: the
+/// scene file gives those. Every problem is reported at its line:col
+/// (see [`ObjText::check`]); `\` continuation lines are joined first.
 pub fn read_obj(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
     let opts = tobj::LoadOptions {
         single_index: true,
@@ -67,20 +71,51 @@ pub fn read_obj(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
         ignore_points: true,
         ignore_lines: true,
     };
-    if let Some((line, col, token)) = first_non_finite(bytes) {
-        return Err(MeshError::invalid(
-            path,
-            format!("line {line}:{col}: expected a finite number, found '{token}'"),
-        ));
-    }
-    let mut reader = std::io::BufReader::new(bytes);
+    let text = ObjText::new(bytes);
+    text.check(path)?;
+    let mut reader = std::io::BufReader::new(text.text.as_bytes());
     let (models, _) =
         tobj::load_obj_buf(&mut reader, &opts, |_| Err(tobj::LoadError::OpenFileFailed))
             .map_err(|e| MeshError::invalid(path, format!("not a readable OBJ file: {e}")))?;
+    let (vertices, indices, any_missing_normals) = gather(path, &models)?;
+    if vertices.is_empty() {
+        return Err(match text.not_utf8 {
+            Some((line, col, byte)) => MeshError::syntax(
+                path,
+                line,
+                col,
+                format!(
+                    "expected an OBJ file (text with v and f lines), found the byte \
+                     0x{byte:02X}, which is not UTF-8 text"
+                ),
+            ),
+            None => MeshError::invalid(path, "the OBJ file holds no faces"),
+        });
+    }
+    let mut out = Mesh {
+        vertices,
+        primitives: Primitives::Triangles(indices),
+    };
+    if any_missing_normals {
+        tracing::warn!(
+            "{}: the OBJ file has no normals (vn) for some faces; computed smooth ones",
+            path.display()
+        );
+        compute_smooth_normals(&mut out);
+    } else {
+        let repair = repair_normals(&mut out);
+        warn_repaired(path, repair, out.vertices.len());
+    }
+    Ok(out)
+}
+
+/// Every model's vertices and indices in one list, and whether any model
+/// lacked normals.
+fn gather(path: &Path, models: &[tobj::Model]) -> Result<(Vec<Vertex>, Vec<u32>, bool), MeshError> {
     let mut vertices = Vec::new();
     let mut indices = Vec::new();
     let mut any_missing_normals = false;
-    for m in &models {
+    for m in models {
         let mesh = &m.mesh;
         let base = vertices.len() as u32;
         let count = mesh.positions.len() / 3;
@@ -111,43 +146,7 @@ pub fn read_obj(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
             indices.push(base + i);
         }
     }
-    if vertices.is_empty() {
-        return Err(MeshError::invalid(path, "the OBJ file holds no faces"));
-    }
-    let mut out = Mesh {
-        vertices,
-        primitives: Primitives::Triangles(indices),
-    };
-    if any_missing_normals {
-        tracing::warn!(
-            "{}: the OBJ file has no normals (vn) for some faces; computed smooth ones",
-            path.display()
-        );
-        compute_smooth_normals(&mut out);
-    }
-    Ok(out)
-}
-
-/// The first number of a `v`, `vn` or `vt` line that is NaN, infinite or
-/// beyond f32 (tobj accepts those, and they would reach the GPU), with its
-/// 1-based line and column.
-fn first_non_finite(bytes: &[u8]) -> Option<(usize, usize, String)> {
-    let text = String::from_utf8_lossy(bytes);
-    for (n, line) in text.lines().enumerate() {
-        let mut words = line.split_whitespace();
-        if !matches!(words.next(), Some("v" | "vn" | "vt")) {
-            continue;
-        }
-        for word in words {
-            if let Ok(x) = word.parse::<f32>()
-                && !x.is_finite()
-            {
-                let col = word.as_ptr() as usize - line.as_ptr() as usize + 1;
-                return Some((n + 1, col, word.to_string()));
-            }
-        }
-    }
-    None
+    Ok((vertices, indices, any_missing_normals))
 }
 
 #[cfg(test)]
@@ -158,9 +157,12 @@ mod finite_tests {
     fn nan_and_overflow_are_refused_with_their_place() {
         let bytes = b"v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n";
         let e = read_obj(Path::new("x.obj"), bytes).unwrap_err().to_string();
-        assert!(e.contains("line 2:5") && e.contains("'nan'"), "{e}");
+        assert_eq!(
+            e,
+            "x.obj:2:5: expected y of a 'v' line (a finite number), found 'nan'"
+        );
         let bytes = b"v 0 0 0\nv 1 0 0\nvt 0 1e39\nf 1 2 1\n";
         let e = read_obj(Path::new("x.obj"), bytes).unwrap_err().to_string();
-        assert!(e.contains("line 3:6"), "{e}");
+        assert!(e.starts_with("x.obj:3:6: "), "{e}");
     }
 }

@@ -1,11 +1,15 @@
 //! PLY: written as binary little-endian (x y z nx ny nz s t as floats, faces
-//! as uchar-counted uint lists); read from binary little-endian or ASCII
-//! files with any scalar types, so files from Blender or MeshLab load too.
+//! as uchar-counted uint lists); read from ASCII or binary files of either
+//! byte order with any scalar types, so files from Blender, MeshLab or old
+//! scanners load too.
 
 use std::io::Write;
 use std::path::Path;
 
-use crate::normals::compute_smooth_normals;
+use super::ply_data::{Ascii, Binary, Element, Encoding, Miss, Property, Scalar, Source, header};
+use super::warn_repaired;
+use crate::input::strip_bom;
+use crate::normals::{compute_smooth_normals, repair_normals};
 use crate::{Mesh, MeshError, Primitives, Vertex};
 
 /// Writes a binary little-endian PLY with one face per triangle.
@@ -43,178 +47,15 @@ pub fn write_ply<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
     w.write_all(&buf)
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Scalar {
-    I8,
-    U8,
-    I16,
-    U16,
-    I32,
-    U32,
-    F32,
-    F64,
-}
-
-impl Scalar {
-    fn parse(name: &str) -> Option<Self> {
-        Some(match name {
-            "char" | "int8" => Scalar::I8,
-            "uchar" | "uint8" => Scalar::U8,
-            "short" | "int16" => Scalar::I16,
-            "ushort" | "uint16" => Scalar::U16,
-            "int" | "int32" => Scalar::I32,
-            "uint" | "uint32" => Scalar::U32,
-            "float" | "float32" => Scalar::F32,
-            "double" | "float64" => Scalar::F64,
-            _ => return None,
-        })
-    }
-
-    fn size(self) -> usize {
-        match self {
-            Scalar::I8 | Scalar::U8 => 1,
-            Scalar::I16 | Scalar::U16 => 2,
-            Scalar::I32 | Scalar::U32 | Scalar::F32 => 4,
-            Scalar::F64 => 8,
-        }
-    }
-}
-
-#[derive(Debug)]
-struct Property {
-    name: String,
-    /// `Some(count type)` for a list property.
-    list: Option<Scalar>,
-    ty: Scalar,
-}
-
-#[derive(Debug)]
-struct Element {
-    name: String,
-    count: usize,
-    props: Vec<Property>,
-}
-
-/// Values in file order, from either encoding.
-trait Source {
-    fn next(&mut self, ty: Scalar) -> Result<f64, String>;
-}
-
-struct Binary<'a> {
-    data: &'a [u8],
-    pos: usize,
-}
-
-impl Source for Binary<'_> {
-    fn next(&mut self, ty: Scalar) -> Result<f64, String> {
-        let n = ty.size();
-        let b = self
-            .data
-            .get(self.pos..self.pos + n)
-            .ok_or_else(|| format!("the data ends early, at byte {}", self.pos))?;
-        self.pos += n;
-        Ok(match ty {
-            Scalar::I8 => f64::from(b[0] as i8),
-            Scalar::U8 => f64::from(b[0]),
-            Scalar::I16 => f64::from(i16::from_le_bytes([b[0], b[1]])),
-            Scalar::U16 => f64::from(u16::from_le_bytes([b[0], b[1]])),
-            Scalar::I32 => f64::from(i32::from_le_bytes([b[0], b[1], b[2], b[3]])),
-            Scalar::U32 => f64::from(u32::from_le_bytes([b[0], b[1], b[2], b[3]])),
-            Scalar::F32 => f64::from(f32::from_le_bytes([b[0], b[1], b[2], b[3]])),
-            Scalar::F64 => f64::from_le_bytes(b.try_into().expect("8 bytes")),
-        })
-    }
-}
-
-struct Ascii<'a> {
-    words: std::str::SplitAsciiWhitespace<'a>,
-}
-
-impl Source for Ascii<'_> {
-    fn next(&mut self, _: Scalar) -> Result<f64, String> {
-        let w = self.words.next().ok_or("the data ends early")?;
-        w.parse()
-            .map_err(|_| format!("expected a number in the data, found '{w}'"))
-    }
-}
-
-fn header(path: &Path, bytes: &[u8]) -> Result<(bool, Vec<Element>, usize), MeshError> {
-    let end = bytes
-        .windows(11)
-        .position(|w| w == b"end_header\n" || w == b"end_header\r")
-        .ok_or_else(|| MeshError::invalid(path, "no 'end_header' line: not a PLY file"))?;
-    let mut body = end + 11;
-    if bytes.get(body - 1) == Some(&b'\r') && bytes.get(body) == Some(&b'\n') {
-        body += 1;
-    }
-    let text = String::from_utf8_lossy(&bytes[..end]);
-    let mut lines = text.lines().enumerate();
-    if lines.next().map(|l| l.1.trim()) != Some("ply") {
-        return Err(MeshError::syntax(
-            path,
-            1,
-            1,
-            "expected 'ply' as the first line",
-        ));
-    }
-    let mut binary = None;
-    let mut elements: Vec<Element> = Vec::new();
-    for (i, line) in lines {
-        let w: Vec<&str> = line.split_whitespace().collect();
-        let err = |m: &str| MeshError::syntax(path, i + 1, 1, m.to_string());
-        match w.as_slice() {
-            ["format", "binary_little_endian", _] => binary = Some(true),
-            ["format", "ascii", _] => binary = Some(false),
-            ["format", other, ..] => {
-                return Err(err(&format!(
-                    "format '{other}' is not supported (expected binary_little_endian or ascii)"
-                )));
-            }
-            ["element", name, count] => elements.push(Element {
-                name: name.to_string(),
-                count: count
-                    .parse()
-                    .map_err(|_| err("expected an element count"))?,
-                props: Vec::new(),
-            }),
-            ["property", "list", c, t, name] => {
-                let (Some(c), Some(t)) = (Scalar::parse(c), Scalar::parse(t)) else {
-                    return Err(err("unknown list property type"));
-                };
-                let e = elements
-                    .last_mut()
-                    .ok_or_else(|| err("a property before any element"))?;
-                e.props.push(Property {
-                    name: name.to_string(),
-                    list: Some(c),
-                    ty: t,
-                });
-            }
-            ["property", t, name] => {
-                let t =
-                    Scalar::parse(t).ok_or_else(|| err(&format!("unknown property type '{t}'")))?;
-                let e = elements
-                    .last_mut()
-                    .ok_or_else(|| err("a property before any element"))?;
-                e.props.push(Property {
-                    name: name.to_string(),
-                    list: None,
-                    ty: t,
-                });
-            }
-            ["comment", ..] | ["obj_info", ..] | [] => {}
-            _ => return Err(err(&format!("unexpected header line '{line}'"))),
-        }
-    }
-    let binary =
-        binary.ok_or_else(|| MeshError::invalid(path, "the header has no 'format' line"))?;
-    Ok((binary, elements, body))
-}
-
 /// Reads vertices (position; normal and UV where present) and faces
-/// (polygons fanned into triangles).
+/// (polygons fanned into triangles), from ASCII or binary data of either
+/// byte order. Errors give the line:col of the value in ASCII files and the
+/// element, item and byte in binary ones. A leading byte-order mark is
+/// skipped; bad normals are repaired (see [`repair_normals`]).
 pub fn read_ply(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
-    let (binary, elements, body) = header(path, bytes)?;
+    let file_len = bytes.len();
+    let bytes = strip_bom(bytes);
+    let (encoding, elements, body) = header(path, bytes)?;
     let data = &bytes[body..];
     // Every element item takes at least one byte (or one character).
     for e in &elements {
@@ -230,20 +71,93 @@ pub fn read_ply(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
             ));
         }
     }
-    let text;
-    let mut src: Box<dyn Source> = if binary {
-        Box::new(Binary { data, pos: 0 })
-    } else {
-        text = String::from_utf8_lossy(data);
+    let src: Box<dyn Source> = if encoding == Encoding::Ascii {
+        let line = 1 + bytes[..body].iter().filter(|&&b| b == b'\n').count();
         Box::new(Ascii {
-            words: text.split_ascii_whitespace(),
+            data,
+            pos: 0,
+            line,
+            line_start: 0,
+            last: (line, 1),
+        })
+    } else {
+        Box::new(Binary {
+            data,
+            pos: 0,
+            base: file_len - bytes.len() + body,
+            big: encoding == Encoding::Big,
+            last: 0,
         })
     };
-    let mut vertices = Vec::new();
-    let mut indices = Vec::new();
-    let mut has_normals = false;
-    let err = |m: String| MeshError::invalid(path, m);
+    let mut r = Reader {
+        path,
+        src,
+        vertices: Vec::new(),
+        indices: Vec::new(),
+        has_normals: false,
+    };
     for e in &elements {
+        r.element(e)?;
+    }
+    if r.vertices.is_empty() {
+        return Err(MeshError::invalid(path, "the PLY file has no vertices"));
+    }
+    let mut mesh = Mesh {
+        vertices: r.vertices,
+        primitives: Primitives::Triangles(r.indices),
+    };
+    if r.has_normals {
+        let repair = repair_normals(&mut mesh);
+        warn_repaired(path, repair, mesh.vertices.len());
+    } else {
+        compute_smooth_normals(&mut mesh);
+    }
+    Ok(mesh)
+}
+
+/// The state of one read: the source and what it has given so far.
+struct Reader<'a> {
+    path: &'a Path,
+    src: Box<dyn Source + 'a>,
+    vertices: Vec<Vertex>,
+    indices: Vec<u32>,
+    has_normals: bool,
+}
+
+impl Reader<'_> {
+    /// The next value, for property `p` of item `item` of `e`.
+    fn value(
+        &mut self,
+        e: &Element,
+        item: usize,
+        p: &Property,
+        ty: Scalar,
+    ) -> Result<f64, MeshError> {
+        self.src.next(ty).map_err(|miss| {
+            let what = format!("'{}' of {} {item}", p.name, e.name);
+            let message = match miss {
+                Miss::End => format!(
+                    "the data ends early: expected {what} (the header declares {} {} items)",
+                    e.count, e.name
+                ),
+                Miss::NotANumber(word, true) => format!(
+                    "expected {what} as a number such as 0.5 (with a dot, not a comma), \
+                     found {word}"
+                ),
+                Miss::NotANumber(word, false) => {
+                    format!("expected {what} (a number), found {word}")
+                }
+            };
+            self.src.fail(self.path, message)
+        })
+    }
+
+    /// The error for the value just read.
+    fn fail(&self, message: String) -> MeshError {
+        self.src.fail(self.path, message)
+    }
+
+    fn element(&mut self, e: &Element) -> Result<(), MeshError> {
         let slot = |n: &str| e.props.iter().position(|p| p.name == n);
         let find = |names: &[&str]| names.iter().find_map(|n| slot(n));
         let pos = [find(&["x"]), find(&["y"]), find(&["z"])];
@@ -252,76 +166,78 @@ pub fn read_ply(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
             find(&["s", "u", "texture_u", "texture_s"]),
             find(&["t", "v", "texture_v", "texture_t"]),
         ];
-        if e.name == "vertex" {
-            has_normals = nrm.iter().all(Option::is_some);
-            vertices.reserve(e.count);
+        let is_vertex = e.name == "vertex";
+        if is_vertex {
+            self.has_normals = nrm.iter().all(Option::is_some);
+            self.vertices.reserve(e.count);
         }
         let mut vals = vec![0.0f64; e.props.len()];
+        let mut list = Vec::new();
         for item in 0..e.count {
-            let mut list = Vec::new();
+            list.clear();
             for (k, p) in e.props.iter().enumerate() {
-                if let Some(ct) = p.list {
-                    let n = src.next(ct).map_err(err)?;
-                    if !(0.0..=1024.0).contains(&n) {
-                        return Err(err(format!("a {} list of {n} items", e.name)));
-                    }
-                    let keep = e.name == "face"
-                        && (p.name == "vertex_indices" || p.name == "vertex_index");
-                    for _ in 0..n as usize {
-                        let v = src.next(p.ty).map_err(err)?;
-                        if keep {
-                            list.push(v);
-                        }
-                    }
-                } else {
-                    vals[k] = src.next(p.ty).map_err(err)?;
-                }
-            }
-            if e.name == "vertex" {
-                check_finite(e, item, &vals).map_err(err)?;
-                let g = |s: Option<usize>| s.map_or(0.0, |s| vals[s] as f32);
-                vertices.push(Vertex::new(pos.map(g), nrm.map(g), uv.map(g)));
-            } else if e.name == "face" {
-                for k in 1..list.len().saturating_sub(1) {
-                    for v in [list[0], list[k], list[k + 1]] {
-                        if !(v >= 0.0 && (v as usize) < vertices.len()) {
-                            return Err(err(format!(
-                                "face index {v} is out of range: {} vertices",
-                                vertices.len()
+                match p.list {
+                    Some(ct) => self.list(e, item, p, ct, &mut list)?,
+                    None => {
+                        let v = self.value(e, item, p, p.ty)?;
+                        if is_vertex && !(v as f32).is_finite() {
+                            return Err(self.fail(format!(
+                                "vertex {item}: property '{}' is {v}, expected a finite number",
+                                p.name
                             )));
                         }
-                        indices.push(v as u32);
+                        vals[k] = v;
                     }
                 }
             }
+            if is_vertex {
+                let g = |s: Option<usize>| s.map_or(0.0, |s| vals[s] as f32);
+                self.vertices
+                    .push(Vertex::new(pos.map(g), nrm.map(g), uv.map(g)));
+            } else if e.name == "face" {
+                for k in 1..list.len().saturating_sub(1) {
+                    self.indices.extend([list[0], list[k], list[k + 1]]);
+                }
+            }
         }
+        Ok(())
     }
-    if vertices.is_empty() {
-        return Err(err("the PLY file has no vertices".into()));
-    }
-    let mut mesh = Mesh {
-        vertices,
-        primitives: Primitives::Triangles(indices),
-    };
-    if !has_normals {
-        compute_smooth_normals(&mut mesh);
-    }
-    Ok(mesh)
-}
 
-/// Refuses a vertex with a NaN, infinite or beyond-f32 value: such a value
-/// would reach the GPU and turn the model's pixels (or the whole frame's
-/// bounds) into NaN. Lists and non-vertex properties are left alone.
-fn check_finite(e: &Element, item: usize, vals: &[f64]) -> Result<(), String> {
-    for (p, v) in e.props.iter().zip(vals) {
-        if p.list.is_none() && !(*v as f32).is_finite() {
-            return Err(format!(
-                "vertex {item}: property '{}' is {v}, expected a finite number",
-                p.name
-            ));
+    /// Reads one list property; a face's vertex indices are checked and
+    /// appended to `out`, other lists are skipped.
+    fn list(
+        &mut self,
+        e: &Element,
+        item: usize,
+        p: &Property,
+        count_type: Scalar,
+        out: &mut Vec<u32>,
+    ) -> Result<(), MeshError> {
+        let n = self.value(e, item, p, count_type)?;
+        if !(0.0..=1024.0).contains(&n) || n.fract() != 0.0 {
+            return Err(self.fail(format!(
+                "{} {item}: '{}' has {n} items (expected a whole number from 0 to 1024)",
+                e.name, p.name
+            )));
         }
+        let keep = e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+        for _ in 0..n as usize {
+            let v = self.value(e, item, p, p.ty)?;
+            if !keep {
+                continue;
+            }
+            let count = self.vertices.len();
+            if !(v >= 0.0 && v.fract() == 0.0 && v < count as f64) {
+                return Err(self.fail(format!(
+                    "face {item}: vertex index {v} is out of range: the file has {count} \
+                     vertices (expected a whole number from 0 to {})",
+                    count.saturating_sub(1)
+                )));
+            }
+            out.push(v as u32);
+        }
+        Ok(())
     }
-    Ok(())
 }
 
 #[cfg(test)]
@@ -359,5 +275,140 @@ mod finite_tests {
         let bytes = std::fs::read(&path).expect("the fuzz regression input");
         let e = read_ply(&path, &bytes).expect_err("a non-finite vertex");
         assert!(e.to_string().contains("expected a finite number"), "{e}");
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const HEAD: &str = "ply\nformat ascii 1.0\ncomment by hand\nelement vertex 4\n\
+        property float x\nproperty float y\nproperty float z\nelement face FACES\n\
+        property list uchar int vertex_indices\nend_header\n";
+    const POINTS: &str = "-1 0 1\n1 0 1\n1 0 -1\n-1 0 -1\n";
+
+    fn ascii(faces: usize, body: &str) -> Vec<u8> {
+        format!("{}{body}", HEAD.replace("FACES", &faces.to_string())).into_bytes()
+    }
+
+    fn read(bytes: &[u8]) -> Result<Mesh, String> {
+        read_ply(Path::new("m.ply"), bytes).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped() {
+        let plain = ascii(1, &format!("{POINTS}4 0 1 2 3\n"));
+        let mut bom = b"\xEF\xBB\xBF".to_vec();
+        bom.extend_from_slice(&plain);
+        assert_eq!(read(&bom), read(&plain));
+        assert_eq!(read(&plain).map(|m| m.triangle_count()), Ok(2));
+        let e = read(b"\xE2\x80\x8Bply\nend_header\n").unwrap_err();
+        assert_eq!(
+            e,
+            "m.ply:1:1: expected 'ply' as the first line, found '\\u{200b}ply'"
+        );
+    }
+
+    #[test]
+    fn ascii_errors_name_the_line_column_and_element() {
+        let e = read(&ascii(1, &format!("{POINTS}4 0 1 2 9\n"))).unwrap_err();
+        assert_eq!(
+            e,
+            "m.ply:15:9: face 0: vertex index 9 is out of range: the file has 4 vertices \
+             (expected a whole number from 0 to 3)"
+        );
+        let e = read(&ascii(2, &format!("{POINTS}4 0 1 2 3\n"))).unwrap_err();
+        assert_eq!(
+            e,
+            "m.ply:16:1: the data ends early: expected 'vertex_indices' of face 1 \
+             (the header declares 2 face items)"
+        );
+        let e = read(&ascii(0, "-1 0 1\n1 0,5 1\n")).unwrap_err();
+        assert_eq!(
+            e,
+            "m.ply:12:3: expected 'y' of vertex 1 as a number such as 0.5 (with a dot, \
+             not a comma), found '0,5'"
+        );
+        let e = read(&ascii(0, "-1 0 1\n1 \u{feff}0 1\n")).unwrap_err();
+        assert_eq!(
+            e,
+            "m.ply:12:3: expected 'y' of vertex 1 (a number), found '\\u{feff}0'"
+        );
+    }
+
+    /// A binary file of `points` and one quad, in either byte order.
+    fn binary(big: bool, points: &[[f32; 3]]) -> Vec<u8> {
+        let order = if big { "big" } else { "little" };
+        let mut out = HEAD
+            .replace("ascii", &format!("binary_{order}_endian"))
+            .replace("FACES", "1")
+            .into_bytes();
+        for p in points.iter().flatten() {
+            out.extend(if big {
+                p.to_be_bytes()
+            } else {
+                p.to_le_bytes()
+            });
+        }
+        out.push(4);
+        for i in 0..4i32 {
+            out.extend(if big {
+                i.to_be_bytes()
+            } else {
+                i.to_le_bytes()
+            });
+        }
+        out
+    }
+
+    #[test]
+    fn binary_files_of_both_byte_orders_read_alike() {
+        let p = [
+            [-1.0, 0.0, 1.0],
+            [1.0, 0.0, 1.0],
+            [1.0, 0.0, -1.0],
+            [-1.0, 0.0, -1.0],
+        ];
+        let big = read(&binary(true, &p)).unwrap();
+        assert_eq!(read(&binary(false, &p)), Ok(big.clone()));
+        assert_eq!(read(&ascii(1, &format!("{POINTS}4 0 1 2 3\n"))), Ok(big));
+    }
+
+    #[test]
+    fn binary_errors_name_the_element_and_byte() {
+        let p = [[0.0; 3]; 4];
+        let mut bytes = binary(false, &p);
+        bytes.truncate(bytes.len() - 3);
+        let e = read(&bytes).unwrap_err();
+        let at = bytes.len() - 1;
+        assert_eq!(
+            e,
+            format!(
+                "m.ply: the data ends early: expected 'vertex_indices' of face 0 (the header \
+                 declares 1 face items) (at byte {at} of the file)"
+            )
+        );
+        // ASCII data under a binary format line: say so.
+        let text = String::from_utf8(ascii(1, &format!("{POINTS}4 0 1 2 3\n"))).unwrap();
+        let e = read(text.replace("ascii", "binary_big_endian").as_bytes()).unwrap_err();
+        assert!(
+            e.contains("should the header say 'format ascii 1.0'?"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn zero_normals_are_repaired_and_faceless_files_load() {
+        let head = HEAD.replace(
+            "property float z\n",
+            "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n",
+        );
+        let body = "-1 0 1 0 0 0\n1 0 1 0 0 0\n1 0 -1 0 0 0\n-1 0 -1 0 2 0\n4 0 1 2 3\n";
+        let m = read(format!("{}{body}", head.replace("FACES", "1")).as_bytes()).unwrap();
+        for v in &m.vertices {
+            assert_eq!(v.normal, [0.0, 1.0, 0.0], "{v:?}");
+        }
+        let m = read(&ascii(0, POINTS)).unwrap();
+        assert_eq!((m.vertices.len(), m.has_triangles()), (4, false));
     }
 }

@@ -5,7 +5,9 @@
 use std::path::Path;
 
 use crate::MeshError;
+use crate::input::quote;
 
+#[derive(Clone)]
 pub(crate) struct Scanner<'a> {
     pub(crate) path: &'a Path,
     pub(crate) bytes: &'a [u8],
@@ -49,12 +51,16 @@ impl<'a> Scanner<'a> {
             None => "the end of the file".into(),
             Some(b'\n') => "the end of the line".into(),
             Some(_) => {
-                let end = rest
+                let mut end = rest
                     .iter()
                     .position(|&b| b.is_ascii_whitespace())
                     .unwrap_or(rest.len())
                     .min(24);
-                format!("'{}'", String::from_utf8_lossy(&rest[..end]))
+                // Cut at a character boundary, not inside a UTF-8 sequence.
+                while end < rest.len() && end > 1 && rest[end] & 0xC0 == 0x80 {
+                    end -= 1;
+                }
+                quote(&rest[..end])
             }
         }
     }
@@ -184,17 +190,87 @@ impl<'a> Scanner<'a> {
 
     /// The number of values on the next non-blank line after this one.
     pub(crate) fn count_tokens_next_line(&self) -> usize {
-        let mut probe = Scanner {
-            path: self.path,
-            bytes: self.bytes,
-            pos: self.pos,
-            line: self.line,
-            line_start: self.line_start,
-        };
+        let mut probe = self.clone();
         while probe.pos < probe.bytes.len() && probe.bytes[probe.pos] != b'\n' {
             probe.pos += 1;
         }
         probe.skip_blank();
         probe.count_tokens()
+    }
+
+    /// The error for a line written with decimal commas (`-1,5 0 2,25`):
+    /// `None` unless its values fit `expected` only when a comma between
+    /// two digits is read as a decimal point. Commas that separate values
+    /// (`-1,0,1`) stay valid, so this only explains a line that failed.
+    pub(crate) fn decimal_comma(&self, expected: usize) -> Option<MeshError> {
+        let end = self.bytes[self.line_start..]
+            .iter()
+            .position(|&b| b == b'\n')
+            .map_or(self.bytes.len(), |i| self.line_start + i);
+        let line = &self.bytes[self.line_start..end];
+        let decimal = |i: usize| {
+            line[i] == b','
+                && i > 0
+                && line[i - 1].is_ascii_digit()
+                && line.get(i + 1).is_some_and(u8::is_ascii_digit)
+        };
+        let tokens = |commas_split: bool| {
+            let mut starts = Vec::new();
+            let mut in_tok = false;
+            for (i, &b) in line.iter().enumerate() {
+                let sep = is_space(b) && (commas_split || !decimal(i));
+                if !sep && !in_tok {
+                    starts.push(i);
+                }
+                in_tok = !sep;
+            }
+            starts
+        };
+        let first = (0..line.len()).find(|&i| decimal(i))?;
+        let whole = tokens(false);
+        if tokens(true).len() == expected || whole.len() != expected {
+            return None;
+        }
+        let start = *whole.iter().rev().find(|&&s| s <= first)?;
+        let stop = (start..line.len())
+            .find(|&i| is_space(line[i]) && !decimal(i))
+            .unwrap_or(line.len());
+        Some(MeshError::syntax(
+            self.path,
+            self.line,
+            start + 1,
+            format!(
+                "expected a number such as 0.5 (with a dot, not a comma), found {}",
+                quote(&line[start..stop])
+            ),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn hint(line: &str, expected: usize) -> Option<String> {
+        let s = Scanner::new(Path::new("m.3d"), line.as_bytes());
+        s.decimal_comma(expected).map(|e| e.to_string())
+    }
+
+    #[test]
+    fn decimal_commas_are_told_from_separating_commas() {
+        assert_eq!(
+            hint("1 2,5 3", 3).as_deref(),
+            Some("m.3d:1:3: expected a number such as 0.5 (with a dot, not a comma), found '2,5'")
+        );
+        // Separators that already give the right count, ambiguous lines,
+        // and lines with no comma between digits get no hint.
+        for (line, n) in [
+            ("1,0,1", 3),
+            ("1,5,2,5,3,5", 3),
+            ("1 2 3 4", 3),
+            ("1, 2 3 4", 3),
+        ] {
+            assert_eq!(hint(line, n), None, "{line}");
+        }
     }
 }

@@ -7,7 +7,9 @@
 use std::path::Path;
 
 use super::scan::Scanner;
-use crate::normals::{compute_smooth_normals, flat_from_positions};
+use super::warn_repaired;
+use crate::input::strip_bom;
+use crate::normals::{compute_smooth_normals, flat_from_positions, repair_normals};
 use crate::{Mesh, MeshError, Primitives, Vertex};
 
 /// The `.3d` layouts the reader understands.
@@ -19,8 +21,10 @@ pub enum ThreeDLayout {
     IndexedTriangles,
     /// Only `x y z` lines, three a triangle.
     TriangleSoup,
-    /// A count line, then `x y z` lines, three a triangle.
+    /// A count of points, then `x y z` lines, three a triangle.
     CountedSoup,
+    /// A count of triangles, then three times as many `x y z` lines.
+    CountedTriangles,
 }
 
 impl std::fmt::Display for ThreeDLayout {
@@ -29,14 +33,20 @@ impl std::fmt::Display for ThreeDLayout {
             ThreeDLayout::Native => "native strips (N, S, x y z nx ny nz s t, strips)",
             ThreeDLayout::IndexedTriangles => "indexed triangles (P, I, x y z lines, indices)",
             ThreeDLayout::TriangleSoup => "triangle soup (x y z lines, three a triangle)",
-            ThreeDLayout::CountedSoup => "counted triangle soup (count, x y z lines)",
+            ThreeDLayout::CountedSoup => "counted triangle soup (point count, x y z lines)",
+            ThreeDLayout::CountedTriangles => {
+                "counted triangle soup (triangle count, x y z lines, three a triangle)"
+            }
         })
     }
 }
 
-/// Reads `.3d` bytes; `path` is for messages.
+/// Reads `.3d` bytes; `path` is for messages. A leading UTF-8 byte-order
+/// mark (Windows Notepad writes one) is skipped, and columns count from
+/// after it. Native files get their bad normals repaired (see
+/// [`repair_normals`]); the other layouts have none to repair.
 pub fn read_3d(path: &Path, bytes: &[u8]) -> Result<(Mesh, ThreeDLayout), MeshError> {
-    let mut s = Scanner::new(path, bytes);
+    let mut s = Scanner::new(path, strip_bom(bytes));
     s.skip_blank();
     if s.at_end() {
         return Err(MeshError::invalid(
@@ -46,19 +56,41 @@ pub fn read_3d(path: &Path, bytes: &[u8]) -> Result<(Mesh, ThreeDLayout), MeshEr
     }
     let first = s.count_tokens();
     let second = s.count_tokens_next_line();
-    match (first, second) {
-        (3, _) => Ok((soup(&mut s, None)?, ThreeDLayout::TriangleSoup)),
-        (1, 3) => {
-            let n = s.uint("the number of points")?;
-            s.end_line("the number of points")?;
-            Ok((soup(&mut s, Some(n))?, ThreeDLayout::CountedSoup))
+    let (mut mesh, layout) = match (first, second) {
+        (3, _) => (soup(&mut s)?, ThreeDLayout::TriangleSoup),
+        (1, 3) => counted(&mut s)?,
+        (1, 0 | 1) => two_counts(&mut s)?,
+        (1, n) => return Err(bad_second_line(&mut s, n)),
+        _ => {
+            return Err(s.decimal_comma(3).unwrap_or_else(|| {
+                s.error(format!(
+                    "expected a vertex count or 'x y z' on the first line, found {first} values"
+                ))
+            }));
         }
-        (1, 1) => two_counts(&mut s),
-        (1, 0) => two_counts(&mut s),
-        _ => Err(s.error(format!(
-            "expected a vertex count or 'x y z' on the first line, found {first} values"
-        ))),
+    };
+    if layout == ThreeDLayout::Native {
+        let repair = repair_normals(&mut mesh);
+        warn_repaired(path, repair, mesh.vertices.len());
     }
+    Ok((mesh, layout))
+}
+
+/// The error for a count line followed by a line that is neither a count
+/// nor `x y z`, placed on that second line.
+fn bad_second_line(s: &mut Scanner, n: usize) -> MeshError {
+    if let Err(e) = s
+        .uint("the vertex count")
+        .and_then(|_| s.end_line("the count"))
+    {
+        return e;
+    }
+    s.skip_blank();
+    s.decimal_comma(3).unwrap_or_else(|| {
+        s.error(format!(
+            "expected a second count or 'x y z' on the line after the first count, found {n} values"
+        ))
+    })
 }
 
 /// Native and indexed layouts both start with two counts; the third line
@@ -109,10 +141,13 @@ fn native(s: &mut Scanner, n: u64, strips: u64) -> Result<Mesh, MeshError> {
     for _ in 0..n {
         s.skip_blank();
         let mut v = [0.0f32; 8];
-        for (k, slot) in v.iter_mut().enumerate() {
-            *slot = s.f32(NAMES[k])?;
-        }
-        s.end_line("the 8 values of a vertex")?;
+        let mut read = |s: &mut Scanner| {
+            for (k, slot) in v.iter_mut().enumerate() {
+                *slot = s.f32(NAMES[k])?;
+            }
+            s.end_line("the 8 values of a vertex")
+        };
+        read(s).map_err(|e| s.decimal_comma(8).unwrap_or(e))?;
         vertices.push(Vertex::new(
             [v[0], v[1], v[2]],
             [v[3], v[4], v[5]],
@@ -155,9 +190,12 @@ fn index(s: &mut Scanner, n: usize) -> Result<u32, MeshError> {
 }
 
 fn point(s: &mut Scanner) -> Result<[f32; 3], MeshError> {
-    let p = [s.f32("x")?, s.f32("y")?, s.f32("z")?];
-    s.end_line("x y z")?;
-    Ok(p)
+    let read = |s: &mut Scanner| {
+        let p = [s.f32("x")?, s.f32("y")?, s.f32("z")?];
+        s.end_line("x y z")?;
+        Ok(p)
+    };
+    read(s).map_err(|e| s.decimal_comma(3).unwrap_or(e))
 }
 
 fn indexed(s: &mut Scanner, p: u64, i: u64) -> Result<Mesh, MeshError> {
@@ -194,26 +232,60 @@ fn indexed(s: &mut Scanner, p: u64, i: u64) -> Result<Mesh, MeshError> {
     Ok(mesh)
 }
 
-fn soup(s: &mut Scanner, count: Option<u64>) -> Result<Mesh, MeshError> {
+/// Plain `x y z` lines to the end of the file, three a triangle.
+fn soup(s: &mut Scanner) -> Result<Mesh, MeshError> {
     let mut points = Vec::new();
-    if let Some(c) = count {
-        let c = check_count(s, c, 6, "points")?;
-        points.reserve(c);
-        for _ in 0..c {
-            s.skip_blank();
-            points.push(point(s)?);
+    loop {
+        s.skip_blank();
+        if s.at_end() {
+            break;
         }
-        finish(s, "the points")?;
-    } else {
-        loop {
-            s.skip_blank();
-            if s.at_end() {
-                break;
-            }
-            points.push(point(s)?);
-        }
+        points.push(point(s)?);
     }
-    if points.len() % 3 != 0 {
+    triangles_of(s, &points)
+}
+
+/// A count line, then `x y z` lines. Most files count the points; many
+/// count the triangles (three lines each). The point reading wins when the
+/// lines fit it; otherwise the lines must number exactly three times the
+/// count, so a file never fits both and a broken one fits neither.
+fn counted(s: &mut Scanner) -> Result<(Mesh, ThreeDLayout), MeshError> {
+    let at_count = s.clone();
+    let n = s.uint("the number of points (or of triangles)")?;
+    s.end_line("the number of points")?;
+    let c = check_count(s, n, 6, "points")?;
+    let mut points = Vec::with_capacity(c);
+    loop {
+        s.skip_blank();
+        if s.at_end() {
+            break;
+        }
+        if points.len() == c && s.count_tokens() != 3 {
+            return Err(s.error(format!(
+                "unexpected data after the {c} points: {}",
+                s.found()
+            )));
+        }
+        points.push(point(s)?);
+    }
+    let layout = if points.len() == c {
+        ThreeDLayout::CountedSoup
+    } else if points.len() == c.saturating_mul(3) {
+        ThreeDLayout::CountedTriangles
+    } else {
+        return Err(at_count.error(format!(
+            "the count says {c}, but {} 'x y z' lines follow: expected {c} (a count of points) \
+             or {} (a count of triangles, three lines each)",
+            points.len(),
+            c.saturating_mul(3)
+        )));
+    };
+    Ok((triangles_of(s, &points)?, layout))
+}
+
+/// The flat-shaded mesh of a point soup, which must hold whole triangles.
+fn triangles_of(s: &Scanner, points: &[[f32; 3]]) -> Result<Mesh, MeshError> {
+    if !points.len().is_multiple_of(3) {
         return Err(MeshError::invalid(
             s.path,
             format!(
@@ -222,7 +294,7 @@ fn soup(s: &mut Scanner, count: Option<u64>) -> Result<Mesh, MeshError> {
             ),
         ));
     }
-    Ok(flat_from_positions(&points))
+    Ok(flat_from_positions(points))
 }
 
 fn finish(s: &mut Scanner, after: &str) -> Result<(), MeshError> {
@@ -246,5 +318,134 @@ impl ShiftBack for MeshError {
             *col = col.saturating_sub(digits).max(1);
         }
         self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn read(text: &str) -> Result<(Mesh, ThreeDLayout), String> {
+        read_3d(Path::new("m.3d"), text.as_bytes()).map_err(|e| e.to_string())
+    }
+
+    const NATIVE: &str = "3\n1\n0 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\n";
+    const SIX_POINTS: &str = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 0 1\n0 1 1\n";
+
+    #[test]
+    fn a_byte_order_mark_is_skipped_in_every_layout() {
+        for text in [
+            NATIVE,
+            "4\n3\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 1 2\n",
+            SIX_POINTS,
+        ] {
+            let with_bom = format!("\u{feff}{text}");
+            assert_eq!(read(&with_bom), read(text), "{text:?}");
+        }
+        // Columns count from after the mark, as in the scene XML reader.
+        let bad = format!("\u{feff}{}", NATIVE.replace("1 0 0 0", "1 0 q 0"));
+        let e = read(&bad).unwrap_err();
+        assert_eq!(e, "m.3d:4:5: expected z (a finite number), found 'q'");
+        let e = read("\u{feff}x 0 0\n").unwrap_err();
+        assert_eq!(e, "m.3d:1:1: expected x (a finite number), found 'x'");
+    }
+
+    #[test]
+    fn invisible_characters_in_a_found_token_are_shown_escaped() {
+        let e = read(&NATIVE.replacen("0 0 0 0", "\u{feff}0 0 0 0", 1)).unwrap_err();
+        assert_eq!(
+            e,
+            "m.3d:3:1: expected x (a finite number), found '\\u{feff}0'"
+        );
+        let e = read("0 0 0\n1 \x01 0\n").unwrap_err();
+        assert_eq!(e, "m.3d:2:3: expected y (a finite number), found '\\u{1}'");
+    }
+
+    #[test]
+    fn a_count_of_triangles_is_read_when_the_lines_are_three_times_it() {
+        let (m, l) = read(&format!("2\n{SIX_POINTS}")).unwrap();
+        assert_eq!(l, ThreeDLayout::CountedTriangles);
+        assert_eq!(m.triangle_count(), 2);
+        let (m, l) = read("1\n0 0 0\n1 0 0\n0 1 0\n").unwrap();
+        assert_eq!((l, m.triangle_count()), (ThreeDLayout::CountedTriangles, 1));
+        // A point count that fits wins: 3 then 3 lines is one triangle.
+        let (m, l) = read("3\n0 0 0\n1 0 0\n0 1 0\n").unwrap();
+        assert_eq!((l, m.triangle_count()), (ThreeDLayout::CountedSoup, 1));
+        let (_, l) = read(&format!("6\n{SIX_POINTS}")).unwrap();
+        assert_eq!(l, ThreeDLayout::CountedSoup);
+    }
+
+    #[test]
+    fn a_count_that_fits_neither_reading_is_refused_at_the_count() {
+        let e = read("2\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 0 1\n").unwrap_err();
+        assert_eq!(
+            e,
+            "m.3d:1:1: the count says 2, but 5 'x y z' lines follow: expected 2 (a count of \
+             points) or 6 (a count of triangles, three lines each)"
+        );
+        let e = read("2\n0 0 0\n1 0 0\nend\n").unwrap_err();
+        assert_eq!(e, "m.3d:4:1: unexpected data after the 2 points: 'end'");
+        // Past the count, a broken point line is reported where it is.
+        let e = read("2\n0 0 0\n1 0 0\n0 1 0\n0 0 x\n1 0 1\n0 1 1\n").unwrap_err();
+        assert_eq!(e, "m.3d:5:5: expected z (a finite number), found 'x'");
+        let e = read("4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n").unwrap_err();
+        assert!(
+            e.contains("4 points is not a whole number of triangles"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn decimal_commas_are_named_at_the_number() {
+        let text = "4\n1\n-1,0 0 1 0 1 0 0 0\n1 0 1 0 1 0 1 0\n-1 0 -1 0 1 0 0 1\n\
+                    1 0 -1 0 1 0 1 1\n0 1 2 3\n";
+        let e = read(text).unwrap_err();
+        assert_eq!(
+            e,
+            "m.3d:3:1: expected a number such as 0.5 (with a dot, not a comma), found '-1,0'"
+        );
+        let e = read("0 0 0\n1 0 0\n0 1,5 0\n").unwrap_err();
+        assert_eq!(
+            e,
+            "m.3d:3:3: expected a number such as 0.5 (with a dot, not a comma), found '1,5'"
+        );
+        let e = read("-1,5 0,0 1,0\n1,0 0,0 1,0\n1,0 0,0 -1,0\n").unwrap_err();
+        assert!(
+            e.starts_with("m.3d:1:1: expected a number such as 0.5"),
+            "{e}"
+        );
+        // Commas that separate values are still read as separators.
+        let (m, _) = read("-1,0,1\n1,0,1\n1,0,-1\n").unwrap();
+        assert_eq!(m.vertices[2].position, [1.0, 0.0, -1.0]);
+    }
+
+    #[test]
+    fn zero_and_unscaled_normals_are_repaired_on_load() {
+        let text =
+            "4\n1\n0 0 0 0 0 0 0 0\n1 0 0 0 0 2 1 0\n0 1 0 0 0 1 0 1\n0 0 -1 0 1 0 0 0\n0 1 2\n";
+        let (m, _) = read(text).unwrap();
+        let n: Vec<[f32; 3]> = m.vertices.iter().map(|v| v.normal).collect();
+        // Replaced from its triangle, rescaled, kept, and (unused) +Y.
+        assert_eq!(
+            n,
+            vec![[0.0, 0.0, 1.0]; 3]
+                .into_iter()
+                .chain([[0.0, 1.0, 0.0]])
+                .collect::<Vec<_>>()
+        );
+    }
+
+    #[test]
+    fn models_without_triangles_load_and_say_so() {
+        for text in [
+            "0\n0\n",
+            "3\n0\n0 0 0 0 1 0 0 0\n1 0 0 0 1 0 0 0\n0 0 1 0 1 0 0 0\n",
+            "3\n2\n0 0 0 0 1 0 0 0\n1 0 0 0 1 0 0 0\n0 0 1 0 1 0 0 0\n0 1\n2\n",
+        ] {
+            let (m, l) = read(text).unwrap();
+            assert_eq!(l, ThreeDLayout::Native);
+            assert!(!m.has_triangles(), "{text:?}");
+            assert_eq!(m.triangle_count(), 0);
+        }
     }
 }

@@ -5,6 +5,7 @@ use std::path::Path;
 
 use super::PatchSet;
 use crate::MeshError;
+use crate::input::{line_col, quote_str, strip_bom_str};
 
 /// One number-like token and where it starts (1-based).
 struct Token<'a> {
@@ -121,7 +122,10 @@ impl<'a> Reader<'a> {
                     self.path,
                     no,
                     t[0].col,
-                    format!("expected {what} (a whole number), found '{}'", t[0].text),
+                    format!(
+                        "expected {what} (a whole number), found {}",
+                        quote_str(t[0].text)
+                    ),
                 )
             })
     }
@@ -135,13 +139,22 @@ fn plural(n: usize) -> &'static str {
 pub fn parse_patch_file(path: &Path) -> Result<PatchSet, MeshError> {
     let bytes = std::fs::read(path).map_err(|e| MeshError::io(path, e))?;
     let text = std::str::from_utf8(&bytes).map_err(|e| {
-        MeshError::invalid(path, format!("not UTF-8 text (byte {})", e.valid_up_to()))
+        let (line, col) = line_col(&bytes, e.valid_up_to());
+        let bad = bytes[e.valid_up_to()];
+        MeshError::syntax(
+            path,
+            line,
+            col,
+            format!("expected UTF-8 text, found the byte 0x{bad:02X}"),
+        )
     })?;
     parse_patch_str(path, text)
 }
 
-/// Parses `.patch` text; `path` is only used in messages.
+/// Parses `.patch` text; `path` is only used in messages. A leading
+/// byte-order mark is skipped and columns count from after it.
 pub fn parse_patch_str(path: &Path, text: &str) -> Result<PatchSet, MeshError> {
+    let text = strip_bom_str(text);
     let mut r = Reader::new(path, text);
     let (n, no, col) = r.count("the number of patches")?;
     if n > r.remaining() {
@@ -161,8 +174,8 @@ pub fn parse_patch_str(path: &Path, text: &str) -> Result<PatchSet, MeshError> {
                     no,
                     tok.col,
                     format!(
-                        "expected a control-point index (a whole number ≥ 0), found '{}'",
-                        tok.text
+                        "expected a control-point index (a whole number ≥ 0), found {}",
+                        quote_str(tok.text)
                     ),
                 )
             })?;
@@ -189,9 +202,9 @@ pub fn parse_patch_str(path: &Path, text: &str) -> Result<PatchSet, MeshError> {
                         no,
                         tok.col,
                         format!(
-                            "expected a finite number for {}, found '{}'",
+                            "expected a finite number for {}, found {}",
                             ["x", "y", "z"][c],
-                            tok.text
+                            quote_str(tok.text)
                         ),
                     )
                 })?;
@@ -270,6 +283,47 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains(":19:") && e.contains("control point 15"), "{e}");
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped_and_invisible_characters_shown() {
+        let text = with_points(ONE);
+        assert_eq!(
+            parse(&format!("\u{feff}{text}")).unwrap(),
+            parse(&text).unwrap()
+        );
+        let e = parse(&format!(
+            "\u{feff}{}",
+            text.replacen("0,1,2", "0,\u{1}1,2", 1)
+        ))
+        .unwrap_err()
+        .to_string();
+        assert_eq!(
+            e,
+            "t.patch:2:3: expected a control-point index (a whole number ≥ 0), found '\\u{1}1'"
+        );
+        let e = parse(&text.replacen("0, 0,0", "\u{200b}0, 0,0", 1))
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "t.patch:4:1: expected a finite number for x, found '\\u{200b}0'"
+        );
+    }
+
+    #[test]
+    fn text_that_is_not_utf8_is_placed() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("l.patch");
+        std::fs::write(&path, b"1\n0,1,\xE92\n").unwrap();
+        let e = parse_patch_file(&path).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            format!(
+                "{}:2:5: expected UTF-8 text, found the byte 0xE9",
+                path.display()
+            )
+        );
     }
 
     #[test]
