@@ -79,7 +79,12 @@ pub fn read_model(path: &Path) -> Result<Mesh, MeshError> {
     }
     let bytes = read_bytes(path)?;
     match format {
-        ModelFormat::ThreeD => read_3d(path, &bytes).map(|(m, _)| m),
+        ModelFormat::ThreeD => read_3d(path, &bytes).map(|(m, layout)| {
+            // Which of the layouts users wrote this file turned out to be
+            // (`-v` shows it), so a surprise reading can be told apart.
+            tracing::info!("{}: read as {layout}", path.display());
+            m
+        }),
         ModelFormat::Obj => read_obj(path, &bytes),
         ModelFormat::Ply => read_ply(path, &bytes),
         ModelFormat::Glb | ModelFormat::Gltf => read_gltf(path, &bytes),
