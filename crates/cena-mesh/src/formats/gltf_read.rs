@@ -57,8 +57,31 @@ pub(super) fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
         )
     })?;
     let (doc, buffers) =
-        imported.map_err(|e| MeshError::invalid(path, format!("not a readable glTF file: {e}")))?;
+        imported.map_err(|e| match (&e, missing_buffer(bytes, base.as_deref())) {
+            (gltf::Error::Io(_), Some(missing)) => MeshError::invalid(path, missing),
+            _ => MeshError::invalid(path, format!("not a readable glTF file: {e}")),
+        })?;
     Ok(Imported { doc, buffers, base })
+}
+
+/// Which external buffer of a `.gltf` is missing, named as its JSON writes
+/// it and as cena looked for it (the gltf crate's error names neither).
+fn missing_buffer(bytes: &[u8], base: Option<&Path>) -> Option<String> {
+    let base = base?;
+    let gltf = gltf::Gltf::from_slice(bytes).ok()?;
+    gltf.buffers().find_map(|b| match b.source() {
+        gltf::buffer::Source::Uri(uri) if !uri.starts_with("data:") => {
+            let file = base.join(uri);
+            (!file.is_file()).then(|| {
+                format!(
+                    "buffer {} ('{uri}') not found: expected the file {}",
+                    b.index(),
+                    file.display()
+                )
+            })
+        }
+        _ => None,
+    })
 }
 
 thread_local! {
@@ -513,6 +536,25 @@ mod finite_tests {
         let bytes = std::fs::read(&path).expect("the fuzz regression input");
         let e = read_gltf_posed(&path, &bytes, None).expect_err("a non-finite vertex");
         assert!(e.to_string().contains("finite"), "{e}");
+    }
+
+    #[test]
+    fn a_missing_external_buffer_is_named() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let path = dir.path().join("ship.gltf");
+        std::fs::write(
+            &path,
+            r#"{"asset":{"version":"2.0"},"buffers":[{"uri":"ship.bin","byteLength":12}]}"#,
+        )
+        .unwrap();
+        let e = read_gltf_posed(&path, &[], None)
+            .expect_err("no ship.bin")
+            .to_string();
+        assert!(e.contains("buffer 0 ('ship.bin') not found"), "{e}");
+        assert!(
+            e.contains(&dir.path().join("ship.bin").display().to_string()),
+            "{e}"
+        );
     }
 
     #[test]
