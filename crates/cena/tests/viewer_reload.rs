@@ -145,3 +145,41 @@ fn an_edited_model_file_is_picked_up() {
         &SAME_FRAME,
     );
 }
+
+#[test]
+fn a_model_made_after_the_scene_names_it_is_picked_up() {
+    let Some(wrap) = display() else { return };
+    let dir = front_scene();
+    // The scene is edited first to name a model that does not exist yet;
+    // then the model is made (as a student runs the generator after
+    // writing the scene), with no further edit of the scene.
+    let later =
+        scene_xml(FRONT, "").replace(r#"<model file="box.3d">"#, r#"<model file="late.3d">"#);
+    write(dir.path(), "later.xml", &later);
+    write(
+        dir.path(),
+        "keys.txt",
+        "0 key Space\n\
+         2 edit scene.xml with later.xml\n\
+         3 wait-reload 5000\n\
+         5 edit late.3d with sphere.3d\n\
+         6 wait-reload 5000\n",
+    );
+    let out = view_scripted(
+        &wrap,
+        dir.path(),
+        8,
+        "keys.txt",
+        "after.png",
+        "cena view with a model made late",
+    );
+    assert!(stderr(&out).contains("late.3d"), "{}", stderr(&out));
+    assert!(stdout(&out).contains("(fixed)"), "{}", stdout(&out));
+    let expected = render(dir.path(), "scene.xml", "ref.png", &[]);
+    assert_matches(
+        "late-model",
+        &load(&dir.path().join("after.png")),
+        &expected,
+        &SAME_FRAME,
+    );
+}

@@ -444,6 +444,12 @@ impl Viewer {
             Err(e) => {
                 eprintln!("error: {e} (keeping the last good scene)");
                 self.error = Some(e);
+                // The failed version's files are watched too, so that making
+                // the model it is missing (the usual order: scene first, then
+                // the generator) reloads without touching the scene again.
+                let mut files = watch_list(&self.scene, &self.scene_path);
+                files.extend(attempted_files(&self.scene_path));
+                return files;
             }
         }
         watch_list(&self.scene, &self.scene_path)
@@ -458,6 +464,15 @@ pub fn watch_list(scene: &Scene, scene_path: &Path) -> Vec<PathBuf> {
     files.extend(scene.meshes.iter().map(|f| f.path.clone()));
     files.extend(scene.textures.iter().map(|f| f.path.clone()));
     files
+}
+
+/// The files the scene on disk names, whether or not they exist (empty when
+/// its XML does not parse): what a failed reload waits for.
+fn attempted_files(scene_path: &Path) -> Vec<PathBuf> {
+    let opts = cena_scene::LoadOptions { check_files: false };
+    cena_scene::load_with(scene_path, &opts)
+        .map(|scene| watch_list(&scene, scene_path))
+        .unwrap_or_default()
 }
 
 /// The watcher reports absolute, resolved paths; the renderer knows files
