@@ -23,6 +23,9 @@ const TITLE_ROW_FRACTION: f64 = 0.35;
 const TITLE_SEARCH_ROWS: u32 = 3;
 /// A light band thinner than this is not a title bar.
 const MIN_TITLE_ROWS: u32 = 8;
+/// How many pixels a screenshot's client area may exceed the expected size
+/// by (an extra border row or column) before the size is taken as wrong.
+const SIZE_SLACK: u32 = 4;
 
 /// Where the client area lies in a screenshot, and which part of the full
 /// client area is visible when the screenshot was cropped too tightly.
@@ -96,6 +99,18 @@ pub fn find_client_area(
     let (title_start, title_end) = title_rows(screenshot).ok_or(no_title)?;
     let (left, right) = title_columns(screenshot, title_start, title_end);
     let available = right - left;
+    // A window clearly larger than asked for means the size is wrong, not
+    // that the screenshot was cropped oddly (those differ by a pixel or two):
+    // cropping a corner of it would compare the wrong pixels.
+    let client_height = h - title_end;
+    if available > expected_width + SIZE_SLACK || client_height > expected_height + SIZE_SLACK {
+        return Err(CompareError::ClientAreaLarger {
+            width: available,
+            height: client_height,
+            expected_width,
+            expected_height,
+        });
+    }
     let (x, width, client_x) = if available >= expected_width {
         (left, expected_width, 0)
     } else if left == 0 {

@@ -24,6 +24,19 @@ pub enum CompareError {
         expected_width: u32,
         expected_height: u32,
     },
+    /// The screenshot's window holds a clearly larger client area than the
+    /// size asked for (`--size` does not match the references).
+    #[error(
+        "the screenshot's client area is about {width}x{height}, larger than the \
+         {expected_width}x{expected_height} asked for; the size must match the screenshots \
+         (try --size {width}x{height}, or 512 for the course's)"
+    )]
+    ClientAreaLarger {
+        width: u32,
+        height: u32,
+        expected_width: u32,
+        expected_height: u32,
+    },
     /// An image file could not be opened or decoded. The decoder's reason
     /// is part of the message, not a separate cause, so a report that prints
     /// the chain of causes says it once.

@@ -177,3 +177,17 @@ fn no_title_bar_is_an_error_that_says_what_was_expected() {
     let msg = err.to_string();
     assert!(msg.contains("70x90") && msg.contains("64x48"), "{msg}");
 }
+
+#[test]
+fn a_size_far_smaller_than_the_window_is_an_error_naming_both() {
+    let shot = screenshot(&client(64, 48), WINDOWS);
+    let e = find_client_area(&shot, 32, 32).expect_err("the window holds 64x48");
+    let msg = e.to_string();
+    assert!(msg.contains("64x") && msg.contains("32x32"), "{msg}");
+    // A pixel or two of extra border is still the expected size.
+    let near = Frame {
+        extra_right: 1,
+        ..WINDOWS
+    };
+    assert!(find_client_area(&screenshot(&client(64, 48), near), 64, 48).is_ok());
+}
