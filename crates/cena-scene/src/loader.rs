@@ -325,6 +325,20 @@ impl Cx<'_> {
         let id = match self.l.mesh_ids.get(&path) {
             Some(&id) => id,
             None => {
+                if self.l.opts.check_files && path.exists() && !path.is_file() {
+                    let what = if path.is_dir() {
+                        "a folder"
+                    } else {
+                        "not a regular file"
+                    };
+                    return Err(SceneError::Invalid {
+                        span: self.attr_span(a),
+                        message: format!(
+                            "{} is {what}, not a model file (expected a file such as sphere.3d)",
+                            path.display()
+                        ),
+                    });
+                }
                 if self.l.opts.check_files && !path.is_file() {
                     return Err(SceneError::MissingFile {
                         span: self.attr_span(a),

@@ -465,3 +465,21 @@ fn transforms_of_the_other_dialect_apply_in_document_order() {
         "{m:?}"
     );
 }
+
+#[test]
+fn a_folder_named_as_a_model_is_an_error_saying_so() {
+    let dir = folder(&[("parts/keep.txt", b"")]);
+    let scene = dir.path().join("s.xml");
+    std::fs::write(
+        &scene,
+        "<world><group><models>\n<model file=\"parts\"/></models></group></world>",
+    )
+    .unwrap();
+    let e = cena_scene::load(&scene)
+        .expect_err("a folder is no model")
+        .to_string();
+    assert!(
+        e.contains("s.xml:2:") && e.contains("is a folder, not a model file"),
+        "{e}"
+    );
+}

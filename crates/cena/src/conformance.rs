@@ -41,7 +41,7 @@ pub struct Args {
     #[arg(long, default_value = "512", value_parser = parse_size)]
     pub size: (u32, u32),
     /// The GPU backend: auto (Vulkan, else GL), vulkan or gl.
-    #[arg(long, value_enum, default_value_t = Backend::Auto)]
+    #[arg(long, value_enum, ignore_case = true, default_value_t = Backend::Auto)]
     pub backend: Backend,
     /// Render every test at this scene time (seconds). Without it, still
     /// scenes render at 0 and animated ones at the time that fits their

@@ -64,7 +64,7 @@ pub struct LookArgs {
     #[arg(long)]
     pub bounds: bool,
     /// Per-vertex (gouraud, as the course references) or per-pixel (phong) lighting.
-    #[arg(long, value_enum, default_value_t = ShadingArg::Gouraud)]
+    #[arg(long, value_enum, ignore_case = true, default_value_t = ShadingArg::Gouraud)]
     pub shading: ShadingArg,
     /// Multisampling: 1 or 4 (default 1 on software adapters, else 4).
     #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(["1", "4"]))]
@@ -85,7 +85,7 @@ pub struct LookArgs {
     #[arg(long)]
     pub no_mipmaps: bool,
     /// Background colour as R,G,B in 0–1.
-    #[arg(long, value_parser = parse_vec3)]
+    #[arg(long, value_parser = parse_colour)]
     pub background: Option<Vec3>,
     /// Camera position X,Y,Z instead of the scene's.
     #[arg(long, value_parser = parse_vec3)]
@@ -126,6 +126,18 @@ fn parse_fov(s: &str) -> Result<f32, String> {
         )),
         Err(_) => Err(format!("expected a number of degrees, found {s:?}")),
     }
+}
+
+/// A background colour, R,G,B each in 0–1 (as in the 2021 dialect; not
+/// 0–255, which would be clamped to white without a word).
+fn parse_colour(s: &str) -> Result<Vec3, String> {
+    let expected =
+        format!("expected a colour as R,G,B, each from 0 to 1 (such as 0.1,0.1,0.2), found {s:?}");
+    let c = parse_vec3(s).map_err(|_| expected.clone())?;
+    if c.min_element() < 0.0 || c.max_element() > 1.0 {
+        return Err(expected);
+    }
+    Ok(c)
 }
 
 impl LookArgs {
@@ -252,7 +264,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         keep_going: args.keep_going,
     };
     let mut renderer = SceneRenderer::new(&gpu, &scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
-    let target = Offscreen::new(&gpu, width, height)?;
+    // Too big for this adapter is the command line's fault: exit 2.
+    let target = Offscreen::new(&gpu, width, height).map_err(|e| match e {
+        cena_render::RenderError::BadSize { .. } => {
+            anyhow::Error::new(UsageError(format!("--width/--height: {e}")))
+        }
+        other => anyhow::Error::new(other),
+    })?;
     let options = args.look.options(&gpu);
     let aspect = width as f32 / height as f32;
     let frame_at = |t| Frame::from_scene_camera(&camera, aspect, t, options);
@@ -295,7 +313,10 @@ fn check_args(args: &Args) -> anyhow::Result<()> {
         return Err(UsageError(format!("--time must be a number, got {}", args.time)).into());
     }
     let first = match (args.frames, Pattern::parse(&args.output.to_string_lossy())) {
-        (Some(_), Some(p)) => p.path(0),
+        (Some(_), Some(p)) => {
+            p.check()?;
+            p.path(0)
+        }
         _ => args.output.clone(),
     };
     check_png_output("--output", &first)?;

@@ -8,6 +8,7 @@
 mod app;
 pub mod camera;
 pub mod clock;
+mod fps;
 mod gpu_timer;
 mod gui;
 pub mod hot_reload;
@@ -97,9 +98,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         keep_going: args.keep_going,
         look: args.look.clone(),
     };
-    let event_loop = winit::event_loop::EventLoop::new().context(
-        "cannot open a window: no display (set DISPLAY, run under xvfb-run, or use `cena render`)",
-    )?;
+    // winit's own error names its source file; the user needs the remedy.
+    let event_loop = winit::event_loop::EventLoop::new().map_err(|e| {
+        tracing::debug!("winit: {e}");
+        anyhow::anyhow!(
+            "cannot open a window: no display (set DISPLAY, run under xvfb-run, or use `cena render`)"
+        )
+    })?;
     let mut app = app::App::new(settings, scene);
     event_loop
         .run_app(&mut app)

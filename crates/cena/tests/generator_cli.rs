@@ -65,7 +65,7 @@ fn course_command_lines_write_readable_models() {
 #[test]
 fn bad_arguments_exit_2_with_one_line_and_no_file() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&[&str], &str); 18] = [
+    let cases: [(&[&str], &str); 19] = [
         (
             &["sphere", "1", "10", "out.3d"],
             "wrong number of parameters",
@@ -99,6 +99,10 @@ fn bad_arguments_exit_2_with_one_line_and_no_file() {
         (&["sphere", "1e40", "10", "10", "out.3d"], "too large"),
         (&["plane", "2", "3"], "the output file is missing"),
         (&["sphere", "1", "10", "10"], "such as sphere_1_10_10.3d"),
+        (
+            &["sphere", "1", "8", "6", "nowhere/s.obj"],
+            "the folder nowhere does not exist",
+        ),
     ];
     for (args, needle) in cases {
         let out = generator(args, dir.path());

@@ -117,7 +117,7 @@ fn frames_without_a_pattern_is_a_usage_error() {
 #[test]
 fn camera_overrides_and_outputs_are_checked_before_rendering() {
     let dir = scene_dir("sphere.3d");
-    let cases: [(&[&str], &str); 8] = [
+    let cases: [(&[&str], &str); 10] = [
         (&["--fov", "0"], "between 0 and 180"),
         (&["--fov", "200"], "between 0 and 180"),
         (&["--fov=-30"], "between 0 and 180"),
@@ -129,6 +129,11 @@ fn camera_overrides_and_outputs_are_checked_before_rendering() {
         (&["--time", "1e300"], "too large"),
         (&["-o", "out.jpg"], "ending in .png"),
         (&["-o", "missing/out.png"], "does not exist"),
+        (&["--background", "255,0,0"], "each from 0 to 1"),
+        (
+            &["-o", "f_%04d_%04d.png", "--frames", "2"],
+            "one frame-number placeholder",
+        ),
     ];
     for (extra, needle) in cases {
         let mut args = vec!["render", "scene.xml"];

@@ -13,7 +13,8 @@ pub struct Pattern {
 }
 
 impl Pattern {
-    /// Finds a printf-style frame number in `path` (`out_%04d.png`).
+    /// Finds a printf-style frame number in `path` (`out_%04d.png`). Only
+    /// the first `%` counts; [`Pattern::check`] refuses a second one.
     pub fn parse(path: &str) -> Option<Pattern> {
         let start = path.find('%')?;
         let rest = &path[start + 1..];
@@ -25,6 +26,18 @@ impl Pattern {
             width: digits.parse().unwrap_or(0),
             suffix: suffix.to_string(),
         })
+    }
+
+    /// A usage error for a pattern that would leave a placeholder in every
+    /// name (`f_%04d_%04d.png`).
+    pub fn check(&self) -> Result<(), crate::UsageError> {
+        if self.suffix.contains('%') || self.prefix.contains('%') {
+            return Err(crate::UsageError(format!(
+                "--output {}%0{}d{}: expected one frame-number placeholder, found more",
+                self.prefix, self.width, self.suffix
+            )));
+        }
+        Ok(())
     }
 
     /// The path of frame `n`.
@@ -83,6 +96,16 @@ mod tests {
         let p = Pattern::parse("f%d.png").expect("has a pattern");
         assert_eq!(p.path(12), PathBuf::from("f12.png"));
         assert_eq!(Pattern::parse("plain.png"), None);
+        assert!(Pattern::parse("f_%04d.png").unwrap().check().is_ok());
+        let twice = Pattern::parse("f_%04d_%04d.png")
+            .unwrap()
+            .check()
+            .unwrap_err();
+        assert!(
+            twice.0.contains("one frame-number placeholder"),
+            "{}",
+            twice.0
+        );
         assert_eq!(Pattern::parse("100%.png"), None);
     }
 

@@ -159,8 +159,10 @@ impl Running {
         let gpu = Gpu::for_surface(instance, &surface)?;
         let size = window.inner_size();
         let caps = surface.get_capabilities(&gpu.adapter);
-        let format = surface::choose_format(&caps.formats)
-            .context("the window surface offers no colour format")?;
+        let format = surface::choose_format(&caps.formats).context(
+            "the window surface offers no colour format (under Xvfb the screen must be \
+                 24-bit: xvfb-run -s \"-screen 0 1280x1024x24\")",
+        )?;
         let mut config = surface
             .get_default_config(&gpu.adapter, size.width.max(1), size.height.max(1))
             .context("the window surface is not supported by the adapter")?;
@@ -431,9 +433,9 @@ impl Running {
             self.save_screenshot(path)?;
         }
         if s.report_fps {
-            println!("{}", fps_report(&self.frame_times));
+            println!("{}", super::fps::fps_report(&self.frame_times));
             // The same last line as `cena bench`, for scripts that read either.
-            if let Some(fps) = median_fps(&self.frame_times) {
+            if let Some(fps) = super::fps::median_fps(&self.frame_times) {
                 println!("{fps:.1} fps");
             }
         }
@@ -448,31 +450,4 @@ fn map_button(b: MouseButton) -> Option<Button> {
         MouseButton::Middle => Some(Button::Middle),
         _ => None,
     }
-}
-
-/// Frames per second of the median frame time, as `cena bench` reports it.
-pub fn median_fps(times: &[f32]) -> Option<f32> {
-    let mut sorted: Vec<f32> = times.iter().copied().filter(|t| *t > 0.0).collect();
-    sorted.sort_by(f32::total_cmp);
-    let median = *sorted.get(sorted.len().checked_sub(1)? / 2)?;
-    Some(1.0 / median)
-}
-
-/// `frames: N, mean X ms (Y fps), min A ms, max B ms` over wall-clock frame times.
-pub fn fps_report(times: &[f32]) -> String {
-    if times.is_empty() {
-        return "frames: 0 timed (the first frame is not counted)".to_string();
-    }
-    let n = times.len() as f32;
-    let mean = times.iter().sum::<f32>() / n;
-    let min = times.iter().copied().fold(f32::INFINITY, f32::min);
-    let max = times.iter().copied().fold(0.0f32, f32::max);
-    format!(
-        "frames: {} timed, mean {:.2} ms ({:.1} fps), min {:.2} ms, max {:.2} ms",
-        times.len(),
-        mean * 1000.0,
-        if mean > 0.0 { 1.0 / mean } else { 0.0 },
-        min * 1000.0,
-        max * 1000.0
-    )
 }
