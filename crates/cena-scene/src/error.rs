@@ -12,11 +12,12 @@ use crate::model::{Span, Warning};
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
     /// The scene (or an included file) could not be read.
-    #[error("{}: cannot read the scene file: {source}", path.display())]
+    // The reason is part of the message, not a separate cause, so an error
+    // chain printed in full says it once.
+    #[error("{}: cannot read the scene file: {reason}", path.display())]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        reason: std::io::Error,
     },
     /// Not well-formed XML.
     #[error("{span}: malformed XML: {message}")]

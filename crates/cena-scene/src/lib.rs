@@ -50,9 +50,9 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
 
 /// Loads the scene file at `path` with the given strictness.
 pub fn load_with(path: &Path, opts: &LoadOptions) -> Result<Scene, SceneError> {
-    let bytes = std::fs::read(path).map_err(|source| SceneError::Io {
+    let bytes = std::fs::read(path).map_err(|reason| SceneError::Io {
         path: path.to_path_buf(),
-        source,
+        reason,
     })?;
     let mut warnings = Vec::new();
     let src = xml::SourceText::decode(path, &bytes, &mut warnings);

@@ -5,7 +5,6 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use anyhow::Context;
 use cena_render::{Frame, FrameStats, Gpu, LoadSettings, Offscreen, RenderOptions, SceneRenderer};
 
 use crate::UsageError;
@@ -92,8 +91,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         return Err(UsageError("--frames, --width and --height must be at least 1".into()).into());
     }
     let load_start = Instant::now();
-    let scene = cena_scene::load(&args.scene)
-        .with_context(|| format!("cannot load scene {}", args.scene.display()))?;
+    let scene = cena_scene::load(&args.scene)?;
     let gpu = Gpu::headless()?;
     let mut renderer = SceneRenderer::new(
         &gpu,

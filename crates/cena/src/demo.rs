@@ -150,8 +150,7 @@ fn open_viewer(scene: &Path, time: f32) -> anyhow::Result<()> {
 
 /// Renders the scene at `args.time` to `out`; returns the image size.
 fn render_png(scene_path: &Path, out: &Path, args: &Args) -> anyhow::Result<(u32, u32)> {
-    let scene = cena_scene::load(scene_path)
-        .with_context(|| format!("cannot load scene {}", scene_path.display()))?;
+    let scene = cena_scene::load(scene_path)?;
     crate::logging::print_scene_warnings(&scene);
     let (width, height) = image_size(&scene, args.width, args.height)?;
     let gpu = cena_render::Gpu::headless().context(

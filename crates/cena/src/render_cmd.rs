@@ -6,7 +6,6 @@ mod output;
 
 use std::path::PathBuf;
 
-use anyhow::Context;
 use cena_render::{Frame, Gpu, LoadSettings, Offscreen, RenderOptions, SceneRenderer, Shading};
 use cena_scene::Scene;
 use glam::Vec3;
@@ -253,8 +252,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let opts = cena_scene::LoadOptions {
         check_files: !args.keep_going,
     };
-    let scene = cena_scene::load_with(&args.scene, &opts)
-        .with_context(|| format!("cannot load scene {}", args.scene.display()))?;
+    let scene = cena_scene::load_with(&args.scene, &opts)?;
     crate::logging::print_scene_warnings(&scene);
     let (width, height) = image_size(&scene, args.width, args.height)?;
     let camera = args.look.camera(&scene)?;

@@ -215,3 +215,26 @@ fn a_missing_texture_is_warned_about_once_with_its_line() {
     );
     assert!(dir.path().join("out.png").exists());
 }
+
+#[test]
+fn load_errors_start_with_the_place_and_say_the_reason_once() {
+    let dir = scene_dir("ghost.3d");
+    let o = cena(&["render", "nothere.xml", "-o", "out.png"], dir.path());
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.starts_with("error: nothere.xml: cannot read the scene file"),
+        "{err}"
+    );
+    assert_eq!(
+        err.matches("os error").count(),
+        1,
+        "the reason is said once: {err}"
+    );
+    let o = cena(&["render", "scene.xml", "-o", "out.png"], dir.path());
+    let err = stderr(&o);
+    assert!(
+        err.starts_with("error: scene.xml:10:"),
+        "no prefix before the place: {err}"
+    );
+}
