@@ -36,6 +36,8 @@ pub(crate) fn repair(src: &SourceText) -> (String, Vec<Warning>) {
         if let Some(n) = skip_to {
             out.push_str(&rest[..n]);
             i += n;
+        } else if rest.len() > 1 && rest.as_bytes()[1].is_ascii_alphabetic() {
+            i += start_tag(src, i, &mut out, &mut warnings);
         } else if rest.starts_with("<>") {
             warnings.push(Warning {
                 span: src.span_at(i),
@@ -80,6 +82,55 @@ fn comment(src: &SourceText, at: usize, out: &mut String, warnings: &mut Vec<War
     4 + body_len + 3
 }
 
+/// Copies the start tag at offset `at` into `out` and returns its length,
+/// mending an empty-element end written `/ >` or `//>` (read as `/>`, as
+/// the intent is plain) by moving the slash next to the `>`. Quoted values
+/// are skipped, so a `/` inside one is never touched; an unclosed tag is
+/// copied up to the next `<`, for roxmltree to report.
+fn start_tag(src: &SourceText, at: usize, out: &mut String, warnings: &mut Vec<Warning>) -> usize {
+    let bytes = src.text.as_bytes();
+    let mut j = at + 1;
+    let mut quote = None;
+    while j < bytes.len() {
+        match (quote, bytes[j]) {
+            (Some(q), b) if b == q => quote = None,
+            (None, b'"' | b'\'') => quote = Some(bytes[j]),
+            (None, b'>' | b'<') => break,
+            _ => {}
+        }
+        j += 1;
+    }
+    let tag = &src.text[at..j];
+    if j == bytes.len() || bytes[j] != b'>' {
+        out.push_str(tag);
+        return tag.len();
+    }
+    let body = tag.trim_end_matches(|c: char| c.is_ascii_whitespace());
+    let spaced = body.len() < tag.len() && body.ends_with('/');
+    let doubled = body.ends_with("//");
+    if spaced || doubled {
+        let slash = if doubled {
+            body.len() - 2
+        } else {
+            body.len() - 1
+        };
+        warnings.push(Warning {
+            span: src.span_at(at + slash),
+            message: format!(
+                "`{}>` read as `/>` (an empty element ends with `/>`)",
+                &tag[slash..]
+            ),
+        });
+        out.push_str(&tag[..slash]);
+        out.push_str(&" ".repeat(tag.len() - slash - 1));
+        out.push('/');
+    } else {
+        out.push_str(tag);
+    }
+    out.push('>');
+    tag.len() + 1
+}
+
 /// A comment's body with every dash XML forbids there turned into a space:
 /// those in a run of two or more, and a last one (which would make `--->`).
 /// A single dash elsewhere (`-90`, `a-b`) is kept.
@@ -106,6 +157,23 @@ mod tests {
 
     fn repaired(text: &str) -> (String, Vec<Warning>) {
         repair(&SourceText::new(Path::new("a.xml"), text.into()))
+    }
+
+    #[test]
+    fn spaced_and_doubled_slashes_end_an_empty_element() {
+        let text = "<world>\n<model file=\"a/b.3d\" / >\n<point x=\"1\"//>\n<c k='/ >'/></world>";
+        let (fixed, warnings) = repaired(text);
+        assert_eq!(fixed.len(), text.len(), "offsets are kept");
+        assert!(fixed.contains("<model file=\"a/b.3d\"  />"), "{fixed}");
+        assert!(fixed.contains("<point x=\"1\" />"), "{fixed}");
+        assert!(
+            fixed.contains("<c k='/ >'/>"),
+            "a quoted value is untouched: {fixed}"
+        );
+        let places: Vec<_> = warnings.iter().map(|w| (w.span.line, w.span.col)).collect();
+        assert_eq!(places, [(2, 22), (3, 13)], "{warnings:?}");
+        let src = SourceText::new(Path::new("a.xml"), text.into());
+        assert!(parse(&src, &fixed).is_ok(), "the mended text parses");
     }
 
     #[test]
