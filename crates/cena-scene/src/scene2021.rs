@@ -250,20 +250,36 @@ fn model(cx: &mut Cx, c: XNode, color: Option<Vec3>) -> Result<Model, SceneError
     } else {
         MaterialSource::Default
     };
-    for k in cx.children(c) {
-        cx.unknown_element(
-            k,
-            "model",
-            "no child elements (the 2021 dialect uses attributes)",
-        );
-    }
-    Ok(Model {
+    let mut model = Model {
         mesh,
         texture,
         material,
         material_source,
         span,
-    })
+    };
+    // The course dialect's children (`<texture file>`, `<color>`) mean what
+    // they say there: applied, with a warning naming the form.
+    for k in cx.children(c) {
+        match tag(k).as_str() {
+            "texture" | "color" => {
+                let span = cx.span(k);
+                cx.warn(
+                    span,
+                    format!(
+                        "<{}> inside a 2021 <model> is the <world> form (colours 0–255); applied as written",
+                        tag(k)
+                    ),
+                );
+                world::model_child(cx, k, &mut model)?;
+            }
+            _ => cx.unknown_element(
+                k,
+                "model",
+                "no child elements (the 2021 dialect uses attributes)",
+            ),
+        }
+    }
+    Ok(model)
 }
 
 /// Whether a 2021 `<model>` sets any part of its material (every attribute
@@ -363,7 +379,15 @@ const LIGHT_ATTRS: [&str; 21] = [
 /// One 2021 light. POINT takes x y z as a position (and becomes a spot when
 /// given a cutoff below 180); SPOT likewise; any other type takes x y z as a
 /// direction, as that engine did.
-fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
+pub(crate) fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
+    if world::is_world_light(cx, c) {
+        let span = cx.span(c);
+        cx.warn(
+            span,
+            "this <light> is written the <world> way (posx/dirx attributes or child colours); read as such",
+        );
+        return world::light(cx, c);
+    }
     let mut known = LIGHT_ATTRS.to_vec();
     known.extend(["attfy", "attfz"]);
     cx.known_attrs(c, &known);

@@ -259,20 +259,52 @@ fn model(cx: &mut Cx, c: XNode) -> Result<Model, SceneError> {
         span,
     };
     for k in cx.children(c) {
-        match tag(k).as_str() {
-            "texture" => {
-                cx.known_attrs(k, &["file"]);
-                let f = cx.required(k, "file", "the image file, such as earth.jpg")?;
-                model.texture = Some(cx.texture(&f)?);
-            }
-            "color" => {
-                model.material = color(cx, k)?;
-                model.material_source = MaterialSource::Xml;
-            }
-            _ => cx.unknown_element(k, "model", "texture or color"),
-        }
+        model_child(cx, k, &mut model)?;
     }
     Ok(model)
+}
+
+/// A `<model>`'s `<texture>` or `<color>` child, applied to `model`; the
+/// 2021 reader uses it too for files that mix the forms.
+pub(crate) fn model_child(cx: &mut Cx, k: XNode, model: &mut Model) -> Result<(), SceneError> {
+    match tag(k).as_str() {
+        "texture" => {
+            cx.known_attrs(k, &["file"]);
+            let f = cx.required(k, "file", "the image file, such as earth.jpg")?;
+            model.texture = Some(cx.texture(&f)?);
+        }
+        "color" => {
+            model.material = color(cx, k)?;
+            model.material_source = MaterialSource::Xml;
+        }
+        _ => cx.unknown_element(k, "model", "texture or color"),
+    }
+    Ok(())
+}
+
+/// Whether a `<light>` uses this dialect's form: position or direction
+/// attributes named `posx`/`dirx`…, or colours as child elements.
+pub(crate) fn is_world_light(cx: &Cx, c: XNode) -> bool {
+    const WORLD_ONLY: [&str; 8] = [
+        "posx", "posy", "posz", "dirx", "diry", "dirz", "cutoff", "exponent",
+    ];
+    WORLD_ONLY.iter().any(|a| cx.attr(c, a).is_some()) || c.children().any(|k| k.is_element())
+}
+
+/// Whether a `<light>` is written the 2021 way (`x y z`, `diffR`…): what a
+/// `<world>` light never has.
+fn is_2021_light(cx: &Cx, c: XNode) -> bool {
+    const SCENE_ONLY: [&str; 8] = [
+        "x",
+        "y",
+        "z",
+        "diffr",
+        "ambr",
+        "specr",
+        "spotdx",
+        "spotcutoff",
+    ];
+    !is_world_light(cx, c) && SCENE_ONLY.iter().any(|a| cx.attr(c, a).is_some())
 }
 
 /// `<color>` with diffuse, ambient, specular, emissive (R G B of 0–255)
@@ -372,7 +404,15 @@ fn lights(cx: &mut Cx, ls: XNode, out: &mut Vec<Light>) -> Result<(), SceneError
 
 /// One world light: `type` point, directional or spot(light), positions and
 /// directions as attributes, colours and attenuation as child elements.
-fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
+pub(crate) fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
+    if is_2021_light(cx, c) {
+        let span = cx.span(c);
+        cx.warn(
+            span,
+            "this <light> is written the 2021 <scene> way (x y z, diffR…); read as such",
+        );
+        return crate::scene2021::light(cx, c);
+    }
     let ty = cx.required(c, "type", "point, directional or spot")?;
     let pos = ["posx", "posy", "posz"];
     let dir = ["dirx", "diry", "dirz"];

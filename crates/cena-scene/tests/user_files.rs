@@ -483,3 +483,48 @@ fn a_folder_named_as_a_model_is_an_error_saying_so() {
         "{e}"
     );
 }
+
+#[test]
+fn models_and_lights_written_the_other_dialects_way_are_applied() {
+    use cena_scene::LightKind;
+    // Course-style children and light attributes in a 2021 file.
+    let s = ok(r#"<scene>
+<group><models><model file="m.3d"><color><diffuse R="255" G="0" B="0"/></color></model></models></group>
+<lights><light type="point" posx="1" posy="2" posz="3"/></lights>
+</scene>"#);
+    let model = &s.nodes[s.roots[0].0 as usize].models[0];
+    assert_eq!(model.material.diffuse, Vec3::new(1.0, 0.0, 0.0));
+    assert!(
+        matches!(s.lights[0].kind, LightKind::Point { position } if position == Vec3::new(1.0, 2.0, 3.0))
+    );
+    assert!(
+        s.warnings
+            .iter()
+            .any(|w| w.message.contains("<world> form")),
+        "{:?}",
+        warnings(&s)
+    );
+    // A 2021-style light in a course file.
+    let s = ok(
+        r#"<world><lights><light type="POINT" x="4" y="5" z="6" diffR="0.5" diffG="0.5" diffB="0.5"/></lights></world>"#,
+    );
+    assert!(
+        matches!(s.lights[0].kind, LightKind::Point { position } if position == Vec3::new(4.0, 5.0, 6.0))
+    );
+    assert_eq!(s.lights[0].diffuse, Vec3::splat(0.5));
+    assert!(
+        s.warnings
+            .iter()
+            .any(|w| w.message.contains("2021 <scene> way")),
+        "{:?}",
+        warnings(&s)
+    );
+    // Each dialect's own form gives no such warning.
+    let s =
+        ok(r#"<world><lights><light type="point" posx="1" posy="2" posz="3"/></lights></world>"#);
+    assert!(
+        !s.warnings.iter().any(|w| w.message.contains("way")),
+        "{:?}",
+        warnings(&s)
+    );
+}
