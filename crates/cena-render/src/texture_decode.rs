@@ -35,7 +35,29 @@ pub fn decode_texture(bytes: &[u8], gpu_max_side: u32) -> Result<DecodedTexture,
         .decode()
         .map_err(describe)?
         .to_rgba8();
-    Ok(fit_to_gpu(image, gpu_max_side.clamp(1, MAX_TEXTURE_SIDE)))
+    let mut decoded = fit_to_gpu(image, gpu_max_side.clamp(1, MAX_TEXTURE_SIDE));
+    if is_cut_jpeg(bytes) {
+        // The decoder fills what is missing with grey and says nothing.
+        let cut = "the JPEG data ends early (no end-of-image marker): the missing rows are grey";
+        decoded.warning = Some(match decoded.warning {
+            Some(w) => format!("{w}; {cut}"),
+            None => cut.to_string(),
+        });
+    }
+    Ok(decoded)
+}
+
+/// Whether `bytes` are a JPEG without its end-of-image marker (FF D9),
+/// allowing for padding after it: a file cut short by a failed copy.
+fn is_cut_jpeg(bytes: &[u8]) -> bool {
+    if !bytes.starts_with(&[0xFF, 0xD8]) {
+        return false;
+    }
+    let end = bytes
+        .iter()
+        .rposition(|&b| b != 0 && !b.is_ascii_whitespace())
+        .map_or(0, |i| i + 1);
+    !bytes[..end].ends_with(&[0xFF, 0xD9])
 }
 
 /// A reader for `bytes` with the format guessed from their content.
@@ -147,6 +169,24 @@ mod tests {
         let t = decode_texture(&png(4, 3), 8192).unwrap();
         assert_eq!(t.image.dimensions(), (4, 3));
         assert!(t.warning.is_none());
+    }
+
+    #[test]
+    fn a_jpeg_cut_short_decodes_with_a_warning() {
+        let img =
+            image::RgbImage::from_fn(64, 64, |x, y| image::Rgb([x as u8 * 4, y as u8 * 4, 9]));
+        let mut jpeg = Vec::new();
+        img.write_to(&mut Cursor::new(&mut jpeg), image::ImageFormat::Jpeg)
+            .expect("encoding a small JPEG in memory cannot fail");
+        let whole = decode_texture(&jpeg, 8192).expect("decodes");
+        assert!(whole.warning.is_none(), "{:?}", whole.warning);
+        let mut padded = jpeg.clone();
+        padded.extend([0, 0, b'\n']);
+        assert!(decode_texture(&padded, 8192).unwrap().warning.is_none());
+        // The decoder accepts the cut file (grey where data is missing).
+        let cut = decode_texture(&jpeg[..jpeg.len() * 2 / 3], 8192).expect("decodes, in part");
+        let w = cut.warning.expect("a cut JPEG warns");
+        assert!(w.contains("ends early"), "{w}");
     }
 
     #[test]
