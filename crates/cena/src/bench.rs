@@ -31,6 +31,9 @@ pub struct Args {
     /// Keep the scene still (every frame at --time).
     #[arg(long)]
     pub still: bool,
+    /// Warn about missing or broken models and measure without them.
+    #[arg(long)]
+    pub keep_going: bool,
     #[command(flatten)]
     pub look: LookArgs,
     #[command(flatten)]
@@ -91,14 +94,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         return Err(UsageError("--frames, --width and --height must be at least 1".into()).into());
     }
     let load_start = Instant::now();
-    let scene = cena_scene::load(&args.scene)?;
+    let opts = cena_scene::LoadOptions {
+        check_files: !args.keep_going,
+    };
+    let scene = cena_scene::load_with(&args.scene, &opts)?;
+    crate::logging::print_scene_warnings(&scene);
     let gpu = Gpu::headless()?;
-    let mut renderer = SceneRenderer::new(
-        &gpu,
-        &scene,
-        cena_render::OFFSCREEN_FORMAT,
-        &LoadSettings::default(),
-    )?;
+    let settings = LoadSettings {
+        keep_going: args.keep_going,
+    };
+    let mut renderer = SceneRenderer::new(&gpu, &scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
     let target = Offscreen::new(&gpu, args.width, args.height)?;
     let load = load_start.elapsed();
     let camera = args.look.camera(&scene)?;

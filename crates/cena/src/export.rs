@@ -17,7 +17,6 @@ use std::collections::HashMap;
 use std::io::Write;
 use std::path::PathBuf;
 
-use anyhow::Context;
 use cena_mesh::formats::{GlbBuilder, GlbGeometry};
 use cena_scene::{MeshId, Node, NodeId, Scene};
 use serde_json::json;
@@ -34,6 +33,9 @@ pub struct Args {
     /// The glTF binary to write (must end in .glb).
     #[arg(short, long)]
     pub output: PathBuf,
+    /// Warn about missing or broken models and export without them.
+    #[arg(long)]
+    pub keep_going: bool,
 }
 
 /// Runs the subcommand: loads, converts, writes atomically.
@@ -49,9 +51,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         ))
         .into());
     }
-    let scene = cena_scene::load(&args.scene)?;
+    let opts = cena_scene::LoadOptions {
+        check_files: !args.keep_going,
+    };
+    let scene = cena_scene::load_with(&args.scene, &opts)?;
     crate::logging::print_scene_warnings(&scene);
-    let export = scene_to_glb(&scene)?;
+    let export = scene_to_glb_with(&scene, args.keep_going)?;
     for w in &export.warnings {
         tracing::warn!("{w}");
     }
@@ -69,8 +74,15 @@ pub struct Exported {
 /// Converts a loaded scene to a GLB file in memory. Model files are read
 /// here; one that cannot be read fails the export, naming the `<model>`.
 pub fn scene_to_glb(scene: &Scene) -> anyhow::Result<Exported> {
+    scene_to_glb_with(scene, false)
+}
+
+/// [`scene_to_glb`]; with `keep_going`, a model file that cannot be read
+/// is left out with a warning instead of failing the export.
+pub fn scene_to_glb_with(scene: &Scene, keep_going: bool) -> anyhow::Result<Exported> {
     let mut ex = Exporter {
         scene,
+        keep_going,
         b: GlbBuilder::new(),
         geometry: HashMap::new(),
         meshes: HashMap::new(),
@@ -98,10 +110,12 @@ pub fn scene_to_glb(scene: &Scene) -> anyhow::Result<Exported> {
 
 struct Exporter<'a> {
     scene: &'a Scene,
+    keep_going: bool,
     b: GlbBuilder,
     geometry: HashMap<MeshId, GlbGeometry>,
     meshes: HashMap<(MeshId, usize), usize>,
-    /// Model files found to have no triangles, warned about once each.
+    /// Model files left out (no triangles, or unreadable with
+    /// `keep_going`), warned about once each.
     empty: std::collections::HashSet<MeshId>,
     looks: looks::Looks,
     warnings: Vec<String>,
@@ -200,12 +214,29 @@ impl Exporter<'_> {
         if let Some(&m) = self.meshes.get(&(id, material)) {
             return Ok(Some(m));
         }
+        if self.empty.contains(&id) {
+            return Ok(None);
+        }
         let file = &self.scene.meshes[id.0 as usize];
         let geometry = match self.geometry.get(&id) {
             Some(g) => *g,
             None => {
-                let mesh = cena_mesh::read_model(&file.path)
-                    .with_context(|| format!("{span}: model {}", file.written))?;
+                let mesh = match cena_mesh::read_model(&file.path) {
+                    Ok(mesh) => mesh,
+                    Err(e) if self.keep_going => {
+                        if self.empty.insert(id) {
+                            self.warnings.push(format!(
+                                "{span}: model {}: {e}; left out (--keep-going)",
+                                file.written
+                            ));
+                        }
+                        return Ok(None);
+                    }
+                    Err(e) => {
+                        return Err(anyhow::Error::new(e)
+                            .context(format!("{span}: model {}", file.written)));
+                    }
+                };
                 if mesh.triangle_count() == 0 {
                     if self.empty.insert(id) {
                         self.warnings.push(format!(

@@ -226,6 +226,24 @@ fn the_cli_writes_a_glb_and_refuses_other_extensions_and_broken_models() {
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("box.3d"), "the message names the model: {err}");
     assert!(!dir.path().join("broken.glb").exists(), "no partial file");
+    let o = cena(&["export", "scene.xml", "-o", "kept.glb", "--keep-going"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("box.3d") && err.contains("left out (--keep-going)"),
+        "{err}"
+    );
+    let json = gltf_json(&std::fs::read(dir.path().join("kept.glb")).unwrap());
+    let names: Vec<_> = json["meshes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["name"].as_str().unwrap_or("").to_string())
+        .collect();
+    assert!(
+        !names.is_empty() && names.iter().all(|n| n.contains("sphere")),
+        "{names:?}"
+    );
 }
 
 #[test]
