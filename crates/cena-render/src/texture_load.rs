@@ -52,9 +52,12 @@ impl SceneRenderer {
                             file.span.col,
                             file.path.display()
                         );
-                        // A file the loader already warned about (not found)
-                        // is kept for the viewer's list but not printed twice.
-                        if scene.warnings.iter().any(|w| w.span == file.span) {
+                        // A missing file the loader already warned about is
+                        // kept for the viewer's list but not printed twice;
+                        // any other failure (say, of a file found under
+                        // another case, warned about for that) is printed.
+                        let warned = scene.warnings.iter().any(|w| w.span == file.span);
+                        if warned && !file.path.is_file() {
                             self.warnings.push(message);
                         } else {
                             self.warn(message);

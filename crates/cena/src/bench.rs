@@ -94,11 +94,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         return Err(UsageError("--frames, --width and --height must be at least 1".into()).into());
     }
     let load_start = Instant::now();
-    let opts = cena_scene::LoadOptions {
-        check_files: !args.keep_going,
-    };
-    let scene = cena_scene::load_with(&args.scene, &opts)?;
-    crate::logging::print_scene_warnings(&scene);
+    let scene = crate::load_scene(&args.scene, args.keep_going)?;
     let gpu = Gpu::headless()?;
     let settings = LoadSettings {
         keep_going: args.keep_going,

@@ -42,7 +42,7 @@ pub struct Args {
 /// Runs the demo: the viewer when there is a display and no PNG was asked
 /// for, else a render.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    if !args.time.is_finite() || args.time < 0.0 {
+    if args.time < 0.0 {
         return Err(UsageError(format!(
             "--time {}: expected a number of seconds, 0 or more",
             args.time

@@ -51,11 +51,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         ))
         .into());
     }
-    let opts = cena_scene::LoadOptions {
-        check_files: !args.keep_going,
-    };
-    let scene = cena_scene::load_with(&args.scene, &opts)?;
-    crate::logging::print_scene_warnings(&scene);
+    let scene = crate::load_scene(&args.scene, args.keep_going)?;
     let export = scene_to_glb_with(&scene, args.keep_going)?;
     for w in &export.warnings {
         tracing::warn!("{w}");

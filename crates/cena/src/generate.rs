@@ -92,12 +92,12 @@ fn split_output(args: &[String]) -> Result<(&[String], PathBuf), UsageError> {
         Some(cena_mesh::ModelFormat::Gltf) | None => Err(UsageError(format!(
             "OUT '{out}': the output file must end in .3d, .obj, .ply or .glb"
         ))),
-        Some(_) => match path.parent() {
-            Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() => Err(UsageError(format!(
+        Some(_) => match crate::missing_folder(&path) {
+            Some(dir) => Err(UsageError(format!(
                 "OUT '{out}': the folder {} does not exist",
                 dir.display()
             ))),
-            _ => Ok((rest, path)),
+            None => Ok((rest, path)),
         },
     }
 }

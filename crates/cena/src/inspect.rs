@@ -29,13 +29,6 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    if !args.time.is_finite() {
-        return Err(crate::UsageError(format!(
-            "--time {}: expected a finite number of seconds",
-            args.time
-        ))
-        .into());
-    }
     let mut scene = cena_scene::load_with(&args.scene, &LoadOptions { check_files: false })
         .map_err(|e| anyhow::Error::msg(e.render()))?;
     add_missing_file_warnings(&mut scene);

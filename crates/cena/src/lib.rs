@@ -36,11 +36,33 @@ pub fn parse_seconds(s: &str) -> Result<f32, String> {
     let t = v as f32;
     if t.is_finite() {
         Ok(t)
+    } else if v.is_nan() {
+        Err(format!("expected a number of seconds, found {s}"))
     } else {
         Err(format!(
             "expected a number of seconds, found {s}, which is too large (at most about 3.4e38)"
         ))
     }
+}
+
+/// Loads a scene for `render`, `export` and `bench` and prints its
+/// warnings; with `keep_going` a missing model is left to the command to
+/// warn about and skip, not an error here.
+pub fn load_scene(path: &std::path::Path, keep_going: bool) -> anyhow::Result<cena_scene::Scene> {
+    let opts = cena_scene::LoadOptions {
+        check_files: !keep_going,
+    };
+    let scene = cena_scene::load_with(path, &opts)?;
+    logging::print_scene_warnings(&scene);
+    Ok(scene)
+}
+
+/// The folder `path` would go in, when it names one that does not exist:
+/// checked before any work, so a long render or generation does not fail
+/// only at the end.
+pub fn missing_folder(path: &std::path::Path) -> Option<&std::path::Path> {
+    path.parent()
+        .filter(|dir| !dir.as_os_str().is_empty() && !dir.is_dir())
 }
 
 /// Prints an error on one line (with its causes) and maps it to an exit code.

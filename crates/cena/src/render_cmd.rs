@@ -249,11 +249,7 @@ pub fn image_size(
 pub fn run(args: Args) -> anyhow::Result<()> {
     check_args(&args)?;
     // With --keep-going, missing models are the renderer's warning, not the loader's error.
-    let opts = cena_scene::LoadOptions {
-        check_files: !args.keep_going,
-    };
-    let scene = cena_scene::load_with(&args.scene, &opts)?;
-    crate::logging::print_scene_warnings(&scene);
+    let scene = crate::load_scene(&args.scene, args.keep_going)?;
     let (width, height) = image_size(&scene, args.width, args.height)?;
     let camera = args.look.camera(&scene)?;
     let gpu = Gpu::headless()?;
@@ -306,9 +302,6 @@ fn check_args(args: &Args) -> anyhow::Result<()> {
         if !(args.fps.is_finite() && args.fps > 0.0) {
             return Err(UsageError(format!("--fps must be positive, got {}", args.fps)).into());
         }
-    }
-    if !args.time.is_finite() {
-        return Err(UsageError(format!("--time must be a number, got {}", args.time)).into());
     }
     let first = match (args.frames, Pattern::parse(&args.output.to_string_lossy())) {
         (Some(_), Some(p)) => {

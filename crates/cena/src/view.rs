@@ -57,7 +57,7 @@ pub struct Args {
 
 /// Opens the viewer and returns when its window closes.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    if !args.time.is_finite() || args.time < 0.0 {
+    if args.time < 0.0 {
         return Err(crate::UsageError(format!(
             "--time {}: expected a number of seconds, 0 or more",
             args.time

@@ -65,18 +65,14 @@ pub fn check_png_output(flag: &str, path: &Path) -> Result<(), crate::UsageError
             path.display()
         )));
     }
-    let folder = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => return Ok(()),
-    };
-    if !folder.is_dir() {
-        return Err(crate::UsageError(format!(
+    match crate::missing_folder(path) {
+        Some(folder) => Err(crate::UsageError(format!(
             "{flag} {}: the folder {} does not exist",
             path.display(),
             folder.display()
-        )));
+        ))),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 /// Writes `image` as PNG through a temporary file in the same folder, then
