@@ -3,7 +3,9 @@
 //! instance upload (`SceneRenderer::prepare_frame`), alone and with the
 //! scene evaluation before it (what one frame costs the CPU before any
 //! drawing). The scene is the issue-9 grid: `sphere 1 8 8` on 4-point
-//! Catmull-Rom loops with align, spinning, all in view. The budget is
+//! Catmull-Rom loops with align, spinning, all in view: seven periods of
+//! loop and one spin, each worked out once per frame, or (`_distinct`)
+//! a loop and spin of its own for every sphere. The budget is
 //! 150 ns per animated instance per frame, evaluation included.
 //!
 //! Run with `cargo bench -p cena-render --bench prepare`. It uses the
@@ -21,8 +23,9 @@ fn main() {
     divan::main();
 }
 
-/// The grid of `n` animated spheres, 3 units apart, the camera above it.
-fn grid(dir: &Path, n: usize) -> cena_scene::Scene {
+/// The grid of `n` animated spheres, 3 units apart, the camera above it;
+/// with `distinct`, every sphere has its own loop and spin period.
+fn grid(dir: &Path, n: usize, distinct: bool) -> cena_scene::Scene {
     cena_mesh::write_model(&dir.join("s.3d"), &cena_mesh::primitives::sphere(1.0, 8, 8))
         .expect("temp dir is writable");
     let side = (n as f64).sqrt().ceil() as usize;
@@ -40,14 +43,18 @@ fn grid(dir: &Path, n: usize) -> cena_scene::Scene {
             (i % side) as f32 * 3.0 - half,
             (i / side) as f32 * 3.0 - half,
         );
-        let period = 4.0 + (i % 7) as f32 * 0.3;
+        let (period, spin) = if distinct {
+            (4.0 + i as f32 * 1e-3, 3.0 + i as f32 * 1e-3)
+        } else {
+            (4.0 + (i % 7) as f32 * 0.3, 3.0)
+        };
         let _ = write!(
             xml,
             "<group><transform><translate x=\"{x}\" y=\"0\" z=\"{z}\"/>\
              <translate time=\"{period}\" align=\"true\"><point x=\"0.8\" y=\"0\" z=\"0\"/>\
              <point x=\"0\" y=\"0\" z=\"0.8\"/><point x=\"-0.8\" y=\"0\" z=\"0\"/>\
              <point x=\"0\" y=\"0\" z=\"-0.8\"/></translate>\
-             <rotate time=\"3\" x=\"0\" y=\"1\" z=\"0\"/></transform>\
+             <rotate time=\"{spin}\" x=\"0\" y=\"1\" z=\"0\"/></transform>\
              <models><model file=\"s.3d\"/></models></group>"
         );
     }
@@ -70,8 +77,12 @@ struct Setup {
 }
 
 fn setup(n: usize) -> Setup {
+    setup_grid(n, false)
+}
+
+fn setup_grid(n: usize, distinct: bool) -> Setup {
     let dir = tempfile::tempdir().expect("temp dir");
-    let scene = grid(dir.path(), n);
+    let scene = grid(dir.path(), n, distinct);
     let gpu = device();
     let renderer = SceneRenderer::new(&gpu, &scene, OFFSCREEN_FORMAT, &LoadSettings::default())
         .expect("the grid loads");
@@ -110,7 +121,18 @@ fn prepare(bencher: Bencher, n: usize) {
 /// leaves it out.
 #[divan::bench(args = [4_096, 100_000], sample_count = 60)]
 fn evaluate_and_prepare(bencher: Bencher, n: usize) {
-    let mut s = setup(n);
+    frame_loop(bencher, setup(n));
+}
+
+/// [`evaluate_and_prepare`] with a loop and spin of its own for every
+/// sphere, so none is shared.
+#[divan::bench(args = [4_096, 100_000], sample_count = 60)]
+fn evaluate_and_prepare_distinct(bencher: Bencher, n: usize) {
+    frame_loop(bencher, setup_grid(n, true));
+}
+
+fn frame_loop(bencher: Bencher, mut s: Setup) {
+    let n: usize = s.scene.nodes.iter().map(|node| node.models.len()).sum();
     let mut instances = Vec::new();
     let plan = s.scene.eval_plan(None);
     let mut t = 0.0f32;

@@ -1,6 +1,9 @@
 //! Scene evaluation per instance: the issue-9 grid (each sphere on a
 //! 4-point Catmull-Rom loop with align, spinning), 4,096 and 100,000
-//! instances. The budget is 150 ns per animated instance per frame,
+//! instances. Its loops repeat seven periods, so the compiled program works
+//! each loop out once per frame; the `distinct` rows give every sphere a
+//! period of its own, so every loop and spin is worked out per sphere.
+//! The budget is 150 ns per animated instance per frame,
 //! culling and upload included (`cargo bench -p cena-render` covers those).
 //! Run with `cargo bench -p cena-scene`.
 
@@ -14,9 +17,19 @@ fn main() {
     divan::main();
 }
 
-/// A square grid of `n` animated (or still) spheres, as scripts/make-grid.py
-/// writes it, loaded from text with a one-triangle model beside it.
-fn grid(dir: &Path, n: usize, animated: bool) -> cena_scene::Scene {
+/// How a grid's spheres move.
+#[derive(Clone, Copy, PartialEq)]
+enum Motion {
+    Still,
+    /// Loops at seven periods, one spin: shared between spheres.
+    Repeating,
+    /// A loop and a spin of its own for every sphere.
+    Distinct,
+}
+
+/// A square grid of `n` spheres, as scripts/make-grid.py writes it, loaded
+/// from text with a one-triangle model beside it.
+fn grid(dir: &Path, n: usize, motion: Motion) -> cena_scene::Scene {
     let model = dir.join("s.3d");
     std::fs::write(
         &model,
@@ -31,13 +44,17 @@ fn grid(dir: &Path, n: usize, animated: bool) -> cena_scene::Scene {
             xml,
             "<group><transform><translate x=\"{x}\" y=\"0\" z=\"{z}\"/>"
         );
-        if animated {
-            let period = 4.0 + (i % 7) as f32 * 0.3;
+        if motion != Motion::Still {
+            let (period, spin) = if motion == Motion::Distinct {
+                (4.0 + i as f32 * 1e-3, 3.0 + i as f32 * 1e-3)
+            } else {
+                (4.0 + (i % 7) as f32 * 0.3, 3.0)
+            };
             let _ = write!(
                 xml,
                 "<translate time=\"{period}\" align=\"true\"><point x=\"0.8\" y=\"0\" z=\"0\"/>\
                  <point x=\"0\" y=\"0\" z=\"0.8\"/><point x=\"-0.8\" y=\"0\" z=\"0\"/>\
-                 <point x=\"0\" y=\"0\" z=\"-0.8\"/></translate><rotate time=\"3\" x=\"0\" y=\"1\" z=\"0\"/>"
+                 <point x=\"0\" y=\"0\" z=\"-0.8\"/></translate><rotate time=\"{spin}\" x=\"0\" y=\"1\" z=\"0\"/>"
             );
         }
         xml.push_str("</transform><models><model file=\"s.3d\"/></models></group>");
@@ -46,12 +63,23 @@ fn grid(dir: &Path, n: usize, animated: bool) -> cena_scene::Scene {
     cena_scene::load_str(&xml, &dir.join("grid.xml")).expect("the grid scene is valid")
 }
 
-/// The same on the machine's threads ([`cena_scene::EvalPlan`]; 4,096 is
-/// under the threshold and stays serial).
+/// The compiled program on the machine's threads ([`cena_scene::EvalPlan`];
+/// 4,096 on shared loops is too little work for a second thread).
 #[divan::bench(args = [4_096, 100_000])]
 fn animated_grid_parallel(bencher: Bencher, n: usize) {
+    parallel(bencher, n, Motion::Repeating);
+}
+
+/// [`animated_grid_parallel`] with a loop and a spin of its own for every
+/// sphere: the arithmetic of every transform, per instance.
+#[divan::bench(args = [4_096, 100_000])]
+fn animated_grid_parallel_distinct(bencher: Bencher, n: usize) {
+    parallel(bencher, n, Motion::Distinct);
+}
+
+fn parallel(bencher: Bencher, n: usize, motion: Motion) {
     let dir = tempfile::tempdir().expect("temp dir");
-    let scene = grid(dir.path(), n, true);
+    let scene = grid(dir.path(), n, motion);
     let plan = scene.eval_plan(None);
     let mut out = Vec::new();
     let mut t = 0.0f32;
@@ -65,7 +93,7 @@ fn animated_grid_parallel(bencher: Bencher, n: usize) {
 #[divan::bench(args = [4_096, 100_000])]
 fn animated_grid(bencher: Bencher, n: usize) {
     let dir = tempfile::tempdir().expect("temp dir");
-    let scene = grid(dir.path(), n, true);
+    let scene = grid(dir.path(), n, Motion::Repeating);
     let mut out = Vec::new();
     let mut t = 0.0f32;
     bencher.counter(ItemsCount::new(n)).bench_local(|| {
@@ -78,7 +106,7 @@ fn animated_grid(bencher: Bencher, n: usize) {
 #[divan::bench(args = [4_096, 100_000])]
 fn static_grid(bencher: Bencher, n: usize) {
     let dir = tempfile::tempdir().expect("temp dir");
-    let scene = grid(dir.path(), n, false);
+    let scene = grid(dir.path(), n, Motion::Still);
     let mut out = Vec::new();
     bencher.counter(ItemsCount::new(n)).bench_local(|| {
         scene.world_transforms_into(divan::black_box(0.5), &mut out);

@@ -19,11 +19,17 @@ use glam::Mat4;
 use crate::eval_program::{Program, World};
 use crate::model::{Instance, MeshId, NodeId, Scene};
 
-/// Below this many instances a frame is evaluated on one thread: handing
-/// work to another thread costs tens of microseconds, a few hundred
-/// instances' worth (at 2,048 the two measured even, at 4,096 two threads
-/// took 0.28 ms, one 0.41).
-pub const PARALLEL_MIN_INSTANCES: usize = 4_096;
+/// Below this much work (`Program::work`: an instance's matrix product
+/// and output is one unit, a curve or spin worked out for one node three)
+/// a frame is evaluated on one thread: handing work to another thread and
+/// waking it costs tens of microseconds, and on a busy 2-core machine the
+/// wake-ups make the frame times uneven. The 4,096-sphere grid with its own
+/// loop for every sphere (4,096 instances, 8,192 animated transforms: 28,672)
+/// took 0.29 ms on two threads against 0.42 on one; on a shared loop (4,096:
+/// its loops are worked out once per frame) one thread gave the steadier
+/// and faster frame (median 0.60–0.66 ms against 0.72–0.88, evaluation and
+/// preparation together).
+pub const PARALLEL_MIN_WORK: usize = 16_384;
 
 /// Subtrees per thread: enough that uneven subtrees still share out evenly.
 const TASKS_PER_THREAD: usize = 8;
@@ -116,19 +122,19 @@ impl Scene {
         let threads = threads
             .or_else(|| std::thread::available_parallelism().ok())
             .map_or(1, NonZeroUsize::get);
-        self.plan_with(threads, PARALLEL_MIN_INSTANCES)
+        self.plan_with(threads, PARALLEL_MIN_WORK)
     }
 
     /// [`Scene::eval_plan`] for `threads` threads, serial below
-    /// `min_instances`.
-    fn plan_with(&self, threads: usize, min_instances: usize) -> EvalPlan {
+    /// `min_work` ([`PARALLEL_MIN_WORK`]).
+    pub(crate) fn plan_with(&self, threads: usize, min_work: usize) -> EvalPlan {
         let program = Program::compile(self);
         let total = program.instances;
         let mut plan = EvalPlan {
             nodes: self.nodes.len(),
             ..EvalPlan::default()
         };
-        if threads >= 2 && total >= min_instances {
+        if threads >= 2 && program.work() >= min_work {
             let tasks = split(
                 &program,
                 &mut plan.top,
@@ -163,7 +169,8 @@ impl Scene {
             out.resize(program.instances, PLACEHOLDER);
         }
         if plan.runs.len() < 2 {
-            program.run(t, &program.items, &mut program.stack(), out);
+            let motions = program.motions(t);
+            program.run((t, &motions), &program.items, &mut program.stack(), out);
         } else {
             fill_parallel(program, t, plan, out);
         }
@@ -228,6 +235,8 @@ fn split(program: &Program, top: &mut Vec<Step>, share: usize) -> Vec<Task> {
 
 /// Evaluates the top part, then the runs on the calling thread and rayon's workers.
 fn fill_parallel(program: &Program, t: f32, plan: &EvalPlan, out: &mut [Instance]) {
+    let motions = program.motions(t);
+    let at_t = (t, &motions[..]);
     let mut stack = program.stack();
     let mut snapshots: Vec<Vec<World>> = Vec::new();
     for step in &plan.top {
@@ -235,7 +244,7 @@ fn fill_parallel(program: &Program, t: f32, plan: &EvalPlan, out: &mut [Instance
             Step::Top { item, offset } => {
                 let item = std::slice::from_ref(&program.items[item as usize]);
                 let n = (item[0].models.1 - item[0].models.0) as usize;
-                program.run(t, item, &mut stack, &mut out[offset..offset + n]);
+                program.run(at_t, item, &mut stack, &mut out[offset..offset + n]);
             }
             Step::Snapshot => snapshots.push(stack.clone()),
         }
@@ -265,7 +274,7 @@ fn fill_parallel(program: &Program, t: f32, plan: &EvalPlan, out: &mut [Instance
             for (span, slice) in spans {
                 stack.copy_from_slice(&snapshots[span.snapshot as usize]);
                 let items = &program.items[span.items.start as usize..span.items.end as usize];
-                program.run(t, items, &mut stack, slice);
+                program.run(at_t, items, &mut stack, slice);
             }
         }
     };

@@ -91,6 +91,38 @@ fn models_of_inner_groups_between_subtrees_match() {
     }
 }
 
+/// A flat grid of `n` groups on a loop and a spin, with `periods`
+/// different periods among them.
+fn grid_xml(n: usize, periods: usize) -> String {
+    let mut xml = String::from("<world>");
+    for i in 0..n {
+        let period = 2.0 + (i % periods) as f32 * 0.001;
+        let _ = write!(
+            xml,
+            "<group><transform><translate x=\"{i}\" y=\"0\" z=\"0\"/>\
+             <translate time=\"{period}\" align=\"true\"><point x=\"1\" y=\"0\" z=\"0\"/>\
+             <point x=\"0\" y=\"0\" z=\"1\"/><point x=\"-1\" y=\"0\" z=\"0\"/><point x=\"0\" y=\"0\" z=\"-1\"/></translate>\
+             <rotate time=\"{period}\" x=\"0\" y=\"1\" z=\"0\"/></transform><models><model file=\"m.3d\"/></models></group>"
+        );
+    }
+    xml.push_str("</world>");
+    xml
+}
+
+/// A second thread is planned by the work a frame takes, not by its
+/// instances alone: 4,096 spheres on seven shared loops are cheap enough
+/// for one thread, 4,096 on loops of their own are not.
+#[test]
+fn the_work_not_the_instance_count_decides_the_threads() {
+    let two = NonZeroUsize::new(2);
+    let shared = scene(&grid_xml(4_096, 7));
+    assert_eq!(shared.eval_plan(two).threads(), 1);
+    let distinct = scene(&grid_xml(4_096, 4_096));
+    assert_eq!(distinct.eval_plan(two).threads(), 2);
+    let many_shared = scene(&grid_xml(20_000, 7));
+    assert_eq!(many_shared.eval_plan(two).threads(), 2);
+}
+
 #[test]
 fn small_scenes_and_one_thread_stay_serial() {
     let s = scene(&tree_xml(&[(0, 10), (1, 0), (1, 0)]));

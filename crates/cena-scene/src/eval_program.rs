@@ -11,6 +11,13 @@
 //! their materials in another. Evaluating is then one pass over three
 //! arrays, with the parent's matrix kept on a stack by depth.
 //!
+//! An animated transform that many nodes repeat exactly (the same loop at
+//! the same period, the same spin) has the same value for all of them in a
+//! frame, so the program keeps one copy of it ([`Program::motions`] works
+//! each out once per frame) and each node only multiplies it in: a grid of
+//! spheres on one shared loop costs a matrix product per sphere, not a
+//! curve, a frame and a rotation.
+//!
 //! Every step repeats the walk's arithmetic (`eval::translated`,
 //! `eval::mul_affine`, `animation::on_segment`, `UpTable::frame_at`, …),
 //! so the two give the same bits, which the tests check.
@@ -36,6 +43,9 @@ pub(crate) struct Program {
     /// Up tables of the aligned curves, one per distinct curve.
     tables: Vec<UpTable>,
     models: Vec<ModelRef>,
+    /// Animated transforms that [`SHARE_MIN`] or more operations repeat
+    /// exactly, worked out once per frame by [`Program::motions`].
+    shared: Vec<Animated>,
     /// The deepest item's depth (roots are at depth 1).
     pub max_depth: u32,
     /// Instances the whole tree yields.
@@ -60,11 +70,16 @@ enum Op {
     Translate(Vec3),
     /// A still rotation or scale: `matrices[i]`.
     Matrix(u32),
+    Animated(Animated),
+    /// `shared[i]`, whose value this frame is `motions[i]`.
+    Shared(u32),
+}
+
+/// A transform that moves with time.
+#[derive(Debug, Clone, Copy)]
+enum Animated {
     /// `rate`: turns per second (`animation::loop_rate`).
-    RotateTimed {
-        rate: f64,
-        axis: Vec3,
-    },
+    RotateTimed { rate: f64, axis: Vec3 },
     /// A closed Catmull-Rom loop of `segments` segments whose cubics start at
     /// `cubics`; aligned when `table` is not [`NOT_ALIGNED`].
     Curve {
@@ -74,6 +89,32 @@ enum Op {
         table: u32,
     },
 }
+
+/// What an animated transform does to its parent's matrix at one time.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Motion {
+    /// A curve without align: a move by this vector (`eval::translated`).
+    Move(Vec3),
+    /// A rotation or an aligned frame (`eval::mul_affine`).
+    Matrix(Mat4),
+}
+
+impl Motion {
+    #[inline(always)]
+    fn apply(self, m: Mat4) -> Mat4 {
+        match self {
+            Motion::Move(v) => translated(m, v),
+            Motion::Matrix(a) => mul_affine(m, a),
+        }
+    }
+}
+
+/// An animated transform repeated by at least this many operations is
+/// worked out once per frame. The shared ones are worked out on one thread
+/// before the tree is shared out, so a transform must save more than it
+/// holds up: at four uses, at most a quarter of the animated work moves
+/// there.
+const SHARE_MIN: usize = 4;
 
 const NOT_ALIGNED: u32 = u32::MAX;
 
@@ -104,7 +145,33 @@ impl Program {
             b.item(id, depth);
             depth + 1
         });
-        b.program
+        let mut program = b.program;
+        program.share_repeats();
+        program
+    }
+
+    /// Replaces every animated operation that at least [`SHARE_MIN`]
+    /// operations repeat exactly with a reference to one shared copy.
+    fn share_repeats(&mut self) {
+        let mut uses: HashMap<AnimatedKey, (usize, Option<u32>)> = HashMap::new();
+        for op in &self.ops {
+            if let Op::Animated(a) = op {
+                uses.entry(AnimatedKey::of(a)).or_default().0 += 1;
+            }
+        }
+        for op in &mut self.ops {
+            let Op::Animated(a) = *op else { continue };
+            let (count, slot) = uses.entry(AnimatedKey::of(&a)).or_default();
+            if *count < SHARE_MIN {
+                continue;
+            }
+            let shared = &mut self.shared;
+            let i = *slot.get_or_insert_with(|| {
+                shared.push(a);
+                shared.len() as u32 - 1
+            });
+            *op = Op::Shared(i);
+        }
     }
 
     /// A stack of parents' world matrices deep enough for this program,
@@ -113,16 +180,28 @@ impl Program {
         vec![(Mat4::IDENTITY, true); self.max_depth as usize + 1]
     }
 
+    /// The shared animated transforms' values at `t`, for [`Program::run`].
+    pub fn motions(&self, t: f32) -> Vec<Motion> {
+        self.shared.iter().map(|&a| self.motion(a, t)).collect()
+    }
+
     /// Evaluates `items` (a run of `self.items`) at `t` into `out`, which
-    /// must hold exactly their instances. `stack[d]` must hold the world
-    /// of the nearest item at depth `d` before the run that the run's
-    /// first items hang from.
+    /// must hold exactly their instances; `motions` are
+    /// [`Program::motions`] at `t`. `stack[d]` must hold the world of the
+    /// nearest item at depth `d` before the run that the run's first items
+    /// hang from.
     #[inline]
-    pub fn run(&self, t: f32, items: &[Item], stack: &mut [World], out: &mut [Instance]) {
+    pub fn run(
+        &self,
+        (t, motions): (f32, &[Motion]),
+        items: &[Item],
+        stack: &mut [World],
+        out: &mut [Instance],
+    ) {
         let mut at = 0;
         for item in items {
             let d = item.depth as usize;
-            let world = self.world(item, stack[d - 1], t);
+            let world = self.world(item, stack[d - 1], (t, motions));
             stack[d] = world;
             let models = &self.models[item.models.0 as usize..item.models.1 as usize];
             if models.is_empty() {
@@ -146,21 +225,19 @@ impl Program {
 
     /// One item's world matrix from its parent's: `Scene::node_world`.
     #[inline(always)]
-    pub fn world(&self, item: &Item, (parent, parent_rigid): World, t: f32) -> World {
+    pub fn world(
+        &self,
+        item: &Item,
+        (parent, parent_rigid): World,
+        (t, motions): (f32, &[Motion]),
+    ) -> World {
         let mut m = parent;
         for op in &self.ops[item.ops.0 as usize..item.ops.1 as usize] {
             m = match *op {
                 Op::Translate(v) => translated(m, v),
                 Op::Matrix(i) => mul_affine(m, self.matrices[i as usize]),
-                Op::RotateTimed { rate, axis } => {
-                    mul_affine(m, animation::timed_rotation_at(t, rate, axis))
-                }
-                Op::Curve {
-                    cubics,
-                    segments,
-                    rate,
-                    table,
-                } => self.curve(m, t, (cubics, segments, rate, table)),
+                Op::Animated(a) => self.motion(a, t).apply(m),
+                Op::Shared(i) => motions[i as usize].apply(m),
             };
         }
         if m.is_finite() {
@@ -170,26 +247,52 @@ impl Program {
         }
     }
 
-    /// `m` times a curve's matrix at `t`: `Scene::compose` for a Catmull-Rom.
+    /// What an animated transform does at `t`: `Scene::compose`.
     #[inline(always)]
-    fn curve(
-        &self,
-        m: Mat4,
-        t: f32,
-        (cubics, segments, rate, table): (u32, u32, f64, u32),
-    ) -> Mat4 {
-        let u = animation::loop_fraction_at(t, rate);
-        let (pos, der) = if segments == 0 {
-            (Vec3A::ZERO, Vec3A::ZERO)
-        } else {
-            let (seg, local) = animation::segment_at(segments as usize, u);
-            animation::on_segment(&self.cubics[cubics as usize + seg], local)
-        };
-        if table == NOT_ALIGNED {
-            return translated(m, pos.into());
+    fn motion(&self, a: Animated, t: f32) -> Motion {
+        match a {
+            Animated::RotateTimed { rate, axis } => {
+                Motion::Matrix(animation::timed_rotation_at(t, rate, axis))
+            }
+            Animated::Curve {
+                cubics,
+                segments,
+                rate,
+                table,
+            } => {
+                let u = animation::loop_fraction_at(t, rate);
+                let (pos, der) = if segments == 0 {
+                    (Vec3A::ZERO, Vec3A::ZERO)
+                } else {
+                    let (seg, local) = animation::segment_at(segments as usize, u);
+                    animation::on_segment(&self.cubics[cubics as usize + seg], local)
+                };
+                if table == NOT_ALIGNED {
+                    return Motion::Move(pos.into());
+                }
+                let (x, y) = self.tables[table as usize].frame_at_a(u, der);
+                Motion::Matrix(animation::aligned_matrix_a(pos, x, y))
+            }
         }
-        let (x, y) = self.tables[table as usize].frame_at_a(u, der);
-        mul_affine(m, animation::aligned_matrix_a(pos, x, y))
+    }
+
+    /// About how much evaluating the tree once costs, in matrix products:
+    /// one per instance, three per animated transform worked out per node
+    /// (a shared one is worked out once a frame, then multiplied in like a
+    /// still one). Decides whether a second thread pays.
+    pub fn work(&self) -> usize {
+        let animated = self
+            .ops
+            .iter()
+            .filter(|op| matches!(op, Op::Animated(_)))
+            .count();
+        self.instances + 3 * animated + self.shared.len() * 3
+    }
+
+    /// Shared animated transforms (for tests).
+    #[cfg(test)]
+    pub fn shared_count(&self) -> usize {
+        self.shared.len()
     }
 }
 
@@ -202,6 +305,31 @@ struct Builder<'a> {
     /// Program table by the scene's table (its address) or, for a scene
     /// without one, by the curve's exact bits.
     table_slots: HashMap<TableKey, u32>,
+}
+
+/// An animated transform by the exact bits of what it is made of: curves
+/// with identical points share their cubics and tables, so those indices
+/// stand for the points.
+#[derive(Debug, PartialEq, Eq, Hash)]
+enum AnimatedKey {
+    Rotate(u64, [u32; 3]),
+    Curve(u32, u32, u64, u32),
+}
+
+impl AnimatedKey {
+    fn of(a: &Animated) -> Self {
+        match *a {
+            Animated::RotateTimed { rate, axis } => {
+                AnimatedKey::Rotate(rate.to_bits(), axis.to_array().map(f32::to_bits))
+            }
+            Animated::Curve {
+                cubics,
+                segments,
+                rate,
+                table,
+            } => AnimatedKey::Curve(cubics, segments, rate.to_bits(), table),
+        }
+    }
 }
 
 #[derive(Debug, PartialEq, Eq, Hash)]
@@ -245,15 +373,15 @@ impl Builder<'_> {
             Transform::Rotate { angle_deg, axis } => {
                 self.matrix(animation::rotation(*angle_deg, *axis))
             }
-            Transform::RotateTimed { period, axis } => Op::RotateTimed {
+            Transform::RotateTimed { period, axis } => Op::Animated(Animated::RotateTimed {
                 rate: animation::loop_rate(*period),
                 axis: *axis,
-            },
+            }),
             Transform::CatmullRom {
                 points,
                 period,
                 align,
-            } => Op::Curve {
+            } => Op::Animated(Animated::Curve {
                 cubics: self.cubics(points),
                 segments: points.len() as u32,
                 rate: animation::loop_rate(*period),
@@ -262,7 +390,7 @@ impl Builder<'_> {
                 } else {
                     NOT_ALIGNED
                 },
-            },
+            }),
         }
     }
 

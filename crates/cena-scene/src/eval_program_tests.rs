@@ -26,7 +26,13 @@ fn bits_of(instances: &[Instance]) -> Vec<(NodeId, u32, Vec<u32>)> {
 fn compiled(s: &Scene, t: f32) -> Vec<Instance> {
     let program = Program::compile(s);
     let mut out = vec![s.world_transforms(0.0)[0]; program.instances];
-    program.run(t, &program.items, &mut program.stack(), &mut out);
+    let motions = program.motions(t);
+    program.run(
+        (t, &motions),
+        &program.items,
+        &mut program.stack(),
+        &mut out,
+    );
     out
 }
 
@@ -109,7 +115,74 @@ fn identical_curves_share_their_cubics_and_tables() {
     assert_eq!(program.cubics.len(), 4);
     assert_eq!(program.tables.len(), 1);
     assert_eq!(program.items.len(), 50);
+    assert_eq!(program.shared_count(), 0, "every period differs");
     same_as_walk(&s);
+}
+
+/// Nodes repeating one loop and one spin (a grid) share one copy of each,
+/// worked out once per frame, with the walk's bits; a transform repeated
+/// fewer than `SHARE_MIN` times, or differing in one bit, is not shared.
+#[test]
+fn repeated_animations_are_worked_out_once_with_the_walks_bits() {
+    let mut xml = String::from("<world>");
+    let curve = |period: f32, align: bool, x: f32| {
+        format!(
+            "<translate time=\"{period}\" align=\"{align}\"><point x=\"{x}\" y=\"0\" z=\"0\"/>\
+             <point x=\"0\" y=\"0.5\" z=\"1\"/><point x=\"-1\" y=\"0\" z=\"0\"/>\
+             <point x=\"0\" y=\"-0.5\" z=\"-1\"/></translate>"
+        )
+    };
+    for i in 0..40 {
+        // Shared: the aligned loop at period 4 or 5 (20 uses each), the
+        // spin (40), the unaligned loop (10). Not shared: the loop at
+        // period 6 (3 uses), the spin about an axis one bit off (1 use).
+        let period = if i % 2 == 0 { 4.0 } else { 5.0 };
+        let mut ops = format!(
+            "<translate x=\"{i}\" y=\"0\" z=\"0\"/>{}",
+            curve(period, true, 1.0)
+        );
+        ops.push_str("<rotate time=\"3\" x=\"0\" y=\"1\" z=\"0\"/>");
+        if i % 4 == 0 {
+            ops.push_str(&curve(2.5, false, 2.0));
+        }
+        if i < 3 {
+            ops.push_str(&curve(6.0, true, 1.0));
+        }
+        if i == 7 {
+            ops.push_str(&format!(
+                "<rotate time=\"3\" x=\"0\" y=\"{}\" z=\"0\"/>",
+                f32::from_bits(1f32.to_bits() + 1)
+            ));
+        }
+        xml.push_str(&format!(
+            "<group><transform>{ops}</transform><models><model file=\"a.3d\"/></models>\
+             <group><transform><rotate time=\"3\" x=\"0\" y=\"1\" z=\"0\"/></transform>\
+             <models><model file=\"b.3d\"/></models></group></group>"
+        ));
+    }
+    xml.push_str("</world>");
+    let s = scene(&xml);
+    let program = Program::compile(&s);
+    assert_eq!(
+        program.shared_count(),
+        4,
+        "two aligned loops, the spin, the unaligned loop"
+    );
+    let inline = program
+        .ops
+        .iter()
+        .filter(|op| matches!(op, Op::Animated(_)))
+        .count();
+    assert_eq!(inline, 4, "the period-6 loop's 3 uses and the odd spin");
+    same_as_walk(&s);
+    // And through the plan, on two threads.
+    let plan = s.plan_with(2, 1);
+    assert!(plan.threads() == 2);
+    for t in [0.0, 1.3, 99.9] {
+        let mut out = Vec::new();
+        s.world_transforms_parallel(t, &plan, &mut out);
+        assert_eq!(bits_of(&out), bits_of(&s.world_transforms(t)), "t = {t}");
+    }
 }
 
 #[test]

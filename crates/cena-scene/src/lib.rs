@@ -38,7 +38,7 @@ use std::path::Path;
 pub use common::DEFAULT_WINDOW;
 pub use error::SceneError;
 pub use eval::{CURVE_SAMPLES, Curve, normal_matrix};
-pub use eval_parallel::{EvalPlan, PARALLEL_MIN_INSTANCES};
+pub use eval_parallel::{EvalPlan, PARALLEL_MIN_WORK};
 pub use loader::LoadOptions;
 pub use model::*;
 pub use paths::{Located, locate_file};
