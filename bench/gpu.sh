@@ -15,16 +15,18 @@ run() { # name, scene, extra args...
   local name="$1" scene="$2"; shift 2
   local out
   if ! out="$("$cena" bench "$scene" --frames "$frames" --warmup 3 "$@" 2>&1)"; then
-    echo "| $name | failed: $(echo "$out" | tail -1) | | | |"; return
+    echo "| $name | failed: $(echo "$out" | tail -1) | | | | | |"; return
   fi
-  local fps tris med
+  local fps tris med cpu gpu
   fps="$(echo "$out" | grep -E '^[0-9.]+ fps$' | cut -d' ' -f1)"
   tris="$(echo "$out" | sed -n 's/.*triangles: \([0-9]*\) drawn.*/\1/p')"
-  med="$(echo "$out" | sed -n 's/.*median \([0-9.]*\) ms.*/\1/p')"
-  echo "| $name | $(echo "$out" | sed -n 's/^scene: [^(]*(\(.*\))$/\1/p') | $tris | $med | $fps |"
+  med="$(echo "$out" | sed -n 's/^frame (render + readback): median \([0-9.]*\) ms.*/\1/p')"
+  cpu="$(echo "$out" | sed -n 's/^cpu per frame: \([0-9.]*\) ms.*/\1/p')"
+  gpu="$(echo "$out" | sed -n 's/^gpu per frame: median \([0-9.]*\) ms.*/\1/p')"
+  echo "| $name | $(echo "$out" | sed -n 's/^scene: [^(]*(\(.*\))$/\1/p') | $tris | $med | ${cpu:--} | ${gpu:--} | $fps |"
 }
-echo "| scene | adapter | triangles | median ms | fps |"
-echo "|---|---|---:|---:|---:|"
+echo "| scene | adapter | triangles | median ms | CPU ms | GPU ms | fps |"
+echo "|---|---|---:|---:|---:|---:|---:|"
 run "100,000 instances" "$work/instances_100000.xml"
 [ -f "$work/instances_1000000.xml" ] && run "1,000,000 instances" "$work/instances_1000000.xml"
 run "256 lights" "$work/lights_256.xml"

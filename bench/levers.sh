@@ -20,7 +20,7 @@ cell() { # scene, frames, time, lever
   fi
   local fps med
   fps="$(echo "$out" | grep -E '^[0-9.]+ fps$' | cut -d' ' -f1)"
-  med="$(echo "$out" | sed -n 's/.*median \([0-9.]*\) ms.*/\1/p')"
+  med="$(echo "$out" | sed -n 's/^frame (render + readback): median \([0-9.]*\) ms.*/\1/p')"
   echo "$fps ($med ms)"
 }
 row() { # label, scene, frames, time

@@ -105,6 +105,15 @@ impl EvalPlan {
         if self.runs.len() < 2 { 1 } else { self.threads }
     }
 
+    /// Animated transforms worked out once per frame for every node that
+    /// repeats them, and those worked out per node: how much of a frame's
+    /// animation the plan shares (`cena bench` reports it).
+    pub fn animated_transforms(&self) -> (usize, usize) {
+        self.program
+            .as_ref()
+            .map_or((0, 0), |p| (p.shared_count(), p.inline_animated()))
+    }
+
     /// Items of the tree evaluated on the calling thread before the others start.
     #[cfg(test)]
     fn top_items(&self) -> usize {

@@ -281,18 +281,20 @@ impl Program {
     /// (a shared one is worked out once a frame, then multiplied in like a
     /// still one). Decides whether a second thread pays.
     pub fn work(&self) -> usize {
-        let animated = self
-            .ops
-            .iter()
-            .filter(|op| matches!(op, Op::Animated(_)))
-            .count();
-        self.instances + 3 * animated + self.shared.len() * 3
+        self.instances + 3 * (self.inline_animated() + self.shared.len())
     }
 
-    /// Shared animated transforms (for tests).
-    #[cfg(test)]
+    /// Animated transforms worked out once per frame and shared.
     pub fn shared_count(&self) -> usize {
         self.shared.len()
+    }
+
+    /// Animated operations worked out for their own node.
+    pub fn inline_animated(&self) -> usize {
+        self.ops
+            .iter()
+            .filter(|op| matches!(op, Op::Animated(_)))
+            .count()
     }
 }
 

@@ -86,6 +86,8 @@ struct Sample {
     total: Duration,
     eval: Duration,
     stats: FrameStats,
+    /// The GPU's time for the frame, from timestamp queries.
+    gpu: Option<Duration>,
 }
 
 /// Runs `cena bench`.
@@ -107,6 +109,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let aspect = args.width as f32 / args.height as f32;
     let mut instances = Vec::new();
     let plan = scene.eval_plan(None);
+    let mut timer = crate::gpu_timer::GpuTimer::new(&gpu);
     let mut samples = Vec::with_capacity(args.frames as usize);
     for i in 0..args.warmup + args.frames {
         let t = if args.still {
@@ -118,18 +121,59 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let start = Instant::now();
         scene.world_transforms_parallel(t, &plan, &mut instances);
         let eval = start.elapsed();
+        let timed = timer.as_mut().is_some_and(|t| t.begin(&gpu));
         let stats = renderer.render_instances(&gpu, &target.target(), &scene, &instances, &frame);
+        if let Some(t) = timer.as_mut().filter(|_| timed) {
+            t.end(&gpu);
+        }
         target.read(&gpu)?;
+        let total = start.elapsed();
+        // The read waited for the GPU, so the frame's timestamps are back.
+        let gpu_ms = timer.as_mut().and_then(|t| t.take_ms(&gpu));
         if i >= args.warmup {
             samples.push(Sample {
-                total: start.elapsed(),
+                total,
                 eval,
                 stats,
+                gpu: gpu_ms.map(|ms| Duration::from_secs_f64(f64::from(ms) / 1e3)),
             });
         }
     }
-    print!("{}", report(&args, &gpu, load, instances.len(), &samples));
+    let counts = (instances.len(), evaluation_line(&plan));
+    print!("{}", report(&args, &gpu, load, &counts, &samples));
     Ok(())
+}
+
+/// How the scene is evaluated: on how many threads, and how much of its
+/// animation is shared between nodes (worked out once per frame).
+fn evaluation_line(plan: &cena_scene::EvalPlan) -> String {
+    let (shared, own) = plan.animated_transforms();
+    format!(
+        "evaluation: {} thread{}; animated transforms: {shared} shared (worked out once per frame), {own} worked out per node",
+        plan.threads(),
+        if plan.threads() == 1 { "" } else { "s" }
+    )
+}
+
+/// The GPU's share: its median time per frame from timestamp queries, or
+/// why there is none.
+fn gpu_line(gpu: &Gpu, s: &[Sample], median: Duration) -> String {
+    let mut times: Vec<Duration> = s.iter().filter_map(|x| x.gpu).collect();
+    if times.is_empty() {
+        return if gpu.caps.timestamps {
+            "gpu per frame: not measured (no timestamp came back)".into()
+        } else {
+            "gpu per frame: not measured (this adapter has no timestamp queries)".into()
+        };
+    }
+    times.sort();
+    let g = quantile(&times, 0.5);
+    format!(
+        "gpu per frame: median {:.3} ms over {} timed frames (timestamp queries); {:.0}% of the median frame",
+        ms(g),
+        times.len(),
+        100.0 * g.as_secs_f64() / median.as_secs_f64().max(1e-12)
+    )
 }
 
 fn on(b: bool) -> &'static str {
@@ -150,7 +194,16 @@ fn mean(samples: &[Sample], f: impl Fn(&Sample) -> Duration) -> Duration {
     samples.iter().map(f).sum::<Duration>() / samples.len() as u32
 }
 
-fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]) -> String {
+/// The report; `(instances, evaluation)`: the instance count and
+/// [`evaluation_line`].
+fn report(
+    args: &Args,
+    gpu: &Gpu,
+    load: Duration,
+    (instances, evaluation): &(usize, String),
+    s: &[Sample],
+) -> String {
+    let instances = *instances;
     let mut totals: Vec<Duration> = s.iter().map(|x| x.total).collect();
     totals.sort();
     let median = quantile(&totals, 0.5);
@@ -175,8 +228,10 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
          instances: {} drawn, {} culled; per level of detail {}, impostors {} ({} lit from afar); triangles: {} drawn, {} culled\n\
          draw calls: {} models + {} overlays; lights: {}\n\
          frame (render + readback): median {:.2} ms, p95 {:.2} ms over {} frames\n\
+         {}\n\
          cpu per frame: {:.3} ms (scene {:.3} + prepare {:.3} + encode {:.3}); {:.0} ns per instance\n\
          cpu share of the median frame: {:.0}%\n\
+         {}\n\
          {:.1} fps\n",
         args.scene.display(),
         args.width,
@@ -207,12 +262,14 @@ fn report(args: &Args, gpu: &Gpu, load: Duration, instances: usize, s: &[Sample]
         ms(median),
         ms(p95),
         s.len(),
+        evaluation,
         ms(cpu),
         ms(eval),
         ms(prepare),
         ms(encode),
         per_instance_ns,
         100.0 * cpu.as_secs_f64() / median.as_secs_f64().max(1e-12),
+        gpu_line(gpu, s, median),
         1.0 / median.as_secs_f64().max(1e-12),
     )
 }

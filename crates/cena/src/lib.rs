@@ -6,6 +6,7 @@ pub mod conformance;
 pub mod demo;
 pub mod export;
 pub mod generate;
+mod gpu_timer;
 pub mod inspect;
 pub mod logging;
 pub mod render_cmd;

@@ -9,7 +9,6 @@ mod app;
 pub mod camera;
 pub mod clock;
 mod fps;
-mod gpu_timer;
 mod gui;
 pub mod hot_reload;
 pub mod input_script;

@@ -55,7 +55,7 @@ pub(super) struct Running {
     pub watcher: Option<FileWatcher>,
     last: Instant,
     capture: Option<Offscreen>,
-    timer: Option<super::gpu_timer::GpuTimer>,
+    timer: Option<crate::gpu_timer::GpuTimer>,
     frame_times: Vec<f32>,
     gpu_label: String,
     /// A press that began over the panel belongs to egui, not the camera.
@@ -198,7 +198,7 @@ impl Running {
         } else {
             format!("{}, no timestamp queries", gpu.describe())
         };
-        let timer = super::gpu_timer::GpuTimer::new(&gpu);
+        let timer = crate::gpu_timer::GpuTimer::new(&gpu);
         Ok(Self {
             window,
             surface,

@@ -4,7 +4,8 @@
 //! with two empty compute passes whose timestamps are written at the start
 //! and the end: the queue runs in order, so their difference is the GPU
 //! time of everything in between. The result is read back asynchronously
-//! and shows up a frame or two late, which is what a stats panel needs.
+//! and shows up a frame or two late, which is what a stats panel needs;
+//! `cena bench`, which waits for every frame, reads it after each.
 
 use cena_render::Gpu;
 use std::sync::Arc;
@@ -100,6 +101,13 @@ impl GpuTimer {
                 ready.store(if r.is_ok() { 1 } else { 2 }, Ordering::Release)
             });
         self.mapping = true;
+    }
+
+    /// The measurement of the last timed frame once the GPU has finished
+    /// it (`None` while it is on its way), taken so it is not read twice.
+    pub fn take_ms(&mut self, gpu: &Gpu) -> Option<f32> {
+        self.collect(gpu);
+        self.last_ms.take()
     }
 
     /// Reads a finished measurement, if any, without waiting.
