@@ -33,6 +33,18 @@ fn frames_and_screenshot_match_cena_render_at_the_same_time() {
         "{}",
         stdout(&out)
     );
+    // The CPU's and the GPU's share and the counts, as `cena bench` gives them.
+    let report = stdout(&out);
+    for prefix in [
+        "cpu per frame: ",
+        "gpu per frame: ",
+        "instances: 2 drawn, 0 culled",
+    ] {
+        assert!(
+            report.lines().any(|l| l.starts_with(prefix)),
+            "no `{prefix}` line in:\n{report}"
+        );
+    }
     let shot = load(&dir.path().join("shot.png"));
     assert_eq!(
         shot.dimensions(),

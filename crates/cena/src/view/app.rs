@@ -57,6 +57,10 @@ pub(super) struct Running {
     capture: Option<Offscreen>,
     timer: Option<crate::gpu_timer::GpuTimer>,
     frame_times: Vec<f32>,
+    /// Per timed frame, for `--report-fps`: the CPU's share (evaluation,
+    /// preparation, encoding) and each GPU time that came back.
+    cpu_times: Vec<super::fps::CpuTime>,
+    gpu_times: Vec<f32>,
     gpu_label: String,
     /// A press that began over the panel belongs to egui, not the camera.
     gui_press: bool,
@@ -212,6 +216,8 @@ impl Running {
             capture: None,
             timer,
             frame_times: Vec::new(),
+            cpu_times: Vec::new(),
+            gpu_times: Vec::new(),
             gpu_label,
             gui_press: false,
             final_shot_taken: false,
@@ -293,6 +299,12 @@ impl Running {
         }
         if self.viewer.frames > 0 {
             self.frame_times.push(wall_dt);
+            let st = &self.viewer.stats;
+            self.cpu_times.push(super::fps::CpuTime {
+                eval: self.viewer.eval_time,
+                prepare: st.cpu_prepare,
+                encode: st.cpu_encode,
+            });
         }
         self.viewer.frames += 1;
         if s.frames.is_some_and(|n| self.viewer.frames >= n) {
@@ -380,7 +392,13 @@ impl Running {
             if timed {
                 t.end(&self.gpu);
             }
-            self.viewer.gpu_ms = t.last_ms;
+            // Each reading once: it comes back a frame or two late.
+            if let Some(ms) = t.take_ms(&self.gpu) {
+                self.viewer.gpu_ms = Some(ms);
+                if self.viewer.frames > 0 {
+                    self.gpu_times.push(ms);
+                }
+            }
         }
         self.window.pre_present_notify();
         self.gpu.queue.present(texture);
@@ -434,6 +452,15 @@ impl Running {
         }
         if s.report_fps {
             println!("{}", super::fps::fps_report(&self.frame_times));
+            let instances = self.viewer.instances.len();
+            println!(
+                "{}",
+                super::fps::cpu_report(&self.cpu_times, instances, &self.viewer.stats)
+            );
+            println!(
+                "{}",
+                super::fps::gpu_report(&self.gpu_times, self.timer.is_some())
+            );
             // The same last line as `cena bench`, for scripts that read either.
             if let Some(fps) = super::fps::median_fps(&self.frame_times) {
                 println!("{fps:.1} fps");

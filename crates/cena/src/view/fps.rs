@@ -1,5 +1,9 @@
 //! The frame-time report of `cena view --report-fps`.
 
+use std::time::Duration;
+
+use cena_render::FrameStats;
+
 /// Frames per second of the median frame time, as `cena bench` reports it.
 pub fn median_fps(times: &[f32]) -> Option<f32> {
     let mut sorted: Vec<f32> = times.iter().copied().filter(|t| *t > 0.0).collect();
@@ -33,9 +37,94 @@ pub fn fps_report(times: &[f32]) -> String {
     )
 }
 
+/// One frame's CPU time, by part.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CpuTime {
+    pub eval: Duration,
+    pub prepare: Duration,
+    pub encode: Duration,
+}
+
+/// `cpu per frame: …` and the last frame's counts, as `cena bench` gives
+/// them: the mean of each part over the timed frames, the nanoseconds per
+/// instance of evaluation and preparation, then instances, triangles and
+/// draw calls drawn and culled.
+pub fn cpu_report(times: &[CpuTime], instances: usize, last: &FrameStats) -> String {
+    let n = times.len().max(1) as u32;
+    let mean = |f: fn(&CpuTime) -> Duration| times.iter().map(f).sum::<Duration>() / n;
+    let (eval, prepare, encode) = (mean(|t| t.eval), mean(|t| t.prepare), mean(|t| t.encode));
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let per_instance = (eval + prepare).as_secs_f64() * 1e9 / instances.max(1) as f64;
+    format!(
+        "cpu per frame: {:.3} ms (scene {:.3} + prepare {:.3} + encode {:.3}); {per_instance:.0} ns per instance\n\
+         instances: {} drawn, {} culled; triangles: {} drawn, {} culled; draw calls: {} models + {} overlays",
+        ms(eval + prepare + encode),
+        ms(eval),
+        ms(prepare),
+        ms(encode),
+        last.instances_drawn,
+        last.instances_culled,
+        last.triangles,
+        last.triangles_culled,
+        last.draw_calls,
+        last.overlay_draw_calls,
+    )
+}
+
+/// `gpu per frame: median … ms over N timed frames`, or why there is none.
+pub fn gpu_report(times: &[f32], has_timer: bool) -> String {
+    let mut sorted = times.to_vec();
+    sorted.sort_by(f32::total_cmp);
+    match sorted.get(sorted.len().saturating_sub(1) / 2) {
+        Some(median) => format!(
+            "gpu per frame: median {median:.3} ms over {} timed frames (timestamp queries)",
+            sorted.len()
+        ),
+        None if has_timer => "gpu per frame: not measured (no timestamp came back)".into(),
+        None => "gpu per frame: not measured (this adapter has no timestamp queries)".into(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn cpu_and_gpu_reports_give_means_medians_and_counts() {
+        let t = |e, p, c| CpuTime {
+            eval: Duration::from_micros(e),
+            prepare: Duration::from_micros(p),
+            encode: Duration::from_micros(c),
+        };
+        let stats = FrameStats {
+            instances_drawn: 3,
+            instances_culled: 1,
+            triangles: 300,
+            triangles_culled: 100,
+            draw_calls: 2,
+            overlay_draw_calls: 1,
+            ..FrameStats::default()
+        };
+        let report = cpu_report(&[t(100, 200, 300), t(300, 400, 500)], 4, &stats);
+        assert!(
+            report.starts_with(
+                "cpu per frame: 0.900 ms (scene 0.200 + prepare 0.300 + encode 0.400); 125000 ns per instance"
+            ),
+            "{report}"
+        );
+        assert!(
+            report.ends_with(
+                "instances: 3 drawn, 1 culled; triangles: 300 drawn, 100 culled; draw calls: 2 models + 1 overlays"
+            ),
+            "{report}"
+        );
+        assert_eq!(
+            gpu_report(&[3.0, 1.0, 2.0], true),
+            "gpu per frame: median 2.000 ms over 3 timed frames (timestamp queries)"
+        );
+        assert!(gpu_report(&[], false).contains("no timestamp queries"));
+        assert!(gpu_report(&[], true).contains("no timestamp came back"));
+    }
 
     #[test]
     fn the_report_and_the_last_line_give_the_same_median() {

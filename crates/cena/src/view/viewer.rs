@@ -67,6 +67,8 @@ pub struct Viewer {
     pub stats: FrameStats,
     /// GPU time of a recent frame (timestamp queries), where measurable.
     pub gpu_ms: Option<f32>,
+    /// CPU time of the last frame's scene evaluation.
+    pub eval_time: std::time::Duration,
     /// Smoothed wall-clock frame time in seconds.
     pub frame_time: f32,
     pub frames: u64,
@@ -138,6 +140,7 @@ impl Viewer {
             warnings,
             stats: FrameStats::default(),
             gpu_ms: None,
+            eval_time: std::time::Duration::ZERO,
             frame_time: 0.0,
             frames: 0,
             quit: false,
@@ -365,8 +368,10 @@ impl Viewer {
         } else {
             self.frame_time * 0.9 + wall_dt * 0.1
         };
+        let start = std::time::Instant::now();
         self.scene
             .world_transforms_parallel(self.clock.time, &self.eval_plan, &mut self.instances);
+        self.eval_time = start.elapsed();
         let subject = self.follow.and_then(|r| self.subject(r, renderer));
         if subject.is_none() {
             self.follow = None;
