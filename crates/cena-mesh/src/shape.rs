@@ -75,6 +75,14 @@ fn positive(name: &'static str, v: f32) -> Result<(), MeshError> {
     }
 }
 
+fn non_negative(name: &'static str, v: f32) -> Result<(), MeshError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(bad(name, v, "must be a finite number, 0 or more"))
+    }
+}
+
 fn at_least(name: &'static str, v: u32, min: u32) -> Result<(), MeshError> {
     if v >= min {
         Ok(())
@@ -151,7 +159,9 @@ impl Shape {
                 outer,
                 slices,
             } => {
-                positive("Rin", inner)?;
+                // Rin 0 is a disc (its centre's triangles are degenerate,
+                // as a cone's apex is).
+                non_negative("Rin", inner)?;
                 positive("Rout", outer)?;
                 if outer <= inner {
                     return Err(bad(
@@ -194,6 +204,8 @@ impl Shape {
                 2 * (w(slices) + 1) + (w(slices) + 1) * (w(stacks) + 1)
             }
             Shape::Torus { slices, stacks, .. } => (w(slices) + 1) * (w(stacks) + 1),
+            // A disc (Rin 0) has one centre vertex per slice instead of a rim.
+            Shape::Ring { inner, slices, .. } if inner == 0.0 => 2 * (2 * w(slices) + 1),
             Shape::Ring { slices, .. } => 4 * (w(slices) + 1),
             Shape::Patch {
                 ref patches,

@@ -201,6 +201,53 @@ proptest! {
     }
 }
 
+/// `ring 0 R N` is a disc: both faces cover the regular N-gon's area, with
+/// the same counts and the radial u from 0 at the centre.
+#[test]
+fn a_ring_with_no_hole_is_a_disc() {
+    let (outer, sl) = (2.0f32, 24u32);
+    let m = Shape::Ring {
+        inner: 0.0,
+        outer,
+        slices: sl,
+    }
+    .build()
+    .unwrap();
+    check(&m, (2 * sl) as usize, (2 * sl) as usize, None).unwrap();
+    let mut area = [0.0f64; 2];
+    for [a, b, c] in m.triangles() {
+        let p = |i: u32| f(m.vertices[i as usize].position);
+        let n = cross(sub(p(b), p(a)), sub(p(c), p(a)));
+        // Facing +Y (first layer) or −Y (second): the cross product's y.
+        let side = usize::from(m.vertices[a as usize].normal[1] < 0.0);
+        let sign = if side == 0 { 1.0 } else { -1.0 };
+        assert!(
+            sign * n[1] >= -1e-9,
+            "triangle {a} {b} {c} faces the wrong way"
+        );
+        area[side] += n[1].abs() / 2.0;
+    }
+    let want = f64::from(sl) / 2.0
+        * f64::from(outer).powi(2)
+        * (std::f64::consts::TAU / f64::from(sl)).sin();
+    for a in area {
+        assert!((a - want).abs() < 1e-4 * want, "area {a}, want {want}");
+    }
+    for v in &m.vertices {
+        let r = v.position[0].hypot(v.position[2]);
+        assert!((r / outer - v.uv[0]).abs() < 1e-5, "{v:?}");
+    }
+    let e = Shape::Ring {
+        inner: -1.0,
+        outer,
+        slices: sl,
+    }
+    .build()
+    .unwrap_err()
+    .to_string();
+    assert_eq!(e, "Rin = -1: must be a finite number, 0 or more");
+}
+
 #[test]
 fn vertex_estimates_are_exact() {
     let shapes = [
@@ -239,6 +286,11 @@ fn vertex_estimates_are_exact() {
         },
         Shape::Ring {
             inner: 1.0,
+            outer: 2.0,
+            slices: 9,
+        },
+        Shape::Ring {
+            inner: 0.0,
             outer: 2.0,
             slices: 9,
         },

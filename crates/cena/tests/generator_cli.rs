@@ -24,7 +24,7 @@ fn files(dir: &Path) -> Vec<String> {
 #[test]
 fn course_command_lines_write_readable_models() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&[&str], usize); 8] = [
+    let cases: [(&[&str], usize); 9] = [
         (&["plane", "2", "3", "plane_2_3.3d"], 16),
         (&["plane", "2", "plane_2.3d"], 4),
         (&["box", "2", "3", "box_2_3.3d"], 96),
@@ -36,6 +36,8 @@ fn course_command_lines_write_readable_models() {
         (&["cone", "1", "2", "4", "3", "cone_1_2_4_3.3d"], 1 + 4 * 5),
         (&["torus", "1", "0.25", "8", "6", "torus.obj"], 9 * 7),
         (&["ring", "1", "2", "16", "ring.ply"], 4 * 17),
+        // RIN 0: a disc, one centre vertex per slice and layer.
+        (&["ring", "0", "2", "16", "disc.3d"], 2 * (17 + 16)),
     ];
     for (args, vertices) in cases {
         let out = generator(args, dir.path());

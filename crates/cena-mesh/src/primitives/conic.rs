@@ -64,6 +64,39 @@ fn add_cap(
     });
 }
 
+/// [`ring`] without a hole: each slice is one triangle from a centre
+/// vertex of its own (u 0, v the slice's middle, as the cone's apex does),
+/// so no triangle is degenerate and the radial texture does not pinch.
+fn disc(outer: f32, slices: u32) -> Mesh {
+    let sl = slices as usize;
+    let around = turn_table(slices);
+    let r = f64::from(outer);
+    let mut vertices = Vec::with_capacity(2 * (2 * sl + 1));
+    let mut strips = Vec::with_capacity(2 * sl);
+    for up in [true, false] {
+        let n = [0.0, if up { 1.0 } else { -1.0 }, 0.0];
+        let rim = vertices.len();
+        for (k, &(s, c)) in around.iter().enumerate() {
+            let p = f32x3([r * s, 0.0, r * c]);
+            vertices.push(Vertex::new(p, n, [1.0, frac(k as u32, slices)]));
+        }
+        let centres = vertices.len();
+        for k in 0..slices {
+            let v = ((f64::from(k) + 0.5) / f64::from(slices)) as f32;
+            vertices.push(Vertex::new([0.0; 3], n, [0.0, v]));
+        }
+        for k in 0..sl {
+            let (c, a, b) = (index(centres + k), index(rim + k), index(rim + k + 1));
+            // Counter-clockwise seen from the side the layer faces.
+            strips.push(if up { vec![c, a, b] } else { vec![c, b, a] });
+        }
+    }
+    Mesh {
+        vertices,
+        primitives: Primitives::Strips(strips),
+    }
+}
+
 /// A cone with its base disc on the XZ plane facing −Y and its apex at
 /// `y = height`. Side normals are the exact slant normals; the apex has one
 /// vertex per slice with the normal of that slice's middle angle. UV: base
@@ -174,8 +207,12 @@ pub fn cylinder(radius: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
 /// A flat annulus in the XZ plane between `inner` and `outer`, two-sided: a
 /// layer facing +Y and one facing −Y, one strip each. UV: u radial (0 at
 /// `inner`, 1 at `outer`), v around (from +Z towards +X), so a
-/// planet-ring strip texture maps directly.
+/// planet-ring strip texture maps directly. `inner` 0 gives a disc
+/// ([`disc`]).
 pub fn ring(inner: f32, outer: f32, slices: u32) -> Mesh {
+    if inner == 0.0 {
+        return disc(outer, slices);
+    }
     let sl = slices as usize;
     let around = turn_table(slices);
     let radii = [f64::from(inner), f64::from(outer)];
