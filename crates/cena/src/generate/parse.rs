@@ -32,6 +32,15 @@ fn size(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
     }
 }
 
+/// [`size`] that also takes 0 (a ring's RIN: 0 makes a disc).
+fn size_or_zero(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
+    match word.trim().parse::<f64>() {
+        Ok(v) if v == 0.0 => Ok(0.0),
+        _ => size(primitive, name, word)
+            .map_err(|e| UsageError(e.0.replace("a number greater than 0", "a number, 0 or more"))),
+    }
+}
+
 fn count(primitive: &str, name: &str, word: &str, min: u32) -> Result<u32, UsageError> {
     match word.trim().parse::<u32>() {
         Ok(v) if v >= min => Ok(v),
@@ -146,7 +155,8 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
             if n != 3 {
                 return Err(arity(prim, "RIN ROUT SLICES", n).into());
             }
-            let (inner, outer) = (size(prim, "RIN", &p[0])?, size(prim, "ROUT", &p[1])?);
+            let inner = size_or_zero(prim, "RIN", &p[0])?;
+            let outer = size(prim, "ROUT", &p[1])?;
             if outer <= inner {
                 return Err(UsageError(format!(
                     "ring: ROUT ({outer}) must be greater than RIN ({inner})"
