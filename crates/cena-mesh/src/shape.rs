@@ -205,7 +205,9 @@ impl Shape {
             }
             Shape::Torus { slices, stacks, .. } => (w(slices) + 1) * (w(stacks) + 1),
             // A disc (Rin 0) has one centre vertex per slice instead of a rim.
-            Shape::Ring { inner, slices, .. } if inner == 0.0 => 2 * (2 * w(slices) + 1),
+            Shape::Ring {
+                inner: 0.0, slices, ..
+            } => 2 * (2 * w(slices) + 1),
             Shape::Ring { slices, .. } => 4 * (w(slices) + 1),
             Shape::Patch {
                 ref patches,
