@@ -35,7 +35,7 @@ fn size(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
 /// [`size`] that also takes 0 (a ring's RIN: 0 makes a disc).
 fn size_or_zero(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
     match word.trim().parse::<f64>() {
-        Ok(v) if v == 0.0 => Ok(0.0),
+        Ok(0.0) => Ok(0.0),
         _ => size(primitive, name, word)
             .map_err(|e| UsageError(e.0.replace("a number greater than 0", "a number, 0 or more"))),
     }
