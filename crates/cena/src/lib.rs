@@ -55,6 +55,21 @@ pub fn load_scene(path: &std::path::Path, keep_going: bool) -> anyhow::Result<ce
     };
     let scene = cena_scene::load_with(path, &opts)?;
     logging::print_scene_warnings(&scene);
+    if scene.nodes.iter().all(|n| n.models.is_empty()) {
+        // Not an error (a lights-and-sky scene is valid), but an empty
+        // picture with no word of why is the usual result of a misplaced
+        // <models> or a typo in its tag.
+        eprintln!(
+            "{}: warning: the scene has no models, so only the background{} is drawn \
+             (models go in <models><model file=\"…\"/></models> inside a <group>)",
+            path.display(),
+            if scene.skybox.is_some() {
+                " and the skybox"
+            } else {
+                ""
+            }
+        );
+    }
     Ok(scene)
 }
 

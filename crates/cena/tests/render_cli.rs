@@ -238,3 +238,31 @@ fn load_errors_start_with_the_place_and_say_the_reason_once() {
         "no prefix before the place: {err}"
     );
 }
+
+/// A scene without a single model renders (the background), but says why
+/// the picture is empty; a scene with models says nothing of the kind.
+#[test]
+fn a_scene_without_models_is_drawn_with_a_warning() {
+    if !has_gpu() {
+        return;
+    }
+    let dir = scene_dir("sphere.3d");
+    let o = cena(&["render", "scene.xml", "-o", "full.png"], dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("no models"), "{}", stderr(&o));
+    // <model> written outside <models>: the loader warns about the tag, and
+    // the scene ends up with nothing to draw.
+    std::fs::write(
+        dir.path().join("empty.xml"),
+        "<world>\n  <window width=\"32\" height=\"24\"/>\n  <group>\n    <model file=\"sphere.3d\"/>\n  </group>\n</world>\n",
+    )
+    .unwrap();
+    let o = cena(&["render", "empty.xml", "-o", "empty.png"], dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("empty.xml: warning: the scene has no models"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(dir.path().join("empty.png").is_file());
+}
