@@ -111,13 +111,31 @@ fn teapot_normals_are_unit_and_point_outward() {
         }
     }
     // The lid's tip and the bottom's centre, where rows collapse: straight
-    // up and straight down.
-    let top = mesh
-        .vertices
-        .iter()
-        .max_by(|a, b| a.position[2].total_cmp(&b.position[2]))
-        .unwrap();
-    assert!(top.normal[2] > 0.999, "lid tip normal {:?}", top.normal);
+    // up and straight down, at every tessellation (rounding leaves a
+    // derivative there that is tiny but not zero, which must not decide
+    // the normal).
+    for t in [3, 4, 5, 7, 10, 16, 20] {
+        let mesh = tessellate(&set, t);
+        let top_z = mesh
+            .vertices
+            .iter()
+            .map(|v| v.position[2])
+            .fold(f32::MIN, f32::max);
+        let tips: Vec<_> = mesh
+            .vertices
+            .iter()
+            .filter(|v| v.position[2] == top_z)
+            .collect();
+        assert!(tips.len() > 1, "t = {t}");
+        for v in tips {
+            assert!(
+                v.normal[2] > 0.99,
+                "t = {t}: lid tip at {:?} normal {:?}",
+                v.position,
+                v.normal
+            );
+        }
+    }
     let bottom = mesh
         .vertices
         .iter()

@@ -61,6 +61,18 @@ pub fn evaluate(cp: &[[f64; 3]; 16], u: f64, v: f64) -> ([f64; 3], [f64; 3], [f6
     (p, pu, pv)
 }
 
+/// The diagonal of the control points' bounding box.
+fn patch_size(cp: &[[f64; 3]; 16]) -> f64 {
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for p in cp {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    len([hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]])
+}
+
 /// Samples one patch on a `(t+1)²` grid; returns whether each vertex's
 /// normal was degenerate.
 fn sample_patch(
@@ -71,6 +83,12 @@ fn sample_patch(
 ) -> Vec<bool> {
     let n = t as usize + 1;
     let mut flags = Vec::with_capacity(n * n);
+    // The degeneracy test is relative to the patch's size, not to the
+    // derivatives': where a row of control points collapses to one point,
+    // rounding leaves a derivative of ~1e-16 instead of 0, and its cross
+    // product with the other points any way round the tip.
+    let size = patch_size(cp);
+    let tiny = 1e-10 * size * size;
     // Curves along u of each control row, and their u-derivatives.
     let mut q = vec![[[0.0f64; 3]; 4]; n];
     let mut qu = vec![[[0.0f64; 3]; 4]; n];
@@ -92,7 +110,7 @@ fn sample_patch(
             }
             let nrm = cross(pu, pv);
             let l = len(nrm);
-            let degenerate = l.is_nan() || l <= 1e-9 * len(pu) * len(pv) || l == 0.0;
+            let degenerate = l.is_nan() || l <= tiny || l <= 1e-9 * len(pu) * len(pv);
             flags.push(degenerate);
             let unit = if degenerate {
                 [0.0; 3]
