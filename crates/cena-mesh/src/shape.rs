@@ -144,6 +144,14 @@ impl Shape {
             } => {
                 positive("R", major)?;
                 positive("r", minor)?;
+                // The outer rim is at R + r, which must itself be a float.
+                if !(major + minor).is_finite() {
+                    return Err(bad(
+                        "R + r",
+                        format!("{major:e} + {minor:e}"),
+                        "must be at most about 3.4e38 (the torus's outer radius)",
+                    ));
+                }
                 if minor >= major {
                     return Err(bad(
                         "r",

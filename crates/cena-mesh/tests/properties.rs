@@ -374,4 +374,16 @@ fn bad_parameters_name_the_argument() {
     .unwrap_err()
     .to_string();
     assert!(e.starts_with("r = 2: must be smaller than R"), "{e}");
+    // Each radius fits a float, their sum does not.
+    let e = Shape::Torus {
+        major: 3e38,
+        minor: 2e38,
+        slices: 8,
+        stacks: 8,
+    }
+    .build()
+    .unwrap_err()
+    .to_string();
+    assert!(e.starts_with("R + r = 3e38 + 2e38: "), "{e}");
+    assert!(e.contains("at most about 3.4e38"), "{e}");
 }
