@@ -25,6 +25,11 @@ pub enum ThreeDLayout {
     CountedSoup,
     /// A count of triangles, then three times as many `x y z` lines.
     CountedTriangles,
+    /// Vertex lines with texture coordinates and/or normals, three a
+    /// triangle: `width` 5 (`x y z s t`), 6 (`x y z nx ny nz`) or 8
+    /// (`x y z nx ny nz s t`), after a count line (of vertices or of
+    /// triangles) or not.
+    VertexSoup { width: u8, counted: bool },
 }
 
 impl std::fmt::Display for ThreeDLayout {
@@ -37,9 +42,33 @@ impl std::fmt::Display for ThreeDLayout {
             ThreeDLayout::CountedTriangles => {
                 "counted triangle soup (triangle count, x y z lines, three a triangle)"
             }
+            ThreeDLayout::VertexSoup { width, counted } => {
+                return write!(
+                    f,
+                    "triangle soup of '{}' lines{}, three a triangle",
+                    names(usize::from(*width)).join(" "),
+                    if *counted { " after a count" } else { "" }
+                );
+            }
         })
     }
 }
+
+/// The values of a vertex line of `width` values, by name.
+fn names(width: usize) -> &'static [&'static str] {
+    match width {
+        5 => &["x", "y", "z", "s", "t"],
+        6 => &["x", "y", "z", "nx", "ny", "nz"],
+        8 => &["x", "y", "z", "nx", "ny", "nz", "s", "t"],
+        _ => &["x", "y", "z"],
+    }
+}
+
+/// Widths of the vertex lines a soup may have.
+const SOUP_WIDTHS: [usize; 4] = [3, 5, 6, 8];
+
+/// What the vertex lines may hold, for messages.
+const SOUP_LINES: &str = "'x y z', 'x y z s t', 'x y z nx ny nz' or 'x y z nx ny nz s t'";
 
 /// Reads `.3d` bytes; `path` is for messages. A leading UTF-8 byte-order
 /// mark (Windows Notepad writes one) is skipped, and columns count from
@@ -57,23 +86,35 @@ pub fn read_3d(path: &Path, bytes: &[u8]) -> Result<(Mesh, ThreeDLayout), MeshEr
     let first = s.count_tokens();
     let second = s.count_tokens_next_line();
     let (mut mesh, layout) = match (first, second) {
-        (3, _) => (soup(&mut s)?, ThreeDLayout::TriangleSoup),
-        (1, 3) => counted(&mut s)?,
+        (w, _) if SOUP_WIDTHS.contains(&w) => soup(&mut s, w)?,
+        (1, w) if SOUP_WIDTHS.contains(&w) => counted(&mut s, w)?,
         (1, 0 | 1) => two_counts(&mut s)?,
         (1, n) => return Err(bad_second_line(&mut s, n)),
-        _ => {
-            return Err(s.decimal_comma(3).unwrap_or_else(|| {
-                s.error(format!(
-                    "expected a vertex count or 'x y z' on the first line, found {first} values"
-                ))
-            }));
-        }
+        _ => return Err(bad_first_line(&s, first)),
     };
-    if layout == ThreeDLayout::Native {
+    let has_normals = matches!(layout, ThreeDLayout::VertexSoup { width: 6 | 8, .. });
+    if layout == ThreeDLayout::Native || has_normals {
         let repair = repair_normals(&mut mesh);
         warn_repaired(path, repair, mesh.vertices.len());
     }
     Ok((mesh, layout))
+}
+
+/// The error for a first line that is neither a count nor a vertex line;
+/// an OBJ file (`v x y z`) named `.3d` is told so.
+fn bad_first_line(s: &Scanner, n: usize) -> MeshError {
+    if s.bytes[s.pos..].starts_with(b"v ") || s.bytes[s.pos..].starts_with(b"# ") {
+        return s.error(format!(
+            "expected a vertex count or {SOUP_LINES} on the first line, found {}: \
+             this looks like a Wavefront OBJ file; name it .obj",
+            s.found()
+        ));
+    }
+    s.decimal_comma(3).unwrap_or_else(|| {
+        s.error(format!(
+            "expected a vertex count or {SOUP_LINES} on the first line, found {n} values"
+        ))
+    })
 }
 
 /// The error for a count line followed by a line that is neither a count
@@ -88,7 +129,7 @@ fn bad_second_line(s: &mut Scanner, n: usize) -> MeshError {
     s.skip_blank();
     s.decimal_comma(3).unwrap_or_else(|| {
         s.error(format!(
-            "expected a second count or 'x y z' on the line after the first count, found {n} values"
+            "expected a second count or {SOUP_LINES} on the line after the first count, found {n} values"
         ))
     })
 }
@@ -190,12 +231,22 @@ fn index(s: &mut Scanner, n: usize) -> Result<u32, MeshError> {
 }
 
 fn point(s: &mut Scanner) -> Result<[f32; 3], MeshError> {
+    let v = row(s, 3)?;
+    Ok([v[0], v[1], v[2]])
+}
+
+/// One vertex line of `width` values ([`names`]), on a line of its own.
+fn row(s: &mut Scanner, width: usize) -> Result<[f32; 8], MeshError> {
+    let names = names(width);
     let read = |s: &mut Scanner| {
-        let p = [s.f32("x")?, s.f32("y")?, s.f32("z")?];
-        s.end_line("x y z")?;
-        Ok(p)
+        let mut v = [0.0f32; 8];
+        for (slot, name) in v.iter_mut().zip(names) {
+            *slot = s.f32(name)?;
+        }
+        s.end_line(&names.join(" "))?;
+        Ok(v)
     };
-    read(s).map_err(|e| s.decimal_comma(3).unwrap_or(e))
+    read(s).map_err(|e| s.decimal_comma(width).unwrap_or(e))
 }
 
 fn indexed(s: &mut Scanner, p: u64, i: u64) -> Result<Mesh, MeshError> {
@@ -232,69 +283,123 @@ fn indexed(s: &mut Scanner, p: u64, i: u64) -> Result<Mesh, MeshError> {
     Ok(mesh)
 }
 
-/// Plain `x y z` lines to the end of the file, three a triangle.
-fn soup(s: &mut Scanner) -> Result<Mesh, MeshError> {
-    let mut points = Vec::new();
+/// Vertex lines of `width` values to the end of the file, three a triangle.
+fn soup(s: &mut Scanner, width: usize) -> Result<(Mesh, ThreeDLayout), MeshError> {
+    not_decimal_commas(s, width)?;
+    let mut rows = Vec::new();
     loop {
         s.skip_blank();
         if s.at_end() {
             break;
         }
-        points.push(point(s)?);
+        rows.push(row(s, width)?);
     }
-    triangles_of(s, &points)
+    let layout = if width == 3 {
+        ThreeDLayout::TriangleSoup
+    } else {
+        soup_layout(width, false)
+    };
+    Ok((triangles_of(s, &rows, width)?, layout))
 }
 
-/// A count line, then `x y z` lines. Most files count the points; many
-/// count the triangles (three lines each). The point reading wins when the
-/// lines fit it; otherwise the lines must number exactly three times the
-/// count, so a file never fits both and a broken one fits neither.
-fn counted(s: &mut Scanner) -> Result<(Mesh, ThreeDLayout), MeshError> {
+/// `x,y z` decimal commas split into more values than the line has: a
+/// first vertex line of 3 values written with decimal commas is refused
+/// with the hint, not read as 5, 6 or 8 values.
+fn not_decimal_commas(s: &Scanner, width: usize) -> Result<(), MeshError> {
+    match s.decimal_comma(3) {
+        Some(e) if width != 3 => Err(e),
+        _ => Ok(()),
+    }
+}
+
+fn soup_layout(width: usize, counted: bool) -> ThreeDLayout {
+    ThreeDLayout::VertexSoup {
+        width: width as u8,
+        counted,
+    }
+}
+
+/// A count line, then vertex lines of `width` values. Most files count the
+/// points; many count the triangles (three lines each). The point reading
+/// wins when the lines fit it; otherwise the lines must number exactly
+/// three times the count, so a file never fits both and a broken one fits
+/// neither.
+fn counted(s: &mut Scanner, width: usize) -> Result<(Mesh, ThreeDLayout), MeshError> {
     let at_count = s.clone();
     let n = s.uint("the number of points (or of triangles)")?;
     s.end_line("the number of points")?;
-    let c = check_count(s, n, 6, "points")?;
-    let mut points = Vec::with_capacity(c);
+    let c = check_count(s, n, 2 * width as u64, "points")?;
+    s.skip_blank();
+    not_decimal_commas(s, width)?;
+    let mut rows = Vec::with_capacity(c);
     loop {
         s.skip_blank();
         if s.at_end() {
             break;
         }
-        if points.len() == c && s.count_tokens() != 3 {
+        if rows.len() == c && s.count_tokens() != width {
             return Err(s.error(format!(
                 "unexpected data after the {c} points: {}",
                 s.found()
             )));
         }
-        points.push(point(s)?);
+        rows.push(row(s, width)?);
     }
-    let layout = if points.len() == c {
+    let layout = if rows.len() == c {
         ThreeDLayout::CountedSoup
-    } else if points.len() == c.saturating_mul(3) {
+    } else if rows.len() == c.saturating_mul(3) {
         ThreeDLayout::CountedTriangles
     } else {
         return Err(at_count.error(format!(
-            "the count says {c}, but {} 'x y z' lines follow: expected {c} (a count of points) \
+            "the count says {c}, but {} '{}' lines follow: expected {c} (a count of points) \
              or {} (a count of triangles, three lines each)",
-            points.len(),
+            rows.len(),
+            names(width).join(" "),
             c.saturating_mul(3)
         )));
     };
-    Ok((triangles_of(s, &points)?, layout))
+    let layout = if width == 3 {
+        layout
+    } else {
+        soup_layout(width, true)
+    };
+    Ok((triangles_of(s, &rows, width)?, layout))
 }
 
-/// The flat-shaded mesh of a point soup, which must hold whole triangles.
-fn triangles_of(s: &Scanner, points: &[[f32; 3]]) -> Result<Mesh, MeshError> {
-    if !points.len().is_multiple_of(3) {
+/// The mesh of a soup of vertex lines, which must hold whole triangles:
+/// flat-shaded unless the lines give normals, with their texture
+/// coordinates where they give them.
+fn triangles_of(s: &Scanner, rows: &[[f32; 8]], width: usize) -> Result<Mesh, MeshError> {
+    if !rows.len().is_multiple_of(3) {
         return Err(MeshError::invalid(
             s.path,
             format!(
                 "{} points is not a whole number of triangles (three points each)",
-                points.len()
+                rows.len()
             ),
         ));
     }
-    Ok(flat_from_positions(points))
+    let position = |r: &[f32; 8]| [r[0], r[1], r[2]];
+    if width == 6 || width == 8 {
+        let uv = |r: &[f32; 8]| if width == 8 { [r[6], r[7]] } else { [0.0; 2] };
+        let vertices: Vec<Vertex> = rows
+            .iter()
+            .map(|r| Vertex::new(position(r), [r[3], r[4], r[5]], uv(r)))
+            .collect();
+        let count = vertices.len() as u32;
+        return Ok(Mesh {
+            vertices,
+            primitives: Primitives::Triangles((0..count).collect()),
+        });
+    }
+    let points: Vec<[f32; 3]> = rows.iter().map(position).collect();
+    let mut mesh = flat_from_positions(&points);
+    if width == 5 {
+        for (v, r) in mesh.vertices.iter_mut().zip(rows) {
+            v.uv = [r[3], r[4]];
+        }
+    }
+    Ok(mesh)
 }
 
 fn finish(s: &mut Scanner, after: &str) -> Result<(), MeshError> {
@@ -417,6 +522,72 @@ mod tests {
         // Commas that separate values are still read as separators.
         let (m, _) = read("-1,0,1\n1,0,1\n1,0,-1\n").unwrap();
         assert_eq!(m.vertices[2].position, [1.0, 0.0, -1.0]);
+    }
+
+    /// Student layouts with full vertex lines, three a triangle: with or
+    /// without a count (of vertices or of triangles), 5, 6 or 8 values.
+    #[test]
+    fn soups_of_vertex_lines_keep_their_normals_and_texture_coordinates() {
+        let tri8 = "0 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n";
+        for (text, width, counted) in [
+            (format!("3\n{tri8}"), 8, true),
+            (format!("1\n{tri8}"), 8, true),
+            (tri8.to_string(), 8, false),
+        ] {
+            let (m, l) = read(&text).unwrap();
+            assert_eq!(l, ThreeDLayout::VertexSoup { width, counted }, "{text}");
+            assert_eq!(m.triangle_count(), 1);
+            assert_eq!(m.vertices[1].uv, [1.0, 0.0]);
+            assert_eq!(m.vertices[2].normal, [0.0, 0.0, 1.0]);
+        }
+        // Normals only: kept (a zero one repaired from its triangle).
+        let (m, l) = read("3\n0 0 0 0 0 1\n1 0 0 0 0 0\n0 1 0 0 0 1\n").unwrap();
+        assert_eq!(
+            l,
+            ThreeDLayout::VertexSoup {
+                width: 6,
+                counted: true
+            }
+        );
+        assert_eq!(m.vertices[1].normal, [0.0, 0.0, 1.0]);
+        // Texture coordinates only: flat normals from the winding.
+        let (m, l) = read("0 0 0 0 0\n0 1 0 0 1\n1 0 0 1 0\n").unwrap();
+        assert_eq!(
+            l,
+            ThreeDLayout::VertexSoup {
+                width: 5,
+                counted: false
+            }
+        );
+        assert_eq!(m.vertices[0].normal, [0.0, 0.0, -1.0]);
+        assert_eq!(m.vertices[2].uv, [1.0, 0.0]);
+        // A line of another width is placed.
+        let e = read("3\n0 0 0 0 0 1\n1 0 0 0 0\n0 1 0 0 0 1\n").unwrap_err();
+        assert!(e.starts_with("m.3d:3:"), "{e}");
+        assert!(e.contains("nz"), "{e}");
+        assert_eq!(
+            ThreeDLayout::VertexSoup {
+                width: 6,
+                counted: true
+            }
+            .to_string(),
+            "triangle soup of 'x y z nx ny nz' lines after a count, three a triangle"
+        );
+    }
+
+    #[test]
+    fn lines_that_fit_no_layout_list_the_ones_that_do() {
+        let e = read("3\n0 0 0 1\n1 0 0 1\n0 1 0 1\n").unwrap_err();
+        assert!(
+            e.ends_with(
+                "expected a second count or 'x y z', 'x y z s t', 'x y z nx ny nz' or \
+                 'x y z nx ny nz s t' on the line after the first count, found 4 values"
+            ),
+            "{e}"
+        );
+        let e = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap_err();
+        assert!(e.starts_with("m.3d:1:1: "), "{e}");
+        assert!(e.contains("Wavefront OBJ file; name it .obj"), "{e}");
     }
 
     #[test]
