@@ -42,6 +42,10 @@ pub struct Args {
     /// Warn about missing or broken models and render without them.
     #[arg(long)]
     pub keep_going: bool,
+    /// The option that gave `output`, for messages (`engine` calls it
+    /// `--render`).
+    #[arg(skip = "--output")]
+    pub output_flag: &'static str,
 }
 
 /// The look of a render: shared by `render`, `bench` and `engine --render`.
@@ -275,7 +279,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         Some(n) => {
             let pattern = Pattern::parse(&args.output.to_string_lossy()).ok_or_else(|| {
-                UsageError("--frames needs an --output pattern such as out_%04d.png".into())
+                UsageError(format!(
+                    "--frames needs {} {} pattern such as out_%04d.png",
+                    article(args.output_flag),
+                    args.output_flag
+                ))
             })?;
             let bar = indicatif::ProgressBar::new(n as u64);
             bar.set_style(
@@ -294,6 +302,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
 }
 
+/// "an --output", "a --render".
+fn article(flag: &str) -> &'static str {
+    if flag.starts_with("--o") { "an" } else { "a" }
+}
+
 fn check_args(args: &Args) -> anyhow::Result<()> {
     if let Some(n) = args.frames {
         if n == 0 {
@@ -303,13 +316,30 @@ fn check_args(args: &Args) -> anyhow::Result<()> {
             return Err(UsageError(format!("--fps must be positive, got {}", args.fps)).into());
         }
     }
+    let flag = args.output_flag;
     let first = match (args.frames, Pattern::parse(&args.output.to_string_lossy())) {
         (Some(_), Some(p)) => {
-            p.check()?;
+            p.check(flag)?;
             p.path(0)
         }
-        _ => args.output.clone(),
+        (Some(_), None) => {
+            return Err(UsageError(format!(
+                "--frames needs {} {flag} pattern such as out_%04d.png, got {}",
+                article(flag),
+                args.output.display()
+            ))
+            .into());
+        }
+        (None, Some(_)) => {
+            tracing::warn!(
+                "{flag} {} has a frame-number placeholder but --frames is not given: \
+                 writing one image with that very name",
+                args.output.display()
+            );
+            args.output.clone()
+        }
+        (None, None) => args.output.clone(),
     };
-    check_png_output("--output", &first)?;
+    check_png_output(flag, &first)?;
     Ok(())
 }

@@ -68,4 +68,28 @@ fn bad_arguments_are_usage_errors() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(!dir.path().join("x.png").exists());
+    // Frames need a numbered name; the message names engine's own flag.
+    let out = Command::new(engine)
+        .current_dir(dir.path())
+        .args(["scene.xml", "--render", "x.png", "--frames", "2"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("--frames needs a --render pattern such as out_%04d.png"),
+        "{}",
+        stderr(&out)
+    );
+    let out = Command::new(engine)
+        .current_dir(dir.path())
+        .args(["scene.xml", "--render", "m_%d_%d.png", "--frames", "2"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("--render m_%d_%d.png: expected one frame-number placeholder"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(!dir.path().join("x.png").exists());
 }

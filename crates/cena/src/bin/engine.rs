@@ -26,7 +26,8 @@ struct Cli {
     /// Image height for --render (default: the scene's <window>).
     #[arg(long, requires = "render")]
     height: Option<u32>,
-    /// Frames per second of scene time for --render --frames.
+    /// Frames per second of scene time for --render --frames (in the
+    /// window, --frames advances 1/60 s a frame).
     #[arg(long, default_value_t = 30.0, requires = "render")]
     fps: f32,
     #[command(flatten)]
@@ -80,5 +81,6 @@ fn render(
         frames,
         fps,
         keep_going: v.keep_going,
+        output_flag: "--render",
     })
 }

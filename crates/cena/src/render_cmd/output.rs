@@ -7,6 +7,8 @@ use anyhow::Context;
 /// The `%d` / `%0Nd` placeholder of an output pattern, if it has one.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Pattern {
+    /// The pattern as the user wrote it, for messages.
+    text: String,
     prefix: String,
     width: usize,
     suffix: String,
@@ -22,6 +24,7 @@ impl Pattern {
         let after = &rest[digits.len()..];
         let suffix = after.strip_prefix('d')?;
         Some(Pattern {
+            text: path.to_string(),
             prefix: path[..start].to_string(),
             width: digits.parse().unwrap_or(0),
             suffix: suffix.to_string(),
@@ -29,12 +32,12 @@ impl Pattern {
     }
 
     /// A usage error for a pattern that would leave a placeholder in every
-    /// name (`f_%04d_%04d.png`).
-    pub fn check(&self) -> Result<(), crate::UsageError> {
+    /// name (`f_%04d_%04d.png`); `flag` is the option that gave it.
+    pub fn check(&self, flag: &str) -> Result<(), crate::UsageError> {
         if self.suffix.contains('%') || self.prefix.contains('%') {
             return Err(crate::UsageError(format!(
-                "--output {}%0{}d{}: expected one frame-number placeholder, found more",
-                self.prefix, self.width, self.suffix
+                "{flag} {}: expected one frame-number placeholder, found more",
+                self.text
             )));
         }
         Ok(())
@@ -92,15 +95,15 @@ mod tests {
         let p = Pattern::parse("f%d.png").expect("has a pattern");
         assert_eq!(p.path(12), PathBuf::from("f12.png"));
         assert_eq!(Pattern::parse("plain.png"), None);
-        assert!(Pattern::parse("f_%04d.png").unwrap().check().is_ok());
-        let twice = Pattern::parse("f_%04d_%04d.png")
+        assert!(Pattern::parse("f_%04d.png").unwrap().check("-o").is_ok());
+        // The message shows the pattern as written.
+        let twice = Pattern::parse("multi_%d_%d.png")
             .unwrap()
-            .check()
+            .check("--output")
             .unwrap_err();
-        assert!(
-            twice.0.contains("one frame-number placeholder"),
-            "{}",
-            twice.0
+        assert_eq!(
+            twice.0,
+            "--output multi_%d_%d.png: expected one frame-number placeholder, found more"
         );
         assert_eq!(Pattern::parse("100%.png"), None);
     }
