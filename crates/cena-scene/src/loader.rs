@@ -425,5 +425,10 @@ pub(crate) fn normalize(p: &Path) -> PathBuf {
             other => out.push(other.as_os_str()),
         }
     }
+    // `.` next to a scene given by a bare name: the folder, not nothing
+    // (an empty path exists nowhere and prints as nothing).
+    if out.as_os_str().is_empty() {
+        out.push(".");
+    }
     out
 }

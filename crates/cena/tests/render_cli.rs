@@ -266,3 +266,24 @@ fn a_scene_without_models_is_drawn_with_a_warning() {
     );
     assert!(dir.path().join("empty.png").is_file());
 }
+
+/// `file="."` in a scene given by a bare name (the usual `cena render
+/// scene.xml`) names the scene's folder: said so, not "not found: " with
+/// an empty name.
+#[test]
+fn the_scenes_own_folder_as_a_model_is_named() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(
+        dir.path().join("dot.xml"),
+        "<world>\n  <group>\n    <models><model file=\".\"/></models>\n  </group>\n</world>\n",
+    )
+    .unwrap();
+    let o = cena(&["render", "dot.xml", "-o", "out.png"], dir.path());
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("dot.xml:3:20: . is a folder, not a model file"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.path().join("out.png").exists());
+}
