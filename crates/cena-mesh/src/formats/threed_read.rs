@@ -75,7 +75,19 @@ const SOUP_LINES: &str = "'x y z', 'x y z s t', 'x y z nx ny nz' or 'x y z nx ny
 /// after it. Native files get their bad normals repaired (see
 /// [`repair_normals`]); the other layouts have none to repair.
 pub fn read_3d(path: &Path, bytes: &[u8]) -> Result<(Mesh, ThreeDLayout), MeshError> {
-    let mut s = Scanner::new(path, strip_bom(bytes));
+    let bytes = strip_bom(bytes);
+    // Lone CR line ends (classic Mac OS editors) read as line ends.
+    let owned: Vec<u8>;
+    let bytes = if bytes.contains(&b'\r') && !bytes.contains(&b'\n') {
+        owned = bytes
+            .iter()
+            .map(|&b| if b == b'\r' { b'\n' } else { b })
+            .collect();
+        &owned[..]
+    } else {
+        bytes
+    };
+    let mut s = Scanner::new(path, bytes);
     s.skip_blank();
     if s.at_end() {
         return Err(MeshError::invalid(
@@ -573,6 +585,14 @@ mod tests {
             .to_string(),
             "triangle soup of 'x y z nx ny nz' lines after a count, three a triangle"
         );
+    }
+
+    #[test]
+    fn lone_cr_line_ends_read_as_line_ends() {
+        let (m, l) = read("3\r0 0 0\r1 0 0\r0 1 0\r").unwrap();
+        assert_eq!((l, m.triangle_count()), (ThreeDLayout::CountedSoup, 1));
+        let e = read("3\r0 0 0\r1 0\r0 1 0\r").unwrap_err();
+        assert!(e.starts_with("m.3d:3:"), "{e}");
     }
 
     #[test]

@@ -94,6 +94,9 @@ impl<'a> Reader<'a> {
         self.next += 1;
         let t = tokens(text);
         if t.len() != n {
+            if let Some(e) = decimal_commas(self.path, (no, text), n) {
+                return Err(e);
+            }
             let col = t.get(n).map_or(text.len() + 1, |t| t.col);
             return Err(MeshError::syntax(
                 self.path,
@@ -131,6 +134,38 @@ impl<'a> Reader<'a> {
     }
 }
 
+/// The error for a line written with decimal commas (`1,5 0,0 2,25`): only
+/// when reading each comma between two digits as a decimal point gives
+/// exactly `n` values, placed at the first such number.
+fn decimal_commas(path: &Path, (no, text): (usize, &str), n: usize) -> Option<MeshError> {
+    let words: Vec<(usize, &str)> = text
+        .split_whitespace()
+        .map(|w| (w.as_ptr() as usize - text.as_ptr() as usize + 1, w))
+        .collect();
+    let decimal = |w: &str| {
+        let b = w.as_bytes();
+        w.matches(',').count() == 1
+            && (1..b.len().saturating_sub(1))
+                .any(|i| b[i] == b',' && b[i - 1].is_ascii_digit() && b[i + 1].is_ascii_digit())
+    };
+    let (col, word) = *words.iter().find(|(_, w)| decimal(w))?;
+    let values_if_decimal = words.len() == n
+        && words
+            .iter()
+            .all(|(_, w)| w.replace(',', ".").parse::<f64>().is_ok());
+    values_if_decimal.then(|| {
+        MeshError::syntax(
+            path,
+            no,
+            col,
+            format!(
+                "expected a number such as 0.5 (with a dot, not a comma), found {}",
+                quote_str(word)
+            ),
+        )
+    })
+}
+
 fn plural(n: usize) -> &'static str {
     if n == 1 { "" } else { "s" }
 }
@@ -155,8 +190,25 @@ pub fn parse_patch_file(path: &Path) -> Result<PatchSet, MeshError> {
 /// byte-order mark is skipped and columns count from after it.
 pub fn parse_patch_str(path: &Path, text: &str) -> Result<PatchSet, MeshError> {
     let text = strip_bom_str(text);
+    // Line ends of lone CRs (classic Mac OS editors) read as line ends;
+    // columns do not change.
+    let owned;
+    let text = if text.contains('\r') && !text.contains('\n') {
+        owned = text.replace('\r', "\n");
+        owned.as_str()
+    } else {
+        text
+    };
     let mut r = Reader::new(path, text);
     let (n, no, col) = r.count("the number of patches")?;
+    if n == 0 {
+        return Err(MeshError::syntax(
+            path,
+            no,
+            col,
+            "the file says 0 patches; expected at least 1",
+        ));
+    }
     if n > r.remaining() {
         return Err(r.too_few(n, "patches", (no, col)));
     }
@@ -254,6 +306,30 @@ mod tests {
             s.push_str(&format!("{}, {},0\n", k % 4, k / 4));
         }
         s
+    }
+
+    #[test]
+    fn decimal_commas_zero_patches_and_lone_cr_line_ends() {
+        let head = "1\n0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15\n16\n";
+        let mut text = head.to_string();
+        text.push_str("1,5 0,25 3\n");
+        for _ in 1..16 {
+            text.push_str("0 0 0\n");
+        }
+        let e = parse(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "t.patch:4:1: expected a number such as 0.5 (with a dot, not a comma), found '1,5'"
+        );
+        // Commas that separate values stay separators.
+        let text = with_points(head).replace("\n", "\r");
+        let set = parse(&text).unwrap();
+        assert_eq!((set.patches.len(), set.points.len()), (1, 16));
+        let e = parse("0\n0\n").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "t.patch:1:1: the file says 0 patches; expected at least 1"
+        );
     }
 
     #[test]
