@@ -24,7 +24,7 @@ fn files(dir: &Path) -> Vec<String> {
 #[test]
 fn course_command_lines_write_readable_models() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&[&str], usize); 9] = [
+    let cases: [(&[&str], usize); 10] = [
         (&["plane", "2", "3", "plane_2_3.3d"], 16),
         (&["plane", "2", "plane_2.3d"], 4),
         (&["box", "2", "3", "box_2_3.3d"], 96),
@@ -38,6 +38,11 @@ fn course_command_lines_write_readable_models() {
         (&["ring", "1", "2", "16", "ring.ply"], 4 * 17),
         // RIN 0: a disc, one centre vertex per slice and layer.
         (&["ring", "0", "2", "16", "disc.3d"], 2 * (17 + 16)),
+        // Whole numbers written with a decimal point.
+        (
+            &["sphere", "1", "10.0", "10.", "sphere_dot.3d"],
+            9 * 11 + 20,
+        ),
     ];
     for (args, vertices) in cases {
         let out = generator(args, dir.path());
@@ -67,7 +72,7 @@ fn course_command_lines_write_readable_models() {
 #[test]
 fn bad_arguments_exit_2_with_one_line_and_no_file() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&[&str], &str); 19] = [
+    let cases: [(&[&str], &str); 20] = [
         (
             &["sphere", "1", "10", "out.3d"],
             "wrong number of parameters",
@@ -90,6 +95,10 @@ fn bad_arguments_exit_2_with_one_line_and_no_file() {
         (&["box", "2", "0", "out.3d"], "DIVISIONS"),
         (&["cone", "1", "inf", "4", "3", "out.3d"], "HEIGHT"),
         (&["cone", "1", "2", "4", "3.5", "out.3d"], "STACKS"),
+        (
+            &["sphere", "1", "99999999999999999999", "10", "out.3d"],
+            "SLICES must be a whole number of at least 3, got '99999999999999999999', which is too large",
+        ),
         (&["torus", "1", "1.5", "8", "8", "out.3d"], "smaller than R"),
         (&["ring", "2", "1", "8", "out.3d"], "greater than RIN"),
         (&["cube", "1", "out.3d"], "unknown primitive 'cube'"),

@@ -42,8 +42,19 @@ fn size_or_zero(primitive: &str, name: &str, word: &str) -> Result<f32, UsageErr
 }
 
 fn count(primitive: &str, name: &str, word: &str, min: u32) -> Result<u32, UsageError> {
-    match word.trim().parse::<u32>() {
-        Ok(v) if v >= min => Ok(v),
+    let w = word.trim();
+    // `10.0` is a whole number too, as students often write it.
+    let whole = w.parse::<u32>().ok().or_else(|| {
+        w.parse::<f64>()
+            .ok()
+            .filter(|v| v.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(v))
+            .map(|v| v as u32)
+    });
+    match whole {
+        Some(v) if v >= min => Ok(v),
+        _ if !w.is_empty() && w.bytes().all(|b| b.is_ascii_digit()) => Err(UsageError(format!(
+            "{primitive}: {name} must be a whole number of at least {min}, got '{word}', which is too large"
+        ))),
         _ => Err(UsageError(format!(
             "{primitive}: {name} must be a whole number of at least {min}, got '{word}'"
         ))),
