@@ -144,7 +144,14 @@ impl Cx<'_> {
                 let expected = if known.is_empty() {
                     "none".to_string()
                 } else {
-                    known.join(", ")
+                    // Each name once (a dialect's spelling may equal the other's).
+                    let mut names: Vec<&str> = Vec::with_capacity(known.len());
+                    for k in known {
+                        if !names.contains(k) {
+                            names.push(k);
+                        }
+                    }
+                    names.join(", ")
                 };
                 let span = self.attr_span(&a);
                 self.warn(

@@ -219,6 +219,20 @@ fn slips_are_warnings() {
     assert_eq!(s.window.width, 10);
 }
 
+/// The names a warning offers are each listed once, even where the two
+/// dialects spell one the same way.
+#[test]
+fn an_unknown_attribute_lists_each_known_name_once() {
+    let s = ok(r#"<world><group><transform><translate time="4" x="1">
+<point x="1" y="0" z="0"/><point x="0" y="0" z="1"/><point x="-1" y="0" z="0"/><point x="0" y="0" z="-1"/>
+</translate></transform></group></world>"#);
+    let w = s.warnings[0].to_string();
+    assert!(
+        w.contains("unknown attribute `x` on <translate> ignored (expected: time, align, fwd)"),
+        "{w}"
+    );
+}
+
 #[test]
 fn unknown_attributes_and_case_variants() {
     let s = ok(
