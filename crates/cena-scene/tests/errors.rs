@@ -226,10 +226,11 @@ fn an_unknown_attribute_lists_each_known_name_once() {
     let s = ok(r#"<world><group><transform><translate time="4" x="1">
 <point x="1" y="0" z="0"/><point x="0" y="0" z="1"/><point x="-1" y="0" z="0"/><point x="0" y="0" z="-1"/>
 </translate></transform></group></world>"#);
-    let w = s.warnings[0].to_string();
+    let w: Vec<String> = s.warnings.iter().map(|w| w.to_string()).collect();
     assert!(
-        w.contains("unknown attribute `x` on <translate> ignored (expected: time, align, fwd)"),
-        "{w}"
+        w.iter().any(|w| w
+            .contains("unknown attribute `x` on <translate> ignored (expected: time, align, fwd)")),
+        "{w:#?}"
     );
 }
 
