@@ -416,15 +416,28 @@ pub(crate) fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
     let ty = cx.required(c, "type", "point, directional or spot")?;
     let pos = ["posx", "posy", "posz"];
     let dir = ["dirx", "diry", "dirz"];
+    let has = |names: [&str; 3]| {
+        c.attributes()
+            .any(|a| names.contains(&a.name().to_ascii_lowercase().as_str()))
+    };
+    let (has_pos, has_dir) = (has(pos), has(dir));
     let kind = match ty.value().trim().to_ascii_lowercase().as_str() {
         "point" => {
             cx.known_attrs(c, &["type", "posx", "posy", "posz"]);
+            at_origin_warning(cx, c, has_pos);
             LightKind::Point {
                 position: cx.vec3(c, pos, Vec3::ZERO)?,
             }
         }
         "directional" => {
             cx.known_attrs(c, &["type", "dirx", "diry", "dirz"]);
+            if !has_dir {
+                return Err(invalid(
+                    cx,
+                    c,
+                    "a directional light needs its direction (expected dirX, dirY and dirZ)",
+                ));
+            }
             let d = cx.vec3(c, dir, Vec3::ZERO)?;
             LightKind::Directional {
                 direction: nonzero(cx, c, d, "the light direction")?,
@@ -435,6 +448,7 @@ pub(crate) fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
                 "type", "posx", "posy", "posz", "dirx", "diry", "dirz", "cutoff", "exponent",
             ];
             cx.known_attrs(c, &known);
+            at_origin_warning(cx, c, has_pos);
             let cutoff = cx.num_or(c, "cutoff", 180.0)?;
             let exponent = cx.num_or(c, "exponent", 0.0)?;
             let d = cx.vec3(c, dir, Vec3::new(0.0, 0.0, -1.0))?;
@@ -458,6 +472,18 @@ pub(crate) fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
         }
     }
     Ok(light)
+}
+
+/// A point or spot light without any of posX, posY, posZ sits at the
+/// origin, often inside the model it was meant to light: said so.
+fn at_origin_warning(cx: &mut Cx, c: XNode, has_pos: bool) {
+    if !has_pos {
+        let span = cx.span(c);
+        cx.warn(
+            span,
+            "this light has no posX, posY or posZ; it is at the origin",
+        );
+    }
 }
 
 /// `<attenuation constant linear quadratic/>`, each ≥ 0, not all 0.

@@ -116,8 +116,26 @@ fn unknown_light_type() {
     fails_at(
         "<world><lights>\n<light type=\"directional\"/></lights></world>",
         2,
+        "a directional light needs its direction (expected dirX, dirY and dirZ)",
+    );
+    fails_at(
+        "<world><lights>\n<light type=\"directional\" dirX=\"0\"/></lights></world>",
+        2,
         "light direction is the zero vector",
     );
+    // A point or spot light with no position is at the origin, said so.
+    for ty in ["point", "spot"] {
+        let s = ok(&format!(
+            "<world><lights>\n<light type=\"{ty}\"/></lights></world>"
+        ));
+        assert!(
+            s.warnings.iter().any(|w| w
+                .to_string()
+                .starts_with("t.xml:2:1: warning: this light has no posX, posY or posZ")),
+            "{:#?}",
+            s.warnings
+        );
+    }
     fails_at(
         "<world><lights>\n<light type=\"spot\" cutoff=\"120\"/></lights></world>",
         2,
