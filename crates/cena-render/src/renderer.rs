@@ -253,6 +253,25 @@ impl SceneRenderer {
         }
     }
 
+    /// A six-texture skybox splits its model's strips into six equal
+    /// blocks, one per face; a model whose strips do not split so (not our
+    /// `box`) is drawn whole with the first texture, which is said here.
+    fn check_six_faces(&mut self, file: &cena_scene::FileRef, mesh: &cena_mesh::Mesh) {
+        let strips = match &mesh.primitives {
+            cena_mesh::Primitives::Strips(s) => s.len(),
+            cena_mesh::Primitives::Triangles(_) => 1,
+        };
+        if !strips.is_multiple_of(6) {
+            self.warn(format!(
+                "{}: skybox model {} has {strips} strip{}, not six equal blocks (one per face, \
+                 as `generator box` writes); it is drawn whole with the first face's texture",
+                file.span,
+                file.written,
+                if strips == 1 { "" } else { "s" }
+            ));
+        }
+    }
+
     /// Loads what `scene` names and the cache lacks, drops what it no longer names.
     fn sync(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), RenderError> {
         self.warnings.clear();
@@ -267,6 +286,9 @@ impl SceneRenderer {
                                 "{}: model {} has no triangles; nothing of it is drawn",
                                 file.span, file.written
                             ));
+                        }
+                        if merged {
+                            self.check_six_faces(file, &mesh);
                         }
                         let restart = gpu.caps.primitive_restart;
                         let gpu_mesh = GpuMesh::upload(&gpu.device, mesh, &file.written, restart);

@@ -66,6 +66,36 @@ fn six_face_skybox_shows_one_texture_per_block_from_inside() {
     assert_eq!(distinct.len(), 6, "the six directions show {seen:?}");
 }
 
+/// A six-texture skybox on a model that does not split into six blocks of
+/// strips is drawn whole with the first texture, and the renderer says so;
+/// the box above says nothing.
+#[test]
+fn a_skybox_model_without_six_blocks_is_warned_about() {
+    let Some(gpu) = gpu() else { return };
+    for (name, mesh, warned) in [
+        (
+            "box.3d",
+            cena_mesh::primitives::box_xyz(2.0, 2.0, 2.0, 1),
+            false,
+        ),
+        ("ball.3d", cena_mesh::primitives::sphere(2.0, 8, 8), true),
+    ] {
+        let mut b = SceneBuilder::new(Vec3::ZERO, Vec3::Z, Vec3::Y, 60.0);
+        let model = b.mesh(name, &mesh);
+        let faces = [0, 1, 2, 3, 4, 5].map(|i| solid(&mut b, &format!("f{i}.png"), COLOURS[i]));
+        b.scene.skybox = Some(Skybox::SixFaces {
+            model,
+            culling: Culling::Inverted,
+            faces,
+        });
+        let r = b.renderer(&gpu);
+        let said = r.warnings().iter().any(|w| {
+            w.contains(&format!("skybox model {name} has")) && w.contains("not six equal blocks")
+        });
+        assert_eq!(said, warned, "{name}: {:?}", r.warnings());
+    }
+}
+
 #[test]
 fn skybox_is_behind_models_and_can_be_switched_off() {
     let Some(gpu) = gpu() else { return };

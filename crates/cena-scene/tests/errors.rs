@@ -252,6 +252,23 @@ fn an_unknown_attribute_lists_each_known_name_once() {
     );
 }
 
+/// Two skyboxes in one file: the second is used, with a warning at it.
+#[test]
+fn a_second_skybox_is_warned_about() {
+    for root in ["world", "scene"] {
+        let s = ok(&format!(
+            "<{root}>\n<skybox file=\"a.jpg\"/>\n<skybox file=\"b.jpg\"/>\n</{root}>"
+        ));
+        assert!(
+            s.warnings.iter().any(|w| w
+                .to_string()
+                .starts_with("t.xml:3:1: warning: a second <skybox>")),
+            "{root}: {:#?}",
+            s.warnings
+        );
+    }
+}
+
 #[test]
 fn unknown_attributes_and_case_variants() {
     let s = ok(
