@@ -31,7 +31,8 @@ use crate::UsageError;
 #[derive(clap::Args, Debug, Clone)]
 pub struct Args {
     /// A folder laid out like the course's: test_*.xml scenes (searched
-    /// recursively) with their screenshots beside them.
+    /// recursively) with their screenshots beside them; or one test's
+    /// scene file.
     pub dir: PathBuf,
     /// Where the working copies, renders, diffs, index.html and sheet.png go.
     #[arg(long, default_value = "conformance-out")]
@@ -173,8 +174,17 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.time.is_some_and(|t| !t.is_finite()) {
         return Err(UsageError("--time must be a number of seconds".into()).into());
     }
-    if !args.dir.is_dir() {
-        return Err(UsageError(format!("{} is not a folder", args.dir.display())).into());
+    let one_scene = args.dir.is_file()
+        && args
+            .dir
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("xml"));
+    if !args.dir.is_dir() && !one_scene {
+        return Err(UsageError(format!(
+            "{} is neither a folder nor a scene (.xml) file",
+            args.dir.display()
+        ))
+        .into());
     }
     // Checked before the GPU is opened, so a wrong folder is reported fast.
     let cases =

@@ -80,3 +80,45 @@ fn the_command_exits_non_zero_on_a_folder_without_tests() {
     assert_eq!(status.status.code(), Some(2), "{stderr}");
     assert!(stderr.contains("no test_*.xml"), "{stderr}");
 }
+
+/// One test's scene file runs that test alone; a file that is not a scene
+/// is refused with what was expected.
+#[test]
+fn one_scene_file_runs_that_test_alone() {
+    let Some(course) = cena_testkit::course() else {
+        return;
+    };
+    if cena_testkit::gpu_or_skip(open_gpu(Backend::Auto)).is_none() {
+        return;
+    }
+    let xml = course.join("test_files_phase_1").join("test_1_1.xml");
+    let out = tempfile::tempdir().unwrap();
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_cena"))
+        .arg("conformance")
+        .arg(&xml)
+        .arg("--out")
+        .arg(out.path())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(stdout.contains("test_1_1"), "{stdout}");
+    assert!(!stdout.contains("test_1_2"), "{stdout}");
+    let not_a_scene = out.path().join("notes.txt");
+    std::fs::write(&not_a_scene, "x").unwrap();
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_cena"))
+        .arg("conformance")
+        .arg(&not_a_scene)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("is neither a folder nor a scene (.xml) file"),
+        "{stderr}"
+    );
+}

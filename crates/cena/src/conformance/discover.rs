@@ -40,7 +40,12 @@ impl TestCase {
 /// list tests in a stable order. Output names are made unique.
 pub fn find_tests(dir: &Path) -> std::io::Result<Vec<TestCase>> {
     let mut files = Vec::new();
-    walk(dir, &mut files)?;
+    if dir.is_file() {
+        // One test's scene: just that one, its screenshot beside it.
+        files.push(dir.to_path_buf());
+    } else {
+        walk(dir, &mut files)?;
+    }
     files.sort();
     let mut used = std::collections::HashSet::new();
     let mut out = Vec::new();
