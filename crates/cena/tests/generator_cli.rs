@@ -72,7 +72,7 @@ fn course_command_lines_write_readable_models() {
 #[test]
 fn bad_arguments_exit_2_with_one_line_and_no_file() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&[&str], &str); 20] = [
+    let cases: [(&[&str], &str); 21] = [
         (
             &["sphere", "1", "10", "out.3d"],
             "wrong number of parameters",
@@ -95,6 +95,10 @@ fn bad_arguments_exit_2_with_one_line_and_no_file() {
         (&["box", "2", "0", "out.3d"], "DIVISIONS"),
         (&["cone", "1", "inf", "4", "3", "out.3d"], "HEIGHT"),
         (&["cone", "1", "2", "4", "3.5", "out.3d"], "STACKS"),
+        (
+            &["sphere", "1e-40", "8", "4", "out.3d"],
+            "RADIUS must be at least about 1.2e-38, got '1e-40', which is too small",
+        ),
         (
             &["sphere", "1", "99999999999999999999", "10", "out.3d"],
             "SLICES must be a whole number of at least 3, got '99999999999999999999', which is too large",

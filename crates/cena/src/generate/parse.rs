@@ -20,10 +20,15 @@ fn size(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
         Ok(v) if v.is_infinite() && v > 0.0 => Err(too_large()),
         Ok(v) if v > 0.0 => {
             let v32 = v as f32;
-            if v32.is_finite() {
-                Ok(v32)
-            } else {
+            if !v32.is_finite() {
                 Err(too_large())
+            } else if v32 < f32::MIN_POSITIVE {
+                // Subnormal or zero as a float: every vertex would be 0.
+                Err(UsageError(format!(
+                    "{primitive}: {name} must be at least about 1.2e-38, got '{word}', which is too small"
+                )))
+            } else {
+                Ok(v32)
             }
         }
         _ => Err(UsageError(format!(
