@@ -174,6 +174,19 @@ fn projection(cx: &mut Cx, c: XNode, cam: &mut Camera) -> Result<(), SceneError>
             "a far plane beyond the near plane (far > near)",
         ));
     }
+    let ratio = f64::from(cam.far) / f64::from(cam.near);
+    if ratio > 1e7 {
+        // A 32-bit depth buffer has no precision left at such ratios, and
+        // near the float limits the projection itself breaks down.
+        let span = cx.span(c);
+        cx.warn(
+            span,
+            format!(
+                "far / near = {ratio:.0e}: the depth test cannot tell surfaces apart \
+                 at that ratio (keep it under about 1e6, for example with a larger near)"
+            ),
+        );
+    }
     Ok(())
 }
 

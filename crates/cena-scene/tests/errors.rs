@@ -252,6 +252,32 @@ fn an_unknown_attribute_lists_each_known_name_once() {
     );
 }
 
+/// A far / near ratio beyond what a depth buffer resolves is warned about
+/// at the projection; the course's 1 and 1000 are not.
+#[test]
+fn an_extreme_depth_range_is_warned_about() {
+    let cam = |near: &str, far: &str| {
+        format!(
+            "<world><camera><position x=\"0\" y=\"0\" z=\"5\"/>\n\
+             <projection fov=\"60\" near=\"{near}\" far=\"{far}\"/></camera></world>"
+        )
+    };
+    let s = ok(&cam("1e-30", "1e30"));
+    assert!(
+        s.warnings.iter().any(|w| w
+            .to_string()
+            .starts_with("t.xml:2:1: warning: far / near = 1e60: the depth test")),
+        "{:#?}",
+        s.warnings
+    );
+    let s = ok(&cam("1", "1000"));
+    assert!(
+        !s.warnings.iter().any(|w| w.message.contains("far / near")),
+        "{:#?}",
+        s.warnings
+    );
+}
+
 /// Two skyboxes in one file: the second is used, with a warning at it.
 #[test]
 fn a_second_skybox_is_warned_about() {
