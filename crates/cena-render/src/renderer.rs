@@ -318,10 +318,13 @@ impl SceneRenderer {
         let mut texture_paths: Vec<PathBuf> =
             scene.textures.iter().map(|f| f.path.clone()).collect();
         self.layout_parts(scene, &mut mesh_paths, &mut texture_paths);
-        self.cache
-            .meshes
-            .retain(|p, _| mesh_paths.iter().flatten().any(|q| q == p));
-        self.cache.textures.retain(|p, _| texture_paths.contains(p));
+        // Sets, so a scene of many distinct files keeps its cache in linear
+        // time (a list search here made 20,000 files take 20 s).
+        let keep_meshes: std::collections::HashSet<&PathBuf> =
+            mesh_paths.iter().flatten().collect();
+        self.cache.meshes.retain(|p, _| keep_meshes.contains(p));
+        let keep_textures: std::collections::HashSet<&PathBuf> = texture_paths.iter().collect();
+        self.cache.textures.retain(|p, _| keep_textures.contains(p));
         self.mesh_info = mesh_paths
             .iter()
             .map(|p| Some(self.cache.meshes.get(p.as_ref()?)?.bounds))
