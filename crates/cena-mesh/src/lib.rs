@@ -12,6 +12,7 @@ mod input;
 pub mod mesh;
 pub mod normals;
 pub mod patch;
+mod polygon;
 pub mod primitives;
 pub mod shape;
 pub mod weld;

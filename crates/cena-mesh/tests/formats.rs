@@ -208,3 +208,54 @@ fn read_3d_file_reports_missing_files_with_the_path() {
         .to_string();
     assert!(e.starts_with("/nonexistent/x.3d: "), "{e}");
 }
+
+/// The triangles' areas, unsigned: a fan over a concave face overlaps
+/// itself (one triangle runs backwards), so its unsigned total exceeds the
+/// polygon's area.
+fn unsigned_area(m: &Mesh) -> f64 {
+    m.triangles()
+        .iter()
+        .map(|t| {
+            let p = |i: u32| m.vertices[i as usize].position.map(f64::from);
+            let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+            let (u, v) = ([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]);
+            (u[0] * v[1] - u[1] * v[0]).abs() / 2.0
+        })
+        .sum()
+}
+
+/// An L-shaped hexagon as one face, as Blender writes n-gons: OBJ and PLY
+/// give its area exactly (a fan from the first corner would fill part of
+/// the notch), facing +Z as wound.
+#[test]
+fn concave_faces_keep_their_shape_in_obj_and_ply() {
+    let dir = tempfile::tempdir().unwrap();
+    let corners = "0 0 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n";
+    let obj: String = corners
+        .lines()
+        .map(|l| format!("v {l}\n"))
+        .collect::<String>()
+        + "vn 0 0 1\nf 3//1 4//1 5//1 6//1 1//1 2//1\n";
+    std::fs::write(dir.path().join("l.obj"), obj).unwrap();
+    let ply = format!(
+        "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n\
+         property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\
+         {corners}6 2 3 4 5 0 1\n"
+    );
+    std::fs::write(dir.path().join("l.ply"), ply).unwrap();
+    for name in ["l.obj", "l.ply"] {
+        let m = read_model(&dir.path().join(name)).unwrap();
+        assert_eq!(m.triangle_count(), 4, "{name}");
+        let area = unsigned_area(&m);
+        assert!(
+            (area - 3.0).abs() < 1e-6,
+            "{name}: triangles cover {area}, not 3"
+        );
+        for t in m.triangles() {
+            let p = |i: u32| m.vertices[i as usize].position;
+            let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+            let z = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+            assert!(z > 0.0, "{name}: triangle {t:?} faces away");
+        }
+    }
+}

@@ -67,7 +67,9 @@ pub fn write_obj<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
 pub fn read_obj(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
     let opts = tobj::LoadOptions {
         single_index: true,
-        triangulate: true,
+        // Faces are triangulated here, in their plane (`polygon.rs`): tobj's
+        // fan fills the notch of a concave face.
+        triangulate: false,
         ignore_points: true,
         ignore_lines: true,
     };
@@ -115,6 +117,7 @@ fn gather(path: &Path, models: &[tobj::Model]) -> Result<(Vec<Vertex>, Vec<u32>,
     let mut vertices = Vec::new();
     let mut indices = Vec::new();
     let mut any_missing_normals = false;
+    let mut triangulator = crate::polygon::Triangulator::default();
     for m in models {
         let mesh = &m.mesh;
         let base = vertices.len() as u32;
@@ -136,15 +139,29 @@ fn gather(path: &Path, models: &[tobj::Model]) -> Result<(Vec<Vertex>, Vec<u32>,
                 .map_or([0.0; 2], |t| [t[0], t[1]]);
             vertices.push(Vertex::new(p, n, uv));
         }
-        for &i in &mesh.indices {
-            if i as usize >= count {
-                return Err(MeshError::invalid(
-                    path,
-                    format!("object '{}' uses vertex {} of {count}", m.name, i + 1),
-                ));
-            }
-            indices.push(base + i);
+        if let Some(&i) = mesh.indices.iter().find(|&&i| i as usize >= count) {
+            return Err(MeshError::invalid(
+                path,
+                format!("object '{}' uses vertex {} of {count}", m.name, i + 1),
+            ));
         }
+        let position = |i: u32| {
+            let at = base as usize + i as usize;
+            vertices[at].position
+        };
+        let mut faces = Vec::new();
+        if mesh.face_arities.is_empty() {
+            faces.extend_from_slice(&mesh.indices);
+        } else {
+            let mut at = 0;
+            for &k in &mesh.face_arities {
+                let k = k as usize;
+                let corners = mesh.indices.get(at..at + k).unwrap_or_default();
+                triangulator.push(corners, position, &mut faces);
+                at += k;
+            }
+        }
+        indices.extend(faces[..faces.len() / 3 * 3].iter().map(|&i| base + i));
     }
     Ok((vertices, indices, any_missing_normals))
 }

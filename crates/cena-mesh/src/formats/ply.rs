@@ -48,7 +48,7 @@ pub fn write_ply<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
 }
 
 /// Reads vertices (position; normal and UV where present) and faces
-/// (polygons fanned into triangles), from ASCII or binary data of either
+/// (polygons triangulated in their plane), from ASCII or binary data of either
 /// byte order. Errors give the line:col of the value in ASCII files and the
 /// element, item and byte in binary ones. A leading byte-order mark is
 /// skipped; bad normals are repaired (see [`repair_normals`]).
@@ -95,6 +95,7 @@ pub fn read_ply(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
         vertices: Vec::new(),
         indices: Vec::new(),
         has_normals: false,
+        triangulator: crate::polygon::Triangulator::default(),
     };
     for e in &elements {
         r.element(e)?;
@@ -122,6 +123,8 @@ struct Reader<'a> {
     vertices: Vec<Vertex>,
     indices: Vec<u32>,
     has_normals: bool,
+    /// Polygons to triangles in their plane (a concave face keeps its shape).
+    triangulator: crate::polygon::Triangulator,
 }
 
 impl Reader<'_> {
@@ -195,9 +198,9 @@ impl Reader<'_> {
                 self.vertices
                     .push(Vertex::new(pos.map(g), nrm.map(g), uv.map(g)));
             } else if e.name == "face" {
-                for k in 1..list.len().saturating_sub(1) {
-                    self.indices.extend([list[0], list[k], list[k + 1]]);
-                }
+                let (vertices, out) = (&self.vertices, &mut self.indices);
+                self.triangulator
+                    .push(&list, |i| vertices[i as usize].position, out);
             }
         }
         Ok(())
