@@ -108,7 +108,12 @@ pub fn read_gltf_parts(
         Ok(())
     })?;
     let mut parts = Vec::with_capacity(sinks.len());
-    for (key, sink) in sinks {
+    for (key, mut sink) in sinks {
+        for note in std::mem::take(&mut sink.skipped) {
+            if !warnings.contains(&note) {
+                warnings.push(note);
+            }
+        }
         if let Some((mesh, computed, repair)) = sink.finish() {
             missing_normals |= computed;
             warnings.extend(repair.message(mesh.vertices.len()));

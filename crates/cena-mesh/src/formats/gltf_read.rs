@@ -118,6 +118,9 @@ pub fn read_gltf_posed(path: &Path, bytes: &[u8], time: Option<f32>) -> Result<M
     each_primitive(path, &file, time, |mesh, prim, world| {
         out.append(path, &file, mesh, prim, world)
     })?;
+    for note in std::mem::take(&mut out.skipped) {
+        tracing::warn!("{}: {note}", path.display());
+    }
     match out.finish() {
         Some((mesh, computed, repair)) => {
             if computed {
@@ -349,12 +352,38 @@ fn placed_nodes<'a>(doc: &'a gltf::Document, locals: &[Mat4]) -> Vec<(gltf::Node
     out
 }
 
+/// A primitive's indices as a triangle list: strips and fans unrolled,
+/// every other strip triangle turned so all keep the first one's winding,
+/// and triangles that repeat a vertex (strip joins) left out.
+fn triangle_list(mode: gltf::mesh::Mode, list: Vec<u32>) -> Vec<u32> {
+    use gltf::mesh::Mode;
+    let n = list.len();
+    let tris: Vec<[u32; 3]> = match mode {
+        Mode::TriangleStrip => (0..n.saturating_sub(2))
+            .map(|i| {
+                let (a, b, c) = (list[i], list[i + 1], list[i + 2]);
+                if i % 2 == 0 { [a, b, c] } else { [b, a, c] }
+            })
+            .collect(),
+        Mode::TriangleFan => (1..n.saturating_sub(1))
+            .map(|i| [list[0], list[i], list[i + 1]])
+            .collect(),
+        _ => return list,
+    };
+    tris.into_iter()
+        .filter(|t| t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+        .flatten()
+        .collect()
+}
+
 /// Collects transformed primitives into one triangle list.
 #[derive(Default)]
 pub(super) struct MeshSink {
     pub vertices: Vec<Vertex>,
     indices: Vec<u32>,
     missing_normals: bool,
+    /// Why primitives were left out (points and lines), each once.
+    pub skipped: Vec<String>,
 }
 
 impl MeshSink {
@@ -366,15 +395,22 @@ impl MeshSink {
         prim: &gltf::Primitive,
         world: Mat4,
     ) -> Result<(), MeshError> {
-        if prim.mode() != gltf::mesh::Mode::Triangles {
-            return Err(MeshError::invalid(
-                path,
-                format!(
-                    "mesh '{}' uses {:?}; only triangle lists are read",
-                    mesh.name().unwrap_or(""),
-                    prim.mode()
-                ),
-            ));
+        use gltf::mesh::Mode;
+        if !matches!(
+            prim.mode(),
+            Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan
+        ) {
+            // Points and lines (CAD exports carry edge lines beside the
+            // surfaces) have no faces to shade.
+            let note = format!(
+                "mesh '{}' has a {:?} primitive, which is not drawn (only triangles are)",
+                mesh.name().unwrap_or(""),
+                prim.mode()
+            );
+            if !self.skipped.contains(&note) {
+                self.skipped.push(note);
+            }
+            return Ok(());
         }
         let r = prim.reader(|b| file.buffers.get(b.index()).map(|d| &d.0[..]));
         let Some(pos) = r.read_positions() else {
@@ -427,6 +463,7 @@ impl MeshSink {
             Some(ix) => ix.into_u32().collect(),
             None => (0..count).collect(),
         };
+        let list = triangle_list(prim.mode(), list);
         if let Some(&bad) = list.iter().find(|&&i| i >= count) {
             return Err(MeshError::invalid(
                 path,

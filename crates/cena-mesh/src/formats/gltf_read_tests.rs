@@ -91,3 +91,72 @@ fn an_attribute_of_the_wrong_type_is_refused_before_reading() {
     let msg = e.to_string();
     assert!(msg.contains("TexCoords(0)") && msg.contains("U32"), "{msg}");
 }
+
+#[test]
+fn strips_and_fans_unroll_with_one_winding() {
+    use gltf::mesh::Mode;
+    // A strip of a quad: (0 1 2) and (2 1 3), both counter-clockwise.
+    assert_eq!(
+        triangle_list(Mode::TriangleStrip, vec![0, 1, 2, 3]),
+        [0, 1, 2, 2, 1, 3]
+    );
+    // Strip joins (a repeated index) give no triangles.
+    assert_eq!(
+        triangle_list(Mode::TriangleStrip, vec![0, 1, 2, 2, 3, 4]),
+        [0, 1, 2, 3, 2, 4]
+    );
+    assert_eq!(
+        triangle_list(Mode::TriangleFan, vec![0, 1, 2, 3]),
+        [0, 1, 2, 0, 2, 3]
+    );
+    assert!(triangle_list(Mode::TriangleFan, vec![0, 1]).is_empty());
+    assert_eq!(triangle_list(Mode::Triangles, vec![2, 1, 0]), [2, 1, 0]);
+}
+
+/// A glTF whose mesh holds a quad as a triangle strip, the same quad as a
+/// fan, and its outline as lines (as CAD tools export edges): the strip
+/// and fan read as four triangles facing +Z, the lines are left out.
+#[test]
+fn strip_fan_and_line_primitives_in_one_file() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let quad: [[f32; 3]; 4] = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [1.0, 1.0, 0.0],
+    ];
+    let bin: Vec<u8> = quad
+        .iter()
+        .flatten()
+        .flat_map(|f| f.to_le_bytes())
+        .collect();
+    std::fs::write(dir.path().join("q.bin"), &bin).unwrap();
+    // The fan's order around the quad: 0 1 3 2.
+    let fan: Vec<u8> = [0u16, 1, 3, 2]
+        .iter()
+        .flat_map(|i| i.to_le_bytes())
+        .collect();
+    std::fs::write(dir.path().join("f.bin"), &fan).unwrap();
+    let json = r#"{"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+      "nodes":[{"mesh":0}],
+      "buffers":[{"uri":"q.bin","byteLength":48},{"uri":"f.bin","byteLength":8}],
+      "bufferViews":[{"buffer":0,"byteLength":48},{"buffer":1,"byteLength":8}],
+      "accessors":[
+        {"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+        {"bufferView":1,"componentType":5123,"count":4,"type":"SCALAR"}],
+      "meshes":[{"name":"quad","primitives":[
+        {"attributes":{"POSITION":0},"mode":5},
+        {"attributes":{"POSITION":0},"indices":1,"mode":6},
+        {"attributes":{"POSITION":0},"mode":1}]}]}"#;
+    let path = dir.path().join("q.gltf");
+    std::fs::write(&path, json).unwrap();
+    let m = read_gltf_posed(&path, json.as_bytes(), None).expect("strips and fans read");
+    let tris = m.triangles();
+    assert_eq!(tris.len(), 4, "{tris:?}");
+    for t in tris {
+        let p = |i: u32| m.vertices[i as usize].position;
+        let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+        let z = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        assert!(z > 0.0, "triangle {t:?} faces away");
+    }
+}
