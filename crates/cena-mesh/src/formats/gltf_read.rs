@@ -59,9 +59,40 @@ pub(super) fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
     let (doc, buffers) =
         imported.map_err(|e| match (&e, missing_buffer(bytes, base.as_deref())) {
             (gltf::Error::Io(_), Some(missing)) => MeshError::invalid(path, missing),
-            _ => MeshError::invalid(path, format!("not a readable glTF file: {e}")),
+            _ => MeshError::invalid(
+                path,
+                unsupported_extension(&e.to_string()).unwrap_or_else(|| {
+                    format!(
+                        "not a readable glTF file: {}",
+                        e.to_string().trim_end_matches(';')
+                    )
+                }),
+            ),
         })?;
     Ok(Imported { doc, buffers, base })
+}
+
+/// The message for a file that requires an extension cena does not read
+/// (the gltf crate says `extensionsRequired[0] = "X": Unsupported
+/// extension`), naming it, what makes such files, and what to do instead.
+fn unsupported_extension(error: &str) -> Option<String> {
+    let at = error.find(": Unsupported extension")?;
+    let name = error[..at].rsplit('"').nth(1)?;
+    let hint = match name {
+        "KHR_draco_mesh_compression" => {
+            "Draco-compressed geometry; export the model without Draco compression"
+        }
+        "KHR_mesh_quantization" => {
+            "quantized vertex attributes, as gltfpack writes by default; run gltfpack with -noq, \
+             or export from the modelling tool directly"
+        }
+        "EXT_meshopt_compression" => "meshopt-compressed buffers; run gltfpack without -c/-cc",
+        "KHR_texture_basisu" => "KTX2/Basis textures; export with PNG or JPEG textures",
+        _ => "export the model without it",
+    };
+    Some(format!(
+        "the file requires the glTF extension {name}, which cena does not read: {hint}"
+    ))
 }
 
 /// Which external buffer of a `.gltf` is missing, named as its JSON writes

@@ -160,3 +160,31 @@ fn strip_fan_and_line_primitives_in_one_file() {
         assert!(z > 0.0, "triangle {t:?} faces away");
     }
 }
+
+/// A file that requires an extension cena does not read names it and
+/// says what to do (and no stray `;` ends the message).
+#[test]
+fn a_required_extension_is_named_with_what_to_do() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for (ext, hint) in [
+        ("KHR_mesh_quantization", "gltfpack with -noq"),
+        ("KHR_draco_mesh_compression", "without Draco compression"),
+        ("EXT_unknown_thing", "export the model without it"),
+    ] {
+        let json = format!(
+            r#"{{"asset":{{"version":"2.0"}},"extensionsUsed":["{ext}"],"extensionsRequired":["{ext}"]}}"#
+        );
+        let path = dir.path().join("m.gltf");
+        std::fs::write(&path, &json).unwrap();
+        let e = read_gltf_posed(&path, json.as_bytes(), None)
+            .expect_err("an unsupported required extension")
+            .to_string();
+        assert!(
+            e.contains(&format!(
+                "requires the glTF extension {ext}, which cena does not read"
+            )),
+            "{e}"
+        );
+        assert!(e.contains(hint) && !e.ends_with(';'), "{e}");
+    }
+}
