@@ -37,7 +37,10 @@ impl<'a> ObjText<'a> {
             let (line, col) = line_col(bytes, e.valid_up_to());
             (line, col, bytes[e.valid_up_to()])
         });
-        let text = String::from_utf8_lossy(bytes);
+        let mut text = String::from_utf8_lossy(bytes);
+        if let Some(blanked) = blank_trailing_comments(&text) {
+            text = Cow::Owned(blanked);
+        }
         if !text.contains("\\\n") && !text.contains("\\\r\n") && !text.ends_with('\\') {
             return Self {
                 text,
@@ -338,6 +341,23 @@ mod tests {
 
     const TRI: &str = "v -1 0 1\nv 1 0 1\nv 1 0 -1\n";
 
+    /// A comment after a line's data is ignored, and the columns of later
+    /// problems on such lines stay right.
+    #[test]
+    fn comments_after_the_data_of_a_line_are_ignored() {
+        let m = read(
+            "v -1 0 1   # first corner\nv 1 0 1 1.0 # with w\nv 1 0 -1\r\nf 1 2 3 # one face\n",
+        )
+        .unwrap();
+        assert_eq!(m.triangle_count(), 1);
+        assert_eq!(m.vertices[1].position, [1.0, 0.0, 1.0]);
+        let e = read("v -1 0 1 # ok\nv 1 x 1 # bad y\nv 1 0 -1\nf 1 2 3\n").unwrap_err();
+        assert!(e.starts_with("x.obj:2:5: "), "{e}");
+        // A `#` inside a token is not a comment.
+        let e = read("v -1 0 1#x\nv 1 0 1\nv 1 0 -1\nf 1 2 3\n").unwrap_err();
+        assert!(e.starts_with("x.obj:1:"), "{e}");
+    }
+
     #[test]
     fn face_indices_out_of_range_are_placed() {
         let cases = [
@@ -448,4 +468,35 @@ mod tests {
             assert_eq!(v.normal, [0.0, 1.0, 0.0], "{v:?}");
         }
     }
+}
+
+/// `v 1 2 3 # a note`: a comment after the data of a line, which many
+/// exporters and hand edits write, blanked out (spaces, so every column
+/// stays where it was); `None` when no line has one. Whole-line comments
+/// are left to tobj.
+fn blank_trailing_comments(text: &str) -> Option<String> {
+    let trailing = |line: &str| {
+        let body = line.trim_start();
+        if body.starts_with('#') {
+            return None;
+        }
+        let b = line.as_bytes();
+        (1..b.len()).find(|&i| b[i] == b'#' && b[i - 1].is_ascii_whitespace())
+    };
+    if !text.lines().any(|l| trailing(l).is_some()) {
+        return None;
+    }
+    let mut out = String::with_capacity(text.len());
+    for line in text.split_inclusive('\n') {
+        match trailing(line) {
+            Some(at) => {
+                let end = line.trim_end_matches(['\n', '\r']).len();
+                out.push_str(&line[..at]);
+                out.extend(std::iter::repeat_n(' ', end - at));
+                out.push_str(&line[end..]);
+            }
+            None => out.push_str(line),
+        }
+    }
+    Some(out)
 }
