@@ -329,6 +329,37 @@ fn face_vertex(
     Ok(())
 }
 
+/// `v 1 2 3 # a note`: a comment after the data of a line, which many
+/// exporters and hand edits write, blanked out (spaces, so every column
+/// stays where it was); `None` when no line has one. Whole-line comments
+/// are left to tobj.
+fn blank_trailing_comments(text: &str) -> Option<String> {
+    let trailing = |line: &str| {
+        let body = line.trim_start();
+        if body.starts_with('#') {
+            return None;
+        }
+        let b = line.as_bytes();
+        (1..b.len()).find(|&i| b[i] == b'#' && b[i - 1].is_ascii_whitespace())
+    };
+    if !text.lines().any(|l| trailing(l).is_some()) {
+        return None;
+    }
+    let mut out = String::with_capacity(text.len());
+    for line in text.split_inclusive('\n') {
+        match trailing(line) {
+            Some(at) => {
+                let end = line.trim_end_matches(['\n', '\r']).len();
+                out.push_str(&line[..at]);
+                out.extend(std::iter::repeat_n(' ', end - at));
+                out.push_str(&line[end..]);
+            }
+            None => out.push_str(line),
+        }
+    }
+    Some(out)
+}
+
 #[cfg(test)]
 mod tests {
     use crate::Mesh;
@@ -468,35 +499,4 @@ mod tests {
             assert_eq!(v.normal, [0.0, 1.0, 0.0], "{v:?}");
         }
     }
-}
-
-/// `v 1 2 3 # a note`: a comment after the data of a line, which many
-/// exporters and hand edits write, blanked out (spaces, so every column
-/// stays where it was); `None` when no line has one. Whole-line comments
-/// are left to tobj.
-fn blank_trailing_comments(text: &str) -> Option<String> {
-    let trailing = |line: &str| {
-        let body = line.trim_start();
-        if body.starts_with('#') {
-            return None;
-        }
-        let b = line.as_bytes();
-        (1..b.len()).find(|&i| b[i] == b'#' && b[i - 1].is_ascii_whitespace())
-    };
-    if !text.lines().any(|l| trailing(l).is_some()) {
-        return None;
-    }
-    let mut out = String::with_capacity(text.len());
-    for line in text.split_inclusive('\n') {
-        match trailing(line) {
-            Some(at) => {
-                let end = line.trim_end_matches(['\n', '\r']).len();
-                out.push_str(&line[..at]);
-                out.extend(std::iter::repeat_n(' ', end - at));
-                out.push_str(&line[end..]);
-            }
-            None => out.push_str(line),
-        }
-    }
-    Some(out)
 }
