@@ -48,10 +48,60 @@ fn triangle_sums(mesh: &Mesh, wanted: impl Fn(usize) -> bool) -> Vec<[f64; 3]> {
 
 /// Replaces every vertex normal with the area-weighted average of the
 /// triangles that use the vertex: smooth shading across shared vertices.
+/// A double-sided surface (each triangle also there wound the other way on
+/// the same vertices, as exporters write leaves and cards) first gets its
+/// back triangles their own vertices: averaged together the two sides'
+/// normals would cancel.
 pub fn compute_smooth_normals(mesh: &mut Mesh) {
+    split_back_faces(mesh);
     let acc = triangle_sums(mesh, |_| true);
     for (v, n) in mesh.vertices.iter_mut().zip(acc) {
         v.normal = unit_or_up(n);
+    }
+}
+
+/// Gives every triangle that repeats an earlier one's vertices with the
+/// opposite winding copies of those vertices (one copy per vertex, shared
+/// by all such back triangles). Only triangle lists; strips are our own
+/// primitives, which have their normals.
+fn split_back_faces(mesh: &mut Mesh) {
+    let Primitives::Triangles(indices) = &mut mesh.primitives else {
+        return;
+    };
+    // A triangle's vertex set (sorted) and its winding: the sort's parity.
+    let key = |t: &[u32]| {
+        let (mut k, mut odd) = ([t[0], t[1], t[2]], false);
+        for (i, j) in [(0, 1), (1, 2), (0, 1)] {
+            if k[i] > k[j] {
+                k.swap(i, j);
+                odd = !odd;
+            }
+        }
+        (k, odd)
+    };
+    let mut first: std::collections::HashMap<[u32; 3], bool> = std::collections::HashMap::new();
+    let mut back = Vec::new();
+    for (n, t) in indices.chunks_exact(3).enumerate() {
+        let (k, odd) = key(t);
+        match first.get(&k) {
+            Some(&w) if w != odd => back.push(n),
+            Some(_) => {}
+            None => {
+                first.insert(k, odd);
+            }
+        }
+    }
+    if back.is_empty() {
+        return;
+    }
+    let mut copy: std::collections::HashMap<u32, u32> = std::collections::HashMap::new();
+    for n in back {
+        for i in &mut indices[3 * n..3 * n + 3] {
+            *i = *copy.entry(*i).or_insert_with(|| {
+                mesh.vertices.push(mesh.vertices[*i as usize]);
+                (mesh.vertices.len() - 1) as u32
+            });
+        }
     }
 }
 
@@ -140,6 +190,47 @@ pub fn flat_from_positions(positions: &[[f32; 3]]) -> Mesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A quad written double-sided (each triangle again, wound the other
+    /// way, on the same four vertices): each side is lit as itself.
+    #[test]
+    fn double_sided_faces_get_a_normal_per_side() {
+        let p = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+        ];
+        let mut m = Mesh {
+            vertices: p
+                .iter()
+                .map(|&p| Vertex::new(p, [0.0; 3], [0.0; 2]))
+                .collect(),
+            primitives: Primitives::Triangles(vec![0, 1, 2, 0, 2, 3, 2, 1, 0, 3, 2, 0]),
+        };
+        compute_smooth_normals(&mut m);
+        assert_eq!(m.vertices.len(), 8, "the back side has vertices of its own");
+        for t in m.triangles() {
+            let a = m.vertices[t[0] as usize].position;
+            let b = m.vertices[t[1] as usize].position;
+            let c = m.vertices[t[2] as usize].position;
+            let z = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+            for &i in &t {
+                let n = m.vertices[i as usize].normal;
+                assert_eq!(n, [0.0, 0.0, z.signum()], "triangle {t:?}");
+            }
+        }
+        // A single-sided quad keeps its four vertices.
+        let mut one = Mesh {
+            vertices: p
+                .iter()
+                .map(|&p| Vertex::new(p, [0.0; 3], [0.0; 2]))
+                .collect(),
+            primitives: Primitives::Triangles(vec![0, 1, 2, 0, 2, 3]),
+        };
+        compute_smooth_normals(&mut one);
+        assert_eq!(one.vertices.len(), 4);
+    }
 
     /// Two triangles sharing vertices 0 and 1: a small one in the XY plane
     /// (normal +Z, area 0.5) and a large one in the XZ plane (normal +Y
