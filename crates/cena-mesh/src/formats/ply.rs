@@ -96,6 +96,10 @@ pub fn read_ply(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
         indices: Vec::new(),
         has_normals: false,
         triangulator: crate::polygon::Triangulator::default(),
+        corner_uv: Vec::new(),
+        corner_vertex: std::collections::HashMap::new(),
+        claimed: Vec::new(),
+        file_vertices: 0,
     };
     for e in &elements {
         r.element(e)?;
@@ -111,6 +115,10 @@ pub fn read_ply(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
         let repair = repair_normals(&mut mesh);
         warn_repaired(path, repair, mesh.vertices.len());
     } else {
+        tracing::warn!(
+            "{}: the PLY file has no normals (nx ny nz); computed smooth ones",
+            path.display()
+        );
         compute_smooth_normals(&mut mesh);
     }
     Ok(mesh)
@@ -125,6 +133,16 @@ struct Reader<'a> {
     has_normals: bool,
     /// Polygons to triangles in their plane (a concave face keeps its shape).
     triangulator: crate::polygon::Triangulator,
+    /// The current face's per-corner texture coordinates (MeshLab's
+    /// `property list uchar float texcoord`), u v per corner.
+    corner_uv: Vec<f32>,
+    /// The vertex made for a vertex seen with a corner's coordinates, so
+    /// corners that agree share one.
+    corner_vertex: std::collections::HashMap<(u32, [u32; 2]), u32>,
+    /// Vertices of the file that have taken a corner's coordinates.
+    claimed: Vec<bool>,
+    /// How many vertices the file's vertex element gave.
+    file_vertices: usize,
 }
 
 impl Reader<'_> {
@@ -178,6 +196,7 @@ impl Reader<'_> {
         let mut list = Vec::new();
         for item in 0..e.count {
             list.clear();
+            self.corner_uv.clear();
             for (k, p) in e.props.iter().enumerate() {
                 match p.list {
                     Some(ct) => self.list(e, item, p, ct, &mut list)?,
@@ -197,7 +216,11 @@ impl Reader<'_> {
                 let g = |s: Option<usize>| s.map_or(0.0, |s| vals[s] as f32);
                 self.vertices
                     .push(Vertex::new(pos.map(g), nrm.map(g), uv.map(g)));
+                self.file_vertices = self.vertices.len();
             } else if e.name == "face" {
+                if !self.corner_uv.is_empty() && self.corner_uv.len() == 2 * list.len() {
+                    self.use_corner_uvs(&mut list);
+                }
                 let (vertices, out) = (&self.vertices, &mut self.indices);
                 self.triangulator
                     .push(&list, |i| vertices[i as usize].position, out);
@@ -206,8 +229,35 @@ impl Reader<'_> {
         Ok(())
     }
 
+    /// Points the face's corners at vertices carrying the corner's texture
+    /// coordinates: the vertex itself takes the first pair it is given, and
+    /// is copied once for each other pair.
+    fn use_corner_uvs(&mut self, corners: &mut [u32]) {
+        if self.claimed.len() < self.file_vertices {
+            self.claimed.resize(self.file_vertices, false);
+        }
+        for (c, corner) in corners.iter_mut().enumerate() {
+            let uv = [self.corner_uv[2 * c], self.corner_uv[2 * c + 1]];
+            let key = (*corner, uv.map(f32::to_bits));
+            let (vertices, claimed) = (&mut self.vertices, &mut self.claimed);
+            *corner = *self.corner_vertex.entry(key).or_insert_with(|| {
+                let i = key.0 as usize;
+                if !claimed[i] {
+                    claimed[i] = true;
+                    vertices[i].uv = uv;
+                    return key.0;
+                }
+                let mut v = vertices[i];
+                v.uv = uv;
+                vertices.push(v);
+                (vertices.len() - 1) as u32
+            });
+        }
+    }
+
     /// Reads one list property; a face's vertex indices are checked and
-    /// appended to `out`, other lists are skipped.
+    /// appended to `out`, its per-corner texture coordinates kept, other
+    /// lists skipped.
     fn list(
         &mut self,
         e: &Element,
@@ -224,12 +274,23 @@ impl Reader<'_> {
             )));
         }
         let keep = e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+        let corner_uv = e.name == "face" && p.name == "texcoord";
         for _ in 0..n as usize {
             let v = self.value(e, item, p, p.ty)?;
+            if corner_uv {
+                if !(v as f32).is_finite() {
+                    return Err(self.fail(format!(
+                        "face {item}: a texcoord is {v}, expected a finite number"
+                    )));
+                }
+                self.corner_uv.push(v as f32);
+            }
             if !keep {
                 continue;
             }
-            let count = self.vertices.len();
+            // The file's own vertices (copies made for corner coordinates
+            // are not the file's to index).
+            let count = self.file_vertices;
             if !(v >= 0.0 && v.fract() == 0.0 && v < count as f64) {
                 return Err(self.fail(format!(
                     "face {item}: vertex index {v} is out of range: the file has {count} \
@@ -296,6 +357,40 @@ mod tests {
 
     fn read(bytes: &[u8]) -> Result<Mesh, String> {
         read_ply(Path::new("m.ply"), bytes).map_err(|e| e.to_string())
+    }
+
+    /// MeshLab's per-corner texture coordinates: each corner's vertex gets
+    /// them (a vertex copied where two faces give it different ones).
+    #[test]
+    fn per_corner_texture_coordinates_are_kept() {
+        let head = HEAD.replace("FACES", "2").replace(
+            "property list uchar int vertex_indices\n",
+            "property list uchar int vertex_indices\nproperty list uchar float texcoord\n",
+        );
+        let body = "3 0 1 2 6 0 0 1 0 1 1\n3 0 2 3 6 0.5 0.5 1 1 0 1\n";
+        let m = read(format!("{head}{POINTS}{body}").as_bytes()).unwrap();
+        assert_eq!(m.triangle_count(), 2);
+        // Vertex 0 is met with (0, 0) and with (0.5, 0.5): one copy more.
+        assert_eq!(m.vertices.len(), 5);
+        let uv_at = |tri: usize, corner: usize| {
+            let t = m.triangles()[tri];
+            m.vertices[t[corner] as usize].uv
+        };
+        assert_eq!(uv_at(0, 1), [1.0, 0.0]);
+        assert_eq!(uv_at(1, 0), [0.5, 0.5]);
+        assert_eq!(uv_at(1, 1), [1.0, 1.0]);
+        assert_eq!(
+            m.vertices[m.triangles()[1][0] as usize].position,
+            [-1.0, 0.0, 1.0]
+        );
+        // A later face may not name the copy: the file has 4 vertices.
+        let head3 = head.replace("element face 2", "element face 3");
+        let bad = format!("{head3}{POINTS}{body}3 4 1 2 6 0 0 0 0 0 0\n");
+        let e = read(bad.as_bytes()).unwrap_err();
+        assert!(
+            e.contains("vertex index 4 is out of range: the file has 4 vertices"),
+            "{e}"
+        );
     }
 
     #[test]
