@@ -39,17 +39,24 @@ pub fn build(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
     }
     if v.show_panel {
         let width = ui.ctx().content_rect().width();
+        // At most 60 % of a small window: the panel scrolls sideways rather
+        // than widening over the scene (at 320 px it took 80 %).
         egui::Panel::left("cena-inspector")
             .resizable(true)
-            .default_size(270.0_f32.min(width * 0.55).round())
-            .max_size((width * 0.8).max(120.0).round())
+            .default_size(270.0_f32.min(width * 0.45).round())
+            .max_size((width * 0.6).max(120.0).round())
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| inspector(ui, v, gpu, actions));
+                egui::ScrollArea::both().show(ui, |ui| inspector(ui, v, gpu, actions));
             });
     }
     if v.show_help {
+        // No fade: a screenshot taken just after F1 caught the window half
+        // transparent, unreadable over a bright sky.
         egui::Window::new("Keys and mouse (F1 closes)")
             .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
+            .fade_in(false)
+            .fade_out(false)
+            .vscroll(true)
             .collapsible(false)
             .resizable(false)
             .show(ui.ctx(), help);
