@@ -31,10 +31,10 @@ pub struct Args {
     /// Scene time in seconds: the viewer starts here, the PNG shows it.
     #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_TIME, allow_negative_numbers = true, value_parser = crate::parse_seconds)]
     pub time: f32,
-    /// PNG width (default: the scene's <window>).
+    /// Window or PNG width (default: the scene's <window>).
     #[arg(long)]
     pub width: Option<u32>,
-    /// PNG height (default: the scene's <window>).
+    /// Window or PNG height (default: the scene's <window>).
     #[arg(long)]
     pub height: Option<u32>,
 }
@@ -55,7 +55,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let wants_png = args.png || args.output.is_some();
     match display() {
-        Some(_) if !wants_png => open_viewer(&scene, args.time),
+        Some(_) if !wants_png => open_viewer(&scene, &args),
         found => {
             let out = args
                 .output
@@ -130,9 +130,9 @@ fn no_display_reason() -> &'static str {
     "DISPLAY and WAYLAND_DISPLAY are not set"
 }
 
-fn open_viewer(scene: &Path, time: f32) -> anyhow::Result<()> {
+fn open_viewer(scene: &Path, args: &Args) -> anyhow::Result<()> {
     println!(
-        "Opening {} in the viewer (H for help, Esc to quit).",
+        "Opening {} in the viewer (F1 for help, Esc to quit).",
         scene.display()
     );
     crate::view::run(crate::view::Args {
@@ -142,8 +142,10 @@ fn open_viewer(scene: &Path, time: f32) -> anyhow::Result<()> {
         script: None,
         no_vsync: false,
         report_fps: false,
-        time,
+        time: args.time,
         keep_going: false,
+        width: args.width,
+        height: args.height,
         look: LookArgs::default(),
     })
 }

@@ -49,6 +49,14 @@ pub struct Args {
     /// Warn about missing or broken models and show the scene without them.
     #[arg(long)]
     pub keep_going: bool,
+    /// Window width (default: the scene's <window>, else 800); with
+    /// engine's --render, the image's.
+    #[arg(long)]
+    pub width: Option<u32>,
+    /// Window height (default: the scene's <window>, else 600); with
+    /// engine's --render, the image's.
+    #[arg(long)]
+    pub height: Option<u32>,
     /// How the first frame looks (the keys toggle these afterwards).
     #[command(flatten)]
     pub look: crate::render_cmd::LookArgs,
@@ -84,8 +92,22 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             );
         }
     }
-    let scene = cena_scene::load(&args.scene).map_err(|e| anyhow::anyhow!(e.render()))?;
+    for (flag, side) in [("--width", args.width), ("--height", args.height)] {
+        if let Some(n) = side.filter(|n| !(1..=16_384).contains(n)) {
+            return Err(crate::UsageError(format!(
+                "{flag} {n}: expected a window side from 1 to 16384 pixels"
+            ))
+            .into());
+        }
+    }
+    let mut scene = cena_scene::load(&args.scene).map_err(|e| anyhow::anyhow!(e.render()))?;
     crate::logging::print_scene_warnings(&scene);
+    if let Some(w) = args.width {
+        scene.window.width = w;
+    }
+    if let Some(h) = args.height {
+        scene.window.height = h;
+    }
     let settings = app::Settings {
         scene_path: args.scene.clone(),
         frames: args.frames,

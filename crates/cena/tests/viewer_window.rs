@@ -300,3 +300,32 @@ fn f12_saves_beside_the_scene_and_esc_quits() {
     assert_eq!(printed[1], "last.png");
     assert!(coverage(&load(&dir.path().join("last.png"))) > 0.02);
 }
+
+/// `--width`/`--height` size the window instead of the scene's `<window>`;
+/// a side of 0 is refused before any window opens.
+#[test]
+fn width_and_height_size_the_window() {
+    let Some(wrap) = display() else { return };
+    let dir = front_scene();
+    let out = view(
+        &wrap,
+        dir.path(),
+        &[
+            "scene.xml",
+            "--frames",
+            "3",
+            "--width",
+            "200",
+            "--height",
+            "150",
+            "--screenshot",
+            "small.png",
+        ],
+    );
+    assert_ok(&out, "cena view --width 200 --height 150");
+    let shot = load(&dir.path().join("small.png"));
+    assert_eq!(shot.dimensions(), (200, 150));
+    let out = view(&wrap, dir.path(), &["scene.xml", "--width", "0"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("--width 0"), "{}", stderr(&out));
+}

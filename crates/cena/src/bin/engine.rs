@@ -20,12 +20,6 @@ struct Cli {
     /// Render headless to this PNG (or %d pattern, with --frames) instead of opening a window.
     #[arg(long, value_name = "PNG")]
     render: Option<PathBuf>,
-    /// Image width for --render (default: the scene's <window>).
-    #[arg(long, requires = "render")]
-    width: Option<u32>,
-    /// Image height for --render (default: the scene's <window>).
-    #[arg(long, requires = "render")]
-    height: Option<u32>,
     /// Frames per second of scene time for --render --frames (in the
     /// window, --frames advances 1/60 s a frame).
     #[arg(long, default_value_t = 30.0, requires = "render")]
@@ -38,20 +32,14 @@ fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     cena::logging::init(cli.verbose);
     let result = match cli.render {
-        Some(output) => render(output, cli.width, cli.height, cli.fps, cli.view),
+        Some(output) => render(output, cli.fps, cli.view),
         None => view::run(cli.view),
     };
     cena::exit_code(result)
 }
 
 /// `--render`: the viewer's options that make sense headless go to `cena render`.
-fn render(
-    output: PathBuf,
-    width: Option<u32>,
-    height: Option<u32>,
-    fps: f32,
-    v: view::Args,
-) -> anyhow::Result<()> {
+fn render(output: PathBuf, fps: f32, v: view::Args) -> anyhow::Result<()> {
     let window_only = [
         (v.screenshot.is_some(), "--screenshot"),
         (v.script.is_some(), "--script"),
@@ -75,8 +63,8 @@ fn render(
         scene: v.scene,
         output,
         time: v.time,
-        width,
-        height,
+        width: v.width,
+        height: v.height,
         look: v.look,
         frames,
         fps,
