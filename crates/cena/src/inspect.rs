@@ -268,7 +268,13 @@ fn node_lines(s: &mut String, scene: &Scene, node: &Node, depth: usize) {
         .as_deref()
         .map(|n| format!(" \"{n}\""))
         .unwrap_or_default();
-    let _ = writeln!(s, "{pad}group{name} (line {})", node.span.line);
+    // A group from an included file says which file.
+    let place = if node.span.file == scene.source {
+        format!("line {}", node.span.line)
+    } else {
+        format!("{}:{}", node.span.file.display(), node.span.line)
+    };
+    let _ = writeln!(s, "{pad}group{name} ({place})");
     for tr in &node.transforms {
         let _ = writeln!(s, "{pad}  {}", transform_line(tr));
     }
