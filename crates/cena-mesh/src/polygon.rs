@@ -3,6 +3,8 @@
 //! first corner, which most readers use, fills the notch of a concave
 //! polygon (an L drawn as one face becomes a square with a corner cut).
 
+use glam::DVec3;
+
 /// Triangulates faces, reusing its buffers between them.
 #[derive(Default)]
 pub(crate) struct Triangulator {
@@ -26,9 +28,9 @@ impl Triangulator {
             0..=2 => {}
             3 => out.extend_from_slice(corners),
             n => {
-                let p: Vec<[f64; 3]> = corners
+                let p: Vec<DVec3> = corners
                     .iter()
-                    .map(|&i| position(i).map(f64::from))
+                    .map(|&i| DVec3::from(position(i).map(f64::from)))
                     .collect();
                 let normal = newell(&p);
                 if n == 4 {
@@ -45,14 +47,12 @@ impl Triangulator {
     fn ear_clip(
         &mut self,
         corners: &[u32],
-        p: &[[f64; 3]],
-        normal: [f64; 3],
+        p: &[DVec3],
+        normal: DVec3,
         out: &mut Vec<u32>,
     ) -> bool {
         // Drop the axis the polygon faces most: the other two keep its shape.
-        let drop = (0..3)
-            .max_by(|&a, &b| normal[a].abs().total_cmp(&normal[b].abs()))
-            .unwrap_or(2);
+        let drop = normal.abs().max_position();
         let (u, v) = ((drop + 1) % 3, (drop + 2) % 3);
         self.flat.clear();
         self.flat.extend(p.iter().map(|q| [q[u], q[v]]));
@@ -64,7 +64,7 @@ impl Triangulator {
         for t in self.local.chunks_exact(3) {
             let (a, b, c) = (t[0] as usize, t[1] as usize, t[2] as usize);
             // The flattening may mirror the polygon: keep its own winding.
-            if dot(cross(sub(p[b], p[a]), sub(p[c], p[a])), normal) < 0.0 {
+            if (p[b] - p[a]).cross(p[c] - p[a]).dot(normal) < 0.0 {
                 out.extend([corners[a], corners[c], corners[b]]);
             } else {
                 out.extend([corners[a], corners[b], corners[c]]);
@@ -76,9 +76,8 @@ impl Triangulator {
 
 /// A quad as two triangles split along the diagonal that keeps both facing
 /// the quad's way (the other one, for a concave quad, folds one over).
-fn quad(c: &[u32], p: &[[f64; 3]], normal: [f64; 3]) -> [u32; 6] {
-    let faces =
-        |a: usize, b: usize, d: usize| dot(cross(sub(p[b], p[a]), sub(p[d], p[a])), normal) >= 0.0;
+fn quad(c: &[u32], p: &[DVec3], normal: DVec3) -> [u32; 6] {
+    let faces = |a: usize, b: usize, d: usize| (p[b] - p[a]).cross(p[d] - p[a]).dot(normal) >= 0.0;
     if faces(0, 1, 2) && faces(0, 2, 3) {
         [c[0], c[1], c[2], c[0], c[2], c[3]]
     } else {
@@ -94,31 +93,17 @@ fn fan(corners: &[u32], out: &mut Vec<u32>) {
 
 /// The polygon's normal by Newell's method (its area vector): robust for
 /// concave and slightly non-planar polygons.
-fn newell(p: &[[f64; 3]]) -> [f64; 3] {
-    let mut n = [0.0; 3];
+fn newell(p: &[DVec3]) -> DVec3 {
+    let mut n = DVec3::ZERO;
     for (i, a) in p.iter().enumerate() {
         let b = p[(i + 1) % p.len()];
-        n[0] += (a[1] - b[1]) * (a[2] + b[2]);
-        n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-        n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+        n += DVec3::new(
+            (a.y - b.y) * (a.z + b.z),
+            (a.z - b.z) * (a.x + b.x),
+            (a.x - b.x) * (a.y + b.y),
+        );
     }
     n
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 #[cfg(test)]
@@ -129,8 +114,8 @@ mod tests {
     fn signed_areas(p: &[[f32; 3]], tris: &[u32]) -> Vec<f64> {
         tris.chunks_exact(3)
             .map(|t| {
-                let q = |i: u32| p[i as usize].map(f64::from);
-                cross(sub(q(t[1]), q(t[0])), sub(q(t[2]), q(t[0])))[2] / 2.0
+                let q = |i: u32| DVec3::from(p[i as usize].map(f64::from));
+                (q(t[1]) - q(t[0])).cross(q(t[2]) - q(t[0])).z / 2.0
             })
             .collect()
     }
@@ -219,8 +204,8 @@ mod tests {
         let tris = triangulate(&l);
         assert_eq!(tris.len(), 12);
         for t in tris.chunks_exact(3) {
-            let q = |i: u32| l[i as usize].map(f64::from);
-            assert!(cross(sub(q(t[1]), q(t[0])), sub(q(t[2]), q(t[0])))[0] < 0.0);
+            let q = |i: u32| DVec3::from(l[i as usize].map(f64::from));
+            assert!((q(t[1]) - q(t[0])).cross(q(t[2]) - q(t[0])).x < 0.0);
         }
         // All corners on a line: still n − 2 triangles (a fan), no panic.
         let line: Vec<[f32; 3]> = (0..5).map(|i| [i as f32, 0.0, 0.0]).collect();
