@@ -96,12 +96,14 @@ pub fn to_json(scene: &Scene, t: f32) -> Value {
             let texture = i
                 .texture
                 .map(|id| scene.textures[id.0 as usize].written.clone());
+            let model = &scene.nodes[i.node.0 as usize].models[i.model as usize];
             json!({
                 "model": scene.meshes[i.mesh.0 as usize].written,
                 "texture": texture,
                 "group": scene.nodes[i.node.0 as usize].name,
                 "world": i.world.to_cols_array().map(num).to_vec(),
                 "material": material_json(&i.material),
+                "material_from_file": file_materials(scene, model),
             })
         })
         .collect();
@@ -186,6 +188,17 @@ fn skybox_json(scene: &Scene) -> Value {
             "faces": faces.iter().map(|f| tex(*f)).collect::<Vec<_>>(),
         }),
     }
+}
+
+/// Whether the renderer draws `model` with its file's own materials: a
+/// glTF model for which the XML gives none (the XML default is then used
+/// only for the file's parts that have no material).
+fn file_materials(scene: &Scene, model: &cena_scene::Model) -> bool {
+    let path = &scene.meshes[model.mesh.0 as usize].path;
+    let gltf = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"));
+    gltf && model.material_source == cena_scene::MaterialSource::Default
 }
 
 fn fmt_v(v: Vec3) -> String {
@@ -285,9 +298,14 @@ fn node_lines(s: &mut String, scene: &Scene, node: &Node, depth: usize) {
             .map(|t| format!(" texture {}", scene.textures[t.0 as usize].written))
             .unwrap_or_default();
         let mat = &m.material;
+        let from_file = if file_materials(scene, m) {
+            "the file's materials; where a part has none: "
+        } else {
+            ""
+        };
         let _ = writeln!(
             s,
-            "{pad}  model {file}{tex}; diffuse {} ambient {} specular {} emissive {} shininess {}",
+            "{pad}  model {file}{tex}; {from_file}diffuse {} ambient {} specular {} emissive {} shininess {}",
             fmt_v(mat.diffuse),
             fmt_v(mat.ambient),
             fmt_v(mat.specular),

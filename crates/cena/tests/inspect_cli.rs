@@ -147,3 +147,39 @@ fn course_scene_if_present() {
     );
     assert_eq!(v["instances"].as_array().unwrap().len(), 5);
 }
+
+/// A glTF model without an XML material is drawn with the file's own
+/// materials: the tree and the JSON say so; with a `<color>` they do not.
+#[test]
+fn gltf_models_say_when_the_files_materials_are_used() {
+    let dir = tempfile::tempdir().unwrap();
+    let made = Command::new(env!("CARGO_BIN_EXE_generator"))
+        .args(["sphere", "1", "8", "8", "ball.glb"])
+        .current_dir(dir.path())
+        .status()
+        .unwrap();
+    assert!(made.success());
+    std::fs::write(
+        dir.path().join("s.xml"),
+        "<world><group><models><model file=\"ball.glb\"/>\
+         <model file=\"ball.glb\"><color><diffuse R=\"255\" G=\"0\" B=\"0\"/></color></model>\
+         </models></group></world>",
+    )
+    .unwrap();
+    let path = dir.path().join("s.xml").display().to_string();
+    let tree = String::from_utf8_lossy(&inspect(&[&path]).stdout).into_owned();
+    let lines: Vec<&str> = tree
+        .lines()
+        .filter(|l| l.contains("model ball.glb"))
+        .collect();
+    assert_eq!(lines.len(), 2, "{tree}");
+    assert!(
+        lines[0].contains("; the file's materials; where a part has none: diffuse"),
+        "{tree}"
+    );
+    assert!(!lines[1].contains("the file's materials"), "{tree}");
+    let v: serde_json::Value =
+        serde_json::from_slice(&inspect(&[&path, "--json"]).stdout).expect("JSON");
+    assert_eq!(v["instances"][0]["material_from_file"], true);
+    assert_eq!(v["instances"][1]["material_from_file"], false);
+}
