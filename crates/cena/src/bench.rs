@@ -139,8 +139,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             });
         }
     }
-    let counts = (instances.len(), evaluation_line(&plan));
-    print!("{}", report(&args, &gpu, load, &counts, &samples));
+    let evaluation = evaluation_line(&plan);
+    print!(
+        "{}",
+        report(&args, &gpu, load, (instances.len(), &evaluation), &samples)
+    );
     Ok(())
 }
 
@@ -155,25 +158,17 @@ fn evaluation_line(plan: &cena_scene::EvalPlan) -> String {
     )
 }
 
-/// The GPU's share: its median time per frame from timestamp queries, or
-/// why there is none.
+/// The GPU's share: [`crate::frame_report::gpu_line`] and, where there is
+/// a median, its part of the median frame.
 fn gpu_line(gpu: &Gpu, s: &[Sample], median: Duration) -> String {
-    let mut times: Vec<Duration> = s.iter().filter_map(|x| x.gpu).collect();
-    if times.is_empty() {
-        return if gpu.caps.timestamps {
-            "gpu per frame: not measured (no timestamp came back)".into()
-        } else {
-            "gpu per frame: not measured (this adapter has no timestamp queries)".into()
-        };
+    let times: Vec<Duration> = s.iter().filter_map(|x| x.gpu).collect();
+    match crate::frame_report::gpu_line(&times, gpu.caps.timestamps) {
+        (line, Some(g)) => format!(
+            "{line}; {:.0}% of the median frame",
+            100.0 * g.as_secs_f64() / median.as_secs_f64().max(1e-12)
+        ),
+        (line, None) => line,
     }
-    times.sort();
-    let g = quantile(&times, 0.5);
-    format!(
-        "gpu per frame: median {:.3} ms over {} timed frames (timestamp queries); {:.0}% of the median frame",
-        ms(g),
-        times.len(),
-        100.0 * g.as_secs_f64() / median.as_secs_f64().max(1e-12)
-    )
 }
 
 fn on(b: bool) -> &'static str {
@@ -200,10 +195,9 @@ fn report(
     args: &Args,
     gpu: &Gpu,
     load: Duration,
-    (instances, evaluation): &(usize, String),
+    (instances, evaluation): (usize, &str),
     s: &[Sample],
 ) -> String {
-    let instances = *instances;
     let mut totals: Vec<Duration> = s.iter().map(|x| x.total).collect();
     totals.sort();
     let median = quantile(&totals, 0.5);
@@ -213,7 +207,6 @@ fn report(
     let prepare = mean(s, |x| x.stats.cpu_prepare);
     let encode = mean(s, |x| x.stats.cpu_encode);
     let cpu = eval + prepare + encode;
-    let per_instance_ns = (eval + prepare).as_secs_f64() * 1e9 / instances.max(1) as f64;
     let o = args.levers.apply(args.look.options(gpu));
     let levels = last
         .instances_per_level
@@ -229,7 +222,7 @@ fn report(
          draw calls: {} models + {} overlays; lights: {}\n\
          frame (render + readback): median {:.2} ms, p95 {:.2} ms over {} frames\n\
          {}\n\
-         cpu per frame: {:.3} ms (scene {:.3} + prepare {:.3} + encode {:.3}); {:.0} ns per instance\n\
+         {}\n\
          cpu share of the median frame: {:.0}%\n\
          {}\n\
          {:.1} fps\n",
@@ -263,11 +256,7 @@ fn report(
         ms(p95),
         s.len(),
         evaluation,
-        ms(cpu),
-        ms(eval),
-        ms(prepare),
-        ms(encode),
-        per_instance_ns,
+        crate::frame_report::cpu_line(eval, prepare, encode, instances),
         100.0 * cpu.as_secs_f64() / median.as_secs_f64().max(1e-12),
         gpu_line(gpu, s, median),
         1.0 / median.as_secs_f64().max(1e-12),

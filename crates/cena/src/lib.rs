@@ -5,6 +5,7 @@ pub mod bench;
 pub mod conformance;
 pub mod demo;
 pub mod export;
+mod frame_report;
 pub mod generate;
 mod gpu_timer;
 pub mod inspect;

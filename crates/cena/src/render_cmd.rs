@@ -278,13 +278,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             write_png_atomic(&target.read(&gpu)?, &args.output)
         }
         Some(n) => {
-            let pattern = Pattern::parse(&args.output.to_string_lossy()).ok_or_else(|| {
-                UsageError(format!(
-                    "--frames needs {} {} pattern such as out_%04d.png",
-                    article(args.output_flag),
-                    args.output_flag
-                ))
-            })?;
+            let pattern = Pattern::parse(&args.output.to_string_lossy())
+                .expect("check_args refuses --frames without a numbered output");
             let bar = indicatif::ProgressBar::new(n as u64);
             bar.set_style(
                 indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames {eta}")

@@ -60,7 +60,7 @@ pub(super) struct Running {
     /// Per timed frame, for `--report-fps`: the CPU's share (evaluation,
     /// preparation, encoding) and each GPU time that came back.
     cpu_times: Vec<super::fps::CpuTime>,
-    gpu_times: Vec<f32>,
+    gpu_times: Vec<std::time::Duration>,
     gpu_label: String,
     /// A press that began over the panel belongs to egui, not the camera.
     gui_press: bool,
@@ -396,7 +396,8 @@ impl Running {
             if let Some(ms) = t.take_ms(&self.gpu) {
                 self.viewer.gpu_ms = Some(ms);
                 if self.viewer.frames > 0 {
-                    self.gpu_times.push(ms);
+                    self.gpu_times
+                        .push(std::time::Duration::from_secs_f64(f64::from(ms) / 1e3));
                 }
             }
         }
@@ -459,7 +460,7 @@ impl Running {
             );
             println!(
                 "{}",
-                super::fps::gpu_report(&self.gpu_times, self.timer.is_some())
+                crate::frame_report::gpu_line(&self.gpu_times, self.timer.is_some()).0
             );
             // The same last line as `cena bench`, for scripts that read either.
             if let Some(fps) = super::fps::median_fps(&self.frame_times) {

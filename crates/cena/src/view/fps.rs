@@ -45,23 +45,21 @@ pub struct CpuTime {
     pub encode: Duration,
 }
 
-/// `cpu per frame: …` and the last frame's counts, as `cena bench` gives
-/// them: the mean of each part over the timed frames, the nanoseconds per
-/// instance of evaluation and preparation, then instances, triangles and
-/// draw calls drawn and culled.
+/// `cpu per frame: …` (the mean of each part over the timed frames,
+/// [`crate::frame_report::cpu_line`]) and the last frame's counts:
+/// instances, triangles and draw calls drawn and culled.
 pub fn cpu_report(times: &[CpuTime], instances: usize, last: &FrameStats) -> String {
     let n = times.len().max(1) as u32;
     let mean = |f: fn(&CpuTime) -> Duration| times.iter().map(f).sum::<Duration>() / n;
-    let (eval, prepare, encode) = (mean(|t| t.eval), mean(|t| t.prepare), mean(|t| t.encode));
-    let ms = |d: Duration| d.as_secs_f64() * 1e3;
-    let per_instance = (eval + prepare).as_secs_f64() * 1e9 / instances.max(1) as f64;
     format!(
-        "cpu per frame: {:.3} ms (scene {:.3} + prepare {:.3} + encode {:.3}); {per_instance:.0} ns per instance\n\
+        "{}\n\
          instances: {} drawn, {} culled; triangles: {} drawn, {} culled; draw calls: {} models + {} overlays",
-        ms(eval + prepare + encode),
-        ms(eval),
-        ms(prepare),
-        ms(encode),
+        crate::frame_report::cpu_line(
+            mean(|t| t.eval),
+            mean(|t| t.prepare),
+            mean(|t| t.encode),
+            instances
+        ),
         last.instances_drawn,
         last.instances_culled,
         last.triangles,
@@ -71,26 +69,12 @@ pub fn cpu_report(times: &[CpuTime], instances: usize, last: &FrameStats) -> Str
     )
 }
 
-/// `gpu per frame: median … ms over N timed frames`, or why there is none.
-pub fn gpu_report(times: &[f32], has_timer: bool) -> String {
-    let mut sorted = times.to_vec();
-    sorted.sort_by(f32::total_cmp);
-    match sorted.get(sorted.len().saturating_sub(1) / 2) {
-        Some(median) => format!(
-            "gpu per frame: median {median:.3} ms over {} timed frames (timestamp queries)",
-            sorted.len()
-        ),
-        None if has_timer => "gpu per frame: not measured (no timestamp came back)".into(),
-        None => "gpu per frame: not measured (this adapter has no timestamp queries)".into(),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn cpu_and_gpu_reports_give_means_medians_and_counts() {
+    fn the_cpu_report_gives_means_and_counts() {
         let t = |e, p, c| CpuTime {
             eval: Duration::from_micros(e),
             prepare: Duration::from_micros(p),
@@ -118,28 +102,5 @@ mod tests {
             ),
             "{report}"
         );
-        assert_eq!(
-            gpu_report(&[3.0, 1.0, 2.0], true),
-            "gpu per frame: median 2.000 ms over 3 timed frames (timestamp queries)"
-        );
-        assert!(gpu_report(&[], false).contains("no timestamp queries"));
-        assert!(gpu_report(&[], true).contains("no timestamp came back"));
-    }
-
-    #[test]
-    fn the_report_and_the_last_line_give_the_same_median() {
-        let times = [0.010, 0.020, 0.005, 0.040, 0.010];
-        let report = fps_report(&times);
-        assert!(
-            report.starts_with("frames: 5 timed, median 10.00 ms (100.0 fps)"),
-            "{report}"
-        );
-        assert!(
-            report.contains("p95 40.00 ms") && report.contains("max 40.00 ms"),
-            "{report}"
-        );
-        assert_eq!(format!("{:.1}", median_fps(&times).unwrap()), "100.0");
-        assert_eq!(median_fps(&[]), None);
-        assert!(fps_report(&[]).contains("0 timed"));
     }
 }
