@@ -190,9 +190,24 @@ fn projection(cx: &mut Cx, c: XNode, cam: &mut Camera) -> Result<(), SceneError>
     Ok(())
 }
 
+/// Reads a `<skybox>` into `slot`; a second one in the file replaces the
+/// first, with a warning at it.
+pub(crate) fn set_skybox(
+    cx: &mut Cx,
+    n: XNode,
+    slot: &mut Option<Skybox>,
+) -> Result<(), SceneError> {
+    if slot.is_some() {
+        let span = cx.span(n);
+        cx.warn(span, "a second <skybox>; it replaces the first");
+    }
+    *slot = Some(skybox(cx, n)?);
+    Ok(())
+}
+
 /// `<skybox file=/>` (one equirectangular image) or the 2021 six-face form
 /// `<skybox model culling top bottom left right front back/>`.
-pub(crate) fn skybox(cx: &mut Cx, n: XNode) -> Result<Skybox, SceneError> {
+fn skybox(cx: &mut Cx, n: XNode) -> Result<Skybox, SceneError> {
     const FACES: [&str; 6] = ["top", "bottom", "left", "right", "front", "back"];
     if let Some(a) = cx.attr(n, "file") {
         cx.known_attrs(n, &["file"]);

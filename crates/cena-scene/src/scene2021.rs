@@ -22,13 +22,7 @@ pub(crate) fn scene(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), S
         match tag(c).as_str() {
             "group" | "input" => groups.push(c),
             "lights" => lights(cx, c, &mut parts.lights)?,
-            "skybox" => {
-                if parts.skybox.is_some() {
-                    let span = cx.span(c);
-                    cx.warn(span, "a second <skybox>; it replaces the first");
-                }
-                parts.skybox = Some(common::skybox(cx, c)?);
-            }
+            "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
             "camera" => parts.camera = Some(common::camera(cx, c, Camera::ORBIT_2021)?),
             "window" => parts.window = Some(common::window(cx, c)?),
             _ => cx.unknown_element(c, "scene", "group, lights, skybox, camera, window or input"),

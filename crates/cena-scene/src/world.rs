@@ -22,13 +22,7 @@ pub(crate) fn world(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), S
                 parts.camera = Some(common::camera(cx, c, crate::model::Camera::WORLD_DEFAULT)?)
             }
             "lights" => lights(cx, c, &mut parts.lights)?,
-            "skybox" => {
-                if parts.skybox.is_some() {
-                    let span = cx.span(c);
-                    cx.warn(span, "a second <skybox>; it replaces the first");
-                }
-                parts.skybox = Some(common::skybox(cx, c)?);
-            }
+            "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
             "group" | "input" => groups.push(c),
             _ => cx.unknown_element(c, "world", "window, camera, lights, skybox, group or input"),
         }
