@@ -46,7 +46,7 @@ impl std::fmt::Display for ThreeDLayout {
                 return write!(
                     f,
                     "triangle soup of '{}' lines{}, three a triangle",
-                    names(usize::from(*width)).join(" "),
+                    line_label(usize::from(*width)),
                     if *counted { " after a count" } else { "" }
                 );
             }
@@ -61,6 +61,16 @@ fn names(width: usize) -> &'static [&'static str] {
         6 => &["x", "y", "z", "nx", "ny", "nz"],
         8 => &["x", "y", "z", "nx", "ny", "nz", "s", "t"],
         _ => &["x", "y", "z"],
+    }
+}
+
+/// A vertex line of `width` values as written: [`names`] joined.
+fn line_label(width: usize) -> &'static str {
+    match width {
+        5 => "x y z s t",
+        6 => "x y z nx ny nz",
+        8 => "x y z nx ny nz s t",
+        _ => "x y z",
     }
 }
 
@@ -189,18 +199,10 @@ fn native(s: &mut Scanner, n: u64, strips: u64) -> Result<Mesh, MeshError> {
             "more vertices than 32-bit indices can address",
         ));
     }
-    const NAMES: [&str; 8] = ["x", "y", "z", "nx", "ny", "nz", "s", "t"];
     let mut vertices = Vec::with_capacity(n);
     for _ in 0..n {
         s.skip_blank();
-        let mut v = [0.0f32; 8];
-        let mut read = |s: &mut Scanner| {
-            for (k, slot) in v.iter_mut().enumerate() {
-                *slot = s.f32(NAMES[k])?;
-            }
-            s.end_line("the 8 values of a vertex")
-        };
-        read(s).map_err(|e| s.decimal_comma(8).unwrap_or(e))?;
+        let v = row_as(s, 8, "the 8 values of a vertex")?;
         vertices.push(Vertex::new(
             [v[0], v[1], v[2]],
             [v[3], v[4], v[5]],
@@ -249,13 +251,17 @@ fn point(s: &mut Scanner) -> Result<[f32; 3], MeshError> {
 
 /// One vertex line of `width` values ([`names`]), on a line of its own.
 fn row(s: &mut Scanner, width: usize) -> Result<[f32; 8], MeshError> {
-    let names = names(width);
+    row_as(s, width, line_label(width))
+}
+
+/// [`row`], saying `what` the values were when the line goes on.
+fn row_as(s: &mut Scanner, width: usize, what: &str) -> Result<[f32; 8], MeshError> {
     let read = |s: &mut Scanner| {
         let mut v = [0.0f32; 8];
-        for (slot, name) in v.iter_mut().zip(names) {
+        for (slot, name) in v.iter_mut().zip(names(width)) {
             *slot = s.f32(name)?;
         }
-        s.end_line(&names.join(" "))?;
+        s.end_line(what)?;
         Ok(v)
     };
     read(s).map_err(|e| s.decimal_comma(width).unwrap_or(e))
@@ -366,7 +372,7 @@ fn counted(s: &mut Scanner, width: usize) -> Result<(Mesh, ThreeDLayout), MeshEr
             "the count says {c}, but {} '{}' lines follow: expected {c} (a count of points) \
              or {} (a count of triangles, three lines each)",
             rows.len(),
-            names(width).join(" "),
+            line_label(width),
             c.saturating_mul(3)
         )));
     };
