@@ -28,6 +28,28 @@ fn invisible(c: char) -> bool {
         )
 }
 
+/// Text whose lines end in lone CRs (classic Mac OS editors) with LFs
+/// instead, byte for byte (columns do not move); other text as it is.
+pub(crate) fn lone_cr_as_lf(bytes: &[u8]) -> std::borrow::Cow<'_, [u8]> {
+    if bytes.contains(&b'\r') && !bytes.contains(&b'\n') {
+        bytes
+            .iter()
+            .map(|&b| if b == b'\r' { b'\n' } else { b })
+            .collect()
+    } else {
+        std::borrow::Cow::Borrowed(bytes)
+    }
+}
+
+/// [`lone_cr_as_lf`] for text already known to be UTF-8.
+pub(crate) fn lone_cr_as_lf_str(text: &str) -> std::borrow::Cow<'_, str> {
+    if text.contains('\r') && !text.contains('\n') {
+        text.replace('\r', "\n").into()
+    } else {
+        text.into()
+    }
+}
+
 /// `'token'` for a message, with invisible characters written as escapes
 /// (`\t`, `\u{feff}`) and bytes that are not UTF-8 as `\xNN`, so the user
 /// sees exactly what stands in the file.

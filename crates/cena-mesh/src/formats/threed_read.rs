@@ -8,7 +8,7 @@ use std::path::Path;
 
 use super::scan::Scanner;
 use super::warn_repaired;
-use crate::input::strip_bom;
+use crate::input::{lone_cr_as_lf, strip_bom};
 use crate::normals::{compute_smooth_normals, flat_from_positions, repair_normals};
 use crate::{Mesh, MeshError, Primitives, Vertex};
 
@@ -85,19 +85,8 @@ const SOUP_LINES: &str = "'x y z', 'x y z s t', 'x y z nx ny nz' or 'x y z nx ny
 /// after it. Native files get their bad normals repaired (see
 /// [`repair_normals`]); the other layouts have none to repair.
 pub fn read_3d(path: &Path, bytes: &[u8]) -> Result<(Mesh, ThreeDLayout), MeshError> {
-    let bytes = strip_bom(bytes);
-    // Lone CR line ends (classic Mac OS editors) read as line ends.
-    let owned: Vec<u8>;
-    let bytes = if bytes.contains(&b'\r') && !bytes.contains(&b'\n') {
-        owned = bytes
-            .iter()
-            .map(|&b| if b == b'\r' { b'\n' } else { b })
-            .collect();
-        &owned[..]
-    } else {
-        bytes
-    };
-    let mut s = Scanner::new(path, bytes);
+    let bytes = lone_cr_as_lf(strip_bom(bytes));
+    let mut s = Scanner::new(path, &bytes);
     s.skip_blank();
     if s.at_end() {
         return Err(MeshError::invalid(

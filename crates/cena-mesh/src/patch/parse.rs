@@ -5,7 +5,7 @@ use std::path::Path;
 
 use super::PatchSet;
 use crate::MeshError;
-use crate::input::{line_col, quote_str, strip_bom_str};
+use crate::input::{line_col, lone_cr_as_lf_str, quote_str, strip_bom_str};
 
 /// One number-like token and where it starts (1-based).
 struct Token<'a> {
@@ -190,16 +190,8 @@ pub fn parse_patch_file(path: &Path) -> Result<PatchSet, MeshError> {
 /// byte-order mark is skipped and columns count from after it.
 pub fn parse_patch_str(path: &Path, text: &str) -> Result<PatchSet, MeshError> {
     let text = strip_bom_str(text);
-    // Line ends of lone CRs (classic Mac OS editors) read as line ends;
-    // columns do not change.
-    let owned;
-    let text = if text.contains('\r') && !text.contains('\n') {
-        owned = text.replace('\r', "\n");
-        owned.as_str()
-    } else {
-        text
-    };
-    let mut r = Reader::new(path, text);
+    let text = lone_cr_as_lf_str(text);
+    let mut r = Reader::new(path, &text);
     let (n, no, col) = r.count("the number of patches")?;
     if n == 0 {
         return Err(MeshError::syntax(
