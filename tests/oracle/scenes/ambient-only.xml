@@ -1,0 +1,22 @@
+<!-- Global ambient, 2021 dialect, no lights at all: only emission plus
+     GL_LIGHT_MODEL_AMBIENT x material ambient is left. Under the 2021 look
+     (global ambient 0.2, ambient = glColor) the left sphere is 0.2 grey and
+     the right one 0.2 x (1, 0.5, 0.25). Under the course look (global ambient
+     1, no COLOR_MATERIAL) they show their ambR: 0.6 grey and GL's default 0.2.
+     generator sphere 1 32 32 sphere.3d -->
+<scene>
+  <camera>
+    <position x="0" y="0" z="7"/>
+    <lookAt x="0" y="0" z="0"/>
+    <projection fov="60" near="1" far="100"/>
+  </camera>
+  <group>
+    <translate x="-1.5" y="0" z="0"/>
+    <models><model file="sphere.3d" ambR="0.6" ambG="0.6" ambB="0.6"/></models>
+  </group>
+  <group>
+    <translate x="1.5" y="0" z="0"/>
+    <color r="1" g="0.5" b="0.25"/>
+    <models><model file="sphere.3d"/></models>
+  </group>
+</scene>
