@@ -12,30 +12,12 @@ pub enum CompareError {
         b_width: u32,
         b_height: u32,
     },
-    /// A screenshot has no recognisable window chrome and is not already the
-    /// expected size, so there is no principled way to find its client area.
-    #[error(
-        "no window title bar found in a {width}x{height} screenshot; expected either a \
-         {expected_width}x{expected_height} image or a window with a light title bar on top"
-    )]
-    NoTitleBar {
+    /// Nothing in a screenshot can be taken for a client area.
+    #[error("no client area found in a {width}x{height} screenshot: {why}")]
+    NoClientArea {
         width: u32,
         height: u32,
-        expected_width: u32,
-        expected_height: u32,
-    },
-    /// The screenshot's window holds a clearly larger client area than the
-    /// size asked for (`--size` does not match the references).
-    #[error(
-        "the screenshot's client area is about {width}x{height}, larger than the \
-         {expected_width}x{expected_height} asked for; the size must match the screenshots \
-         (try --size {}, or 512 for the course's)", size_hint(*width, *height)
-    )]
-    ClientAreaLarger {
-        width: u32,
-        height: u32,
-        expected_width: u32,
-        expected_height: u32,
+        why: String,
     },
     /// An image file could not be opened or decoded. The decoder's reason
     /// is part of the message, not a separate cause, so a report that prints
@@ -48,33 +30,4 @@ pub enum CompareError {
     /// An image could not be written (folder missing, disk full, encoder error).
     #[error("{}: cannot write image: {message}", path.display())]
     Write { path: PathBuf, message: String },
-}
-
-/// The `--size` to suggest for an estimated client area: window frames make
-/// the estimate a pixel or two off, so a side within 2 px of a multiple of
-/// 8 is taken as that, and a square is written as one number.
-fn size_hint(width: u32, height: u32) -> String {
-    let snap = |v: u32| {
-        let m = (v + 4) / 8 * 8;
-        if m.abs_diff(v) <= 2 && m > 0 { m } else { v }
-    };
-    let (w, h) = (snap(width), snap(height));
-    if w == h {
-        w.to_string()
-    } else {
-        format!("{w}x{h}")
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn size_hints_forgive_a_pixel_or_two() {
-        assert_eq!(size_hint(512, 513), "512");
-        assert_eq!(size_hint(799, 601), "800x600");
-        assert_eq!(size_hint(700, 500), "700x500");
-        assert_eq!(size_hint(1, 1), "1");
-    }
 }

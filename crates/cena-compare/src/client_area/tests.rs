@@ -1,4 +1,5 @@
 use super::*;
+use crate::synthetic::{WindowStyle, client_offset, wrap};
 use image::Rgba;
 
 const BORDER: Rgba<u8> = Rgba([50, 50, 50, 255]);
@@ -7,7 +8,7 @@ const BLACK: Rgba<u8> = Rgba([0, 0, 0, 255]);
 
 /// How a synthetic screenshot frames its client area.
 #[derive(Clone, Copy)]
-struct Frame {
+struct Cut {
     left_border: bool,
     right_border: bool,
     extra_right: u32,
@@ -18,7 +19,7 @@ struct Frame {
     cut_left: u32,
 }
 
-const WINDOWS: Frame = Frame {
+const WINDOWS: Cut = Cut {
     left_border: true,
     right_border: true,
     extra_right: 0,
@@ -29,20 +30,19 @@ const WINDOWS: Frame = Frame {
     cut_left: 0,
 };
 
-/// A client image with a distinct value in every pixel, so any offset
-/// error shows up as a mismatch.
+/// A client image like a scene's: mostly black, with marks whose colour
+/// says where they are, so any offset error shows up as a mismatch.
 fn client(w: u32, h: u32) -> RgbaImage {
     RgbaImage::from_fn(w, h, |x, y| {
-        Rgba([
-            (x * 37 % 251) as u8,
-            (y * 53 % 241) as u8,
-            ((x + y) * 11 % 256) as u8,
-            255,
-        ])
+        if (x * 3 + y * 5) % 11 == 0 {
+            Rgba([(x * 37 % 251) as u8, (y * 53 % 241) as u8, 200, 255])
+        } else {
+            BLACK
+        }
     })
 }
 
-fn screenshot(c: &RgbaImage, f: Frame) -> RgbaImage {
+fn screenshot(c: &RgbaImage, f: Cut) -> RgbaImage {
     let (cw, ch) = c.dimensions();
     let lb = u32::from(f.left_border);
     let top = u32::from(f.top_border) + f.title_rows;
@@ -95,7 +95,7 @@ fn assert_same(got: &RgbaImage, want: &RgbaImage, what: &str) {
     }
 }
 
-fn detect(f: Frame) -> (ClientArea, RgbaImage, RgbaImage) {
+fn detect(f: Cut) -> (ClientArea, RgbaImage, RgbaImage) {
     let c = client(64, 48);
     let shot = screenshot(&c, f);
     let area = find_client_area(&shot, 64, 48).unwrap();
@@ -106,13 +106,25 @@ fn detect(f: Frame) -> (ClientArea, RgbaImage, RgbaImage) {
 fn standard_window_gives_the_exact_client() {
     let (area, got, want) = detect(WINDOWS);
     assert_eq!((area.x, area.y, area.width, area.height), (1, 31, 64, 48));
-    assert!(area.is_complete(64, 48));
+    assert!(area.is_complete(64, 48) && area.is_whole());
+    assert!(
+        matches!(
+            area.frame,
+            Frame::TitleBar {
+                top: 1,
+                rows: 30,
+                ..
+            }
+        ),
+        "{:?}",
+        area.frame
+    );
     assert_same(&got, &want, "crop");
 }
 
 #[test]
 fn an_extra_black_column_on_the_right_is_ignored() {
-    let (area, got, want) = detect(Frame {
+    let (area, got, want) = detect(Cut {
         extra_right: 1,
         ..WINDOWS
     });
@@ -122,7 +134,7 @@ fn an_extra_black_column_on_the_right_is_ignored() {
 
 #[test]
 fn a_missing_top_border_moves_the_client_up() {
-    let (area, got, want) = detect(Frame {
+    let (area, got, want) = detect(Cut {
         top_border: false,
         ..WINDOWS
     });
@@ -133,11 +145,12 @@ fn a_missing_top_border_moves_the_client_up() {
 #[test]
 fn a_cut_bottom_leaves_a_shorter_visible_area() {
     for cut in [1, 3] {
-        let (area, got, want) = detect(Frame {
+        let (area, got, want) = detect(Cut {
             cut_bottom: cut,
             ..WINDOWS
         });
         assert_eq!(area.height, 48 + 1 - cut, "cut {cut}");
+        assert_eq!((area.client_width, area.client_height), (64, 48));
         assert!(!area.is_complete(64, 48) || cut == 1);
         assert_same(&got, &want, &format!("cut {cut}"));
     }
@@ -145,7 +158,7 @@ fn a_cut_bottom_leaves_a_shorter_visible_area() {
 
 #[test]
 fn a_missing_left_border_starts_at_column_zero() {
-    let (area, got, want) = detect(Frame {
+    let (area, got, want) = detect(Cut {
         cut_left: 1,
         ..WINDOWS
     });
@@ -155,7 +168,7 @@ fn a_missing_left_border_starts_at_column_zero() {
 
 #[test]
 fn a_window_cut_on_the_left_maps_to_the_clients_right_part() {
-    let (area, got, want) = detect(Frame {
+    let (area, got, want) = detect(Cut {
         cut_left: 4,
         ..WINDOWS
     });
@@ -167,27 +180,87 @@ fn a_window_cut_on_the_left_maps_to_the_clients_right_part() {
 fn an_image_of_the_expected_size_is_already_the_client() {
     let c = client(64, 48);
     let area = find_client_area(&c, 64, 48).unwrap();
+    assert_eq!(area.frame, Frame::Bare);
     assert_same(&area.crop_screenshot(&c), &c, "whole");
 }
 
 #[test]
-fn no_title_bar_is_an_error_that_says_what_was_expected() {
-    let img = RgbaImage::from_pixel(70, 90, BLACK);
-    let err = find_client_area(&img, 64, 48).unwrap_err();
-    let msg = err.to_string();
-    assert!(msg.contains("70x90") && msg.contains("64x48"), "{msg}");
+fn a_bare_image_of_another_size_is_the_client_whatever_the_hint() {
+    let c = client(80, 80);
+    let area = find_client_area(&c, 512, 512).unwrap();
+    assert_eq!(area.frame, Frame::Bare);
+    assert_eq!(
+        (area.x, area.y, area.client_width, area.client_height),
+        (0, 0, 80, 80)
+    );
+    // A plain black picture too: no frame is no error.
+    let black = RgbaImage::from_pixel(70, 90, BLACK);
+    let area = find_client_area(&black, 64, 48).unwrap();
+    assert_eq!((area.client_width, area.client_height), (70, 90));
 }
 
 #[test]
-fn a_size_far_smaller_than_the_window_is_an_error_naming_both() {
+fn a_bare_image_inside_one_pixel_borders_loses_them() {
+    let c = client(60, 40);
+    let mut framed = RgbaImage::from_pixel(62, 42, Rgba([0, 120, 215, 255]));
+    image::imageops::replace(&mut framed, &c, 1, 1);
+    let area = find_client_area(&framed, 512, 512).unwrap();
+    assert_eq!((area.x, area.y, area.width, area.height), (1, 1, 60, 40));
+    assert_same(&area.crop_screenshot(&framed), &c, "crop");
+}
+
+#[test]
+fn the_pictures_size_wins_over_a_wrong_hint() {
     let shot = screenshot(&client(64, 48), WINDOWS);
-    let e = find_client_area(&shot, 32, 32).expect_err("the window holds 64x48");
-    let msg = e.to_string();
-    assert!(msg.contains("64x") && msg.contains("32x32"), "{msg}");
-    // A pixel or two of extra border is still the expected size.
-    let near = Frame {
-        extra_right: 1,
-        ..WINDOWS
+    let area = find_client_area(&shot, 32, 32).unwrap();
+    assert_eq!((area.client_width, area.client_height), (64, 48));
+    assert_eq!((area.x, area.y), (1, 31));
+    assert!(area.is_whole());
+}
+
+#[test]
+fn every_window_style_gives_the_exact_client() {
+    let styles = [
+        ("windows light", WindowStyle::WINDOWS_LIGHT),
+        ("windows dark", WindowStyle::WINDOWS_DARK),
+        ("accent blue", WindowStyle::windows_accent([0, 120, 215])),
+        ("accent red", WindowStyle::windows_accent([232, 17, 35])),
+        ("accent green", WindowStyle::windows_accent([16, 124, 16])),
+        ("accent grey", WindowStyle::windows_accent([118, 118, 118])),
+        ("mac", WindowStyle::MAC),
+        ("gnome dark", WindowStyle::GNOME_DARK),
+    ];
+    for size in [(96, 96), (120, 90)] {
+        let c = client(size.0, size.1);
+        for (name, style) in styles {
+            let shot = wrap(&c, &style);
+            // The hint is wrong on purpose: the picture must decide.
+            let area = find_client_area(&shot, 512, 512).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let (ox, oy) = client_offset(&style);
+            assert_eq!(
+                (area.x, area.y, area.width, area.height),
+                (ox, oy, size.0, size.1),
+                "{name} {size:?}: {area:?}"
+            );
+            assert!(
+                matches!(area.frame, Frame::TitleBar { .. }),
+                "{name}: {:?}",
+                area.frame
+            );
+            assert_same(&area.crop_screenshot(&shot), &c, name);
+        }
+    }
+}
+
+#[test]
+fn frames_are_described_by_their_shade() {
+    let f = |c| Frame::TitleBar {
+        top: 1,
+        rows: 30,
+        colour: c,
     };
-    assert!(find_client_area(&screenshot(&client(64, 48), near), 64, 48).is_ok());
+    assert!(f([255, 255, 255]).describe().starts_with("light"));
+    assert!(f([32, 32, 32]).describe().starts_with("dark"));
+    assert!(f([0, 120, 215]).describe().starts_with("coloured"));
+    assert_eq!(Frame::Bare.describe(), "no window frame");
 }
