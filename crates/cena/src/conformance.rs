@@ -12,8 +12,11 @@
 mod commands;
 mod discover;
 mod evaluate;
+mod pairing;
 mod prepare;
+mod reorder;
 mod report;
+mod scripts;
 mod timefit;
 
 use std::path::{Path, PathBuf};
@@ -211,17 +214,31 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if report.all_passed() {
         Ok(())
     } else {
-        let failed: Vec<&str> = report
-            .outcomes
-            .iter()
-            .filter(|o| !o.passes(&report.bars))
-            .map(|o| o.case.name.as_str())
-            .collect();
-        anyhow::bail!(
-            "{} test(s) missed their bar: {}",
-            failed.len(),
-            failed.join(", ")
-        )
+        let names = |scored: bool| -> Vec<&str> {
+            report
+                .outcomes
+                .iter()
+                .filter(|o| o.score.is_ok() == scored && !o.passes(&report.bars))
+                .map(|o| o.case.name.as_str())
+                .collect()
+        };
+        let (failed, unscored) = (names(true), names(false));
+        let mut parts = Vec::new();
+        if !failed.is_empty() {
+            parts.push(format!(
+                "{} test(s) missed their bar: {}",
+                failed.len(),
+                failed.join(", ")
+            ));
+        }
+        if !unscored.is_empty() {
+            parts.push(format!(
+                "{} could not be evaluated: {}",
+                unscored.len(),
+                unscored.join(", ")
+            ));
+        }
+        anyhow::bail!("{}", parts.join("; "))
     }
 }
 

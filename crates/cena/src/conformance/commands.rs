@@ -15,10 +15,27 @@ const PREFIXES: &[(&str, &str)] = &[
     ("box", "box"),
     ("sphere", "sphere"),
     ("cone", "cone"),
+    ("cube", "box"),
+    ("cylinder", "cylinder"),
+    ("torus", "torus"),
+    ("donut", "torus"),
+    ("ring", "ring"),
     ("bezier", "patch"),
     ("patch", "patch"),
     ("teapot", "patch"),
+    // The course is Portuguese, and so are some kits' file names.
+    ("plano", "plane"),
+    ("caixa", "box"),
+    ("cubo", "box"),
+    ("esfera", "sphere"),
+    ("cilindro", "cylinder"),
+    ("toro", "torus"),
+    ("anel", "ring"),
+    ("bule", "patch"),
 ];
+
+/// Model file extensions a command's output may have.
+const MODEL_EXTENSIONS: &[&str] = &[".3d", ".obj", ".ply", ".glb"];
 
 /// One generator command found in a scene file.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,6 +49,47 @@ pub struct GeneratorCommand {
     pub col: usize,
     /// What was repaired, if anything, to say in the report.
     pub note: Option<String>,
+    /// The file it was found in (the scene, or a script beside it), for
+    /// messages; empty until the caller sets it.
+    pub origin: PathBuf,
+}
+
+impl GeneratorCommand {
+    /// `file:line:col` of the command, the file by its name only.
+    pub fn at(&self) -> String {
+        let name = self
+            .origin
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        format!("{name}:{}:{}", self.line, self.col)
+    }
+
+    /// The command as written after `generator`, for notes.
+    pub fn spelled(&self) -> String {
+        format!("generator {}", self.words.join(" "))
+    }
+
+    /// The primitive family: the generator word, `bezier` read as `patch`.
+    pub fn family(&self) -> String {
+        let w = self.words[0].to_ascii_lowercase();
+        if w == "bezier" { "patch".into() } else { w }
+    }
+
+    /// Whether two commands make the same model (the output aside): the
+    /// same primitive family and the same parameters, numbers compared as
+    /// numbers (`10` is `10.0`).
+    pub fn same_model(&self, other: &GeneratorCommand) -> bool {
+        let params = |c: &GeneratorCommand| c.words[1..c.words.len() - 1].to_vec();
+        let (a, b) = (params(self), params(other));
+        self.family() == other.family()
+            && a.len() == b.len()
+            && a.iter()
+                .zip(&b)
+                .all(|(x, y)| match (x.parse::<f64>(), y.parse::<f64>()) {
+                    (Ok(x), Ok(y)) => x == y,
+                    _ => Path::new(x).file_name() == Path::new(y).file_name(),
+                })
+    }
 }
 
 /// Every generator command in the comments of `xml`, in document order.
@@ -66,10 +124,24 @@ fn parse_comment(body: &str, line: usize, col: usize) -> Option<GeneratorCommand
     let at = words
         .iter()
         .position(|w| w.eq_ignore_ascii_case("generator"))?;
-    let after = &words[at + 1..];
-    let out_at = after
+    from_words(&words[at + 1..], line, col)
+}
+
+/// Whether a word names a model file the generator writes.
+pub fn is_model_file(word: &str) -> bool {
+    let w = word.to_ascii_lowercase();
+    MODEL_EXTENSIONS
         .iter()
-        .position(|w| w.to_ascii_lowercase().ends_with(".3d"))?;
+        .any(|e| w.ends_with(e) && w.len() > e.len())
+}
+
+/// The command in the words after `generator`, up to the first model
+/// file (the output); `None` when no word names one.
+pub fn from_words(after: &[&str], line: usize, col: usize) -> Option<GeneratorCommand> {
+    let out_at = after.iter().position(|w| is_model_file(w))?;
+    if out_at == 0 {
+        return None;
+    }
     let mut words: Vec<String> = after[..=out_at].iter().map(|w| w.to_string()).collect();
     let output = words.last()?.clone();
     let mut note = None;
@@ -88,6 +160,7 @@ fn parse_comment(body: &str, line: usize, col: usize) -> Option<GeneratorCommand
         line,
         col,
         note,
+        origin: PathBuf::new(),
     })
 }
 
@@ -131,12 +204,13 @@ pub fn from_file_name(written: &str, line: usize, col: usize) -> Option<Generato
     let spelled = words[..words.len() - 1].join(" ");
     Some(GeneratorCommand {
         note: Some(format!(
-            "no generator command in the comments for {written}; `generator {spelled}` read from its name"
+            "no generator command in the comments or a script for {written}; `generator {spelled}` read from its name"
         )),
         words,
         output: written.to_string(),
         line,
         col,
+        origin: PathBuf::new(),
     })
 }
 

@@ -101,7 +101,8 @@ pub fn phase_of(stem: &str) -> Option<u32> {
     digits.parse().ok()
 }
 
-/// `test_N_M.png` beside the scene, else `N_M.png` (phase 4's naming).
+/// `test_N_M.png` beside the scene, else `N_M.png` (phase 4's naming);
+/// `.jpg` and `.jpeg` too.
 pub fn reference_for(xml: &Path) -> Option<PathBuf> {
     let dir = xml.parent()?;
     let stem = xml.file_stem()?.to_string_lossy().into_owned();
@@ -112,7 +113,7 @@ pub fn reference_for(xml: &Path) -> Option<PathBuf> {
     stems.extend(short.map(str::to_string));
     stems
         .iter()
-        .flat_map(|s| [format!("{s}.png"), format!("{s}.PNG")])
+        .flat_map(|s| ["png", "PNG", "jpg", "JPG", "jpeg", "JPEG"].map(|e| format!("{s}.{e}")))
         .map(|f| dir.join(f))
         .find(|p| p.is_file())
 }

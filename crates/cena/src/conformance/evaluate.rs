@@ -4,7 +4,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, anyhow};
 use cena_compare::diff::{line_diff, surface_diff};
-use cena_compare::{ClientArea, LineScore, RgbaImage, SurfaceScore, find_client_area};
+use cena_compare::{
+    Axes, ClientArea, LineScore, RgbaImage, SurfaceScore, detect_axes, find_client_area,
+};
 use cena_render::Gpu;
 
 use cena_render::{Frame, LoadSettings, Offscreen, SceneRenderer};
@@ -103,7 +105,12 @@ pub struct Outcome {
     pub score: Result<Score, String>,
     /// The scene time rendered (fitted for animated scenes unless fixed).
     pub time: f64,
+    /// Where the client area is in the reference, as read from it.
     pub area: Option<ClientArea>,
+    /// Whether the reference shows the axes (and so whether we draw them).
+    pub axes: Option<Axes>,
+    /// The size rendered: the reference's client area.
+    pub render_size: (u32, u32),
     pub pictures: Option<Pictures>,
     pub written: Written,
     pub notes: Vec<String>,
@@ -131,6 +138,8 @@ pub fn run_test(
         score: Err(String::new()),
         time: time.unwrap_or(0.0),
         area: None,
+        axes: None,
+        render_size: size,
         pictures: None,
         written: Written::default(),
         notes: Vec::new(),
@@ -156,8 +165,9 @@ impl<'g> Shots<'g> {
         scene: cena_scene::Scene,
         look: Look,
         size: (u32, u32),
+        axes: bool,
     ) -> anyhow::Result<Self> {
-        let req = request(look, size);
+        let req = request(look, size, axes);
         let settings = LoadSettings { keep_going: false };
         let renderer = SceneRenderer::new(gpu, &scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
         Ok(Self {
@@ -191,6 +201,58 @@ fn score(look: Look, ours: &RgbaImage, reference: &RgbaImage) -> anyhow::Result<
     })
 }
 
+/// The reference's client area and whether it shows the axes. The size
+/// hint is the scene's `<window>` when it has one, else `--size`; the
+/// picture has the last word.
+fn read_reference(
+    ref_path: &Path,
+    hint: (u32, u32),
+    outcome: &mut Outcome,
+) -> anyhow::Result<(ClientArea, RgbaImage)> {
+    let shot = cena_compare::load_rgba(ref_path)?;
+    let area = find_client_area(&shot, hint.0, hint.1)
+        .with_context(|| format!("reference {}", ref_path.display()))?;
+    let full = (area.client_width, area.client_height);
+    if full != hint {
+        outcome.notes.push(format!(
+            "the screenshot's client area is {}x{} ({}), not the {}x{} expected; rendered at {}x{}",
+            full.0,
+            full.1,
+            area.frame.describe(),
+            hint.0,
+            hint.1,
+            full.0,
+            full.1
+        ));
+    }
+    if !area.is_whole() {
+        outcome.notes.push(format!(
+            "the screenshot shows only {}x{} of the {}x{} client area; compared there",
+            area.width, area.height, full.0, full.1
+        ));
+    }
+    let reference = area.crop_screenshot(&shot);
+    let axes = detect_axes(&reference);
+    if !axes.shown {
+        outcome
+            .notes
+            .push("the reference shows no axes; rendered without them".into());
+    }
+    outcome.area = Some(area);
+    outcome.axes = Some(axes);
+    outcome.render_size = full;
+    Ok((area, reference))
+}
+
+/// The client size a scene asks for: its `<window>`, when it has one.
+fn declared_window(xml: &Path, scene: &cena_scene::Scene) -> Option<(u32, u32)> {
+    let text = std::fs::read(xml).ok()?;
+    let text = String::from_utf8_lossy(&text).to_ascii_lowercase();
+    text.contains("<window")
+        .then_some((scene.window.width, scene.window.height))
+        .filter(|&(w, h)| w > 0 && h > 0 && w <= 8192 && h <= 8192)
+}
+
 fn evaluate(
     gpu: &Gpu,
     case: &TestCase,
@@ -201,34 +263,28 @@ fn evaluate(
 ) -> anyhow::Result<Score> {
     let prepared = prepare(case, out_dir)?;
     outcome.notes.extend(prepared.notes);
-    let scene = cena_scene::load(&prepared.xml)
-        .with_context(|| format!("cannot load {}", prepared.xml.display()))?;
+    let scene = cena_scene::load(&prepared.xml).map_err(anyhow::Error::new)?;
     let period = timefit::animation_period(&scene);
     let look = case.look();
-    let mut shots = Shots::new(gpu, scene, look, size)?;
+    let hint = declared_window(&case.xml, &scene).unwrap_or(size);
+    outcome.render_size = hint;
     let dir = out_dir.join(&case.name);
     let actual = dir.join("actual.png");
 
     let Some(ref_path) = case.reference.as_ref() else {
+        let mut shots = Shots::new(gpu, scene, look, hint, true)?;
         cena_compare::save_png(&shots.at(outcome.time)?, &actual)?;
         outcome.written.actual = Some(actual);
         return Err(anyhow!(
-            "no reference screenshot beside {} (looked for {}.png and the name without test_)",
+            "{}: no reference screenshot beside it (looked for {}.png, .jpg and the name \
+             without test_)",
             case.xml.display(),
             case.name
         ));
     };
-    let shot = cena_compare::load_rgba(ref_path)?;
-    let area = find_client_area(&shot, size.0, size.1)
-        .with_context(|| format!("reference {}", ref_path.display()))?;
-    outcome.area = Some(area);
-    if !area.is_complete(size.0, size.1) {
-        outcome.notes.push(format!(
-            "the screenshot shows only {}x{} of the {}x{} client area; compared there",
-            area.width, area.height, size.0, size.1
-        ));
-    }
-    let reference = area.crop_screenshot(&shot);
+    let (area, reference) = read_reference(ref_path, hint, outcome)?;
+    let axes = outcome.axes.is_some_and(|a| a.shown);
+    let mut shots = Shots::new(gpu, scene, look, outcome.render_size, axes)?;
     if let (None, Some(period)) = (fixed_time, period) {
         let at_zero = score(look, &area.crop_render(&shots.at(0.0)?), &reference)?;
         let (t, _) = timefit::fit_time(period, |t| -> anyhow::Result<f64> {
@@ -266,19 +322,19 @@ fn evaluate(
     Ok(result)
 }
 
-/// The render settings of a look: the references' window size, time 0,
-/// axes and Catmull-Rom paths always (the course engines drew both; a scene
-/// without animated translations has no paths), and neither multisampling
-/// nor texture mipmaps (the references show neither: their textures alias
-/// at a distance instead of blurring).
-fn request(look: Look, (width, height): (u32, u32)) -> RenderRequest {
+/// The render settings of a look: the references' client size, time 0,
+/// the axes when the reference shows them, Catmull-Rom paths always (the
+/// course engines drew them; a scene without animated translations has
+/// none), and neither multisampling nor texture mipmaps (the references
+/// show neither: their textures alias at a distance instead of blurring).
+fn request(look: Look, (width, height): (u32, u32), axes: bool) -> RenderRequest {
     RenderRequest {
         width,
         height,
         time: 0.0,
         look: LookArgs {
             wireframe: look == Look::Wireframe,
-            axes: true,
+            axes,
             curves: true,
             shading: ShadingArg::Gouraud,
             msaa: Some("1".into()),

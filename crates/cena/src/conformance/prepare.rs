@@ -1,7 +1,7 @@
 //! Setting up a test's working folder. The course folder may be read-only,
 //! so each test gets `OUT/<test>/`: a copy of its XML and the files it
 //! names, and the models made there by our own generator from the commands
-//! in the XML's comments.
+//! in the test's script and the XML's comments.
 
 use std::collections::HashSet;
 use std::path::{Component, Path, PathBuf};
@@ -11,6 +11,9 @@ use cena_scene::{FileRef, LoadOptions};
 
 use super::commands::{self, GeneratorCommand};
 use super::discover::TestCase;
+use super::pairing::{self, ModelRef};
+use super::reorder::{self, Checked};
+use super::scripts;
 
 /// A test ready to render.
 #[derive(Debug, Clone)]
@@ -22,7 +25,8 @@ pub struct Prepared {
 }
 
 /// Copies `case`'s scene and files into `out_dir/<name>/` and generates its
-/// models there.
+/// models there, with the commands of its scripts and comments (see
+/// [`super::pairing`] for which command makes which model).
 pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
     let dir = out_dir.join(&case.name);
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
@@ -37,39 +41,57 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
     let xml = dir.join(file_name);
     copy(&case.xml, &xml)?;
 
+    // The scene's own message names file:line:col; nothing is put before it.
     let scene = cena_scene::load_with(&case.xml, &LoadOptions { check_files: false })
-        .with_context(|| format!("cannot load scene {}", case.xml.display()))?;
-    let cmds = commands::extract(&text);
+        .map_err(anyhow::Error::new)?;
     let mut notes = Vec::new();
+    let mut comments = commands::extract(&text);
+    for c in &mut comments {
+        c.origin = case.xml.clone();
+    }
+    let mut models: Vec<(PathBuf, &FileRef, ModelRef)> = Vec::new();
     let mut made = HashSet::new();
     for mesh in &scene.meshes {
         let dest = dest_in(&dir, mesh)?;
-        if !made.insert(dest.clone()) {
-            continue;
+        if made.insert(dest.clone()) {
+            let model = ModelRef {
+                written: mesh.written.clone(),
+                line: mesh.span.line as usize,
+                col: mesh.span.col as usize,
+            };
+            models.push((dest, mesh, model));
         }
-        match cmds.iter().find(|c| same_file(&c.output, &mesh.written)) {
+    }
+    let script = script_commands(&case.xml, &models, &mut notes);
+    let refs: Vec<ModelRef> = models.iter().map(|(_, _, m)| m.clone()).collect();
+    let pairings = pairing::pair(&refs, &script, &comments);
+    for ((dest, mesh, _), pairing) in models.iter().zip(pairings) {
+        notes.extend(pairing.notes);
+        match pairing.command {
             Some(cmd) => {
                 if let Some(n) = &cmd.note {
-                    notes.push(format!("{}:{}: {n}", cmd.line, cmd.col));
+                    notes.push(format!("{}: {n}", cmd.at()));
                 }
-                generate(cmd, &dest, src_dir, &case.xml)?;
+                generate(&cmd, dest, src_dir, &mut notes)?;
             }
-            None if mesh.path.is_file() => copy(&mesh.path, &dest)?,
+            None if mesh.path.is_file() => copy(&mesh.path, dest)?,
             None => {
                 let by_name = commands::from_file_name(
                     &mesh.written,
                     mesh.span.line as usize,
                     mesh.span.col as usize,
                 );
-                if let Some(cmd) = by_name {
+                if let Some(mut cmd) = by_name {
+                    cmd.origin = case.xml.clone();
                     if let Some(n) = &cmd.note {
-                        notes.push(format!("{}:{}: {n}", cmd.line, cmd.col));
+                        notes.push(format!("{}: {n}", cmd.at()));
                     }
-                    generate(&cmd, &dest, src_dir, &case.xml)?;
+                    generate(&cmd, dest, src_dir, &mut notes)?;
                     continue;
                 }
                 return Err(anyhow!(
-                    "{}:{}:{}: model {} has no generator command in the comments and no file",
+                    "{}:{}:{}: model {} has no generator command in the comments or a script, \
+                     no file, and a name that spells none",
                     case.xml.display(),
                     mesh.span.line,
                     mesh.span.col,
@@ -86,6 +108,43 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
         }
     }
     Ok(Prepared { xml, notes })
+}
+
+/// The generator commands of the test's scripts. The test's own script
+/// (`test_N_M.sh`, `.bat`, `.cmd`) counts whole; a Makefile serves the
+/// whole folder, so only its commands that write one of this scene's
+/// models by name count.
+fn script_commands(
+    xml: &Path,
+    models: &[(PathBuf, &FileRef, ModelRef)],
+    notes: &mut Vec<String>,
+) -> Vec<GeneratorCommand> {
+    let mut out = Vec::new();
+    for path in scripts::scripts_for(xml) {
+        let cmds = match scripts::read_script(&path) {
+            Ok(c) => c,
+            Err(e) => {
+                notes.push(format!("{}: cannot read it: {e}", path.display()));
+                continue;
+            }
+        };
+        let is_makefile = path.file_name().is_some_and(|n| {
+            n.to_string_lossy()
+                .to_ascii_lowercase()
+                .ends_with("makefile")
+        });
+        let name = |s: &str| {
+            let s = s.replace('\\', "/").to_ascii_lowercase();
+            s.rsplit('/').next().unwrap_or(&s).to_string()
+        };
+        out.extend(cmds.into_iter().filter(|c| {
+            !is_makefile
+                || models
+                    .iter()
+                    .any(|(_, _, m)| name(&m.written) == name(&c.output))
+        }));
+    }
+    out
 }
 
 /// Included scene files other than the test itself, as file references.
@@ -132,19 +191,19 @@ fn dest_in(dir: &Path, file: &FileRef) -> anyhow::Result<PathBuf> {
     }
 }
 
-fn same_file(a: &str, b: &str) -> bool {
-    let norm = |s: &str| s.replace('\\', "/").trim_start_matches("./").to_string();
-    norm(a) == norm(b)
-}
-
 /// Runs one generator command with the output redirected to `dest` and any
-/// `.patch` file resolved from the test's folder upwards.
-fn generate(cmd: &GeneratorCommand, dest: &Path, src_dir: &Path, xml: &Path) -> anyhow::Result<()> {
-    let at = || format!("{}:{}:{}", xml.display(), cmd.line, cmd.col);
-    let mut words = cmd.words.clone();
-    let last = words.len() - 1;
-    words[last] = dest.to_string_lossy().into_owned();
-    for w in &mut words[..last] {
+/// `.patch` file resolved from the test's folder upwards, its numbers put
+/// in order first if they are in the wrong one (see [`super::reorder`]).
+fn generate(
+    cmd: &GeneratorCommand,
+    dest: &Path,
+    src_dir: &Path,
+    notes: &mut Vec<String>,
+) -> anyhow::Result<()> {
+    let at = || format!("{}:{}:{}", cmd.origin.display(), cmd.line, cmd.col);
+    let last = cmd.words.len() - 1;
+    let mut params = cmd.words[..last].to_vec();
+    for w in &mut params {
         if w.to_ascii_lowercase().ends_with(".patch") {
             let found = commands::find_patch(w, src_dir).ok_or_else(|| {
                 anyhow!(
@@ -156,11 +215,42 @@ fn generate(cmd: &GeneratorCommand, dest: &Path, src_dir: &Path, xml: &Path) -> 
             *w = found.to_string_lossy().into_owned();
         }
     }
+    match reorder::check(&params) {
+        Checked::Valid => {}
+        Checked::Reordered { params: fixed, why } => {
+            // As written, the patch file as the command names it.
+            let mut shown: Vec<String> = fixed.clone();
+            for (i, w) in shown.iter_mut().enumerate() {
+                if w.to_ascii_lowercase().ends_with(".patch") {
+                    *w = cmd.words[i].clone();
+                }
+            }
+            notes.push(format!(
+                "{}: `{}` is refused ({why}); the only valid order of its numbers, \
+                 `generator {} {}`, is used",
+                cmd.at(),
+                cmd.spelled(),
+                shown.join(" "),
+                cmd.output
+            ));
+            params = fixed;
+        }
+        Checked::Invalid { why, valid_orders } => {
+            let orders = if valid_orders > 1 {
+                format!(" ({valid_orders} orders of its numbers would be valid, so none is chosen)")
+            } else {
+                String::new()
+            };
+            return Err(anyhow!("{}: `{}`: {why}{orders}", at(), cmd.spelled()));
+        }
+    }
     if let Some(parent) = dest.parent() {
         std::fs::create_dir_all(parent)?;
     }
+    let mut words = params;
+    words.push(dest.to_string_lossy().into_owned());
     crate::generate::generate_from_args(&words, false)
-        .with_context(|| format!("{}: generator {}", at(), cmd.words.join(" ")))?;
+        .with_context(|| format!("{}: {}", at(), cmd.spelled()))?;
     Ok(())
 }
 

@@ -16,6 +16,14 @@ pub fn figures(o: &Outcome) -> String {
     }
 }
 
+/// Why a test could not be scored, on one line: `not evaluated:
+/// file:line:col: why`.
+pub fn not_evaluated(o: &Outcome) -> Option<String> {
+    let e = o.score.as_ref().err()?;
+    let one_line: Vec<&str> = e.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
+    Some(format!("not evaluated: {}", one_line.join(" ")))
+}
+
 /// The bar a test is held to, as text.
 pub fn bar(o: &Outcome, bars: &Bars) -> String {
     match o.case.look() {
@@ -27,11 +35,38 @@ pub fn bar(o: &Outcome, bars: &Bars) -> String {
     }
 }
 
+/// Where the client area was found, for the table.
+pub fn client(o: &Outcome) -> String {
+    o.area.map_or("-".into(), |a| a.describe())
+}
+
+/// Whether the reference shows the axes, for the table.
+pub fn axes(o: &Outcome) -> &'static str {
+    match o.axes {
+        Some(a) if a.shown => "yes",
+        Some(_) => "no",
+        None => "-",
+    }
+}
+
 fn verdict(o: &Outcome, bars: &Bars) -> &'static str {
     if o.passes(bars) { "PASS" } else { "FAIL" }
 }
 
-/// The terminal table: one row per test, then errors and notes below it.
+/// The summary line: how many met their bar, and how many could not be
+/// scored at all.
+pub fn summary(outcomes: &[Outcome], bars: &Bars) -> String {
+    let passed = outcomes.iter().filter(|o| o.passes(bars)).count();
+    let unscored = outcomes.iter().filter(|o| o.score.is_err()).count();
+    let mut s = format!("{passed} of {} tests met their bar", outcomes.len());
+    if unscored > 0 {
+        s.push_str(&format!("; {unscored} not evaluated"));
+    }
+    s
+}
+
+/// The terminal table: one line per test (its figures, or why it could
+/// not be scored), then the notes below it.
 pub fn table(outcomes: &[Outcome], bars: &Bars) -> String {
     let name_w = outcomes
         .iter()
@@ -39,19 +74,31 @@ pub fn table(outcomes: &[Outcome], bars: &Bars) -> String {
         .max()
         .unwrap_or(4)
         .max(4);
+    let client_w = outcomes
+        .iter()
+        .map(|o| client(o).len())
+        .max()
+        .unwrap_or(6)
+        .max(12);
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "{:<name_w$}  {:<5}  {:<7}  {:<28}  {:<24}  result",
-        "test", "phase", "time", "figures", "bar"
+        "{:<name_w$}  {:<5}  {:<client_w$}  {:<4}  {:<7}  {:<28}  {:<24}  result",
+        "test", "phase", "client area", "axes", "time", "figures", "bar"
     );
     for o in outcomes {
         let phase = o.case.phase.map_or("-".into(), |p| p.to_string());
+        if let Some(why) = not_evaluated(o) {
+            let _ = writeln!(s, "{:<name_w$}  {:<5}  {why}", o.case.name, phase);
+            continue;
+        }
         let _ = writeln!(
             s,
-            "{:<name_w$}  {:<5}  {:<7}  {:<28}  {:<24}  {}",
+            "{:<name_w$}  {:<5}  {:<client_w$}  {:<4}  {:<7}  {:<28}  {:<24}  {}",
             o.case.name,
             phase,
+            client(o),
+            axes(o),
             format!("{}", o.time),
             figures(o),
             bar(o, bars),
@@ -59,15 +106,11 @@ pub fn table(outcomes: &[Outcome], bars: &Bars) -> String {
         );
     }
     for o in outcomes {
-        if let Err(e) = &o.score {
-            let _ = writeln!(s, "{}: error: {e}", o.case.name);
-        }
         for n in &o.notes {
             let _ = writeln!(s, "{}: note: {n}", o.case.name);
         }
     }
-    let passed = outcomes.iter().filter(|o| o.passes(bars)).count();
-    let _ = writeln!(s, "{passed} of {} tests met their bar", outcomes.len());
+    let _ = writeln!(s, "{}", summary(outcomes, bars));
     s
 }
 
@@ -116,26 +159,37 @@ pub fn write_html(
         esc(device)
     );
     h.push_str(
-        "<table><tr><th>test</th><th>time</th><th>figures</th><th>bar</th><th>result</th></tr>\n",
+        "<table><tr><th>test</th><th>client area</th><th>axes</th><th>time</th>\
+         <th>figures</th><th>bar</th><th>result</th></tr>\n",
     );
     for o in outcomes {
+        let n = esc(&o.case.name);
+        if let Some(why) = not_evaluated(o) {
+            let _ = writeln!(
+                h,
+                "<tr><td><a href=\"#{n}\">{n}</a></td><td colspan=\"6\" class=\"FAIL\">{}</td></tr>",
+                esc(&why)
+            );
+            continue;
+        }
         let v = verdict(o, bars);
         let _ = writeln!(
             h,
-            "<tr><td><a href=\"#{n}\">{n}</a></td><td>{}</td><td>{}</td><td>{}</td>\
-             <td class=\"{v}\">{v}</td></tr>",
+            "<tr><td><a href=\"#{n}\">{n}</a></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td class=\"{v}\">{v}</td></tr>",
+            esc(&client(o)),
+            axes(o),
             o.time,
             esc(&figures(o)),
             esc(&bar(o, bars)),
-            n = esc(&o.case.name)
         );
     }
     h.push_str("</table>\n<p><a href=\"sheet.png\">All tests on one sheet (PNG)</a></p>\n");
     for o in outcomes {
         let n = esc(&o.case.name);
         let _ = writeln!(h, "<h2 id=\"{n}\">{n}</h2>");
-        if let Err(e) = &o.score {
-            let _ = writeln!(h, "<p class=\"FAIL\">{}</p>", esc(e));
+        if let Some(why) = not_evaluated(o) {
+            let _ = writeln!(h, "<p class=\"FAIL\">{}</p>", esc(&why));
         }
         for note in &o.notes {
             let _ = writeln!(h, "<p>{}</p>", esc(note));
@@ -182,6 +236,8 @@ mod tests {
             },
             score,
             area: None,
+            axes: None,
+            render_size: (512, 512),
             pictures: None,
             written: Default::default(),
             notes: vec![],
@@ -224,9 +280,14 @@ mod tests {
             rows[3].contains("IoU 0.950  err 0.090") && rows[3].ends_with("FAIL"),
             "{t}"
         );
-        assert!(rows[4].ends_with("FAIL"), "{t}");
-        assert!(t.contains("test_4_2: error: no reference"), "{t}");
-        assert!(t.ends_with("1 of 4 tests met their bar\n"), "{t}");
+        assert!(
+            rows[4].starts_with("test_4_2") && rows[4].ends_with("not evaluated: no reference"),
+            "{t}"
+        );
+        assert!(
+            t.ends_with("1 of 4 tests met their bar; 1 not evaluated\n"),
+            "{t}"
+        );
     }
 
     #[test]

@@ -79,7 +79,7 @@ fn a_model_named_the_course_way_is_generated_from_its_name() {
         prepared
             .notes
             .iter()
-            .any(|n| n.starts_with("2:") && n.contains("generator box 2 3")),
+            .any(|n| n.starts_with("test_2_1.xml:2:") && n.contains("generator box 2 3")),
         "{:?}",
         prepared.notes
     );
@@ -113,4 +113,128 @@ fn an_existing_model_file_is_copied_when_no_command_makes_it() {
     let out = tempfile::tempdir().unwrap();
     prepare(&case(xml), out.path()).unwrap();
     assert!(out.path().join("test_4_9/mine.3d").is_file());
+}
+
+fn one_model_scene(root: &Path, name: &str, model: &str, comment: &str) -> PathBuf {
+    let xml = root.join(name);
+    std::fs::write(
+        &xml,
+        format!(
+            "<world>\n<group><models>\n<model file=\"{model}\"/> {comment}\n</models></group></world>"
+        ),
+    )
+    .unwrap();
+    xml
+}
+
+fn triangles(out: &Path, model: &str) -> usize {
+    cena_mesh::read_model(&out.join("test_4_9").join(model))
+        .unwrap()
+        .triangle_count()
+}
+
+#[test]
+fn the_tests_script_wins_over_its_comment_with_a_note() {
+    let root = tempfile::tempdir().unwrap();
+    let xml = one_model_scene(
+        root.path(),
+        "test_1_7.xml",
+        "sphere.3d",
+        "<!-- generator sphere 1 10 10 sphere.3d -->",
+    );
+    std::fs::write(
+        root.path().join("test_1_7.sh"),
+        "#!/bin/sh\n./generator sphere 1 4 4 sphere.3d\n",
+    )
+    .unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let p = prepare(&case(xml), out.path()).unwrap();
+    assert_eq!(triangles(out.path(), "sphere.3d"), 4 * 4 * 2 - 2 * 4);
+    assert!(
+        p.notes.iter().any(|n| n.starts_with("test_1_7.xml:3:")
+            && n.contains("test_1_7.sh:2:3")
+            && n.contains("the script wins")),
+        "{:?}",
+        p.notes
+    );
+}
+
+#[test]
+fn a_comment_writing_another_name_is_paired_by_family() {
+    let root = tempfile::tempdir().unwrap();
+    std::fs::write(root.path().join("flat.patch"), FLAT_PATCH).unwrap();
+    let xml = one_model_scene(
+        root.path(),
+        "test_4_9.xml",
+        "teapot.3d",
+        "<!-- generator patch flat.patch 2 bezier.3d -->",
+    );
+    let out = tempfile::tempdir().unwrap();
+    let p = prepare(&case(xml), out.path()).unwrap();
+    assert_eq!(triangles(out.path(), "teapot.3d"), 2 * 2 * 2);
+    assert!(
+        p.notes
+            .iter()
+            .any(|n| n.contains("writes bezier.3d, not teapot.3d")),
+        "{:?}",
+        p.notes
+    );
+}
+
+#[test]
+fn swapped_numbers_are_put_in_the_only_valid_order() {
+    let root = tempfile::tempdir().unwrap();
+    let xml = one_model_scene(
+        root.path(),
+        "test_4_9.xml",
+        "sphere.3d",
+        "<!-- generator sphere 4 4 1 sphere.3d -->",
+    );
+    let out = tempfile::tempdir().unwrap();
+    let p = prepare(&case(xml), out.path()).unwrap();
+    assert_eq!(triangles(out.path(), "sphere.3d"), 4 * 4 * 2 - 2 * 4);
+    assert!(
+        p.notes.iter().any(
+            |n| n.contains("`generator sphere 4 4 1 sphere.3d` is refused")
+                && n.contains("`generator sphere 1 4 4 sphere.3d`, is used")
+        ),
+        "{:?}",
+        p.notes
+    );
+}
+
+#[test]
+fn an_invalid_command_names_its_place_and_the_parsers_reason() {
+    let root = tempfile::tempdir().unwrap();
+    let xml = one_model_scene(
+        root.path(),
+        "test_4_9.xml",
+        "sphere.3d",
+        "<!-- generator sphere 1 2 sphere.3d -->",
+    );
+    let out = tempfile::tempdir().unwrap();
+    let err = format!("{:#}", prepare(&case(xml.clone()), out.path()).unwrap_err());
+    let at = format!("{}:3:", xml.display());
+    assert!(err.starts_with(&at) && err.contains("sphere"), "{err}");
+}
+
+#[test]
+fn an_unloadable_scene_is_an_error_that_starts_with_its_place() {
+    let root = tempfile::tempdir().unwrap();
+    let xml = root.path().join("test_1_1.xml");
+    std::fs::write(
+        &xml,
+        "<world>\n  <group>\n    <models>\n  </group>\n</world>\n",
+    )
+    .unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let err = format!("{:#}", prepare(&case(xml.clone()), out.path()).unwrap_err());
+    assert!(err.starts_with(&format!("{}:", xml.display())), "{err}");
+    let rest = &err[xml.display().to_string().len() + 1..];
+    let mut parts = rest.splitn(3, ':');
+    let (line, col) = (parts.next().unwrap(), parts.next().unwrap());
+    assert!(
+        line.parse::<u32>().is_ok() && col.parse::<u32>().is_ok(),
+        "{err}"
+    );
 }
