@@ -63,13 +63,18 @@ pub(crate) fn decode(bytes: &[u8]) -> Decoded {
 }
 
 /// UTF-16 with a byte order mark (as Windows Notepad's "Unicode" saves),
-/// or without one when the file starts with `<` as UTF-16 would write it.
+/// or without one when the file starts with `<` as UTF-16 would write it
+/// (after blank lines or spaces, which some files have before `<?xml`).
 fn decode_utf16(bytes: &[u8]) -> Option<Decoded> {
     let (little, body, how) = match bytes {
         [0xFF, 0xFE, rest @ ..] => (true, rest, "UTF-16 (little-endian)"),
         [0xFE, 0xFF, rest @ ..] => (false, rest, "UTF-16 (big-endian)"),
-        [b'<', 0, ..] => (true, bytes, "UTF-16 (little-endian, no byte order mark)"),
-        [0, b'<', ..] => (false, bytes, "UTF-16 (big-endian, no byte order mark)"),
+        _ if utf16_opens_with_tag(bytes, true) => {
+            (true, bytes, "UTF-16 (little-endian, no byte order mark)")
+        }
+        _ if utf16_opens_with_tag(bytes, false) => {
+            (false, bytes, "UTF-16 (big-endian, no byte order mark)")
+        }
         _ => return None,
     };
     let units: Vec<u16> = body
@@ -107,11 +112,32 @@ fn decode_utf16(bytes: &[u8]) -> Option<Decoded> {
     })
 }
 
-/// The `encoding` of an `<?xml ...?>` declaration at the start of the file.
+/// Whether `bytes`, read as UTF-16 in the given order, hold ASCII
+/// whitespace and then `<`.
+fn utf16_opens_with_tag(bytes: &[u8], little: bool) -> bool {
+    for pair in bytes.chunks_exact(2) {
+        let (c, zero) = if little {
+            (pair[0], pair[1])
+        } else {
+            (pair[1], pair[0])
+        };
+        match (c, zero) {
+            (b'<', 0) => return true,
+            (b' ' | b'\t' | b'\r' | b'\n', 0) => {}
+            _ => return false,
+        }
+    }
+    false
+}
+
+/// The `encoding` of an `<?xml ...?>` declaration at the start of the file
+/// (after whitespace or a byte-order mark too, which the repair forgives).
 fn declared_encoding(bytes: &[u8]) -> Option<String> {
     let head = &bytes[..bytes.len().min(256)];
     let head = String::from_utf8_lossy(head);
-    let decl = head.trim_start().strip_prefix("<?xml")?;
+    let decl = head
+        .trim_start_matches(|c: char| c.is_whitespace() || c == '\u{feff}')
+        .strip_prefix("<?xml")?;
     let decl = &decl[..decl.find("?>")?];
     let at = decl.find("encoding")?;
     let rest = decl[at + "encoding".len()..]
@@ -219,5 +245,33 @@ mod tests {
             assert_eq!(d.text, "<a>é</a>");
             assert!(d.note.is_none());
         }
+    }
+
+    #[test]
+    fn utf16_without_a_bom_is_found_after_blank_lines() {
+        let text = "\r\n  \n<?xml version=\"1.0\"?>\r\n<world/>";
+        for little in [true, false] {
+            let d = decode(&utf16(text, little, false));
+            assert_eq!(d.text, text, "little={little}");
+            assert!(
+                d.note
+                    .expect("noted")
+                    .message
+                    .contains("no byte order mark")
+            );
+        }
+        // A UTF-8 file that starts with blank lines is not UTF-16.
+        assert!(decode(b"\n\n<world/>").note.is_none());
+    }
+
+    #[test]
+    fn a_declared_encoding_is_found_after_whitespace_and_a_bom() {
+        let bytes = b"\xEF\xBB\xBF\n  <?xml version=\"1.0\" encoding=\"ISO-8859-1\"?><a>\xe9</a>";
+        let d = decode(bytes);
+        assert_eq!(
+            d.text,
+            "\n  <?xml version=\"1.0\" encoding=\"ISO-8859-1\"?><a>é</a>"
+        );
+        assert!(d.note.is_none(), "{:?}", d.note.map(|n| n.message));
     }
 }

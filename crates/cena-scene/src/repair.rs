@@ -1,29 +1,71 @@
 //! Repairs made to a scene's text before it is parsed: the slips real files
-//! contain that XML forbids but the course's parser (tinyxml2) accepts.
+//! contain that XML forbids but the course's parser (tinyxml2) or other
+//! engines accept.
 //!
-//! Every repair keeps the text's length in bytes and its line breaks (a
+//! Most repairs keep the text's length in bytes and its line breaks (a
 //! stray `<>` becomes two spaces, a forbidden `-` in a comment a space), so
-//! every offset roxmltree reports is an offset into what the user wrote and
-//! `line:col` stay right. The file itself is never changed: tools that read
-//! the comments (the conformance tool's generator commands) see them as
-//! written.
+//! offsets roxmltree reports are offsets into what the user wrote. Two
+//! cannot: quotes added around an unquoted value (`angle=-90`) and blank
+//! lines dropped before `<?xml …?>`. They are recorded in an
+//! [`OffsetMap`] that the source keeps ([`SourceText::set_offsets`]), so
+//! `line:col` stay those of the file as written. The file itself is never
+//! changed: tools that read the comments (the conformance tool's generator
+//! commands) see them as written.
+
+use std::ops::Range;
 
 use crate::model::Warning;
-use crate::xml::SourceText;
+use crate::xml::{OffsetMap, SourceText};
 
 /// Blanks out `<>` outside comments, CDATA and processing instructions
 /// (such an empty tag has no meaning, and roxmltree would reject the whole
-/// file), and turns the dashes XML forbids inside a comment into spaces.
-/// Returns the repaired text and a warning per repair.
+/// file), turns the dashes XML forbids inside a comment into spaces, puts
+/// quotes around unquoted attribute values and lets a `<?xml …?>`
+/// declaration that does not open the file through. Returns the repaired
+/// text and a warning per repair, and gives `src` the map from the
+/// repaired text's offsets to its own.
 pub(crate) fn repair(src: &SourceText) -> (String, Vec<Warning>) {
+    src.set_offsets(OffsetMap::default());
     let text = &src.text;
     let mut out = String::with_capacity(text.len());
+    let mut map = OffsetMap::default();
     let mut warnings = Vec::new();
     let mut i = 0;
+    let mut blank_declaration = None;
+    match misplaced_declaration(text) {
+        Some(Misplaced::AfterBlanks { decl }) => {
+            warnings.push(Warning {
+                span: src.span_at(decl),
+                message: format!(
+                    "the `<?xml …?>` declaration comes after {}, but XML forbids anything \
+                     before it; read as if it came first",
+                    blank_words(&text[..decl])
+                ),
+            });
+            map.replace(&mut out, 0..decl, "");
+            i = decl;
+        }
+        Some(Misplaced::AfterMarkup { decl, what }) => {
+            warnings.push(Warning {
+                span: src.span_at(decl.start),
+                message: format!(
+                    "the `<?xml …?>` declaration comes after {what}, but XML forbids anything \
+                     before it; the declaration is ignored"
+                ),
+            });
+            blank_declaration = Some(decl);
+        }
+        None => {}
+    }
     while i < text.len() {
         let rest = &text[i..];
         if rest.starts_with("<!--") {
             i += comment(src, i, &mut out, &mut warnings);
+            continue;
+        }
+        if let Some(decl) = blank_declaration.as_ref().filter(|d| d.start == i) {
+            map.replace(&mut out, decl.clone(), &blanked(&text[decl.clone()]));
+            i = decl.end;
             continue;
         }
         let skip_to = if rest.starts_with("<![CDATA[") {
@@ -37,7 +79,7 @@ pub(crate) fn repair(src: &SourceText) -> (String, Vec<Warning>) {
             out.push_str(&rest[..n]);
             i += n;
         } else if rest.len() > 1 && rest.as_bytes()[1].is_ascii_alphabetic() {
-            i += start_tag(src, i, &mut out, &mut warnings);
+            i += start_tag(src, i, &mut out, &mut map, &mut warnings);
         } else if rest.starts_with("<>") {
             warnings.push(Warning {
                 span: src.span_at(i),
@@ -53,7 +95,88 @@ pub(crate) fn repair(src: &SourceText) -> (String, Vec<Warning>) {
             i += n;
         }
     }
+    src.set_offsets(map);
     (out, warnings)
+}
+
+/// A `<?xml …?>` declaration that does not open the file, as tinyxml2
+/// (which the 2021 engine used) reads it but XML forbids.
+#[derive(Debug, PartialEq, Eq)]
+enum Misplaced {
+    /// Only whitespace (and byte-order marks) before it, up to `decl`: they
+    /// are dropped, so the declaration is read and checked as the first
+    /// thing in the file.
+    AfterBlanks { decl: usize },
+    /// Comments or processing instructions before it: those stay, and the
+    /// declaration (the range, to its `?>`) is blanked out.
+    AfterMarkup {
+        decl: Range<usize>,
+        what: &'static str,
+    },
+}
+
+/// Whether `text` starts with an XML declaration (`<?xml` and a space or
+/// the `?>`), not a processing instruction such as `<?xml-stylesheet`.
+fn is_declaration(text: &str) -> bool {
+    text.strip_prefix("<?xml")
+        .and_then(|r| r.chars().next())
+        .is_some_and(|c| c.is_ascii_whitespace() || c == '?')
+}
+
+/// Finds a declaration that comes after whitespace, comments or processing
+/// instructions, and nothing else.
+fn misplaced_declaration(text: &str) -> Option<Misplaced> {
+    let blank = |c: char| c.is_whitespace() || c == '\u{feff}';
+    let mut i = 0;
+    let mut what = None;
+    loop {
+        i += text[i..].len() - text[i..].trim_start_matches(blank).len();
+        let rest = &text[i..];
+        if rest.starts_with("<!--") {
+            i += rest.find("-->")? + 3;
+            what = what.or(Some("a comment"));
+        } else if rest.starts_with("<?") && !is_declaration(rest) {
+            i += rest.find("?>")? + 2;
+            what = what.or(Some("a processing instruction"));
+        } else {
+            break;
+        }
+    }
+    if i == 0 || !is_declaration(&text[i..]) {
+        return None;
+    }
+    Some(match what {
+        None => Misplaced::AfterBlanks { decl: i },
+        Some(what) => Misplaced::AfterMarkup {
+            decl: i..i + text[i..].find("?>")? + 2,
+            what,
+        },
+    })
+}
+
+/// How to name the whitespace before a declaration: its blank lines, or
+/// what else it is.
+fn blank_words(blank: &str) -> String {
+    let lines = blank.matches('\n').count();
+    let bom = blank.contains('\u{feff}');
+    let what = match lines {
+        0 => "whitespace".to_string(),
+        1 => "1 blank line".to_string(),
+        n => format!("{n} blank lines"),
+    };
+    if bom {
+        format!("{what} and a byte-order mark")
+    } else {
+        what
+    }
+}
+
+/// `text` with every character but line breaks turned into a space, so
+/// its lines and columns are kept.
+fn blanked(text: &str) -> String {
+    text.chars()
+        .map(|c| if c == '\n' || c == '\r' { c } else { ' ' })
+        .collect()
 }
 
 /// Copies the comment starting at offset `at` (with `<!--`) into `out`,
@@ -82,38 +205,61 @@ fn comment(src: &SourceText, at: usize, out: &mut String, warnings: &mut Vec<War
     4 + body_len + 3
 }
 
-/// Copies the start tag at offset `at` into `out` and returns its length,
-/// mending an empty-element end written `/ >` or `//>` (read as `/>`, as
-/// the intent is plain) by moving the slash next to the `>`. Quoted values
-/// are skipped, so a `/` inside one is never touched; an unclosed tag is
-/// copied up to the next `<`, for roxmltree to report.
-fn start_tag(src: &SourceText, at: usize, out: &mut String, warnings: &mut Vec<Warning>) -> usize {
-    let bytes = src.text.as_bytes();
-    let mut j = at + 1;
-    let mut quote = None;
-    while j < bytes.len() {
-        match (quote, bytes[j]) {
-            (Some(q), b) if b == q => quote = None,
-            (None, b'"' | b'\'') => quote = Some(bytes[j]),
-            (None, b'>' | b'<') => break,
-            _ => {}
-        }
-        j += 1;
-    }
-    let tag = &src.text[at..j];
-    if j == bytes.len() || bytes[j] != b'>' {
+/// Copies the start tag at offset `at` into `out` and returns its length
+/// in the original text. Two slips are mended, each with a warning:
+/// - an unquoted attribute value (`angle=-90`, `file=sphere.3d`) is put in
+///   quotes ([`tag_scan`] says where values end), which changes the
+///   length, so the change goes into `map`;
+/// - an empty-element end written `/ >` or `//>` is read as `/>` (the
+///   intent is plain) by moving the slash next to the `>`.
+///
+/// Quoted values are skipped, so a `/` inside one is never touched; an
+/// unclosed tag is copied up to the next `<`, for roxmltree to report.
+fn start_tag(
+    src: &SourceText,
+    at: usize,
+    out: &mut String,
+    map: &mut OffsetMap,
+    warnings: &mut Vec<Warning>,
+) -> usize {
+    let scan = tag_scan(&src.text, at);
+    let tag = &src.text[at..scan.end];
+    if !scan.closed {
         out.push_str(tag);
         return tag.len();
     }
     let body = tag.trim_end_matches(|c: char| c.is_ascii_whitespace());
     let spaced = body.len() < tag.len() && body.ends_with('/');
     let doubled = body.ends_with("//");
-    if spaced || doubled {
-        let slash = if doubled {
-            body.len() - 2
-        } else {
-            body.len() - 1
-        };
+    let slash = if doubled {
+        body.len() - 2
+    } else {
+        body.len() - 1
+    };
+    let mend_slash = spaced || doubled;
+    let copy_to = if mend_slash { slash } else { tag.len() };
+    let mut from = 0;
+    for value in &scan.unquoted {
+        let (start, end) = (value.start - at, value.end - at);
+        let written = &tag[start..end];
+        let quote = if written.contains('"') { '\'' } else { '"' };
+        let name = &src.text[value.name.clone()];
+        warnings.push(Warning {
+            span: src.span_at(value.start),
+            message: format!(
+                "unquoted value of `{name}` read as {name}={quote}{written}{quote} \
+                 (XML needs quotes around attribute values)"
+            ),
+        });
+        out.push_str(&tag[from..start]);
+        let q = quote.to_string();
+        map.replace(out, value.start..value.start, &q);
+        out.push_str(written);
+        map.replace(out, value.end..value.end, &q);
+        from = end;
+    }
+    out.push_str(&tag[from..copy_to]);
+    if mend_slash {
         warnings.push(Warning {
             span: src.span_at(at + slash),
             message: format!(
@@ -121,14 +267,125 @@ fn start_tag(src: &SourceText, at: usize, out: &mut String, warnings: &mut Vec<W
                 &tag[slash..]
             ),
         });
-        out.push_str(&tag[..slash]);
         out.push_str(&" ".repeat(tag.len() - slash - 1));
         out.push('/');
-    } else {
-        out.push_str(tag);
     }
     out.push('>');
     tag.len() + 1
+}
+
+/// What [`tag_scan`] found in a start tag.
+struct TagScan {
+    /// Offset of the `>` that ends the tag, or of the `<` or end of text
+    /// where it stops unclosed.
+    end: usize,
+    closed: bool,
+    /// The unquoted attribute values that can be quoted.
+    unquoted: Vec<Unquoted>,
+}
+
+/// An unquoted value: its range in the text, and its name's.
+struct Unquoted {
+    start: usize,
+    end: usize,
+    name: Range<usize>,
+}
+
+/// Scans the start tag at `at` (its `<`): the tag name, then attributes.
+/// A value in quotes runs to the matching quote (even across `>`); an
+/// unquoted one ends at whitespace, `>`, `<`, or a `/` from which only
+/// slashes and spaces lead to the `>` (so `x=1/>`, `x=1//>` and `x=1 />`
+/// all give `1`, and `file=a/b.3d` keeps its slash). An unquoted value
+/// holding both kinds of quote is left for roxmltree to report.
+fn tag_scan(text: &str, at: usize) -> TagScan {
+    let bytes = text.as_bytes();
+    let ws = |b: u8| b.is_ascii_whitespace();
+    let ends_empty_element = |mut k: usize| {
+        while k < bytes.len() && (bytes[k] == b'/' || ws(bytes[k])) {
+            k += 1;
+        }
+        bytes.get(k) == Some(&b'>')
+    };
+    let skip_quoted = |j: usize| {
+        let q = bytes[j];
+        bytes[j + 1..]
+            .iter()
+            .position(|&b| b == q)
+            .map_or(bytes.len(), |k| j + 1 + k + 1)
+    };
+    let mut unquoted = Vec::new();
+    let mut j = at + 1;
+    let mut name: Option<Range<usize>> = None;
+    while j < bytes.len() {
+        match bytes[j] {
+            b'>' => {
+                return TagScan {
+                    end: j,
+                    closed: true,
+                    unquoted,
+                };
+            }
+            b'<' => break,
+            b'"' | b'\'' => {
+                j = skip_quoted(j);
+                name = None;
+            }
+            b'=' => {
+                j += 1;
+                while j < bytes.len() && ws(bytes[j]) {
+                    j += 1;
+                }
+                let start = j;
+                match bytes.get(j) {
+                    Some(b'"' | b'\'') => j = skip_quoted(j),
+                    Some(_) => {
+                        while j < bytes.len()
+                            && !ws(bytes[j])
+                            && bytes[j] != b'>'
+                            && bytes[j] != b'<'
+                            && !(bytes[j] == b'/' && ends_empty_element(j))
+                        {
+                            j += 1;
+                        }
+                        let value = &text[start..j];
+                        let both = value.contains('"') && value.contains('\'');
+                        if let Some(name) = name.take().filter(|_| j > start && !both) {
+                            unquoted.push(Unquoted {
+                                start,
+                                end: j,
+                                name,
+                            });
+                        }
+                    }
+                    None => {}
+                }
+                name = None;
+            }
+            b if ws(b) || b == b'/' => j += 1,
+            _ => {
+                // A name: the tag's own (no `=` follows) or an attribute's.
+                let start = j;
+                while j < bytes.len() && !ws(bytes[j]) && !b"=/<>\"'".contains(&bytes[j]) {
+                    j += 1;
+                }
+                let mut k = j;
+                while k < bytes.len() && ws(bytes[k]) {
+                    k += 1;
+                }
+                if start > at + 1 && bytes.get(k) == Some(&b'=') {
+                    name = Some(start..j);
+                    j = k;
+                } else {
+                    name = None;
+                }
+            }
+        }
+    }
+    TagScan {
+        end: j.min(bytes.len()),
+        closed: false,
+        unquoted,
+    }
 }
 
 /// A comment's body with every dash XML forbids there turned into a space:
@@ -226,6 +483,167 @@ mod tests {
             let (fixed, w) = repaired(text);
             assert_eq!(fixed, text);
             assert!(w.is_empty(), "{text}: {w:?}");
+        }
+    }
+
+    /// `line:col message` of each warning.
+    fn places(w: &[Warning]) -> Vec<String> {
+        w.iter()
+            .map(|w| format!("{}:{} {}", w.span.line, w.span.col, w.message))
+            .collect()
+    }
+
+    #[test]
+    fn unquoted_values_are_quoted_and_placed() {
+        let text = "<world>\n  <rotate angle=-90 x=\"1\" y = 0 z=1/>\n\
+                    <model file=models/sphere.3d/><point x=1//><c k=it's /></world>";
+        let src = SourceText::new(Path::new("a.xml"), text.into());
+        let (fixed, w) = repair(&src);
+        assert!(
+            fixed.contains("<rotate angle=\"-90\" x=\"1\" y = \"0\" z=\"1\"/>"),
+            "{fixed}"
+        );
+        assert!(
+            fixed.contains("<model file=\"models/sphere.3d\"/>"),
+            "{fixed}"
+        );
+        assert!(fixed.contains("<point x=\"1\" />"), "{fixed}");
+        assert!(fixed.contains("<c k=\"it's\" />"), "{fixed}");
+        assert_eq!(
+            places(&w),
+            [
+                "2:17 unquoted value of `angle` read as angle=\"-90\" (XML needs quotes around attribute values)",
+                "2:31 unquoted value of `y` read as y=\"0\" (XML needs quotes around attribute values)",
+                "2:35 unquoted value of `z` read as z=\"1\" (XML needs quotes around attribute values)",
+                "3:13 unquoted value of `file` read as file=\"models/sphere.3d\" (XML needs quotes around attribute values)",
+                "3:40 unquoted value of `x` read as x=\"1\" (XML needs quotes around attribute values)",
+                "3:41 `//>` read as `/>` (an empty element ends with `/>`)",
+                "3:49 unquoted value of `k` read as k=\"it's\" (XML needs quotes around attribute values)",
+            ]
+        );
+        let doc = parse(&src, &fixed).expect("the mended text parses");
+        // Every node is placed where the user wrote it.
+        for n in doc.descendants().filter(|n| n.is_element()) {
+            let sp = src.span_at(n.range().start);
+            let line = text.lines().nth(sp.line as usize - 1).unwrap();
+            let at: String = line.chars().skip(sp.col as usize - 1).collect();
+            assert!(
+                at.starts_with(&format!("<{}", n.tag_name().name())),
+                "{sp}: {at}"
+            );
+            for a in n.attributes() {
+                let sp = src.span_at(a.range().start);
+                let line = text.lines().nth(sp.line as usize - 1).unwrap();
+                let at: String = line.chars().skip(sp.col as usize - 1).collect();
+                assert!(at.starts_with(a.name()), "{} at {sp}: {at}", a.name());
+            }
+        }
+    }
+
+    #[test]
+    fn a_value_with_a_double_quote_gets_single_quotes_and_one_with_both_is_left() {
+        let (fixed, w) = repaired("<a b=say\"hi\" c=x'y\"z/>");
+        assert!(fixed.starts_with("<a b='say\"hi\"' c=x'y\"z/>"), "{fixed}");
+        assert_eq!(w.len(), 1, "{w:?}");
+    }
+
+    #[test]
+    fn quoted_values_and_text_are_untouched() {
+        for text in [
+            "<a x=\"1\" y='2' z = \"a=b c\"/>",
+            "<a>x=1 y=2</a>",
+            "<a><!-- x=1 --><?pi x=1?><![CDATA[x=1]]></a>",
+            "<a x=",
+            "<a x=\"1\" y=/>",
+        ] {
+            let (fixed, w) = repaired(text);
+            assert_eq!(fixed, text);
+            assert!(w.is_empty(), "{text}: {w:?}");
+        }
+    }
+
+    #[test]
+    fn errors_after_a_quoted_value_keep_their_place() {
+        // The error is after two inserted quotes on the same line.
+        let text = "<world>\n<scale x=2 y=\"1\"></world>";
+        let src = SourceText::new(Path::new("a.xml"), text.into());
+        let (fixed, _) = repair(&src);
+        let e = parse(&src, &fixed).unwrap_err().to_string();
+        let col = text.lines().nth(1).unwrap().find("</world>").unwrap() + 1;
+        assert!(e.starts_with(&format!("a.xml:2:{col}: ")), "{e}");
+    }
+
+    #[test]
+    fn whitespace_before_the_declaration_is_dropped_and_placed() {
+        for (text, at, what) in [
+            (
+                "\n\n<?xml version=\"1.0\"?>\n<world/>",
+                "3:1",
+                "2 blank lines",
+            ),
+            ("\r\n  <?xml version='1.0'?><world/>", "2:3", "1 blank line"),
+            ("  \t<?xml version=\"1.0\"?><world/>", "1:4", "whitespace"),
+            (
+                "\n\u{feff}<?xml version=\"1.0\"?><world/>",
+                "2:2",
+                "1 blank line and a byte-order mark",
+            ),
+        ] {
+            let src = SourceText::new(Path::new("a.xml"), text.into());
+            let (fixed, w) = repair(&src);
+            assert!(fixed.starts_with("<?xml"), "{fixed:?}");
+            assert_eq!(
+                places(&w),
+                [format!(
+                    "{at} the `<?xml …?>` declaration comes after {what}, but XML forbids \
+                     anything before it; read as if it came first"
+                )],
+                "{text:?}"
+            );
+            let doc = parse(&src, &fixed).expect("parses");
+            let root = src.span_at(doc.root_element().range().start);
+            let want = text.find("<world").unwrap();
+            let shown = SourceText::new(Path::new("a.xml"), text.into()).span_at(want);
+            assert_eq!((root.line, root.col), (shown.line, shown.col), "{text:?}");
+        }
+    }
+
+    #[test]
+    fn a_bad_declaration_after_blank_lines_is_reported_where_it_is() {
+        let text = "\n\n<?xml version=\"1.0\" encoding=UTF-8?>\n<world/>";
+        let src = SourceText::new(Path::new("a.xml"), text.into());
+        let (fixed, _) = repair(&src);
+        let e = parse(&src, &fixed).unwrap_err().to_string();
+        assert!(e.starts_with("a.xml:3:"), "{e}");
+    }
+
+    #[test]
+    fn a_declaration_after_a_comment_is_blanked() {
+        let text = "<!-- scene 1 -->\n<?xml version=\"1.0\"?>\n<world/>";
+        let src = SourceText::new(Path::new("a.xml"), text.into());
+        let (fixed, w) = repair(&src);
+        assert_eq!(fixed.len(), text.len());
+        assert!(!fixed.contains("<?xml"), "{fixed}");
+        assert_eq!(
+            places(&w),
+            [
+                "2:1 the `<?xml …?>` declaration comes after a comment, but XML forbids \
+              anything before it; the declaration is ignored"
+            ]
+        );
+        assert!(parse(&src, &fixed).is_ok());
+    }
+
+    #[test]
+    fn a_declaration_that_opens_the_file_and_stylesheets_are_untouched() {
+        for text in [
+            "<?xml version=\"1.0\"?>\n<world/>",
+            "\n<?xml-stylesheet href=\"a\"?><world/>",
+            "\n<world/>",
+        ] {
+            let (fixed, w) = repaired(text);
+            assert_eq!(fixed, text);
+            assert!(w.is_empty(), "{w:?}");
         }
     }
 }

@@ -1,10 +1,15 @@
 //! Reading a scene file's text into an XML tree, forgiving the slips real
 //! files contain, and mapping byte offsets to `line:col`.
 //!
-//! Repairs ([`crate::repair`], [`crate::after_root`]) keep the text's length,
-//! so every offset roxmltree reports is an offset into what the user wrote.
+//! Most repairs ([`crate::repair`], [`crate::after_root`]) keep the text's
+//! length, so an offset roxmltree reports is an offset into what the user
+//! wrote. The few that cannot (quotes added around an unquoted value, blank
+//! lines dropped before `<?xml`) are recorded in the source's
+//! [`OffsetMap`], through which every offset into the parsed text is turned
+//! back into the user's line and column.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
+use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 use crate::error::SceneError;
@@ -24,6 +29,61 @@ pub(crate) struct SourceText {
     /// asked for in document order, so counting on from the last one keeps a
     /// scene written on one long line linear rather than quadratic.
     last_col: Cell<(usize, usize)>,
+    /// How the text that is parsed (the repaired text) differs in length
+    /// from `text`; empty until a repair changes a length.
+    offsets: RefCell<OffsetMap>,
+}
+
+/// One place where the repaired text differs in length from the original:
+/// `repaired` (possibly empty: a deletion) stands for `original` (possibly
+/// empty: an insertion).
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct Edit {
+    repaired: Range<usize>,
+    original: Range<usize>,
+}
+
+/// The edits that changed the text's length, in order, for turning an
+/// offset into the repaired text back into an offset into what the user
+/// wrote. Length-keeping repairs need no entry.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub(crate) struct OffsetMap {
+    edits: Vec<Edit>,
+}
+
+impl OffsetMap {
+    /// Appends `with` to `out` in place of the original text `original`
+    /// (which the caller skips), recording the change of length. Edits
+    /// must come in the order of the text.
+    pub fn replace(&mut self, out: &mut String, original: Range<usize>, with: &str) {
+        let start = out.len();
+        out.push_str(with);
+        if with.len() != original.len() {
+            self.edits.push(Edit {
+                repaired: start..out.len(),
+                original,
+            });
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.edits.is_empty()
+    }
+
+    /// The original offset of repaired offset `pos`. Inserted text maps to
+    /// where it was inserted (a quote added before a value, to the value);
+    /// past an edit, offsets move by what the edit changed.
+    pub fn to_original(&self, pos: usize) -> usize {
+        let n = self.edits.partition_point(|e| e.repaired.start <= pos);
+        let Some(e) = n.checked_sub(1).map(|i| &self.edits[i]) else {
+            return pos;
+        };
+        if pos < e.repaired.end {
+            e.original.start
+        } else {
+            pos - e.repaired.end + e.original.end
+        }
+    }
 }
 
 impl SourceText {
@@ -51,12 +111,22 @@ impl SourceText {
             text,
             line_starts,
             last_col: Cell::new((0, 1)),
+            offsets: RefCell::new(OffsetMap::default()),
         }
     }
 
-    /// The span of byte offset `pos`: 1-based line, and 1-based column in
-    /// characters (a tab counts as one, as editors report it).
+    /// Records how the repaired text's offsets map to this text's: from now
+    /// on [`SourceText::span_at`] takes offsets into the repaired text.
+    pub fn set_offsets(&self, map: OffsetMap) {
+        *self.offsets.borrow_mut() = map;
+    }
+
+    /// The span of byte offset `pos` into the text as parsed (the repaired
+    /// text, see [`SourceText::set_offsets`]; before a repair, this text):
+    /// 1-based line, and 1-based column in characters of what the user
+    /// wrote (a tab counts as one, as editors report it).
     pub fn span_at(&self, pos: usize) -> Span {
+        let pos = self.offsets.borrow().to_original(pos);
         let pos = pos.min(self.text.len());
         let line = self.line_starts.partition_point(|&s| s <= pos).max(1);
         let start = self.line_starts[line - 1];
@@ -79,14 +149,32 @@ impl SourceText {
         }
     }
 
-    /// The span of a roxmltree position (already line/column based).
-    fn span_of_pos(&self, pos: roxmltree::TextPos) -> Span {
-        Span {
-            file: self.path.clone(),
-            line: pos.row,
-            col: pos.col,
+    /// The span of a roxmltree position in `parsed` (line and column there,
+    /// which are the user's unless a repair changed a length).
+    fn span_of_pos(&self, parsed: &str, pos: roxmltree::TextPos) -> Span {
+        if self.offsets.borrow().is_empty() {
+            return Span {
+                file: self.path.clone(),
+                line: pos.row,
+                col: pos.col,
+            };
+        }
+        self.span_at(offset_of_pos(parsed, pos))
+    }
+}
+
+/// The byte offset of a 1-based line and column (in characters) in `text`.
+fn offset_of_pos(text: &str, pos: roxmltree::TextPos) -> usize {
+    let mut start = 0;
+    for _ in 1..pos.row {
+        match text[start..].find('\n') {
+            Some(i) => start += i + 1,
+            None => return text.len(),
         }
     }
+    let line = &text[start..];
+    let col = (pos.col as usize).saturating_sub(1);
+    start + line.char_indices().nth(col).map_or(line.len(), |(i, _)| i)
 }
 
 /// Parses repaired text; an error names the line and column roxmltree found.
@@ -100,7 +188,7 @@ pub(crate) fn parse<'i>(
         ..Default::default()
     };
     roxmltree::Document::parse_with_options(repaired, opts).map_err(|e| SceneError::Xml {
-        span: src.span_of_pos(e.pos()),
+        span: src.span_of_pos(repaired, e.pos()),
         message: xml_message(&e),
     })
 }

@@ -8,8 +8,10 @@ use common::{fails_at, ok, parse};
 #[test]
 fn malformed_xml() {
     fails_at("<world>\n<group>\n</world>", 3, "malformed XML");
+    // A missing `=` (an unquoted value is a slip, read with a warning: see
+    // tests/lenient.rs).
     fails_at(
-        "<world>\n  <window width=512 height=\"5\"/>\n</world>",
+        "<world>\n  <window width \"512\" height=\"5\"/>\n</world>",
         2,
         "malformed XML",
     );
