@@ -1,9 +1,9 @@
 <!-- Global ambient, 2021 dialect, no lights at all: only emission plus
      GL_LIGHT_MODEL_AMBIENT x material ambient is left. Under the 2021 look
-     (global ambient 0.2, ambient = glColor) the left sphere is 0.2 grey and
-     the right one 0.2 x (1, 0.5, 0.25). Under the course look (global ambient
+     (global ambient 0.2, ambient = glColor) the left sphere is 0.2 grey (its
+     colour white) and the right one 0.2 x (1, 0.5, 0.25). Under the course look (global ambient
      1, no COLOR_MATERIAL) they show their ambR: 0.6 grey and GL's default 0.2.
-     generator sphere 1 32 32 sphere.3d -->
+     generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>
     <position x="0" y="0" z="7"/>
@@ -12,6 +12,7 @@
   </camera>
   <group>
     <translate x="-1.5" y="0" z="0"/>
+    <color r="1" g="1" b="1"/>
     <models><model file="sphere.3d" ambR="0.6" ambG="0.6" ambB="0.6"/></models>
   </group>
   <group>

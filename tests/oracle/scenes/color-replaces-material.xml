@@ -4,7 +4,7 @@
      and emission (emissR) are glMaterial calls and still show: the right
      sphere has a white highlight and a faint red glow. Under the course look
      the attributes are the material: blue.
-     generator sphere 1 32 32 sphere.3d -->
+     generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>
     <position x="0" y="0" z="7"/>

@@ -3,7 +3,7 @@
      lighting. Left: r = 255 saturates red even in the shade (ambient 0.2 x 255),
      g = 0.5 is a normal half green. Middle: 2.0 doubles the light and saturates
      where n.l > 0.3. Right: 0.5 for comparison.
-     generator sphere 1 32 32 sphere.3d -->
+     generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>
     <position x="0" y="0" z="9"/>

@@ -4,7 +4,7 @@
      Expected under the 2021 look, left to right: red, red, red (with a blue
      child above it), blue, green. Under the course look (no COLOR_MATERIAL)
      the colours are ignored and every sphere has GL's default grey material.
-     generator sphere 1 32 32 sphere.3d -->
+     generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>
     <position x="0" y="1" z="14"/>

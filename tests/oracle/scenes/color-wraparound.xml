@@ -2,7 +2,7 @@
      With no skybox to reset it, the steady-state picture draws the first
      sphere (before any <color>) in the document's last colour: green, red,
      green. (Only the very first frame would show it white.)
-     generator sphere 1 32 32 sphere.3d -->
+     generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>
     <position x="0" y="0" z="9"/>

@@ -4,8 +4,8 @@
      1000). A floor, a big sphere at the origin and four markers along the
      axes show where the camera is and which way it looks.
      generator plane 200 20 floor.3d
-     generator sphere 20 32 32 sphere20.3d
-     generator sphere 10 24 24 sphere10.3d
+     generator sphere 20 16 16 sphere20.3d
+     generator sphere 15 12 12 sphere15.3d
      (Sized by the generator, not by <scale>: the 2021 look does not
      renormalise, so a scaled sphere would be lit 1/s as brightly.) -->
 <scene>
@@ -24,21 +24,21 @@
   <group>
     <color r="1" g="0.2" b="0.2"/>
     <translate x="70" y="0" z="0"/>
-    <models><model file="sphere10.3d"/></models>
+    <models><model file="sphere15.3d"/></models>
   </group>
   <group>
     <color r="0.3" g="0.4" b="1"/>
     <translate x="0" y="0" z="70"/>
-    <models><model file="sphere10.3d"/></models>
+    <models><model file="sphere15.3d"/></models>
   </group>
   <group>
     <color r="0.2" g="1" b="0.3"/>
     <translate x="-70" y="0" z="-40"/>
-    <models><model file="sphere10.3d"/></models>
+    <models><model file="sphere15.3d"/></models>
   </group>
   <group>
     <color r="1" g="1" b="1"/>
     <translate x="0" y="60" z="0"/>
-    <models><model file="sphere10.3d"/></models>
+    <models><model file="sphere15.3d"/></models>
   </group>
 </scene>

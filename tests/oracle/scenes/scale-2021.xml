@@ -4,7 +4,7 @@
      reference, 0.5 is brighter and saturates; the non-uniform one is lit
      unevenly). The course look rescales the normals (exact for uniform
      scales): the three round spheres are lit alike.
-     generator sphere 1 32 32 sphere.3d -->
+     generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>
     <position x="0" y="0" z="14"/>

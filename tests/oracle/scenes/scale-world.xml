@@ -3,7 +3,7 @@
      uniform scales are lit as unscaled; for the non-uniform one the rescale
      factor (from the normal matrix's third row) does not make every normal
      unit length. The 2021 look lights them 1/s as brightly.
-     generator sphere 1 32 32 sphere.3d -->
+     generator sphere 1 16 16 sphere.3d -->
 <world>
   <window width="320" height="240"/>
   <camera>

@@ -1,10 +1,10 @@
 <!-- Specular highlights, 2021 dialect: specR/shine are glMaterial calls
      and show under COLOR_MATERIAL (which only takes ambient and diffuse).
      Left shine 60, right shine 8 with a dimmer specular colour.
-     generator sphere 1 48 48 sphere48.3d -->
+     generator sphere 1 24 24 sphere24.3d -->
 <scene>
   <camera>
-    <position x="0" y="0" z="7"/>
+    <position x="0" y="0" z="6"/>
     <lookAt x="0" y="0" z="0"/>
     <projection fov="60" near="1" far="100"/>
   </camera>
@@ -15,11 +15,11 @@
     <color r="0.15" g="0.3" b="0.8"/>
     <group>
       <translate x="-1.5" y="0" z="0"/>
-      <models><model file="sphere48.3d" specR="1" specG="1" specB="1" shine="60"/></models>
+      <models><model file="sphere24.3d" specR="1" specG="1" specB="1" shine="60"/></models>
     </group>
     <group>
       <translate x="1.5" y="0" z="0"/>
-      <models><model file="sphere48.3d" specR="0.8" specG="0.8" specB="0.8" shine="8"/></models>
+      <models><model file="sphere24.3d" specR="0.8" specG="0.8" specB="0.8" shine="8"/></models>
     </group>
   </group>
 </scene>

@@ -1,11 +1,11 @@
 <!-- Specular highlights, course dialect: GL's Blinn term with a non-local
      viewer (h = normalize(l + (0,0,1)) in eye space), shininess 60 on the
      left, 8 on the right; the specular colour is white, the diffuse blue.
-     generator sphere 1 48 48 sphere48.3d -->
+     generator sphere 1 24 24 sphere24.3d -->
 <world>
   <window width="320" height="240"/>
   <camera>
-    <position x="0" y="0" z="7"/>
+    <position x="0" y="0" z="6"/>
     <lookAt x="0" y="0" z="0"/>
     <projection fov="60" near="1" far="100"/>
   </camera>
@@ -15,7 +15,7 @@
   <group>
     <transform><translate x="-1.5" y="0" z="0"/></transform>
     <models>
-      <model file="sphere48.3d">
+      <model file="sphere24.3d">
         <color>
           <diffuse R="40" G="70" B="200"/>
           <ambient R="10" G="10" B="30"/>
@@ -28,7 +28,7 @@
   <group>
     <transform><translate x="1.5" y="0" z="0"/></transform>
     <models>
-      <model file="sphere48.3d">
+      <model file="sphere24.3d">
         <color>
           <diffuse R="40" G="70" B="200"/>
           <ambient R="10" G="10" B="30"/>
