@@ -3,7 +3,10 @@
 
 It draws a scene XML with the GL state a cena "look" names, on Mesa's
 llvmpipe through EGL (no display), so that cena's WGSL emulation of
-OpenGL 1.x lighting can be checked against GL itself. It shares no code
+OpenGL 1.x lighting can be checked against GL itself. A look is global
+ambient, normal rescaling and texture filters; what the file's elements
+mean (a 2021 <color> is glColor under GL_COLOR_MATERIAL, its camera and
+window) belongs to its dialect and is the same under every look. It shares no code
 with cena: the two XML dialects are read here from their rules (see
 docs/rendering.md, "The oracle"), for the subset the test scenes use.
 
@@ -334,8 +337,12 @@ def gl_context(width, height):
     return GL
 
 
-def set_look(GL, look):
-    """The GL state each look names (docs/rendering.md, "Looks")."""
+def set_look(GL, look, dialect):
+    """The GL state a look names (docs/rendering.md, "The oracle"): global
+    ambient, normal rescaling (texture filters: see `texture`). How a file's
+    colours reach GL is the dialect's, under every look: a <scene> file's
+    engine had GL_COLOR_MATERIAL on and drew <color> as glColor; a <world>
+    file's materials are glMaterial calls with GL_COLOR_MATERIAL off."""
     GL.glEnable(GL.GL_LIGHTING)
     GL.glEnable(GL.GL_DEPTH_TEST)
     GL.glDepthFunc(GL.GL_LESS)
@@ -348,15 +355,21 @@ def set_look(GL, look):
     GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
     GL.glClearColor(0.0, 0.0, 0.0, 1.0)
     if look == "2021":
-        # glColor sets ambient and diffuse; global ambient stays GL's 0.2;
-        # no GL_NORMALIZE, no GL_RESCALE_NORMAL.
+        # GL's defaults: global ambient 0.2, no GL_NORMALIZE and no
+        # GL_RESCALE_NORMAL (a model scaled by s is lit 1/s as brightly).
+        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.2, 0.2, 0.2, 1.0))
+        GL.glDisable(GL.GL_NORMALIZE)
+        GL.glDisable(GL.GL_RESCALE_NORMAL)
+    else:
+        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (1.0, 1.0, 1.0, 1.0))
+        GL.glDisable(GL.GL_NORMALIZE)
+        GL.glEnable(GL.GL_RESCALE_NORMAL)
+    if dialect == "scene":
+        # glColor sets ambient and diffuse (GL's default mode, made explicit).
         GL.glColorMaterial(GL.GL_FRONT_AND_BACK, GL.GL_AMBIENT_AND_DIFFUSE)
         GL.glEnable(GL.GL_COLOR_MATERIAL)
-        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.2, 0.2, 0.2, 1.0))
     else:
         GL.glDisable(GL.GL_COLOR_MATERIAL)
-        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (1.0, 1.0, 1.0, 1.0))
-        GL.glEnable(GL.GL_RESCALE_NORMAL)
     GL.glColor3f(1.0, 1.0, 1.0)
 
 
@@ -525,7 +538,7 @@ def render(scene, look, width, height, frames):
         GL = gl_context(width, height)
     except Exception as e:  # ImportError, EGL errors: all mean "no oracle here"
         raise NoGL(f"{type(e).__name__}: {e}") from e
-    set_look(GL, look)
+    set_look(GL, look, scene.dialect)
     cam = scene.camera
     for _ in range(frames):
         # The current colour is not reset between frames: a 2021 scene's

@@ -25,7 +25,7 @@ use cena_compare::{RgbaImage, Stats, Tolerance, check_match, compare_with_slack}
 /// checker aliases). The bars leave room for rounding and a few edge
 /// pixels, and no more: a rule that changes one small sphere's shading
 /// (about 0.5 % of the picture) fails, and each scene's two looks differ
-/// by 9 to 100 times the mean and 20 to 200 times the pixel share allowed
+/// by 5 to 300 times the mean and 24 to 260 times the pixel share allowed
 /// (checked below, so every scene can fail).
 ///
 /// The scenes' spheres are sized so that cena's automatic level of detail

@@ -1,7 +1,7 @@
 <!-- Global ambient, course dialect, no lights: the course look (global
      ambient 1) shows each model's ambient colour as it is written (left: the
-     default 50, right: 200 100 50); the 2021 look (global ambient 0.2, the
-     white current colour as ambient) shows both 0.2 grey.
+     default 50, right: 200 100 50); the 2021 look (global ambient 0.2) a
+     fifth of it.
      generator sphere 1 16 16 sphere.3d -->
 <world>
   <window width="320" height="240"/>

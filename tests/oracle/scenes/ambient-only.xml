@@ -1,8 +1,8 @@
 <!-- Global ambient, 2021 dialect, no lights at all: only emission plus
-     GL_LIGHT_MODEL_AMBIENT x material ambient is left. Under the 2021 look
-     (global ambient 0.2, ambient = glColor) the left sphere is 0.2 grey (its
-     colour white) and the right one 0.2 x (1, 0.5, 0.25). Under the course look (global ambient
-     1, no COLOR_MATERIAL) they show their ambR: 0.6 grey and GL's default 0.2.
+     GL_LIGHT_MODEL_AMBIENT x material ambient is left. The ambient is the
+     current colour (GL_COLOR_MATERIAL): white on the left (its ambR 0.6 is
+     overridden), (1, 0.5, 0.25) on the right. The 2021 look (global ambient
+     0.2) shows 0.2 of that, the course look (global ambient 1) all of it.
      generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>

@@ -1,9 +1,9 @@
 <!-- 2021 rule: GL_COLOR_MATERIAL (ambient and diffuse) makes the current
-     colour replace a model's ambR/diffR: both spheres are orange under the
-     2021 look, although their attributes say blue. Specular (specR, shine)
+     colour replace a model's ambR/diffR: both spheres are orange, although their attributes say blue. Specular (specR, shine)
      and emission (emissR) are glMaterial calls and still show: the right
-     sphere has a white highlight and a faint red glow. Under the course look
-     the attributes are the material: blue.
+     sphere has a white highlight and a faint red glow. This is the 2021
+     dialect's rule under every look; the course look's global ambient 1
+     shows the orange ambient in full.
      generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>

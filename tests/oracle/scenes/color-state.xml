@@ -1,9 +1,9 @@
 <!-- 2021 rule: <color> is glColor, GL state and not scope. It stays in force,
      in document order, for everything drawn after it: later siblings, their
      children, and a parent's later siblings too (the colour is not pushed).
-     Expected under the 2021 look, left to right: red, red, red (with a blue
-     child above it), blue, green. Under the course look (no COLOR_MATERIAL)
-     the colours are ignored and every sphere has GL's default grey material.
+     Expected, left to right: red, red, red (with a blue child above it),
+     blue, green; under every look (the dialect decides what <color> means).
+     The course look's global ambient 1 makes the colours flat and bright.
      generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>
