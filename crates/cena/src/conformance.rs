@@ -25,7 +25,7 @@ use anyhow::Context;
 use cena_render::Gpu;
 
 pub use discover::{Look, TestCase, find_tests};
-pub use evaluate::{Bars, LINE_TOLERANCE_PX, Outcome, Score};
+pub use evaluate::{Bars, LINE_TOLERANCE_PX, Outcome, Score, render_look};
 pub use report::table;
 
 use crate::UsageError;

@@ -173,7 +173,7 @@ impl<'g> Shots<'g> {
         Ok(Self {
             gpu,
             camera: req.look.camera(&scene)?,
-            options: req.look.options(gpu),
+            options: req.look.options(gpu, &scene),
             target: Offscreen::new(gpu, size.0, size.1)?,
             renderer,
             scene,
@@ -187,6 +187,22 @@ impl<'g> Shots<'g> {
             .render(self.gpu, &mut self.renderer, &self.scene, &frame);
         Ok(self.target.read(self.gpu)?)
     }
+}
+
+/// Renders a scene the way the conformance run does (the course look of
+/// `look`, at `size`, with or without the axes, at `time`), for tests
+/// that need a reference drawn by the same rules, such as the synthetic
+/// kits of `tests/kits/`.
+pub fn render_look(
+    gpu: &Gpu,
+    xml: &Path,
+    look: Look,
+    size: (u32, u32),
+    axes: bool,
+    time: f64,
+) -> anyhow::Result<RgbaImage> {
+    let scene = cena_scene::load(xml).map_err(anyhow::Error::new)?;
+    Shots::new(gpu, scene, look, size, axes)?.at(time)
 }
 
 /// Scores our render against the reference crop by the look's metric.
@@ -336,7 +352,7 @@ fn request(look: Look, (width, height): (u32, u32), axes: bool) -> RenderRequest
             wireframe: look == Look::Wireframe,
             axes,
             curves: true,
-            shading: ShadingArg::Gouraud,
+            shading: Some(ShadingArg::Gouraud),
             msaa: Some("1".into()),
             no_mipmaps: true,
             ..LookArgs::default()
