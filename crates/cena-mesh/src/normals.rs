@@ -115,6 +115,8 @@ const UNIT_TOLERANCE: f64 = 1e-4;
 pub struct NormalRepair {
     /// Normals that were zero, NaN or infinite, replaced from the triangles.
     pub replaced: usize,
+    /// Of those, the ones with a NaN or infinite component.
+    pub non_finite: usize,
     /// Finite, non-zero normals of the wrong length, scaled to length 1.
     pub rescaled: usize,
 }
@@ -122,9 +124,14 @@ pub struct NormalRepair {
 impl NormalRepair {
     /// A one-line account for a warning; `None` when nothing changed.
     pub fn message(&self, vertices: usize) -> Option<String> {
+        let what = match self.non_finite {
+            0 => "zero or not finite".to_string(),
+            n if n == self.replaced => "not finite".to_string(),
+            n => format!("zero or not finite ({n} not finite)"),
+        };
         let replaced = (self.replaced > 0).then(|| {
             format!(
-                "{} of {vertices} vertex normals were zero or not finite; \
+                "{} of {vertices} vertex normals were {what}; \
                  replaced them with the normals of their triangles",
                 self.replaced
             )
@@ -156,6 +163,9 @@ pub fn repair_normals(mesh: &mut Mesh) -> NormalRepair {
         if !(l.is_finite() && l > 0.0) {
             *bad = true;
             out.replaced += 1;
+            if !v.normal.iter().all(|c| c.is_finite()) {
+                out.non_finite += 1;
+            }
         } else if (l - 1.0).abs() > UNIT_TOLERANCE {
             v.normal = n.map(|c| (c / l) as f32);
             out.rescaled += 1;
@@ -260,8 +270,27 @@ mod tests {
             r,
             NormalRepair {
                 replaced: 5,
+                non_finite: 2,
                 rescaled: 0
             }
+        );
+        assert_eq!(
+            r.message(5).as_deref(),
+            Some(
+                "5 of 5 vertex normals were zero or not finite (2 not finite); \
+                 replaced them with the normals of their triangles"
+            )
+        );
+        let only = NormalRepair {
+            replaced: 2,
+            non_finite: 2,
+            rescaled: 0,
+        };
+        assert_eq!(
+            only.message(5).as_deref(),
+            Some(
+                "2 of 5 vertex normals were not finite; replaced them with the normals of their triangles"
+            )
         );
         let got: Vec<[f32; 3]> = m.vertices.iter().map(|v| v.normal).collect();
         // Shared vertices: (0, 0, 1)·1 + (0, 1, 0)·4 (cross products are
@@ -297,6 +326,7 @@ mod tests {
             r,
             NormalRepair {
                 replaced: 0,
+                non_finite: 0,
                 rescaled: 2
             }
         );

@@ -137,7 +137,12 @@ fn bad_files_say_where_and_why() {
     let e = read("3\n1\n0 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\nextra\n")
         .unwrap_err();
     assert!(e.starts_with("m.3d:7:1: unexpected data"), "{e}");
-    let e = read("3\n1\n0 0 0 0 0 1 0 0\n1 0 0 nan 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\n").unwrap_err();
+    // A NaN normal is repaired from its triangle (issue 17; tests/lenient.rs),
+    // a word there is still an error.
+    let (m, _) =
+        read("3\n1\n0 0 0 0 0 1 0 0\n1 0 0 nan 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\n").unwrap();
+    assert_eq!(m.vertices[1].normal, [0.0, 0.0, 1.0]);
+    let e = read("3\n1\n0 0 0 0 0 1 0 0\n1 0 0 up 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\n").unwrap_err();
     assert!(e.starts_with("m.3d:4:7: expected nx"), "{e}");
 }
 

@@ -65,7 +65,8 @@ impl<'a> Scanner<'a> {
         }
     }
 
-    fn skip_spaces(&mut self) {
+    /// Skips spaces (and commas) on the current line.
+    pub(crate) fn skip_spaces(&mut self) {
         while self.pos < self.bytes.len() && is_space(self.bytes[self.pos]) {
             self.pos += 1;
         }
@@ -133,6 +134,41 @@ impl<'a> Scanner<'a> {
                 self.found()
             ))),
         }
+    }
+
+    /// A number where a non-finite value can be repaired (a normal, a
+    /// texture coordinate): what [`Scanner::f32`] reads, and also infinity
+    /// and NaN in any spelling a C library, MSVC, Java or .NET prints
+    /// ([`non_finite_spelling`]), and finite decimals beyond `f32`. Those
+    /// come back non-finite (NaN for every spelling but those `fast-float`
+    /// reads itself) for the caller to repair.
+    #[inline]
+    pub(crate) fn f32_or_non_finite(&mut self, what: &str) -> Result<f32, MeshError> {
+        self.skip_spaces();
+        let rest = &self.bytes[self.pos..];
+        let end = rest
+            .iter()
+            .position(|&b| b.is_ascii_whitespace() || b == b',')
+            .unwrap_or(rest.len());
+        match fast_float2::parse_partial::<f32, _>(rest) {
+            Ok((v, n)) if n == end => {
+                self.pos += n;
+                Ok(v)
+            }
+            _ if non_finite_spelling(&rest[..end]) => {
+                self.pos += end;
+                Ok(f32::NAN)
+            }
+            _ => Err(self.error(format!(
+                "expected {what} (a number), found {}",
+                self.found()
+            ))),
+        }
+    }
+
+    /// The 1-based column of the cursor.
+    pub(crate) fn col(&self) -> usize {
+        self.pos - self.line_start + 1
     }
 
     /// A non-negative integer on the current line.
@@ -247,6 +283,59 @@ impl<'a> Scanner<'a> {
     }
 }
 
+/// Whether `token` is infinity or NaN as some library prints it, in any
+/// case, with an optional sign:
+/// - C99 and glibc: `inf`, `infinity`, `nan`, `nan(…)` (`-nan(ind)`, as
+///   the Universal CRT prints it, and `nan(0x7ff8…)`);
+/// - MSVC before 2015: `1.#INF`, `1.#IND`, `1.#QNAN`, `1.#SNAN`, with the
+///   zeros `%f` pads them with (`1.#INF00`, `-1.#IND000`), the rounding a
+///   shorter precision gives them (`1.#J`, `1.$`) and an exponent
+///   (`1.#INFe+000`);
+/// - other systems: `nanq`, `nans`, `qnan`, `snan` (AIX, Fortran runtimes);
+/// - Java, JavaScript and .NET: `Infinity`, `NaN`, and .NET Core's `∞`.
+pub(crate) fn non_finite_spelling(token: &[u8]) -> bool {
+    let t = match token.first() {
+        Some(b'+' | b'-') => &token[1..],
+        _ => token,
+    };
+    let lower = t.to_ascii_lowercase();
+    let t = lower.as_slice();
+    if matches!(
+        t,
+        b"inf" | b"infinity" | b"nan" | b"nanq" | b"nans" | b"qnan" | b"snan" | b"\xE2\x88\x9E"
+    ) {
+        return true;
+    }
+    if let Some(inner) = t.strip_prefix(b"nan(").and_then(|r| r.strip_suffix(b")")) {
+        return inner
+            .iter()
+            .all(|&b| b.is_ascii_alphanumeric() || b == b'_');
+    }
+    // MSVC: `1.` then `#` (or `$`, a `#` rounded up), then letters and
+    // digits, then maybe an exponent.
+    let Some(tail) = t.strip_prefix(b"1.#").or_else(|| t.strip_prefix(b"1.$")) else {
+        return false;
+    };
+    let split = tail
+        .windows(2)
+        .position(|w| w[0] == b'e' && (w[1] == b'+' || w[1] == b'-'))
+        .unwrap_or(tail.len());
+    let (word, exponent) = tail.split_at(split);
+    // The words, padded with zeros, or what rounding leaves of them at a
+    // precision of 1 to 3 (`1.$`, `1.#J`, `1.#IO`).
+    let word_ok = ["inf", "ind", "qnan", "snan"].iter().any(|k| {
+        word.strip_prefix(k.as_bytes())
+            .is_some_and(|z| z.iter().all(|&b| b == b'0'))
+    }) || (word.len() <= 2 && word.iter().all(u8::is_ascii_alphabetic))
+        && (word.is_empty() == t.starts_with(b"1.$"));
+    let exponent_ok = exponent.is_empty()
+        || exponent
+            .strip_prefix(b"e")
+            .and_then(|e| e.strip_prefix(b"+").or_else(|| e.strip_prefix(b"-")))
+            .is_some_and(|d| !d.is_empty() && d.iter().all(u8::is_ascii_digit));
+    word_ok && exponent_ok
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -272,5 +361,100 @@ mod tests {
         ] {
             assert_eq!(hint(line, n), None, "{line}");
         }
+    }
+
+    #[test]
+    fn every_printed_spelling_of_infinity_and_nan_is_known() {
+        for t in [
+            "inf",
+            "-inf",
+            "+inf",
+            "INF",
+            "Inf",
+            "infinity",
+            "-Infinity",
+            "INFINITY",
+            "nan",
+            "-nan",
+            "+nan",
+            "NaN",
+            "NAN",
+            "nan(ind)",
+            "-nan(ind)",
+            "NAN(IND)",
+            "nan(snan)",
+            "nan(0x7ff8000000000000)",
+            "1.#INF",
+            "-1.#INF",
+            "1.#IND",
+            "-1.#IND",
+            "1.#QNAN",
+            "-1.#QNAN",
+            "1.#SNAN",
+            "1.#INF00",
+            "-1.#IND000",
+            "1.#QNAN0",
+            "1.#INFe+000",
+            "-1.#INDe+000",
+            "1.#J",
+            "-1.#J",
+            "1.#R",
+            "1.#IO",
+            "1.$",
+            "-1.$",
+            "nanq",
+            "NaNQ",
+            "nans",
+            "qnan",
+            "snan",
+            "∞",
+            "-∞",
+            "+∞",
+        ] {
+            assert!(non_finite_spelling(t.as_bytes()), "{t}");
+        }
+        for t in [
+            "",
+            "-",
+            "in",
+            "nana",
+            "nan(",
+            "nan(a b)",
+            "1.#",
+            "2.#INF",
+            "1.#INFINITE",
+            "1.#INF0x",
+            "1.#INFe",
+            "0",
+            "1.5",
+            "x",
+            "#INF",
+            "1,#INF",
+            "infinite",
+            "∞∞",
+        ] {
+            assert!(!non_finite_spelling(t.as_bytes()), "{t:?}");
+        }
+    }
+
+    #[test]
+    fn a_lenient_number_reads_every_spelling_and_refuses_words() {
+        let text = "0.5 -1.#IND nan(ind) 1e39 Infinity ∞,2 abc";
+        let mut s = Scanner::new(Path::new("m.3d"), text.as_bytes());
+        let got: Vec<_> = (0..8)
+            .map(|_| {
+                s.f32_or_non_finite("nx")
+                    .map(f32::is_finite)
+                    .map_err(|e| e.to_string())
+            })
+            .collect();
+        let mut want = vec![Ok(true)];
+        want.extend(std::iter::repeat_n(Ok(false), 5));
+        want.push(Ok(true));
+        // Columns count bytes, as the readers' other messages do.
+        want.push(Err(
+            "m.3d:1:42: expected nx (a number), found 'abc'".to_string()
+        ));
+        assert_eq!(got, want);
     }
 }

@@ -7,8 +7,7 @@
 use std::path::Path;
 
 use super::scan::Scanner;
-use super::warn_repaired;
-use crate::input::{lone_cr_as_lf, strip_bom};
+use crate::input::{lone_cr_as_lf, quote, strip_bom};
 use crate::normals::{compute_smooth_normals, flat_from_positions, repair_normals};
 use crate::{Mesh, MeshError, Primitives, Vertex};
 
@@ -82,9 +81,74 @@ const SOUP_LINES: &str = "'x y z', 'x y z s t', 'x y z nx ny nz' or 'x y z nx ny
 
 /// Reads `.3d` bytes; `path` is for messages. A leading UTF-8 byte-order
 /// mark (Windows Notepad writes one) is skipped, and columns count from
-/// after it. Native files get their bad normals repaired (see
-/// [`repair_normals`]); the other layouts have none to repair.
+/// after it. The layouts that carry normals get their bad normals repaired
+/// (see [`repair_normals`]), and non-finite values (`nan`, `inf`,
+/// `-1.#IND`, …) are read where they can be repaired: a normal is replaced
+/// from its triangles, a texture coordinate read as 0. What was repaired is
+/// logged as a warning (one for the normals, one for the texture
+/// coordinates); a non-finite position stays an error.
 pub fn read_3d(path: &Path, bytes: &[u8]) -> Result<(Mesh, ThreeDLayout), MeshError> {
+    let (mesh, layout, warnings) = read_3d_report(path, bytes)?;
+    for w in warnings {
+        tracing::warn!("{w}");
+    }
+    Ok((mesh, layout))
+}
+
+/// Non-finite values read where they can be repaired, by kind.
+#[derive(Default)]
+struct NonFinite {
+    /// Vertex lines with a non-finite normal value, and the first one.
+    normals: usize,
+    first_normal: Option<Found>,
+    /// Vertex lines with a non-finite texture coordinate, and the first.
+    uvs: usize,
+    first_uv: Option<Found>,
+}
+
+/// Where a value stands and how it is written.
+struct Found {
+    line: usize,
+    col: usize,
+    token: String,
+}
+
+impl NonFinite {
+    /// The warnings for `vertices` vertices read from `path`, the normal
+    /// repair's (with the place of the first non-finite normal) included.
+    fn warnings(
+        &self,
+        path: &Path,
+        repair: Option<crate::normals::NormalRepair>,
+        vertices: usize,
+    ) -> Vec<String> {
+        let mut out = Vec::new();
+        let file = path.display();
+        if let Some(m) = repair.and_then(|r| r.message(vertices)) {
+            out.push(match &self.first_normal {
+                Some(f) => format!(
+                    "{file}:{}:{}: {m} (the first not finite, {}, is here)",
+                    f.line, f.col, f.token
+                ),
+                None => format!("{file}: {m}"),
+            });
+        }
+        if let Some(f) = &self.first_uv {
+            out.push(format!(
+                "{file}:{}:{}: {} of {vertices} texture coordinates were not finite; \
+                 read those values as 0 (the first, {}, is here)",
+                f.line, f.col, self.uvs, f.token
+            ));
+        }
+        out
+    }
+}
+
+/// [`read_3d`], returning its warnings instead of logging them.
+pub(crate) fn read_3d_report(
+    path: &Path,
+    bytes: &[u8],
+) -> Result<(Mesh, ThreeDLayout, Vec<String>), MeshError> {
     let bytes = lone_cr_as_lf(strip_bom(bytes));
     let mut s = Scanner::new(path, &bytes);
     s.skip_blank();
@@ -96,19 +160,18 @@ pub fn read_3d(path: &Path, bytes: &[u8]) -> Result<(Mesh, ThreeDLayout), MeshEr
     }
     let first = s.count_tokens();
     let second = s.count_tokens_next_line();
+    let mut nf = NonFinite::default();
     let (mut mesh, layout) = match (first, second) {
-        (w, _) if SOUP_WIDTHS.contains(&w) => soup(&mut s, w)?,
-        (1, w) if SOUP_WIDTHS.contains(&w) => counted(&mut s, w)?,
-        (1, 0 | 1) => two_counts(&mut s)?,
+        (w, _) if SOUP_WIDTHS.contains(&w) => soup(&mut s, w, &mut nf)?,
+        (1, w) if SOUP_WIDTHS.contains(&w) => counted(&mut s, w, &mut nf)?,
+        (1, 0 | 1) => two_counts(&mut s, &mut nf)?,
         (1, n) => return Err(bad_second_line(&mut s, n)),
         _ => return Err(bad_first_line(&s, first)),
     };
     let has_normals = matches!(layout, ThreeDLayout::VertexSoup { width: 6 | 8, .. });
-    if layout == ThreeDLayout::Native || has_normals {
-        let repair = repair_normals(&mut mesh);
-        warn_repaired(path, repair, mesh.vertices.len());
-    }
-    Ok((mesh, layout))
+    let repair = (layout == ThreeDLayout::Native || has_normals).then(|| repair_normals(&mut mesh));
+    let warnings = nf.warnings(path, repair, mesh.vertices.len());
+    Ok((mesh, layout, warnings))
 }
 
 /// The error for a first line that is neither a count nor a vertex line;
@@ -147,7 +210,7 @@ fn bad_second_line(s: &mut Scanner, n: usize) -> MeshError {
 
 /// Native and indexed layouts both start with two counts; the third line
 /// (8 or 3 values) tells them apart.
-fn two_counts(s: &mut Scanner) -> Result<(Mesh, ThreeDLayout), MeshError> {
+fn two_counts(s: &mut Scanner, nf: &mut NonFinite) -> Result<(Mesh, ThreeDLayout), MeshError> {
     let n = s.uint("the vertex count")?;
     s.end_line("the vertex count")?;
     s.skip_blank();
@@ -158,7 +221,7 @@ fn two_counts(s: &mut Scanner) -> Result<(Mesh, ThreeDLayout), MeshError> {
     if third == 3 && n > 0 {
         Ok((indexed(s, n, m)?, ThreeDLayout::IndexedTriangles))
     } else {
-        Ok((native(s, n, m)?, ThreeDLayout::Native))
+        Ok((native(s, n, m, nf)?, ThreeDLayout::Native))
     }
 }
 
@@ -179,7 +242,7 @@ fn check_count(s: &Scanner, count: u64, min_bytes: u64, what: &str) -> Result<us
         .map_err(|_| MeshError::invalid(s.path, format!("{count} {what} is too many")))
 }
 
-fn native(s: &mut Scanner, n: u64, strips: u64) -> Result<Mesh, MeshError> {
+fn native(s: &mut Scanner, n: u64, strips: u64, nf: &mut NonFinite) -> Result<Mesh, MeshError> {
     let n = check_count(s, n, 16, "vertices")?;
     let strip_count = check_count(s, strips, 2, "strips")?;
     if n > u32::MAX as usize {
@@ -191,7 +254,7 @@ fn native(s: &mut Scanner, n: u64, strips: u64) -> Result<Mesh, MeshError> {
     let mut vertices = Vec::with_capacity(n);
     for _ in 0..n {
         s.skip_blank();
-        let v = row_as(s, 8, "the 8 values of a vertex")?;
+        let v = row_as(s, 8, "the 8 values of a vertex", nf)?;
         vertices.push(Vertex::new(
             [v[0], v[1], v[2]],
             [v[3], v[4], v[5]],
@@ -234,23 +297,65 @@ fn index(s: &mut Scanner, n: usize) -> Result<u32, MeshError> {
 }
 
 fn point(s: &mut Scanner) -> Result<[f32; 3], MeshError> {
-    let v = row(s, 3)?;
+    let v = row(s, 3, &mut NonFinite::default())?;
     Ok([v[0], v[1], v[2]])
 }
 
 /// One vertex line of `width` values ([`names`]), on a line of its own.
-fn row(s: &mut Scanner, width: usize) -> Result<[f32; 8], MeshError> {
-    row_as(s, width, line_label(width))
+fn row(s: &mut Scanner, width: usize, nf: &mut NonFinite) -> Result<[f32; 8], MeshError> {
+    row_as(s, width, line_label(width), nf)
 }
 
 /// [`row`], saying `what` the values were when the line goes on.
-fn row_as(s: &mut Scanner, width: usize, what: &str) -> Result<[f32; 8], MeshError> {
-    let read = |s: &mut Scanner| {
+///
+/// The position must be finite; every value after it is a normal or a
+/// texture coordinate, which may be infinity or NaN in any spelling: a
+/// normal is left non-finite for [`repair_normals`], a texture coordinate
+/// becomes 0. Each kind is counted once per line in `nf`.
+fn row_as(
+    s: &mut Scanner,
+    width: usize,
+    what: &str,
+    nf: &mut NonFinite,
+) -> Result<[f32; 8], MeshError> {
+    let mut read = |s: &mut Scanner| {
         let mut v = [0.0f32; 8];
-        for (slot, name) in v.iter_mut().zip(names(width)) {
-            *slot = s.f32(name)?;
+        let (mut normal, mut uv) = (None, None);
+        for (k, (slot, name)) in v.iter_mut().zip(names(width)).enumerate() {
+            if k < 3 {
+                *slot = s.f32(name)?;
+                continue;
+            }
+            s.skip_spaces();
+            let (start, line, col) = (s.pos, s.line(), s.col());
+            let value = s.f32_or_non_finite(name)?;
+            if value.is_finite() {
+                *slot = value;
+                continue;
+            }
+            let found = || Found {
+                line,
+                col,
+                token: quote(&s.bytes[start..s.pos]),
+            };
+            // Texture coordinates: the last two of 5 and 8 values.
+            if width == 5 || k >= 6 {
+                *slot = 0.0;
+                uv = uv.or_else(|| Some(found()));
+            } else {
+                *slot = value;
+                normal = normal.or_else(|| Some(found()));
+            }
         }
         s.end_line(what)?;
+        if let Some(f) = normal {
+            nf.normals += 1;
+            nf.first_normal.get_or_insert(f);
+        }
+        if let Some(f) = uv {
+            nf.uvs += 1;
+            nf.first_uv.get_or_insert(f);
+        }
         Ok(v)
     };
     read(s).map_err(|e| s.decimal_comma(width).unwrap_or(e))
@@ -291,7 +396,11 @@ fn indexed(s: &mut Scanner, p: u64, i: u64) -> Result<Mesh, MeshError> {
 }
 
 /// Vertex lines of `width` values to the end of the file, three a triangle.
-fn soup(s: &mut Scanner, width: usize) -> Result<(Mesh, ThreeDLayout), MeshError> {
+fn soup(
+    s: &mut Scanner,
+    width: usize,
+    nf: &mut NonFinite,
+) -> Result<(Mesh, ThreeDLayout), MeshError> {
     not_decimal_commas(s, width)?;
     let mut rows = Vec::new();
     loop {
@@ -299,7 +408,7 @@ fn soup(s: &mut Scanner, width: usize) -> Result<(Mesh, ThreeDLayout), MeshError
         if s.at_end() {
             break;
         }
-        rows.push(row(s, width)?);
+        rows.push(row(s, width, nf)?);
     }
     let layout = if width == 3 {
         ThreeDLayout::TriangleSoup
@@ -331,7 +440,11 @@ fn soup_layout(width: usize, counted: bool) -> ThreeDLayout {
 /// wins when the lines fit it; otherwise the lines must number exactly
 /// three times the count, so a file never fits both and a broken one fits
 /// neither.
-fn counted(s: &mut Scanner, width: usize) -> Result<(Mesh, ThreeDLayout), MeshError> {
+fn counted(
+    s: &mut Scanner,
+    width: usize,
+    nf: &mut NonFinite,
+) -> Result<(Mesh, ThreeDLayout), MeshError> {
     let at_count = s.clone();
     let n = s.uint("the number of points (or of triangles)")?;
     s.end_line("the number of points")?;
@@ -350,7 +463,7 @@ fn counted(s: &mut Scanner, width: usize) -> Result<(Mesh, ThreeDLayout), MeshEr
                 s.found()
             )));
         }
-        rows.push(row(s, width)?);
+        rows.push(row(s, width, nf)?);
     }
     let layout = if rows.len() == c {
         ThreeDLayout::CountedSoup
@@ -633,5 +746,183 @@ mod tests {
             assert!(!m.has_triangles(), "{text:?}");
             assert_eq!(m.triangle_count(), 0);
         }
+    }
+
+    fn report(text: &str) -> Result<(Mesh, ThreeDLayout, Vec<String>), String> {
+        read_3d_report(Path::new("m.3d"), text.as_bytes()).map_err(|e| e.to_string())
+    }
+
+    /// The spellings of infinity and NaN that C libraries, MSVC, Java and
+    /// .NET print, as they reach a `.3d` file through `printf` or `<<`.
+    const SPELLINGS: [&str; 24] = [
+        "inf",
+        "-inf",
+        "INF",
+        "Infinity",
+        "-Infinity",
+        "nan",
+        "-nan",
+        "NaN",
+        "NAN",
+        "nan(ind)",
+        "-nan(ind)",
+        "1.#INF",
+        "-1.#INF",
+        "1.#IND",
+        "-1.#IND",
+        "1.#QNAN",
+        "-1.#QNAN",
+        "1.#INF00",
+        "-1.#IND00",
+        "1.#SNAN",
+        "1.#J",
+        "nanq",
+        "∞",
+        "1e39",
+    ];
+
+    #[test]
+    fn non_finite_normals_and_texture_coordinates_are_repaired_with_one_warning_each() {
+        let text = "3\n1\n0 0 0 nan 0 1 0 0\n1 0 0 0 0 1 1.#QNAN 0\n\
+                    0 1 0 -1.#IND inf 1 0 -nan(ind)\n0 1 2\n";
+        let (m, layout, w) = report(text).unwrap();
+        assert_eq!(layout, ThreeDLayout::Native);
+        for v in &m.vertices {
+            assert_eq!(v.normal, [0.0, 0.0, 1.0], "{v:?}");
+        }
+        let uv: Vec<[f32; 2]> = m.vertices.iter().map(|v| v.uv).collect();
+        assert_eq!(uv, [[0.0, 0.0], [0.0, 0.0], [0.0, 0.0]]);
+        assert_eq!(
+            w,
+            [
+                "m.3d:3:7: 2 of 3 vertex normals were not finite; replaced them with the \
+                 normals of their triangles (the first not finite, 'nan', is here)",
+                "m.3d:4:13: 2 of 3 texture coordinates were not finite; read those values as 0 \
+                 (the first, '1.#QNAN', is here)",
+            ]
+        );
+        // What is finite on a line keeps its value.
+        let (m, _, _) =
+            report("3\n1\n0 0 0 0 0 1 0.5 nan\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\n").unwrap();
+        assert_eq!(m.vertices[0].uv, [0.5, 0.0]);
+    }
+
+    #[test]
+    fn every_spelling_is_read_in_a_normal_and_a_texture_coordinate() {
+        for t in SPELLINGS {
+            let text =
+                format!("3\n1\n0 0 0 {t} 0 1 0 0\n1 0 0 0 0 1 {t} 0\n0 1 0 0 0 1 0 1\n0 1 2\n");
+            let (m, _, w) = report(&text).unwrap_or_else(|e| panic!("{t}: {e}"));
+            assert_eq!(m.vertices[0].normal, [0.0, 0.0, 1.0], "{t}");
+            assert_eq!(m.vertices[1].uv, [0.0, 0.0], "{t}");
+            assert_eq!(w.len(), 2, "{t}: {w:#?}");
+            assert!(
+                w[0].starts_with("m.3d:3:7: 1 of 3 vertex normals were not finite"),
+                "{t}: {w:#?}"
+            );
+            assert!(
+                w[1].starts_with("m.3d:4:13: 1 of 3 texture coordinates"),
+                "{t}: {w:#?}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_non_finite_position_stays_an_error_in_every_layout() {
+        for t in SPELLINGS {
+            for (text, at, name) in [
+                (
+                    format!("3\n1\n0 {t} 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n0 1 2\n"),
+                    "3:3",
+                    "y",
+                ),
+                (
+                    format!("0 0 0 0 0 1\n1 0 {t} 0 0 1\n0 1 0 0 0 1\n"),
+                    "2:5",
+                    "z",
+                ),
+                (
+                    format!("3\n0 0 0 0 0\n{t} 0 0 1 0\n0 1 0 0 1\n"),
+                    "3:1",
+                    "x",
+                ),
+                (format!("3\n3\n0 0 0\n1 0 0\n0 {t} 0\n0 1 2\n"), "5:3", "y"),
+                (format!("0 0 0\n1 0 0\n0 1 {t}\n"), "3:5", "z"),
+            ] {
+                let e = report(&text).map(|_| ()).unwrap_err();
+                let want = format!("m.3d:{at}: expected {name} (a finite number), found '{t}'");
+                assert_eq!(e, want, "{text:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn soups_with_normals_or_texture_coordinates_are_repaired_too() {
+        let tri8 = "0 0 0 NaN 0 1 0 0\n1 0 0 0 0 1 1 1.#IND\n0 1 0 0 0 1 0 1\n";
+        let tri6 = "0 0 0 0 0 1\n1 0 0 -Infinity 0 0\n0 1 0 0 0 1\n";
+        let tri5 = "0 0 0 inf 0\n1 0 0 1 0\n0 1 0 0 -1.#IND\n";
+        for (text, line, normals, uvs) in [
+            (tri8.to_string(), 1, true, true),
+            (format!("3\n{tri8}"), 2, true, true),
+            (format!("1\n{tri8}"), 2, true, true),
+            (tri6.to_string(), 1, true, false),
+            (format!("3\n{tri6}"), 2, true, false),
+            (tri5.to_string(), 1, false, true),
+            (format!("1\n{tri5}"), 2, false, true),
+        ] {
+            let (m, layout, w) = report(&text).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+            assert!(
+                matches!(layout, ThreeDLayout::VertexSoup { .. }),
+                "{layout}"
+            );
+            for v in &m.vertices {
+                assert!(v.normal.iter().chain(&v.uv).all(|c| c.is_finite()), "{v:?}");
+                assert_eq!(v.normal, [0.0, 0.0, 1.0], "{text:?}: {v:?}");
+            }
+            let want = usize::from(normals) + usize::from(uvs);
+            assert_eq!(w.len(), want, "{text:?}: {w:#?}");
+            if normals {
+                let at = if text.contains("-Infinity") {
+                    line + 1
+                } else {
+                    line
+                };
+                assert!(w[0].starts_with(&format!("m.3d:{at}:")), "{w:#?}");
+                assert!(
+                    w[0].contains("1 of 3 vertex normals were not finite"),
+                    "{w:#?}"
+                );
+            }
+            if uvs {
+                assert!(
+                    w[want - 1].contains("texture coordinates were not finite"),
+                    "{w:#?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn zero_and_non_finite_normals_share_one_warning() {
+        let text = "3\n1\n0 0 0 0 0 0 0 0\n1 0 0 nan nan nan 1 0\n0 1 0 0 0 2 0 1\n0 1 2\n";
+        let (_, _, w) = report(text).unwrap();
+        assert_eq!(
+            w,
+            [
+                "m.3d:4:7: 2 of 3 vertex normals were zero or not finite (1 not finite); \
+                 replaced them with the normals of their triangles; 1 of 3 vertex normals \
+                 were not unit length; normalised them (the first not finite, 'nan', is here)"
+            ]
+        );
+        // Without a non-finite value, the warning is the one it always was.
+        let (_, _, w) = report(&text.replace("nan nan nan", "0 0 1")).unwrap();
+        assert_eq!(
+            w,
+            [
+                "m.3d: 1 of 3 vertex normals were zero or not finite; replaced them with the \
+                 normals of their triangles; 1 of 3 vertex normals were not unit length; \
+                 normalised them"
+            ]
+        );
     }
 }
