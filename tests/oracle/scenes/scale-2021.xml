@@ -7,7 +7,7 @@
      generator sphere 1 16 16 sphere.3d -->
 <scene>
   <camera>
-    <position x="0" y="0" z="14"/>
+    <position x="0" y="0" z="9"/>
     <lookAt x="0" y="0" z="0"/>
     <projection fov="60" near="1" far="100"/>
   </camera>
@@ -17,7 +17,7 @@
   <group>
     <color r="0.8" g="0.8" b="0.8"/>
     <group>
-      <translate x="-4.5" y="0" z="0"/>
+      <translate x="-4.3" y="0" z="0"/>
       <scale x="2" y="2" z="2"/>
       <models><model file="sphere.3d"/></models>
     </group>
@@ -26,12 +26,12 @@
       <models><model file="sphere.3d"/></models>
     </group>
     <group>
-      <translate x="1.5" y="0" z="0"/>
+      <translate x="1.4" y="0" z="0"/>
       <scale x="0.5" y="0.5" z="0.5"/>
       <models><model file="sphere.3d"/></models>
     </group>
     <group>
-      <translate x="4.5" y="0" z="0"/>
+      <translate x="4.3" y="0" z="0"/>
       <scale x="1.6" y="0.6" z="1"/>
       <models><model file="sphere.3d"/></models>
     </group>

@@ -7,7 +7,7 @@
 <world>
   <window width="320" height="240"/>
   <camera>
-    <position x="0" y="0" z="14"/>
+    <position x="0" y="0" z="9"/>
     <lookAt x="0" y="0" z="0"/>
     <projection fov="60" near="1" far="100"/>
   </camera>
@@ -15,7 +15,7 @@
     <light type="directional" dirx="0.4" diry="0.6" dirz="1"/>
   </lights>
   <group>
-    <transform><translate x="-4.5" y="0" z="0"/><scale x="2" y="2" z="2"/></transform>
+    <transform><translate x="-4.3" y="0" z="0"/><scale x="2" y="2" z="2"/></transform>
     <models><model file="sphere.3d"/></models>
   </group>
   <group>
@@ -23,11 +23,11 @@
     <models><model file="sphere.3d"/></models>
   </group>
   <group>
-    <transform><translate x="1.5" y="0" z="0"/><scale x="0.5" y="0.5" z="0.5"/></transform>
+    <transform><translate x="1.4" y="0" z="0"/><scale x="0.5" y="0.5" z="0.5"/></transform>
     <models><model file="sphere.3d"/></models>
   </group>
   <group>
-    <transform><translate x="4.5" y="0" z="0"/><scale x="1.6" y="0.6" z="1"/></transform>
+    <transform><translate x="4.3" y="0" z="0"/><scale x="1.6" y="0.6" z="1"/></transform>
     <models><model file="sphere.3d"/></models>
   </group>
 </world>
