@@ -7,6 +7,8 @@ use crate::patch::PatchSet;
 use crate::primitives;
 use crate::{Mesh, patch};
 
+pub use crate::primitives::UvLayout;
+
 /// Requests above this many vertices are refused unless forced: they take
 /// gigabytes and are nearly always a typo.
 pub const DEFAULT_VERTEX_LIMIT: u64 = 50_000_000;
@@ -200,8 +202,21 @@ impl Shape {
     /// How many vertices [`Shape::build`] will create, computed without
     /// building, in u64 so absurd requests cannot overflow.
     pub fn vertex_estimate(&self) -> u64 {
+        self.vertex_estimate_with(UvLayout::default())
+    }
+
+    /// How many vertices [`Shape::build_with`] will create in `layout`.
+    pub fn vertex_estimate_with(&self, layout: UvLayout) -> u64 {
         let w = u64::from;
         match *self {
+            // The course's cone has its seam twice in every side row.
+            Shape::Cone { slices, stacks, .. } if layout == UvLayout::Course => {
+                1 + 2 * w(slices) + w(stacks) * (w(slices) + 1)
+            }
+            // The course's plane gives each row of quads its own vertices.
+            Shape::Plane { divisions: d, .. } if layout == UvLayout::Course && d > 1 => {
+                2 * w(d) * (w(d) + 1)
+            }
             Shape::Plane { divisions: d, .. } => (w(d) + 1).pow(2),
             Shape::Box { divisions: d, .. } => 6 * (w(d) + 1).pow(2),
             Shape::Sphere { slices, stacks, .. } => {
@@ -225,10 +240,16 @@ impl Shape {
     }
 
     /// Validates, checks the size against `limit` (`None`: only the hard
-    /// limit of 32-bit indices), and builds the mesh.
+    /// limit of 32-bit indices), and builds the mesh in the course's texture
+    /// layout.
     pub fn build_limited(&self, limit: Option<u64>) -> Result<Mesh, MeshError> {
+        self.build_with(UvLayout::default(), limit)
+    }
+
+    /// [`Shape::build_limited`] in the texture layout `layout`.
+    pub fn build_with(&self, layout: UvLayout, limit: Option<u64>) -> Result<Mesh, MeshError> {
         self.validate()?;
-        let estimate = self.vertex_estimate();
+        let estimate = self.vertex_estimate_with(layout);
         if let Some(limit) = limit.filter(|&l| estimate > l) {
             return Err(MeshError::TooLarge { estimate, limit });
         }
@@ -238,7 +259,7 @@ impl Shape {
                 limit: u64::from(u32::MAX) - 1,
             });
         }
-        Ok(self.build_unchecked())
+        Ok(self.build_unchecked(layout))
     }
 
     /// [`Shape::build_limited`] with [`DEFAULT_VERTEX_LIMIT`].
@@ -246,10 +267,12 @@ impl Shape {
         self.build_limited(Some(DEFAULT_VERTEX_LIMIT))
     }
 
-    fn build_unchecked(&self) -> Mesh {
+    fn build_unchecked(&self, layout: UvLayout) -> Mesh {
         match *self {
-            Shape::Plane { length, divisions } => primitives::plane(length, divisions),
-            Shape::Box { x, y, z, divisions } => primitives::box_xyz(x, y, z, divisions),
+            Shape::Plane { length, divisions } => primitives::plane_with(length, divisions, layout),
+            Shape::Box { x, y, z, divisions } => {
+                primitives::box_xyz_with(x, y, z, divisions, layout)
+            }
             Shape::Sphere {
                 radius,
                 slices,
@@ -260,7 +283,7 @@ impl Shape {
                 height,
                 slices,
                 stacks,
-            } => primitives::cone(radius, height, slices, stacks),
+            } => primitives::cone_with(radius, height, slices, stacks, layout),
             Shape::Cylinder {
                 radius,
                 height,
@@ -281,7 +304,22 @@ impl Shape {
             Shape::Patch {
                 ref patches,
                 tessellation,
-            } => patch::tessellate(patches, tessellation),
+            } => {
+                let mut mesh = patch::tessellate(patches, tessellation);
+                if layout == UvLayout::Course {
+                    course_patch_uv(&mut mesh);
+                }
+                mesh
+            }
         }
+    }
+}
+
+/// The course's patch layout from cena's `(s, t) = (u, v)`: turned half a
+/// turn, `(1 − u, 1 − v)`, as the course's reference (test 4_6's teapot)
+/// shows.
+fn course_patch_uv(mesh: &mut Mesh) {
+    for v in &mut mesh.vertices {
+        v.uv = [1.0 - v.uv[0], 1.0 - v.uv[1]];
     }
 }

@@ -120,7 +120,7 @@ impl SceneRenderer {
                 CachedSky::No => 0,
             };
             stats.draw_calls += self.draw_models(gpu, &mut pass, frame, &key);
-            stats.overlay_draw_calls += self.draw_overlays(gpu, &mut pass, frame, &key);
+            stats.overlay_draw_calls += self.draw_overlays(gpu, &mut pass, scene, frame, &key);
         }
         gpu.queue.submit([encoder.finish()]);
     }
@@ -304,6 +304,7 @@ impl SceneRenderer {
         &mut self,
         gpu: &Gpu,
         pass: &mut wgpu::RenderPass<'static>,
+        scene: &Scene,
         frame: &Frame<'_>,
         key: &dyn Fn(PipelineKind) -> PipelineKey,
     ) -> u32 {
@@ -314,7 +315,12 @@ impl SceneRenderer {
         let mut calls = 0;
         let p = self.pipelines.get(&gpu.device, key(PipelineKind::Lines));
         pass.set_pipeline(&p);
-        pass.set_bind_group(1, &self.white.with_mips, &[]);
+        // The axes are tinted by the last model's texture (overlay.rs).
+        let tint = o
+            .axes
+            .then(|| crate::overlay::axes_texture(scene))
+            .flatten();
+        pass.set_bind_group(1, self.texture_bind_group(tint, false), &[]);
         if !self.line_scratch.is_empty() {
             pass.set_vertex_buffer(0, self.line_buf.slice(..));
             pass.set_vertex_buffer(1, self.overlay_instances.slice(..));

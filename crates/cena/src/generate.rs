@@ -7,6 +7,7 @@ mod parse;
 
 use std::path::{Path, PathBuf};
 
+use cena_mesh::shape::UvLayout;
 use cena_mesh::{DEFAULT_VERTEX_LIMIT, Mesh, MeshError, write_model};
 
 pub use help::HELP;
@@ -21,6 +22,11 @@ pub struct Args {
     /// Build requests estimated above 50 million vertices.
     #[arg(long)]
     pub force: bool,
+    /// The texture layout: `course` (the default, as the course's
+    /// reference images show) or `2021` (the 2021 project's: the cone's
+    /// base and side as two discs). May also come after the primitive.
+    #[arg(long, value_name = "LAYOUT", value_parser = parse_layout)]
+    pub uv: Option<UvLayout>,
     /// The primitive, its parameters and the output file, e.g. `sphere 1 10 10 out.3d`.
     #[arg(
         trailing_var_arg = true,
@@ -31,12 +37,69 @@ pub struct Args {
     pub args: Vec<String>,
 }
 
+fn parse_layout(s: &str) -> Result<UvLayout, String> {
+    s.parse()
+}
+
 /// Runs the subcommand and reports what it wrote.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let force = args.force || args.args.iter().any(|a| a == "--force");
-    let (mesh, out) = generate(&args.args, force)?;
+    let mut words = args.args;
+    if let Some(layout) = args.uv {
+        words.extend(["--uv".to_string(), layout.name().to_string()]);
+    }
+    let (mesh, out) = generate(&words, args.force)?;
     println!("{}", summary(&out, &mesh));
     Ok(())
+}
+
+/// The options among the course words, which may stand anywhere in them:
+/// `--force` and `--uv LAYOUT` (or `--uv=LAYOUT`).
+struct Options {
+    words: Vec<String>,
+    force: bool,
+    layout: UvLayout,
+}
+
+fn take_options(args: &[String]) -> Result<Options, UsageError> {
+    let mut o = Options {
+        words: Vec::with_capacity(args.len()),
+        force: false,
+        layout: UvLayout::default(),
+    };
+    let mut layout_seen = false;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let value = if a == "--force" {
+            o.force = true;
+            continue;
+        } else if a == "--uv" {
+            match it.next() {
+                Some(v) => v.as_str(),
+                None => {
+                    return Err(UsageError(format!(
+                        "--uv needs a texture layout: {}",
+                        UvLayout::NAMES
+                    )));
+                }
+            }
+        } else if let Some(v) = a.strip_prefix("--uv=") {
+            v
+        } else {
+            o.words.push(a.clone());
+            continue;
+        };
+        let layout: UvLayout = value
+            .parse()
+            .map_err(|e| UsageError(format!("--uv: {e}")))?;
+        if layout_seen && layout != o.layout {
+            return Err(UsageError(format!(
+                "--uv is given twice, as {} and {layout}; give one",
+                o.layout
+            )));
+        }
+        (o.layout, layout_seen) = (layout, true);
+    }
+    Ok(o)
 }
 
 /// One line saying what was written, for the binaries.
@@ -53,12 +116,12 @@ pub fn summary(out: &Path, mesh: &Mesh) -> String {
 /// `["sphere", "1", "10", "10"]`: for tests, LOD and anything that wants a
 /// primitive in memory. Bad words give a [`UsageError`].
 pub fn build_primitive(args: &[String]) -> anyhow::Result<Mesh> {
-    build_limited(args, Some(DEFAULT_VERTEX_LIMIT))
+    build_limited(args, UvLayout::default(), Some(DEFAULT_VERTEX_LIMIT))
 }
 
-fn build_limited(args: &[String], limit: Option<u64>) -> anyhow::Result<Mesh> {
+fn build_limited(args: &[String], layout: UvLayout, limit: Option<u64>) -> anyhow::Result<Mesh> {
     let shape = parse_shape(args)?;
-    shape.build_limited(limit).map_err(|e| match e {
+    shape.build_with(layout, limit).map_err(|e| match e {
         MeshError::InvalidParameter { .. } | MeshError::TooLarge { .. } => {
             UsageError(format!("{}: {e}", args[0])).into()
         }
@@ -103,17 +166,20 @@ fn split_output(args: &[String]) -> Result<(&[String], PathBuf), UsageError> {
 }
 
 fn generate(args: &[String], force: bool) -> anyhow::Result<(Mesh, PathBuf)> {
-    let words: Vec<String> = args.iter().filter(|a| *a != "--force").cloned().collect();
-    let (params, out) = split_output(&words)?;
-    let mesh = build_limited(params, (!force).then_some(DEFAULT_VERTEX_LIMIT))?;
+    let o = take_options(args)?;
+    let force = force || o.force;
+    let (params, out) = split_output(&o.words)?;
+    let mesh = build_limited(params, o.layout, (!force).then_some(DEFAULT_VERTEX_LIMIT))?;
     write_model(&out, &mesh)?;
     Ok((mesh, out))
 }
 
 /// Generates and writes the model a course command line asks for, e.g.
 /// `["sphere", "1", "10", "10", "sphere_1_10_10.3d"]` (a leading
-/// `generator` is skipped), and returns the path written. Used by the
-/// conformance command with the commands found in the course XML comments.
+/// `generator` is skipped), and returns the path written. `--force` and
+/// `--uv LAYOUT` may stand anywhere among the words; without `--uv` the
+/// course's texture layout is used. Used by the conformance command with
+/// the commands found in the course XML comments.
 pub fn generate_from_args(args: &[String], force: bool) -> anyhow::Result<PathBuf> {
     let args = match args.first() {
         Some(first) if first == "generator" => &args[1..],

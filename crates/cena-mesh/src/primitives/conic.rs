@@ -2,7 +2,7 @@
 //! laid out as discs too, so a disc-shaped part of an image lands on a
 //! disc-shaped part of the model.
 
-use super::{Diagonal, column_strip, f32x3, frac, grid_strips, index, turn_table, unit};
+use super::{Diagonal, UvLayout, column_strip, f32x3, frac, grid_strips, index, turn_table, unit};
 use crate::{Mesh, Primitives, Vertex};
 
 /// Where the cone's base disc sits in texture space: centre and radius.
@@ -98,52 +98,76 @@ fn disc(outer: f32, slices: u32) -> Mesh {
 }
 
 /// A cone with its base disc on the XZ plane facing −Y and its apex at
-/// `y = height`. Side normals are the exact slant normals; the apex has one
-/// vertex per slice with the normal of that slice's middle angle. UV: base
-/// and side are two discs of texture space ([`CONE_BASE_DISC`],
-/// [`CONE_SIDE_DISC`]).
+/// `y = height`, in the course's texture layout ([`cone_with`]).
 pub fn cone(radius: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
+    cone_with(radius, height, slices, stacks, UvLayout::Course)
+}
+
+/// A cone with its base disc on the XZ plane facing −Y and its apex at
+/// `y = height`. Side normals are the exact slant normals; the apex has one
+/// vertex per slice with the normal of that slice's middle angle. UV:
+///
+/// * [`UvLayout::Course`]: the side wraps the whole image as the cylinder's
+///   does: `s` around from +Z towards +X (a duplicated seam), `t` = the
+///   fraction of the height (0 at the base, 1 at the apex, each apex vertex
+///   at its slice's middle `s`), so the course's striped `cone.jpg` runs
+///   round it in bands; the base shows the image's inscribed disc
+///   ([`CYLINDER_CAP_DISC`]).
+/// * [`UvLayout::Project2021`]: base and side are two discs of texture space
+///   ([`CONE_BASE_DISC`], [`CONE_SIDE_DISC`]).
+pub fn cone_with(radius: f32, height: f32, slices: u32, stacks: u32, layout: UvLayout) -> Mesh {
+    let course = layout == UvLayout::Course;
     let (sl, st) = (slices as usize, stacks as usize);
+    // Course: every side row has its seam twice, with s 0 and 1.
+    let row_len = if course { sl + 1 } else { sl };
     let around = turn_table(slices);
     let (r, h) = (f64::from(radius), f64::from(height));
-    let mut vertices = Vec::with_capacity(2 + sl * (st + 2));
+    let mut vertices = Vec::with_capacity(1 + 2 * sl + st * row_len);
     let mut strips = Vec::with_capacity(sl + 1);
+    let base_disc = if course {
+        CYLINDER_CAP_DISC
+    } else {
+        CONE_BASE_DISC
+    };
     add_cap(
         &mut vertices,
         &mut strips,
         &around,
         (r, 0.0, false),
-        CONE_BASE_DISC,
+        base_disc,
     );
     let side = vertices.len();
     for level in 0..stacks {
         let t = f64::from(level) / f64::from(stacks);
         let (ring, y) = (r * (1.0 - t), (h * t) as f32);
-        for &(s, c) in &around[..sl] {
+        for (k, &(s, c)) in around[..row_len].iter().enumerate() {
             let p = f32x3([ring * s, 0.0, ring * c]);
-            vertices.push(Vertex::new(
-                [p[0], y, p[2]],
-                unit([h * s, r, h * c]),
-                disc_uv(CONE_SIDE_DISC, 1.0 - t, (s, c)),
-            ));
+            let uv = if course {
+                [frac(k as u32, slices), frac(level, stacks)]
+            } else {
+                disc_uv(CONE_SIDE_DISC, 1.0 - t, (s, c))
+            };
+            vertices.push(Vertex::new([p[0], y, p[2]], unit([h * s, r, h * c]), uv));
         }
     }
     let apex = vertices.len();
     for k in 0..slices {
-        let mid = (std::f64::consts::TAU * (f64::from(k) + 0.5) / f64::from(slices)).sin_cos();
-        vertices.push(Vertex::new(
-            [0.0, height, 0.0],
-            unit([h * mid.0, r, h * mid.1]),
-            CONE_SIDE_DISC.0,
-        ));
+        let mid = (f64::from(k) + 0.5) / f64::from(slices);
+        let (s, c) = (std::f64::consts::TAU * mid).sin_cos();
+        let uv = if course {
+            [mid as f32, 1.0]
+        } else {
+            CONE_SIDE_DISC.0
+        };
+        vertices.push(Vertex::new([0.0, height, 0.0], unit([h * s, r, h * c]), uv));
     }
     for k in 0..sl {
         strips.push(column_strip(st, |level| {
             if level == st {
                 (index(apex + k), index(apex + k))
             } else {
-                let row = side + level * sl;
-                (index(row + k), index(row + (k + 1) % sl))
+                let row = side + level * row_len;
+                (index(row + k), index(row + (k + 1) % row_len))
             }
         }));
     }

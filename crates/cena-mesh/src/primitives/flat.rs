@@ -2,7 +2,7 @@
 //! table of coordinates per axis, so edges shared by two faces have
 //! bit-identical positions and weld exactly.
 
-use super::{Diagonal, frac, grid_strips, index};
+use super::{Diagonal, UvLayout, frac, grid_strips, index};
 use crate::{Mesh, Primitives, Vertex};
 
 /// One face: outward axis and sign, and the axes (with signs) that point
@@ -97,24 +97,82 @@ fn add_face(mesh: &mut Mesh, face: &Face, size: [f32; 3], tables: &[Vec<f32>; 3]
 }
 
 /// A square of side `length` in the XZ plane, centred, facing +Y, with
-/// `divisions` × `divisions` quads. UV: u along +X, v along −Z.
+/// `divisions` × `divisions` quads, in the course's texture layout
+/// ([`plane_with`]).
 pub fn plane(length: f32, divisions: u32) -> Mesh {
+    plane_with(length, divisions, UvLayout::Course)
+}
+
+/// A square of side `length` in the XZ plane, centred, facing +Y, with
+/// `divisions` × `divisions` quads. UV: `s` along +X; `t` along −Z, so the
+/// image is upright seen from above with −Z up, and:
+///
+/// * [`UvLayout::Project2021`]: the image once over the whole plane;
+/// * [`UvLayout::Course`]: each row of quads (along X) shows a band of the
+///   image, upright, but the bands come in reverse order: the row nearest
+///   +Z shows the top band. This is what the course's reference (test 4_6,
+///   `plane 2 3`) shows. The rows therefore have vertices of their own (a
+///   texture seam between rows) and one strip per quad; with one division
+///   both layouts are the same.
+pub fn plane_with(length: f32, divisions: u32, layout: UvLayout) -> Mesh {
     let mut mesh = Mesh::new_strips();
     let t = axis_table(length, divisions);
     let tables = [t.clone(), vec![0.0; divisions as usize + 1], t];
-    add_face(
-        &mut mesh,
-        &FACES[0],
-        [length, 0.0, length],
-        &tables,
-        divisions,
-    );
+    if layout == UvLayout::Project2021 || divisions == 1 {
+        add_face(
+            &mut mesh,
+            &FACES[0],
+            [length, 0.0, length],
+            &tables,
+            divisions,
+        );
+        return mesh;
+    }
+    // FACES[0]: right is +X, up is −Z; row r of quads lies between the
+    // up-coordinates r and r + 1 and shows the band D − 1 − r.
+    let (n, d) = (divisions as usize, divisions);
+    let xs = &tables[0];
+    let zs: Vec<f32> = tables[2].iter().rev().copied().collect();
+    let normal = [0.0, 1.0, 0.0];
+    mesh.vertices.reserve(2 * n * (n + 1));
+    let Primitives::Strips(strips) = &mut mesh.primitives else {
+        unreachable!("built as strips")
+    };
+    for r in 0..n {
+        let base = mesh.vertices.len();
+        let band = d - 1 - r as u32;
+        for (k, t) in [(r, frac(band, d)), (r + 1, frac(band + 1, d))] {
+            for (i, &x) in xs.iter().enumerate() {
+                mesh.vertices
+                    .push(Vertex::new([x, 0.0, zs[k]], normal, [frac(i as u32, d), t]));
+            }
+        }
+        // The same diagonal as every other face ("\" in (u, v)).
+        grid_strips(
+            n,
+            1,
+            Diagonal::Anti,
+            |iu, iv| index(base + iv * (n + 1) + iu),
+            strips,
+        );
+    }
     mesh
 }
 
-/// A box centred at the origin with sides `x`, `y`, `z`; each face is a
-/// `divisions` × `divisions` grid with the whole texture on it.
+/// A box centred at the origin with sides `x`, `y`, `z` in the course's
+/// texture layout ([`box_xyz_with`]).
 pub fn box_xyz(x: f32, y: f32, z: f32, divisions: u32) -> Mesh {
+    box_xyz_with(x, y, z, divisions, UvLayout::Course)
+}
+
+/// A box centred at the origin with sides `x`, `y`, `z`; each face is a
+/// `divisions` × `divisions` grid with the whole texture on it, upright seen
+/// from outside with +Y up on the side faces. The bottom face has +Z up; the
+/// top face has +Z up in [`UvLayout::Course`] and −Z up in
+/// [`UvLayout::Project2021`]. The faces come in the order top, bottom,
+/// left, right, front, back (six equal blocks of strips, as the 2021
+/// skybox expects).
+pub fn box_xyz_with(x: f32, y: f32, z: f32, divisions: u32, layout: UvLayout) -> Mesh {
     let mut mesh = Mesh::new_strips();
     let size = [x, y, z];
     let tables = [
@@ -126,6 +184,14 @@ pub fn box_xyz(x: f32, y: f32, z: f32, divisions: u32) -> Mesh {
     mesh.vertices.reserve(6 * n * n);
     for face in &FACES {
         add_face(&mut mesh, face, size, &tables, divisions);
+    }
+    if layout == UvLayout::Course {
+        // The course's top face (the first n × n vertices) has +Z up in the
+        // image, as the course's reference (test 4_6's box) shows: its t is
+        // turned over, the geometry and strips kept.
+        for v in &mut mesh.vertices[..n * n] {
+            v.uv[1] = 1.0 - v.uv[1];
+        }
     }
     mesh
 }

@@ -10,9 +10,64 @@ mod conic;
 mod flat;
 mod round;
 
-pub use conic::{cone, cylinder, ring};
-pub use flat::{box_xyz, plane};
+pub use conic::{cone, cone_with, cylinder, ring};
+pub use flat::{box_xyz, box_xyz_with, plane, plane_with};
 pub use round::{sphere, torus};
+
+/// Which texture layout the primitives get (see `docs/uv-mapping.md`).
+///
+/// The course's is the default: it is what the course's textured reference
+/// screenshot (test 4_6) shows, so the course's own textures (`cone.jpg`'s
+/// stripes) land where they were drawn to. The 2021 project's layout is
+/// kept for its models and images (`generator --uv 2021`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum UvLayout {
+    /// The course's, as test 4_6 shows it: the cone's side wraps the image
+    /// as a cylinder does (`s` around, `t` up the height); the plane's rows
+    /// of quads show the image's bands in reverse order; the box's top face
+    /// has +Z up; a Bézier patch has `(s, t) = (1 − u, 1 − v)`. Sphere,
+    /// cylinder, torus, ring and the box's other faces are as in 2021.
+    #[default]
+    Course,
+    /// The 2021 project's: the cone's base and side are two discs of
+    /// texture space, the plane shows the image once, the box's top face
+    /// has −Z up, a patch has `(s, t) = (u, v)`.
+    Project2021,
+}
+
+impl UvLayout {
+    /// The names `--uv` takes, for messages.
+    pub const NAMES: &'static str = "course or 2021";
+
+    /// The name `--uv` takes for this layout.
+    pub fn name(self) -> &'static str {
+        match self {
+            UvLayout::Course => "course",
+            UvLayout::Project2021 => "2021",
+        }
+    }
+}
+
+impl std::str::FromStr for UvLayout {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "course" => Ok(UvLayout::Course),
+            "2021" => Ok(UvLayout::Project2021),
+            _ => Err(format!(
+                "unknown texture layout '{s}': expected {}",
+                UvLayout::NAMES
+            )),
+        }
+    }
+}
+
+impl std::fmt::Display for UvLayout {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 /// Which diagonal splits each quad of a `(u, v)` grid, with `u` to the right
 /// and `v` up as seen from the front of the surface.

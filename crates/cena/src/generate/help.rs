@@ -5,7 +5,7 @@
 pub const HELP: &str = "\
 generator: write a model file for a primitive or a set of Bezier patches
 
-Usage: generator <primitive> <parameters...> <out> [--force]
+Usage: generator <primitive> <parameters...> <out> [--force] [--uv course|2021]
 
 Primitives (sizes are numbers > 0; counts are whole numbers):
   plane    LENGTH [DIVISIONS] OUT          square in XZ, centred, facing +Y (DIVISIONS ≥ 1, default 1)
@@ -25,15 +25,19 @@ The extension of OUT picks the format:
   .ply  binary little-endian PLY
   .glb  glTF 2.0 binary (one mesh, indexed triangles, normals, texture coordinates)
 
-Options:
-  --force    build requests estimated above 50 million vertices
-  -h, --help print this text
+Options (anywhere on the line, before, between or after the words):
+  --force       build requests estimated above 50 million vertices
+  --uv LAYOUT   the texture layout: course (the default: the course's reference
+                images; the cone's side wraps the image, t up the height) or 2021
+                (the 2021 project's: the cone's base and side as two discs)
+  -h, --help    print this text
 
 Examples:
   generator sphere 1 10 10 sphere_1_10_10.3d
   generator box 2 3 box_2_3.3d
   generator patch teapot.patch 10 bezier_10.3d
   generator torus 1 0.3 64 32 torus.glb
+  generator cone 1 2 4 3 cone_1_2_4_3.3d --uv 2021
 
 Exit status: 0 written, 1 a file could not be read or written, 2 bad arguments.
 ";

@@ -10,65 +10,130 @@ use crate::UsageError;
 
 const PRIMITIVES: &str = "plane, box, sphere, cone, cylinder, torus, ring, patch or bezier";
 
-fn size(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
-    let too_large = || {
+/// Why a word is not a number, for the messages: a decimal comma is named,
+/// as students in comma locales often write one.
+fn not_a_number(word: &str) -> String {
+    let w = word.trim();
+    if w.contains(',') && w.replace(',', ".").parse::<f64>().is_ok() {
+        format!(
+            "which is not a number (write {} with a decimal point)",
+            w.replace(',', ".")
+        )
+    } else {
+        "which is not a number".into()
+    }
+}
+
+/// A size: a finite number greater than 0 (or, with `zero_ok`, 0 or more)
+/// that an `f32` holds as a normal float.
+fn size_in(primitive: &str, name: &str, word: &str, zero_ok: bool) -> Result<f32, UsageError> {
+    let allowed = if zero_ok {
+        "a number, 0 or more"
+    } else {
+        "a number greater than 0"
+    };
+    let fail = |why: &str| {
         UsageError(format!(
-            "{primitive}: {name} must be a number greater than 0 and at most about 3.4e38, got '{word}', which is too large"
+            "{primitive}: {name} must be {allowed}, got '{word}', {why}"
         ))
     };
-    match word.trim().parse::<f64>() {
-        Ok(v) if v.is_infinite() && v > 0.0 => Err(too_large()),
-        Ok(v) if v > 0.0 => {
-            let v32 = v as f32;
-            if !v32.is_finite() {
-                Err(too_large())
-            } else if v32 < f32::MIN_POSITIVE {
-                // Subnormal or zero as a float: every vertex would be 0.
-                Err(UsageError(format!(
-                    "{primitive}: {name} must be at least about 1.2e-38, got '{word}', which is too small"
-                )))
-            } else {
-                Ok(v32)
-            }
-        }
-        _ => Err(UsageError(format!(
-            "{primitive}: {name} must be a number greater than 0, got '{word}'"
-        ))),
+    let v = match word.trim().parse::<f64>() {
+        Ok(v) if !v.is_nan() => v,
+        _ => return Err(fail(&not_a_number(word))),
+    };
+    if zero_ok && v == 0.0 {
+        return Ok(0.0);
     }
+    if v < 0.0 {
+        return Err(fail("which is negative"));
+    }
+    if v == 0.0 {
+        return Err(fail("which is 0"));
+    }
+    let v32 = v as f32;
+    if !v32.is_finite() {
+        Err(UsageError(format!(
+            "{primitive}: {name} must be {allowed} and at most about 3.4e38, got '{word}', which is too large"
+        )))
+    } else if v32 < f32::MIN_POSITIVE {
+        // Subnormal or zero as a float: every vertex would be 0.
+        Err(UsageError(format!(
+            "{primitive}: {name} must be at least about 1.2e-38, got '{word}', which is too small"
+        )))
+    } else {
+        Ok(v32)
+    }
+}
+
+fn size(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
+    size_in(primitive, name, word, false)
 }
 
 /// [`size`] that also takes 0 (a ring's RIN: 0 makes a disc).
 fn size_or_zero(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
-    match word.trim().parse::<f64>() {
-        Ok(0.0) => Ok(0.0),
-        _ => size(primitive, name, word)
-            .map_err(|e| UsageError(e.0.replace("a number greater than 0", "a number, 0 or more"))),
-    }
+    size_in(primitive, name, word, true)
 }
 
+/// A count: a whole number of at least `min` that a `u32` holds. `10.0` is
+/// a whole number too, as students often write it.
 fn count(primitive: &str, name: &str, word: &str, min: u32) -> Result<u32, UsageError> {
+    let fail = |why: &str| {
+        UsageError(format!(
+            "{primitive}: {name} must be a whole number of at least {min}, got '{word}', {why}"
+        ))
+    };
     let w = word.trim();
-    // `10.0` is a whole number too, as students often write it.
-    let whole = w.parse::<u32>().ok().or_else(|| {
-        w.parse::<f64>()
-            .ok()
-            .filter(|v| v.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(v))
-            .map(|v| v as u32)
-    });
-    match whole {
-        Some(v) if v >= min => Ok(v),
-        _ if !w.is_empty() && w.bytes().all(|b| b.is_ascii_digit()) => Err(UsageError(format!(
-            "{primitive}: {name} must be a whole number of at least {min}, got '{word}', which is too large"
-        ))),
-        _ => Err(UsageError(format!(
-            "{primitive}: {name} must be a whole number of at least {min}, got '{word}'"
-        ))),
+    if let Ok(v) = w.parse::<u32>() {
+        return if v >= min {
+            Ok(v)
+        } else {
+            Err(fail("which is too small"))
+        };
+    }
+    // Digits only, yet not a u32: more than 4294967295.
+    if !w.is_empty()
+        && w.trim_start_matches('+')
+            .bytes()
+            .all(|b| b.is_ascii_digit())
+    {
+        return Err(fail("which is too large"));
+    }
+    let v = match w.parse::<f64>() {
+        Ok(v) if !v.is_nan() => v,
+        _ => return Err(fail(&not_a_number(word))),
+    };
+    if v.is_infinite() {
+        return Err(fail(if v > 0.0 {
+            "which is too large"
+        } else {
+            "which is too small"
+        }));
+    }
+    if v.fract() != 0.0 {
+        return Err(fail("which is not a whole number"));
+    }
+    if v < f64::from(min) {
+        Err(fail("which is too small"))
+    } else if v > f64::from(u32::MAX) {
+        Err(fail("which is too large"))
+    } else {
+        Ok(v as u32)
     }
 }
 
-fn arity(primitive: &str, usage: &str, got: usize) -> UsageError {
+/// Too few or too many parameters: `expected` is how many the forms take,
+/// smallest first (e.g. `[2, 3, 4]` for `box`).
+fn arity(primitive: &str, usage: &str, got: usize, expected: &[usize]) -> UsageError {
+    let (lo, hi) = (expected[0], expected[expected.len() - 1]);
+    let which = if got < lo { "too few" } else { "too many" };
+    let want = match expected {
+        [one] => one.to_string(),
+        [a, b] => format!("{a} or {b}"),
+        _ => format!("{lo} to {hi}"),
+    };
+    let plural = if got == 1 { "" } else { "s" };
     UsageError(format!(
-        "{primitive}: wrong number of parameters ({got}); usage: generator {primitive} {usage} OUT"
+        "{primitive}: {which} parameters before the output file ({got} parameter{plural}, expected {want}); usage: generator {primitive} {usage} OUT"
     ))
 }
 
@@ -92,7 +157,7 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
                     1
                 },
             },
-            _ => return Err(arity(prim, "LENGTH [DIVISIONS]", n).into()),
+            _ => return Err(arity(prim, "LENGTH [DIVISIONS]", n, &[1, 2]).into()),
         },
         "box" => match n {
             2 => {
@@ -114,11 +179,15 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
                     1
                 },
             },
-            _ => return Err(arity(prim, "LENGTH DIVISIONS | X Y Z [DIVISIONS]", n).into()),
+            _ => {
+                return Err(
+                    arity(prim, "LENGTH DIVISIONS | X Y Z [DIVISIONS]", n, &[2, 3, 4]).into(),
+                );
+            }
         },
         "sphere" => {
             if n != 3 {
-                return Err(arity(prim, "RADIUS SLICES STACKS", n).into());
+                return Err(arity(prim, "RADIUS SLICES STACKS", n, &[3]).into());
             }
             Shape::Sphere {
                 radius: size(prim, "RADIUS", &p[0])?,
@@ -128,7 +197,7 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
         }
         "cone" | "cylinder" => {
             if n != 4 {
-                return Err(arity(prim, "RADIUS HEIGHT SLICES STACKS", n).into());
+                return Err(arity(prim, "RADIUS HEIGHT SLICES STACKS", n, &[4]).into());
             }
             let (radius, height) = (size(prim, "RADIUS", &p[0])?, size(prim, "HEIGHT", &p[1])?);
             let slices = count(prim, "SLICES", &p[2], 3)?;
@@ -151,7 +220,7 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
         }
         "torus" => {
             if n != 4 {
-                return Err(arity(prim, "R r SLICES STACKS", n).into());
+                return Err(arity(prim, "R r SLICES STACKS", n, &[4]).into());
             }
             let (major, minor) = (size(prim, "R", &p[0])?, size(prim, "r", &p[1])?);
             if minor >= major {
@@ -169,7 +238,7 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
         }
         "ring" => {
             if n != 3 {
-                return Err(arity(prim, "RIN ROUT SLICES", n).into());
+                return Err(arity(prim, "RIN ROUT SLICES", n, &[3]).into());
             }
             let inner = size_or_zero(prim, "RIN", &p[0])?;
             let outer = size(prim, "ROUT", &p[1])?;
@@ -187,7 +256,7 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
         }
         "patch" | "bezier" => {
             if n != 2 {
-                return Err(arity(prim, "FILE.patch TESSELLATION", n).into());
+                return Err(arity(prim, "FILE.patch TESSELLATION", n, &[2]).into());
             }
             let tessellation = count(prim, "TESSELLATION", &p[1], 1)?;
             let patches = parse_patch_file(Path::new(&p[0]))?;
