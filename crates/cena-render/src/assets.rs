@@ -287,12 +287,15 @@ fn line_buffer(device: &wgpu::Device, label: &str, bytes: &[u8]) -> wgpu::Buffer
 pub(crate) struct GpuTexture {
     pub with_mips: wgpu::BindGroup,
     pub base_only: wgpu::BindGroup,
+    /// `GL_NEAREST_MIPMAP_LINEAR` minification, the 2021 look's.
+    pub nearest_mips: wgpu::BindGroup,
 }
 
-/// The two samplers every texture is bound with.
+/// The three samplers every texture is bound with.
 pub(crate) struct Samplers {
     pub mip: wgpu::Sampler,
     pub base: wgpu::Sampler,
+    pub nearest_mip: wgpu::Sampler,
 }
 
 /// An RGBA8 image with its mip chain, made on the CPU with a 2×2 box filter.
@@ -431,6 +434,7 @@ pub(crate) fn upload_levels(
     GpuTexture {
         with_mips: bind(&samplers.mip),
         base_only: bind(&samplers.base),
+        nearest_mips: bind(&samplers.nearest_mip),
     }
 }
 

@@ -2,13 +2,13 @@
 
 use std::time::Instant;
 
-use cena_scene::{Instance, Scene};
+use cena_scene::{Instance, Scene, TextureFilter};
 
 use crate::frame::{Frame, FrameStats, Shading};
 use crate::gpu::Gpu;
 use crate::pipelines::{PipelineKey, PipelineKind};
 use crate::renderer::{RenderTarget, SceneRenderer};
-use crate::skybox::CachedSky;
+use crate::skybox::{CachedSky, sky_filter};
 use crate::targets::Targets;
 
 impl SceneRenderer {
@@ -116,7 +116,9 @@ impl SceneRenderer {
             stats.overlay_draw_calls += match &sky {
                 CachedSky::Copied => 0,
                 CachedSky::DrawBack(bind) => self.draw_sky_back(gpu, &mut pass, bind, &key),
-                CachedSky::No if o.skybox => self.draw_skybox(gpu, &mut pass, scene, &key),
+                CachedSky::No if o.skybox => {
+                    self.draw_skybox(gpu, &mut pass, scene, sky_filter(o.filter), &key)
+                }
                 CachedSky::No => 0,
             };
             stats.draw_calls += self.draw_models(gpu, &mut pass, frame, &key);
@@ -146,7 +148,7 @@ impl SceneRenderer {
                 continue;
             }
             let bind = self
-                .texture_bind_group(texture, frame.options.mipmaps)
+                .texture_bind_group(texture, frame.options.mipmaps, frame.options.filter)
                 .clone();
             if let Some(far) = crate::impostor::impostor_level(level) {
                 let variant = crate::impostor::Variant {
@@ -320,7 +322,11 @@ impl SceneRenderer {
             .axes
             .then(|| crate::overlay::axes_texture(scene))
             .flatten();
-        pass.set_bind_group(1, self.texture_bind_group(tint, false), &[]);
+        pass.set_bind_group(
+            1,
+            self.texture_bind_group(tint, false, TextureFilter::Linear),
+            &[],
+        );
         if !self.line_scratch.is_empty() {
             pass.set_vertex_buffer(0, self.line_buf.slice(..));
             pass.set_vertex_buffer(1, self.overlay_instances.slice(..));

@@ -2,7 +2,7 @@
 
 use std::time::Duration;
 
-use cena_scene::{Camera, Light};
+use cena_scene::{Camera, Light, LookRules, NormalRule, TextureFilter};
 use glam::{Mat4, Vec3};
 
 /// Where lighting is evaluated.
@@ -46,6 +46,12 @@ pub struct RenderOptions {
     pub backface: bool,
     /// `GL_LIGHT_MODEL_AMBIENT`; the course references used 1,1,1.
     pub global_ambient: Vec3,
+    /// How normals reach eye space (`GL_NORMALIZE`, `GL_RESCALE_NORMAL` or
+    /// neither): a look's rule, see [`RenderOptions::with_look`].
+    pub normal_rule: NormalRule,
+    /// How model textures are minified when `mipmaps` is on (off reads
+    /// the full-size image whatever this says).
+    pub filter: TextureFilter,
     /// Sample model textures through their mipmaps (smooth at a distance).
     /// Off reads only the full-size image, which is closer to the course
     /// screenshots (see docs/rendering.md).
@@ -94,6 +100,8 @@ impl Default for RenderOptions {
             culling: true,
             backface: true,
             global_ambient: Vec3::ONE,
+            normal_rule: NormalRule::Normalize,
+            filter: TextureFilter::Trilinear,
             mipmaps: true,
             lod: true,
             sort: true,
@@ -101,6 +109,34 @@ impl Default for RenderOptions {
             pulling: false,
             impostors: true,
             far_lighting: true,
+        }
+    }
+}
+
+impl RenderOptions {
+    /// These options with a look's fixed-function rules: its global
+    /// ambient, normal rule, texture filter and where it lights.
+    pub fn with_look(self, rules: LookRules) -> Self {
+        Self {
+            global_ambient: Vec3::splat(rules.global_ambient),
+            normal_rule: rules.normals,
+            filter: rules.filter,
+            shading: if rules.per_pixel {
+                Shading::Phong
+            } else {
+                Shading::Gouraud
+            },
+            ..self
+        }
+    }
+
+    /// The value of `Globals::flags.z` for the normal rule (common.wgsl's
+    /// `NORMALS_*` constants).
+    pub(crate) fn normal_rule_flag(&self) -> u32 {
+        match self.normal_rule {
+            NormalRule::Normalize => 0,
+            NormalRule::Rescale => 1,
+            NormalRule::Raw => 2,
         }
     }
 }

@@ -71,7 +71,8 @@ pub(crate) struct Globals {
     pub sky_inv: [[f32; 4]; 4],
     /// xyz global ambient.
     pub global_ambient: [f32; 4],
-    /// x light count, y lighting on (1/0), z, w unused.
+    /// x light count, y lighting on (1/0), z the normal rule
+    /// (`RenderOptions::normal_rule_flag`), w unused.
     pub flags: [u32; 4],
     /// Eye to clip.
     pub proj: [[f32; 4]; 4],

@@ -148,7 +148,7 @@ fn vertex_stages(
     let _ = write!(
         out,
         "fn {name}_vertex(k: u32, i: InstanceIn) -> {ty} {{\n    \
-         let q = impostor_quad(k, i);\n    let m = material(i);\n    \
+         let q = impostor_quad(k, i);\n    let m = impostor_material(i);\n    \
          var base = select(far_base(m), m.diffuse, globals.flags.y == 0u);\n"
     );
     for j in 0..lights {

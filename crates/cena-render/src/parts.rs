@@ -350,6 +350,10 @@ impl SceneRenderer {
                     lod_max_clamp: 0.0,
                     ..desc.clone()
                 }),
+                nearest_mip: gpu.device.create_sampler(&wgpu::SamplerDescriptor {
+                    min_filter: wgpu::FilterMode::Nearest,
+                    ..desc.clone()
+                }),
             }
         });
         assets::upload_texture(&gpu.device, &gpu.queue, layout, samplers, img, label)

@@ -213,7 +213,7 @@ impl SceneRenderer {
             view_proj: frame.view_proj().to_cols_array_2d(),
             sky_inv: (frame.proj * rot).inverse().to_cols_array_2d(),
             global_ambient: o.global_ambient.extend(1.0).to_array(),
-            flags: [light_count, o.lighting as u32, 0, 0],
+            flags: [light_count, o.lighting as u32, o.normal_rule_flag(), 0],
             proj: frame.proj.to_cols_array_2d(),
         };
         gpu.queue

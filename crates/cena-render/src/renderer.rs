@@ -4,7 +4,7 @@
 use std::ops::Range;
 use std::path::PathBuf;
 
-use cena_scene::{Instance, MeshId, Scene, TextureId};
+use cena_scene::{Instance, MeshId, Scene, TextureFilter, TextureId};
 use glam::{Mat4, Vec3};
 use tracing::warn;
 
@@ -154,6 +154,7 @@ impl SceneRenderer {
         let samplers = assets::Samplers {
             mip: sampler,
             base: base_sampler,
+            nearest_mip: device.create_sampler(&nearest_mip_desc()),
         };
         let white =
             assets::upload_texture(device, &gpu.queue, layout, &samplers, white_img, "white");
@@ -406,18 +407,23 @@ impl SceneRenderer {
         self.cache.meshes.get_mut(path)
     }
 
-    /// The bind group of a texture (white for none), sampled with or
-    /// without its mipmaps.
+    /// The bind group of a texture (white for none), sampled with the
+    /// look's filter, or the full-size level alone when `mipmaps` is off.
     pub(crate) fn texture_bind_group(
         &self,
         texture: Option<TextureId>,
         mipmaps: bool,
+        filter: TextureFilter,
     ) -> &wgpu::BindGroup {
         let t = texture
             .and_then(|t| self.texture_paths.get(t.0 as usize))
             .and_then(|p| self.cache.textures.get(p))
             .unwrap_or(&self.white);
-        if mipmaps { &t.with_mips } else { &t.base_only }
+        match (mipmaps, filter) {
+            (false, _) | (true, TextureFilter::Linear) => &t.base_only,
+            (true, TextureFilter::NearestMipmapLinear) => &t.nearest_mips,
+            (true, TextureFilter::Trilinear) => &t.with_mips,
+        }
     }
 
     /// Makes room for `n` lights, growing the storage buffer (and its bind group).
@@ -462,6 +468,17 @@ pub(crate) fn world_sphere(world: &Mat4, center: Vec3, radius: f32) -> (Vec3, f3
         .max(world.z_axis.truncate().length_squared())
         .sqrt();
     (c, radius * s)
+}
+
+/// Repeat wrapping; the nearest texel of the two nearest levels, blended
+/// (`GL_NEAREST_MIPMAP_LINEAR`, OpenGL's default minification), and linear
+/// magnification.
+pub(crate) fn nearest_mip_desc() -> wgpu::SamplerDescriptor<'static> {
+    wgpu::SamplerDescriptor {
+        label: Some("cena repeat sampler, nearest-mipmap-linear"),
+        min_filter: wgpu::FilterMode::Nearest,
+        ..sampler_desc()
+    }
 }
 
 /// Repeat wrapping, trilinear filtering.

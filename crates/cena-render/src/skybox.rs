@@ -1,13 +1,24 @@
 //! Skyboxes: the 2021 six-texture box around the camera, or one
 //! equirectangular image behind everything.
 
-use cena_scene::{Culling, Scene, Skybox};
+use cena_scene::{Culling, Scene, Skybox, TextureFilter};
 use glam::{Mat4, Vec3};
 
 use crate::frame::Frame;
 use crate::gpu::Gpu;
 use crate::pipelines::{PipelineKey, PipelineKind};
 use crate::renderer::SceneRenderer;
+
+/// How a look's filter applies to the sky. The 2021 look's minification
+/// (`GL_NEAREST_MIPMAP_LINEAR`) is what its engine drew its box skies
+/// with; the course references have no sky, so there the sky keeps our
+/// trilinear filtering rather than aliasing.
+pub(crate) fn sky_filter(model_filter: TextureFilter) -> TextureFilter {
+    match model_filter {
+        TextureFilter::NearestMipmapLinear => TextureFilter::NearestMipmapLinear,
+        TextureFilter::Linear | TextureFilter::Trilinear => TextureFilter::Trilinear,
+    }
+}
 
 impl SceneRenderer {
     /// Centres the box on the eye and sizes it to lie between the near and
@@ -27,22 +38,32 @@ impl SceneRenderer {
         Mat4::from_translation(frame.eye) * Mat4::from_scale(Vec3::splat(wanted / half))
     }
 
-    /// Draws the skybox first, without depth writes. Returns the draw calls.
+    /// Draws the skybox first, without depth writes, its textures minified
+    /// with `filter` (see [`sky_filter`]). Returns the draw calls.
     pub(crate) fn draw_skybox(
         &mut self,
         gpu: &Gpu,
         pass: &mut wgpu::RenderPass<'static>,
         scene: &Scene,
+        filter: TextureFilter,
         key: &dyn Fn(PipelineKind) -> PipelineKey,
     ) -> u32 {
         match &scene.skybox {
             None => 0,
-            Some(Skybox::Equirect { texture }) => self.draw_equirect(gpu, pass, *texture, key),
+            Some(Skybox::Equirect { texture }) => {
+                self.draw_equirect(gpu, pass, *texture, filter, key)
+            }
             Some(Skybox::SixFaces {
                 model,
                 culling,
                 faces,
-            }) => self.draw_six_faces(gpu, pass, *model, *culling, faces, key),
+            }) => {
+                let binds: Vec<wgpu::BindGroup> = faces
+                    .iter()
+                    .map(|f| self.texture_bind_group(Some(*f), true, filter).clone())
+                    .collect();
+                self.draw_six_faces(gpu, pass, *model, *culling, &binds, key)
+            }
         }
     }
 
@@ -52,11 +73,12 @@ impl SceneRenderer {
         gpu: &Gpu,
         pass: &mut wgpu::RenderPass<'_>,
         texture: cena_scene::TextureId,
+        filter: TextureFilter,
         key: &dyn Fn(PipelineKind) -> PipelineKey,
     ) -> u32 {
         let p = self.pipelines.get(&gpu.device, key(PipelineKind::Equirect));
         pass.set_pipeline(&p);
-        pass.set_bind_group(1, self.texture_bind_group(Some(texture), true), &[]);
+        pass.set_bind_group(1, self.texture_bind_group(Some(texture), true, filter), &[]);
         pass.draw(0..3, 0..1);
         1
     }
@@ -67,13 +89,9 @@ impl SceneRenderer {
         pass: &mut wgpu::RenderPass<'static>,
         model: cena_scene::MeshId,
         culling: Culling,
-        faces: &[cena_scene::TextureId; 6],
+        binds: &[wgpu::BindGroup],
         key: &dyn Fn(PipelineKind) -> PipelineKey,
     ) -> u32 {
-        let binds: Vec<wgpu::BindGroup> = faces
-            .iter()
-            .map(|f| self.texture_bind_group(Some(*f), true).clone())
-            .collect();
         let overlay = self.overlay_instances.clone();
         let Some(mesh) = self.mesh_mut(model) else {
             return 0;
@@ -133,6 +151,7 @@ struct SkyKey {
     size: (u32, u32),
     format: wgpu::TextureFormat,
     texture: cena_scene::TextureId,
+    filter: TextureFilter,
 }
 
 /// How this frame's sky gets into the target.
@@ -171,6 +190,7 @@ impl SceneRenderer {
             size: (target.width, target.height),
             format: target.format,
             texture: *texture,
+            filter: sky_filter(frame.options.filter),
         };
         if !self.sky_cache.kept.as_ref().is_some_and(|k| k.key == want) {
             if self.sky_cache.last_miss != Some(want) {
@@ -258,7 +278,7 @@ impl SceneRenderer {
             multiview_mask: None,
         });
         pass.set_bind_group(0, &self.globals_bg, &[]);
-        self.draw_equirect(gpu, &mut pass, want.texture, key);
+        self.draw_equirect(gpu, &mut pass, want.texture, want.filter, key);
         drop(pass);
         KeptSky {
             key: want,

@@ -248,20 +248,29 @@ fn xml_colours_replace_the_files_materials_in_both_dialects() {
     let img = render(&gpu, &f.scene(&xml));
     expect_colour(&img, "world colour, left", -0.7, 0.0, [0.0, 1.0, 0.0]);
     expect_colour(&img, "world colour, right", 0.7, 0.0, [0.0, 1.0, 0.0]);
-    // The 2021 dialect: material attributes override; none keeps the file's.
-    let scene2021 = |attrs: &str| {
+    // The 2021 dialect: a <color> (glColor, with GL_COLOR_MATERIAL) sets
+    // ambient and diffuse; material attributes alone are overridden by the
+    // current colour, white; neither keeps the file's.
+    let scene2021 = |color: &str, attrs: &str| {
         let xml = format!(
             r#"<scene><lights><light type="DIRECTIONAL" x="0" y="0" z="1"/></lights>
-               <group><models><model file="two.glb" {attrs}/></models></group></scene>"#
+               <group>{color}<models><model file="two.glb" {attrs}/></models></group></scene>"#
         );
         let mut s = f.scene(&xml);
         s.camera = f.scene(&world("")).camera;
         s
     };
-    let img = render(&gpu, &scene2021(r#"diffR="0" diffG="1" diffB="0""#));
-    // OpenGL's default ambient (0.2) stays with the written diffuse.
-    expect_colour(&img, "2021 colour", -0.7, 0.0, [0.2, 1.0, 0.2]);
-    let img = render(&gpu, &scene2021(""));
+    let img = render(&gpu, &scene2021(r#"<color r="0" g="1" b="0"/>"#, ""));
+    expect_colour(&img, "2021 colour", -0.7, 0.0, [0.0, 1.0, 0.0]);
+    let img = render(&gpu, &scene2021("", r#"diffR="0" diffG="0.2" diffB="0""#));
+    expect_colour(
+        &img,
+        "2021 attributes under the white colour",
+        -0.7,
+        0.0,
+        [1.0; 3],
+    );
+    let img = render(&gpu, &scene2021("", ""));
     expect_colour(&img, "2021 file material, left", -0.7, 0.0, lit(LEFT));
     expect_colour(&img, "2021 file material, right", 0.7, 0.0, lit(RIGHT));
 }

@@ -326,6 +326,32 @@ impl UpTable {
         UpTable { frames }
     }
 
+    /// The table of an aligned curve: carried ([`UpTable::build`]) or, for
+    /// the 2021 dialect, fixed ([`UpTable::fixed`]).
+    pub fn for_curve(points: &[Vec3], fixed_up: bool) -> UpTable {
+        if fixed_up {
+            UpTable::fixed(points)
+        } else {
+            UpTable::build(points)
+        }
+    }
+
+    /// The 2021 engine's frame, made afresh each frame from the fixed up
+    /// vector: `Z = X × (0, 1, 0)`, `Y = Z × X`. Every step keeps up = +Y,
+    /// so [`UpTable::frame_at`]'s orthonormalisation against the exact
+    /// tangent gives that product (normalised) at any `u`; where the tangent
+    /// is vertical it falls back to [`carry`]'s fixed perpendicular, where
+    /// the 2021 engine produced a degenerate matrix.
+    pub fn fixed(points: &[Vec3]) -> UpTable {
+        let n = points.len().max(1);
+        let steps = (n * STEPS_PER_SEGMENT).clamp(STEPS_PER_SEGMENT, MAX_STEPS);
+        let frames = carried_tangents(points, steps)
+            .into_iter()
+            .map(|x| (Vec3A::from(x), Vec3A::Y))
+            .collect();
+        UpTable { frames }
+    }
+
     /// The frame (X, Y) at loop fraction `u`, with X replaced by the exact
     /// unit `tangent` when there is one.
     #[inline]
@@ -443,7 +469,7 @@ impl AnimationTables {
     /// Builds a table for every aligned Catmull-Rom transform in `nodes`.
     pub fn build(nodes: &[Node]) -> AnimationTables {
         let mut tables = Vec::new();
-        let mut seen: HashMap<Vec<[u32; 3]>, u32> = HashMap::new();
+        let mut seen: HashMap<(Vec<[u32; 3]>, bool), u32> = HashMap::new();
         let mut starts = Vec::with_capacity(nodes.len() + 1);
         let mut entries = Vec::new();
         for node in nodes {
@@ -452,6 +478,7 @@ impl AnimationTables {
                 let Transform::CatmullRom {
                     points,
                     align: true,
+                    fixed_up,
                     ..
                 } = tr
                 else {
@@ -462,8 +489,8 @@ impl AnimationTables {
                     .iter()
                     .map(|p| p.to_array().map(f32::to_bits))
                     .collect();
-                let slot = *seen.entry(key).or_insert_with(|| {
-                    tables.push(UpTable::build(points));
+                let slot = *seen.entry((key, *fixed_up)).or_insert_with(|| {
+                    tables.push(UpTable::for_curve(points, *fixed_up));
                     (tables.len() - 1) as u32
                 });
                 entries.push((j as u32, slot));

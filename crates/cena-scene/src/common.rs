@@ -13,6 +13,12 @@ pub const DEFAULT_WINDOW: Window = Window {
     height: 600,
 };
 
+/// The 2021 engine's window, which a `<scene>` file without `<window>` gets.
+pub const WINDOW_2021: Window = Window {
+    width: 1366,
+    height: 768,
+};
+
 /// Largest window side we accept; beyond it no GPU can make the surface.
 const MAX_WINDOW_SIDE: u32 = 16_384;
 
@@ -65,10 +71,11 @@ impl Camera {
         far: 1000.0,
     };
 
-    /// The 2021 engine's orbit camera: radius 150, fov 90, near 1, far 1000.
-    /// We start it on +Z looking at the origin.
+    /// The 2021 engine's orbit camera where it starts: radius 150, α = 0,
+    /// β = 0.5 rad, so at (0, 150 sin 0.5, 150 cos 0.5) looking at the
+    /// origin; fov 90, near 1, far 1000.
     pub const ORBIT_2021: Camera = Camera {
-        position: Vec3::new(0.0, 0.0, 150.0),
+        position: Vec3::new(0.0, 71.913_83, 131.637_38),
         look_at: Vec3::ZERO,
         up: Vec3::Y,
         fov_deg: 90.0,

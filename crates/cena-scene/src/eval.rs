@@ -90,6 +90,7 @@ impl Scene {
                 points,
                 period,
                 align: false,
+                ..
             } => translated(
                 m,
                 animation::catmull_rom(points, animation::loop_fraction(t, *period)).0,
@@ -110,6 +111,7 @@ impl Scene {
                 points,
                 period,
                 align,
+                fixed_up,
             } => {
                 let u = animation::loop_fraction(t, *period);
                 let (pos, der) = animation::catmull_rom(points, u);
@@ -118,7 +120,7 @@ impl Scene {
                 }
                 let (x, y) = match self.animation.get(id, index as u32) {
                     Some(table) => table.frame_at_a(u, der.into()),
-                    None => UpTable::build(points).frame_at_a(u, der.into()),
+                    None => UpTable::for_curve(points, *fixed_up).frame_at_a(u, der.into()),
                 };
                 animation::aligned_matrix_a(pos.into(), x, y)
             }

@@ -337,7 +337,7 @@ impl AnimatedKey {
 #[derive(Debug, PartialEq, Eq, Hash)]
 enum TableKey {
     Scene(usize),
-    Points(Vec<[u32; 3]>),
+    Points(Vec<[u32; 3]>, bool),
 }
 
 impl Builder<'_> {
@@ -383,12 +383,13 @@ impl Builder<'_> {
                 points,
                 period,
                 align,
+                fixed_up,
             } => Op::Animated(Animated::Curve {
                 cubics: self.cubics(points),
                 segments: points.len() as u32,
                 rate: animation::loop_rate(*period),
                 table: if *align {
-                    self.table(id, j, points)
+                    self.table(id, j, points, *fixed_up)
                 } else {
                     NOT_ALIGNED
                 },
@@ -415,15 +416,19 @@ impl Builder<'_> {
 
     /// The up table `Scene::transform_matrix` would use: the loader's, or
     /// (a scene built by hand) one built from the points.
-    fn table(&mut self, id: NodeId, j: usize, points: &[Vec3]) -> u32 {
+    fn table(&mut self, id: NodeId, j: usize, points: &[Vec3], fixed_up: bool) -> u32 {
         let found = self.scene.animation.get(id, j as u32);
         let key = match found {
             Some(table) => TableKey::Scene(std::ptr::from_ref(table) as usize),
-            None => TableKey::Points(bits(points)),
+            None => TableKey::Points(bits(points), fixed_up),
         };
         let tables = &mut self.program.tables;
         *self.table_slots.entry(key).or_insert_with(|| {
-            tables.push(found.cloned().unwrap_or_else(|| UpTable::build(points)));
+            tables.push(
+                found
+                    .cloned()
+                    .unwrap_or_else(|| UpTable::for_curve(points, fixed_up)),
+            );
             tables.len() as u32 - 1
         })
     }

@@ -88,6 +88,7 @@ fn a_hand_built_scene_without_up_tables_and_a_shared_node_match() {
             points,
             period: 3.0,
             align,
+            fixed_up: n == 3,
         });
         same_as_walk(&s);
     }

@@ -17,6 +17,7 @@
 
 mod after_root;
 pub mod animation;
+mod color_state;
 mod common;
 mod curve_limits;
 mod encoding;
@@ -25,6 +26,7 @@ pub mod eval;
 mod eval_parallel;
 mod eval_program;
 mod loader;
+pub mod look;
 pub mod model;
 mod parts;
 mod paths;
@@ -35,11 +37,12 @@ mod xml;
 
 use std::path::Path;
 
-pub use common::DEFAULT_WINDOW;
+pub use common::{DEFAULT_WINDOW, WINDOW_2021};
 pub use error::SceneError;
 pub use eval::{CURVE_SAMPLES, Curve, normal_matrix};
 pub use eval_parallel::{EvalPlan, PARALLEL_MIN_WORK};
 pub use loader::LoadOptions;
+pub use look::{Look, LookRules, NormalRule, TextureFilter};
 pub use model::*;
 pub use paths::{Located, locate_file};
 

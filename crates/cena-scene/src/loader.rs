@@ -8,6 +8,7 @@ use std::path::{Component, Path, PathBuf};
 use glam::Vec3;
 use roxmltree::Attribute;
 
+use crate::color_state::{ColorState, DocKey};
 use crate::error::SceneError;
 use crate::model::{FileRef, MeshId, Node, NodeId, Span, TextureId, Warning};
 use crate::xml::SourceText;
@@ -46,6 +47,11 @@ pub(crate) struct Loader {
     pub sources: Vec<PathBuf>,
     /// The files being included, outermost first, for cycle errors.
     pub include_chain: Vec<PathBuf>,
+    /// The byte offsets of the `<input>` elements that led to the file
+    /// being read, outermost first: the start of every [`DocKey`] made in it.
+    pub input_offsets: Vec<u32>,
+    /// The 2021 dialect's `<color>` state, resolved once everything is read.
+    pub colors: ColorState,
 }
 
 impl Loader {
@@ -114,6 +120,13 @@ impl Cx<'_> {
     pub fn new<'s>(l: &'s mut Loader, src: &'s SourceText) -> Cx<'s> {
         let dir = src.path.parent().map(Path::to_path_buf).unwrap_or_default();
         Cx { l, src, dir }
+    }
+
+    /// Where `n` is in the document with its includes spliced in.
+    pub fn doc_key(&self, n: XNode) -> DocKey {
+        let mut key = self.l.input_offsets.clone();
+        key.push(n.range().start as u32);
+        key
     }
 
     pub fn span(&self, n: XNode) -> Span {

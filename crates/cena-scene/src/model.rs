@@ -118,6 +118,10 @@ pub enum Transform {
         points: Vec<Vec3>,
         period: f32,
         align: bool,
+        /// With `align`: build the frame from the fixed up vector (0, 1, 0)
+        /// every frame, `Z = X × Y0`, `Y = Z × X`, as the 2021 engine did,
+        /// instead of carrying the up vector round the loop (the course's rule).
+        fixed_up: bool,
     },
 }
 

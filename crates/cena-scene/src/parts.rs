@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::animation::AnimationTables;
-use crate::common::DEFAULT_WINDOW;
+use crate::common::{DEFAULT_WINDOW, WINDOW_2021};
 use crate::error::SceneError;
 use crate::loader::{Cx, LoadOptions, Loader, XNode, tag};
 use crate::model::{Camera, Dialect, Light, NodeId, Scene, Skybox, Span, Window};
@@ -55,11 +55,16 @@ pub(crate) fn load_source(
         Dialect::World => Camera::WORLD_DEFAULT,
         Dialect::Scene2021 => Camera::ORBIT_2021,
     });
+    let window = parts.window.unwrap_or(match dialect {
+        Dialect::World => DEFAULT_WINDOW,
+        Dialect::Scene2021 => WINDOW_2021,
+    });
+    std::mem::take(&mut l.colors).apply(&mut l.nodes, parts.skybox.is_some());
     let animation = AnimationTables::build(&l.nodes);
     Ok(Scene {
         dialect,
         source: src.path.clone(),
-        window: parts.window.unwrap_or(DEFAULT_WINDOW),
+        window,
         camera,
         lights: parts.lights,
         nodes: l.nodes,
@@ -106,7 +111,9 @@ pub(crate) fn include(
     let mut warnings = Vec::new();
     let src = SourceText::decode(&path, &bytes, &mut warnings);
     cx.l.warnings.append(&mut warnings);
+    cx.l.input_offsets.push(n.range().start as u32);
     let result = include_source(cx.l, &src, parent);
+    cx.l.input_offsets.pop();
     cx.l.include_chain.pop();
     result
 }
@@ -174,6 +181,6 @@ fn include_source(
     if name == "world" {
         world::groups_of(&mut cx, groups, parent)
     } else {
-        scene2021::groups_of(&mut cx, groups, parent, None)
+        scene2021::groups_of(&mut cx, groups, parent)
     }
 }

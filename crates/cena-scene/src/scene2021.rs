@@ -5,6 +5,7 @@
 
 use glam::Vec3;
 
+use crate::color_state::DocKey;
 use crate::common::{self, invalid, nonzero};
 use crate::error::SceneError;
 use crate::loader::{Cx, XNode, tag};
@@ -28,13 +29,13 @@ pub(crate) fn scene(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), S
             _ => cx.unknown_element(c, "scene", "group, lights, skybox, camera, window or input"),
         }
     }
-    parts.roots.extend(groups_of(cx, groups, None, None)?);
+    parts.roots.extend(groups_of(cx, groups, None)?);
     Ok(())
 }
 
-/// A group waiting to be read: its element (or an `<input>`), the node it
-/// goes under and the `<color>` inherited from its ancestors.
-type Work<'a, 'i> = (XNode<'a, 'i>, Option<NodeId>, Option<Vec3>);
+/// A group waiting to be read: its element (or an `<input>`) and the node
+/// it goes under.
+type Work<'a, 'i> = (XNode<'a, 'i>, Option<NodeId>);
 
 /// Reads `<group>` (and `<input>`) elements with their descendants into
 /// nodes under `parent`, iteratively. Returns the nodes made directly under
@@ -43,15 +44,10 @@ pub(crate) fn groups_of(
     cx: &mut Cx,
     groups: Vec<XNode>,
     parent: Option<NodeId>,
-    color: Option<Vec3>,
 ) -> Result<Vec<NodeId>, SceneError> {
     let mut top = Vec::new();
-    let mut stack: Vec<Work> = groups
-        .into_iter()
-        .rev()
-        .map(|g| (g, parent, color))
-        .collect();
-    while let Some((g, p, inherited)) = stack.pop() {
+    let mut stack: Vec<Work> = groups.into_iter().rev().map(|g| (g, parent)).collect();
+    while let Some((g, p)) = stack.pop() {
         if tag(g) == "input" {
             let ids = parts::include(cx, g, p)?;
             if p == parent {
@@ -59,25 +55,28 @@ pub(crate) fn groups_of(
             }
             continue;
         }
-        let (node, children, color) = group(cx, g, inherited)?;
+        let (node, children, keys) = group(cx, g)?;
         let id = cx.l.add_node(node, p);
+        for (index, key) in keys {
+            cx.l.colors.model(key, id, index);
+        }
         if p == parent {
             top.push(id);
         }
-        stack.extend(children.into_iter().rev().map(|c| (c, Some(id), color)));
+        stack.extend(children.into_iter().rev().map(|c| (c, Some(id))));
     }
     Ok(top)
 }
 
+/// What [`group`] gives back: the node, the child groups and includes to
+/// visit, and the document-order key of each model the `<color>` state
+/// reaches (by index in the node's models).
+type GroupRead<'a, 'i> = (Node, Vec<XNode<'a, 'i>>, Vec<(u32, DocKey)>);
+
 /// One 2021 `<group>`: transforms, `<color>`, models; returns the child
-/// groups and includes to visit and the colour they inherit.
-fn group<'a, 'i>(
-    cx: &mut Cx,
-    g: XNode<'a, 'i>,
-    inherited: Option<Vec3>,
-) -> Result<(Node, Vec<XNode<'a, 'i>>, Option<Vec3>), SceneError> {
+/// groups and includes to visit.
+fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<GroupRead<'a, 'i>, SceneError> {
     let mut node = cx.group_node(g);
-    let mut color = inherited;
     let mut children = Vec::new();
     let mut model_els = Vec::new();
     for c in cx.children(g) {
@@ -94,11 +93,17 @@ fn group<'a, 'i>(
             );
         }
         match name.as_str() {
-            "translate" => node.transforms.push(world::translate(cx, c, "fwd")?),
+            "translate" => node
+                .transforms
+                .push(fixed_up(world::translate(cx, c, "fwd")?)),
             "rotate" => node.transforms.push(rotate(cx, c)?),
             "scale" => node.transforms.push(scale(cx, c)?),
             "transform" => world_form(cx, c, &mut node.transforms)?,
-            "color" => color = Some(group_color(cx, c)?),
+            "color" => {
+                let value = group_color(cx, c)?;
+                let key = cx.doc_key(c);
+                cx.l.colors.set(key, value);
+            }
             "models" => model_els.push(c),
             "group" | "input" => children.push(c),
             _ => cx.unknown_element(
@@ -108,10 +113,30 @@ fn group<'a, 'i>(
             ),
         }
     }
+    let mut keys = Vec::new();
     for m in model_els {
-        models(cx, m, color, &mut node.models)?;
+        models(cx, m, &mut node.models, &mut keys)?;
     }
-    Ok((node, children, color))
+    Ok((node, children, keys))
+}
+
+/// An aligned path of the 2021 dialect builds its frame from the fixed up
+/// vector every frame, as that engine did (NOTES §5).
+fn fixed_up(t: Transform) -> Transform {
+    match t {
+        Transform::CatmullRom {
+            points,
+            period,
+            align,
+            ..
+        } => Transform::CatmullRom {
+            points,
+            period,
+            align,
+            fixed_up: align,
+        },
+        other => other,
+    }
 }
 
 /// A `<transform>` block, as the course's `<world>` dialect writes
@@ -128,7 +153,7 @@ fn world_form(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), Sce
     cx.known_attrs(t, &[]);
     for c in cx.children(t) {
         match tag(c).as_str() {
-            "translate" => out.push(world::translate(cx, c, "fwd")?),
+            "translate" => out.push(fixed_up(world::translate(cx, c, "fwd")?)),
             "rotate" => out.push(rotate(cx, c)?),
             "scale" => out.push(scale(cx, c)?),
             _ => cx.unknown_element(c, "transform", "translate, rotate or scale"),
@@ -171,9 +196,10 @@ fn scale(cx: &mut Cx, c: XNode) -> Result<Transform, SceneError> {
     Ok(Transform::Scale(cx.vec3(c, xyz, Vec3::ZERO)?))
 }
 
-/// `<color r g b/>`: the diffuse colour of this group's models and its
-/// descendants' (unless a model sets its own). 0–1; values above 1 are
-/// taken as 0–255 with a warning.
+/// `<color r g b/>`: `glColor3f` in the 2021 engine, which had
+/// `GL_COLOR_MATERIAL` on, so it sets the ambient and diffuse colour of
+/// everything drawn after it (see [`crate::color_state`]). Values are used as given:
+/// above 1 they saturate only after lighting, as GL clamps the lit colour.
 fn group_color(cx: &mut Cx, c: XNode) -> Result<Vec3, SceneError> {
     cx.known_attrs(c, &["r", "g", "b"]);
     let v = cx.vec3(c, ["r", "g", "b"], Vec3::ZERO)?;
@@ -186,8 +212,11 @@ fn group_color(cx: &mut Cx, c: XNode) -> Result<Vec3, SceneError> {
     }
     if v.max_element() > 1.0 {
         let span = cx.span(c);
-        cx.warn(span, "colour above 1: read as 0–255");
-        return Ok((v / 255.0).min(Vec3::ONE));
+        cx.warn(
+            span,
+            "colour above 1: used as given, as the 2021 engine did, so it saturates once lit \
+             (write 0–1 for a darker colour)",
+        );
     }
     Ok(v)
 }
@@ -216,22 +245,28 @@ const MODEL_ATTRS: [&str; 20] = [
     "id",
 ];
 
-/// `<models>` with `<model file texture .../>` children.
+/// `<models>` with `<model file texture .../>` children; `keys` gets the
+/// document-order key of each model the `<color>` state reaches.
 fn models(
     cx: &mut Cx,
     m: XNode,
-    color: Option<Vec3>,
     out: &mut Vec<Model>,
+    keys: &mut Vec<(u32, DocKey)>,
 ) -> Result<(), SceneError> {
     cx.each_item(m, "model", |cx, c| {
-        out.push(model(cx, c, color)?);
+        let (model, tracks_color) = model(cx, c)?;
+        if tracks_color {
+            keys.push((out.len() as u32, cx.doc_key(c)));
+        }
+        out.push(model);
         Ok(())
     })
 }
 
-/// One `<model file texture .../>`; `color` (the group's, when given) is
-/// the diffuse colour its material starts from.
-fn model(cx: &mut Cx, c: XNode, color: Option<Vec3>) -> Result<Model, SceneError> {
+/// One `<model file texture .../>`, and whether its ambient and diffuse
+/// follow the `<color>` state (all but those given a `<world>`-form
+/// `<color>` child, which says what it wants).
+fn model(cx: &mut Cx, c: XNode) -> Result<(Model, bool), SceneError> {
     cx.known_attrs(c, &MODEL_ATTRS);
     let file = cx.required(c, "file", "the model file, such as sphere.3d")?;
     let span = cx.span(c);
@@ -240,16 +275,13 @@ fn model(cx: &mut Cx, c: XNode, color: Option<Vec3>) -> Result<Model, SceneError
         Some(a) => Some(cx.texture(&a)?),
         None => None,
     };
-    let mut base = Material::GL_DEFAULT;
-    if let Some(col) = color {
-        base.diffuse = col;
-    }
-    let material = material(cx, c, base)?;
-    let material_source = if color.is_some() || writes_material(cx, c) {
+    let material = material(cx, c, Material::GL_DEFAULT)?;
+    let material_source = if writes_material(cx, c) {
         MaterialSource::Xml
     } else {
         MaterialSource::Default
     };
+    warn_replaced_colours(cx, c);
     let mut model = Model {
         mesh,
         texture,
@@ -257,6 +289,7 @@ fn model(cx: &mut Cx, c: XNode, color: Option<Vec3>) -> Result<Model, SceneError
         material_source,
         span,
     };
+    let mut tracks_color = true;
     // The course dialect's children (`<texture file>`, `<color>`) mean what
     // they say there: applied, with a warning naming the form.
     for k in cx.children(c) {
@@ -270,6 +303,7 @@ fn model(cx: &mut Cx, c: XNode, color: Option<Vec3>) -> Result<Model, SceneError
                         tag(k)
                     ),
                 );
+                tracks_color &= tag(k) != "color";
                 world::model_child(cx, k, &mut model)?;
             }
             _ => cx.unknown_element(
@@ -279,7 +313,34 @@ fn model(cx: &mut Cx, c: XNode, color: Option<Vec3>) -> Result<Model, SceneError
             ),
         }
     }
-    Ok(model)
+    Ok((model, tracks_color))
+}
+
+/// The first model of a scene that writes an ambient or diffuse colour is
+/// told that the `<color>` state replaces it, as it did in the 2021 engine.
+fn warn_replaced_colours(cx: &mut Cx, c: XNode) {
+    const REPLACED: [&str; 6] = ["ambr", "ambg", "ambb", "diffr", "diffg", "diffb"];
+    if cx.l.colors.warned_replaced {
+        return;
+    }
+    let Some(a) = c.attributes().find(|a| {
+        let name = a.name().to_ascii_lowercase();
+        REPLACED.contains(&name.as_str())
+            || (name == "ambient" && a.value().trim().eq_ignore_ascii_case("specular"))
+    }) else {
+        return;
+    };
+    cx.l.colors.warned_replaced = true;
+    let span = cx.attr_span(&a);
+    cx.warn(
+        span,
+        format!(
+            "`{}` is replaced by the current <color> (white where none has been set), as \
+             GL_COLOR_MATERIAL did in the 2021 engine; the same holds for every model of this \
+             scene (specular, emissive and shine apply)",
+            a.name()
+        ),
+    );
 }
 
 /// Whether a 2021 `<model>` sets any part of its material (every attribute

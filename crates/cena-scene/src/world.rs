@@ -198,6 +198,7 @@ pub(crate) fn translate(cx: &mut Cx, c: XNode, align_name: &str) -> Result<Trans
         points,
         period: time,
         align,
+        fixed_up: false,
     })
 }
 

@@ -138,6 +138,7 @@ fn test_3_1_curve_points_and_timed_rotation() {
         points,
         period,
         align,
+        fixed_up: false,
     } = &inner.transforms[0]
     else {
         panic!("expected a curve first, got {:?}", inner.transforms[0]);

@@ -31,9 +31,12 @@ fn course_dialect_color_is_written_and_its_absence_is_the_default() {
 }
 
 #[test]
-fn dialect_2021_material_attributes_and_group_colours_are_written() {
+fn dialect_2021_material_attributes_and_colours_are_written() {
+    // With a skybox every frame starts white, so the models before the
+    // first <color> keep the default unless their attributes say more.
     let s = load(
-        r#"<scene><group><models>
+        r#"<scene><skybox model="box.3d" top="t.png" bottom="t.png" left="t.png"
+        right="t.png" front="t.png" back="t.png"/><group><models>
       <model file="a.glb"/>
       <model file="a.glb" texture="t.png" description="x"/>
       <model file="a.glb" diffR="0.5"/>
@@ -46,4 +49,29 @@ fn dialect_2021_material_attributes_and_group_colours_are_written() {
     );
     use MaterialSource::{Default, Xml};
     assert_eq!(sources(&s), [Default, Default, Xml, Xml, Xml, Xml, Xml]);
+}
+
+#[test]
+fn dialect_2021_colour_wraps_round_without_a_skybox() {
+    // Without a skybox the last <color> of one frame is still in force
+    // when the next frame draws the first models.
+    let s = load(
+        r#"<scene><group><models>
+      <model file="a.glb"/>
+      <model file="a.glb" texture="t.png" description="x"/>
+      <model file="a.glb" diffR="0.5"/>
+      <model file="a.glb" shine="10"/>
+      <model file="a.glb" specular="ambient"/>
+    </models>
+    <group><color r="1" g="0" b="0"/><models><model file="b.glb"/></models>
+      <group><models><model file="c.glb"/></models></group></group>
+    </group></scene>"#,
+    );
+    use MaterialSource::Xml;
+    assert_eq!(sources(&s), [Xml; 7]);
+    let first = &s.nodes[0].models[0].material;
+    assert_eq!(
+        (first.ambient, first.diffuse),
+        (glam::Vec3::X, glam::Vec3::X)
+    );
 }

@@ -22,18 +22,31 @@ fn node<'a>(s: &'a Scene, name: &str) -> &'a cena_scene::Node {
 fn full_2021_scene_structure() {
     let s = load("2021/full.xml");
     assert_eq!(s.dialect, Dialect::Scene2021);
-    // The one slip in the file: a <translate> written after <models>.
-    assert_eq!(s.warnings.len(), 1, "{:#?}", s.warnings);
+    // The one slip in the file: a <translate> written after <models>; and
+    // the note that the <color> state replaces ambR/diffR (said once).
+    assert_eq!(s.warnings.len(), 2, "{:#?}", s.warnings);
     assert_eq!(s.warnings[0].span.line, 41);
     assert!(
         s.warnings[0].message.contains("after <models>"),
         "{}",
         s.warnings[0]
     );
-    // The orbit camera and default window.
+    assert_eq!((s.warnings[1].span.line, s.warnings[1].span.col), (34, 16));
+    assert!(
+        s.warnings[1].message.contains("GL_COLOR_MATERIAL"),
+        "{}",
+        s.warnings[1]
+    );
+    // The 2021 engine's orbit camera (α = 0, β = 0.5 rad, radius 150) and window.
     assert_eq!(s.camera, cena_scene::Camera::ORBIT_2021);
-    assert_eq!(s.camera.position.length(), 150.0);
-    assert_eq!((s.window.width, s.window.height), (800, 600));
+    let p = s.camera.position;
+    assert!((p.length() - 150.0).abs() < 1e-4, "{p}");
+    assert!((p.y - 150.0 * 0.5f32.sin()).abs() < 1e-4, "{p}");
+    assert!(
+        (p.z - 150.0 * 0.5f32.cos()).abs() < 1e-4 && p.x == 0.0,
+        "{p}"
+    );
+    assert_eq!((s.window.width, s.window.height), (1366, 768));
     // Two top-level groups.
     assert_eq!(s.roots.len(), 2);
     assert_eq!(
@@ -66,6 +79,7 @@ fn full_2021_transforms_in_order_with_defaults() {
         points,
         period,
         align,
+        fixed_up: true,
     } = &earth.transforms[0]
     else {
         panic!("{:?}", earth.transforms);
@@ -108,35 +122,38 @@ fn full_2021_include_splices_groups_in_place() {
 #[test]
 fn full_2021_materials() {
     let s = load("2021/full.xml");
+    let gold = Vec3::new(1.0, 0.8, 0.0);
     let sun = node(&s, "sun").models[0].material;
-    // <color> sets the diffuse of the group's models; the rest is OpenGL's.
-    assert_eq!(sun.diffuse, Vec3::new(1.0, 0.8, 0.0));
-    assert_eq!(sun.ambient, Vec3::splat(0.2));
+    // <color> is glColor under GL_COLOR_MATERIAL: ambient and diffuse.
+    assert_eq!(sun.diffuse, gold);
+    assert_eq!(sun.ambient, gold);
     assert_eq!(sun.emissive, Vec3::new(1.0, 0.9, 0.5));
     assert_eq!(sun.specular, Vec3::ZERO);
     let e = &node(&s, "earth").models;
+    // The colour is still in force in the child group, and replaces the
+    // model's own ambR/diffR; specular and shine apply.
     assert_eq!(
         e[0].material,
         Material {
-            ambient: Vec3::new(0.1, 0.1, 0.2),
-            diffuse: Vec3::new(0.2, 0.4, 0.9),
+            ambient: gold,
+            diffuse: gold,
             specular: Vec3::splat(0.3),
             emissive: Vec3::ZERO,
             shininess: 40.0
         }
     );
-    // The inherited colour reaches the child group's models too.
-    assert_eq!(e[1].material.diffuse, Vec3::new(1.0, 0.8, 0.0));
+    assert_eq!(e[1].material.diffuse, gold);
     assert_eq!(
         e[1].material.specular,
         Vec3::new(0.5, 0.4, 0.3),
-        "specular=\"ambient\""
+        "specular=\"ambient\" copies the written ambR"
     );
     assert_eq!(
-        e[2].material.ambient,
-        Vec3::new(0.7, 0.6, 0.5),
-        "ambient=\"specular\""
+        e[2].material.ambient, gold,
+        "ambient=\"specular\" is replaced by the colour too"
     );
+    // A later root group drawn after the sun's colour, in document order.
+    assert_eq!(node(&s, "second root").models[0].material.diffuse, gold);
     let tex = e[0].texture.unwrap();
     assert_eq!(s.textures[tex.0 as usize].written, "earth.png");
 }

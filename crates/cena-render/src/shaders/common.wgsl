@@ -13,7 +13,8 @@ struct Globals {
     view_proj: mat4x4<f32>,
     sky_inv: mat4x4<f32>,
     global_ambient: vec4<f32>,
-    // x: light count, y: lighting on (1) or off (0).
+    // x: light count, y: lighting on (1) or off (0), z: the normal rule
+    // (NORMALS_* below).
     flags: vec4<u32>,
     // Eye to clip, for shaders that place points in eye space (impostors).
     proj: mat4x4<f32>,
@@ -78,6 +79,36 @@ fn normal_matrix(i: InstanceIn) -> mat3x3<f32> {
     let c = i.m2.xyz * k;
     let cof = mat3x3<f32>(cross(b, c), cross(c, a), cross(a, b));
     return cof * select(1.0, -1.0, dot(a, cof[0]) < 0.0);
+}
+
+// A look's normal rule (`RenderOptions::normal_rule_flag`).
+const NORMALS_NORMALIZE: u32 = 0u;
+const NORMALS_RESCALE: u32 = 1u;
+const NORMALS_RAW: u32 = 2u;
+
+// An eye-space normal `n = view * nm * normal`, with `nm` from
+// `normal_matrix(i)`, made as the frame's rule says: unit (GL_NORMALIZE);
+// scaled so a uniform scale's normals are unit, by the length of the third
+// column of the inverse-transpose (GL_RESCALE_NORMAL: GL takes it from the
+// third row of the inverse); or left as the true inverse-transpose makes
+// it (neither), so a model scaled by s is lit 1/s as brightly.
+fn look_normal(n: vec3<f32>, nm: mat3x3<f32>, i: InstanceIn) -> vec3<f32> {
+    let rule = globals.flags.z;
+    if rule == NORMALS_RESCALE {
+        return n / max(length(nm[2]), 1e-30);
+    }
+    if rule == NORMALS_RAW {
+        // `nm` is the cofactor matrix of the model's 3×3 with its columns
+        // divided by `big`, up to sign: the inverse-transpose times
+        // big⁻² |det M|, which is |det| / big⁻¹ of the divided columns.
+        let big = max(max(max_abs(i.m0.xyz), max_abs(i.m1.xyz)), max_abs(i.m2.xyz));
+        let k = 1.0 / max(big, 1e-30);
+        let det = abs(dot(i.m0.xyz * k, cross(i.m1.xyz * k, i.m2.xyz * k)));
+        if det > 1e-12 {
+            return n * (k / det);
+        }
+    }
+    return safe_normalize(n);
 }
 
 fn max_abs(v: vec3<f32>) -> f32 {

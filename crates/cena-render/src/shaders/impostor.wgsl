@@ -77,11 +77,32 @@ fn impostor_quad(k: u32, i: InstanceIn) -> Quad {
     );
 }
 
+// The instance's material as an impostor's unit normals need it. Under the
+// raw normal rule a sphere scaled by s has normals 1/s long, which scales
+// N·L by 1/s and (N·H)^e by (1/s)^e: folded into the diffuse and specular
+// colours, so the fragment lights with its exact unit normal.
+fn impostor_material(i: InstanceIn) -> Material {
+    let m = material(i);
+    let k = select(1.0, 1.0 / length(i.m0.xyz), globals.flags.z == NORMALS_RAW);
+    return Material(m.diffuse * k, m.ambient, m.specular * gl_pow(k, m.shininess), m.emissive, m.shininess);
+}
+
+// `impostor_material` packed back into the instance's colour slots (the
+// diffuse's w, the object radius, and the specular's w, the shininess, kept).
+fn impostor_diffuse(i: InstanceIn, m: Material) -> vec4<f32> {
+    return vec4<f32>(m.diffuse, i.diffuse.w);
+}
+
+fn impostor_specular(i: InstanceIn, m: Material) -> vec4<f32> {
+    return vec4<f32>(m.specular, i.specular.w);
+}
+
 fn impostor_vertex(k: u32, i: InstanceIn) -> ImpostorOut {
     let q = impostor_quad(k, i);
+    let m = impostor_material(i);
     return ImpostorOut(
         q.clip, q.on_ray, q.sphere, q.axis_x, q.axis_y, q.axis_z,
-        i.diffuse, i.ambient, i.specular, i.emissive,
+        impostor_diffuse(i, m), i.ambient, impostor_specular(i, m), i.emissive,
     );
 }
 
@@ -180,7 +201,11 @@ struct PlainOut {
 
 fn impostor_plain_vertex(k: u32, i: InstanceIn) -> PlainOut {
     let q = impostor_quad(k, i);
-    return PlainOut(q.clip, q.on_ray, q.sphere, i.diffuse, i.ambient, i.specular, i.emissive);
+    let m = impostor_material(i);
+    return PlainOut(
+        q.clip, q.on_ray, q.sphere, impostor_diffuse(i, m), i.ambient, impostor_specular(i, m),
+        i.emissive,
+    );
 }
 
 @vertex

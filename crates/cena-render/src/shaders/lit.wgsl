@@ -10,12 +10,12 @@ struct Eye {
     n: vec3<f32>,
 };
 
-// Position and rescaled normal in eye space (GL_RESCALE_NORMAL).
+// Position and normal in eye space, the normal made by the look's rule.
 fn to_eye(v: VertexIn, i: InstanceIn) -> Eye {
     let world = model_matrix(i) * vec4<f32>(v.position, 1.0);
     let p = (globals.view * world).xyz;
-    let n_world = normal_matrix(i) * v.normal;
-    let n = safe_normalize((globals.view * vec4<f32>(n_world, 0.0)).xyz);
+    let nm = normal_matrix(i);
+    let n = look_normal((globals.view * vec4<f32>(nm * v.normal, 0.0)).xyz, nm, i);
     return Eye(globals.view_proj * world, p, n);
 }
 
@@ -57,7 +57,11 @@ fn vs_phong(v: VertexIn, i: InstanceIn) -> PhongOut {
 @fragment
 fn fs_phong(f: PhongOut) -> @location(0) vec4<f32> {
     let m = Material(f.diffuse.xyz, f.ambient.xyz, f.specular.xyz, f.emissive.xyz, f.specular.w);
-    let c = shade(f.p, safe_normalize(f.n), m);
+    // Per pixel only GL_NORMALIZE makes the interpolated normal unit again:
+    // under the other rules its length is the point (how brightly a scaled
+    // model is lit), exact on flat faces.
+    let n = select(f.n, safe_normalize(f.n), globals.flags.z == NORMALS_NORMALIZE);
+    let c = shade(f.p, n, m);
     let t = sample_model_texture(f.uv);
     return vec4<f32>(c * t.rgb, 1.0);
 }
