@@ -22,14 +22,18 @@ pub const MAX_OTHER: u8 = 70;
 pub const MIN_LENGTH_FRACTION: f64 = 0.15;
 /// One axis alone counts when it covers this fraction of the smaller side.
 pub const LONE_AXIS_FRACTION: f64 = 0.5;
-/// Pixels within this distance of the line are on it.
-const ON_LINE_PX: f64 = 1.5;
+/// Pixels within this distance of the line are on it (lines up to 5 px
+/// wide, for engines that widen their axes).
+const ON_LINE_PX: f64 = 2.5;
 /// The first refit takes the pixels this close to the transform's line.
-const REFIT_PX: f64 = 4.0;
+const REFIT_PX: f64 = 5.0;
 /// An axis is never shorter than this many pixels.
 const MIN_LENGTH_PX: f64 = 8.0;
 /// Pixels between [`ON_LINE_PX`] and this distance are beside it.
-const BESIDE_PX: f64 = 6.0;
+const BESIDE_PX: f64 = 8.0;
+/// The transform votes with at most about this many pixels (evenly
+/// spaced), so a picture full of one axis colour stays fast.
+const MAX_VOTERS: usize = 100_000;
 /// A thin line has at most this many pixels beside it per pixel on it.
 const MAX_BESIDE_RATIO: f64 = 0.5;
 
@@ -116,7 +120,8 @@ fn strongest_line(pts: &[(f64, f64)], side: f64) -> Option<AxisLine> {
         .map(|t| (t.cos(), t.sin()))
         .collect();
     let mut acc = vec![0u32; ANGLES * bins];
-    for &(x, y) in pts {
+    let stride = pts.len().div_ceil(MAX_VOTERS).max(1);
+    for &(x, y) in pts.iter().step_by(stride) {
         for (a, &(c, s)) in trig.iter().enumerate() {
             let r = (x * c + y * s).round() as i64 + max_r as i64;
             if let Ok(r) = usize::try_from(r)

@@ -178,7 +178,8 @@ fn outside_corner(x: u32, y: u32, width: u32, radius: u32) -> bool {
 /// at the right, as a title bar's dark or light marks.
 fn title_ink(x: u32, y: u32, width: u32, rows: u32) -> bool {
     let mid = rows / 2;
-    let text = (30..30 + width / 3).contains(&x) && y.abs_diff(mid) <= 4 && (x + y) % 3 == 0;
+    let text =
+        (30..30 + width / 3).contains(&x) && y.abs_diff(mid) <= 4 && (x + y).is_multiple_of(3);
     let button = (0..3).any(|i| {
         let centre = width.saturating_sub(23 + 46 * i);
         x.abs_diff(centre) <= 5 && y == mid

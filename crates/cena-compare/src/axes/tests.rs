@@ -166,3 +166,25 @@ fn course_references_show_their_axes() {
     );
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
+
+#[test]
+fn wide_axes_count_too() {
+    let mut img = picture(false);
+    for d in -2i32..=2 {
+        let o = f64::from(d);
+        line(
+            &mut img,
+            (0.0, 100.0 + o),
+            (199.0, 70.0 + o),
+            Rgba([255, 0, 0, 255]),
+        );
+        line(
+            &mut img,
+            (100.0 + o, 0.0),
+            (100.0 + o, 199.0),
+            Rgba([0, 255, 0, 255]),
+        );
+    }
+    let axes = detect_axes(&img);
+    assert!(axes.shown, "{axes:?}");
+}

@@ -264,3 +264,37 @@ fn frames_are_described_by_their_shade() {
     assert!(f([0, 120, 215]).describe().starts_with("coloured"));
     assert_eq!(Frame::Bare.describe(), "no window frame");
 }
+
+#[test]
+fn jpeg_screenshots_are_read_as_well() {
+    // A wireframe-like client: black, with a few white lines.
+    let c = RgbaImage::from_fn(96, 96, |x, y| {
+        if x == 20 || y == 60 || x == y {
+            Rgba([255, 255, 255, 255])
+        } else {
+            BLACK
+        }
+    });
+    for (name, style) in [
+        ("light", WindowStyle::WINDOWS_LIGHT),
+        ("dark", WindowStyle::WINDOWS_DARK),
+        ("accent", WindowStyle::windows_accent([0, 120, 215])),
+        ("mac", WindowStyle::MAC),
+    ] {
+        let shot = wrap(&c, &style);
+        let mut bytes = Vec::new();
+        let rgb = image::DynamicImage::ImageRgba8(shot).to_rgb8();
+        image::codecs::jpeg::JpegEncoder::new_with_quality(&mut bytes, 90)
+            .encode_image(&rgb)
+            .unwrap();
+        let back = image::load_from_memory(&bytes).unwrap().to_rgba8();
+        let area = find_client_area(&back, 512, 512).unwrap();
+        let (ox, oy) = client_offset(&style);
+        eprintln!("{name}: {area:?}");
+        assert_eq!(
+            (area.x, area.y, area.width, area.height),
+            (ox, oy, 96, 96),
+            "{name}: {area:?}"
+        );
+    }
+}
