@@ -27,9 +27,11 @@ import sys
 import xml.etree.ElementTree as ET
 import zlib
 
-# EGL without a display server: Mesa's surfaceless platform, software GL.
-os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
-os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+# EGL without a display server (Mesa's surfaceless platform, even where a
+# DISPLAY is set) and Mesa's software rasteriser, llvmpipe: the tolerance
+# of crates/cena/tests/oracle.rs is measured against it.
+os.environ["PYOPENGL_PLATFORM"] = "egl"
+os.environ["EGL_PLATFORM"] = "surfaceless"
 os.environ.setdefault("LIBGL_ALWAYS_SOFTWARE", "1")
 os.environ.setdefault("GALLIUM_DRIVER", "llvmpipe")
 
