@@ -34,8 +34,9 @@ gen sphere-lo.3d       sphere 1 16 12
 gen asteroid.3d        sphere 1 6 4
 # Saturn's rings from the C ring (1.24 Saturn radii) to the F ring (2.33).
 gen saturn-ring.3d     ring 1.24 2.33 96
-# The 2021 dialect's skybox: one strip per face, six equal blocks.
-gen skybox.3d          box 2 1
+# The 2021 dialect's skybox: one strip per face, six equal blocks, in the
+# 2021 layout (its top image has -Z up).
+gen skybox.3d          box 2 1 --uv 2021
 # The primitives showcase.
 gen plane.3d           plane 2 8
 gen box.3d             box 2 4
