@@ -2,10 +2,12 @@
 //! out like the course's and compares each with the screenshot beside it.
 //!
 //! For each `test_*.xml` under DIR it copies the scene into `OUT/<test>/`,
-//! makes the models there with our generator from the commands in the XML
-//! comments, renders at the references' size (phases 1–3 as wireframe with
-//! axes, the rest lit with Gouraud shading and axes, time 0, no MSAA), finds
-//! the client area of the screenshot and scores the pair. The bars are the
+//! makes the models there with our generator from the commands in the
+//! test's script and the XML comments, finds the client area of the
+//! screenshot (any window frame, any size) and whether it shows the axes,
+//! renders at that size (phases 1–3 as wireframe, the rest lit with
+//! Gouraud shading, time 0, no MSAA) and scores the pair. A test that
+//! cannot be scored is reported as `not evaluated: file:line:col: why`. The bars are the
 //! same for every test, and nothing is tuned per test: a miss is a bug to
 //! find in the geometry, the camera, the transforms or the lighting.
 
@@ -40,8 +42,9 @@ pub struct Args {
     /// Where the working copies, renders, diffs, index.html and sheet.png go.
     #[arg(long, default_value = "conformance-out")]
     pub out: PathBuf,
-    /// The client-area size of the screenshots, and so of our renders: N
-    /// for N×N or WxH.
+    /// A hint: the client-area size to expect (N for N×N, or WxH) when a
+    /// scene has no <window>. The screenshot decides: a client area more
+    /// than a few pixels off is rendered at its own size, with a note.
     #[arg(long, default_value = "512", value_parser = parse_size)]
     pub size: (u32, u32),
     /// The GPU backend: auto (Vulkan, else GL), vulkan or gl.

@@ -281,6 +281,12 @@ fn every_kind_of_kit_is_scored_without_flags() {
                 }
             } else if !line.ends_with("PASS") {
                 problems.push(format!("{name}: expected PASS, got: {line}"));
+            } else if e.course.is_none()
+                && !(line.contains("F 1.000") || line.contains("IoU 1.000"))
+            {
+                // Drawn by the same rules from the same models: any
+                // difference is the pipeline's (a crop, a size, the axes).
+                problems.push(format!("{name}: expected a perfect score, got: {line}"));
             }
             if let Some(&(x, y, w, h)) = at.get(&(kit.clone(), e.test.clone())) {
                 let want = format!("{w}x{h}+{x}+{y}");
