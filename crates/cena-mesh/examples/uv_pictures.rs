@@ -12,11 +12,13 @@
 
 use std::path::PathBuf;
 
-use cena_mesh::{Mesh, Primitives, Shape};
+use cena_mesh::shape::UvLayout;
+use cena_mesh::{DEFAULT_VERTEX_LIMIT, Mesh, Primitives, Shape};
 use image::{Rgb, RgbImage};
 
-/// Which colour group (face, cap, layer) a strip index belongs to.
-type StripGroup = Box<dyn Fn(usize) -> usize>;
+/// Which colour group (face, cap, layer, row) a triangle belongs to, from
+/// its strip's index and its centre in model space.
+type StripGroup = Box<dyn Fn(usize, [f32; 3]) -> usize>;
 
 const SIZE: u32 = 384;
 const MARGIN: u32 = 16;
@@ -43,7 +45,7 @@ fn line(img: &mut RgbImage, a: [f32; 2], b: [f32; 2], c: Rgb<u8>) {
 }
 
 /// Colour of a strip: the strip's group (face, cap, layer) cycles colours.
-fn draw(mesh: &Mesh, group_of_strip: impl Fn(usize) -> usize) -> RgbImage {
+fn draw(mesh: &Mesh, group_of: &dyn Fn(usize, [f32; 3]) -> usize) -> RgbImage {
     const COLOURS: [Rgb<u8>; 6] = [
         Rgb([255, 255, 255]),
         Rgb([255, 120, 90]),
@@ -67,12 +69,18 @@ fn draw(mesh: &Mesh, group_of_strip: impl Fn(usize) -> usize) -> RgbImage {
         return img;
     };
     for (s, strip) in strips.iter().enumerate() {
-        let c = COLOURS[group_of_strip(s) % COLOURS.len()];
         let one = Mesh {
             vertices: mesh.vertices.clone(),
             primitives: Primitives::Strips(vec![strip.clone()]),
         };
         for t in one.triangles() {
+            let mut centre = [0.0; 3];
+            for &i in &t {
+                for (c, p) in centre.iter_mut().zip(mesh.vertices[i as usize].position) {
+                    *c += p / 3.0;
+                }
+            }
+            let c = COLOURS[group_of(s, centre) % COLOURS.len()];
             let uv = t.map(|i| mesh.vertices[i as usize].uv);
             for k in 0..3 {
                 line(&mut img, uv[k], uv[(k + 1) % 3], c);
@@ -117,14 +125,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../docs/images/uv"));
     std::fs::create_dir_all(&out)?;
     let d = 4u32;
+    // The course's layout (the default) under the plain names; the 2021
+    // layout of the primitives where it differs under `<name>_2021`.
     let pictures: Vec<(&str, Shape, StripGroup)> = vec![
+        // Each row of quads in its colour, from +Z (white) to −Z (blue).
         (
             "plane",
             Shape::Plane {
                 length: 2.0,
                 divisions: 3,
             },
-            Box::new(|_| 0),
+            Box::new(|_, c| ((1.0 - c[2]) * 1.5) as usize),
         ),
         (
             "box",
@@ -134,7 +145,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 z: 2.0,
                 divisions: d,
             },
-            Box::new(move |s| s / d as usize),
+            Box::new(move |s, _| s / d as usize),
         ),
         (
             "sphere",
@@ -143,7 +154,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 slices: 16,
                 stacks: 8,
             },
-            Box::new(|_| 0),
+            Box::new(|_, _| 0),
         ),
         // Strip 0 is the base, the rest the side.
         (
@@ -154,7 +165,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 slices: 16,
                 stacks: 4,
             },
-            Box::new(|s| usize::from(s > 0)),
+            Box::new(|s, _| usize::from(s > 0)),
         ),
         // Strip 0 bottom cap, last strip top cap, the rest the side.
         (
@@ -165,7 +176,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 slices: 16,
                 stacks: 3,
             },
-            Box::new(|s| match s {
+            Box::new(|s, _| match s {
                 0 => 1,
                 17 => 2,
                 _ => 0,
@@ -179,7 +190,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 slices: 16,
                 stacks: 8,
             },
-            Box::new(|_| 0),
+            Box::new(|_, _| 0),
         ),
         (
             "ring",
@@ -188,14 +199,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 outer: 2.0,
                 slices: 16,
             },
-            Box::new(|s| s),
+            Box::new(|s, _| s),
         ),
     ];
     for (name, shape, group) in pictures {
-        let mesh = shape.build()?;
-        let path = out.join(format!("{name}.png"));
-        draw(&mesh, group).save(&path)?;
-        println!("wrote {}", path.display());
+        for layout in [UvLayout::Course, UvLayout::Project2021] {
+            let mesh = shape.build_with(layout, Some(DEFAULT_VERTEX_LIMIT))?;
+            let file = match layout {
+                UvLayout::Course => format!("{name}.png"),
+                UvLayout::Project2021 => format!("{name}_2021.png"),
+            };
+            // Only where the 2021 layout differs does it get a picture.
+            if layout == UvLayout::Project2021 && mesh == shape.build()? {
+                continue;
+            }
+            let path = out.join(file);
+            draw(&mesh, &group).save(&path)?;
+            println!("wrote {}", path.display());
+        }
     }
     for (name, shape, texture) in [
         (
@@ -223,8 +244,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             continue;
         };
         let path = out.join(format!("{name}.png"));
-        overlay(bg, &shape.build()?).save(&path)?;
+        overlay(bg.clone(), &shape.build()?).save(&path)?;
         println!("wrote {}", path.display());
+        let old = shape.build_with(UvLayout::Project2021, Some(DEFAULT_VERTEX_LIMIT))?;
+        if old != shape.build()? {
+            let path = out.join(format!(
+                "{}_2021_on_texture.png",
+                name.trim_end_matches("_on_texture")
+            ));
+            overlay(bg, &old).save(&path)?;
+            println!("wrote {}", path.display());
+        }
     }
     Ok(())
 }
