@@ -93,8 +93,10 @@ impl GeneratorCommand {
 }
 
 /// Every generator command in the comments of `xml`, in document order.
-/// Comments that mention `generator` but name no `.3d` output are skipped:
-/// they are prose ("use these values as default"), not commands.
+/// Comments that mention `generator` but name no model output are skipped:
+/// they are prose ("use these values as default"), not commands. A comment
+/// may hold several commands; the program may be written with a folder or
+/// `.exe` (`./generator`, `generator.exe`).
 pub fn extract(xml: &str) -> Vec<GeneratorCommand> {
     let mut out = Vec::new();
     let mut rest = 0;
@@ -104,12 +106,23 @@ pub fn extract(xml: &str) -> Vec<GeneratorCommand> {
             .find("-->")
             .map_or(xml.len(), |i| body_start + i);
         let (line, col) = line_col(xml, start);
-        if let Some(cmd) = parse_comment(&xml[body_start..end], line, col) {
-            out.push(cmd);
-        }
+        out.extend(parse_comment(&xml[body_start..end], line, col));
         rest = (end + 3).min(xml.len());
     }
     out
+}
+
+/// Whether a word runs the generator: its file name is `generator`, with
+/// or without `.exe`, in any folder and any case (`./generator`,
+/// `..\\build\\Generator.exe`).
+pub fn is_generator(word: &str) -> bool {
+    let w = word.trim_start_matches('@');
+    let name = w
+        .rsplit(['/', '\\'])
+        .next()
+        .unwrap_or(w)
+        .to_ascii_lowercase();
+    name == "generator" || name == "generator.exe"
 }
 
 fn line_col(text: &str, offset: usize) -> (usize, usize) {
@@ -119,12 +132,19 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
-fn parse_comment(body: &str, line: usize, col: usize) -> Option<GeneratorCommand> {
+fn parse_comment(body: &str, line: usize, col: usize) -> Vec<GeneratorCommand> {
     let words: Vec<&str> = body.split_whitespace().collect();
-    let at = words
+    let starts: Vec<usize> = (0..words.len())
+        .filter(|&i| is_generator(words[i]))
+        .collect();
+    starts
         .iter()
-        .position(|w| w.eq_ignore_ascii_case("generator"))?;
-    from_words(&words[at + 1..], line, col)
+        .enumerate()
+        .filter_map(|(k, &at)| {
+            let end = starts.get(k + 1).copied().unwrap_or(words.len());
+            from_words(&words[at + 1..end], line, col)
+        })
+        .collect()
 }
 
 /// Whether a word names a model file the generator writes.
@@ -138,6 +158,11 @@ pub fn is_model_file(word: &str) -> bool {
 /// The command in the words after `generator`, up to the first model
 /// file (the output); `None` when no word names one.
 pub fn from_words(after: &[&str], line: usize, col: usize) -> Option<GeneratorCommand> {
+    // `cargo run --bin generator -- sphere …`: the words after `--`.
+    let after = match after.first() {
+        Some(&"--") => &after[1..],
+        _ => after,
+    };
     let out_at = after.iter().position(|w| is_model_file(w))?;
     if out_at == 0 {
         return None;
@@ -291,6 +316,19 @@ mod tests {
         ] {
             assert_eq!(from_file_name(not_one, 1, 1), None, "{not_one}");
         }
+    }
+
+    #[test]
+    fn several_commands_in_one_comment_and_programs_with_paths() {
+        let xml = "<!-- models: ./generator sphere 1 8 8 s.3d\n generator.exe box 2 3 b.3d -->\
+                   <!-- cargo run --bin generator -- cone 1 2 4 3 c.3d -->";
+        let got: Vec<String> = extract(xml).iter().map(|c| c.words.join(" ")).collect();
+        assert_eq!(
+            got,
+            ["sphere 1 8 8 s.3d", "box 2 3 b.3d", "cone 1 2 4 3 c.3d"]
+        );
+        assert!(is_generator("..\\build\\Release\\Generator.EXE"));
+        assert!(!is_generator("generators"));
     }
 
     #[test]

@@ -164,18 +164,6 @@ fn words(text: &str, kind: Kind) -> Vec<String> {
     out
 }
 
-/// Whether a word runs the generator: its file name is `generator`, with
-/// or without `.exe`, in any folder and any case.
-fn is_generator(word: &str) -> bool {
-    let w = word.trim_start_matches('@');
-    let name = w
-        .rsplit(['/', '\\'])
-        .next()
-        .unwrap_or(w)
-        .to_ascii_lowercase();
-    name == "generator" || name == "generator.exe"
-}
-
 /// Expands `$NAME`, `${NAME}`, `$(NAME)`, `%NAME%` and `$@`.
 fn expand(text: &str, vars: &HashMap<String, String>, target: Option<&str>) -> String {
     let mut out = String::with_capacity(text.len());
@@ -301,7 +289,7 @@ fn parse_script(text: &str, kind: Kind) -> Vec<GeneratorCommand> {
         let line = expand(&l.text, &vars, target.as_deref());
         for part in line.split(['&', ';', '|']) {
             let ws = words(part, kind);
-            let Some(g) = ws.iter().position(|w| is_generator(w)) else {
+            let Some(g) = ws.iter().position(|w| commands::is_generator(w)) else {
                 continue;
             };
             let after: Vec<&str> = ws[g + 1..].iter().map(String::as_str).collect();
