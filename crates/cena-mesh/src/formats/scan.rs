@@ -146,24 +146,24 @@ impl<'a> Scanner<'a> {
     pub(crate) fn f32_or_non_finite(&mut self, what: &str) -> Result<f32, MeshError> {
         self.skip_spaces();
         let rest = &self.bytes[self.pos..];
-        let end = rest
-            .iter()
-            .position(|&b| b.is_ascii_whitespace() || b == b',')
-            .unwrap_or(rest.len());
-        match fast_float2::parse_partial::<f32, _>(rest) {
-            Ok((v, n)) if n == end => {
-                self.pos += n;
-                Ok(v)
-            }
-            _ if non_finite_spelling(&rest[..end]) => {
-                self.pos += end;
-                Ok(f32::NAN)
-            }
-            _ => Err(self.error(format!(
-                "expected {what} (a number), found {}",
-                self.found()
-            ))),
+        let ends = |b: Option<&u8>| b.is_none_or(|&b| b.is_ascii_whitespace() || b == b',');
+        if let Ok((v, n)) = fast_float2::parse_partial::<f32, _>(rest)
+            && ends(rest.get(n))
+        {
+            self.pos += n;
+            return Ok(v);
         }
+        let end = (0..=rest.len())
+            .find(|&i| ends(rest.get(i)))
+            .unwrap_or(rest.len());
+        if non_finite_spelling(&rest[..end]) {
+            self.pos += end;
+            return Ok(f32::NAN);
+        }
+        Err(self.error(format!(
+            "expected {what} (a number), found {}",
+            self.found()
+        )))
     }
 
     /// The 1-based column of the cursor.
