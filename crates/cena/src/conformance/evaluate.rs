@@ -360,3 +360,34 @@ fn request(look: Look, (width, height): (u32, u32), axes: bool) -> RenderRequest
         keep_going: false,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_size_hint_is_the_scenes_window_only_when_it_has_one() {
+        let dir = tempfile::tempdir().unwrap();
+        let opts = cena_scene::LoadOptions { check_files: false };
+        for (text, want) in [
+            (
+                "<world><window width=\"800\" height=\"600\"/><group/></world>",
+                Some((800, 600)),
+            ),
+            ("<world><group/></world>", None),
+        ] {
+            let xml = dir.path().join("test_1_1.xml");
+            std::fs::write(&xml, text).unwrap();
+            let scene = cena_scene::load_with(&xml, &opts).unwrap();
+            assert_eq!(declared_window(&xml, &scene), want, "{text}");
+        }
+    }
+
+    #[test]
+    fn the_axes_follow_the_reference_in_the_render_request() {
+        assert!(request(Look::Wireframe, (64, 64), true).look.axes);
+        let r = request(Look::Lit, (80, 60), false);
+        assert!(!r.look.axes && !r.look.wireframe);
+        assert_eq!((r.width, r.height), (80, 60));
+    }
+}

@@ -291,6 +291,23 @@ mod tests {
     }
 
     #[test]
+    fn a_test_not_evaluated_is_one_line_naming_why() {
+        let bars = Bars::default();
+        let why = "kit/test_9_1.xml:4:7: malformed XML:\n  expected 'models'\n";
+        let outs = vec![outcome("test_9_1", 9, Err(why.into()))];
+        let t = table(&outs, &bars);
+        let row = t.lines().nth(1).unwrap();
+        assert_eq!(
+            row,
+            "test_9_1  9      not evaluated: kit/test_9_1.xml:4:7: malformed XML: expected 'models'"
+        );
+        assert!(
+            t.ends_with("0 of 1 tests met their bar; 1 not evaluated\n"),
+            "{t}"
+        );
+    }
+
+    #[test]
     fn html_escapes_what_it_shows() {
         let dir = tempfile::tempdir().unwrap();
         let outs = vec![outcome("test_1_1", 1, Err("<bad> & \"worse\"".into()))];
