@@ -4,7 +4,11 @@ The demo generators build one tree and write it twice: as the course's
 `<world>` dialect and as the 2021 `<scene>` dialect. Writing both from the
 same tree is what lets a test check that the two loaders agree. Every
 material and light value is written explicitly, because the two dialects
-default differently (200/50 of 255 against OpenGL's 0.8/0.2).
+default differently (200/50 of 255 against OpenGL's 0.8/0.2). The 2021
+dialect cannot say everything the course's can: its `<color>` is
+`glColor` under `GL_COLOR_MATERIAL`, one colour for both ambient and
+diffuse, so a 2021 file carries the diffuse there and the specular,
+emission and shininess as model attributes.
 """
 
 
@@ -111,6 +115,9 @@ class _Writer:
     AXIS = ("x", "y", "z")
     ALIGN = "align"
 
+    def group_colour(self, g, ind, nl, out):
+        """What the dialect writes before a group's models (nothing here)."""
+
     @classmethod
     def transform(cls, t):
         kind = t[0]
@@ -146,6 +153,7 @@ class _Writer:
         name = f' name="{g.name}"' if g.name else ""
         out.append(f"{ind}<group{name}>{nl}")
         self.transforms(g.transforms, inner, nl, out)
+        self.group_colour(g, inner, nl, out)
         if g.models:
             out.append(f"{inner}<models>{nl}")
             for m in g.models:
@@ -213,15 +221,25 @@ class Scene2021Writer(_Writer):
         for t in ts:
             out.append(f"{ind}{self.transform(t)}{nl}")
 
+    def group_colour(self, g, ind, nl, out):
+        """The group's diffuse as a `<color>` before its models: it is state,
+        so every group with a material sets its own."""
+        colours = {m.material.diffuse for m in g.models if m.material is not None}
+        if not colours:
+            return
+        if len(colours) > 1:
+            raise ValueError(f"group {g.name}: the 2021 dialect has one colour per group")
+        (r, gr, b), = colours
+        out.append(f'{ind}<color r="{num(r / 255)}" g="{num(gr / 255)}" b="{num(b / 255)}"/>{nl}')
+
     @staticmethod
     def model(m):
         mat = m.material
         tex = f' texture="{m.texture}"' if m.texture else ""
         if mat is None:
             return f'<model file="{m.file}"{tex}/>'
-        return (f'<model file="{m.file}"{tex} {_f01("diff", mat.diffuse)} {_f01("amb", mat.ambient)} '
-                f'{_f01("spec", mat.specular)} {_f01("emiss", mat.emissive)} '
-                f'shine="{num(mat.shininess)}"/>')
+        return (f'<model file="{m.file}"{tex} {_f01("spec", mat.specular)} '
+                f'{_f01("emiss", mat.emissive)} shine="{num(mat.shininess)}"/>')
 
     @staticmethod
     def light(li):

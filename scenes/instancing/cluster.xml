@@ -8,800 +8,900 @@
     <translate x="0.4246" y="-0.1986" z="0.5443"/>
     <rotate time="14.3608" axisX="0.11" axisY="0.4415" axisZ="0.1913"/>
     <scale x="0.1238" y="0.1185" z="0.1082"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.4831" y="-1.4368" z="0.3207"/>
     <rotate time="4.1749" axisX="0.277" axisY="-0.0938" axisZ="0.3926"/>
     <scale x="0.1103" y="0.1037" z="0.1236"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-1.2605" y="0.7586" z="-0.3246"/>
     <rotate time="13.1362" axisX="-0.2357" axisY="0.6794" axisZ="0.8137"/>
     <scale x="0.1459" y="0.151" z="0.1375"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="1.4768" y="-0.2004" z="-0.307"/>
     <rotate time="3.6312" axisX="0.5165" axisY="0.1309" axisZ="0.6504"/>
     <scale x="0.0676" y="0.07" z="0.0321"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.8578" y="0.3494" z="0.7279"/>
     <rotate time="11.8787" axisX="-0.7335" axisY="-0.089" axisZ="-0.8945"/>
     <scale x="0.0474" y="0.0608" z="0.0405"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.228" y="0.1636" z="0.3567"/>
     <rotate time="12.9957" axisX="0.079" axisY="-0.3523" axisZ="-0.8471"/>
     <scale x="0.0627" y="0.0822" z="0.0708"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.5686" y="-0.9752" z="-0.3669"/>
     <rotate time="12.4779" axisX="-0.8204" axisY="0.2107" axisZ="-0.5515"/>
     <scale x="0.0794" y="0.0668" z="0.0805"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="1.3369" y="-0.0201" z="0.5154"/>
     <rotate time="4.8455" axisX="0.8658" axisY="0.5122" axisZ="0.9359"/>
     <scale x="0.0412" y="0.0509" z="0.0531"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.4948" y="-0.7545" z="0.0052"/>
     <rotate time="3.8154" axisX="-0.0634" axisY="0.0409" axisZ="0.3564"/>
     <scale x="0.1027" y="0.1854" z="0.1785"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.8496" y="-0.3297" z="1.1141"/>
     <rotate time="10.5769" axisX="-0.9911" axisY="0.2958" axisZ="0.5771"/>
     <scale x="0.15" y="0.0728" z="0.15"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.405" y="-0.9869" z="-0.5573"/>
     <rotate time="8.0872" axisX="0.8728" axisY="-0.2785" axisZ="0.585"/>
     <scale x="0.1153" y="0.0672" z="0.1243"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-1.195" y="0.1757" z="0.851"/>
     <rotate time="11.275" axisX="0.3355" axisY="0.6065" axisZ="0.2116"/>
     <scale x="0.0604" y="0.1037" z="0.0613"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="1.1483" y="-0.4499" z="-0.5521"/>
     <rotate time="7.2069" axisX="-0.7987" axisY="-0.2594" axisZ="0.362"/>
     <scale x="0.0938" y="0.118" z="0.1188"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.7139" y="-1.4247" z="0.0956"/>
     <rotate time="9.8161" axisX="0.7846" axisY="0.8496" axisZ="0.3013"/>
     <scale x="0.0499" y="0.0366" z="0.0458"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.4177" y="-0.0447" z="-0.4678"/>
     <rotate time="13.5929" axisX="-0.503" axisY="-0.9545" axisZ="-0.1018"/>
     <scale x="0.1223" y="0.1399" z="0.0805"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.5963" y="1.2055" z="0.6066"/>
     <rotate time="3.4685" axisX="-0.2918" axisY="-0.5752" axisZ="0.9695"/>
     <scale x="0.1847" y="0.1564" z="0.2011"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.6553" y="1.1202" z="-0.0554"/>
     <rotate time="9.1221" axisX="-0.4516" axisY="0.767" axisZ="-0.3419"/>
     <scale x="0.0599" y="0.049" z="0.0443"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.0921" y="0.2448" z="-0.942"/>
     <rotate time="10.4436" axisX="-0.6305" axisY="0.2802" axisZ="0.9712"/>
     <scale x="0.0732" y="0.0904" z="0.1452"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.7093" y="-1.1776" z="-0.5087"/>
     <rotate time="7.0566" axisX="0.3856" axisY="-0.3592" axisZ="0.1369"/>
     <scale x="0.1123" y="0.0788" z="0.1372"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.9844" y="-0.4882" z="0.7568"/>
     <rotate time="13.9411" axisX="-0.1659" axisY="0.9909" axisZ="0.6406"/>
     <scale x="0.0642" y="0.0742" z="0.1309"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.0409" y="0.5603" z="1.2134"/>
     <rotate time="14.7098" axisX="0.5283" axisY="-0.3586" axisZ="-0.6949"/>
     <scale x="0.0619" y="0.1011" z="0.109"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.8209" y="-0.0401" z="0.986"/>
     <rotate time="12.1022" axisX="0.0615" axisY="-0.0668" axisZ="0.4994"/>
     <scale x="0.0444" y="0.069" z="0.0757"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.4443" y="1.1052" z="0.831"/>
     <rotate time="5.2386" axisX="0.8848" axisY="0.3621" axisZ="0.0007"/>
     <scale x="0.0785" y="0.1626" z="0.1505"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.725" y="0.6358" z="1.0654"/>
     <rotate time="10.6332" axisX="0.9974" axisY="-0.3883" axisZ="-0.8623"/>
     <scale x="0.1949" y="0.1413" z="0.1098"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="1.1661" y="-0.0036" z="-0.5173"/>
     <rotate time="11.6522" axisX="-0.8176" axisY="0.5783" axisZ="0.4548"/>
     <scale x="0.2213" y="0.2027" z="0.1179"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.887" y="-0.296" z="-0.9981"/>
     <rotate time="4.9722" axisX="-0.3083" axisY="-0.6484" axisZ="0.4782"/>
     <scale x="0.0471" y="0.0607" z="0.0536"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-1.4712" y="-0.0844" z="0.4717"/>
     <rotate time="7.7374" axisX="0.4108" axisY="-0.0769" axisZ="0.637"/>
     <scale x="0.0976" y="0.0568" z="0.0806"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.9414" y="0.5333" z="-0.1075"/>
     <rotate time="8.8059" axisX="-0.427" axisY="-0.6782" axisZ="-0.1704"/>
     <scale x="0.1305" y="0.1472" z="0.116"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.4408" y="-0.3566" z="1.2746"/>
     <rotate time="9.1459" axisX="0.9297" axisY="0.8216" axisZ="-0.3698"/>
     <scale x="0.1659" y="0.1554" z="0.1518"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.4703" y="0.123" z="-0.5124"/>
     <rotate time="7.8709" axisX="0.7106" axisY="-0.907" axisZ="0.1845"/>
     <scale x="0.0933" y="0.2052" z="0.0888"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.4046" y="0.4646" z="-0.5683"/>
     <rotate time="4.9206" axisX="0.7207" axisY="0.2215" axisZ="-0.0374"/>
     <scale x="0.0313" y="0.0588" z="0.0593"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.319" y="-0.5446" z="-0.678"/>
     <rotate time="4.3234" axisX="-0.4168" axisY="-0.1647" axisZ="-0.4163"/>
     <scale x="0.0985" y="0.0633" z="0.0754"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.1791" y="-0.4081" z="0.7175"/>
     <rotate time="14.3408" axisX="0.3728" axisY="0.2337" axisZ="-0.0083"/>
     <scale x="0.1737" y="0.1256" z="0.101"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.1941" y="1.2013" z="-0.1166"/>
     <rotate time="14.2432" axisX="-0.3683" axisY="-0.3929" axisZ="0.5907"/>
     <scale x="0.0952" y="0.0736" z="0.1136"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.6527" y="0.0143" z="-0.4117"/>
     <rotate time="9.8768" axisX="0.8788" axisY="-0.5615" axisZ="0.6761"/>
     <scale x="0.0638" y="0.0572" z="0.0708"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.2761" y="1.3433" z="-0.3492"/>
     <rotate time="3.8579" axisX="0.1218" axisY="0.7915" axisZ="0.3954"/>
     <scale x="0.0859" y="0.0958" z="0.0695"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.4631" y="0.2091" z="-1.223"/>
     <rotate time="12.7229" axisX="0.856" axisY="0.8085" axisZ="0.0761"/>
     <scale x="0.0385" y="0.0653" z="0.0554"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.5363" y="1.1215" z="0.4446"/>
     <rotate time="12.314" axisX="0.7941" axisY="0.6402" axisZ="0.2646"/>
     <scale x="0.0648" y="0.0604" z="0.0432"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.0691" y="-0.8401" z="1.1314"/>
     <rotate time="7.6932" axisX="0.0742" axisY="-0.4514" axisZ="0.0786"/>
     <scale x="0.1206" y="0.2229" z="0.1548"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.0355" y="-0.3182" z="0.9991"/>
     <rotate time="6.4658" axisX="0.8158" axisY="0.6747" axisZ="0.2051"/>
     <scale x="0.0646" y="0.0438" z="0.0524"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.8208" y="0.9775" z="0.93"/>
     <rotate time="11.9289" axisX="0.7284" axisY="-0.221" axisZ="-0.9193"/>
     <scale x="0.1548" y="0.1404" z="0.156"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.3503" y="0.8476" z="0.164"/>
     <rotate time="11.8981" axisX="-0.0889" axisY="-0.1474" axisZ="0.6503"/>
     <scale x="0.0598" y="0.072" z="0.0452"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.9672" y="-0.0508" z="1.0559"/>
     <rotate time="7.3528" axisX="0.4925" axisY="-0.7354" axisZ="-0.4979"/>
     <scale x="0.1026" y="0.1127" z="0.059"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.9994" y="0.0928" z="-1.2382"/>
     <rotate time="14.7157" axisX="-0.2383" axisY="-0.819" axisZ="-0.3348"/>
     <scale x="0.0576" y="0.0578" z="0.0967"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.0718" y="0.5543" z="-0.8981"/>
     <rotate time="11.4072" axisX="-0.0135" axisY="0.7433" axisZ="0.9594"/>
     <scale x="0.0463" y="0.0507" z="0.0627"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.588" y="1.1635" z="0.7294"/>
     <rotate time="4.4766" axisX="0.9242" axisY="0.9065" axisZ="0.3104"/>
     <scale x="0.079" y="0.052" z="0.063"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.2915" y="-0.918" z="1.1893"/>
     <rotate time="7.011" axisX="-0.3569" axisY="0.2427" axisZ="0.2572"/>
     <scale x="0.0551" y="0.1002" z="0.0558"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.386" y="0.1496" z="-0.7067"/>
     <rotate time="9.5185" axisX="-0.6135" axisY="0.7055" axisZ="-0.2291"/>
     <scale x="0.1249" y="0.111" z="0.1504"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.0532" y="-1.1077" z="-0.4678"/>
     <rotate time="10.5155" axisX="0.1514" axisY="0.6211" axisZ="0.0099"/>
     <scale x="0.1516" y="0.1767" z="0.1189"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.7089" y="0.0309" z="1.0799"/>
     <rotate time="7.0267" axisX="-0.2634" axisY="0.2818" axisZ="0.592"/>
     <scale x="0.0831" y="0.0641" z="0.0565"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.3562" y="-1.4537" z="0.4716"/>
     <rotate time="4.569" axisX="0.1013" axisY="-0.8529" axisZ="-0.0278"/>
     <scale x="0.0547" y="0.0747" z="0.0645"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.2061" y="-0.4382" z="-0.4641"/>
     <rotate time="12.904" axisX="0.5442" axisY="-0.4422" axisZ="-0.8464"/>
     <scale x="0.1008" y="0.1073" z="0.1054"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.1125" y="0.7636" z="-1.1335"/>
     <rotate time="7.5505" axisX="-0.2024" axisY="0.1677" axisZ="-0.4734"/>
     <scale x="0.0439" y="0.0714" z="0.0645"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.5179" y="-0.6682" z="-1.0186"/>
     <rotate time="11.4098" axisX="-0.5806" axisY="-0.9588" axisZ="-0.0844"/>
     <scale x="0.1137" y="0.127" z="0.1238"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.8473" y="-0.6369" z="-0.1967"/>
     <rotate time="6.791" axisX="0.776" axisY="0.9467" axisZ="-0.7048"/>
     <scale x="0.0801" y="0.0648" z="0.0455"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.8777" y="-0.7238" z="0.1679"/>
     <rotate time="14.2064" axisX="0.7427" axisY="0.1053" axisZ="0.3616"/>
     <scale x="0.0763" y="0.041" z="0.0416"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.9476" y="0.1837" z="0.9405"/>
     <rotate time="14.4421" axisX="-0.7728" axisY="-0.3311" axisZ="-0.1469"/>
     <scale x="0.048" y="0.0492" z="0.0553"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.1913" y="1.0579" z="1.0251"/>
     <rotate time="11.9349" axisX="0.8708" axisY="-0.0629" axisZ="0.3833"/>
     <scale x="0.0482" y="0.0586" z="0.0568"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.5247" y="0.4001" z="-1.1867"/>
     <rotate time="9.2505" axisX="-0.1614" axisY="-0.8236" axisZ="0.5049"/>
     <scale x="0.0788" y="0.0587" z="0.0545"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.0108" y="0.3126" z="1.3829"/>
     <rotate time="13.3032" axisX="0.3913" axisY="0.812" axisZ="-0.0763"/>
     <scale x="0.0706" y="0.0393" z="0.0321"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.7798" y="0.4462" z="0.8128"/>
     <rotate time="14.5978" axisX="0.0052" axisY="-0.5252" axisZ="-0.7079"/>
     <scale x="0.0827" y="0.1123" z="0.0849"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.1974" y="-0.0085" z="0.9842"/>
     <rotate time="8.5012" axisX="-0.2739" axisY="0.7911" axisZ="-0.2874"/>
     <scale x="0.0808" y="0.1362" z="0.0853"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.2995" y="-0.8299" z="-1.1585"/>
     <rotate time="8.9942" axisX="0.8521" axisY="0.6055" axisZ="-0.9345"/>
     <scale x="0.0454" y="0.0589" z="0.0713"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.6721" y="0.8997" z="-0.4215"/>
     <rotate time="14.9633" axisX="-0.2756" axisY="0.4431" axisZ="-0.5753"/>
     <scale x="0.0928" y="0.0782" z="0.0626"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.7079" y="-0.6212" z="0.8"/>
     <rotate time="8.4965" axisX="-0.6161" axisY="-0.0986" axisZ="-0.5981"/>
     <scale x="0.1111" y="0.1185" z="0.1623"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.2308" y="0.2343" z="-0.6707"/>
     <rotate time="12.8457" axisX="-0.1754" axisY="-0.0237" axisZ="0.4863"/>
     <scale x="0.0624" y="0.0818" z="0.0705"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.7551" y="0.4884" z="0.0982"/>
     <rotate time="3.7758" axisX="-0.7658" axisY="0.2062" axisZ="0.3709"/>
     <scale x="0.0381" y="0.0545" z="0.0402"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="1.0289" y="-0.2865" z="-0.6525"/>
     <rotate time="8.8487" axisX="0.1975" axisY="-0.9674" axisZ="-0.7153"/>
     <scale x="0.0613" y="0.0721" z="0.0549"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.5805" y="0.5888" z="-0.9017"/>
     <rotate time="8.1943" axisX="-0.0989" axisY="0.7915" axisZ="0.4191"/>
     <scale x="0.0612" y="0.082" z="0.0893"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.1113" y="0.7905" z="0.5312"/>
     <rotate time="7.4764" axisX="-0.6624" axisY="0.5493" axisZ="-0.63"/>
     <scale x="0.0704" y="0.0314" z="0.0664"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.3453" y="0.1892" z="-0.8888"/>
     <rotate time="7.0505" axisX="-0.8418" axisY="0.1792" axisZ="0.4647"/>
     <scale x="0.0333" y="0.0376" z="0.0603"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.523" y="0.1755" z="0.0615"/>
     <rotate time="6.5819" axisX="0.1296" axisY="-0.1244" axisZ="0.2109"/>
     <scale x="0.1445" y="0.1636" z="0.0976"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="1.0576" y="0.5458" z="0.5091"/>
     <rotate time="13.3066" axisX="-0.4159" axisY="-0.8258" axisZ="-0.3814"/>
     <scale x="0.0438" y="0.0738" z="0.0828"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.0103" y="0.5925" z="-1.3041"/>
     <rotate time="8.0351" axisX="-0.3421" axisY="0.821" axisZ="-0.9165"/>
     <scale x="0.1011" y="0.0665" z="0.0686"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.3804" y="-0.6818" z="-0.8919"/>
     <rotate time="8.7362" axisX="-0.5711" axisY="-0.3649" axisZ="0.8746"/>
     <scale x="0.0458" y="0.0364" z="0.0558"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.007" y="0.7492" z="0.6645"/>
     <rotate time="7.6168" axisX="0.4298" axisY="-0.0218" axisZ="0.9168"/>
     <scale x="0.0668" y="0.0609" z="0.0445"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.7263" y="-0.6781" z="-0.0343"/>
     <rotate time="9.8488" axisX="0.2864" axisY="0.0175" axisZ="-0.4221"/>
     <scale x="0.1222" y="0.1119" z="0.1402"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.7422" y="-0.8334" z="-0.0538"/>
     <rotate time="3.2705" axisX="-0.8647" axisY="0.1951" axisZ="-0.8167"/>
     <scale x="0.1818" y="0.2073" z="0.1916"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.6303" y="-0.0755" z="-0.6965"/>
     <rotate time="9.6129" axisX="-0.5721" axisY="-0.6023" axisZ="-0.6842"/>
     <scale x="0.0553" y="0.0697" z="0.0655"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.0888" y="0.7058" z="1.3662"/>
     <rotate time="7.4871" axisX="-0.164" axisY="0.8912" axisZ="-0.3976"/>
     <scale x="0.1477" y="0.1164" z="0.1938"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.0532" y="0.7823" z="-0.4666"/>
     <rotate time="3.6039" axisX="-0.622" axisY="-0.495" axisZ="-0.1621"/>
     <scale x="0.0498" y="0.0306" z="0.0317"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.9472" y="-0.411" z="-1.1287"/>
     <rotate time="9.9367" axisX="-0.1055" axisY="-0.5581" axisZ="-0.3536"/>
     <scale x="0.0771" y="0.0886" z="0.0729"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.1915" y="-0.0376" z="-0.526"/>
     <rotate time="6.0675" axisX="-0.038" axisY="-0.3843" axisZ="-0.4801"/>
     <scale x="0.1668" y="0.1366" z="0.1028"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="1.0421" y="0.5338" z="-0.8507"/>
     <rotate time="9.4656" axisX="-0.7643" axisY="0.1022" axisZ="-0.5722"/>
     <scale x="0.0305" y="0.0695" z="0.0588"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="1.4414" y="0.1732" z="0.2738"/>
     <rotate time="14.9187" axisX="-0.9367" axisY="-0.3664" axisZ="0.0178"/>
     <scale x="0.1082" y="0.0715" z="0.0939"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.373" y="0.7924" z="0.0589"/>
     <rotate time="10.7156" axisX="0.3785" axisY="0.1826" axisZ="0.0259"/>
     <scale x="0.0594" y="0.0532" z="0.0678"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.0928" y="-0.0844" z="0.8403"/>
     <rotate time="7.1866" axisX="-0.8184" axisY="-0.2036" axisZ="-0.1192"/>
     <scale x="0.037" y="0.0665" z="0.0592"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.9673" y="0.011" z="-0.9088"/>
     <rotate time="13.5177" axisX="-0.4545" axisY="-0.4466" axisZ="-0.3319"/>
     <scale x="0.0577" y="0.1085" z="0.0818"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-1.1408" y="0.1382" z="-0.4304"/>
     <rotate time="11.7879" axisX="-0.0605" axisY="-0.3839" axisZ="-0.5402"/>
     <scale x="0.0881" y="0.0675" z="0.1001"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.1256" y="0.4183" z="-0.3821"/>
     <rotate time="9.2347" axisX="0.3613" axisY="0.6594" axisZ="0.4696"/>
     <scale x="0.0576" y="0.0404" z="0.0584"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.5777" y="-0.1535" z="0.5819"/>
     <rotate time="10.5972" axisX="0.1057" axisY="-0.6025" axisZ="-0.4684"/>
     <scale x="0.0515" y="0.0886" z="0.1081"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.3148" y="-0.0711" z="0.226"/>
     <rotate time="10.116" axisX="0.7415" axisY="0.7209" axisZ="0.4671"/>
     <scale x="0.0615" y="0.0754" z="0.0549"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.4208" y="1.2509" z="-0.3903"/>
     <rotate time="13.8001" axisX="-0.2092" axisY="0.2526" axisZ="-0.1187"/>
     <scale x="0.089" y="0.0779" z="0.081"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.4233" y="0.3465" z="-1.1859"/>
     <rotate time="8.5017" axisX="-0.6557" axisY="-0.2157" axisZ="-0.4109"/>
     <scale x="0.0548" y="0.0828" z="0.1005"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.5255" y="-1.3468" z="-0.1638"/>
     <rotate time="13.0144" axisX="-0.1864" axisY="-0.183" axisZ="0.2385"/>
     <scale x="0.0947" y="0.0598" z="0.0904"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.1357" y="1.0052" z="0.4621"/>
     <rotate time="5.154" axisX="0.6225" axisY="0.7894" axisZ="0.0286"/>
     <scale x="0.0655" y="0.0529" z="0.0497"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="-0.4474" y="1.1425" z="0.9224"/>
     <rotate time="4.0796" axisX="0.4047" axisY="0.6182" axisZ="0.5201"/>
     <scale x="0.168" y="0.1492" z="0.1432"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="1.1692" y="-0.36" z="-0.3809"/>
     <rotate time="5.5254" axisX="-0.9094" axisY="-0.5315" axisZ="-0.7552"/>
     <scale x="0.0659" y="0.0551" z="0.0309"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.376" y="0.5311" z="-1.2013"/>
     <rotate time="9.9569" axisX="-0.6154" axisY="0.2271" axisZ="0.142"/>
     <scale x="0.1413" y="0.114" z="0.149"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
   <group>
     <translate x="0.2089" y="0.7127" z="0.8127"/>
     <rotate time="5.2102" axisX="0.3917" axisY="0.4545" axisZ="0.559"/>
     <scale x="0.1319" y="0.162" z="0.1875"/>
+    <color r="1" g="1" b="1"/>
     <models>
-      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" diffR="1" diffG="1" diffB="1" ambR="0.15686275" ambG="0.15686275" ambB="0.15686275" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
+      <model file="../models/asteroid.3d" texture="../textures/asteroid.jpg" specR="0" specG="0" specB="0" emissR="0" emissG="0" emissB="0" shine="0"/>
     </models>
   </group>
 </scene>

@@ -105,7 +105,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let target = Offscreen::new(&gpu, args.width, args.height)?;
     let load = load_start.elapsed();
     let camera = args.look.camera(&scene)?;
-    let options = args.levers.apply(args.look.options(&gpu));
+    let options = args.levers.apply(args.look.options(&gpu, &scene));
     let aspect = args.width as f32 / args.height as f32;
     let mut instances = Vec::new();
     let plan = scene.eval_plan(None);
@@ -142,7 +142,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let evaluation = evaluation_line(&plan);
     print!(
         "{}",
-        report(&args, &gpu, load, (instances.len(), &evaluation), &samples)
+        report(
+            &args,
+            &gpu,
+            &scene,
+            load,
+            (instances.len(), &evaluation),
+            &samples
+        )
     );
     Ok(())
 }
@@ -194,6 +201,7 @@ fn mean(samples: &[Sample], f: impl Fn(&Sample) -> Duration) -> Duration {
 fn report(
     args: &Args,
     gpu: &Gpu,
+    scene: &cena_scene::Scene,
     load: Duration,
     (instances, evaluation): (usize, &str),
     s: &[Sample],
@@ -207,7 +215,7 @@ fn report(
     let prepare = mean(s, |x| x.stats.cpu_prepare);
     let encode = mean(s, |x| x.stats.cpu_encode);
     let cpu = eval + prepare + encode;
-    let o = args.levers.apply(args.look.options(gpu));
+    let o = args.levers.apply(args.look.options(gpu, scene));
     let levels = last
         .instances_per_level
         .iter()
@@ -215,7 +223,7 @@ fn report(
         .collect::<Vec<_>>()
         .join("/");
     format!(
-        "scene: {} ({}x{}, {}, msaa {}, {:?}{})\n\
+        "scene: {} ({}x{}, {}, look {}, msaa {}, {:?}{})\n\
          levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}, impostors {}, far lighting {}, pulling {}\n\
          load to first frame ready: {:.1} ms\n\
          instances: {} drawn, {} culled; per level of detail {}, impostors {} ({} lit from afar); triangles: {} drawn, {} culled\n\
@@ -230,6 +238,7 @@ fn report(
         args.width,
         args.height,
         gpu.describe(),
+        args.look.look_for(scene),
         o.msaa,
         o.shading,
         if o.wireframe { ", wireframe" } else { "" },

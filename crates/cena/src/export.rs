@@ -36,6 +36,10 @@ pub struct Args {
     /// Warn about missing or broken models and export without them.
     #[arg(long)]
     pub keep_going: bool,
+    /// The look whose texture filtering the glTF sampler carries (2021,
+    /// course or modern; default: the dialect's).
+    #[arg(long, value_parser = |s: &str| s.parse::<cena_scene::Look>().map_err(|e| e.to_string()))]
+    pub look: Option<cena_scene::Look>,
 }
 
 /// Runs the subcommand: loads, converts, writes atomically.
@@ -52,7 +56,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .into());
     }
     let scene = crate::load_scene(&args.scene, args.keep_going)?;
-    let export = scene_to_glb_with(&scene, args.keep_going)?;
+    let look = args
+        .look
+        .unwrap_or_else(|| cena_scene::Look::for_dialect(scene.dialect));
+    let export = scene_to_glb_look(&scene, args.keep_going, look)?;
     for w in &export.warnings {
         tracing::warn!("{w}");
     }
@@ -76,6 +83,19 @@ pub fn scene_to_glb(scene: &Scene) -> anyhow::Result<Exported> {
 /// [`scene_to_glb`]; with `keep_going`, a model file that cannot be read
 /// is left out with a warning instead of failing the export.
 pub fn scene_to_glb_with(scene: &Scene, keep_going: bool) -> anyhow::Result<Exported> {
+    scene_to_glb_look(
+        scene,
+        keep_going,
+        cena_scene::Look::for_dialect(scene.dialect),
+    )
+}
+
+/// [`scene_to_glb_with`] for `look`, whose texture filter the sampler takes.
+pub fn scene_to_glb_look(
+    scene: &Scene,
+    keep_going: bool,
+    look: cena_scene::Look,
+) -> anyhow::Result<Exported> {
     let mut ex = Exporter {
         scene,
         keep_going,
@@ -83,7 +103,7 @@ pub fn scene_to_glb_with(scene: &Scene, keep_going: bool) -> anyhow::Result<Expo
         geometry: HashMap::new(),
         meshes: HashMap::new(),
         empty: std::collections::HashSet::new(),
-        looks: looks::Looks::default(),
+        looks: looks::Looks::new(look.rules(scene.dialect).filter),
         warnings: Vec::new(),
     };
     let mut roots = Vec::new();

@@ -9,7 +9,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use cena_scene::{
-    Culling, Light, LightKind, LoadOptions, Material, Node, Scene, Skybox, Transform, Warning,
+    Culling, Light, LightKind, LoadOptions, Look, Material, Node, NormalRule, Scene, Skybox,
+    TextureFilter, Transform, Warning,
 };
 use glam::Vec3;
 use serde_json::{Value, json};
@@ -25,6 +26,9 @@ pub struct Args {
     /// Print one JSON object instead of the tree.
     #[arg(long)]
     pub json: bool,
+    /// Report this look instead of the dialect's (2021, course or modern).
+    #[arg(long, value_parser = |s: &str| s.parse::<Look>().map_err(|e| e.to_string()))]
+    pub look: Option<Look>,
 }
 
 /// Runs the subcommand.
@@ -33,10 +37,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .map_err(|e| anyhow::Error::msg(e.render()))?;
     add_missing_file_warnings(&mut scene);
     crate::logging::print_scene_warnings(&scene);
+    let look = args
+        .look
+        .unwrap_or_else(|| Look::for_dialect(scene.dialect));
     let out = if args.json {
-        serde_json::to_string(&to_json(&scene, args.time))?
+        serde_json::to_string(&to_json(&scene, args.time, look))?
     } else {
-        tree(&scene, args.time)
+        tree(&scene, args.time, look)
     };
     println!("{out}");
     Ok(())
@@ -86,8 +93,57 @@ fn dialect_name(scene: &Scene) -> &'static str {
     }
 }
 
-/// The JSON object documented in the README and the issue.
-pub fn to_json(scene: &Scene, t: f32) -> Value {
+/// The rules of `look` for `scene`, as JSON.
+fn look_json(scene: &Scene, look: Look) -> Value {
+    let r = look.rules(scene.dialect);
+    json!({
+        "name": look.name(),
+        "global_ambient": num(r.global_ambient),
+        "normals": normal_rule_name(r.normals),
+        "texture_filter": filter_name(r.filter),
+        "lighting": if r.per_pixel { "per pixel" } else { "per vertex" },
+    })
+}
+
+fn normal_rule_name(n: NormalRule) -> &'static str {
+    match n {
+        NormalRule::Normalize => "normalize",
+        NormalRule::Rescale => "rescale",
+        NormalRule::Raw => "raw",
+    }
+}
+
+fn filter_name(f: TextureFilter) -> &'static str {
+    match f {
+        TextureFilter::Linear => "linear",
+        TextureFilter::NearestMipmapLinear => "nearest-mipmap-linear",
+        TextureFilter::Trilinear => "trilinear",
+    }
+}
+
+/// One line saying what `look` does, for the tree.
+fn look_line(scene: &Scene, look: Look) -> String {
+    let r = look.rules(scene.dialect);
+    let normals = match r.normals {
+        NormalRule::Normalize => "normals renormalised (GL_NORMALIZE)",
+        NormalRule::Rescale => "normals rescaled (GL_RESCALE_NORMAL)",
+        NormalRule::Raw => "normals not renormalised, so a scale changes brightness",
+    };
+    format!(
+        "look {} (global ambient {}, {normals}, textures {}, lit {})",
+        look.name(),
+        r.global_ambient,
+        filter_name(r.filter),
+        if r.per_pixel {
+            "per pixel"
+        } else {
+            "per vertex"
+        },
+    )
+}
+
+/// The JSON object documented in the README and the issue, for `look`.
+pub fn to_json(scene: &Scene, t: f32, look: Look) -> Value {
     let c = &scene.camera;
     let instances: Vec<Value> = scene
         .world_transforms(t)
@@ -109,6 +165,7 @@ pub fn to_json(scene: &Scene, t: f32) -> Value {
         .collect();
     json!({
         "dialect": dialect_name(scene),
+        "look": look_json(scene, look),
         "window": {"width": scene.window.width, "height": scene.window.height},
         "camera": {
             "position": v3(c.position), "look_at": v3(c.look_at), "up": v3(c.up),
@@ -205,8 +262,8 @@ fn fmt_v(v: Vec3) -> String {
     format!("({} {} {})", v.x, v.y, v.z)
 }
 
-/// The human-readable tree.
-pub fn tree(scene: &Scene, t: f32) -> String {
+/// The human-readable tree, for `look`.
+pub fn tree(scene: &Scene, t: f32, look: Look) -> String {
     let mut s = String::new();
     let c = &scene.camera;
     let _ = writeln!(
@@ -215,6 +272,7 @@ pub fn tree(scene: &Scene, t: f32) -> String {
         scene.source.display(),
         dialect_name(scene)
     );
+    let _ = writeln!(s, "{}", look_line(scene, look));
     let _ = writeln!(s, "window {}×{}", scene.window.width, scene.window.height);
     let _ = writeln!(
         s,
@@ -329,6 +387,7 @@ fn transform_line(tr: &Transform) -> String {
             points,
             period,
             align,
+            ..
         } => format!(
             "translate along a Catmull-Rom loop of {} points every {period} s{}: {}",
             points.len(),

@@ -7,7 +7,7 @@ mod output;
 use std::path::PathBuf;
 
 use cena_render::{Frame, Gpu, LoadSettings, Offscreen, RenderOptions, SceneRenderer, Shading};
-use cena_scene::Scene;
+use cena_scene::{Look, Scene};
 use glam::Vec3;
 
 pub use output::{Pattern, check_png_output, write_png_atomic};
@@ -66,9 +66,17 @@ pub struct LookArgs {
     /// Draw each model's bounding box.
     #[arg(long)]
     pub bounds: bool,
-    /// Per-vertex (gouraud, as the course references) or per-pixel (phong) lighting.
-    #[arg(long, value_enum, ignore_case = true, default_value_t = ShadingArg::Gouraud)]
-    pub shading: ShadingArg,
+    /// The fixed-function state to draw with: 2021 (the 2021 engine's: global
+    /// ambient 0.2, normals not renormalised, nearest-mipmap-linear), course
+    /// (the course references': global ambient 1, rescaled normals, linear)
+    /// or modern (per-pixel, trilinear, renormalised). Default: the
+    /// dialect's (<scene> 2021, <world> course).
+    #[arg(long, value_parser = parse_look)]
+    pub look: Option<Look>,
+    /// Per-vertex (gouraud, as the course references) or per-pixel (phong)
+    /// lighting, instead of the look's.
+    #[arg(long, value_enum, ignore_case = true)]
+    pub shading: Option<ShadingArg>,
     /// Multisampling: 1 or 4 (default 1 on software adapters, else 4).
     #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(["1", "4"]))]
     pub msaa: Option<String>,
@@ -108,6 +116,10 @@ pub enum ShadingArg {
     Phong,
 }
 
+fn parse_look(s: &str) -> Result<Look, String> {
+    s.parse::<Look>().map_err(|e| e.to_string())
+}
+
 fn parse_vec3(s: &str) -> Result<Vec3, String> {
     let parts: Vec<f32> = s
         .split(',')
@@ -144,25 +156,28 @@ fn parse_colour(s: &str) -> Result<Vec3, String> {
 }
 
 impl LookArgs {
-    /// The renderer options these flags ask for on `gpu`.
-    pub fn options(&self, gpu: &Gpu) -> RenderOptions {
+    /// The look in force for `scene`: `--look`, else its dialect's.
+    pub fn look_for(&self, scene: &Scene) -> Look {
+        self.look
+            .unwrap_or_else(|| Look::for_dialect(scene.dialect))
+    }
+
+    /// The renderer options these flags ask for on `gpu`, for `scene`
+    /// (whose dialect picks the look unless `--look` names one).
+    pub fn options(&self, gpu: &Gpu, scene: &Scene) -> RenderOptions {
         let msaa = self
             .msaa
             .as_deref()
             .and_then(|m| m.parse().ok())
             .unwrap_or_else(|| gpu.default_msaa());
         let bg = self.background.unwrap_or(Vec3::ZERO);
-        RenderOptions {
+        let mut o = RenderOptions {
             wireframe: self.wireframe,
             axes: self.axes,
             curves: self.curves,
             normals: self.normals,
             bounds: self.bounds,
             lighting: !self.no_lighting,
-            shading: match self.shading {
-                ShadingArg::Gouraud => Shading::Gouraud,
-                ShadingArg::Phong => Shading::Phong,
-            },
             msaa,
             skybox: !self.no_skybox,
             background: [bg.x, bg.y, bg.z, 1.0],
@@ -171,6 +186,14 @@ impl LookArgs {
             mipmaps: !self.no_mipmaps,
             ..RenderOptions::default()
         }
+        .with_look(self.look_for(scene).rules(scene.dialect));
+        if let Some(shading) = self.shading {
+            o.shading = match shading {
+                ShadingArg::Gouraud => Shading::Gouraud,
+                ShadingArg::Phong => Shading::Phong,
+            };
+        }
+        o
     }
 
     /// The scene's camera with the overrides applied; a usage error when
@@ -224,7 +247,7 @@ pub fn render_scene_to_image(
     let mut renderer = SceneRenderer::new(gpu, scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
     let camera = req.look.camera(scene)?;
     let aspect = req.width as f32 / req.height.max(1) as f32;
-    let frame = Frame::from_scene_camera(&camera, aspect, req.time, req.look.options(gpu));
+    let frame = Frame::from_scene_camera(&camera, aspect, req.time, req.look.options(gpu, scene));
     Ok(cena_render::render_to_image(
         gpu,
         &mut renderer,
@@ -269,7 +292,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         other => anyhow::Error::new(other),
     })?;
-    let options = args.look.options(&gpu);
+    let options = args.look.options(&gpu, &scene);
     let aspect = width as f32 / height as f32;
     let frame_at = |t| Frame::from_scene_camera(&camera, aspect, t, options);
     match args.frames {

@@ -34,11 +34,16 @@ fn json_has_the_documented_shape() {
     );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
     assert_eq!(v["dialect"], "scene");
-    assert_eq!(v["window"]["width"], 800);
+    assert_eq!(
+        v["look"],
+        serde_json::json!({"name": "2021", "global_ambient": 0.2, "normals": "raw",
+            "texture_filter": "nearest-mipmap-linear", "lighting": "per vertex"})
+    );
+    assert_eq!(v["window"]["width"], 1366);
     assert_eq!(v["camera"]["fov"], 90.0);
     assert_eq!(
         v["camera"]["position"],
-        serde_json::json!([0.0, 0.0, 150.0])
+        serde_json::json!([0.0, 71.91383, 131.63737])
     );
     let lights = v["lights"].as_array().unwrap();
     assert_eq!(lights[0]["type"], "point");
@@ -49,12 +54,32 @@ fn json_has_the_documented_shape() {
     assert_eq!(inst.len(), 7);
     assert_eq!(inst[0]["model"], "sphere.3d");
     assert_eq!(inst[0]["texture"], "sun.png");
+    // The sun group's <color> is its ambient too (GL_COLOR_MATERIAL).
     assert_eq!(
         inst[0]["material"]["ambient"],
-        serde_json::json!([0.2, 0.2, 0.2])
+        serde_json::json!([1.0, 0.8, 0.0])
     );
     assert_eq!(inst[0]["world"].as_array().unwrap().len(), 16);
     assert!(inst.iter().any(|i| i["texture"].is_null()));
+}
+
+#[test]
+fn the_look_in_force_is_printed_and_can_be_overridden() {
+    let out = inspect(&[&scene("2021/full.xml")]);
+    let tree = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        tree.contains("look 2021 (global ambient 0.2, normals not renormalised"),
+        "{tree}"
+    );
+    let out = inspect(&[&scene("2021/full.xml"), "--look", "course", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    assert_eq!(v["look"]["name"], "course");
+    assert_eq!(v["look"]["global_ambient"], 1.0);
+    assert_eq!(v["look"]["normals"], "rescale");
+    let out = inspect(&[&scene("2021/full.xml"), "--look", "gl"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("2021, course or modern"), "{err}");
 }
 
 #[test]

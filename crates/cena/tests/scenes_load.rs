@@ -165,11 +165,13 @@ fn same_instance(sa: &Scene, a: &Instance, sb: &Scene, b: &Instance) -> Result<(
             tex(sb, b)
         ));
     }
+    // The 2021 file's one <color> is both its ambient and its diffuse
+    // (GL_COLOR_MATERIAL): the course file's diffuse.
     let m = &a.material;
     let n = &b.material;
     let close3 = |x: glam::Vec3, y: glam::Vec3| (x - y).abs().max_element() < 1e-4;
     if !(close3(m.diffuse, n.diffuse)
-        && close3(m.ambient, n.ambient)
+        && close3(m.diffuse, n.ambient)
         && close3(m.specular, n.specular)
         && close3(m.emissive, n.emissive)
         && (m.shininess - n.shininess).abs() < 1e-4)

@@ -28,7 +28,7 @@ fn render_times(gpu: &Gpu, scene: &Scene, look: &LookArgs, times: &[f32]) -> Vec
     let images = times
         .iter()
         .map(|&t| {
-            let frame = Frame::from_scene_camera(&camera, aspect, t, look.options(gpu));
+            let frame = Frame::from_scene_camera(&camera, aspect, t, look.options(gpu, scene));
             target.render(gpu, &mut r, scene, &frame);
             target.read(gpu).expect("read back")
         })

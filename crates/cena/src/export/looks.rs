@@ -16,17 +16,31 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use cena_mesh::formats::GlbBuilder;
-use cena_scene::{Material, Scene, TextureId};
+use cena_scene::{Material, Scene, TextureFilter, TextureId};
 use serde_json::json;
 
 /// Materials and textures added so far, so each distinct one is written once.
-#[derive(Default)]
 pub struct Looks {
     materials: HashMap<([u32; 13], Option<TextureId>), usize>,
     textures: HashMap<TextureId, Option<usize>>,
     sampler: Option<usize>,
+    /// The look's minification, which the one sampler carries.
+    pub filter: TextureFilter,
     /// One line per texture that could not be embedded.
     pub warnings: Vec<String>,
+}
+
+impl Looks {
+    /// Nothing written yet; textures sampled as `filter` says.
+    pub fn new(filter: TextureFilter) -> Looks {
+        Looks {
+            materials: HashMap::new(),
+            textures: HashMap::new(),
+            sampler: None,
+            filter,
+            warnings: Vec::new(),
+        }
+    }
 }
 
 /// `(2 / (n + 2))^¼`, or 1 for a surface with no specular colour.
@@ -129,12 +143,18 @@ impl Looks {
         made
     }
 
-    /// The one sampler: trilinear, repeating, as the renderer samples.
+    /// The one sampler: repeating, magnified linearly and minified as the
+    /// look says (GL's constants, which glTF uses).
     fn sampler(&mut self, b: &mut GlbBuilder) -> usize {
+        let min = match self.filter {
+            TextureFilter::Linear => 9729,
+            TextureFilter::NearestMipmapLinear => 9986,
+            TextureFilter::Trilinear => 9987,
+        };
         *self.sampler.get_or_insert_with(|| {
             b.add_object(
                 "samplers",
-                json!({"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 10497}),
+                json!({"magFilter": 9729, "minFilter": min, "wrapS": 10497, "wrapT": 10497}),
             )
         })
     }

@@ -91,6 +91,7 @@ impl Stage {
                 points,
                 period,
                 align,
+                ..
             } if self.level == 0 && self.motion.is_none() => {
                 self.motion = Some(Motion::Path {
                     points: points.clone(),
@@ -183,6 +184,7 @@ mod tests {
                 points: vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z],
                 period: 3.0,
                 align: true,
+                fixed_up: false,
             },
             Transform::Scale(Vec3::splat(2.0)),
         ];

@@ -305,6 +305,7 @@ fn transform_text(t: &Transform) -> String {
             points,
             period,
             align,
+            ..
         } => format!(
             "path of {} points, {period:.2} s{}",
             points.len(),
