@@ -21,7 +21,9 @@
 //! 3. **Borders.** Up to [`MAX_BORDER`] rows or columns at each edge of the
 //!    remaining rectangle that are one uniform non-background colour are
 //!    window border, and are peeled off (an accent-coloured border shares
-//!    the title bar's colour, so the title bar's columns include it).
+//!    the title bar's colour, so the title bar's columns include it); up to
+//!    [`MAX_THICK_BORDER`] when they are the title bar's colour (the thick
+//!    frames of older systems).
 //! 4. **Size.** What is left is the visible client area. Its full size is
 //!    what it measures, unless it is within [`SIZE_SLACK`] pixels of the
 //!    size the caller expects (a hint: the scene's `<window>` or `--size`),
@@ -54,8 +56,12 @@ pub const SAME_COLOUR: u8 = 10;
 /// A pixel this close to a row's dominant colour counts as that colour
 /// (anti-aliased title text and gradients).
 const NEAR_DOMINANT: u8 = 16;
-/// At most this many border rows or columns are peeled at each edge.
+/// At most this many border rows or columns are peeled at each edge ...
 pub const MAX_BORDER: u32 = 2;
+/// ... or this many, in the title bar's colour (a thick frame).
+pub const MAX_THICK_BORDER: u32 = 8;
+/// A thick frame's colour is within this of the title bar's.
+const FRAME_COLOUR: u8 = 24;
 /// A border row or column is at least this fraction one colour.
 const BORDER_FRACTION: f64 = 0.9;
 /// How many pixels a screenshot's client area may differ from the
@@ -214,18 +220,24 @@ pub fn find_client_area(
             _ => break,
         }
     }
-    for _ in 0..MAX_BORDER {
+    // Beyond MAX_BORDER, a border is peeled only in the title bar's own
+    // colour: the thick frames of older systems.
+    let title_colour = title.map(|t| t.colour);
+    let may_peel = |i: u32, c: [u8; 3]| {
+        i < MAX_BORDER || title_colour.is_some_and(|t| near(t, c, FRAME_COLOUR))
+    };
+    for i in 0..MAX_THICK_BORDER {
         match border_colour(col_pixels(screenshot, left, top, bottom), background) {
-            Some(c) if right - left > 1 => {
+            Some(c) if right - left > 1 && may_peel(i, c) => {
                 border_colours.push(c);
                 left += 1;
             }
             _ => break,
         }
     }
-    for _ in 0..MAX_BORDER {
+    for i in 0..MAX_THICK_BORDER {
         match border_colour(col_pixels(screenshot, right - 1, top, bottom), background) {
-            Some(c) if right - left > 1 => {
+            Some(c) if right - left > 1 && may_peel(i, c) => {
                 border_colours.push(c);
                 right -= 1;
             }
@@ -238,11 +250,12 @@ pub fn find_client_area(
         // The row above the title bar is the frame's top border.
         border_colours.push(dominant(row_pixels(screenshot, 0, 0, w)).0);
     }
-    for _ in 0..MAX_BORDER {
+    for i in 0..MAX_THICK_BORDER {
         let row = row_pixels(screenshot, bottom - 1, left, right);
         match border_colour(row, background) {
             Some(c)
                 if bottom - top > 1
+                    && may_peel(i, c)
                     && (border_colours.iter().any(|b| near(*b, c, SAME_COLOUR))
                         || is_grey_border(c)) =>
             {

@@ -22,8 +22,10 @@ pub struct WindowStyle {
     pub title: TitleFill,
     /// The title text's and buttons' colour.
     pub text: [u8; 3],
-    /// A one-pixel border around the whole window.
+    /// A border around the whole window ...
     pub border: Option<[u8; 3]>,
+    /// ... this many pixels wide (1 for Windows 10's).
+    pub border_width: u32,
     /// A one-pixel line between the title bar and the client.
     pub separator: Option<[u8; 3]>,
     /// Radius of the title bar's rounded top corners (0: square).
@@ -40,6 +42,7 @@ impl WindowStyle {
         title: TitleFill::Solid([255, 255, 255]),
         text: [0, 0, 0],
         border: Some([112, 112, 112]),
+        border_width: 1,
         separator: None,
         corner_radius: 0,
         outside: [255, 255, 255],
@@ -51,6 +54,7 @@ impl WindowStyle {
         title: TitleFill::Solid([32, 32, 32]),
         text: [255, 255, 255],
         border: Some([60, 60, 60]),
+        border_width: 1,
         separator: None,
         corner_radius: 0,
         outside: [255, 255, 255],
@@ -64,6 +68,7 @@ impl WindowStyle {
             title: TitleFill::Solid(accent),
             text: [255, 255, 255],
             border: Some(accent),
+            border_width: 1,
             separator: None,
             corner_radius: 0,
             outside: [255, 255, 255],
@@ -77,8 +82,22 @@ impl WindowStyle {
         title: TitleFill::Gradient([236, 236, 236], [211, 211, 211]),
         text: [77, 77, 77],
         border: None,
+        border_width: 0,
         separator: Some([176, 176, 176]),
         corner_radius: 5,
+        outside: [255, 255, 255],
+    };
+
+    /// A Windows 7-like basic frame: a light blue gradient title bar and
+    /// a 4-pixel border of the same blue.
+    pub const WINDOWS_7: Self = Self {
+        title_rows: 26,
+        title: TitleFill::Gradient([185, 209, 234], [205, 222, 240]),
+        text: [0, 0, 0],
+        border: Some([185, 209, 234]),
+        border_width: 4,
+        separator: None,
+        corner_radius: 0,
         outside: [255, 255, 255],
     };
 
@@ -88,6 +107,7 @@ impl WindowStyle {
         title: TitleFill::Solid([48, 48, 48]),
         text: [238, 238, 236],
         border: None,
+        border_width: 0,
         separator: None,
         corner_radius: 8,
         outside: [200, 200, 200],
@@ -115,7 +135,7 @@ fn title_colour(fill: TitleFill, row: u32, rows: u32) -> [u8; 3] {
 /// pixel lands at ([`client_offset`]).
 pub fn wrap(client: &RgbaImage, style: &WindowStyle) -> RgbaImage {
     let (cw, ch) = client.dimensions();
-    let b = u32::from(style.border.is_some());
+    let b = border_width(style);
     let sep = u32::from(style.separator.is_some());
     let (ox, oy) = client_offset(style);
     let w = cw + 2 * b;
@@ -125,7 +145,7 @@ pub fn wrap(client: &RgbaImage, style: &WindowStyle) -> RgbaImage {
         for x in 0..w {
             let border = style
                 .border
-                .filter(|_| x == 0 || y == 0 || x == w - 1 || y == h - 1);
+                .filter(|_| x < b || y < b || x >= w - b || y >= h - b);
             let p = if let Some(c) = border {
                 c
             } else if y < b + style.title_rows {
@@ -150,9 +170,17 @@ pub fn wrap(client: &RgbaImage, style: &WindowStyle) -> RgbaImage {
     img
 }
 
+fn border_width(style: &WindowStyle) -> u32 {
+    if style.border.is_some() {
+        style.border_width.max(1)
+    } else {
+        0
+    }
+}
+
 /// Where the client area starts in a window of this style.
 pub fn client_offset(style: &WindowStyle) -> (u32, u32) {
-    let b = u32::from(style.border.is_some());
+    let b = border_width(style);
     let sep = u32::from(style.separator.is_some());
     (b, b + style.title_rows + sep)
 }

@@ -7,7 +7,7 @@
 //! The kits hold only scenes and scripts. Their screenshots are made here:
 //! each reference is drawn by the conformance run's own rules from the
 //! models `tests/kits/EXPECTED` names (the truth), then put in the window
-//! frame it names. With the course folder (`CENA_SHARED`), three course
+//! frame it names. With the course folder (`CENA_SHARED`), four course
 //! screenshots are put in new frames as well. Skips without a GPU adapter
 //! unless `CENA_REQUIRE_GPU` is set.
 
@@ -88,6 +88,7 @@ fn style(frame: &str) -> Option<WindowStyle> {
         "accent" => Some(WindowStyle::windows_accent(rgb(arg))),
         "mac" => Some(WindowStyle::MAC),
         "gnome-dark" => Some(WindowStyle::GNOME_DARK),
+        "windows-7" => Some(WindowStyle::WINDOWS_7),
         "bare" | "border" => None,
         other => panic!("unknown frame {other}"),
     }

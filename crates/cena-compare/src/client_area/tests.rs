@@ -229,6 +229,7 @@ fn every_window_style_gives_the_exact_client() {
         ("accent grey", WindowStyle::windows_accent([118, 118, 118])),
         ("mac", WindowStyle::MAC),
         ("gnome dark", WindowStyle::GNOME_DARK),
+        ("windows 7", WindowStyle::WINDOWS_7),
     ];
     for size in [(96, 96), (120, 90)] {
         let c = client(size.0, size.1);
