@@ -39,6 +39,11 @@ pub struct Args {
     pub height: Option<u32>,
 }
 
+/// Whether [`run`] will render a PNG rather than open the viewer.
+pub fn renders_png(args: &Args) -> bool {
+    args.png || args.output.is_some() || display().is_none()
+}
+
 /// Runs the demo: the viewer when there is a display and no PNG was asked
 /// for, else a render.
 pub fn run(args: Args) -> anyhow::Result<()> {

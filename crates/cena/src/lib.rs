@@ -30,6 +30,26 @@ impl std::error::Error for UsageError {}
 
 /// A `--time` in seconds: any number an `f32` holds (clap alone would turn
 /// `1e300` into infinity and let the command fail later, far from the cause).
+/// Keeps Mesa's Vulkan device-selection layer out of a headless run.
+///
+/// That implicit layer orders GPUs by the display server's, so it connects
+/// to Wayland (and X11) even for an offscreen render; without
+/// `XDG_RUNTIME_DIR` (CI, containers, ssh) libwayland then prints
+/// "error: XDG_RUNTIME_DIR is invalid or not set" for a command that
+/// succeeds. A headless command has no display to match, so the layer has
+/// nothing to do; its manifest's own switch turns it off. The viewer keeps
+/// it (it picks the GPU that drives the screen).
+///
+/// Call it first thing in `main`, before any thread starts: setting the
+/// environment is only sound while the process has one thread.
+pub fn headless_process() {
+    if std::env::var_os("NODEVICE_SELECT").is_none() {
+        // SAFETY: called from `main` before any other thread exists, so no
+        // other code can read or write the environment concurrently.
+        unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
+    }
+}
+
 pub fn parse_seconds(s: &str) -> Result<f32, String> {
     let v: f64 = s
         .trim()

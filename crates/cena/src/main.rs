@@ -39,6 +39,14 @@ enum Command {
 
 fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
+    let headless = match &cli.command {
+        Command::View(_) => false,
+        Command::Demo(a) => demo::renders_png(a),
+        _ => true,
+    };
+    if headless {
+        cena::headless_process();
+    }
     cena::logging::init(cli.verbose);
     let result = match cli.command {
         Command::Generate(a) => generate::run(a),

@@ -287,3 +287,44 @@ fn the_scenes_own_folder_as_a_model_is_named() {
     );
     assert!(!dir.path().join("out.png").exists());
 }
+
+/// Without `XDG_RUNTIME_DIR` (CI, containers, ssh), a headless render says
+/// nothing on stderr: Mesa's device-selection layer, which would connect to
+/// Wayland and complain, is kept out of headless commands.
+#[test]
+fn a_headless_render_without_xdg_runtime_dir_prints_nothing() {
+    if !has_gpu() {
+        return;
+    }
+    let dir = scene_dir("sphere.3d");
+    for args in [
+        &["render", "scene.xml", "-o", "out.png"][..],
+        &[
+            "bench",
+            "scene.xml",
+            "--frames",
+            "2",
+            "--warmup",
+            "0",
+            "--width",
+            "32",
+            "--height",
+            "32",
+        ][..],
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_cena"))
+            .args(args)
+            .current_dir(dir.path())
+            .env_remove("XDG_RUNTIME_DIR")
+            .env_remove("WAYLAND_DISPLAY")
+            .env_remove("NODEVICE_SELECT")
+            .output()
+            .expect("run cena");
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        assert!(
+            o.stderr.is_empty(),
+            "{args:?} wrote to stderr: {}",
+            stderr(&o)
+        );
+    }
+}

@@ -30,6 +30,9 @@ struct Cli {
 
 fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
+    if cli.render.is_some() {
+        cena::headless_process();
+    }
     cena::logging::init(cli.verbose);
     let result = match cli.render {
         Some(output) => render(output, cli.fps, cli.view),
