@@ -209,3 +209,62 @@ fn minification_filters_are_ordered_by_how_much_pattern_survives() {
         );
     }
 }
+
+/// The 2021 dialect's `<color>` through its XML, in its look: glColor under
+/// GL_COLOR_MATERIAL, so a plane lit head-on by a white directional light
+/// shows 0.2 × c (global ambient) + c (diffuse, n·l = 1), clamped after
+/// lighting; the colour stays in force for the next sibling group; and 255
+/// saturates instead of being read as 0–255.
+#[test]
+fn the_2021_colour_is_ambient_and_diffuse_state_clamped_after_lighting() {
+    let Some(gpu) = gpu() else { return };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let plane = cena_mesh::primitives::plane(1.0, 1);
+    cena_mesh::write_model(&dir.path().join("plane.3d"), &plane).expect("model written");
+    let xml = r#"<scene>
+  <camera><position x="0" y="5" z="0"/><lookAt x="0" y="0" z="0"/><up x="0" y="0" z="-1"/>
+    <projection fov="60" near="1" far="100"/></camera>
+  <lights><light type="DIRECTIONAL" x="0" y="1" z="0"/></lights>
+  <group><translate x="-1.5"/><color r="0.5" g="0.25" b="0"/><models><model file="plane.3d"/></models></group>
+  <group><models><model file="plane.3d"/></models></group>
+  <group><translate x="1.5"/><color r="255" g="0.5" b="0"/><models><model file="plane.3d"/></models></group>
+</scene>"#;
+    let path = dir.path().join("s.xml");
+    std::fs::write(&path, xml).expect("scene written");
+    let scene = cena_scene::load(&path).expect("scene loads");
+    let mut r = cena_render::SceneRenderer::new(
+        &gpu,
+        &scene,
+        cena_render::OFFSCREEN_FORMAT,
+        &cena_render::LoadSettings::default(),
+    )
+    .expect("renderer");
+    let o = RenderOptions::default().with_look(Look::Y2021.rules(scene.dialect));
+    let (w, h) = (240u32, 80u32);
+    let frame = cena_render::Frame::from_scene_camera(&scene.camera, w as f32 / h as f32, 0.0, o);
+    let img = cena_render::render_to_image(&gpu, &mut r, &scene, (w, h), &frame).expect("render");
+    let lit = |c: Vec3| (c * 1.2).clamp(Vec3::ZERO, Vec3::ONE) * 255.0;
+    // World x → pixel: the view spans ±5 tan 30° × aspect.
+    let half = 5.0 * 30f32.to_radians().tan() * w as f32 / h as f32;
+    let px = |x: f32| ((x / half + 1.0) * w as f32 / 2.0) as u32;
+    for (x, want, what) in [
+        (-1.5, lit(Vec3::new(0.5, 0.25, 0.0)), "the first colour"),
+        (
+            0.0,
+            lit(Vec3::new(0.5, 0.25, 0.0)),
+            "the next sibling, still in force",
+        ),
+        (
+            1.5,
+            lit(Vec3::new(255.0, 0.5, 0.0)),
+            "255 saturates after lighting",
+        ),
+    ] {
+        let p = img.get_pixel(px(x), h / 2).0;
+        let got = Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
+        if (got - want).abs().max_element() > 1.5 {
+            let path = save(&img, "colour_2021");
+            panic!("{what}: pixel {got}, the equation gives {want}; image {path:?}");
+        }
+    }
+}
