@@ -145,7 +145,9 @@ fn make_reference(
             }
         }
         let last = words.len() - 1;
-        words[last] = truth.join(&words[last]).to_string_lossy().into_owned();
+        let out = truth.join(&words[last]);
+        std::fs::create_dir_all(out.parent().unwrap()).unwrap();
+        words[last] = out.to_string_lossy().into_owned();
         cena::generate::generate_from_args(&words, false)
             .unwrap_or_else(|err| panic!("{}/{}: make {m}: {err:#}", e.kit, e.test));
     }

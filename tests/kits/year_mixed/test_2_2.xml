@@ -11,7 +11,7 @@
             <translate x="0" y="0.5" z="0" />
         </transform>
         <models>
-            <model file="cylinder.3d" /> <!-- generator cylinder 1 2 10 2 cylinder.3d -->
+            <model file="..\models\cylinder.3d" /> <!-- generator cylinder 1 2 10 2 ../models/cylinder.3d -->
         </models>
     </group>
 </world>

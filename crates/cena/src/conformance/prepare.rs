@@ -38,12 +38,21 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
         .xml
         .file_name()
         .context("scene path has no file name")?;
-    let xml = dir.join(file_name);
-    copy(&case.xml, &xml)?;
-
     // The scene's own message names file:line:col; nothing is put before it.
     let scene = cena_scene::load_with(&case.xml, &LoadOptions { check_files: false })
         .map_err(anyhow::Error::new)?;
+    // Files named above the scene's folder (`../models/x.3d`) stay inside
+    // the working folder: the copy of the scene goes that many folders down.
+    let above = scene
+        .meshes
+        .iter()
+        .chain(&scene.textures)
+        .map(|f| folders_above(&f.written))
+        .max()
+        .unwrap_or(0);
+    let scene_dir = (0..above).fold(dir.clone(), |d, _| d.join("scene"));
+    let xml = scene_dir.join(file_name);
+    copy(&case.xml, &xml)?;
     let mut notes = Vec::new();
     let mut comments = commands::extract(&text);
     for c in &mut comments {
@@ -52,7 +61,7 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
     let mut models: Vec<(PathBuf, &FileRef, ModelRef)> = Vec::new();
     let mut made = HashSet::new();
     for mesh in &scene.meshes {
-        let dest = dest_in(&dir, mesh)?;
+        let dest = dest_in(&scene_dir, &dir, mesh)?;
         if made.insert(dest.clone()) {
             let model = ModelRef {
                 written: mesh.written.clone(),
@@ -102,7 +111,7 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
     }
     for file in scene.textures.iter().chain(&extra_sources(&scene)) {
         if file.path.is_file() {
-            copy(&file.path, &dest_in(&dir, file)?)?;
+            copy(&file.path, &dest_in(&scene_dir, &dir, file)?)?;
         } else {
             notes.push(format!("{} is missing", file.written));
         }
@@ -169,16 +178,41 @@ fn extra_sources(scene: &cena_scene::Scene) -> Vec<FileRef> {
         .collect()
 }
 
-/// Where a referenced file goes in the working folder: the same relative
-/// path, so the copied XML finds it. Paths that leave the folder cannot be
-/// mirrored there.
-fn dest_in(dir: &Path, file: &FileRef) -> anyhow::Result<PathBuf> {
-    let rel = Path::new(&file.written);
-    if rel
-        .components()
-        .all(|c| matches!(c, Component::Normal(_) | Component::CurDir))
-    {
-        Ok(dir.join(rel))
+/// How many folders above the scene's a path it names reaches:
+/// `../models/x.3d` 1, `models/x.3d` 0 (`\\` read as `/`).
+fn folders_above(written: &str) -> usize {
+    let mut depth: i64 = 0;
+    let mut lowest: i64 = 0;
+    for part in written.replace('\\', "/").split('/') {
+        match part {
+            "" | "." => {}
+            ".." => depth -= 1,
+            _ => depth += 1,
+        }
+        lowest = lowest.min(depth);
+    }
+    usize::try_from(-lowest).unwrap_or(0)
+}
+
+/// Where a referenced file goes in the working folder `dir`: the same
+/// path relative to the scene's copy in `scene_dir` (`\\` read as `/`), so
+/// the copied XML finds it. Absolute paths, and paths that leave `dir`,
+/// cannot be mirrored there.
+fn dest_in(scene_dir: &Path, dir: &Path, file: &FileRef) -> anyhow::Result<PathBuf> {
+    let written = file.written.replace('\\', "/");
+    let rel = Path::new(&written);
+    let mut dest = scene_dir.to_path_buf();
+    let mut inside = !rel.has_root() && !written.contains(':');
+    for c in rel.components() {
+        match c {
+            Component::Normal(n) => dest.push(n),
+            Component::CurDir => {}
+            Component::ParentDir => inside &= dest.pop(),
+            _ => inside = false,
+        }
+    }
+    if inside && dest.starts_with(dir) && dest != dir {
+        Ok(dest)
     } else {
         Err(anyhow!(
             "{}:{}:{}: {} points outside the scene's folder, so it cannot be copied into {}",

@@ -238,3 +238,25 @@ fn an_unloadable_scene_is_an_error_that_starts_with_its_place() {
         "{err}"
     );
 }
+
+#[test]
+fn models_above_the_scenes_folder_stay_inside_the_working_folder() {
+    let root = tempfile::tempdir().unwrap();
+    let phase = root.path().join("phase_1");
+    std::fs::create_dir(&phase).unwrap();
+    let xml = one_model_scene(
+        &phase,
+        "test_4_9.xml",
+        "..\\models\\ball.3d",
+        "<!-- generator sphere 1 4 4 ../models/ball.3d -->",
+    );
+    let out = tempfile::tempdir().unwrap();
+    let p = prepare(&case(xml), out.path()).unwrap();
+    let dir = out.path().join("test_4_9");
+    assert_eq!(p.xml, dir.join("scene").join("test_4_9.xml"));
+    assert!(dir.join("models").join("ball.3d").is_file());
+    cena_scene::load(&p.xml).expect("the copy finds its model");
+    assert_eq!(folders_above("../../a/b.3d"), 2);
+    assert_eq!(folders_above("a/../../b.3d"), 1);
+    assert_eq!(folders_above("a\\b.3d"), 0);
+}
