@@ -68,3 +68,76 @@ pub(crate) fn curves(curves: &[Curve], out: &mut Vec<LineVertex>) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A scene whose last model is a plane far behind the camera, textured
+    /// with `corners` (the four corner texels; the rest of the image white)
+    /// or untextured.
+    fn scene_with_last_texture(dir: &std::path::Path, corners: Option<[u8; 3]>) -> Scene {
+        cena_mesh::write_model(&dir.join("p.3d"), &cena_mesh::primitives::plane(1.0, 1))
+            .expect("model written");
+        let texture = match corners {
+            Some(c) => {
+                let img = image::RgbImage::from_fn(8, 8, |x, y| {
+                    let corner = (x == 0 || x == 7) && (y == 0 || y == 7);
+                    image::Rgb(if corner { c } else { [255; 3] })
+                });
+                img.save(dir.join("t.png")).expect("texture written");
+                r#"<texture file="t.png"/>"#
+            }
+            None => "",
+        };
+        let xml = format!(
+            r#"<world><camera><position x="3" y="2" z="4"/><lookAt x="0" y="0" z="0"/></camera>
+            <group><transform><translate x="-300" y="-200" z="-400"/></transform>
+            <models><model file="p.3d">{texture}</model></models></group></world>"#
+        );
+        let path = dir.join("s.xml");
+        std::fs::write(&path, xml).expect("scene written");
+        cena_scene::load(&path).expect("scene loads")
+    }
+
+    fn count(img: &image::RgbaImage, c: [u8; 3]) -> usize {
+        img.pixels().filter(|p| p.0[..3] == c).count()
+    }
+
+    /// The axes take the last model's texture as the course engine left it
+    /// bound: their colour times the mean of its corner texels; without a
+    /// texture they are the pure colours.
+    #[test]
+    fn axes_are_tinted_by_the_last_models_texture() {
+        let Ok(gpu) = crate::Gpu::headless() else {
+            eprintln!("skipping: no GPU adapter");
+            return;
+        };
+        let dir = tempfile::tempdir().expect("temp dir");
+        for (corners, want) in [
+            (Some([200, 100, 40]), [[200, 0, 0], [0, 100, 0], [0, 0, 40]]),
+            (None, [[255, 0, 0], [0, 255, 0], [0, 0, 255]]),
+        ] {
+            let scene = scene_with_last_texture(dir.path(), corners);
+            assert_eq!(axes_texture(&scene).is_some(), corners.is_some());
+            let options = crate::RenderOptions {
+                axes: true,
+                msaa: 1,
+                ..crate::RenderOptions::default()
+            };
+            let mut r = crate::SceneRenderer::new(
+                &gpu,
+                &scene,
+                crate::OFFSCREEN_FORMAT,
+                &crate::LoadSettings::default(),
+            )
+            .expect("renderer");
+            let frame = crate::Frame::from_scene_camera(&scene.camera, 1.0, 0.0, options);
+            let img =
+                crate::render_to_image(&gpu, &mut r, &scene, (128, 128), &frame).expect("render");
+            for c in want {
+                assert!(count(&img, c) > 40, "{corners:?}: axis {c:?} missing");
+            }
+        }
+    }
+}
