@@ -91,7 +91,7 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
                     mesh.span.col as usize,
                 );
                 if let Some(mut cmd) = by_name {
-                    cmd.origin = case.xml.clone();
+                    cmd.origin = mesh.span.file.clone();
                     if let Some(n) = &cmd.note {
                         notes.push(format!("{}: {n}", cmd.at()));
                     }
@@ -101,7 +101,7 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
                 return Err(anyhow!(
                     "{}:{}:{}: model {} has no generator command in the comments or a script, \
                      no file, and a name that spells none",
-                    case.xml.display(),
+                    mesh.span.file.display(),
                     mesh.span.line,
                     mesh.span.col,
                     mesh.written
