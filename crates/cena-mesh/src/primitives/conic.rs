@@ -1,6 +1,8 @@
-//! Cone, cylinder and ring: surfaces with flat discs, where texture space is
-//! laid out as discs too, so a disc-shaped part of an image lands on a
-//! disc-shaped part of the model.
+//! Cone, cylinder and ring: surfaces with flat discs. Their discs (caps,
+//! the cone's base, the ring) are laid out as discs of texture space too, so
+//! a disc-shaped part of an image lands on a disc-shaped part of the model;
+//! sides wrap the image around (the cone's in the course's layout) or, in
+//! the 2021 layout, the cone's side is a disc as well.
 
 use super::{Diagonal, UvLayout, column_strip, f32x3, frac, grid_strips, index, turn_table, unit};
 use crate::{Mesh, Primitives, Vertex};
