@@ -195,6 +195,7 @@ impl Running {
         let clock = Clock::new(s.time, s.frames.is_some() || s.script.is_some());
         let mut viewer = Viewer::new(s.scene_path.clone(), scene, &renderer, clock);
         viewer.options = s.look.options(&gpu, &viewer.scene);
+        viewer.look = s.look.look_for(&viewer.scene);
         viewer.viewport = Vec2::new(config.width as f32, config.height as f32);
         let gui = Gui::new(&window, &gpu.device, format);
         let gpu_label = if gpu.caps.timestamps {

@@ -134,6 +134,16 @@ fn inspector(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
             ui.checkbox(&mut o.bounds, "bounds (B)");
             ui.checkbox(&mut o.lighting, "lighting (L)");
             ui.checkbox(&mut o.culling, "frustum culling");
+            ui.horizontal(|ui| {
+                ui.label("look");
+                let before = v.look;
+                for look in cena_scene::Look::ALL {
+                    ui.radio_value(&mut v.look, look, look.name());
+                }
+                if v.look != before {
+                    v.options = v.options.with_look(v.look.rules(v.scene.dialect));
+                }
+            });
         });
     egui::CollapsingHeader::new("Picked")
         .default_open(true)

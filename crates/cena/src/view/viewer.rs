@@ -55,6 +55,8 @@ pub struct Viewer {
     pub camera: CameraRig,
     pub clock: Clock,
     pub options: RenderOptions,
+    /// The look `options` carries (the dialect's, `--look`, or the panel's).
+    pub look: cena_scene::Look,
     pub show_panel: bool,
     pub show_help: bool,
     pub viewport: Vec2,
@@ -130,7 +132,9 @@ impl Viewer {
             lights: scene.lights.clone(),
             camera: CameraRig::new(view, lens, radius),
             clock,
-            options: RenderOptions::default(),
+            look: cena_scene::Look::for_dialect(scene.dialect),
+            options: RenderOptions::default()
+                .with_look(cena_scene::Look::for_dialect(scene.dialect).rules(scene.dialect)),
             show_panel: false,
             show_help: false,
             viewport,
