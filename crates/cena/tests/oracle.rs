@@ -19,10 +19,10 @@ use cena_compare::{RgbaImage, Stats, Tolerance, check_match, compare_with_slack}
 /// texture sampler, so the same triangles cover the same pixels and the
 /// same texels are fetched; what differs is arithmetic: GL's fixed-function
 /// lighting is Mesa's own generated vertex program, cena's is WGSL, so a
-/// vertex colour may round the other way. Measured on the course-look
-/// scenes here: at most 1/255 anywhere, on no more than a handful of
-/// pixels (textures sampled without mipmaps included, even where the
-/// checker aliases). The bars leave room for rounding and a few edge
+/// vertex colour may round the other way. Measured on every scene here
+/// under both looks: at most 1/255 anywhere, mean at most 0.00025
+/// (textures included, with and without mipmaps, even where the checker
+/// aliases). The bars leave room for rounding and a few edge
 /// pixels, and no more: a rule that changes one small sphere's shading
 /// (about 0.5 % of the picture) fails, and each scene's two looks differ
 /// by 5 to 300 times the mean and 24 to 260 times the pixel share allowed
