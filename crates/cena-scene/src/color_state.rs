@@ -49,6 +49,18 @@ impl ColorState {
         self.models.push((key, node, index));
     }
 
+    /// Adds what `file` recorded (keys relative to its own text, nodes by
+    /// its entry ids) for one place it is spliced in: each key after
+    /// `prefix` (the offsets of the `<input>`s that lead there), each node
+    /// through `node`.
+    pub fn splice(&mut self, file: &ColorState, prefix: &[u32], node: impl Fn(NodeId) -> NodeId) {
+        let key = |k: &DocKey| -> DocKey { prefix.iter().chain(k).copied().collect() };
+        self.colors
+            .extend(file.colors.iter().map(|(k, v)| (key(k), *v)));
+        self.models
+            .extend(file.models.iter().map(|(k, n, i)| (key(k), node(*n), *i)));
+    }
+
     /// Gives every recorded model the colour in force where it is drawn,
     /// in the steady state: a frame starts white when a skybox (drawn
     /// first) resets the colour, else with the document's last colour.

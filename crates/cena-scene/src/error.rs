@@ -4,6 +4,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use crate::limits::thousands;
 use crate::model::{Span, Warning};
 
 /// A scene file that cannot be used. Every variant that comes from the
@@ -52,6 +53,60 @@ pub enum SceneError {
     /// `<input>` files include each other in a loop.
     #[error("{span}: include cycle: {}", chain_text(chain))]
     IncludeCycle { span: Span, chain: Vec<PathBuf> },
+    /// The scene expands (through its includes) to more than its
+    /// [`crate::Limits`] allow: refused as soon as the count passes the
+    /// budget, before the scene is built.
+    #[error(
+        "{span}: the scene expands to more than {} {what}: {} counted by here{}{}",
+        thousands(*limit),
+        thousands(*reached),
+        via_text(chain),
+        raise_hint(what)
+    )]
+    TooLarge {
+        /// Where the count passed the budget (an `<input>`, a group, a curve).
+        span: Span,
+        /// What was counted: "model instances", "groups", "curve points", ...
+        what: &'static str,
+        limit: u64,
+        reached: u64,
+        /// The `<input>` elements that led there, outermost first.
+        chain: Vec<Span>,
+    },
+    /// A scene file larger than the budget of bytes to read, refused from
+    /// its size before it is read.
+    #[error(
+        "{}: the scene file is {} bytes, more than the {} bytes a scene may read (expected a scene file under {} MiB)",
+        path.display(),
+        thousands(*size),
+        thousands(*limit),
+        limit >> 20
+    )]
+    FileTooLarge {
+        path: PathBuf,
+        size: u64,
+        limit: u64,
+    },
+}
+
+/// ` (through a.xml:3:5 → b.xml:2:3)` for the chain of `<input>` spans, or
+/// nothing when the count passed in the scene file itself.
+fn via_text(chain: &[Span]) -> String {
+    if chain.is_empty() {
+        return String::new();
+    }
+    let shown: Vec<String> = chain.iter().map(Span::to_string).collect();
+    format!(", through the includes {}", shown.join(" → "))
+}
+
+/// What to do about a budget: the flag that raises it, where there is one.
+fn raise_hint(what: &str) -> &'static str {
+    match what {
+        "model instances" | "groups" => {
+            " (expected fewer; if the scene is meant to be this large, raise the budget with --max-instances N)"
+        }
+        _ => " (expected fewer; the budget is fixed, see docs/robustness.md)",
+    }
 }
 
 /// The chain with paths shown relative to the first file's folder, so it
@@ -74,13 +129,14 @@ impl SceneError {
     /// Where in which file the problem is, if it is in a file's contents.
     pub fn span(&self) -> Option<&Span> {
         match self {
-            SceneError::Io { .. } => None,
+            SceneError::Io { .. } | SceneError::FileTooLarge { .. } => None,
             SceneError::Xml { span, .. }
             | SceneError::BadValue { span, .. }
             | SceneError::MissingAttribute { span, .. }
             | SceneError::Invalid { span, .. }
             | SceneError::MissingFile { span, .. }
-            | SceneError::IncludeCycle { span, .. } => Some(span),
+            | SceneError::IncludeCycle { span, .. }
+            | SceneError::TooLarge { span, .. } => Some(span),
         }
     }
 

@@ -25,6 +25,8 @@ pub mod error;
 pub mod eval;
 mod eval_parallel;
 mod eval_program;
+mod expand;
+mod limits;
 mod loader;
 pub mod look;
 pub mod model;
@@ -41,6 +43,7 @@ pub use common::{DEFAULT_WINDOW, WINDOW_2021};
 pub use error::SceneError;
 pub use eval::{CURVE_SAMPLES, Curve, normal_matrix};
 pub use eval_parallel::{EvalPlan, PARALLEL_MIN_WORK};
+pub use limits::{DEFAULT_MAX_INSTANCES, Limits};
 pub use loader::LoadOptions;
 pub use look::{Look, LookRules, NormalRule, TextureFilter};
 pub use model::*;
@@ -51,15 +54,38 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
     load_with(path, &LoadOptions::default())
 }
 
-/// Loads the scene file at `path` with the given strictness.
+/// Loads the scene file at `path` with the given strictness, under the
+/// process's budget ([`Limits::process_default`]).
 pub fn load_with(path: &Path, opts: &LoadOptions) -> Result<Scene, SceneError> {
+    load_with_limits(path, opts, &Limits::process_default())
+}
+
+/// Loads the scene file at `path` under the budget `limits`: what it
+/// expands to through its includes is counted as it is read, and a scene
+/// that passes the budget is a [`SceneError::TooLarge`].
+pub fn load_with_limits(
+    path: &Path,
+    opts: &LoadOptions,
+    limits: &Limits,
+) -> Result<Scene, SceneError> {
+    if let Ok(meta) = std::fs::metadata(path)
+        && meta.is_file()
+        && meta.len() > limits.max_bytes
+    {
+        return Err(SceneError::FileTooLarge {
+            path: path.to_path_buf(),
+            size: meta.len(),
+            limit: limits.max_bytes,
+        });
+    }
     let bytes = std::fs::read(path).map_err(|reason| SceneError::Io {
         path: path.to_path_buf(),
         reason,
     })?;
     let mut warnings = Vec::new();
     let src = xml::SourceText::decode(path, &bytes, &mut warnings);
-    parts::load_source(src, opts, warnings)
+    drop(bytes);
+    parts::load_source(src, opts, limits, warnings)
 }
 
 /// Loads a scene from its text; `path` is where it claims to live, used in
@@ -68,8 +94,18 @@ pub fn load_str(xml: &str, path: &Path) -> Result<Scene, SceneError> {
     load_str_with(xml, path, &LoadOptions::default())
 }
 
-/// [`load_str`] with the given strictness.
+/// [`load_str`] with the given strictness, under the process's budget.
 pub fn load_str_with(xml: &str, path: &Path, opts: &LoadOptions) -> Result<Scene, SceneError> {
+    load_str_with_limits(xml, path, opts, &Limits::process_default())
+}
+
+/// [`load_str_with`] under the budget `limits`.
+pub fn load_str_with_limits(
+    xml: &str,
+    path: &Path,
+    opts: &LoadOptions,
+    limits: &Limits,
+) -> Result<Scene, SceneError> {
     let text = xml.strip_prefix('\u{feff}').unwrap_or(xml).to_string();
-    parts::load_source(xml::SourceText::new(path, text), opts, Vec::new())
+    parts::load_source(xml::SourceText::new(path, text), opts, limits, Vec::new())
 }

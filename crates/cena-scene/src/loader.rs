@@ -10,6 +10,7 @@ use roxmltree::Attribute;
 
 use crate::color_state::{ColorState, DocKey};
 use crate::error::SceneError;
+use crate::limits::{Counts, Limits};
 use crate::model::{FileRef, MeshId, Node, NodeId, Span, TextureId, Warning};
 use crate::xml::SourceText;
 
@@ -34,11 +35,46 @@ impl Default for LoadOptions {
 /// How deep `<input>` includes may nest before we call it a mistake.
 const MAX_INCLUDE_DEPTH: usize = 64;
 
+/// One item of a file's groups, in document order: a group read from the
+/// file, or an `<input>` that splices in another file's groups there.
+/// Parents are ids of earlier entries of the same file (`None`: wherever
+/// the file itself is spliced in).
+pub(crate) enum Entry {
+    Node(Node),
+    Include {
+        /// Index into [`Loader::templates`].
+        template: u32,
+        parent: Option<NodeId>,
+        /// The byte offset of the `<input>`, for the 2021 colour order.
+        offset: u32,
+    },
+}
+
+/// A file read once, however often it is included: its entries, the
+/// 2021 colour state it records (keys relative to the file), and what it
+/// expands to with its own includes.
+pub(crate) struct Template {
+    pub entries: Vec<Entry>,
+    pub colors: ColorState,
+    pub counts: Counts,
+}
+
 /// Everything gathered across the scene file and its includes.
 #[derive(Default)]
 pub(crate) struct Loader {
     pub opts: LoadOptions,
-    pub nodes: Vec<Node>,
+    pub limits: Limits,
+    /// The groups of the file being read.
+    pub entries: Vec<Entry>,
+    /// Every file read so far, each once; the scene file's comes last.
+    pub templates: Vec<Template>,
+    /// The template of each file read, by [`include_key`](crate::parts).
+    pub template_of: HashMap<PathBuf, u32>,
+    /// What the scene expands to so far: every file open on the include
+    /// chain counted as far as it is read, each earlier include in full.
+    pub total: Counts,
+    /// Bytes of scene files read, each file once.
+    pub bytes_read: u64,
     pub meshes: Vec<FileRef>,
     mesh_ids: HashMap<PathBuf, MeshId>,
     pub textures: Vec<FileRef>,
@@ -47,30 +83,74 @@ pub(crate) struct Loader {
     pub sources: Vec<PathBuf>,
     /// The files being included, outermost first, for cycle errors.
     pub include_chain: Vec<PathBuf>,
-    /// The byte offsets of the `<input>` elements that led to the file
-    /// being read, outermost first: the start of every [`DocKey`] made in it.
-    pub input_offsets: Vec<u32>,
-    /// The 2021 dialect's `<color>` state, resolved once everything is read.
+    /// The `<input>` elements that led to the file being read, outermost
+    /// first, for budget errors.
+    pub input_spans: Vec<Span>,
+    /// The 2021 dialect's `<color>` state of the file being read, resolved
+    /// once everything is read.
     pub colors: ColorState,
 }
 
 impl Loader {
-    pub fn new(opts: LoadOptions) -> Loader {
+    pub fn new(opts: LoadOptions, limits: Limits) -> Loader {
         Loader {
             opts,
+            limits,
             ..Default::default()
         }
     }
 
-    /// Adds a node under `parent` (or as a root when `None`).
-    pub fn add_node(&mut self, mut node: Node, parent: Option<NodeId>) -> NodeId {
-        let id = NodeId(self.nodes.len() as u32);
+    /// Adds a node of the file being read under `parent` (or at the file's
+    /// top level when `None`), counting it and its models against the
+    /// budget first.
+    pub fn add_node(
+        &mut self,
+        mut node: Node,
+        parent: Option<NodeId>,
+    ) -> Result<NodeId, SceneError> {
+        self.total.groups += 1;
+        self.total.instances += node.models.len() as u64;
+        self.check_budget(&node.span, &[])?;
+        let id = NodeId(self.entries.len() as u32);
         node.parent = parent;
-        self.nodes.push(node);
-        if let Some(p) = parent {
-            self.nodes[p.0 as usize].children.push(id);
+        self.entries.push(Entry::Node(node));
+        Ok(id)
+    }
+
+    /// An error at `span` when the counts so far pass the budget; `more`
+    /// is added to the chain of `<input>`s (the one at `span`, when it is
+    /// the include that passed it).
+    pub fn check_budget(&self, span: &Span, more: &[Span]) -> Result<(), SceneError> {
+        let Some((what, limit, reached)) = self.total.over(&self.limits) else {
+            return Ok(());
+        };
+        let mut chain = self.input_spans.clone();
+        chain.extend_from_slice(more);
+        Err(SceneError::TooLarge {
+            span: span.clone(),
+            what,
+            limit,
+            reached,
+            chain,
+        })
+    }
+
+    /// Counts `n` more bytes of scene files read, for the file at `span`'s
+    /// `<input>`.
+    pub fn count_bytes(&mut self, n: u64, span: &Span) -> Result<(), SceneError> {
+        self.bytes_read = self.bytes_read.saturating_add(n);
+        if self.bytes_read <= self.limits.max_bytes {
+            return Ok(());
         }
-        id
+        let mut chain = self.input_spans.clone();
+        chain.push(span.clone());
+        Err(SceneError::TooLarge {
+            span: span.clone(),
+            what: "bytes of scene files",
+            limit: self.limits.max_bytes,
+            reached: self.bytes_read,
+            chain,
+        })
     }
 
     /// Records a file read, once.
@@ -122,11 +202,45 @@ impl Cx<'_> {
         Cx { l, src, dir }
     }
 
-    /// Where `n` is in the document with its includes spliced in.
+    /// Where `n` is in its file; the offsets of the `<input>`s that
+    /// splice the file in are put before it when the scene is built.
     pub fn doc_key(&self, n: XNode) -> DocKey {
-        let mut key = self.l.input_offsets.clone();
-        key.push(n.range().start as u32);
-        key
+        vec![n.range().start as u32]
+    }
+
+    /// An error at the `<light>` `c` when the scene already has `so_far`
+    /// lights, the budget's worth.
+    pub fn count_light(&self, c: XNode, so_far: usize) -> Result<(), SceneError> {
+        let limit = self.l.limits.max_lights;
+        if (so_far as u64) < limit {
+            return Ok(());
+        }
+        Err(SceneError::TooLarge {
+            span: self.span(c),
+            what: "lights",
+            limit,
+            reached: so_far as u64 + 1,
+            chain: Vec::new(),
+        })
+    }
+
+    /// Counts the `n` points of the timed `<translate>` `c` against the
+    /// budget, before they are read.
+    pub fn count_curve_points(&mut self, c: XNode, n: usize) -> Result<(), SceneError> {
+        let n = n as u64;
+        let per_curve = self.l.limits.max_points_per_curve;
+        if n > per_curve {
+            return Err(SceneError::Invalid {
+                span: self.span(c),
+                message: format!(
+                    "this <translate> has {} points, more than the {} one curve may have (expected a shorter path)",
+                    crate::limits::thousands(n),
+                    crate::limits::thousands(per_curve)
+                ),
+            });
+        }
+        self.l.total.curve_points += n;
+        self.l.check_budget(&self.span(c), &[])
     }
 
     pub fn span(&self, n: XNode) -> Span {

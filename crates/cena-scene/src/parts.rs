@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use crate::animation::AnimationTables;
 use crate::common::{DEFAULT_WINDOW, WINDOW_2021};
 use crate::error::SceneError;
-use crate::loader::{Cx, LoadOptions, Loader, XNode, tag};
+use crate::limits::Limits;
+use crate::loader::{Cx, Entry, LoadOptions, Loader, Template, XNode, tag};
 use crate::model::{Camera, Dialect, Light, NodeId, Scene, Skybox, Span, Window};
 use crate::xml::{self, SourceText};
 use crate::{repair, scene2021, world};
@@ -18,17 +19,18 @@ pub(crate) struct Parts {
     pub camera: Option<Camera>,
     pub lights: Vec<Light>,
     pub skybox: Option<Skybox>,
-    pub roots: Vec<NodeId>,
 }
 
 /// Loads the scene whose text is `src`.
 pub(crate) fn load_source(
     src: SourceText,
     opts: &LoadOptions,
+    limits: &Limits,
     mut warnings: Vec<crate::Warning>,
 ) -> Result<Scene, SceneError> {
-    let mut l = Loader::new(*opts);
+    let mut l = Loader::new(*opts, *limits);
     l.warnings.append(&mut warnings);
+    l.bytes_read = src.text.len() as u64;
     l.note_source(&src.path);
     l.include_chain.push(include_key(&src.path));
     let (repaired, mut w) = repair::repair(&src);
@@ -59,16 +61,24 @@ pub(crate) fn load_source(
         Dialect::World => DEFAULT_WINDOW,
         Dialect::Scene2021 => WINDOW_2021,
     });
-    std::mem::take(&mut l.colors).apply(&mut l.nodes, parts.skybox.is_some());
-    let animation = AnimationTables::build(&l.nodes);
+    // The DOM is gone by now: only the files' templates are left to copy.
+    drop(doc);
+    l.templates.push(Template {
+        entries: std::mem::take(&mut l.entries),
+        colors: std::mem::take(&mut l.colors),
+        counts: l.total,
+    });
+    let (mut nodes, roots, colors) = crate::expand::expand(l.templates, l.total.groups);
+    colors.apply(&mut nodes, parts.skybox.is_some());
+    let animation = AnimationTables::build(&nodes);
     Ok(Scene {
         dialect,
         source: src.path.clone(),
         window,
         camera,
         lights: parts.lights,
-        nodes: l.nodes,
-        roots: parts.roots,
+        nodes,
+        roots,
         meshes: l.meshes,
         textures: l.textures,
         skybox: parts.skybox,
@@ -91,13 +101,12 @@ fn include_key(path: &Path) -> PathBuf {
     std::fs::canonicalize(path).unwrap_or_else(|_| crate::loader::normalize(path))
 }
 
-/// `<input file="other.xml"/>`: reads the other scene and splices its
-/// top-level groups under `parent`. Returns the new top-level nodes.
-pub(crate) fn include(
-    cx: &mut Cx,
-    n: XNode,
-    parent: Option<NodeId>,
-) -> Result<Vec<NodeId>, SceneError> {
+/// `<input file="other.xml"/>`: splices the other scene's top-level
+/// groups in under `parent`. Each file is read and parsed once, however
+/// often it is included: a second `<input>` naming it adds what it expands
+/// to (counted the first time) to the budget and a slot that copies it
+/// when the scene is built.
+pub(crate) fn include(cx: &mut Cx, n: XNode, parent: Option<NodeId>) -> Result<(), SceneError> {
     cx.known_attrs(n, &["file"]);
     let file = cx.required(n, "file", "the scene file to include, such as planet.xml")?;
     if file.value().trim().is_empty() {
@@ -105,22 +114,64 @@ pub(crate) fn include(
     }
     let path = cx.locate(&file);
     let span = cx.attr_span(&file);
-    let bytes = read_include(cx, n, &path, span.clone())?;
-    cx.l.enter_include(include_key(&path), &span)?;
-    cx.l.note_source(&path);
-    let mut warnings = Vec::new();
-    let src = SourceText::decode(&path, &bytes, &mut warnings);
-    cx.l.warnings.append(&mut warnings);
-    cx.l.input_offsets.push(n.range().start as u32);
-    let result = include_source(cx.l, &src, parent);
-    cx.l.input_offsets.pop();
-    cx.l.include_chain.pop();
-    result
+    let key = include_key(&path);
+    let template = match cx.l.template_of.get(&key) {
+        Some(&t) => {
+            let counts = cx.l.templates[t as usize].counts;
+            cx.l.total.add(counts);
+            cx.l.check_budget(&span, std::slice::from_ref(&span))?;
+            t
+        }
+        None => {
+            let bytes = read_include(cx, n, &path, span.clone())?;
+            cx.l.enter_include(key.clone(), &span)?;
+            cx.l.note_source(&path);
+            let mut warnings = Vec::new();
+            let src = SourceText::decode(&path, &bytes, &mut warnings);
+            drop(bytes);
+            cx.l.warnings.append(&mut warnings);
+            cx.l.input_spans.push(span);
+            let t = read_template(cx.l, &src)?;
+            cx.l.input_spans.pop();
+            cx.l.include_chain.pop();
+            cx.l.template_of.insert(key, t);
+            t
+        }
+    };
+    cx.l.entries.push(Entry::Include {
+        template,
+        parent,
+        offset: n.range().start as u32,
+    });
+    Ok(())
+}
+
+/// Reads an included file into a new template, setting aside the entries
+/// and colours of the file that includes it meanwhile.
+fn read_template(l: &mut Loader, src: &SourceText) -> Result<u32, SceneError> {
+    let outer_entries = std::mem::take(&mut l.entries);
+    let outer_colors = std::mem::take(&mut l.colors);
+    l.colors.warned_replaced = outer_colors.warned_replaced;
+    let start = l.total;
+    let result = include_source(l, src);
+    let entries = std::mem::replace(&mut l.entries, outer_entries);
+    let mut colors = std::mem::replace(&mut l.colors, outer_colors);
+    l.colors.warned_replaced |= std::mem::take(&mut colors.warned_replaced);
+    result?;
+    let id = l.templates.len() as u32;
+    l.templates.push(Template {
+        entries,
+        colors,
+        counts: l.total.minus(start),
+    });
+    Ok(id)
 }
 
 /// The bytes of an included file; a missing file, a folder or an
-/// unreadable file is an error at the `<input>` that names it.
-fn read_include(cx: &Cx, n: XNode, path: &Path, span: Span) -> Result<Vec<u8>, SceneError> {
+/// unreadable file is an error at the `<input>` that names it, and so is
+/// one that would pass the budget of bytes read (checked from its size
+/// before it is read).
+fn read_include(cx: &mut Cx, n: XNode, path: &Path, span: Span) -> Result<Vec<u8>, SceneError> {
     if path.is_dir() {
         return Err(SceneError::Invalid {
             span: cx.span(n),
@@ -131,9 +182,15 @@ fn read_include(cx: &Cx, n: XNode, path: &Path, span: Span) -> Result<Vec<u8>, S
             ),
         });
     }
-    std::fs::read(path).map_err(|e| match e.kind() {
+    if let Ok(meta) = std::fs::metadata(path) {
+        // Refused from its size; counted for good from what is read.
+        let before = cx.l.bytes_read;
+        cx.l.count_bytes(meta.len(), &span)?;
+        cx.l.bytes_read = before;
+    }
+    let bytes = std::fs::read(path).map_err(|e| match e.kind() {
         std::io::ErrorKind::NotFound => SceneError::MissingFile {
-            span,
+            span: span.clone(),
             what: "included scene",
             path: path.to_path_buf(),
         },
@@ -144,14 +201,14 @@ fn read_include(cx: &Cx, n: XNode, path: &Path, span: Span) -> Result<Vec<u8>, S
                 path.display()
             ),
         },
-    })
+    })?;
+    cx.l.count_bytes(bytes.len() as u64, &span)?;
+    Ok(bytes)
 }
 
-fn include_source(
-    l: &mut Loader,
-    src: &SourceText,
-    parent: Option<NodeId>,
-) -> Result<Vec<NodeId>, SceneError> {
+/// Reads the groups of an included file into the loader's entries, at the
+/// file's own top level.
+fn include_source(l: &mut Loader, src: &SourceText) -> Result<(), SceneError> {
     let (repaired, mut w) = repair::repair(src);
     l.warnings.append(&mut w);
     let mut spare = String::new();
@@ -179,8 +236,8 @@ fn include_source(
         }
     }
     if name == "world" {
-        world::groups_of(&mut cx, groups, parent)
+        world::groups_of(&mut cx, groups, None)
     } else {
-        scene2021::groups_of(&mut cx, groups, parent)
+        scene2021::groups_of(&mut cx, groups, None)
     }
 }

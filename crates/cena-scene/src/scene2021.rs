@@ -29,8 +29,7 @@ pub(crate) fn scene(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), S
             _ => cx.unknown_element(c, "scene", "group, lights, skybox, camera, window or input"),
         }
     }
-    parts.roots.extend(groups_of(cx, groups, None)?);
-    Ok(())
+    groups_of(cx, groups, None)
 }
 
 /// A group waiting to be read: its element (or an `<input>`) and the node
@@ -38,34 +37,27 @@ pub(crate) fn scene(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), S
 type Work<'a, 'i> = (XNode<'a, 'i>, Option<NodeId>);
 
 /// Reads `<group>` (and `<input>`) elements with their descendants into
-/// nodes under `parent`, iteratively. Returns the nodes made directly under
-/// `parent`, in document order.
+/// nodes under `parent`, iteratively, counting each against the budget as
+/// it is added.
 pub(crate) fn groups_of(
     cx: &mut Cx,
     groups: Vec<XNode>,
     parent: Option<NodeId>,
-) -> Result<Vec<NodeId>, SceneError> {
-    let mut top = Vec::new();
+) -> Result<(), SceneError> {
     let mut stack: Vec<Work> = groups.into_iter().rev().map(|g| (g, parent)).collect();
     while let Some((g, p)) = stack.pop() {
         if tag(g) == "input" {
-            let ids = parts::include(cx, g, p)?;
-            if p == parent {
-                top.extend(ids);
-            }
+            parts::include(cx, g, p)?;
             continue;
         }
         let (node, children, keys) = group(cx, g)?;
-        let id = cx.l.add_node(node, p);
+        let id = cx.l.add_node(node, p)?;
         for (index, key) in keys {
             cx.l.colors.model(key, id, index);
         }
-        if p == parent {
-            top.push(id);
-        }
         stack.extend(children.into_iter().rev().map(|c| (c, Some(id))));
     }
-    Ok(top)
+    Ok(())
 }
 
 /// What [`group`] gives back: the node, the child groups and includes to
@@ -407,6 +399,7 @@ fn unit_color(cx: &mut Cx, c: XNode, what: &str, v: Vec3) -> Result<Vec3, SceneE
 /// `<lights>` with attribute-form `<light>` children.
 fn lights(cx: &mut Cx, ls: XNode, out: &mut Vec<Light>) -> Result<(), SceneError> {
     cx.each_item(ls, "light", |cx, c| {
+        cx.count_light(c, out.len())?;
         out.push(light(cx, c)?);
         Ok(())
     })

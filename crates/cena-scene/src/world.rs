@@ -34,38 +34,31 @@ pub(crate) fn world(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), S
             "no <camera>; using one on +Z at distance 10 looking at the origin",
         );
     }
-    parts.roots.extend(groups_of(cx, groups, None)?);
-    Ok(())
+    groups_of(cx, groups, None)
 }
 
 /// Reads `<group>` (and `<input>`) elements and all their descendants into
 /// nodes under `parent`, iteratively so deep nesting cannot overflow the
-/// stack. Returns the ids of the nodes made directly under `parent`, in
-/// document order.
+/// stack. Each group and its models count against the budget as it is
+/// added ([`crate::loader::Loader::add_node`]), each include as it is
+/// spliced in.
 pub(crate) fn groups_of(
     cx: &mut Cx,
     groups: Vec<XNode>,
     parent: Option<NodeId>,
-) -> Result<Vec<NodeId>, SceneError> {
-    let mut top = Vec::new();
+) -> Result<(), SceneError> {
     let mut stack: Vec<(XNode, Option<NodeId>)> =
         groups.into_iter().rev().map(|g| (g, parent)).collect();
     while let Some((g, p)) = stack.pop() {
         if tag(g) == "input" {
-            let ids = crate::parts::include(cx, g, p)?;
-            if p == parent {
-                top.extend(ids);
-            }
+            crate::parts::include(cx, g, p)?;
             continue;
         }
         let (node, children) = group(cx, g)?;
-        let id = cx.l.add_node(node, p);
-        if p == parent {
-            top.push(id);
-        }
+        let id = cx.l.add_node(node, p)?;
         stack.extend(children.into_iter().rev().map(|c| (c, Some(id))));
     }
-    Ok(top)
+    Ok(())
 }
 
 /// One `<group>`: its transforms and models, and its child groups and
@@ -138,6 +131,12 @@ fn transforms(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), Sce
 /// dialects share it (`align_name` is `align` or the 2021 `fwd`).
 pub(crate) fn translate(cx: &mut Cx, c: XNode, align_name: &str) -> Result<Transform, SceneError> {
     let time = cx.num(c, "time")?;
+    if time.is_some() {
+        // Counted before the points are gathered, so a curve of millions
+        // of points is refused before anything its size is allocated.
+        let n = c.children().filter(|k| k.is_element()).count();
+        cx.count_curve_points(c, n)?;
+    }
     let points_el: Vec<XNode> = cx.children(c);
     let Some(time) = time else {
         cx.known_attrs(c, &XYZ);
@@ -398,6 +397,7 @@ fn warn_if_unit_colour(cx: &mut Cx, c: XNode) {
 /// `<lights>` with `<light type=...>` children.
 fn lights(cx: &mut Cx, ls: XNode, out: &mut Vec<Light>) -> Result<(), SceneError> {
     cx.each_item(ls, "light", |cx, c| {
+        cx.count_light(c, out.len())?;
         out.push(light(cx, c)?);
         Ok(())
     })
