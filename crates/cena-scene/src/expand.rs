@@ -6,7 +6,7 @@
 
 use crate::color_state::ColorState;
 use crate::loader::{Entry, Template};
-use crate::model::{Node, NodeId};
+use crate::model::{Node, NodeId, Span};
 
 /// The scene's nodes (in document order, includes spliced in), its root
 /// nodes and the 2021 colour state with document-wide keys. `templates`
@@ -77,12 +77,14 @@ impl Arena {
         let mut ids = vec![NodeId(0); len];
         for i in 0..len {
             let entry = if last {
+                // A placeholder that allocates nothing; never read again.
                 std::mem::replace(
                     &mut owned[i],
                     Entry::Include {
-                        template: 0,
+                        template: u32::MAX,
                         parent: None,
                         offset: 0,
+                        span: Span::default(),
                     },
                 )
             } else {
@@ -92,10 +94,12 @@ impl Arena {
                         template,
                         parent,
                         offset,
+                        ..
                     } => Entry::Include {
                         template: *template,
                         parent: *parent,
                         offset: *offset,
+                        span: Span::default(),
                     },
                 }
             };
@@ -115,6 +119,7 @@ impl Arena {
                     template,
                     parent: local,
                     offset,
+                    ..
                 } => {
                     let p = local.map(|l| ids[l.0 as usize]).or(parent);
                     prefix.push(offset);

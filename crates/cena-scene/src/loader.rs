@@ -47,6 +47,8 @@ pub(crate) enum Entry {
         parent: Option<NodeId>,
         /// The byte offset of the `<input>`, for the 2021 colour order.
         offset: u32,
+        /// Where its `file` attribute is, for budget errors.
+        span: Span,
     },
 }
 
@@ -133,6 +135,32 @@ impl Loader {
             reached,
             chain,
         })
+    }
+
+    /// The `<input>`s inside template `t` that make most of what it
+    /// expands to, outermost first: at each level the include that expands
+    /// to the most, down to a file that includes nothing.
+    pub fn heaviest_includes(&self, mut t: u32) -> Vec<Span> {
+        let mut path = Vec::new();
+        while let Some(tpl) = self.templates.get(t as usize) {
+            // The first of the heaviest, so the chain names the earliest line.
+            let mut heaviest: Option<(u32, &Span, (u64, u64, u64))> = None;
+            for e in &tpl.entries {
+                if let Entry::Include { template, span, .. } = e {
+                    let c = self.templates[*template as usize].counts;
+                    let weight = (c.instances, c.groups, c.curve_points);
+                    if heaviest.is_none_or(|(_, _, w)| weight > w) {
+                        heaviest = Some((*template, span, weight));
+                    }
+                }
+            }
+            let Some((next, span, _)) = heaviest else {
+                break;
+            };
+            path.push(span.clone());
+            t = next;
+        }
+        path
     }
 
     /// Counts `n` more bytes of scene files read, for the file at `span`'s

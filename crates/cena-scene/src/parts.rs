@@ -119,7 +119,11 @@ pub(crate) fn include(cx: &mut Cx, n: XNode, parent: Option<NodeId>) -> Result<(
         Some(&t) => {
             let counts = cx.l.templates[t as usize].counts;
             cx.l.total.add(counts);
-            cx.l.check_budget(&span, std::slice::from_ref(&span))?;
+            if cx.l.total.over(&cx.l.limits).is_some() {
+                let mut more = vec![span.clone()];
+                more.extend(cx.l.heaviest_includes(t));
+                cx.l.check_budget(&span, &more)?;
+            }
             t
         }
         None => {
@@ -130,7 +134,7 @@ pub(crate) fn include(cx: &mut Cx, n: XNode, parent: Option<NodeId>) -> Result<(
             let src = SourceText::decode(&path, &bytes, &mut warnings);
             drop(bytes);
             cx.l.warnings.append(&mut warnings);
-            cx.l.input_spans.push(span);
+            cx.l.input_spans.push(span.clone());
             let t = read_template(cx.l, &src)?;
             cx.l.input_spans.pop();
             cx.l.include_chain.pop();
@@ -142,6 +146,7 @@ pub(crate) fn include(cx: &mut Cx, n: XNode, parent: Option<NodeId>) -> Result<(
         template,
         parent,
         offset: n.range().start as u32,
+        span,
     });
     Ok(())
 }

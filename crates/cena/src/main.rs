@@ -13,6 +13,11 @@ struct Cli {
     /// Print more detail (backend choice, timings); repeat for more.
     #[arg(short, long, global = true, action = clap::ArgAction::Count)]
     verbose: u8,
+    /// The most model instances a scene may expand to, through all its
+    /// includes (render, view, bench, inspect, export, conformance, demo);
+    /// groups may be twice as many. Default 10,000,000.
+    #[arg(long, global = true, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    max_instances: Option<u64>,
     #[command(subcommand)]
     command: Command,
 }
@@ -48,6 +53,11 @@ fn main() -> std::process::ExitCode {
         cena::headless_process();
     }
     cena::logging::init(cli.verbose);
+    if let Some(n) = cli.max_instances {
+        // Set once for the process, so every load (the viewer's hot reload
+        // included) counts against the same budget.
+        cena_scene::Limits::set_process_default(cena_scene::Limits::with_max_instances(n));
+    }
     let result = match cli.command {
         Command::Generate(a) => generate::run(a),
         Command::Inspect(a) => inspect::run(a),

@@ -1,0 +1,5 @@
+<world>
+  <group>
+    <models><model file="../tri.3d"/></models>
+  </group>
+</world>
