@@ -1,8 +1,8 @@
 //! Reading and writing images. Writes go through a temporary file in the
-//! destination folder that is renamed into place, so an interrupted or failed
-//! run never leaves a truncated PNG that a later comparison would trust.
+//! destination folder that is renamed into place (`cena-io`), so an
+//! interrupted or failed run never leaves a truncated PNG that a later
+//! comparison would trust.
 
-use std::io::{BufWriter, Write};
 use std::path::Path;
 
 use image::RgbaImage;
@@ -20,82 +20,34 @@ pub fn load_rgba(path: &Path) -> Result<RgbaImage, CompareError> {
     Ok(img.to_rgba8())
 }
 
-/// A temporary file beside `path`, readable by others once renamed like
-/// any ordinary output (temporary files default to owner-only).
-fn temp_beside(path: &Path) -> std::io::Result<tempfile::NamedTempFile> {
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    let mut builder = tempfile::Builder::new();
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        builder.permissions(std::fs::Permissions::from_mode(0o644));
-    }
-    builder.tempfile_in(dir)
-}
-
-/// Why no file could be made beside `path`, naming its folder rather than
-/// the temporary file's invented name.
-fn folder_problem(path: &Path, e: &std::io::Error) -> String {
-    let folder = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    match e.kind() {
-        std::io::ErrorKind::NotFound => format!("the folder {} does not exist", folder.display()),
-        std::io::ErrorKind::PermissionDenied => {
-            format!("no permission to create files in {}", folder.display())
-        }
-        kind => format!(
-            "cannot create a file in {}: {}",
-            folder.display(),
-            std::io::Error::from(kind)
-        ),
-    }
-}
-
-/// Writes `bytes` at `path` atomically (temp file + rename): for the HTML
-/// and text reports that accompany the images.
+/// Writes `bytes` at `path` atomically (temp file + rename,
+/// [`cena_io::write_atomic`]): for the HTML and text reports that
+/// accompany the images.
 pub fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> Result<(), CompareError> {
-    write_atomic(path, |mut file| {
-        file.write_all(bytes).map_err(|e| e.to_string())
-    })
+    cena_io::write_bytes_atomic(path, bytes).map_err(|e| write_error(path, e))
 }
 
-/// Writes `img` as PNG at `path` atomically (temp file + rename).
+/// Writes `img` as PNG at `path` atomically (temp file + rename,
+/// [`cena_io::write_atomic`]).
 pub fn save_png(img: &RgbaImage, path: &Path) -> Result<(), CompareError> {
-    write_atomic(path, |file| {
-        let mut out = BufWriter::new(file);
-        PngEncoder::new(&mut out)
+    cena_io::write_atomic(path, |out| {
+        PngEncoder::new(out)
             .write_image(
                 img.as_raw(),
                 img.width(),
                 img.height(),
                 ExtendedColorType::Rgba8,
             )
-            .map_err(|e| e.to_string())?;
-        out.flush().map_err(|e| e.to_string())
+            .map_err(std::io::Error::other)
     })
+    .map_err(|e| write_error(path, e))
 }
 
-/// Runs `fill` on a temporary file beside `path`, then renames it over
-/// `path`; on any failure the temporary file is removed and the error
-/// names `path`.
-fn write_atomic(
-    path: &Path,
-    fill: impl FnOnce(&std::fs::File) -> Result<(), String>,
-) -> Result<(), CompareError> {
-    let write_err = |message: String| CompareError::Write {
+fn write_error(path: &Path, e: std::io::Error) -> CompareError {
+    CompareError::Write {
         path: path.to_path_buf(),
-        message,
-    };
-    let tmp = temp_beside(path).map_err(|e| write_err(folder_problem(path, &e)))?;
-    fill(tmp.as_file()).map_err(write_err)?;
-    tmp.persist(path)
-        .map_err(|e| write_err(e.error.to_string()))?;
-    Ok(())
+        message: e.to_string(),
+    }
 }
 
 #[cfg(test)]

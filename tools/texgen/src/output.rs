@@ -7,7 +7,6 @@ use anyhow::{Context, Result};
 use image::codecs::jpeg::JpegEncoder;
 use image::codecs::png::PngEncoder;
 use image::{ExtendedColorType, ImageEncoder};
-use std::io::{BufWriter, Write};
 use std::path::Path;
 
 /// JPEG quality: high enough that star points and ring gaps survive,
@@ -17,48 +16,32 @@ const JPEG_QUALITY: u8 = 88;
 /// Writes `canvas` to `path`; the extension (`.jpg`/`.jpeg` or `.png`)
 /// picks the format. PNG keeps the alpha channel.
 pub fn save(canvas: &Canvas, path: &Path) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let tmp = tempfile::NamedTempFile::new_in(dir)
-        .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
-    {
-        let mut w = BufWriter::new(tmp.as_file());
-        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-        match ext.to_ascii_lowercase().as_str() {
-            "jpg" | "jpeg" => JpegEncoder::new_with_quality(&mut w, JPEG_QUALITY).write_image(
-                &canvas.to_rgb8(),
-                canvas.width,
-                canvas.height,
-                ExtendedColorType::Rgb8,
-            ),
-            "png" => PngEncoder::new(&mut w).write_image(
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+    let ext = ext.to_ascii_lowercase();
+    if !matches!(ext.as_str(), "jpg" | "jpeg" | "png") {
+        anyhow::bail!(
+            "{}: unknown image extension {ext:?}; expected .jpg or .png",
+            path.display()
+        );
+    }
+    cena_io::write_atomic(path, |w| {
+        match ext.as_str() {
+            "png" => PngEncoder::new(w).write_image(
                 &canvas.to_rgba8(),
                 canvas.width,
                 canvas.height,
                 ExtendedColorType::Rgba8,
             ),
-            other => anyhow::bail!(
-                "{}: unknown image extension {other:?}; expected .jpg or .png",
-                path.display()
+            _ => JpegEncoder::new_with_quality(w, JPEG_QUALITY).write_image(
+                &canvas.to_rgb8(),
+                canvas.width,
+                canvas.height,
+                ExtendedColorType::Rgb8,
             ),
         }
-        .with_context(|| format!("cannot encode {}", path.display()))?;
-        w.flush()
-            .with_context(|| format!("cannot write {}", path.display()))?;
-    }
-    // Temporary files are private (0600); a texture is ordinary data.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        tmp.as_file()
-            .set_permissions(std::fs::Permissions::from_mode(0o644))
-            .with_context(|| format!("cannot set permissions on {}", path.display()))?;
-    }
-    tmp.persist(path)
-        .with_context(|| format!("cannot move the finished image to {}", path.display()))?;
-    Ok(())
+        .map_err(std::io::Error::other)
+    })
+    .with_context(|| format!("cannot write {}", path.display()))
 }
 
 #[cfg(test)]

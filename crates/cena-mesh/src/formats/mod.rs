@@ -114,41 +114,12 @@ pub fn write_model(path: &Path, mesh: &Mesh) -> Result<(), MeshError> {
 }
 
 /// Runs `fill` on a buffered temporary file next to `path`, then renames it
-/// over `path`. On any error the temporary file is removed.
+/// over `path` ([`cena_io::write_atomic`], the one way cena writes an
+/// output); on any error the temporary file is removed and the error names
+/// `path`.
 pub fn write_atomic(
     path: &Path,
     fill: impl FnOnce(&mut BufWriter<&mut std::fs::File>) -> std::io::Result<()>,
 ) -> Result<(), MeshError> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let io = |e| MeshError::io(path, e);
-    let mut builder = tempfile::Builder::new();
-    builder.prefix(".cena-").suffix(".tmp");
-    // tempfile creates files private (0600); a model is an ordinary file,
-    // so ask for the usual mode and let the umask decide.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        builder.permissions(std::fs::Permissions::from_mode(0o666));
-    }
-    let mut tmp = builder.tempfile_in(dir).map_err(|e| {
-        let reason = match e.kind() {
-            std::io::ErrorKind::NotFound => "the folder does not exist".to_string(),
-            std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
-            _ => e.to_string(),
-        };
-        io(std::io::Error::new(
-            e.kind(),
-            format!("cannot create a file in {}: {reason}", dir.display()),
-        ))
-    })?;
-    {
-        let mut w = BufWriter::with_capacity(1 << 20, tmp.as_file_mut());
-        fill(&mut w).map_err(io)?;
-        w.flush().map_err(io)?;
-    }
-    tmp.persist(path).map_err(|e| io(e.error))?;
-    Ok(())
+    cena_io::write_atomic(path, fill).map_err(|e| MeshError::io(path, e))
 }

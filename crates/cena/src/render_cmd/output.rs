@@ -79,9 +79,21 @@ pub fn check_png_output(flag: &str, path: &Path) -> Result<(), crate::UsageError
 }
 
 /// Writes `image` as PNG through a temporary file in the same folder, then
-/// renames it into place, so a failure never leaves a partial file.
+/// renames it into place ([`cena_io::write_atomic`]), so a failure never
+/// leaves a partial file.
 pub fn write_png_atomic(image: &image::RgbaImage, path: &Path) -> anyhow::Result<()> {
-    cena_compare::save_png(image, path).with_context(|| format!("cannot write {}", path.display()))
+    use image::ImageEncoder as _;
+    cena_io::write_atomic(path, |out| {
+        image::codecs::png::PngEncoder::new(out)
+            .write_image(
+                image.as_raw(),
+                image.width(),
+                image.height(),
+                image::ExtendedColorType::Rgba8,
+            )
+            .map_err(std::io::Error::other)
+    })
+    .with_context(|| format!("cannot write {}", path.display()))
 }
 
 #[cfg(test)]

@@ -80,8 +80,12 @@ mod tests {
         #[cfg(unix)]
         {
             use std::os::unix::fs::PermissionsExt as _;
-            let mode = std::fs::metadata(&first).unwrap().permissions().mode();
-            assert_eq!(mode & 0o777, 0o644, "screenshots are readable by others");
+            // The mode of any ordinary file (cena-io's one mode).
+            let mode = |p: &std::path::Path| std::fs::metadata(p).unwrap().permissions().mode();
+            let plain = dir.path().join("plain");
+            std::fs::File::create(&plain).unwrap();
+            assert_eq!(mode(&first) & 0o777, mode(&plain) & 0o777);
+            std::fs::remove_file(&plain).unwrap();
         }
     }
 }

@@ -1,0 +1,133 @@
+//! The one way cena writes an output file — a model, an image, a texture,
+//! a glTF export, a report: [`write_atomic`] fills a temporary file in the
+//! destination folder and renames it over the destination only once it is
+//! complete, so an interrupted or failed run never leaves a truncated file
+//! that a later step would trust.
+//!
+//! **File mode.** The file gets the mode `File::create` would give it
+//! (`0o666` less the umask: `0o644` under the usual `022`), not the
+//! owner-only `0o600` temporary files are made with: an output is an
+//! ordinary file.
+
+use std::fs::File;
+use std::io::{self, BufWriter, Write};
+use std::path::Path;
+
+/// The buffer between `fill` and the file: large, since models and images
+/// are written in many small pieces.
+const BUFFER: usize = 1 << 20;
+
+/// Runs `fill` on a buffered temporary file in `path`'s folder, then
+/// renames it over `path`. On any error the temporary file is removed and
+/// `path` is left as it was.
+///
+/// When no file can be made in the folder, the error says so and names the
+/// folder (`cannot create a file in out: the folder does not exist`), never
+/// the temporary file's invented name. Other errors are `fill`'s, the
+/// flush's or the rename's, unchanged; callers add the path.
+pub fn write_atomic(
+    path: &Path,
+    fill: impl FnOnce(&mut BufWriter<&mut File>) -> io::Result<()>,
+) -> io::Result<()> {
+    let dir = folder(path);
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".cena-").suffix(".tmp");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        // Passed to open(2), so the umask applies, as for File::create.
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let mut tmp = builder.tempfile_in(dir).map_err(|e| {
+        let reason = match e.kind() {
+            io::ErrorKind::NotFound => "the folder does not exist".to_string(),
+            io::ErrorKind::PermissionDenied => "permission denied".to_string(),
+            _ => e.to_string(),
+        };
+        io::Error::new(
+            e.kind(),
+            format!("cannot create a file in {}: {reason}", dir.display()),
+        )
+    })?;
+    {
+        let mut w = BufWriter::with_capacity(BUFFER, tmp.as_file_mut());
+        fill(&mut w)?;
+        w.flush()?;
+    }
+    tmp.persist(path).map_err(|e| e.error)?;
+    Ok(())
+}
+
+/// Writes `bytes` at `path` with [`write_atomic`].
+pub fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    write_atomic(path, |w| w.write_all(bytes))
+}
+
+/// The folder `path` goes in (`.` for a bare file name).
+fn folder(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_file_is_whole_and_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.bin");
+        write_atomic(&path, |w| w.write_all(b"hello")).unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"hello");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn a_failed_fill_leaves_the_old_file_and_no_temporary_one() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.txt");
+        std::fs::write(&path, "old").unwrap();
+        let e = write_atomic(&path, |w| {
+            w.write_all(b"half")?;
+            Err(io::Error::other("encoder gave up"))
+        })
+        .unwrap_err();
+        assert_eq!(e.to_string(), "encoder gave up");
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "old");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn a_missing_folder_is_named_not_the_temporary_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("gone/a.png");
+        let e = write_bytes_atomic(&path, b"x").unwrap_err().to_string();
+        assert!(
+            e.starts_with("cannot create a file in")
+                && e.ends_with("gone: the folder does not exist"),
+            "{e}"
+        );
+        assert!(!e.contains(".cena-"), "{e}");
+    }
+
+    #[test]
+    fn a_bare_name_goes_in_the_current_folder() {
+        assert_eq!(folder(Path::new("a.png")), Path::new("."));
+        assert_eq!(folder(Path::new("d/a.png")), Path::new("d"));
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn the_mode_is_what_file_create_gives() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let ours = dir.path().join("ours");
+        let plain = dir.path().join("plain");
+        write_bytes_atomic(&ours, b"x").unwrap();
+        File::create(&plain).unwrap();
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode(&ours), mode(&plain));
+    }
+}
