@@ -69,6 +69,9 @@ fn render(scene: &cena_scene::Scene, gpu: &cena_render::Gpu) -> image::RgbaImage
     render_with(scene, gpu, false)
 }
 
+/// The scene in its dialect's look (the course's: `GL_LINEAR` on the
+/// full-size image), or with `mips` the same look but trilinear filtering
+/// (the modern look's filter, lit per vertex as the course's).
 fn render_with(scene: &cena_scene::Scene, gpu: &cena_render::Gpu, mips: bool) -> image::RgbaImage {
     let req = RenderRequest {
         width: 512,
@@ -76,11 +79,25 @@ fn render_with(scene: &cena_scene::Scene, gpu: &cena_render::Gpu, mips: bool) ->
         time: 0.0,
         look: LookArgs {
             axes: true,
-            no_mipmaps: !mips,
             ..LookArgs::default()
         },
         keep_going: false,
     };
+    if mips {
+        let mut o = req.look.options(gpu, scene);
+        o.filter = cena_scene::TextureFilter::Trilinear;
+        let camera = req.look.camera(scene).expect("camera");
+        let frame = cena_render::Frame::from_scene_camera(&camera, 1.0, 0.0, o);
+        let mut r = cena_render::SceneRenderer::new(
+            gpu,
+            scene,
+            cena_render::OFFSCREEN_FORMAT,
+            &cena_render::LoadSettings::default(),
+        )
+        .expect("renderer");
+        return cena_render::render_to_image(gpu, &mut r, scene, (512, 512), &frame)
+            .expect("render");
+    }
     render_scene_to_image(gpu, scene, &req).expect("render")
 }
 

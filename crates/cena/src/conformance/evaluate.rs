@@ -341,8 +341,10 @@ fn evaluate(
 /// The render settings of a look: the references' client size, time 0,
 /// the axes when the reference shows them, Catmull-Rom paths always (the
 /// course engines drew them; a scene without animated translations has
-/// none), and neither multisampling nor texture mipmaps (the references
-/// show neither: their textures alias at a distance instead of blurring).
+/// none), no multisampling, and the scene's dialect's look (for a
+/// `<world>` test the course look, whose textures are sampled without
+/// mipmaps as the references show: they alias at a distance instead of
+/// blurring; for a `<scene>` test the 2021 engine's filtering).
 fn request(look: Look, (width, height): (u32, u32), axes: bool) -> RenderRequest {
     RenderRequest {
         width,
@@ -354,7 +356,6 @@ fn request(look: Look, (width, height): (u32, u32), axes: bool) -> RenderRequest
             curves: true,
             shading: Some(ShadingArg::Gouraud),
             msaa: Some("1".into()),
-            no_mipmaps: true,
             ..LookArgs::default()
         },
         keep_going: false,
