@@ -285,3 +285,30 @@ fn models_without_triangles_are_left_out_with_a_warning() {
     }
     assert!(json["buffers"].as_array().is_some_and(|b| !b.is_empty()));
 }
+
+/// The glTF sampler carries the look's minification: GL's constants, which
+/// glTF uses (9729 linear, 9986 nearest-mipmap-linear, 9987 trilinear).
+#[test]
+fn the_sampler_carries_the_looks_texture_filter() {
+    let dir = tempfile::tempdir().unwrap();
+    image::RgbaImage::from_pixel(2, 2, image::Rgba([200, 100, 50, 255]))
+        .save(dir.path().join("t.png"))
+        .unwrap();
+    let scene = write_scene(
+        dir.path(),
+        r#"<scene><group><models><model file="sphere.3d" texture="t.png"/></models></group></scene>"#,
+    );
+    for (look, min) in [
+        (None, 9986),
+        (Some(cena_scene::Look::Course), 9729),
+        (Some(cena_scene::Look::Modern), 9987),
+    ] {
+        let look = look.unwrap_or(cena_scene::Look::for_dialect(scene.dialect));
+        let glb = cena::export::scene_to_glb_look(&scene, false, look)
+            .expect("exports")
+            .bytes;
+        let sampler = &gltf_json(&glb)["samplers"][0];
+        assert_eq!(sampler["minFilter"], min, "{look}: {sampler}");
+        assert_eq!(sampler["magFilter"], 9729, "{look}: {sampler}");
+    }
+}
