@@ -37,5 +37,7 @@ row "1,024 static \`sphere 1 20 20\`" "$b/grid-32-static.xml" "$frames" 0
 row "1,024 animated \`sphere 1 20 20\`" "$b/grid-32-animated.xml" "$frames" 0
 row "4,096 static \`sphere 1 8 8\`" "$b/grid-64-static.xml" "$frames" 0
 row "4,096 animated \`sphere 1 8 8\`" "$b/grid-64-animated.xml" "$frames" 0
+row "4,096 animated, 2021 dialect" "$b/grid-64-animated-2021.xml" "$frames" 0
 row "solar system (t = 30)" "$root/scenes/solar-system.xml" "$frames" 30
+row "solar system, 2021 dialect (t = 30)" "$root/scenes/solar-system-2021.xml" "$frames" 30
 row "100,000 asteroids (t = 5)" "$root/scenes/instancing-100k.xml" 3 5

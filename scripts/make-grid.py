@@ -3,7 +3,9 @@
 
     scripts/make-grid.py 32 animated     -> scenes/bench/grid-32-animated.xml
     scripts/make-grid.py 64 static       -> scenes/bench/grid-64-static.xml
-    scripts/make-grid.py all             -> all four
+    scripts/make-grid.py all             -> all four, and the animated 64 × 64
+                                            grid in the 2021 dialect too
+                                            (grid-64-animated-2021.xml)
 
 32 × 32 uses `sphere 1 20 20` (about 0.8 M triangles in all), 64 × 64 uses
 `sphere 1 8 8`. Animated: each sphere circles on a 4-point Catmull-Rom loop
@@ -18,7 +20,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from scene_xml import Group, Light, Model, Scene, WorldWriter, write  # noqa: E402
+from scene_xml import Group, Light, Model, Scene, Scene2021Writer, WorldWriter, write  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SPACING = 3.0
@@ -65,6 +67,10 @@ def main(argv):
     for n, animated in jobs:
         name = f"grid-{n}-{'animated' if animated else 'static'}.xml"
         write(os.path.join(ROOT, "scenes", "bench", name), WorldWriter().scene(grid(n, animated)))
+    if argv[1:] == ["all"]:
+        # The same geometry in the 2021 dialect: identical work must cost the same.
+        write(os.path.join(ROOT, "scenes", "bench", "grid-64-animated-2021.xml"),
+              Scene2021Writer().scene(grid(64, True)))
 
 
 if __name__ == "__main__":
