@@ -43,7 +43,7 @@ pub use common::{DEFAULT_WINDOW, WINDOW_2021};
 pub use error::SceneError;
 pub use eval::{CURVE_SAMPLES, Curve, normal_matrix};
 pub use eval_parallel::{EvalPlan, PARALLEL_MIN_WORK};
-pub use limits::{DEFAULT_MAX_INSTANCES, Limits};
+pub use limits::{DEFAULT_MAX_INSTANCES, Limits, LoadStats};
 pub use loader::LoadOptions;
 pub use look::{Look, LookRules, NormalRule, TextureFilter};
 pub use model::*;
@@ -68,6 +68,17 @@ pub fn load_with_limits(
     opts: &LoadOptions,
     limits: &Limits,
 ) -> Result<Scene, SceneError> {
+    load_with_stats(path, opts, limits, &mut LoadStats::default())
+}
+
+/// [`load_with_limits`], recording in `stats` where the time went.
+pub fn load_with_stats(
+    path: &Path,
+    opts: &LoadOptions,
+    limits: &Limits,
+    stats: &mut LoadStats,
+) -> Result<Scene, SceneError> {
+    let start = std::time::Instant::now();
     if let Ok(meta) = std::fs::metadata(path)
         && meta.is_file()
         && meta.len() > limits.max_bytes
@@ -85,7 +96,8 @@ pub fn load_with_limits(
     let mut warnings = Vec::new();
     let src = xml::SourceText::decode(path, &bytes, &mut warnings);
     drop(bytes);
-    parts::load_source(src, opts, limits, warnings)
+    stats.read = start.elapsed();
+    parts::load_source(src, opts, limits, warnings, stats)
 }
 
 /// Loads a scene from its text; `path` is where it claims to live, used in
@@ -107,5 +119,12 @@ pub fn load_str_with_limits(
     limits: &Limits,
 ) -> Result<Scene, SceneError> {
     let text = xml.strip_prefix('\u{feff}').unwrap_or(xml).to_string();
-    parts::load_source(xml::SourceText::new(path, text), opts, limits, Vec::new())
+    let mut stats = LoadStats::default();
+    parts::load_source(
+        xml::SourceText::new(path, text),
+        opts,
+        limits,
+        Vec::new(),
+        &mut stats,
+    )
 }

@@ -85,6 +85,27 @@ impl Default for Limits {
 
 static PROCESS_DEFAULT: RwLock<Limits> = RwLock::new(Limits::DEFAULT);
 
+/// Where loading a scene spent its time, and what it read and built, for
+/// `-v` (`cena` prints it with the other stages: evaluate, upload).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LoadStats {
+    /// Reading the scene file and decoding its text.
+    pub read: std::time::Duration,
+    /// Parsing every file (the scene's and each distinct include's, read
+    /// and parsed once) into its groups, counting against the budget.
+    pub parse: std::time::Duration,
+    /// Building the scene's node arena from the files' groups, the 2021
+    /// colour state and the animation tables.
+    pub build: std::time::Duration,
+    /// Distinct scene files read (the scene and its includes).
+    pub files: usize,
+    /// Bytes of those files.
+    pub bytes: u64,
+    /// Nodes (groups) and model instances of the built scene.
+    pub groups: u64,
+    pub instances: u64,
+}
+
 /// What a scene (or one file with its includes) expands to.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub(crate) struct Counts {
@@ -128,7 +149,7 @@ pub(crate) fn thousands(n: u64) -> String {
     let digits = n.to_string();
     let mut out = String::with_capacity(digits.len() + digits.len() / 3);
     for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i) % 3 == 0 {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
             out.push(',');
         }
         out.push(c);

@@ -115,6 +115,10 @@ impl Loader {
         self.check_budget(&node.span, &[])?;
         let id = NodeId(self.entries.len() as u32);
         node.parent = parent;
+        // A vector's first push reserves room for four: most groups have
+        // one transform and one model, so that is three quarters waste.
+        node.transforms.shrink_to_fit();
+        node.models.shrink_to_fit();
         self.entries.push(Entry::Node(node));
         Ok(id)
     }

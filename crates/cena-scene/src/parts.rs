@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 use crate::animation::AnimationTables;
 use crate::common::{DEFAULT_WINDOW, WINDOW_2021};
 use crate::error::SceneError;
-use crate::limits::Limits;
+use std::time::Instant;
+
+use crate::limits::{Limits, LoadStats};
 use crate::loader::{Cx, Entry, LoadOptions, Loader, Template, XNode, tag};
 use crate::model::{Camera, Dialect, Light, NodeId, Scene, Skybox, Span, Window};
 use crate::xml::{self, SourceText};
@@ -27,7 +29,9 @@ pub(crate) fn load_source(
     opts: &LoadOptions,
     limits: &Limits,
     mut warnings: Vec<crate::Warning>,
+    stats: &mut LoadStats,
 ) -> Result<Scene, SceneError> {
+    let parse_start = Instant::now();
     let mut l = Loader::new(*opts, *limits);
     l.warnings.append(&mut warnings);
     l.bytes_read = src.text.len() as u64;
@@ -61,8 +65,15 @@ pub(crate) fn load_source(
         Dialect::World => DEFAULT_WINDOW,
         Dialect::Scene2021 => WINDOW_2021,
     });
-    // The DOM is gone by now: only the files' templates are left to copy.
+    // The DOM and the text go before the scene is built: only the files'
+    // templates are left to copy.
     drop(doc);
+    drop(spare);
+    drop(repaired);
+    let source = src.path.clone();
+    drop(src);
+    let build_start = Instant::now();
+    stats.parse = build_start - parse_start;
     l.templates.push(Template {
         entries: std::mem::take(&mut l.entries),
         colors: std::mem::take(&mut l.colors),
@@ -71,9 +82,14 @@ pub(crate) fn load_source(
     let (mut nodes, roots, colors) = crate::expand::expand(l.templates, l.total.groups);
     colors.apply(&mut nodes, parts.skybox.is_some());
     let animation = AnimationTables::build(&nodes);
+    stats.build = build_start.elapsed();
+    stats.files = l.sources.len();
+    stats.bytes = l.bytes_read;
+    stats.groups = l.total.groups;
+    stats.instances = l.total.instances;
     Ok(Scene {
         dialect,
-        source: src.path.clone(),
+        source,
         window,
         camera,
         lights: parts.lights,
