@@ -6,6 +6,7 @@
 //! inspecting a scene before generating its models is a normal step.
 
 use std::fmt::Write as _;
+use std::io::Write as IoWrite;
 use std::path::PathBuf;
 
 use cena_scene::{
@@ -33,19 +34,26 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let mut scene = cena_scene::load_with(&args.scene, &LoadOptions { check_files: false })
+    let mut scene = crate::load_timed(&args.scene, &LoadOptions { check_files: false })
         .map_err(|e| anyhow::Error::msg(e.render()))?;
     add_missing_file_warnings(&mut scene);
     crate::logging::print_scene_warnings(&scene);
     let look = args
         .look
         .unwrap_or_else(|| Look::for_dialect(scene.dialect));
-    let out = if args.json {
-        serde_json::to_string(&to_json(&scene, args.time, look))?
+    // Written as it is made, so memory does not grow with the output (a
+    // million instances are a gigabyte of JSON values, but one at a time
+    // only a few hundred bytes).
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    let start = std::time::Instant::now();
+    if args.json {
+        write_json(&mut out, &scene, args.time, look)?;
     } else {
-        tree(&scene, args.time, look)
-    };
-    println!("{out}");
+        write_tree(&mut out, &scene, args.time, look)?;
+    }
+    writeln!(out)?;
+    out.flush()?;
+    tracing::info!("evaluate and write: {:.1} ms", crate::ms(start.elapsed()));
     Ok(())
 }
 
@@ -142,27 +150,26 @@ fn look_line(scene: &Scene, look: Look) -> String {
     )
 }
 
-/// The JSON object documented in the README and the issue, for `look`.
+/// The JSON object documented in the README and the issue, for `look`,
+/// as one value ([`write_json`] writes the same text without holding it).
 pub fn to_json(scene: &Scene, t: f32, look: Look) -> Value {
-    let c = &scene.camera;
     let instances: Vec<Value> = scene
         .world_transforms(t)
         .iter()
-        .map(|i| {
-            let texture = i
-                .texture
-                .map(|id| scene.textures[id.0 as usize].written.clone());
-            let model = &scene.nodes[i.node.0 as usize].models[i.model as usize];
-            json!({
-                "model": scene.meshes[i.mesh.0 as usize].written,
-                "texture": texture,
-                "group": scene.nodes[i.node.0 as usize].name,
-                "world": i.world.to_cols_array().map(num).to_vec(),
-                "material": material_json(&i.material),
-                "material_from_file": file_materials(scene, model),
-            })
-        })
+        .map(|i| instance_json(scene, i))
         .collect();
+    let animations: Vec<Value> = animations(scene).collect();
+    let mut v = small_parts_json(scene, look);
+    if let Value::Object(o) = &mut v {
+        o.insert("animations".into(), Value::Array(animations));
+        o.insert("instances".into(), Value::Array(instances));
+    }
+    v
+}
+
+/// Everything but the two lists that grow with the scene.
+fn small_parts_json(scene: &Scene, look: Look) -> Value {
+    let c = &scene.camera;
     json!({
         "dialect": dialect_name(scene),
         "look": look_json(scene, look),
@@ -173,10 +180,63 @@ pub fn to_json(scene: &Scene, t: f32, look: Look) -> Value {
         },
         "lights": scene.lights.iter().map(light_json).collect::<Vec<_>>(),
         "skybox": skybox_json(scene),
-        "animations": animations_json(scene),
-        "instances": instances,
         "warnings": scene.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
     })
+}
+
+fn instance_json(scene: &Scene, i: &cena_scene::Instance) -> Value {
+    let texture = i
+        .texture
+        .map(|id| scene.textures[id.0 as usize].written.clone());
+    let model = &scene.nodes[i.node.0 as usize].models[i.model as usize];
+    json!({
+        "model": scene.meshes[i.mesh.0 as usize].written,
+        "texture": texture,
+        "group": scene.nodes[i.node.0 as usize].name,
+        "world": i.world.to_cols_array().map(num).to_vec(),
+        "material": material_json(&i.material),
+        "material_from_file": file_materials(scene, model),
+    })
+}
+
+/// Writes the text of [`to_json`] to `w` as it goes: the same bytes (keys
+/// in serde_json's order, alphabetical), with one instance and one
+/// animation in memory at a time.
+pub fn write_json(w: &mut impl IoWrite, scene: &Scene, t: f32, look: Look) -> std::io::Result<()> {
+    let Value::Object(small) = small_parts_json(scene, look) else {
+        return Ok(());
+    };
+    let instances = scene.world_transforms(t);
+    let mut first_key = true;
+    let mut key = |w: &mut dyn IoWrite, k: &str| -> std::io::Result<()> {
+        w.write_all(if first_key { b"{" } else { b"," })?;
+        first_key = false;
+        serde_json::to_writer(&mut *w, k)?;
+        w.write_all(b":")
+    };
+    let list = |w: &mut dyn IoWrite, items: &mut dyn Iterator<Item = Value>| {
+        w.write_all(b"[")?;
+        for (n, v) in items.enumerate() {
+            if n > 0 {
+                w.write_all(b",")?;
+            }
+            serde_json::to_writer(&mut *w, &v)?;
+        }
+        w.write_all(b"]")
+    };
+    // The keys in order: the two big lists slot in among the small parts.
+    let mut names: Vec<&str> = small.keys().map(String::as_str).collect();
+    names.extend(["animations", "instances"]);
+    names.sort_unstable();
+    for name in names {
+        key(w, name)?;
+        match name {
+            "animations" => list(w, &mut animations(scene))?,
+            "instances" => list(w, &mut instances.iter().map(|i| instance_json(scene, i)))?,
+            _ => serde_json::to_writer(&mut *w, &small[name])?,
+        }
+    }
+    w.write_all(b"}")
 }
 
 fn material_json(m: &Material) -> Value {
@@ -214,20 +274,18 @@ fn light_json(l: &Light) -> Value {
 
 /// Every timed transform (what `cena export` turns into an animation), in
 /// node order, so a tool can check an exported file's animations.
-fn animations_json(scene: &Scene) -> Value {
-    let mut out = Vec::new();
-    for node in &scene.nodes {
-        for tr in &node.transforms {
+fn animations(scene: &Scene) -> impl Iterator<Item = Value> + '_ {
+    scene.nodes.iter().flat_map(|node| {
+        node.transforms.iter().filter_map(move |tr| {
             let (kind, period, align) = match tr {
                 Transform::RotateTimed { period, .. } => ("rotate", *period, false),
                 Transform::CatmullRom { period, align, .. } => ("translate", *period, *align),
-                _ => continue,
+                _ => return None,
             };
-            out.push(json!({"group": node.name, "transform": kind,
-                "period": num(period), "align": align}));
-        }
-    }
-    Value::Array(out)
+            Some(json!({"group": node.name, "transform": kind,
+                "period": num(period), "align": align}))
+        })
+    })
 }
 
 fn skybox_json(scene: &Scene) -> Value {
@@ -264,6 +322,14 @@ fn fmt_v(v: Vec3) -> String {
 
 /// The human-readable tree, for `look`.
 pub fn tree(scene: &Scene, t: f32, look: Look) -> String {
+    let mut out = Vec::new();
+    // Writing to memory cannot fail.
+    let _ = write_tree(&mut out, scene, t, look);
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Writes [`tree`] to `w` a group at a time.
+pub fn write_tree(w: &mut impl IoWrite, scene: &Scene, t: f32, look: Look) -> std::io::Result<()> {
     let mut s = String::new();
     let c = &scene.camera;
     let _ = writeln!(
@@ -292,6 +358,7 @@ pub fn tree(scene: &Scene, t: f32, look: Look) -> String {
         let _ = writeln!(s, "  {}", light_line(l));
     }
     let _ = writeln!(s, "groups");
+    w.write_all(s.as_bytes())?;
     // Iterative, like the evaluator, so deep scenes print too.
     let mut stack: Vec<(cena_scene::NodeId, usize)> =
         scene.roots.iter().rev().map(|&r| (r, 1)).collect();
@@ -299,13 +366,16 @@ pub fn tree(scene: &Scene, t: f32, look: Look) -> String {
         let Some(node) = scene.nodes.get(id.0 as usize) else {
             continue;
         };
+        s.clear();
         node_lines(&mut s, scene, node, depth);
+        w.write_all(s.as_bytes())?;
         stack.extend(node.children.iter().rev().map(|&c| (c, depth + 1)));
     }
     let count = scene.world_transforms(t).len();
+    s.clear();
     let _ = writeln!(s, "{count} instance(s) at t = {t}");
     let _ = write!(s, "{} warning(s)", scene.warnings.len());
-    s
+    w.write_all(s.as_bytes())
 }
 
 fn light_line(l: &Light) -> String {
@@ -347,7 +417,7 @@ fn node_lines(s: &mut String, scene: &Scene, node: &Node, depth: usize) {
     };
     let _ = writeln!(s, "{pad}group{name} ({place})");
     for tr in &node.transforms {
-        let _ = writeln!(s, "{pad}  {}", transform_line(tr));
+        let _ = writeln!(s, "{pad}  {}", transform_text(tr, true));
     }
     for m in &node.models {
         let file = &scene.meshes[m.mesh.0 as usize].written;
@@ -373,7 +443,10 @@ fn node_lines(s: &mut String, scene: &Scene, node: &Node, depth: usize) {
     }
 }
 
-fn transform_line(tr: &Transform) -> String {
+/// A transform in words, the one formatter for it (`cena inspect`'s tree,
+/// the viewer panel): `rotate 360° every 20 s about (0 1 0)`. A
+/// Catmull-Rom path lists its points only `with_points`.
+pub(crate) fn transform_text(tr: &Transform, with_points: bool) -> String {
     match tr {
         Transform::Translate(v) => format!("translate {}", fmt_v(*v)),
         Transform::Rotate { angle_deg, axis } => {
@@ -388,15 +461,43 @@ fn transform_line(tr: &Transform) -> String {
             period,
             align,
             ..
-        } => format!(
-            "translate along a Catmull-Rom loop of {} points every {period} s{}: {}",
-            points.len(),
-            if *align { ", aligned" } else { "" },
-            points
-                .iter()
-                .map(|p| fmt_v(*p))
-                .collect::<Vec<_>>()
-                .join(" ")
-        ),
+        } => {
+            let mut s = format!(
+                "translate along a Catmull-Rom loop of {} points every {period} s{}",
+                points.len(),
+                if *align { ", aligned" } else { "" },
+            );
+            if with_points {
+                s.push_str(": ");
+                s.push_str(
+                    &points
+                        .iter()
+                        .map(|p| fmt_v(*p))
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                );
+            }
+            s
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_streamed_json_is_the_json_value_byte_for_byte() {
+        let xml = r#"<world><camera/><lights><light type="point" posX="1"/></lights>
+            <group name="a"><transform><rotate time="4" x="0" y="1" z="0"/></transform>
+            <models><model file="a.3d"/><model file="b.3d"><texture file="t.png"/></model></models>
+            <group><models><model file="a.3d"/></models></group></group></world>"#;
+        let opts = LoadOptions { check_files: false };
+        let scene = cena_scene::load_str_with(xml, "s.xml".as_ref(), &opts).expect("loads");
+        let look = Look::for_dialect(scene.dialect);
+        let mut streamed = Vec::new();
+        write_json(&mut streamed, &scene, 1.5, look).expect("writes");
+        let whole = serde_json::to_string(&to_json(&scene, 1.5, look)).expect("serialises");
+        assert_eq!(String::from_utf8(streamed).expect("utf-8"), whole);
     }
 }

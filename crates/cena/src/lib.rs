@@ -74,7 +74,7 @@ pub fn load_scene(path: &std::path::Path, keep_going: bool) -> anyhow::Result<ce
     let opts = cena_scene::LoadOptions {
         check_files: !keep_going,
     };
-    let scene = cena_scene::load_with(path, &opts)?;
+    let scene = load_timed(path, &opts)?;
     logging::print_scene_warnings(&scene);
     if scene.nodes.iter().all(|n| n.models.is_empty()) {
         // Not an error (a lights-and-sky scene is valid), but an empty
@@ -92,6 +92,34 @@ pub fn load_scene(path: &std::path::Path, keep_going: bool) -> anyhow::Result<ce
         );
     }
     Ok(scene)
+}
+
+/// Loads a scene under the process's budget (`--max-instances`), printing
+/// with `-v` where the time went: reading the file, parsing it and its
+/// includes, building the scene.
+pub fn load_timed(
+    path: &std::path::Path,
+    opts: &cena_scene::LoadOptions,
+) -> Result<cena_scene::Scene, cena_scene::SceneError> {
+    let mut stats = cena_scene::LoadStats::default();
+    let limits = cena_scene::Limits::process_default();
+    let scene = cena_scene::load_with_stats(path, opts, &limits, &mut stats)?;
+    tracing::info!(
+        "load: read {:.1} ms, parse {:.1} ms ({} file(s), {} bytes), build {:.1} ms ({} groups, {} instances)",
+        ms(stats.read),
+        ms(stats.parse),
+        stats.files,
+        stats.bytes,
+        ms(stats.build),
+        stats.groups,
+        stats.instances
+    );
+    Ok(scene)
+}
+
+/// A duration in milliseconds, for `-v` lines.
+pub fn ms(d: std::time::Duration) -> f64 {
+    d.as_secs_f64() * 1e3
 }
 
 /// The folder `path` would go in, when it names one that does not exist:

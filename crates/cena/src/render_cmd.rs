@@ -284,7 +284,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let settings = LoadSettings {
         keep_going: args.keep_going,
     };
+    let upload = std::time::Instant::now();
     let mut renderer = SceneRenderer::new(&gpu, &scene, cena_render::OFFSCREEN_FORMAT, &settings)?;
+    tracing::info!(
+        "upload: {:.1} ms (meshes, textures, pipelines)",
+        crate::ms(upload.elapsed())
+    );
     // Too big for this adapter is the command line's fault: exit 2.
     let target = Offscreen::new(&gpu, width, height).map_err(|e| match e {
         cena_render::RenderError::BadSize { .. } => {
@@ -297,8 +302,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let frame_at = |t| Frame::from_scene_camera(&camera, aspect, t, options);
     match args.frames {
         None => {
+            let frame = std::time::Instant::now();
             target.render(&gpu, &mut renderer, &scene, &frame_at(args.time));
-            write_png_atomic(&target.read(&gpu)?, &args.output)
+            let image = target.read(&gpu)?;
+            tracing::info!(
+                "evaluate and draw: {:.1} ms (the frame, read back)",
+                crate::ms(frame.elapsed())
+            );
+            write_png_atomic(&image, &args.output)
         }
         Some(n) => {
             let pattern = Pattern::parse(&args.output.to_string_lossy())
