@@ -58,13 +58,22 @@ impl SceneRenderer {
                 culling,
                 faces,
             }) => {
-                let binds: Vec<wgpu::BindGroup> = faces
-                    .iter()
-                    .map(|f| self.texture_bind_group(Some(*f), true, filter).clone())
-                    .collect();
+                let binds = self.face_binds(faces, filter);
                 self.draw_six_faces(gpu, pass, *model, *culling, &binds, key)
             }
         }
+    }
+
+    /// The six faces' textures, bound for the sky's draws.
+    fn face_binds(
+        &self,
+        faces: &[cena_scene::TextureId; 6],
+        filter: TextureFilter,
+    ) -> Vec<wgpu::BindGroup> {
+        faces
+            .iter()
+            .map(|f| self.texture_bind_group(Some(*f), true, filter).clone())
+            .collect()
     }
 
     /// The equirectangular sky: one triangle over the screen.
@@ -143,15 +152,45 @@ struct KeptSky {
     bind: wgpu::BindGroup,
 }
 
-/// Everything the sky's pixels depend on.
+/// Everything the sky's pixels depend on. A box sky is centred on the eye
+/// and sized between the planes, so from its centre only the view's
+/// rotation and the lens change what it shows.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct SkyKey {
     rotation: [f32; 9],
     proj: [f32; 16],
     size: (u32, u32),
     format: wgpu::TextureFormat,
-    texture: cena_scene::TextureId,
+    source: SkySource,
     filter: TextureFilter,
+}
+
+/// What the kept sky was drawn from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum SkySource {
+    Equirect(cena_scene::TextureId),
+    Box {
+        model: cena_scene::MeshId,
+        culling: Culling,
+        faces: [cena_scene::TextureId; 6],
+    },
+}
+
+impl SkySource {
+    fn of(sky: &Skybox) -> SkySource {
+        match sky {
+            Skybox::Equirect { texture } => SkySource::Equirect(*texture),
+            Skybox::SixFaces {
+                model,
+                culling,
+                faces,
+            } => SkySource::Box {
+                model: *model,
+                culling: *culling,
+                faces: *faces,
+            },
+        }
+    }
 }
 
 /// How this frame's sky gets into the target.
@@ -167,8 +206,10 @@ pub(crate) enum CachedSky {
 impl SceneRenderer {
     /// Puts the sky into `target` through `encoder` from the cache (drawing
     /// it there first when the view has held still), or says to draw the
-    /// cache back; [`CachedSky::No`] without an equirectangular sky, with
-    /// MSAA or for a moving camera.
+    /// cache back; [`CachedSky::No`] without a sky, with MSAA or for a
+    /// turning camera. A full-screen textured pass is a large part of a
+    /// software rasteriser's frame (about half of the 2021 solar system's
+    /// on lavapipe), for pixels that only change when the view turns.
     pub(crate) fn sky_from_cache(
         &mut self,
         gpu: &Gpu,
@@ -178,7 +219,7 @@ impl SceneRenderer {
         frame: &Frame<'_>,
         key: &dyn Fn(PipelineKind) -> PipelineKey,
     ) -> CachedSky {
-        let Some(Skybox::Equirect { texture }) = &scene.skybox else {
+        let Some(sky) = &scene.skybox else {
             return CachedSky::No;
         };
         if !frame.options.skybox || key(PipelineKind::Equirect).samples > 1 {
@@ -189,7 +230,7 @@ impl SceneRenderer {
             proj: frame.proj.to_cols_array(),
             size: (target.width, target.height),
             format: target.format,
-            texture: *texture,
+            source: SkySource::of(sky),
             filter: sky_filter(frame.options.filter),
         };
         if !self.sky_cache.kept.as_ref().is_some_and(|k| k.key == want) {
@@ -260,25 +301,39 @@ impl SceneRenderer {
             .expect("made before encoding")
             .depth
             .clone();
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("cena sky"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            // The sky's pipeline is made for the main pass, which has depth.
-            depth_stencil_attachment: Some(crate::targets::cleared_depth(&depth)),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = encoder
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("cena sky"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                // The sky's pipeline is made for the main pass, which has depth.
+                depth_stencil_attachment: Some(crate::targets::cleared_depth(&depth)),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            })
+            .forget_lifetime();
         pass.set_bind_group(0, &self.globals_bg, &[]);
-        self.draw_equirect(gpu, &mut pass, want.texture, want.filter, key);
+        match want.source {
+            SkySource::Equirect(texture) => {
+                self.draw_equirect(gpu, &mut pass, texture, want.filter, key);
+            }
+            SkySource::Box {
+                model,
+                culling,
+                faces,
+            } => {
+                let binds = self.face_binds(&faces, want.filter);
+                self.draw_six_faces(gpu, &mut pass, model, culling, &binds, key);
+            }
+        }
         drop(pass);
         KeptSky {
             key: want,

@@ -142,19 +142,22 @@ fn panorama(b: &mut SceneBuilder) -> cena_scene::TextureId {
 }
 
 /// While the camera's rotation and lens hold still (time and the models
-/// move on), the equirectangular sky is reused from the last frame's
-/// instead of drawn again — copied into a target that allows it, else
-/// drawn back texel for texel: every such frame must equal one drawn
-/// afresh, and a turned camera must draw its own sky.
+/// move on), the sky (an equirectangular image or a six-texture box) is
+/// reused from the last frame's instead of drawn again — copied into a
+/// target that allows it, else drawn back texel for texel: every such
+/// frame must equal one drawn afresh, and a turned camera must draw its
+/// own sky.
 #[test]
 fn a_still_camera_reuses_its_sky_and_a_turned_one_draws_it_again() {
     let Some(gpu) = gpu() else { return };
-    for copyable in [true, false] {
-        sky_reuse_matches_fresh_frames(&gpu, copyable);
+    for boxed in [false, true] {
+        for copyable in [true, false] {
+            sky_reuse_matches_fresh_frames(&gpu, copyable, boxed);
+        }
     }
 }
 
-fn sky_reuse_matches_fresh_frames(gpu: &cena_render::Gpu, copyable: bool) {
+fn sky_reuse_matches_fresh_frames(gpu: &cena_render::Gpu, copyable: bool, boxed: bool) {
     let mut b = SceneBuilder::new(Vec3::new(0.0, 1.0, 6.0), Vec3::ZERO, Vec3::Y, 60.0);
     let sphere = b.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, 16, 16));
     let spin = cena_scene::Transform::RotateTimed {
@@ -167,8 +170,27 @@ fn sky_reuse_matches_fresh_frames(gpu: &cena_render::Gpu, copyable: bool) {
         material(Vec3::ONE, Vec3::splat(0.2)),
         None,
     );
-    let tex = panorama(&mut b);
-    b.scene.skybox = Some(Skybox::Equirect { texture: tex });
+    b.scene.skybox = Some(if boxed {
+        let model = b.mesh("sky.3d", &cena_mesh::primitives::box_xyz(2.0, 2.0, 2.0, 1));
+        let faces = [0, 1, 2, 3, 4, 5].map(|i| {
+            let (tex, path) = b.texture(&format!("face{i}.png"));
+            image::RgbaImage::from_fn(32, 32, |x, y| {
+                image::Rgba([(x * 8) as u8, (y * 8) as u8, COLOURS[i][2], 255])
+            })
+            .save(&path)
+            .unwrap();
+            tex
+        });
+        Skybox::SixFaces {
+            model,
+            culling: Culling::Inverted,
+            faces,
+        }
+    } else {
+        Skybox::Equirect {
+            texture: panorama(&mut b),
+        }
+    });
     let size = 96;
     let target = cena_render::Offscreen::new(gpu, size, size).unwrap();
     let mut kept = b.renderer(gpu);
@@ -194,16 +216,18 @@ fn sky_reuse_matches_fresh_frames(gpu: &cena_render::Gpu, copyable: bool) {
         let got = target.read(gpu).unwrap();
         let want = fresh(&camera, t);
         if got != want {
-            save(&got, &format!("sky_cache_{copyable}_{i}_actual"));
-            save(&want, &format!("sky_cache_{copyable}_{i}_expected"));
-            panic!("frame {i} (t = {t}, copied: {copyable}) differs from one drawn afresh");
+            save(&got, &format!("sky_cache_{boxed}_{copyable}_{i}_actual"));
+            save(&want, &format!("sky_cache_{boxed}_{copyable}_{i}_expected"));
+            panic!(
+                "frame {i} (t = {t}, box: {boxed}, copied: {copyable}) differs from one drawn afresh"
+            );
         }
     }
     // Drawn, then kept and reused; turned: drawn, then kept again.
     assert_eq!(
         reused,
         [false, true, true, false, true],
-        "copied: {copyable}"
+        "box: {boxed}, copied: {copyable}"
     );
 }
 
