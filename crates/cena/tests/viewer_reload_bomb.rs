@@ -36,19 +36,22 @@ fn a_bomb_saved_over_a_good_scene_keeps_the_last_good_scene() {
     let bomb = good.replace("</world>", &format!("{}</world>", includes("l2.xml")));
     assert_ne!(bomb, good);
     write(dir.path(), "bomb.xml", &bomb);
+    write(dir.path(), "fixed.xml", &edited());
     write(
         dir.path(),
         "keys.txt",
         "0 key Space\n\
          2 edit scene.xml with bomb.xml\n\
-         3 wait-reload 5000\n",
+         3 wait-reload 5000\n\
+         5 edit scene.xml with fixed.xml\n\
+         6 wait-reload 5000\n",
     );
     let out = view_scripted(
         &wrap,
         dir.path(),
-        5,
+        8,
         "keys.txt",
-        "bomb.png",
+        "fixed.png",
         "cena view through a bomb",
     );
     let err = stderr(&out);
@@ -57,14 +60,21 @@ fn a_bomb_saved_over_a_good_scene_keeps_the_last_good_scene() {
             && err.contains("keeping the last good scene"),
         "the bomb must be refused by the budget: {err}"
     );
-    let shot = load(&dir.path().join("bomb.png"));
-    let good_ref = render(dir.path(), "good.xml", "good.png", &[]);
-    // Above the error banner, the last good scene is still drawn.
-    let rows = WIDTH * 3 / 5;
+    // The viewer kept running on the last good scene (the banner, which
+    // shows the whole long message, covers the window, so no screenshot
+    // of it is compared: viewer_reload.rs checks the kept frame) and took
+    // the next good edit.
+    assert!(stdout(&out).contains("(fixed)"), "{}", stdout(&out));
+    let fixed_ref = render(dir.path(), "fixed.xml", "fixed-ref.png", &[]);
     assert_matches(
-        "kept-frame",
-        &top(&shot, rows),
-        &top(&good_ref, rows),
+        "after-bomb-fixed",
+        &load(&dir.path().join("fixed.png")),
+        &fixed_ref,
         &SAME_FRAME,
     );
+}
+
+/// The scene with the sphere's model swapped for the box: easy to tell apart.
+fn edited() -> String {
+    scene_xml(FRONT, "").replace(r#"<model file="box.3d">"#, r#"<model file="sphere.3d">"#)
 }
