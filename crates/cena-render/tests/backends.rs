@@ -10,11 +10,18 @@ use glam::Vec3;
 
 #[test]
 fn vulkan_and_gl_render_the_same_lit_scene() {
-    let (Ok(vk), Ok(gl)) = (
+    // CI installs both (lavapipe and llvmpipe), so under CENA_REQUIRE_GPU
+    // a missing one fails the test.
+    let Some(vk) = cena_testkit::Need::Gpu.check(
+        "no Vulkan adapter, to compare with GL",
         Gpu::with_backends(&[wgpu::Backends::VULKAN]),
+    ) else {
+        return;
+    };
+    let Some(gl) = cena_testkit::Need::Gpu.check(
+        "no GL adapter, to compare with Vulkan",
         Gpu::with_backends(&[wgpu::Backends::GL]),
     ) else {
-        eprintln!("skipping: needs both a Vulkan and a GL adapter");
         return;
     };
     let mut b = SceneBuilder::new(Vec3::new(2.0, 3.0, 4.0), Vec3::ZERO, Vec3::Y, 60.0);

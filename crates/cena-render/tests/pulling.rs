@@ -65,7 +65,9 @@ fn compare(name: &str, shading: Shading) {
         );
     }
     if !r.supports_pulling() {
-        eprintln!("skipping: this adapter cannot pull vertices");
+        // CI's lavapipe reads storage buffers in the vertex stage, so
+        // under CENA_REQUIRE_GPU this fails rather than skips.
+        cena_testkit::gpu_lacks("vertex pulling (storage buffers in the vertex stage)");
         return;
     }
     for lod in [false, true] {

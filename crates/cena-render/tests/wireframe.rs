@@ -25,7 +25,8 @@ fn wire() -> RenderOptions {
 fn line_mode_and_barycentric_fallback_draw_the_same_edges() {
     let Some(gpu) = gpu() else { return };
     if !gpu.caps.polygon_mode_line {
-        eprintln!("skipping: this adapter has no line polygon mode to compare with");
+        // CI's lavapipe has it, so under CENA_REQUIRE_GPU this fails.
+        cena_testkit::gpu_lacks("a line polygon mode to compare the fallback with");
         return;
     }
     let b = wire_scene();

@@ -227,7 +227,10 @@ fn windows_paths_and_wrong_case_find_the_file_with_a_warning() {
         ("parts/sub/moon.jpg", b"0"),
     ]);
     if dir.path().join("SPHERE.3D").exists() {
-        eprintln!("skipping: this file system ignores case");
+        cena_testkit::skip_unrequirable(
+            "the temporary folder's file system ignores case",
+            "a property of the file system (macOS and Windows defaults), which CI's Linux does not have",
+        );
         return;
     }
     let s = load(&dir.path().join("s.xml"));

@@ -57,7 +57,7 @@ impl Need {
     pub fn missing(self, why: impl Display) {
         if self.required() {
             panic!(
-                "{why}, and {}=1 demands it: this test may not skip here",
+                "{why}\n{} is set, so this test fails instead of skipping",
                 self.var()
             );
         }
@@ -65,13 +65,13 @@ impl Need {
     }
 
     /// `Some(value)` when `found` is `Ok`; otherwise [`missing`](Self::missing)
-    /// with `what` and the error, and `None`.
+    /// with `what: error`, and `None`.
     #[track_caller]
     pub fn check<T, E: Display>(self, what: &str, found: Result<T, E>) -> Option<T> {
         match found {
             Ok(v) => Some(v),
             Err(e) => {
-                self.missing(format_args!("{what} ({e:#})"));
+                self.missing(format_args!("{what}: {e:#}"));
                 None
             }
         }
@@ -146,7 +146,7 @@ pub fn gpu_required() -> bool {
 /// skips; fails the test instead under `CENA_REQUIRE_GPU`.
 #[track_caller]
 pub fn gpu_or_skip<T, E: Display>(opened: Result<T, E>) -> Option<T> {
-    Need::Gpu.check("no GPU adapter", opened)
+    Need::Gpu.check("no GPU", opened)
 }
 
 /// The adapter opened but lacks `capability`, which the test compares

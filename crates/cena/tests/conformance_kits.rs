@@ -216,11 +216,9 @@ fn every_kind_of_kit_is_scored_without_flags() {
     let Some(gpu) = cena_testkit::gpu_or_skip(open_gpu(Backend::Auto)) else {
         return;
     };
-    let course = cena_testkit::shared_dir().join("course");
-    let course = course.is_dir().then_some(course);
-    if course.is_none() {
-        eprintln!("no course folder (set CENA_SHARED): the reframed course tests are skipped");
-    }
+    // Without the course folder only the reframed course tests are left
+    // out (said as a skip; a failure under CENA_REQUIRE_COURSE).
+    let course = cena_testkit::course();
     let tmp = Path::new(env!("CARGO_TARGET_TMPDIR")).join("conformance_kits");
     let _ = std::fs::remove_dir_all(&tmp);
     let kits = tmp.join("kits");

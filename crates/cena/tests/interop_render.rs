@@ -17,14 +17,9 @@ use cena::render_cmd::{LookArgs, RenderRequest, render_scene_to_image};
 use cena_compare::{Tolerance, check_match};
 use cena_render::Gpu;
 
+#[track_caller]
 fn gpu() -> Option<Gpu> {
-    match Gpu::headless() {
-        Ok(g) => Some(g),
-        Err(e) => {
-            eprintln!("skipping: no GPU adapter ({e})");
-            None
-        }
-    }
+    cena_testkit::gpu_or_skip(Gpu::headless())
 }
 
 fn evidence_dir() -> PathBuf {

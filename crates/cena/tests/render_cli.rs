@@ -11,14 +11,11 @@ fn cena(args: &[&str], dir: &Path) -> Output {
         .expect("run cena")
 }
 
+/// Whether a GPU adapter opens; `false` prints why the test skips (or
+/// fails it under `CENA_REQUIRE_GPU`).
+#[track_caller]
 fn has_gpu() -> bool {
-    match cena_render::Gpu::headless() {
-        Ok(_) => true,
-        Err(e) => {
-            eprintln!("skipping: no GPU adapter ({e})");
-            false
-        }
-    }
+    cena_testkit::gpu_or_skip(cena_render::Gpu::headless()).is_some()
 }
 
 /// A folder with a one-sphere scene (and its model from our generator).

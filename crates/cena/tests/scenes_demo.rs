@@ -11,8 +11,7 @@ fn cena() -> Command {
 
 #[test]
 fn without_a_display_the_demo_writes_a_png_and_says_so() {
-    if cena_render::Gpu::headless().is_err() && !cena_testkit::gpu_required() {
-        eprintln!("skipping: no GPU adapter; set CENA_REQUIRE_GPU to fail instead");
+    if cena_testkit::gpu_or_skip(cena_render::Gpu::headless()).is_none() {
         return;
     }
     let dir = tempfile::tempdir().expect("temp dir");

@@ -40,6 +40,9 @@ impl Drop for Display {
     }
 }
 
+/// The caller's display, or an Xvfb started for the test; `None` after
+/// saying that the test skips (it fails instead under `CENA_REQUIRE_DISPLAY`).
+#[track_caller]
 fn display() -> Option<Display> {
     if let Some(d) = std::env::var_os("DISPLAY").filter(|d| !d.is_empty()) {
         return Some(Display {
@@ -63,7 +66,8 @@ fn display() -> Option<Display> {
     {
         Ok(s) => s,
         Err(e) => {
-            eprintln!("skipping: no DISPLAY and Xvfb cannot start ({e})");
+            cena_testkit::Need::Display
+                .missing(format_args!("no DISPLAY, and Xvfb cannot start ({e})"));
             return None;
         }
     };

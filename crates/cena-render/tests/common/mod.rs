@@ -14,15 +14,10 @@ use cena_scene::{
 use glam::Vec3;
 
 /// A device on lavapipe/llvmpipe (or a real GPU); `None` prints why the
-/// test skips.
+/// test skips (or fails it under `CENA_REQUIRE_GPU`).
+#[track_caller]
 pub fn gpu() -> Option<Gpu> {
-    match Gpu::headless() {
-        Ok(g) => Some(g),
-        Err(e) => {
-            eprintln!("skipping: no GPU adapter ({e})");
-            None
-        }
-    }
+    cena_testkit::gpu_or_skip(Gpu::headless())
 }
 
 /// A 16×16 grid of `sphere 1 slices stacks`, 3 units apart on the XZ

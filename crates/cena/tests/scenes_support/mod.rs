@@ -50,6 +50,7 @@ pub fn load_clean(path: &Path) -> Scene {
 
 /// The headless GPU, or `None` (after saying so) when there is no adapter,
 /// unless `CENA_REQUIRE_GPU` is set.
+#[track_caller]
 pub fn gpu() -> Option<cena_render::Gpu> {
     cena_testkit::gpu_or_skip(cena_render::Gpu::headless())
 }

@@ -26,23 +26,22 @@ pub const WIDTH: u32 = 256;
 
 /// How to reach a display: run directly when `DISPLAY` is set, else wrap
 /// in `xvfb-run` (24-bit: at 16 there is no surface format). `None` (and a
-/// message) when neither is possible, so the caller skips.
+/// message) when neither is possible, so the caller skips; under
+/// `CENA_REQUIRE_DISPLAY` the test fails instead.
+#[track_caller]
 pub fn display() -> Option<Vec<String>> {
-    if std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty()) {
+    if cena_testkit::display_set() {
         return Some(Vec::new());
     }
-    let found = std::env::var_os("PATH").is_some_and(|paths| {
-        std::env::split_paths(&paths)
-            .any(|p| p.join("xvfb-run").is_file() && p.join("Xvfb").is_file())
-    });
-    if found {
+    if cena_testkit::on_path("xvfb-run") && cena_testkit::on_path("Xvfb") {
         Some(
             ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24"]
                 .map(String::from)
                 .to_vec(),
         )
     } else {
-        eprintln!("skipping: no DISPLAY and no xvfb-run/Xvfb to start one");
+        cena_testkit::Need::Display
+            .missing("no DISPLAY, and no xvfb-run and Xvfb on PATH to start one");
         None
     }
 }
