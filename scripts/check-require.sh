@@ -52,12 +52,12 @@ expect() {
     fail=1
     return
   }
-  if ! grep -q "^skipping: .*(set $var=1 to fail instead)" <<<"$out"; then
+  if ! grep -q "skipping: .*(set $var=1 to fail instead)" <<<"$out"; then
     echo "FAIL  $name: passed without $var but said no 'skipping:' line"
     fail=1
     return
   fi
-  echo "ok    $name: fails with $var=1, skips without ($(grep -c '^skipping:' <<<"$out") skips)"
+  echo "ok    $name: fails with $var=1, skips without ($(grep -c "skipping:" <<<"$out") skipping lines)"
 }
 
 render_cli="$(binary cena render_cli)"
