@@ -57,13 +57,8 @@ fn both_dialects_render_the_same_at_t_10() {
     );
     let score = cena_compare::surface_score(&s2021, &world).expect("same size");
     if score.iou < MIN_IOU {
-        let _ = cena_compare::check_match(
-            "solar-dialects",
-            &s2021,
-            &world,
-            &MATCHING,
-            &evidence_dir(),
-        );
+        let _ =
+            cena_compare::check_match("solar-dialects", &s2021, &world, &MATCHING, &evidence_dir());
         panic!(
             "the dialects cover different pixels: IoU {:.4} (at least {MIN_IOU}); images in {}",
             score.iou,
