@@ -301,29 +301,6 @@ fn lights(ui: &mut egui::Ui, v: &mut Viewer) {
     }
 }
 
-fn transform_text(t: &Transform) -> String {
-    match t {
-        Transform::Translate(p) => format!("translate {}", v3(*p)),
-        Transform::Rotate { angle_deg, axis } => {
-            format!("rotate {angle_deg:.1}° about {}", v3(*axis))
-        }
-        Transform::RotateTimed { period, axis } => {
-            format!("rotate 360° / {period:.2} s about {}", v3(*axis))
-        }
-        Transform::Scale(s) => format!("scale {}", v3(*s)),
-        Transform::CatmullRom {
-            points,
-            period,
-            align,
-            ..
-        } => format!(
-            "path of {} points, {period:.2} s{}",
-            points.len(),
-            if *align { ", aligned" } else { "" }
-        ),
-    }
-}
-
 fn tree(ui: &mut egui::Ui, v: &Viewer, id: NodeId, index: usize, actions: &mut Vec<UiAction>) {
     let Some(node) = v.scene.nodes.get(id.0 as usize) else {
         return;
@@ -343,7 +320,11 @@ fn tree(ui: &mut egui::Ui, v: &Viewer, id: NodeId, index: usize, actions: &mut V
         .default_open(node.children.len() <= 4 && node.models.len() <= 4)
         .show(ui, |ui| {
             for t in &node.transforms {
-                ui.label(RichText::new(transform_text(t)).small().monospace());
+                ui.label(
+                    RichText::new(crate::inspect::transform_text(t, false))
+                        .small()
+                        .monospace(),
+                );
             }
             for (k, m) in node.models.iter().enumerate() {
                 let file = v
