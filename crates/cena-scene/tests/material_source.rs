@@ -30,13 +30,9 @@ fn course_dialect_color_is_written_and_its_absence_is_the_default() {
     assert_eq!(sources(&s), [Default, Default, Xml, Xml]);
 }
 
-#[test]
-fn dialect_2021_material_attributes_and_colours_are_written() {
-    // With a skybox every frame starts white, so the models before the
-    // first <color> keep the default unless their attributes say more.
-    let s = load(
-        r#"<scene><skybox model="box.3d" top="t.png" bottom="t.png" left="t.png"
-        right="t.png" front="t.png" back="t.png"/><group><models>
+/// Models with and without material attributes, then a colour in a child
+/// group; `{sky}` is where a skybox goes.
+const GROUPS_2021: &str = r#"<scene>{sky}<group><models>
       <model file="a.glb"/>
       <model file="a.glb" texture="t.png" description="x"/>
       <model file="a.glb" diffR="0.5"/>
@@ -45,8 +41,15 @@ fn dialect_2021_material_attributes_and_colours_are_written() {
     </models>
     <group><color r="1" g="0" b="0"/><models><model file="b.glb"/></models>
       <group><models><model file="c.glb"/></models></group></group>
-    </group></scene>"#,
-    );
+    </group></scene>"#;
+
+#[test]
+fn dialect_2021_material_attributes_and_colours_are_written() {
+    // With a skybox every frame starts white, so the models before the
+    // first <color> keep the default unless their attributes say more.
+    let sky = r#"<skybox model="box.3d" top="t.png" bottom="t.png" left="t.png"
+        right="t.png" front="t.png" back="t.png"/>"#;
+    let s = load(&GROUPS_2021.replace("{sky}", sky));
     use MaterialSource::{Default, Xml};
     assert_eq!(sources(&s), [Default, Default, Xml, Xml, Xml, Xml, Xml]);
 }
@@ -55,18 +58,7 @@ fn dialect_2021_material_attributes_and_colours_are_written() {
 fn dialect_2021_colour_wraps_round_without_a_skybox() {
     // Without a skybox the last <color> of one frame is still in force
     // when the next frame draws the first models.
-    let s = load(
-        r#"<scene><group><models>
-      <model file="a.glb"/>
-      <model file="a.glb" texture="t.png" description="x"/>
-      <model file="a.glb" diffR="0.5"/>
-      <model file="a.glb" shine="10"/>
-      <model file="a.glb" specular="ambient"/>
-    </models>
-    <group><color r="1" g="0" b="0"/><models><model file="b.glb"/></models>
-      <group><models><model file="c.glb"/></models></group></group>
-    </group></scene>"#,
-    );
+    let s = load(&GROUPS_2021.replace("{sky}", ""));
     use MaterialSource::Xml;
     assert_eq!(sources(&s), [Xml; 7]);
     let first = &s.nodes[0].models[0].material;

@@ -26,13 +26,21 @@ fn evidence_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/test-images")
 }
 
+/// Renders with renormalised normals (the modern look's rule, lit per
+/// vertex): an exported mesh carries unit normals baked in world space,
+/// which is what GL_NORMALIZE gives; the course look's GL_RESCALE_NORMAL is
+/// exact only for uniform scales, and these scenes have others.
 fn render(gpu: &Gpu, scene_file: &Path, time: f32) -> image::RgbaImage {
     let scene = cena_scene::load(scene_file).expect("scene loads");
     let req = RenderRequest {
         width: 200,
         height: 150,
         time,
-        look: LookArgs::default(),
+        look: LookArgs {
+            look: Some(cena_scene::Look::Modern),
+            shading: Some(cena::render_cmd::ShadingArg::Gouraud),
+            ..LookArgs::default()
+        },
         keep_going: false,
     };
     let img = render_scene_to_image(gpu, &scene, &req).expect("render");

@@ -1,12 +1,13 @@
 //! The solar system in the course dialect and in the 2021 dialect draws the
-//! same geometry in the same places at t = 10. The skyboxes differ by
-//! design (one image against six faces) and so would the dialects' default
-//! cameras, so both are drawn with an explicit camera and without the
-//! skybox. Their colours differ by design too: each file is drawn in its
-//! dialect's look (global ambient 1 against 0.2), and a 2021 `<color>` is
-//! ambient and diffuse at once. So the same pixels are covered, and where
-//! the course file's ambient equals what the 2021 look gives, the same
-//! colour. Skips without a GPU.
+//! same models, in the same places, with the same textures and diffuse
+//! colours, at t = 10. The skyboxes differ by design (one image against
+//! six faces) and so would the dialects' default cameras, so both are
+//! drawn with an explicit camera and without the skybox. Lit, they differ
+//! by design too: each dialect's look has its own global ambient and normal
+//! rule, and a 2021 `<color>` is ambient and diffuse at once. So both are
+//! drawn unlit (each model its diffuse colour times its texture) in one
+//! look, which leaves exactly what the two files must agree on. Skips
+//! without a GPU.
 
 mod scenes_support;
 
@@ -15,22 +16,21 @@ use cena_compare::Tolerance;
 use glam::Vec3;
 use scenes_support::{evidence_dir, gpu, load_clean, scenes_dir};
 
-/// Identical geometry rasterises to the same coverage; a few edge pixels
-/// may flip where a matrix built from differently spelled numbers differs
-/// in its last bit.
-const MIN_IOU: f64 = 0.995;
-
-/// Only for the actual, expected and diff images written when the coverage
-/// differs (the colours are not expected to match, see above).
-const MATCHING: Tolerance = Tolerance {
+/// Rasterisation of identical geometry is deterministic; what may differ is
+/// the last bit of a matrix built from differently spelled numbers
+/// (200/255 against 0.78431). A few edge pixels may flip.
+const TOLERANCE: Tolerance = Tolerance {
     max_mean_abs: 0.002,
     max_fraction_differing: 0.002,
     channel_slack: 2,
 };
+
 #[test]
 fn both_dialects_render_the_same_at_t_10() {
     let Some(gpu) = gpu() else { return };
     let look = LookArgs {
+        look: Some(cena_scene::Look::Course),
+        no_lighting: true,
         no_skybox: true,
         camera_position: Some(Vec3::new(10.0, 45.0, 75.0)),
         camera_look_at: Some(Vec3::new(0.0, 0.0, 5.0)),
@@ -55,14 +55,13 @@ fn both_dialects_render_the_same_at_t_10() {
         lit > 500,
         "the comparison view shows almost nothing ({lit} lit pixels)"
     );
-    let score = cena_compare::surface_score(&s2021, &world).expect("same size");
-    if score.iou < MIN_IOU {
-        let _ =
-            cena_compare::check_match("solar-dialects", &s2021, &world, &MATCHING, &evidence_dir());
-        panic!(
-            "the dialects cover different pixels: IoU {:.4} (at least {MIN_IOU}); images in {}",
-            score.iou,
-            evidence_dir().display()
-        );
+    if let Err(e) = cena_compare::check_match(
+        "solar-dialects",
+        &s2021,
+        &world,
+        &TOLERANCE,
+        &evidence_dir(),
+    ) {
+        panic!("{e}");
     }
 }
