@@ -100,6 +100,13 @@ def _camera(cam):
             "  </camera>\n")
 
 
+def _skybox_faces(skybox):
+    """The 2021 six-texture skybox element (which `<world>` reads too)."""
+    model, faces = skybox
+    names = " ".join(f'{k}="{faces[k]}"' for k in ("top", "bottom", "left", "right", "front", "back"))
+    return f'  <skybox model="{model}" culling="inverted" {names}/>\n'
+
+
 def _comment(text):
     if not text:
         return ""
@@ -207,6 +214,8 @@ class WorldWriter(_Writer):
                f'  <window width="{s.window[0]}" height="{s.window[1]}"/>\n', _camera(s.camera)]
         if s.skybox_equirect:
             out.append(f'  <skybox file="{s.skybox_equirect}"/>\n')
+        elif s.skybox_faces:
+            out.append(_skybox_faces(s.skybox_faces))
         return self.lights_and_groups(s, "world", out)
 
 
@@ -264,12 +273,12 @@ class Scene2021Writer(_Writer):
                 self.group(g, 1, out)
             out.append("</scene>\n")
             return "".join(out)
-        out += [f'  <window width="{s.window[0]}" height="{s.window[1]}"/>\n', _camera(s.camera)]
+        out.append(f'  <window width="{s.window[0]}" height="{s.window[1]}"/>\n')
+        if s.camera is not None:
+            # None: the 2021 engine's orbit camera, as its own files had.
+            out.append(_camera(s.camera))
         if s.skybox_faces:
-            model, faces = s.skybox_faces
-            names = " ".join(f'{k}="{faces[k]}"' for k in
-                             ("top", "bottom", "left", "right", "front", "back"))
-            out.append(f'  <skybox model="{model}" culling="inverted" {names}/>\n')
+            out.append(_skybox_faces(s.skybox_faces))
         return self.lights_and_groups(s, "scene", out)
 
 

@@ -27,6 +27,11 @@ fn face(f: Face) -> Canvas {
     stellar::star_field_face(f, 512)
 }
 
+/// The 2021 project's kind of sky face: 4096×256, for the benchmark scene.
+fn wide(f: Face) -> Canvas {
+    stellar::star_field_face_sized(f, 4096, 256)
+}
+
 /// The full list, in the order they are written.
 pub fn all() -> Vec<Texture> {
     vec![
@@ -99,6 +104,34 @@ pub fn all() -> Vec<Texture> {
         tex!("stars-back.jpg", "star field cube face", || face(
             Face::Back
         )),
+        tex!("bench-sky-top.jpg", "benchmark sky face, 4096×256", || {
+            wide(Face::Top)
+        }),
+        tex!(
+            "bench-sky-bottom.jpg",
+            "benchmark sky face, 4096×256",
+            || wide(Face::Bottom)
+        ),
+        tex!(
+            "bench-sky-left.jpg",
+            "benchmark sky face, 4096×256",
+            || wide(Face::Left)
+        ),
+        tex!(
+            "bench-sky-right.jpg",
+            "benchmark sky face, 4096×256",
+            || wide(Face::Right)
+        ),
+        tex!(
+            "bench-sky-front.jpg",
+            "benchmark sky face, 4096×256",
+            || wide(Face::Front)
+        ),
+        tex!(
+            "bench-sky-back.jpg",
+            "benchmark sky face, 4096×256",
+            || wide(Face::Back)
+        ),
         tex!("uv-grid.jpg", "UV test grid, A1 top left", || {
             uvgrid::uv_grid(512)
         }),

@@ -175,16 +175,25 @@ impl Face {
 
 /// One face of the sky as a cube-map image.
 pub fn star_field_face(face: Face, size: u32) -> Canvas {
+    star_field_face_sized(face, size, size)
+}
+
+/// One face of the sky as a `width`×`height` image stretched over the
+/// square face, as the 2021 project's skyboxes were (4096×256 each): the
+/// benchmark's large textures. Stars keep their size in texels across.
+pub fn star_field_face_sized(face: Face, width: u32, height: u32) -> Canvas {
     let n = Noise::new(77);
-    let mut c = Canvas::from_fn(size, size, |x, y| {
+    let mut c = Canvas::from_fn(width, height, |x, y| {
         glow(
             n,
             face.direction(
-                (x as f32 + 0.5) / size as f32,
-                (y as f32 + 0.5) / size as f32,
+                (x as f32 + 0.5) / width as f32,
+                (y as f32 + 0.5) / height as f32,
             ),
         )
     });
+    let size = width;
+    let yscale = height as f32 / width as f32;
     let (f, r, up) = face.basis();
     // Cube faces hold 90° in `size` pixels, an equirect map 360° in 4×size:
     // the same stars then look the same size in both.
@@ -198,7 +207,7 @@ pub fn star_field_face(face: Face, size: u32) -> Canvas {
             continue;
         }
         let px = (a + 1.0) * 0.5 * size as f32;
-        let py = (1.0 - b) * 0.5 * size as f32;
+        let py = (1.0 - b) * 0.5 * size as f32 * yscale;
         splat(&mut c, px, py, 1.0, &s);
     }
     c
