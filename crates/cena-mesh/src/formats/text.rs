@@ -16,6 +16,105 @@ pub(crate) fn push_u32(out: &mut Vec<u8>, v: u32, buf: &mut itoa::Buffer) {
     out.extend_from_slice(buf.format(v).as_bytes());
 }
 
+/// The longest text [`push_f32`] writes: a sign, `0.`, five zeros and nine
+/// digits (`-0.0000012345678`).
+const FLOAT_TEXT: usize = 24;
+
+/// One number's text, as [`push_f32`] writes it, keyed by its bits.
+#[derive(Clone, Copy)]
+struct Slot {
+    bits: u32,
+    len: u32,
+    text: [u8; FLOAT_TEXT],
+}
+
+impl Slot {
+    fn new(v: f32, b: &mut ryu::Buffer) -> Self {
+        let s = b.format(v).as_bytes();
+        let s = s.strip_suffix(b".0").unwrap_or(s);
+        let mut text = [0; FLOAT_TEXT];
+        text[..s.len()].copy_from_slice(s);
+        Slot {
+            bits: v.to_bits(),
+            len: s.len() as u32,
+            text,
+        }
+    }
+}
+
+/// Pairs of slots per column of numbers: 2 × 1024 × 32 bytes = 64 KiB.
+const SETS: usize = 1024;
+
+/// [`push_f32`] for columns of numbers that repeat (a grid's coordinates,
+/// texture coordinates, constant normals): each column remembers its last
+/// number and a two-way table of recent ones, so a repeated number is
+/// copied instead of formatted again. The text is exactly
+/// [`push_f32`]'s: a slot only ever holds what [`push_f32`] wrote for its
+/// bits.
+pub(crate) struct ColumnCache {
+    ryu: ryu::Buffer,
+    last: [Slot; COLUMNS],
+    table: Vec<Slot>,
+    line: [u8; COLUMNS * (FLOAT_TEXT + 1)],
+}
+
+/// The most numbers [`ColumnCache::push_line`] writes on one line.
+pub(crate) const COLUMNS: usize = 8;
+
+impl ColumnCache {
+    pub(crate) fn new() -> Self {
+        let mut ryu = ryu::Buffer::new();
+        let zero = Slot::new(0.0, &mut ryu);
+        ColumnCache {
+            ryu,
+            last: [zero; COLUMNS],
+            table: vec![zero; COLUMNS * 2 * SETS],
+            line: [0; COLUMNS * (FLOAT_TEXT + 1)],
+        }
+    }
+
+    /// The slot holding `v`'s text in `column`, formatting it on a miss.
+    #[inline]
+    fn slot(&mut self, column: usize, v: f32) -> &Slot {
+        let bits = v.to_bits();
+        if self.last[column].bits == bits {
+            return &self.last[column];
+        }
+        let set = (bits.wrapping_mul(0x9E37_79B1) >> 22) as usize & (SETS - 1);
+        let i = (column * SETS + set) * 2;
+        let found = if self.table[i].bits == bits {
+            self.table[i]
+        } else if self.table[i + 1].bits == bits {
+            self.table.swap(i, i + 1);
+            self.table[i]
+        } else {
+            let s = Slot::new(v, &mut self.ryu);
+            self.table[i + 1] = self.table[i];
+            self.table[i] = s;
+            s
+        };
+        self.last[column] = found;
+        &self.last[column]
+    }
+
+    /// Appends `values` separated by spaces and ended by a newline, value
+    /// `k` going through column `k`'s memory (at most [`COLUMNS`] values).
+    #[inline]
+    pub(crate) fn push_line<const N: usize>(&mut self, out: &mut Vec<u8>, values: [f32; N]) {
+        const { assert!(N > 0 && N <= COLUMNS) };
+        let mut at = 0;
+        for (k, v) in values.into_iter().enumerate() {
+            let s = *self.slot(k, v);
+            self.line[at..at + FLOAT_TEXT].copy_from_slice(&s.text);
+            at += s.len as usize;
+            self.line[at] = b' ';
+            at += 1;
+        }
+        self.line[at - 1] = b'\n';
+        out.extend_from_slice(&self.line[..at]);
+    }
+}
+
 /// Formats `items` in blocks on worker threads and hands each block's bytes
 /// to `sink` in order, so output is identical to a serial run. Writing
 /// overlaps formatting; workers stall once the hand-over channel holds two

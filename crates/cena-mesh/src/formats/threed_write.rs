@@ -4,33 +4,28 @@
 
 use std::io::Write;
 
-use super::text::{format_parallel, push_f32, push_u32};
+use std::cell::RefCell;
+
+use super::text::{ColumnCache, format_parallel, push_u32};
 use crate::{Mesh, Primitives, Vertex};
 
 const BLOCK: usize = 32 * 1024;
 
 fn format_vertices(vs: &[Vertex], out: &mut Vec<u8>) {
-    let mut b = ryu::Buffer::new();
-    out.reserve(vs.len() * 72);
-    for v in vs {
-        let vals = [
-            v.position[0],
-            v.position[1],
-            v.position[2],
-            v.normal[0],
-            v.normal[1],
-            v.normal[2],
-            v.uv[0],
-            v.uv[1],
-        ];
-        for (k, &x) in vals.iter().enumerate() {
-            if k > 0 {
-                out.push(b' ');
-            }
-            push_f32(out, x, &mut b);
-        }
-        out.push(b'\n');
+    thread_local! {
+        // Kept for the thread's next block: a grid's numbers recur.
+        static CACHE: RefCell<Option<Box<ColumnCache>>> = const { RefCell::new(None) };
     }
+    out.reserve(vs.len() * 72);
+    CACHE.with_borrow_mut(|cache| {
+        let cache = cache.get_or_insert_with(|| Box::new(ColumnCache::new()));
+        for v in vs {
+            let [x, y, z] = v.position;
+            let [nx, ny, nz] = v.normal;
+            let [s, t] = v.uv;
+            cache.push_line(out, [x, y, z, nx, ny, nz, s, t]);
+        }
+    });
 }
 
 fn format_strips(strips: &[Vec<u32>], out: &mut Vec<u8>) {

@@ -6,8 +6,6 @@
 //! touches that point, across all patches, so the lid's tip points straight
 //! up instead of in one patch's direction.
 
-use std::collections::HashMap;
-
 use super::PatchSet;
 use crate::primitives::{Diagonal, grid_strips, index};
 use crate::{Mesh, Primitives, Vertex};
@@ -73,16 +71,18 @@ fn patch_size(cp: &[[f64; 3]; 16]) -> f64 {
     len([hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]])
 }
 
-/// Samples one patch on a `(t+1)²` grid; returns whether each vertex's
-/// normal was degenerate.
+/// Samples one patch on a `(t+1)²` grid into `out`; `flags` says whether
+/// each vertex's normal was degenerate.
 fn sample_patch(
     cp: &[[f64; 3]; 16],
     t: u32,
     bases: &[([f64; 4], [f64; 4])],
-    out: &mut Vec<Vertex>,
-) -> Vec<bool> {
+    out: &mut [Vertex],
+    flags: &mut [bool],
+) {
     let n = t as usize + 1;
-    let mut flags = Vec::with_capacity(n * n);
+    debug_assert!(out.len() == n * n && flags.len() == n * n);
+    let mut slots = out.iter_mut().zip(flags.iter_mut());
     // The degeneracy test is relative to the patch's size, not to the
     // derivatives': where a row of control points collapses to one point,
     // rounding leaves a derivative of ~1e-16 instead of 0, and its cross
@@ -111,23 +111,69 @@ fn sample_patch(
             let nrm = cross(pu, pv);
             let l = len(nrm);
             let degenerate = l.is_nan() || l <= tiny || l <= 1e-9 * len(pu) * len(pv);
-            flags.push(degenerate);
+            let (vertex, flag) = slots.next().expect("one slot per grid point");
+            *flag = degenerate;
             let unit = if degenerate {
                 [0.0; 3]
             } else {
                 [nrm[0] / l, nrm[1] / l, nrm[2] / l]
             };
-            out.push(Vertex::new(
+            *vertex = Vertex::new(
                 [p[0] as f32, p[1] as f32, p[2] as f32],
                 [unit[0] as f32, unit[1] as f32, unit[2] as f32],
                 [
                     (iu as f64 / f64::from(t)) as f32,
                     (iv as f64 / f64::from(t)) as f32,
                 ],
-            ));
+            );
         }
     }
-    flags
+}
+
+/// Below this many vertices one thread samples every patch: starting a
+/// second costs more than it saves.
+const PARALLEL_VERTICES: usize = 1 << 15;
+
+/// Samples every patch into its own stretch of `vertices` and `flags`
+/// (`per` entries a patch), on the machine's threads when there is enough
+/// work. Each patch is computed alone, so the result does not depend on
+/// how the patches are shared out.
+fn sample_all(
+    set: &PatchSet,
+    t: u32,
+    bases: &[([f64; 4], [f64; 4])],
+    vertices: &mut [Vertex],
+    flags: &mut [bool],
+) {
+    let per = (t as usize + 1).pow(2);
+    let count = set.patches.len();
+    let run = |first: usize, vs: &mut [Vertex], fs: &mut [bool]| {
+        for (k, (v, f)) in vs.chunks_mut(per).zip(fs.chunks_mut(per)).enumerate() {
+            sample_patch(&set.control_points(first + k), t, bases, v, f);
+        }
+    };
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(count);
+    if threads <= 1 || vertices.len() < PARALLEL_VERTICES {
+        run(0, vertices, flags);
+        return;
+    }
+    let group = count.div_ceil(threads);
+    std::thread::scope(|s| {
+        let mut parts = vertices
+            .chunks_mut(group * per)
+            .zip(flags.chunks_mut(group * per))
+            .enumerate();
+        // The calling thread takes the first group itself.
+        let first = parts.next();
+        for (g, (vs, fs)) in parts {
+            s.spawn(move || run(g * group, vs, fs));
+        }
+        if let Some((_, (vs, fs))) = first {
+            run(0, vs, fs);
+        }
+    });
 }
 
 /// Tessellates every patch at `t` × `t` quads: `(t+1)²` vertices and `t`
@@ -138,19 +184,13 @@ pub fn tessellate(set: &PatchSet, t: u32) -> Mesh {
     let bases: Vec<_> = (0..=t)
         .map(|i| basis(f64::from(i) / f64::from(t)))
         .collect();
-    let mut vertices = Vec::with_capacity(set.patches.len() * n * n);
+    let total = set.patches.len() * n * n;
+    let mut vertices = vec![Vertex::default(); total];
+    let mut flags = vec![false; total];
+    sample_all(set, t, &bases, &mut vertices, &mut flags);
     let mut strips = Vec::with_capacity(set.patches.len() * t as usize);
-    let mut flagged = Vec::new();
     for p in 0..set.patches.len() {
-        let base = vertices.len();
-        let flags = sample_patch(&set.control_points(p), t, &bases, &mut vertices);
-        flagged.extend(
-            flags
-                .iter()
-                .enumerate()
-                .filter(|f| *f.1)
-                .map(|(i, _)| base + i),
-        );
+        let base = p * n * n;
         grid_strips(
             n - 1,
             n - 1,
@@ -159,6 +199,12 @@ pub fn tessellate(set: &PatchSet, t: u32) -> Mesh {
             &mut strips,
         );
     }
+    let flagged: Vec<usize> = flags
+        .iter()
+        .enumerate()
+        .filter(|f| *f.1)
+        .map(|(i, _)| i)
+        .collect();
     let mut mesh = Mesh {
         vertices,
         primitives: Primitives::Strips(strips),
@@ -174,43 +220,65 @@ fn key(p: [f32; 3]) -> [u32; 3] {
     p.map(|c| (c + 0.0).to_bits())
 }
 
+/// Every triangle of `strips`, in [`Mesh::triangles`]'s order and
+/// winding, without collecting them.
+fn each_triangle(strips: &[Vec<u32>], mut f: impl FnMut([u32; 3])) {
+    for strip in strips {
+        for (i, w) in strip.windows(3).enumerate() {
+            let (a, b, c) = (w[0], w[1], w[2]);
+            if a == b || b == c || a == c {
+                continue;
+            }
+            f(if i % 2 == 0 { [a, b, c] } else { [b, a, c] });
+        }
+    }
+}
+
 /// Gives each flagged vertex the normalised area-weighted sum of the
 /// normals of all triangles touching its position.
 fn repair_normals(mesh: &mut Mesh, flagged: &[usize]) {
-    let mut sums: HashMap<[u32; 3], [f64; 3]> = flagged
+    // The degenerate points are few (the teapot has two): a sorted list
+    // of their positions and a sum for each.
+    let mut keys: Vec<[u32; 3]> = flagged
         .iter()
-        .map(|&i| (key(mesh.vertices[i].position), [0.0; 3]))
+        .map(|&i| key(mesh.vertices[i].position))
         .collect();
-    let pos = |i: u32| mesh.vertices[i as usize].position.map(f64::from);
-    // One hash lookup per vertex, then cheap tests per triangle.
+    keys.sort_unstable();
+    keys.dedup();
+    let mut sums = vec![[0.0f64; 3]; keys.len()];
+    let find = |k: &[u32; 3]| keys.binary_search(k).ok();
     let near: Vec<bool> = mesh
         .vertices
         .iter()
-        .map(|v| sums.contains_key(&key(v.position)))
+        .map(|v| find(&key(v.position)).is_some())
         .collect();
-    for tri in mesh.triangles() {
+    let vertices = &mesh.vertices;
+    let pos = |i: u32| vertices[i as usize].position.map(f64::from);
+    let Primitives::Strips(strips) = &mesh.primitives else {
+        unreachable!("tessellated as strips")
+    };
+    each_triangle(strips, |tri| {
         if !tri.iter().any(|&i| near[i as usize]) {
-            continue;
+            return;
         }
-        let keys = tri.map(|i| key(mesh.vertices[i as usize].position));
+        let tri_keys = tri.map(|i| key(vertices[i as usize].position));
         let (a, b, c) = (pos(tri[0]), pos(tri[1]), pos(tri[2]));
         let n = cross(
             [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
             [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
         );
-        let mut seen: Vec<[u32; 3]> = Vec::with_capacity(3);
-        for k in keys {
-            if seen.contains(&k) {
+        for (j, k) in tri_keys.iter().enumerate() {
+            // Each distinct position of the triangle once.
+            if tri_keys[..j].contains(k) {
                 continue;
             }
-            seen.push(k);
-            if let Some(s) = sums.get_mut(&k) {
-                axpy(s, 1.0, n);
+            if let Some(s) = find(k) {
+                axpy(&mut sums[s], 1.0, n);
             }
         }
-    }
+    });
     for &i in flagged {
-        let s = sums[&key(mesh.vertices[i].position)];
+        let s = sums[find(&key(mesh.vertices[i].position)).expect("a flagged position")];
         let l = len(s);
         mesh.vertices[i].normal = if l > 0.0 && l.is_finite() {
             [(s[0] / l) as f32, (s[1] / l) as f32, (s[2] / l) as f32]
