@@ -10,7 +10,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 cena="${CENA:-$root/target/release/cena}"
 [ -x "$cena" ] || cargo build --release -p cena --manifest-path "$root/Cargo.toml"
 # CENA_ROWS=NAME,NAME… runs only the rows whose scene file name (without
-# .xml) is listed, e.g. CENA_ROWS=solar-2021-kind,solar-2021-kind-world.
+# .xml) is listed, e.g. CENA_ROWS=solar-2021-kind,grid-64-animated-2021.
 only="${CENA_ROWS:-}"
 levers=("" --no-lod --no-impostors --no-far-lighting --no-instancing --no-frustum-culling
         --no-backface-culling --no-sort "--msaa 4")
@@ -45,5 +45,4 @@ row "4,096 animated, 2021 dialect" "$b/grid-64-animated-2021.xml" "$frames" 0
 row "solar system (t = 30)" "$root/scenes/solar-system.xml" "$frames" 30
 row "solar system, 2021 dialect (t = 30)" "$root/scenes/solar-system-2021.xml" "$frames" 30
 row "2021 kind: box sky 6 × 4096×256, \`<scene>\` (t = 30)" "$b/solar-2021-kind.xml" "$frames" 30
-row "2021 kind, \`<world>\` (t = 30)" "$b/solar-2021-kind-world.xml" "$frames" 30
 row "100,000 asteroids (t = 5)" "$root/scenes/instancing-100k.xml" 3 5

@@ -1,18 +1,23 @@
 #!/usr/bin/env python3
-"""Writes the benchmark scene of the 2021 kind, in both dialects:
+"""Writes the benchmark scene of the 2021 kind:
 
     scripts/make-bench-2021.py        # from the repository root
 
-  scenes/bench/solar-2021-kind.xml        2021 dialect (<scene>), no <camera>
-  scenes/bench/solar-2021-kind-world.xml  course dialect (<world>), the same
-                                          scene and the 2021 orbit camera
+  scenes/bench/solar-2021-kind.xml        2021 dialect (<scene>)
+
+(The same scene in the course dialect is not kept: drawn in the course look,
+its 4096×256 sky faces, minified without mipmaps, alias to near black, and
+the two dialects' costs are compared on the grid instead,
+scenes/bench/grid-64-animated{,-2021}.xml.)
 
 What the 2021 project's own solar system is made of: a box skybox with six
 large textures (4096×256, `bench-sky-*.jpg` from cena-texgen), the Sun and
 eight textured planets with their moons and Saturn's rings, one point light
-at the Sun, a 1366×768 window, and no camera (the 2021 engine's orbit
-camera at radius 150, β = 0.5 rad). The bodies, sizes and motions are the
-demo's (scripts/make-solar-system.py), without its asteroid belt and comet.
+at the Sun, a 1366×768 window. The bodies, sizes and motions are the demo's
+(scripts/make-solar-system.py), without its asteroid belt and comet. The
+camera is where the 2021 engine's orbit camera starts (β = 0.5 rad, fov
+90), but at radius 60 instead of 150, since the demo's system is smaller
+than the 2021 project's and would be a few pixels across.
 """
 
 import importlib.util
@@ -24,7 +29,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 import solar_data as S  # noqa: E402
-from scene_xml import Light, Scene, Scene2021Writer, WorldWriter, write  # noqa: E402
+from scene_xml import Light, Scene, Scene2021Writer, write  # noqa: E402
 
 ROOT = os.path.dirname(HERE)
 FACES = ("top", "bottom", "left", "right", "front", "back")
@@ -55,11 +60,10 @@ def in_bench(text):
 
 
 def main():
-    b = 0.5
-    orbit = ((0.0, 150 * math.sin(b), 150 * math.cos(b)), (0, 0, 0), (0, 1, 0), 90.0, 1.0, 1000.0)
+    b, r = 0.5, 60.0
+    orbit = ((0.0, r * math.sin(b), r * math.cos(b)), (0, 0, 0), (0, 1, 0), 90.0, 1.0, 1000.0)
     bench = os.path.join(ROOT, "scenes", "bench")
-    write(os.path.join(bench, "solar-2021-kind.xml"), in_bench(Scene2021Writer().scene(scene(None))))
-    write(os.path.join(bench, "solar-2021-kind-world.xml"), in_bench(WorldWriter().scene(scene(orbit))))
+    write(os.path.join(bench, "solar-2021-kind.xml"), in_bench(Scene2021Writer().scene(scene(orbit))))
 
 
 if __name__ == "__main__":

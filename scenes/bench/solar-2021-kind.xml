@@ -5,6 +5,12 @@
 -->
 <scene>
   <window width="1366" height="768"/>
+  <camera>
+    <position x="0" y="28.7655" z="52.655"/>
+    <lookAt x="0" y="0" z="0"/>
+    <up x="0" y="1" z="0"/>
+    <projection fov="90" near="1" far="1000"/>
+  </camera>
   <skybox model="../models/skybox.3d" culling="inverted" top="../textures/bench-sky-top.jpg" bottom="../textures/bench-sky-bottom.jpg" left="../textures/bench-sky-left.jpg" right="../textures/bench-sky-right.jpg" front="../textures/bench-sky-front.jpg" back="../textures/bench-sky-back.jpg"/>
   <lights>
     <light type="POINT" x="0" y="0" z="0" diffR="1" diffG="0.98039216" diffB="0.94117647" ambR="0" ambG="0" ambB="0" specR="1" specG="1" specB="1"/>
