@@ -3,26 +3,14 @@
 
 use std::collections::HashMap;
 use std::ops::Range;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
+use cena_assets::{MeshBounds, PreparedMesh};
 use cena_mesh::Mesh;
 use glam::Vec3;
 use wgpu::util::DeviceExt;
 
 use crate::gpu_types::{BaryVertex, LineVertex};
-
-/// A mesh's extent in its own coordinates, for culling, picking and the
-/// camera's follow mode.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MeshBounds {
-    pub min: Vec3,
-    pub max: Vec3,
-    /// Centre and radius of a sphere holding every vertex.
-    pub center: Vec3,
-    pub radius: f32,
-    /// Triangles drawn per instance.
-    pub triangles: u32,
-}
 
 /// A coarser copy of a mesh on the GPU (see `lod.rs`).
 pub(crate) struct GpuLevel {
@@ -40,8 +28,8 @@ pub(crate) struct GpuLevel {
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct LodInfo {
     pub count: usize,
-    pub errors: [f32; crate::lod::MAX_LEVELS],
-    pub triangles: [u32; crate::lod::MAX_LEVELS],
+    pub errors: [f32; cena_assets::lod::MAX_LEVELS],
+    pub triangles: [u32; cena_assets::lod::MAX_LEVELS],
     /// Where the mesh is a generator sphere: what its impostor needs.
     pub sphere: Option<crate::impostor::SphereShape>,
 }
@@ -72,17 +60,28 @@ pub(crate) struct GpuMesh {
 pub(crate) const BOX_LINE_VERTICES: u32 = 24;
 
 impl GpuMesh {
-    /// Uploads `mesh`. Without `restart`, strips become a triangle list
-    /// with the same triangles and windings.
-    pub fn upload(device: &wgpu::Device, mesh: Mesh, name: &str, restart: bool) -> Self {
+    /// Uploads a mesh the asset stage prepared (bounds and levels of
+    /// detail made). Without `restart`, strips become a triangle list with
+    /// the same triangles and windings.
+    pub fn upload(
+        device: &wgpu::Device,
+        prepared: PreparedMesh,
+        name: &str,
+        restart: bool,
+    ) -> Self {
+        let PreparedMesh {
+            mesh,
+            bounds,
+            sphere,
+            levels,
+        } = prepared;
         let mut lod = LodInfo {
             count: 1,
-            triangles: [mesh.triangle_count() as u32; crate::lod::MAX_LEVELS],
+            triangles: [bounds.triangles; cena_assets::lod::MAX_LEVELS],
             ..LodInfo::default()
         };
-        let sphere = crate::lod::generator_sphere(&mesh);
         lod.sphere = sphere.map(crate::impostor::SphereShape::of);
-        let levels = crate::lod::levels_of(&mesh, sphere)
+        let levels = levels
             .into_iter()
             .map(|level| {
                 lod.errors[lod.count] = level.error;
@@ -100,15 +99,6 @@ impl GpuMesh {
             })
             .collect();
         let (idx, strip, strip_ranges) = gpu_indices(&mesh, restart);
-        let (lo, hi) = mesh.bounds().unwrap_or(([0.0; 3], [0.0; 3]));
-        let (c, r) = mesh.bounding_sphere();
-        let bounds = MeshBounds {
-            min: lo.into(),
-            max: hi.into(),
-            center: c.into(),
-            radius: r,
-            triangles: mesh.triangle_count() as u32,
-        };
         let (vertices, indices) = mesh_buffers(device, &mesh, &idx, name);
         Self {
             vertices,
@@ -298,63 +288,6 @@ pub(crate) struct Samplers {
     pub nearest_mip: wgpu::Sampler,
 }
 
-/// An RGBA8 image with its mip chain, made on the CPU with a 2×2 box filter.
-pub(crate) fn mip_chain(base: image::RgbaImage) -> Vec<image::RgbaImage> {
-    let mut levels = vec![base];
-    loop {
-        let prev = levels.last().expect("starts non-empty");
-        let (w, h) = prev.dimensions();
-        if w == 1 && h == 1 {
-            break;
-        }
-        levels.push(half_size(prev));
-    }
-    levels
-}
-
-/// The next mip level: each texel the rounded mean of a 2×2 block (an odd
-/// last row or column repeats itself). Works on whole rows of bytes: a
-/// texture's whole chain is made at load, and per-pixel accessors made it
-/// a twentieth of the solar system's load time.
-fn half_size(prev: &image::RgbaImage) -> image::RgbaImage {
-    let (w, h) = prev.dimensions();
-    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
-    let row_bytes = 4 * w as usize;
-    let src = prev.as_raw();
-    let mut out = vec![0u8; 4 * (nw * nh) as usize];
-    for (y, dst) in out.chunks_exact_mut(4 * nw as usize).enumerate() {
-        let y0 = (2 * y).min(h as usize - 1);
-        let y1 = (2 * y + 1).min(h as usize - 1);
-        let (r0, r1) = (
-            &src[y0 * row_bytes..(y0 + 1) * row_bytes],
-            &src[y1 * row_bytes..(y1 + 1) * row_bytes],
-        );
-        for (x, texel) in dst.chunks_exact_mut(4).enumerate() {
-            let x0 = 4 * (2 * x).min(w as usize - 1);
-            let x1 = 4 * (2 * x + 1).min(w as usize - 1);
-            for k in 0..4 {
-                let sum = u32::from(r0[x0 + k])
-                    + u32::from(r0[x1 + k])
-                    + u32::from(r1[x0 + k])
-                    + u32::from(r1[x1 + k]);
-                texel[k] = ((sum + 2) / 4) as u8;
-            }
-        }
-    }
-    image::RgbaImage::from_raw(nw, nh, out).expect("the buffer is nw × nh texels")
-}
-
-/// A magenta and black checkerboard: impossible to mistake for a real texture.
-pub(crate) fn checkerboard() -> image::RgbaImage {
-    image::RgbaImage::from_fn(64, 64, |x, y| {
-        if ((x / 8) + (y / 8)) % 2 == 0 {
-            image::Rgba([255, 0, 255, 255])
-        } else {
-            image::Rgba([0, 0, 0, 255])
-        }
-    })
-}
-
 /// Uploads `image` with mipmaps as non-sRGB Rgba8Unorm (the references
 /// were made with no colour conversion).
 pub(crate) fn upload_texture(
@@ -365,10 +298,17 @@ pub(crate) fn upload_texture(
     image: image::RgbaImage,
     name: &str,
 ) -> GpuTexture {
-    upload_levels(device, queue, layout, samplers, &mip_chain(image), name)
+    upload_levels(
+        device,
+        queue,
+        layout,
+        samplers,
+        &cena_assets::mip_chain(image),
+        name,
+    )
 }
 
-/// [`upload_texture`] of a mip chain already made ([`decode_textures`]).
+/// [`upload_texture`] of a mip chain already made (`cena_assets::decode_textures`).
 pub(crate) fn upload_levels(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
@@ -438,45 +378,6 @@ pub(crate) fn upload_levels(
     }
 }
 
-/// A texture file decoded, with its mip chain made.
-pub(crate) struct DecodedLevels {
-    pub levels: Vec<image::RgbaImage>,
-    /// Set when the image was shrunk to fit the GPU.
-    pub warning: Option<String>,
-}
-
-/// Decodes `paths` and makes their mip chains on the machine's threads, in
-/// the order given: textures are independent, and decoding them is most
-/// of a textured scene's load time. The caller passes a few at a time so
-/// that only those are held in memory at once.
-pub(crate) fn decode_textures(
-    paths: &[&Path],
-    gpu_max_side: u32,
-) -> Vec<Result<DecodedLevels, String>> {
-    let mut out: Vec<Option<Result<DecodedLevels, String>>> = paths.iter().map(|_| None).collect();
-    let jobs: Vec<_> = paths.iter().zip(out.iter_mut()).collect();
-    let threads = crate::work::threads_for(paths.len(), 2);
-    crate::work::share(jobs, threads, |(path, slot)| {
-        *slot = Some(decode_image(path, gpu_max_side).map(|d| DecodedLevels {
-            levels: mip_chain(d.image),
-            warning: d.warning,
-        }));
-    });
-    out.into_iter()
-        .map(|r| r.unwrap_or_else(|| Err("not decoded (a decoding thread failed)".into())))
-        .collect()
-}
-
-/// Decodes an image file, saying why it could not be; an image above the
-/// GPU's maximum texture side comes back downscaled, with a warning.
-pub(crate) fn decode_image(
-    path: &Path,
-    gpu_max_side: u32,
-) -> Result<crate::texture_decode::DecodedTexture, String> {
-    let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
-    crate::texture_decode::decode_texture(&bytes, gpu_max_side)
-}
-
 /// Everything uploaded, by resolved path.
 #[derive(Default)]
 pub(crate) struct AssetCache {
@@ -500,42 +401,5 @@ mod tests {
         };
         assert_eq!(ranges.len(), strips.len());
         assert_eq!(ranges.last().map(|r| r.end), Some(idx.len() as u32));
-    }
-
-    #[test]
-    fn mip_chain_halves_down_to_one_pixel_and_averages() {
-        let img = image::RgbaImage::from_fn(4, 2, |x, _| {
-            image::Rgba([if x < 2 { 0 } else { 200 }, 0, 0, 255])
-        });
-        let levels = mip_chain(img);
-        let dims: Vec<_> = levels.iter().map(|l| l.dimensions()).collect();
-        assert_eq!(dims, vec![(4, 2), (2, 1), (1, 1)]);
-        assert_eq!(levels[2].get_pixel(0, 0).0, [100, 0, 0, 255]);
-    }
-
-    #[test]
-    fn odd_sizes_average_their_blocks_and_repeat_the_last_row_and_column() {
-        let img = image::RgbaImage::from_fn(7, 3, |x, y| {
-            let v = (x * 37 + y * 91) as u8;
-            image::Rgba([v, v.wrapping_mul(3), 255 - v, (x * y) as u8])
-        });
-        let next = half_size(&img);
-        assert_eq!(next.dimensions(), (3, 1));
-        for (x, y, p) in next.enumerate_pixels() {
-            for k in 0..4 {
-                let at = |sx: u32, sy: u32| u32::from(img.get_pixel(sx.min(6), sy.min(2)).0[k]);
-                let sum = at(2 * x, 2 * y)
-                    + at(2 * x + 1, 2 * y)
-                    + at(2 * x, 2 * y + 1)
-                    + at(2 * x + 1, 2 * y + 1);
-                assert_eq!(
-                    u32::from(p.0[k]),
-                    (sum + 2) / 4,
-                    "texel ({x}, {y}) channel {k}"
-                );
-            }
-        }
-        let tall = half_size(&image::RgbaImage::new(1, 5));
-        assert_eq!(tall.dimensions(), (1, 2));
     }
 }

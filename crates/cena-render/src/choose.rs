@@ -5,10 +5,11 @@
 //! in order, so the groups hold the same members in the same order as on
 //! one thread.
 
+use cena_assets::MeshBounds;
 use cena_scene::{Instance, MeshId, TextureId};
 use glam::{Vec3, Vec4};
 
-use crate::assets::{LodInfo, MeshBounds};
+use crate::assets::LodInfo;
 use crate::frame::{Frame, FrameStats};
 use crate::impostor::{self, LEVEL_SLOTS};
 use crate::impostor_far::FarLights;
@@ -103,7 +104,7 @@ impl<'a> Chooser<'a> {
                 };
                 sphere = Some(shape);
             } else if lods.count > 1 && depth > r {
-                level = crate::lod::pick(&lods.errors[..lods.count], r_px);
+                level = cena_assets::lod::pick(&lods.errors[..lods.count], r_px);
             }
         }
         let triangles = match sphere {

@@ -227,7 +227,7 @@ pub struct FrameStats {
     pub instances_drawn: u32,
     pub instances_culled: u32,
     /// Drawn instances at each level of detail (0 = the full mesh).
-    pub instances_per_level: [u32; crate::lod::MAX_LEVELS],
+    pub instances_per_level: [u32; cena_assets::lod::MAX_LEVELS],
     /// Drawn instances that were sphere impostors (not in `instances_per_level`).
     pub instances_impostor: u32,
     /// Of those, the ones lit from afar (`impostor::FarLights`).

@@ -10,7 +10,7 @@
 //!
 //! The impostor is the true sphere, so its distance from the mesh is the
 //! mesh's own chord error: it is chosen only where that error is under
-//! [`crate::lod::LOD_TOLERANCE_PX`] on screen, for a uniformly scaled,
+//! [`cena_assets::lod::LOD_TOLERANCE_PX`] on screen, for a uniformly scaled,
 //! unsheared instance seen from well outside it, without MSAA (a discarded
 //! fragment has no partial coverage) and never in wireframe.
 
@@ -24,7 +24,7 @@ use crate::pipelines::{PipelineKey, Pipelines, color_target, depth_state, multis
 use crate::shaders::{self, LightBinding};
 
 /// The level number of impostors in draw groups, after the mesh levels.
-pub(crate) const LEVEL: usize = crate::lod::MAX_LEVELS;
+pub(crate) const LEVEL: usize = cena_assets::lod::MAX_LEVELS;
 
 /// The level number of impostors lit from afar (`FarLights`).
 pub(crate) const FAR_LEVEL: usize = LEVEL + 1;
@@ -70,7 +70,7 @@ impl SphereShape {
     pub fn of((radius, slices, stacks): (f32, u32, u32)) -> Self {
         Self {
             radius,
-            error: crate::lod::sphere_mesh_error(slices, stacks),
+            error: cena_assets::lod::sphere_mesh_error(slices, stacks),
         }
     }
 }
@@ -78,7 +78,7 @@ impl SphereShape {
 /// The shape of `mesh` when it is a generator sphere.
 #[cfg(test)]
 fn sphere_shape(mesh: &cena_mesh::Mesh) -> Option<SphereShape> {
-    crate::lod::generator_sphere(mesh).map(SphereShape::of)
+    cena_assets::lod::generator_sphere(mesh).map(SphereShape::of)
 }
 
 /// Whether `world` scales all three axes alike and keeps them at right
@@ -122,7 +122,7 @@ pub(crate) fn chosen(
     gouraud: bool,
 ) -> bool {
     (radius_px <= MAX_RADIUS_PX || !gouraud)
-        && shape.error * radius_px <= crate::lod::LOD_TOLERANCE_PX
+        && shape.error * radius_px <= cena_assets::lod::LOD_TOLERANCE_PX
         && depth - radius > near.max(0.0) * 1.001
         && depth > 2.0 * radius
 }

@@ -23,8 +23,6 @@ mod gpu_types;
 mod impostor;
 mod impostor_far;
 mod lights;
-mod lod;
-mod mesh_source;
 mod offscreen;
 mod overlay;
 mod parts;
@@ -35,14 +33,16 @@ mod renderer;
 mod shaders;
 mod skybox;
 mod targets;
-pub mod texture_decode;
 mod texture_load;
 mod work;
 
-pub use assets::MeshBounds;
+/// Mesh bounds come from the asset stage; re-exported for the app.
+pub use cena_assets::MeshBounds;
+pub use cena_assets::lod::{LOD_TOLERANCE_PX, MAX_LEVELS as LOD_LEVELS};
+/// Texture decoding as the renderer runs it, now in `cena-assets`.
+pub use cena_assets::texture as texture_decode;
 pub use error::RenderError;
 pub use frame::{Frame, FrameStats, RenderOptions, Shading, look_at, perspective};
 pub use gpu::{Capabilities, Gpu};
-pub use lod::{LOD_TOLERANCE_PX, MAX_LEVELS as LOD_LEVELS};
 pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, render_to_image};
 pub use renderer::{LoadSettings, RenderTarget, SceneRenderer};

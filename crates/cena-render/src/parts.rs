@@ -16,51 +16,14 @@ use std::ffi::OsString;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use cena_mesh::Mesh;
-use cena_mesh::formats::{GltfModel, ModelFormat, TextureWrap};
+use cena_assets::{MeshBounds, PreparedMesh};
+use cena_mesh::formats::{GltfModel, TextureWrap};
 use cena_scene::{FileRef, Instance, Material, MaterialSource, MeshId, Scene, Skybox, TextureId};
 
-use crate::assets::{self, GpuMesh, MeshBounds, Samplers};
+use crate::assets::{self, GpuMesh, Samplers};
 use crate::error::RenderError;
 use crate::gpu::Gpu;
 use crate::renderer::SceneRenderer;
-
-/// What reading a model file gave.
-pub(crate) enum LoadedModel {
-    /// One mesh, drawn with the XML's material.
-    Mesh(Mesh),
-    /// A glTF file with materials of its own.
-    Parts(GltfModel),
-}
-
-/// Reads a model file. glTF files with at least one material come back as
-/// parts, unless `merged` (a skybox model, which is split by strips).
-pub(crate) fn load_model(path: &Path, merged: bool) -> Result<LoadedModel, String> {
-    let gltf = matches!(
-        ModelFormat::from_path(path),
-        Some(ModelFormat::Glb | ModelFormat::Gltf)
-    );
-    if !gltf || merged {
-        return crate::mesh_source::load_mesh(path).map(LoadedModel::Mesh);
-    }
-    let bytes = if ModelFormat::from_path(path) == Some(ModelFormat::Glb) {
-        std::fs::read(path).map_err(|e| e.to_string())?
-    } else {
-        Vec::new()
-    };
-    let model = cena_mesh::formats::read_gltf_parts(path, &bytes, None).map_err(|e| {
-        // The error already starts with the path, which RenderError adds.
-        let text = e.to_string();
-        let prefix = format!("{}: ", path.display());
-        text.strip_prefix(&prefix)
-            .map(str::to_string)
-            .unwrap_or(text)
-    })?;
-    if model.parts.iter().all(|p| p.material.is_none()) {
-        return Ok(LoadedModel::Mesh(model.merged()));
-    }
-    Ok(LoadedModel::Parts(model))
-}
 
 /// One part as loaded: the cache keys of its mesh and texture.
 struct LoadedPart {
@@ -215,16 +178,7 @@ impl SceneRenderer {
         self.parts.generation += 1;
         let generation = self.parts.generation;
         let textures = self.part_textures(gpu, file, &model, generation)?;
-        let merged = model.merged();
-        let (lo, hi) = merged.bounds().unwrap_or(([0.0; 3], [0.0; 3]));
-        let (center, radius) = merged.bounding_sphere();
-        let bounds = MeshBounds {
-            min: lo.into(),
-            max: hi.into(),
-            center: center.into(),
-            radius,
-            triangles: merged.triangle_count() as u32,
-        };
+        let bounds = MeshBounds::of(&model.merged());
         let restart = gpu.caps.primitive_restart;
         let mut parts = Vec::with_capacity(model.parts.len());
         for (k, part) in model.parts.into_iter().enumerate() {
@@ -237,7 +191,8 @@ impl SceneRenderer {
                     .position(|(id, _)| *id == (t.image, t.wrap_s, t.wrap_t))
             });
             let material = part.material.as_ref().map(scene_material);
-            let gpu_mesh = GpuMesh::upload(&gpu.device, part.mesh, &label, restart);
+            let gpu_mesh =
+                GpuMesh::upload(&gpu.device, PreparedMesh::new(part.mesh), &label, restart);
             self.cache.meshes.insert(key.clone(), gpu_mesh);
             parts.push(LoadedPart {
                 mesh_key: key,
@@ -278,7 +233,7 @@ impl SceneRenderer {
             let decoded = image
                 .bytes
                 .clone()
-                .and_then(|b| crate::texture_decode::decode_texture(&b, gpu.caps.max_texture_side));
+                .and_then(|b| cena_assets::decode_texture(&b, gpu.caps.max_texture_side));
             let pixels = match decoded {
                 Ok(d) => {
                     if let Some(w) = d.warning {

@@ -8,7 +8,9 @@ use cena_scene::{Instance, MeshId, Scene, TextureFilter, TextureId};
 use glam::{Mat4, Vec3};
 use tracing::warn;
 
-use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, LodInfo, MeshBounds};
+use cena_assets::MeshBounds;
+
+use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, LodInfo};
 use crate::error::RenderError;
 use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw, LightRaw, LineVertex};
@@ -163,7 +165,7 @@ impl SceneRenderer {
             &gpu.queue,
             layout,
             &samplers,
-            assets::checkerboard(),
+            cena_assets::checkerboard(),
             "missing texture",
         );
         let globals_buf = device.create_buffer(&wgpu::BufferDescriptor {
@@ -280,8 +282,8 @@ impl SceneRenderer {
         for (i, file) in scene.meshes.iter().enumerate() {
             if !self.cache.meshes.contains_key(&file.path) && !self.parts.has(&file.path) {
                 let merged = crate::parts::is_skybox_model(scene, i);
-                match crate::parts::load_model(&file.path, merged) {
-                    Ok(crate::parts::LoadedModel::Mesh(mesh)) => {
+                match cena_assets::load_model(&file.path, merged) {
+                    Ok(cena_assets::LoadedModel::Mesh(mesh)) => {
                         if mesh.triangle_count() == 0 {
                             self.warn(format!(
                                 "{}: model {} has no triangles; nothing of it is drawn",
@@ -292,10 +294,15 @@ impl SceneRenderer {
                             self.check_six_faces(file, &mesh);
                         }
                         let restart = gpu.caps.primitive_restart;
-                        let gpu_mesh = GpuMesh::upload(&gpu.device, mesh, &file.written, restart);
+                        let gpu_mesh = GpuMesh::upload(
+                            &gpu.device,
+                            cena_assets::PreparedMesh::new(mesh),
+                            &file.written,
+                            restart,
+                        );
                         self.cache.meshes.insert(file.path.clone(), gpu_mesh);
                     }
-                    Ok(crate::parts::LoadedModel::Parts(model)) => {
+                    Ok(cena_assets::LoadedModel::Parts(model)) => {
                         self.add_parts(gpu, file, model)?;
                     }
                     Err(message) => {

@@ -8,7 +8,7 @@ use cena_scene::Scene;
 
 impl SceneRenderer {
     /// Decodes and uploads the scene's textures not yet in the cache, a few
-    /// at a time on the machine's threads (`assets::decode_textures`); one
+    /// at a time on the machine's threads (`cena_assets::decode_textures`); one
     /// that cannot be read warns and shows the checkerboard.
     pub(crate) fn load_textures(&mut self, gpu: &Gpu, scene: &Scene) {
         let mut missing: Vec<&cena_scene::FileRef> = Vec::new();
@@ -22,7 +22,7 @@ impl SceneRenderer {
         let batch = 2 * std::thread::available_parallelism().map_or(1, |n| n.get());
         for files in missing.chunks(batch) {
             let paths: Vec<&std::path::Path> = files.iter().map(|f| f.path.as_path()).collect();
-            let decoded = assets::decode_textures(&paths, gpu.caps.max_texture_side);
+            let decoded = cena_assets::decode_textures(&paths, gpu.caps.max_texture_side);
             for (file, result) in files.iter().zip(decoded) {
                 let tex = match result {
                     Ok(d) => {

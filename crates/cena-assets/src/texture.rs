@@ -1,8 +1,12 @@
 //! Texture files to pixels, with no GPU: the step a hostile or broken image
-//! reaches first, kept apart (it needs only `image` and `std`) so the fuzz
-//! target can include this very file and test what the renderer runs.
+//! reaches first, so the fuzz target (`fuzz/fuzz_targets/texture.rs`) tests
+//! exactly what the renderer runs. Also the mip chain each texture is
+//! uploaded with, made here on the CPU.
 
 use std::io::Cursor;
+use std::path::Path;
+
+use rayon::prelude::*;
 
 /// No texture side above this is accepted, whatever the GPU allows: larger
 /// images are almost always a mistake, and decoding one would take gigabytes.
@@ -17,7 +21,9 @@ pub const MAX_DECODED_BYTES: u64 = 1 << 28;
 /// What decoding gave: the pixels, and a warning when they were shrunk to
 /// fit the GPU.
 pub struct DecodedTexture {
+    /// The pixels, at most the GPU's maximum side.
     pub image: image::RgbaImage,
+    /// Set when the image was shrunk or cut short, saying how.
     pub warning: Option<String>,
 }
 
@@ -152,6 +158,97 @@ fn fit_to_gpu(image: image::RgbaImage, max_side: u32) -> DecodedTexture {
     }
 }
 
+/// An RGBA8 image with its mip chain, made on the CPU with a 2×2 box filter
+/// (the GPU has no mip generation of its own in wgpu).
+pub fn mip_chain(base: image::RgbaImage) -> Vec<image::RgbaImage> {
+    let mut levels = vec![base];
+    loop {
+        let prev = levels.last().expect("starts non-empty");
+        let (w, h) = prev.dimensions();
+        if w == 1 && h == 1 {
+            break;
+        }
+        levels.push(half_size(prev));
+    }
+    levels
+}
+
+/// The next mip level: each texel the rounded mean of a 2×2 block (an odd
+/// last row or column repeats itself). Works on whole rows of bytes: a
+/// texture's whole chain is made at load, and per-pixel accessors made it
+/// a twentieth of the solar system's load time.
+fn half_size(prev: &image::RgbaImage) -> image::RgbaImage {
+    let (w, h) = prev.dimensions();
+    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+    let row_bytes = 4 * w as usize;
+    let src = prev.as_raw();
+    let mut out = vec![0u8; 4 * (nw * nh) as usize];
+    for (y, dst) in out.chunks_exact_mut(4 * nw as usize).enumerate() {
+        let y0 = (2 * y).min(h as usize - 1);
+        let y1 = (2 * y + 1).min(h as usize - 1);
+        let (r0, r1) = (
+            &src[y0 * row_bytes..(y0 + 1) * row_bytes],
+            &src[y1 * row_bytes..(y1 + 1) * row_bytes],
+        );
+        for (x, texel) in dst.chunks_exact_mut(4).enumerate() {
+            let x0 = 4 * (2 * x).min(w as usize - 1);
+            let x1 = 4 * (2 * x + 1).min(w as usize - 1);
+            for k in 0..4 {
+                let sum = u32::from(r0[x0 + k])
+                    + u32::from(r0[x1 + k])
+                    + u32::from(r1[x0 + k])
+                    + u32::from(r1[x1 + k]);
+                texel[k] = ((sum + 2) / 4) as u8;
+            }
+        }
+    }
+    image::RgbaImage::from_raw(nw, nh, out).expect("the buffer is nw × nh texels")
+}
+
+/// A magenta and black checkerboard, shown where a texture failed to load:
+/// impossible to mistake for a real texture.
+pub fn checkerboard() -> image::RgbaImage {
+    image::RgbaImage::from_fn(64, 64, |x, y| {
+        if ((x / 8) + (y / 8)) % 2 == 0 {
+            image::Rgba([255, 0, 255, 255])
+        } else {
+            image::Rgba([0, 0, 0, 255])
+        }
+    })
+}
+
+/// A texture file decoded, with its mip chain made: what the renderer uploads.
+pub struct DecodedLevels {
+    /// The full-size image first, down to 1×1.
+    pub levels: Vec<image::RgbaImage>,
+    /// Set when the image was shrunk to fit the GPU or cut short.
+    pub warning: Option<String>,
+}
+
+/// Decodes `paths` and makes their mip chains on the machine's threads, in
+/// the order given: textures are independent, and decoding them is most
+/// of a textured scene's load time. The caller passes a few at a time so
+/// that only those are held in memory at once.
+pub fn decode_textures(paths: &[&Path], gpu_max_side: u32) -> Vec<Result<DecodedLevels, String>> {
+    let one = |path: &&Path| {
+        decode_image(path, gpu_max_side).map(|d| DecodedLevels {
+            levels: mip_chain(d.image),
+            warning: d.warning,
+        })
+    };
+    if paths.len() < 2 {
+        return paths.iter().map(one).collect();
+    }
+    paths.par_iter().with_max_len(1).map(one).collect()
+}
+
+/// Decodes an image file, saying why it could not be; an image above the
+/// GPU's maximum texture side comes back downscaled, with a warning.
+pub fn decode_image(path: &Path, gpu_max_side: u32) -> Result<DecodedTexture, String> {
+    let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
+    decode_texture(&bytes, gpu_max_side)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -251,5 +348,57 @@ mod tests {
     fn garbage_is_an_error() {
         let e = decode_texture(b"this is not an image", 8192).err().unwrap();
         assert!(e.contains("unknown format"), "{e}");
+    }
+
+    #[test]
+    fn mip_chain_halves_down_to_one_pixel_and_averages() {
+        let img = image::RgbaImage::from_fn(4, 2, |x, _| {
+            image::Rgba([if x < 2 { 0 } else { 200 }, 0, 0, 255])
+        });
+        let levels = mip_chain(img);
+        let dims: Vec<_> = levels.iter().map(|l| l.dimensions()).collect();
+        assert_eq!(dims, vec![(4, 2), (2, 1), (1, 1)]);
+        assert_eq!(levels[2].get_pixel(0, 0).0, [100, 0, 0, 255]);
+    }
+
+    #[test]
+    fn odd_sizes_average_their_blocks_and_repeat_the_last_row_and_column() {
+        let img = image::RgbaImage::from_fn(7, 3, |x, y| {
+            let v = (x * 37 + y * 91) as u8;
+            image::Rgba([v, v.wrapping_mul(3), 255 - v, (x * y) as u8])
+        });
+        let next = half_size(&img);
+        assert_eq!(next.dimensions(), (3, 1));
+        for (x, y, p) in next.enumerate_pixels() {
+            for k in 0..4 {
+                let at = |sx: u32, sy: u32| u32::from(img.get_pixel(sx.min(6), sy.min(2)).0[k]);
+                let sum = at(2 * x, 2 * y)
+                    + at(2 * x + 1, 2 * y)
+                    + at(2 * x, 2 * y + 1)
+                    + at(2 * x + 1, 2 * y + 1);
+                assert_eq!(
+                    u32::from(p.0[k]),
+                    (sum + 2) / 4,
+                    "texel ({x}, {y}) channel {k}"
+                );
+            }
+        }
+        let tall = half_size(&image::RgbaImage::new(1, 5));
+        assert_eq!(tall.dimensions(), (1, 2));
+    }
+
+    #[test]
+    fn files_decode_in_order_with_their_chains_and_errors() {
+        let dir = tempfile::tempdir().expect("a temporary folder");
+        let a = dir.path().join("a.png");
+        let b = dir.path().join("missing.png");
+        let c = dir.path().join("c.png");
+        std::fs::write(&a, png(4, 2)).expect("write a");
+        std::fs::write(&c, png(1, 1)).expect("write c");
+        let out = decode_textures(&[a.as_path(), b.as_path(), c.as_path()], 8192);
+        assert_eq!(out.len(), 3);
+        assert_eq!(out[0].as_ref().map(|d| d.levels.len()).ok(), Some(3));
+        assert!(out[1].is_err());
+        assert_eq!(out[2].as_ref().map(|d| d.levels.len()).ok(), Some(1));
     }
 }

@@ -21,7 +21,8 @@ pub const MAX_LEVELS: usize = 5;
 
 /// A simplified copy of a mesh with its error.
 #[derive(Debug, Clone)]
-pub(crate) struct Level {
+pub struct Level {
+    /// The coarser mesh.
     pub mesh: Mesh,
     /// Largest distance from the original surface, over the bounding radius.
     pub error: f32,
@@ -36,7 +37,7 @@ pub(crate) fn build_levels(mesh: &Mesh) -> Vec<Level> {
 
 /// [`build_levels`] for a mesh already checked with [`generator_sphere`]
 /// (the check regenerates the sphere, which is worth doing once).
-pub(crate) fn levels_of(mesh: &Mesh, sphere: Option<(f32, u32, u32)>) -> Vec<Level> {
+pub fn levels_of(mesh: &Mesh, sphere: Option<(f32, u32, u32)>) -> Vec<Level> {
     let full = mesh.triangle_count();
     if full < 16 {
         return Vec::new();
@@ -61,7 +62,7 @@ pub(crate) fn levels_of(mesh: &Mesh, sphere: Option<(f32, u32, u32)>) -> Vec<Lev
 /// Which level to draw for a bounding sphere `radius_px` pixels in radius:
 /// the coarsest whose error stays under the tolerance. `errors[0]` is the
 /// full mesh's (zero).
-pub(crate) fn pick(errors: &[f32], radius_px: f32) -> usize {
+pub fn pick(errors: &[f32], radius_px: f32) -> usize {
     let mut best = 0;
     for (i, &e) in errors.iter().enumerate().skip(1) {
         if e * radius_px <= LOD_TOLERANCE_PX {
@@ -74,7 +75,7 @@ pub(crate) fn pick(errors: &[f32], radius_px: f32) -> usize {
 /// `(radius, slices, stacks)` when `mesh` is exactly what
 /// `cena_mesh::primitives::sphere` makes (its strip and vertex layout and
 /// positions to within the precision of a `.3d` file).
-pub(crate) fn generator_sphere(mesh: &Mesh) -> Option<(f32, u32, u32)> {
+pub fn generator_sphere(mesh: &Mesh) -> Option<(f32, u32, u32)> {
     let Primitives::Strips(strips) = &mesh.primitives else {
         return None;
     };
@@ -119,7 +120,7 @@ fn arc_error(n: u32) -> f32 {
 
 /// How far a generator sphere of `slices` and `stacks` strays from the true
 /// sphere, over its radius: the larger of its two chord errors.
-pub(crate) fn sphere_mesh_error(slices: u32, stacks: u32) -> f32 {
+pub fn sphere_mesh_error(slices: u32, stacks: u32) -> f32 {
     arc_error(slices).max(arc_error(2 * stacks))
 }
 
