@@ -42,19 +42,29 @@ impl Slot {
     }
 }
 
-/// Pairs of slots per column of numbers: 2 × 1024 × 32 bytes = 64 KiB.
-const SETS: usize = 1024;
+/// Pairs of slots per column of numbers: 2 × 512 × 32 bytes = 32 KiB.
+const SETS: usize = 512;
+
+/// How many lines go by between looks at each column's hit rate.
+const REVIEW: u32 = 1024;
 
 /// [`push_f32`] for columns of numbers that repeat (a grid's coordinates,
 /// texture coordinates, constant normals): each column remembers its last
 /// number and a two-way table of recent ones, so a repeated number is
-/// copied instead of formatted again. The text is exactly
-/// [`push_f32`]'s: a slot only ever holds what [`push_f32`] wrote for its
-/// bits.
+/// copied instead of formatted again; a number equal to the one three
+/// columns to its left (a unit sphere's normal and position) is copied from
+/// it. A column whose table seldom hits (every number new) stops using it
+/// until the next [`ColumnCache::start_block`], so it costs no memory
+/// traffic. The text is exactly [`push_f32`]'s: a slot only ever holds
+/// what [`push_f32`] wrote for its bits.
 pub(crate) struct ColumnCache {
     ryu: ryu::Buffer,
     last: [Slot; COLUMNS],
     table: Vec<Slot>,
+    use_table: [bool; COLUMNS],
+    lookups: [u32; COLUMNS],
+    hits: [u32; COLUMNS],
+    lines: u32,
     line: [u8; COLUMNS * (FLOAT_TEXT + 1)],
 }
 
@@ -69,22 +79,62 @@ impl ColumnCache {
             ryu,
             last: [zero; COLUMNS],
             table: vec![zero; COLUMNS * 2 * SETS],
+            use_table: [true; COLUMNS],
+            lookups: [0; COLUMNS],
+            hits: [0; COLUMNS],
+            lines: 0,
             line: [0; COLUMNS * (FLOAT_TEXT + 1)],
         }
     }
 
-    /// The slot holding `v`'s text in `column`, formatting it on a miss.
+    /// Gives every column its table back (a new stretch of lines may
+    /// repeat where the last did not).
+    pub(crate) fn start_block(&mut self) {
+        self.use_table = [true; COLUMNS];
+        self.lookups = [0; COLUMNS];
+        self.hits = [0; COLUMNS];
+        self.lines = 0;
+    }
+
+    /// Turns off the tables of the columns that hit less than a quarter
+    /// of the time.
+    fn review(&mut self) {
+        for c in 0..COLUMNS {
+            if self.use_table[c]
+                && self.lookups[c] >= REVIEW / 4
+                && self.hits[c] * 4 < self.lookups[c]
+            {
+                self.use_table[c] = false;
+            }
+        }
+        self.lookups = [0; COLUMNS];
+        self.hits = [0; COLUMNS];
+    }
+
+    /// Puts `v`'s text in `column`'s last slot, formatting it only when no
+    /// memory holds it.
     #[inline]
-    fn slot(&mut self, column: usize, v: f32) -> &Slot {
+    fn remember(&mut self, column: usize, v: f32) {
         let bits = v.to_bits();
         if self.last[column].bits == bits {
-            return &self.last[column];
+            return;
         }
-        let set = (bits.wrapping_mul(0x9E37_79B1) >> 22) as usize & (SETS - 1);
+        if column >= 3 && self.last[column - 3].bits == bits {
+            self.last[column] = self.last[column - 3];
+            return;
+        }
+        if !self.use_table[column] {
+            self.last[column] = Slot::new(v, &mut self.ryu);
+            return;
+        }
+        self.lookups[column] += 1;
+        let set = (bits.wrapping_mul(0x9E37_79B1) >> 23) as usize & (SETS - 1);
         let i = (column * SETS + set) * 2;
         let found = if self.table[i].bits == bits {
+            self.hits[column] += 1;
             self.table[i]
         } else if self.table[i + 1].bits == bits {
+            self.hits[column] += 1;
             self.table.swap(i, i + 1);
             self.table[i]
         } else {
@@ -94,7 +144,6 @@ impl ColumnCache {
             s
         };
         self.last[column] = found;
-        &self.last[column]
     }
 
     /// Appends `values` separated by spaces and ended by a newline, value
@@ -104,7 +153,8 @@ impl ColumnCache {
         const { assert!(N > 0 && N <= COLUMNS) };
         let mut at = 0;
         for (k, v) in values.into_iter().enumerate() {
-            let s = *self.slot(k, v);
+            self.remember(k, v);
+            let s = &self.last[k];
             self.line[at..at + FLOAT_TEXT].copy_from_slice(&s.text);
             at += s.len as usize;
             self.line[at] = b' ';
@@ -112,6 +162,10 @@ impl ColumnCache {
         }
         self.line[at - 1] = b'\n';
         out.extend_from_slice(&self.line[..at]);
+        self.lines += 1;
+        if self.lines % REVIEW == 0 {
+            self.review();
+        }
     }
 }
 

@@ -19,6 +19,7 @@ fn format_vertices(vs: &[Vertex], out: &mut Vec<u8>) {
     out.reserve(vs.len() * 72);
     CACHE.with_borrow_mut(|cache| {
         let cache = cache.get_or_insert_with(|| Box::new(ColumnCache::new()));
+        cache.start_block();
         for v in vs {
             let [x, y, z] = v.position;
             let [nx, ny, nz] = v.normal;
