@@ -221,6 +221,9 @@ pub(crate) struct Cx<'s> {
     pub l: &'s mut Loader,
     pub src: &'s SourceText,
     pub dir: PathBuf,
+    /// The last model file name as written and its id: files of many
+    /// models mostly repeat one name, which then needs no path work.
+    last_mesh: Option<(String, MeshId)>,
 }
 
 /// Lower-case tag name, since real files vary the case.
@@ -231,7 +234,12 @@ pub(crate) fn tag(n: XNode) -> String {
 impl Cx<'_> {
     pub fn new<'s>(l: &'s mut Loader, src: &'s SourceText) -> Cx<'s> {
         let dir = src.path.parent().map(Path::to_path_buf).unwrap_or_default();
-        Cx { l, src, dir }
+        Cx {
+            l,
+            src,
+            dir,
+            last_mesh: None,
+        }
     }
 
     /// Where `n` is in its file; the offsets of the `<input>`s that
@@ -480,6 +488,18 @@ impl Cx<'_> {
 
     /// The shared id of the model file named by `a`, checking it exists.
     pub fn mesh(&mut self, a: &Attribute, span: Span) -> Result<MeshId, SceneError> {
+        if let Some((written, id)) = &self.last_mesh
+            && written == a.value()
+        {
+            return Ok(*id);
+        }
+        let id = self.mesh_uncached(a, span)?;
+        self.last_mesh = Some((a.value().to_string(), id));
+        Ok(id)
+    }
+
+    /// [`Cx::mesh`] without the last-name shortcut.
+    fn mesh_uncached(&mut self, a: &Attribute, span: Span) -> Result<MeshId, SceneError> {
         let key = self.resolve(a.value());
         if let Some(&id) = self.l.mesh_ids.get(&key) {
             return Ok(id);

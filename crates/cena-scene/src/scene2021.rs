@@ -345,19 +345,17 @@ fn writes_material(cx: &Cx, c: XNode) -> bool {
 
 /// The material attributes of a 2021 `<model>`, 0–1 floats.
 fn material(cx: &mut Cx, c: XNode, base: Material) -> Result<Material, SceneError> {
-    let rgb = |cx: &mut Cx, p: &str, d: Vec3| -> Result<Vec3, SceneError> {
-        let v = cx.vec3(
-            c,
-            [&format!("{p}r"), &format!("{p}g"), &format!("{p}b")].map(|s| s.as_str()),
-            d,
-        )?;
+    // The names spelled out: a scene of a million models reads four colours
+    // each, and building the names per model was a quarter of its loading.
+    let rgb = |cx: &mut Cx, p: &str, names: [&str; 3], d: Vec3| -> Result<Vec3, SceneError> {
+        let v = cx.vec3(c, names, d)?;
         unit_color(cx, c, p, v)
     };
     let mut m = Material {
-        ambient: rgb(cx, "amb", base.ambient)?,
-        diffuse: rgb(cx, "diff", base.diffuse)?,
-        specular: rgb(cx, "spec", base.specular)?,
-        emissive: rgb(cx, "emiss", base.emissive)?,
+        ambient: rgb(cx, "amb", ["ambr", "ambg", "ambb"], base.ambient)?,
+        diffuse: rgb(cx, "diff", ["diffr", "diffg", "diffb"], base.diffuse)?,
+        specular: rgb(cx, "spec", ["specr", "specg", "specb"], base.specular)?,
+        emissive: rgb(cx, "emiss", ["emissr", "emissg", "emissb"], base.emissive)?,
         shininess: world::shininess(cx, c, "shine", base.shininess)?,
     };
     let spec = copy_from(cx, c, "specular", "ambient")?;
@@ -494,8 +492,12 @@ pub(crate) fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
 }
 
 fn light_rgb(cx: &mut Cx, c: XNode, p: &str, d: Vec3) -> Result<Vec3, SceneError> {
-    let names = [format!("{p}r"), format!("{p}g"), format!("{p}b")];
-    let v = cx.vec3(c, [&names[0], &names[1], &names[2]].map(|s| s.as_str()), d)?;
+    let names = match p {
+        "amb" => ["ambr", "ambg", "ambb"],
+        "diff" => ["diffr", "diffg", "diffb"],
+        _ => ["specr", "specg", "specb"],
+    };
+    let v = cx.vec3(c, names, d)?;
     unit_color(cx, c, p, v)
 }
 
