@@ -306,8 +306,9 @@ impl Cx<'_> {
     /// Warns about each attribute of `n` not in `known` (lower case).
     pub fn known_attrs(&mut self, n: XNode, known: &[&str]) {
         for a in n.attributes() {
-            let lower = a.name().to_ascii_lowercase();
-            if !known.contains(&lower.as_str()) {
+            // Compared without lowercasing a copy: every attribute of every
+            // element passes here.
+            if !known.iter().any(|k| a.name().eq_ignore_ascii_case(k)) {
                 let expected = if known.is_empty() {
                     "none".to_string()
                 } else {
