@@ -4,17 +4,21 @@
 //! The renderer (`cena-render`) asks this crate to read a scene's model
 //! and texture files, decode images within cena's limits, build their mip
 //! chains, and make each mesh's coarser levels of detail; it then only
-//! uploads what comes back. Keeping this work here means a hostile or
-//! broken file is tested and fuzzed on any machine (`fuzz/`'s texture
-//! target links this crate), and `cargo tree -p cena-assets` has no wgpu.
+//! uploads what comes back. What loads, but not as written, comes back as
+//! an [`AssetWarning`] at the scene's `file:line:col`. Keeping this work
+//! here means a hostile or broken file is tested and fuzzed on any machine
+//! (`fuzz/`'s texture target links this crate), and `cargo tree -p
+//! cena-assets` has no wgpu.
 
 pub mod lod;
 pub mod model;
 pub mod texture;
+pub mod warning;
 
 pub use lod::{LOD_TOLERANCE_PX, Level, MAX_LEVELS};
 pub use model::{LoadedModel, MeshBounds, PreparedMesh, load_mesh, load_model};
 pub use texture::{
-    DecodedLevels, DecodedTexture, MAX_DECODED_BYTES, MAX_TEXTURE_SIDE, checkerboard, decode_image,
-    decode_texture, decode_textures, mip_chain,
+    DecodedLevels, DecodedTexture, MAX_DECODED_BYTES, MAX_TEXTURE_SIDE, TextureWarning,
+    checkerboard, decode_image, decode_texture, decode_textures, join_warnings, mip_chain,
 };
+pub use warning::{AssetWarning, AssetWarningKind, mesh_warnings};

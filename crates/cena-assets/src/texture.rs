@@ -18,13 +18,46 @@ pub const MAX_TEXTURE_SIDE: u32 = 32 * 1024;
 /// budget is checked from the header, before any pixel is allocated.
 pub const MAX_DECODED_BYTES: u64 = 1 << 28;
 
-/// What decoding gave: the pixels, and a warning when they were shrunk to
-/// fit the GPU.
+/// What decoding gave: the pixels, and warnings when they were shrunk to
+/// fit the GPU or cut short.
 pub struct DecodedTexture {
     /// The pixels, at most the GPU's maximum side.
     pub image: image::RgbaImage,
-    /// Set when the image was shrunk or cut short, saying how.
-    pub warning: Option<String>,
+    /// What is not as the file meant it, in the order found.
+    pub warnings: Vec<TextureWarning>,
+}
+
+/// Why a texture that decoded is not quite what its file holds. Typed, so
+/// a caller can tell a downscale from a damaged file; the text is the
+/// message users read (several join with `; `, see [`join_warnings`]).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum TextureWarning {
+    /// The image was larger than the GPU allows and was shrunk.
+    #[error(
+        "the image is {width}×{height} pixels, above this GPU's maximum texture size \
+         {max_side}; downscaled to {new_width}×{new_height}"
+    )]
+    Downscaled {
+        /// The file's width.
+        width: u32,
+        /// The file's height.
+        height: u32,
+        /// The GPU's maximum texture side.
+        max_side: u32,
+        /// The width uploaded.
+        new_width: u32,
+        /// The height uploaded.
+        new_height: u32,
+    },
+    /// A JPEG without its end marker: the decoder greys the missing rows.
+    #[error("the JPEG data ends early (no end-of-image marker): the missing rows are grey")]
+    CutShort,
+}
+
+/// Several texture warnings as one message, `; ` between them.
+pub fn join_warnings(warnings: &[TextureWarning]) -> String {
+    let texts: Vec<String> = warnings.iter().map(ToString::to_string).collect();
+    texts.join("; ")
 }
 
 /// Decodes image bytes whatever their extension says (the format is guessed
@@ -44,11 +77,7 @@ pub fn decode_texture(bytes: &[u8], gpu_max_side: u32) -> Result<DecodedTexture,
     let mut decoded = fit_to_gpu(image, gpu_max_side.clamp(1, MAX_TEXTURE_SIDE));
     if is_cut_jpeg(bytes) {
         // The decoder fills what is missing with grey and says nothing.
-        let cut = "the JPEG data ends early (no end-of-image marker): the missing rows are grey";
-        decoded.warning = Some(match decoded.warning {
-            Some(w) => format!("{w}; {cut}"),
-            None => cut.to_string(),
-        });
+        decoded.warnings.push(TextureWarning::CutShort);
     }
     Ok(decoded)
 }
@@ -142,7 +171,7 @@ fn fit_to_gpu(image: image::RgbaImage, max_side: u32) -> DecodedTexture {
     if w <= max_side && h <= max_side {
         return DecodedTexture {
             image,
-            warning: None,
+            warnings: Vec::new(),
         };
     }
     let scale = f64::from(max_side) / f64::from(w.max(h));
@@ -151,10 +180,13 @@ fn fit_to_gpu(image: image::RgbaImage, max_side: u32) -> DecodedTexture {
     let small = image::imageops::resize(&image, nw, nh, image::imageops::FilterType::Triangle);
     DecodedTexture {
         image: small,
-        warning: Some(format!(
-            "the image is {w}×{h} pixels, above this GPU's maximum texture size \
-             {max_side}; downscaled to {nw}×{nh}"
-        )),
+        warnings: vec![TextureWarning::Downscaled {
+            width: w,
+            height: h,
+            max_side,
+            new_width: nw,
+            new_height: nh,
+        }],
     }
 }
 
@@ -222,7 +254,7 @@ pub struct DecodedLevels {
     /// The full-size image first, down to 1×1.
     pub levels: Vec<image::RgbaImage>,
     /// Set when the image was shrunk to fit the GPU or cut short.
-    pub warning: Option<String>,
+    pub warnings: Vec<TextureWarning>,
 }
 
 /// Decodes `paths` and makes their mip chains on the machine's threads, in
@@ -233,7 +265,7 @@ pub fn decode_textures(paths: &[&Path], gpu_max_side: u32) -> Vec<Result<Decoded
     let one = |path: &&Path| {
         decode_image(path, gpu_max_side).map(|d| DecodedLevels {
             levels: mip_chain(d.image),
-            warning: d.warning,
+            warnings: d.warnings,
         })
     };
     if paths.len() < 2 {
@@ -265,7 +297,7 @@ mod tests {
     fn small_image_decodes_unchanged() {
         let t = decode_texture(&png(4, 3), 8192).unwrap();
         assert_eq!(t.image.dimensions(), (4, 3));
-        assert!(t.warning.is_none());
+        assert!(t.warnings.is_empty());
     }
 
     #[test]
@@ -276,13 +308,14 @@ mod tests {
         img.write_to(&mut Cursor::new(&mut jpeg), image::ImageFormat::Jpeg)
             .expect("encoding a small JPEG in memory cannot fail");
         let whole = decode_texture(&jpeg, 8192).expect("decodes");
-        assert!(whole.warning.is_none(), "{:?}", whole.warning);
+        assert!(whole.warnings.is_empty(), "{:?}", whole.warnings);
         let mut padded = jpeg.clone();
         padded.extend([0, 0, b'\n']);
-        assert!(decode_texture(&padded, 8192).unwrap().warning.is_none());
+        assert!(decode_texture(&padded, 8192).unwrap().warnings.is_empty());
         // The decoder accepts the cut file (grey where data is missing).
         let cut = decode_texture(&jpeg[..jpeg.len() * 2 / 3], 8192).expect("decodes, in part");
-        let w = cut.warning.expect("a cut JPEG warns");
+        assert_eq!(cut.warnings, [TextureWarning::CutShort]);
+        let w = join_warnings(&cut.warnings);
         assert!(w.contains("ends early"), "{w}");
     }
 
@@ -290,8 +323,12 @@ mod tests {
     fn image_above_gpu_max_is_downscaled_with_a_warning() {
         let t = decode_texture(&png(64, 16), 32).unwrap();
         assert_eq!(t.image.dimensions(), (32, 8));
-        let w = t.warning.expect("a warning");
-        assert!(w.contains("downscaled to 32×8"), "{w}");
+        let w = join_warnings(&t.warnings);
+        assert_eq!(
+            w,
+            "the image is 64×16 pixels, above this GPU's maximum texture size 32; \
+             downscaled to 32×8"
+        );
     }
 
     #[test]

@@ -16,7 +16,7 @@ use std::ffi::OsString;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use cena_assets::{MeshBounds, PreparedMesh};
+use cena_assets::{AssetWarning, AssetWarningKind, MeshBounds, PreparedMesh};
 use cena_mesh::formats::{GltfModel, TextureWrap};
 use cena_scene::{FileRef, Instance, Material, MaterialSource, MeshId, Scene, Skybox, TextureId};
 
@@ -172,8 +172,12 @@ impl SceneRenderer {
         file: &FileRef,
         model: GltfModel,
     ) -> Result<(), RenderError> {
-        for w in &model.warnings {
-            self.warn(format!("{}: {}: {w}", file.span, file.path.display()));
+        for message in &model.warnings {
+            let kind = AssetWarningKind::Gltf {
+                path: file.path.clone(),
+                message: message.clone(),
+            };
+            self.warn(AssetWarning::at(file, kind).to_string());
         }
         self.parts.generation += 1;
         let generation = self.parts.generation;
@@ -236,13 +240,13 @@ impl SceneRenderer {
                 .and_then(|b| cena_assets::decode_texture(&b, gpu.caps.max_texture_side));
             let pixels = match decoded {
                 Ok(d) => {
-                    if let Some(w) = d.warning {
-                        self.warn(format!(
-                            "{}: {}: {}: {w}",
-                            file.span,
-                            file.path.display(),
-                            image.label
-                        ));
+                    if !d.warnings.is_empty() {
+                        let kind = AssetWarningKind::GltfImage {
+                            path: file.path.clone(),
+                            image: image.label.clone(),
+                            warnings: d.warnings,
+                        };
+                        self.warn(AssetWarning::at(file, kind).to_string());
                     }
                     Some(d.image)
                 }

@@ -256,25 +256,6 @@ impl SceneRenderer {
         }
     }
 
-    /// A six-texture skybox splits its model's strips into six equal
-    /// blocks, one per face; a model whose strips do not split so (not our
-    /// `box`) is drawn whole with the first texture, which is said here.
-    fn check_six_faces(&mut self, file: &cena_scene::FileRef, mesh: &cena_mesh::Mesh) {
-        let strips = match &mesh.primitives {
-            cena_mesh::Primitives::Strips(s) => s.len(),
-            cena_mesh::Primitives::Triangles(_) => 1,
-        };
-        if !strips.is_multiple_of(6) {
-            self.warn(format!(
-                "{}: skybox model {} has {strips} strip{}, not six equal blocks (one per face, \
-                 as `generator box` writes); it is drawn whole with the first face's texture",
-                file.span,
-                file.written,
-                if strips == 1 { "" } else { "s" }
-            ));
-        }
-    }
-
     /// Loads what `scene` names and the cache lacks, drops what it no longer names.
     fn sync(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), RenderError> {
         self.warnings.clear();
@@ -284,14 +265,11 @@ impl SceneRenderer {
                 let merged = crate::parts::is_skybox_model(scene, i);
                 match cena_assets::load_model(&file.path, merged) {
                     Ok(cena_assets::LoadedModel::Mesh(mesh)) => {
-                        if mesh.triangle_count() == 0 {
-                            self.warn(format!(
-                                "{}: model {} has no triangles; nothing of it is drawn",
-                                file.span, file.written
-                            ));
-                        }
-                        if merged {
-                            self.check_six_faces(file, &mesh);
+                        // A six-texture skybox splits its model's strips into
+                        // six blocks, one per face; the asset stage says
+                        // when they do not split so.
+                        for w in cena_assets::mesh_warnings(file, &mesh, merged) {
+                            self.warn(w.to_string());
                         }
                         let restart = gpu.caps.primitive_restart;
                         let gpu_mesh = GpuMesh::upload(

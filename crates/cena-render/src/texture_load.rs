@@ -1,10 +1,12 @@
 //! Loading a scene's textures: decoded and their mip chains made on the
 //! machine's threads, a few at a time, then uploaded in order.
 
+use cena_assets::{AssetWarning, AssetWarningKind};
+use cena_scene::Scene;
+
 use crate::assets;
 use crate::gpu::Gpu;
 use crate::renderer::SceneRenderer;
-use cena_scene::Scene;
 
 impl SceneRenderer {
     /// Decodes and uploads the scene's textures not yet in the cache, a few
@@ -26,14 +28,12 @@ impl SceneRenderer {
             for (file, result) in files.iter().zip(decoded) {
                 let tex = match result {
                     Ok(d) => {
-                        if let Some(w) = d.warning {
-                            self.warn(format!(
-                                "{}:{}:{}: texture {}: {w}",
-                                file.span.file.display(),
-                                file.span.line,
-                                file.span.col,
-                                file.path.display()
-                            ));
+                        if !d.warnings.is_empty() {
+                            let kind = AssetWarningKind::Texture {
+                                path: file.path.clone(),
+                                warnings: d.warnings,
+                            };
+                            self.warn(AssetWarning::at(file, kind).to_string());
                         }
                         assets::upload_levels(
                             &gpu.device,
@@ -44,14 +44,12 @@ impl SceneRenderer {
                             &file.written,
                         )
                     }
-                    Err(e) => {
-                        let message = format!(
-                            "{}:{}:{}: cannot load texture {}: {e}; showing a checkerboard",
-                            file.span.file.display(),
-                            file.span.line,
-                            file.span.col,
-                            file.path.display()
-                        );
+                    Err(reason) => {
+                        let kind = AssetWarningKind::TextureUnreadable {
+                            path: file.path.clone(),
+                            reason,
+                        };
+                        let message = AssetWarning::at(file, kind).to_string();
                         // A missing file the loader already warned about is
                         // kept for the viewer's list but not printed twice;
                         // any other failure (say, of a file found under
