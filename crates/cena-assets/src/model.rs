@@ -9,6 +9,7 @@ use std::path::Path;
 
 use cena_mesh::Mesh;
 use cena_mesh::formats::{GltfModel, ModelFormat};
+use cena_scene::{Scene, Skybox};
 use glam::Vec3;
 
 use crate::lod::{self, Level};
@@ -54,6 +55,12 @@ pub fn load_model(path: &Path, merged: bool) -> Result<LoadedModel, String> {
         return Ok(LoadedModel::Mesh(model.merged()));
     }
     Ok(LoadedModel::Parts(model))
+}
+
+/// Whether mesh `index` of `scene` is its six-face skybox's model, which
+/// is read merged (never as glTF parts) and split by strips, one block a face.
+pub fn is_skybox_model(scene: &Scene, index: usize) -> bool {
+    matches!(scene.skybox, Some(Skybox::SixFaces { model, .. }) if model.0 as usize == index)
 }
 
 /// A mesh's extent in its own coordinates, for culling, picking and the

@@ -288,6 +288,31 @@ pub(crate) struct Samplers {
     pub nearest_mip: wgpu::Sampler,
 }
 
+/// Repeat wrapping; the nearest texel of the two nearest levels, blended
+/// (`GL_NEAREST_MIPMAP_LINEAR`, OpenGL's default minification), and linear
+/// magnification.
+pub(crate) fn nearest_mip_desc() -> wgpu::SamplerDescriptor<'static> {
+    wgpu::SamplerDescriptor {
+        label: Some("cena repeat sampler, nearest-mipmap-linear"),
+        min_filter: wgpu::FilterMode::Nearest,
+        ..sampler_desc()
+    }
+}
+
+/// Repeat wrapping, trilinear filtering.
+pub(crate) fn sampler_desc() -> wgpu::SamplerDescriptor<'static> {
+    wgpu::SamplerDescriptor {
+        label: Some("cena repeat sampler"),
+        address_mode_u: wgpu::AddressMode::Repeat,
+        address_mode_v: wgpu::AddressMode::Repeat,
+        address_mode_w: wgpu::AddressMode::Repeat,
+        mag_filter: wgpu::FilterMode::Linear,
+        min_filter: wgpu::FilterMode::Linear,
+        mipmap_filter: wgpu::MipmapFilterMode::Linear,
+        ..Default::default()
+    }
+}
+
 /// Uploads `image` with mipmaps as non-sRGB Rgba8Unorm (the references
 /// were made with no colour conversion).
 pub(crate) fn upload_texture(

@@ -5,16 +5,38 @@
 //! in order, so the groups hold the same members in the same order as on
 //! one thread.
 
+use std::ops::Range;
+
 use cena_assets::MeshBounds;
 use cena_scene::{Instance, MeshId, TextureId};
 use glam::{Vec3, Vec4};
 
 use crate::assets::LodInfo;
+use crate::cull::{frustum_planes, sphere_visible, world_sphere};
 use crate::frame::{Frame, FrameStats};
 use crate::impostor::{self, LEVEL_SLOTS};
 use crate::impostor_far::FarLights;
-use crate::prepare::{frustum_planes, sphere_visible};
-use crate::renderer::{Group, world_sphere};
+
+/// The instances that share a mesh, a level of detail and a texture: one
+/// draw call.
+#[derive(Debug)]
+pub(crate) struct Group {
+    pub mesh: MeshId,
+    /// 0 is the full mesh, then the coarser levels (`lod.rs`);
+    /// `impostor::LEVEL` and `FAR_LEVEL` draw sphere impostors.
+    pub level: usize,
+    pub texture: Option<TextureId>,
+    /// Some instance this frame has a specular colour (for the far-lit
+    /// impostor shader, which leaves the power out otherwise).
+    pub specular: bool,
+    /// This frame's instances in the group, as indices into the frame's
+    /// instance slice (the upload builds each `InstanceRaw` once, straight
+    /// into mapped memory).
+    pub members: Vec<u32>,
+    /// View depth of each entry of `members`, for front-to-back sorting.
+    pub depths: Vec<f32>,
+    pub range: Range<u32>,
+}
 
 /// Below this many instances one thread chooses: a thread costs tens of
 /// microseconds to start.

@@ -8,7 +8,8 @@ use crate::frame::{Frame, FrameStats, Shading};
 use crate::gpu::Gpu;
 use crate::pipelines::{PipelineKey, PipelineKind};
 use crate::renderer::{RenderTarget, SceneRenderer};
-use crate::skybox::{CachedSky, sky_filter};
+use crate::sky_cache::CachedSky;
+use crate::skybox::sky_filter;
 use crate::targets::Targets;
 
 impl SceneRenderer {

@@ -15,6 +15,7 @@
 
 mod assets;
 mod choose;
+mod cull;
 mod draw;
 pub mod error;
 pub mod frame;
@@ -25,12 +26,14 @@ mod impostor_far;
 mod lights;
 mod offscreen;
 mod overlay;
+mod part_table;
 mod parts;
 mod pipelines;
 mod prepare;
 mod pulling;
 mod renderer;
 mod shaders;
+mod sky_cache;
 mod skybox;
 mod targets;
 mod texture_load;

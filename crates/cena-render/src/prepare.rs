@@ -3,15 +3,16 @@
 //! and overlays. Nothing here allocates once the scratch vectors have grown.
 
 use cena_scene::{Instance, Scene};
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec4};
 
 use crate::assets::LodInfo;
+use crate::choose::Group;
 use crate::choose::{Chooser, PARALLEL_CHOICE_MIN, Partial, add_stats};
 use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw};
 use crate::impostor::{self, LEVEL_SLOTS};
-use crate::renderer::{Group, SceneRenderer};
+use crate::renderer::SceneRenderer;
 use crate::work;
 
 /// The upload belt's chunk size; a frame with more instances than fit gets
@@ -322,30 +323,11 @@ fn depth_key(d: f32) -> u32 {
     if b >> 31 == 1 { !b } else { b | (1 << 31) }
 }
 
-/// The six planes (xyz normal pointing in, w offset) of a depth-0..1
-/// projection, from the rows of the matrix.
-pub(crate) fn frustum_planes(m: &Mat4) -> [Vec4; 6] {
-    let r = [m.row(0), m.row(1), m.row(2), m.row(3)];
-    let norm = |p: Vec4| p / p.truncate().length().max(1e-20);
-    [
-        norm(r[3] + r[0]),
-        norm(r[3] - r[0]),
-        norm(r[3] + r[1]),
-        norm(r[3] - r[1]),
-        norm(r[2]),
-        norm(r[3] - r[2]),
-    ]
-}
-
-/// False only when the sphere is wholly outside one plane.
-pub(crate) fn sphere_visible(planes: &[Vec4; 6], c: Vec3, r: f32) -> bool {
-    planes.iter().all(|p| p.truncate().dot(c) + p.w >= -r)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use cena_scene::{Material, MeshId, NodeId};
+    use glam::Vec3;
 
     /// The upload written in pieces by several threads holds exactly what
     /// one thread writes: every group's members, in order, at its range.
@@ -408,19 +390,6 @@ mod tests {
                 "slot {k}"
             );
         }
-    }
-
-    #[test]
-    fn frustum_keeps_what_is_in_front_and_drops_what_is_behind() {
-        let view = crate::frame::look_at(Vec3::new(0.0, 0.0, 10.0), Vec3::ZERO, Vec3::Y);
-        let proj = crate::frame::perspective(60.0, 1.0, 1.0, 100.0);
-        let planes = frustum_planes(&(proj * view));
-        assert!(sphere_visible(&planes, Vec3::ZERO, 1.0));
-        assert!(!sphere_visible(&planes, Vec3::new(0.0, 0.0, 20.0), 1.0));
-        assert!(!sphere_visible(&planes, Vec3::new(100.0, 0.0, 0.0), 1.0));
-        assert!(sphere_visible(&planes, Vec3::new(0.0, 0.0, 9.5), 1.0));
-        assert!(!sphere_visible(&planes, Vec3::new(0.0, 0.0, 11.5), 1.0));
-        assert!(!sphere_visible(&planes, Vec3::new(0.0, 0.0, -200.0), 1.0));
     }
 
     #[test]

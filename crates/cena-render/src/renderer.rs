@@ -1,11 +1,10 @@
 //! The scene renderer: loads a scene's meshes and textures once, then draws
 //! frames of it into any texture view.
 
-use std::ops::Range;
 use std::path::PathBuf;
 
 use cena_scene::{Instance, MeshId, Scene, TextureFilter, TextureId};
-use glam::{Mat4, Vec3};
+use glam::Vec3;
 use tracing::warn;
 
 use cena_assets::MeshBounds;
@@ -42,27 +41,6 @@ pub struct RenderTarget<'a> {
     pub texture: Option<&'a wgpu::Texture>,
 }
 
-/// The instances that share a mesh, a level of detail and a texture: one
-/// draw call.
-#[derive(Debug)]
-pub(crate) struct Group {
-    pub mesh: MeshId,
-    /// 0 is the full mesh, then the coarser levels (`lod.rs`);
-    /// `impostor::LEVEL` and `FAR_LEVEL` draw sphere impostors.
-    pub level: usize,
-    pub texture: Option<TextureId>,
-    /// Some instance this frame has a specular colour (for the far-lit
-    /// impostor shader, which leaves the power out otherwise).
-    pub specular: bool,
-    /// This frame's instances in the group, as indices into the frame's
-    /// instance slice (the upload builds each `InstanceRaw` once, straight
-    /// into mapped memory).
-    pub members: Vec<u32>,
-    /// View depth of each entry of `members`, for front-to-back sorting.
-    pub depths: Vec<f32>,
-    pub range: Range<u32>,
-}
-
 /// Draws one scene. Create it once per scene (or keep it across hot reloads
 /// with [`SceneRenderer::reload`]); call [`SceneRenderer::render`] per frame.
 pub struct SceneRenderer {
@@ -92,7 +70,7 @@ pub struct SceneRenderer {
     pub(crate) line_capacity: usize,
     pub(crate) targets: Option<Targets>,
     /// The last still camera's equirectangular sky (`skybox.rs`).
-    pub(crate) sky_cache: crate::skybox::SkyCache,
+    pub(crate) sky_cache: crate::sky_cache::SkyCache,
     pub(crate) settings: LoadSettings,
     pub(crate) warnings: Vec<String>,
     // Per-frame scratch, kept to avoid allocating every frame.
@@ -117,7 +95,7 @@ pub struct SceneRenderer {
     /// Sphere impostors (`impostor.rs`), the last level of generator spheres.
     pub(crate) impostors: Impostors,
     /// glTF models drawn as one mesh per material (`parts.rs`).
-    pub(crate) parts: crate::parts::PartTable,
+    pub(crate) parts: crate::part_table::PartTable,
 }
 
 const LIGHT_SIZE: u64 = std::mem::size_of::<LightRaw>() as u64;
@@ -145,18 +123,18 @@ impl SceneRenderer {
         let pipelines = Pipelines::new(device, binding);
         let pulling = Pulling::supported(gpu, binding).then(|| Pulling::new(device, &pipelines));
         let impostors = Impostors::new(gpu, &pipelines);
-        let sampler = device.create_sampler(&sampler_desc());
+        let sampler = device.create_sampler(&assets::sampler_desc());
         let base_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("cena repeat sampler, base level only"),
             lod_max_clamp: 0.0,
-            ..sampler_desc()
+            ..assets::sampler_desc()
         });
         let layout = &pipelines.texture_layout;
         let white_img = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
         let samplers = assets::Samplers {
             mip: sampler,
             base: base_sampler,
-            nearest_mip: device.create_sampler(&nearest_mip_desc()),
+            nearest_mip: device.create_sampler(&assets::nearest_mip_desc()),
         };
         let white =
             assets::upload_texture(device, &gpu.queue, layout, &samplers, white_img, "white");
@@ -262,7 +240,7 @@ impl SceneRenderer {
         let mut mesh_paths = Vec::with_capacity(scene.meshes.len());
         for (i, file) in scene.meshes.iter().enumerate() {
             if !self.cache.meshes.contains_key(&file.path) && !self.parts.has(&file.path) {
-                let merged = crate::parts::is_skybox_model(scene, i);
+                let merged = cena_assets::model::is_skybox_model(scene, i);
                 match cena_assets::load_model(&file.path, merged) {
                     Ok(cena_assets::LoadedModel::Mesh(mesh)) => {
                         // A six-texture skybox splits its model's strips into
@@ -303,7 +281,8 @@ impl SceneRenderer {
         self.load_textures(gpu, scene);
         let mut texture_paths: Vec<PathBuf> =
             scene.textures.iter().map(|f| f.path.clone()).collect();
-        self.layout_parts(scene, &mut mesh_paths, &mut texture_paths);
+        self.parts
+            .layout(scene, &mut mesh_paths, &mut texture_paths);
         // Sets, so a scene of many distinct files keeps its cache in linear
         // time (a list search here made 20,000 files take 20 s).
         let keep_meshes: std::collections::HashSet<&PathBuf> =
@@ -325,7 +304,8 @@ impl SceneRenderer {
             .collect();
         self.mesh_paths = mesh_paths;
         self.texture_paths = texture_paths;
-        self.fill_part_bounds();
+        self.parts
+            .fill_bounds(&self.mesh_paths, &mut self.mesh_info);
         self.group_table.clear();
         Ok(())
     }
@@ -366,7 +346,11 @@ impl SceneRenderer {
     /// culling, picking and the follow camera.
     pub fn world_sphere(&self, instance: &Instance) -> Option<(Vec3, f32)> {
         let b = self.mesh_bounds(instance.mesh)?;
-        Some(world_sphere(&instance.world, b.center, b.radius))
+        Some(crate::cull::world_sphere(
+            &instance.world,
+            b.center,
+            b.radius,
+        ))
     }
 
     /// The instances of the last frame [`SceneRenderer::render`] drew, culled
@@ -436,47 +420,6 @@ impl SceneRenderer {
             self.line_capacity = n.next_power_of_two();
             self.line_buf = line_buffer(device, self.line_capacity);
         }
-    }
-}
-
-/// A sphere through a matrix: the centre moves, the radius grows by the
-/// largest axis scale (so non-uniform scales stay conservative).
-pub(crate) fn world_sphere(world: &Mat4, center: Vec3, radius: f32) -> (Vec3, f32) {
-    let c = world.transform_point3(center);
-    // The square root of the largest square: the largest length, exactly
-    // (the root is monotonic and correctly rounded), for one root, not three.
-    let s = world
-        .x_axis
-        .truncate()
-        .length_squared()
-        .max(world.y_axis.truncate().length_squared())
-        .max(world.z_axis.truncate().length_squared())
-        .sqrt();
-    (c, radius * s)
-}
-
-/// Repeat wrapping; the nearest texel of the two nearest levels, blended
-/// (`GL_NEAREST_MIPMAP_LINEAR`, OpenGL's default minification), and linear
-/// magnification.
-pub(crate) fn nearest_mip_desc() -> wgpu::SamplerDescriptor<'static> {
-    wgpu::SamplerDescriptor {
-        label: Some("cena repeat sampler, nearest-mipmap-linear"),
-        min_filter: wgpu::FilterMode::Nearest,
-        ..sampler_desc()
-    }
-}
-
-/// Repeat wrapping, trilinear filtering.
-pub(crate) fn sampler_desc() -> wgpu::SamplerDescriptor<'static> {
-    wgpu::SamplerDescriptor {
-        label: Some("cena repeat sampler"),
-        address_mode_u: wgpu::AddressMode::Repeat,
-        address_mode_v: wgpu::AddressMode::Repeat,
-        address_mode_w: wgpu::AddressMode::Repeat,
-        mag_filter: wgpu::FilterMode::Linear,
-        min_filter: wgpu::FilterMode::Linear,
-        mipmap_filter: wgpu::MipmapFilterMode::Linear,
-        ..Default::default()
     }
 }
 

@@ -8,6 +8,7 @@ use crate::frame::Frame;
 use crate::gpu::Gpu;
 use crate::pipelines::{PipelineKey, PipelineKind};
 use crate::renderer::SceneRenderer;
+use crate::sky_cache::{CachedSky, KeptSky, SkyKey, SkySource};
 
 /// How a look's filter applies to the sky. The 2021 look's minification
 /// (`GL_NEAREST_MIPMAP_LINEAR`) is what its engine drew its box skies
@@ -128,79 +129,6 @@ impl SceneRenderer {
         }
         calls
     }
-}
-
-/// An equirectangular sky depends only on the camera's rotation and lens,
-/// not on time: while they stay, the sky of the last frame is reused
-/// instead of being drawn again (on a software rasteriser its per-pixel
-/// direction, inverse trigonometry and texture sample were half the
-/// solar system's frame). It is copied into targets that allow it, else
-/// drawn back one texel per pixel (a GL window's surface only takes
-/// drawing). A camera that turns every frame draws the sky directly: the
-/// cache is filled only once the same view has come twice in a row.
-#[derive(Default)]
-pub(crate) struct SkyCache {
-    kept: Option<KeptSky>,
-    /// The view of the last frame that missed.
-    last_miss: Option<SkyKey>,
-}
-
-struct KeptSky {
-    key: SkyKey,
-    texture: wgpu::Texture,
-    /// The texture as group 1 of the `SkyCopy` pipeline.
-    bind: wgpu::BindGroup,
-}
-
-/// Everything the sky's pixels depend on. A box sky is centred on the eye
-/// and sized between the planes, so from its centre only the view's
-/// rotation and the lens change what it shows.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct SkyKey {
-    rotation: [f32; 9],
-    proj: [f32; 16],
-    size: (u32, u32),
-    format: wgpu::TextureFormat,
-    source: SkySource,
-    filter: TextureFilter,
-}
-
-/// What the kept sky was drawn from.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum SkySource {
-    Equirect(cena_scene::TextureId),
-    Box {
-        model: cena_scene::MeshId,
-        culling: Culling,
-        faces: [cena_scene::TextureId; 6],
-    },
-}
-
-impl SkySource {
-    fn of(sky: &Skybox) -> SkySource {
-        match sky {
-            Skybox::Equirect { texture } => SkySource::Equirect(*texture),
-            Skybox::SixFaces {
-                model,
-                culling,
-                faces,
-            } => SkySource::Box {
-                model: *model,
-                culling: *culling,
-                faces: *faces,
-            },
-        }
-    }
-}
-
-/// How this frame's sky gets into the target.
-pub(crate) enum CachedSky {
-    /// Not from the cache: the main pass draws it.
-    No,
-    /// Copied in before the main pass, which must load it.
-    Copied,
-    /// The main pass draws this cached sky back first.
-    DrawBack(wgpu::BindGroup),
 }
 
 impl SceneRenderer {

@@ -1,0 +1,216 @@
+//! The table of models with parts (glTF files drawn as one mesh per
+//! material, see `parts.rs` for their loading): which `MeshId`s and
+//! `TextureId`s a model's parts take after the scene's own, and how an
+//! instance of such a model becomes one instance per part each frame
+//! ([`PartTable::expand`]). No GPU calls and no renderer state: the
+//! renderer holds a table and asks it.
+
+use std::collections::HashMap;
+use std::ffi::OsString;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use cena_assets::MeshBounds;
+use cena_mesh::formats::TextureWrap;
+use cena_scene::{Instance, Material, MaterialSource, MeshId, Scene, TextureId};
+
+use crate::assets::Samplers;
+
+/// One part as loaded: the cache keys of its mesh and texture.
+pub(crate) struct LoadedPart {
+    pub mesh_key: PathBuf,
+    pub material: Option<Material>,
+    pub texture: Option<usize>,
+}
+
+/// Models taken out for a hot reload, kept until it succeeds.
+pub(crate) struct StaleParts(Vec<(PathBuf, LoadedParts)>);
+
+/// A model file's parts on the GPU.
+pub(crate) struct LoadedParts {
+    pub bounds: MeshBounds,
+    pub parts: Vec<LoadedPart>,
+    /// Cache keys of the model's textures (one per image and wrap mode).
+    pub textures: Vec<PathBuf>,
+}
+
+/// What one scene instance of a model with parts becomes: one of these per part.
+#[derive(Debug, Clone, Copy)]
+struct PartEntry {
+    mesh: MeshId,
+    material: Option<Material>,
+    texture: Option<TextureId>,
+}
+
+/// Every model with parts the renderer holds, and how this scene's
+/// instances of them expand.
+#[derive(Default)]
+pub(crate) struct PartTable {
+    models: HashMap<PathBuf, LoadedParts>,
+    /// Each load gets new cache keys, so a reload that fails leaves the
+    /// old parts' meshes in the cache for the old tables.
+    generation: u64,
+    /// Per scene `MeshId`: the entries that replace it.
+    by_mesh: Vec<Option<Range<usize>>>,
+    entries: Vec<PartEntry>,
+    /// Samplers for the wrap modes other than repeat-repeat, made on first use.
+    pub samplers: HashMap<(TextureWrap, TextureWrap), Samplers>,
+    /// The expanded instances of the last frame.
+    pub scratch: Vec<Instance>,
+}
+
+/// A cache key no real file can have (it holds a NUL).
+pub(crate) fn part_key(path: &Path, generation: u64, what: &str, index: usize) -> PathBuf {
+    let mut s: OsString = path.as_os_str().to_owned();
+    s.push(format!("\0{generation}\0{what}{index}"));
+    PathBuf::from(s)
+}
+
+impl PartTable {
+    /// A fresh generation for the cache keys of a model being loaded.
+    pub fn next_generation(&mut self) -> u64 {
+        self.generation += 1;
+        self.generation
+    }
+
+    /// Keeps a loaded model's parts under its file's path.
+    pub fn insert(&mut self, path: PathBuf, parts: LoadedParts) {
+        self.models.insert(path, parts);
+    }
+
+    /// Whether `path` is loaded as parts.
+    pub fn has(&self, path: &Path) -> bool {
+        self.models.contains_key(path)
+    }
+
+    /// Forgets the models among `changed` (a hot reload reads them again)
+    /// and returns them, for [`PartTable::restore`] if the reload fails.
+    pub fn forget(&mut self, changed: &[PathBuf]) -> StaleParts {
+        StaleParts(
+            changed
+                .iter()
+                .filter_map(|p| Some((p.clone(), self.models.remove(p)?)))
+                .collect(),
+        )
+    }
+
+    /// Puts back what [`PartTable::forget`] took, where nothing replaced it.
+    pub fn restore(&mut self, stale: StaleParts) {
+        for (path, parts) in stale.0 {
+            self.models.entry(path).or_insert(parts);
+        }
+    }
+
+    /// `input` with every instance of a model with parts replaced by one
+    /// instance per part; `input` itself when the scene has none.
+    pub fn expand<'a>(
+        &self,
+        scene: &Scene,
+        input: &'a [Instance],
+        out: &'a mut Vec<Instance>,
+    ) -> &'a [Instance] {
+        if self.entries.is_empty() {
+            return input;
+        }
+        out.clear();
+        for inst in input {
+            let Some(Some(range)) = self.by_mesh.get(inst.mesh.0 as usize) else {
+                out.push(*inst);
+                continue;
+            };
+            let xml_material = scene
+                .nodes
+                .get(inst.node.0 as usize)
+                .and_then(|n| n.models.get(inst.model as usize))
+                .is_some_and(|m| m.material_source == MaterialSource::Xml);
+            for e in &self.entries[range.clone()] {
+                out.push(Instance {
+                    mesh: e.mesh,
+                    texture: inst.texture.or(e.texture),
+                    material: match e.material {
+                        Some(m) if !xml_material => m,
+                        _ => inst.material,
+                    },
+                    ..*inst
+                });
+            }
+        }
+        out
+    }
+
+    /// Gives every part of this scene's models with parts a `MeshId` after
+    /// the scene's meshes (and each of their textures a `TextureId` after
+    /// the scene's textures), and drops the models the scene no longer names.
+    pub fn layout(
+        &mut self,
+        scene: &Scene,
+        mesh_paths: &mut Vec<Option<PathBuf>>,
+        texture_paths: &mut Vec<PathBuf>,
+    ) {
+        let table = self;
+        table
+            .models
+            .retain(|p, _| scene.meshes.iter().any(|f| &f.path == p));
+        table.entries.clear();
+        table.by_mesh.clear();
+        table.by_mesh.resize(mesh_paths.len(), None);
+        for i in 0..mesh_paths.len() {
+            let Some(loaded) = mesh_paths[i].as_ref().and_then(|p| table.models.get(p)) else {
+                continue;
+            };
+            let first_texture = texture_paths.len();
+            texture_paths.extend(loaded.textures.iter().cloned());
+            let start = table.entries.len();
+            for part in &loaded.parts {
+                mesh_paths.push(Some(part.mesh_key.clone()));
+                table.entries.push(PartEntry {
+                    mesh: MeshId(mesh_paths.len() as u32 - 1),
+                    material: part.material,
+                    texture: part.texture.map(|t| TextureId((first_texture + t) as u32)),
+                });
+            }
+            table.by_mesh[i] = Some(start..table.entries.len());
+        }
+    }
+
+    /// The bounds of each model with parts (all its parts together), for
+    /// picking and the follow camera, which see the scene's instances.
+    pub fn fill_bounds(
+        &self,
+        mesh_paths: &[Option<PathBuf>],
+        mesh_info: &mut [Option<MeshBounds>],
+    ) {
+        for (i, range) in self.by_mesh.iter().enumerate() {
+            if range.is_none() {
+                continue;
+            }
+            let bounds = mesh_paths[i]
+                .as_ref()
+                .and_then(|p| self.models.get(p))
+                .map(|m| m.bounds);
+            if let Some(slot) = mesh_info.get_mut(i) {
+                *slot = bounds;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn part_keys_are_distinct_and_never_a_real_path() {
+        let p = Path::new("/models/ship.glb");
+        let a = part_key(p, 1, "part", 0);
+        let b = part_key(p, 2, "part", 0);
+        let c = part_key(p, 1, "texture", 0);
+        assert!(a != b && a != c && b != c);
+        assert!(a.as_os_str().to_string_lossy().contains('\0'));
+        assert!(
+            a.as_os_str()
+                .to_string_lossy()
+                .starts_with("/models/ship.glb")
+        );
+    }
+}
