@@ -245,9 +245,13 @@ impl SceneRenderer {
     ) -> u32 {
         use crate::impostor::{CORNERS, PER_DRAW};
         let pulled = !per_instance && self.impostors.pulls(&self.instance_buf);
-        let p = self
-            .impostors
-            .get(&gpu.device, key(PipelineKind::Lines), pulled, variant);
+        let p = self.impostors.get(
+            &gpu.device,
+            &mut self.pipelines.cache,
+            key(PipelineKind::Lines),
+            pulled,
+            variant,
+        );
         pass.set_pipeline(&p);
         pass.set_bind_group(1, bind, &[]);
         if pulled && let Some(group) = self.impostors.bind_group(&gpu.device, &self.instance_buf) {
@@ -289,7 +293,12 @@ impl SceneRenderer {
             return 0;
         };
         let merged = pulling.merged(&gpu.device, mesh);
-        let p = pulling.get(&gpu.device, key(PipelineKind::Lines), phong);
+        let p = pulling.get(
+            &gpu.device,
+            &mut self.pipelines.cache,
+            key(PipelineKind::Lines),
+            phong,
+        );
         let group = pulling.bind_group(&gpu.device, &self.instance_buf, &mesh.vertices);
         pass.set_pipeline(&p);
         pass.set_bind_group(1, bind, &[]);

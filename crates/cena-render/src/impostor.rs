@@ -14,13 +14,13 @@
 //! unsheared instance seen from well outside it, without MSAA (a discarded
 //! fragment has no partial coverage) and never in wireframe.
 
-use std::collections::HashMap;
-
 use glam::Mat4;
 
 use crate::gpu::Gpu;
 use crate::gpu_types::InstanceRaw;
-use crate::pipelines::{PipelineKey, Pipelines, color_target, depth_state, multisample};
+use crate::pipelines::{
+    CacheKey, Family, PipelineCache, PipelineKey, Pipelines, color_target, depth_state, multisample,
+};
 use crate::shaders::{self, LightBinding};
 
 /// The level number of impostors in draw groups, after the mesh levels.
@@ -139,23 +139,10 @@ pub(crate) struct Impostors {
     instanced_module: wgpu::ShaderModule,
     instanced_layout: wgpu::PipelineLayout,
     pulled: Option<Pulled>,
-    /// By (target, pulled, variant).
-    cache: HashMap<(PipelineKey, bool, Variant), wgpu::RenderPipeline>,
 }
 
-/// Which impostor shader a group needs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub(crate) struct Variant {
-    /// With the texture lookup.
-    pub textured: bool,
-    /// Lit from afar (`FarLights`), else per pixel.
-    pub far: bool,
-    /// Some instance has a specular colour (the far shader skips the power
-    /// otherwise).
-    pub specular: bool,
-    /// Lights the far shader takes (0 with lighting off); 0 when not far.
-    pub lights: u32,
-}
+/// Which impostor shader a group needs (kept with the cache's key type).
+pub(crate) use crate::pipelines::ImpostorVariant as Variant;
 
 /// The (pulled vertex, instanced vertex, fragment) entry points of the
 /// impostor shader variant `name`.
@@ -195,7 +182,6 @@ impl Impostors {
             instanced_module,
             instanced_layout,
             pulled,
-            cache: HashMap::new(),
         }
     }
 
@@ -219,10 +205,11 @@ impl Impostors {
     }
 
     /// The pipeline for `key`'s target and samples, pulled or instanced,
-    /// of shader `variant`.
+    /// of shader `variant`, from the renderer's one `cache`.
     pub fn get(
-        &mut self,
+        &self,
         device: &wgpu::Device,
+        cache: &mut PipelineCache,
         key: PipelineKey,
         pulled: bool,
         variant: Variant,
@@ -232,13 +219,12 @@ impl Impostors {
             backface: false,
             ..key
         };
-        let full = (key, pulled && self.pulled.is_some(), variant);
-        if let Some(p) = self.cache.get(&full) {
-            return p.clone();
-        }
-        let p = self.build(device, full);
-        self.cache.insert(full, p.clone());
-        p
+        let pulled = pulled && self.pulled.is_some();
+        let cache_key = CacheKey {
+            family: Family::Impostor { pulled, variant },
+            target: key,
+        };
+        cache.get_or_build(cache_key, |_| self.build(device, (key, pulled, variant)))
     }
 
     fn build(

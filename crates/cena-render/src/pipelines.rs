@@ -141,13 +141,77 @@ pub(crate) fn light_constant(key: &PipelineKey) -> (&'static str, f64) {
     ("LIGHT_COUNT", f64::from(key.lights))
 }
 
-/// Layouts, shader modules and the pipeline cache.
+/// Which shaders a cached pipeline comes from, with what picks its entry
+/// points beyond the target: with the target, the key of the one cache.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) enum Family {
+    /// The mesh, wire, line and sky pipelines of [`Pipelines`] (`kind`).
+    Scene,
+    /// Vertex pulling (`pulling.rs`), Phong or Gouraud.
+    Pulled { phong: bool },
+    /// Sphere impostors (`impostor.rs`), read from storage or instanced.
+    Impostor {
+        pulled: bool,
+        variant: ImpostorVariant,
+    },
+}
+
+/// Which impostor shader a group needs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) struct ImpostorVariant {
+    /// With the texture lookup.
+    pub textured: bool,
+    /// Lit from afar (`FarLights`), else per pixel.
+    pub far: bool,
+    /// Some instance has a specular colour (the far shader skips the power
+    /// otherwise).
+    pub specular: bool,
+    /// Lights the far shader takes (0 with lighting off); 0 when not far.
+    pub lights: u32,
+}
+
+/// The key of a pipeline in the [`PipelineCache`]: its shader family and
+/// its target (format, samples, culling, light count).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) struct CacheKey {
+    pub family: Family,
+    pub target: PipelineKey,
+}
+
+/// The renderer's one pipeline cache: every pipeline the scene, pulling
+/// and impostor paths build, by typed key, built on first use and kept
+/// for the renderer's life (building one is milliseconds on a software
+/// rasteriser; a frame asks for a handful).
+#[derive(Default)]
+pub(crate) struct PipelineCache {
+    built: HashMap<CacheKey, wgpu::RenderPipeline>,
+}
+
+impl PipelineCache {
+    /// The pipeline for `key`, from `build` the first time it is asked for.
+    pub fn get_or_build(
+        &mut self,
+        key: CacheKey,
+        build: impl FnOnce(&CacheKey) -> wgpu::RenderPipeline,
+    ) -> wgpu::RenderPipeline {
+        self.built.entry(key).or_insert_with(|| build(&key)).clone()
+    }
+
+    /// How many pipelines are built, for tests.
+    #[cfg(test)]
+    pub fn len(&self) -> usize {
+        self.built.len()
+    }
+}
+
+/// Layouts, shader modules and the renderer's one pipeline cache.
 pub(crate) struct Pipelines {
     pub globals_layout: wgpu::BindGroupLayout,
     pub texture_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
     modules: HashMap<ShaderKind, wgpu::ShaderModule>,
-    cache: HashMap<PipelineKey, wgpu::RenderPipeline>,
+    /// Every pipeline built, the pulled and impostor ones included.
+    pub cache: PipelineCache,
     pub light_binding: LightBinding,
 }
 
@@ -216,66 +280,73 @@ impl Pipelines {
             texture_layout,
             layout,
             modules,
-            cache: HashMap::new(),
+            cache: PipelineCache::default(),
             light_binding,
         }
     }
 
     /// The pipeline for `key`, built on first use.
     pub fn get(&mut self, device: &wgpu::Device, key: PipelineKey) -> wgpu::RenderPipeline {
-        if let Some(p) = self.cache.get(&key) {
-            return p.clone();
-        }
-        let p = self.build(device, key);
-        self.cache.insert(key, p.clone());
-        p
-    }
-
-    fn build(&self, device: &wgpu::Device, key: PipelineKey) -> wgpu::RenderPipeline {
-        let spec = Spec::of(key);
-        let module = &self.modules[&spec.shader];
-        let mut buffers: Vec<Option<wgpu::VertexBufferLayout>> = Vec::new();
-        match spec.vertices {
-            Vertices::Mesh => buffers.push(Some(mesh_vertex_layout())),
-            Vertices::Bary => buffers.push(Some(BaryVertex::layout())),
-            Vertices::Line => buffers.push(Some(LineVertex::layout())),
-            Vertices::None => {}
-        }
-        if spec.vertices != Vertices::None {
-            buffers.push(Some(InstanceRaw::layout()));
-        }
-        let targets = [Some(color_target(key.format))];
-        let lit = [light_constant(&key)];
-        let options = wgpu::PipelineCompilationOptions {
-            constants: if spec.shader == ShaderKind::Lit {
-                &lit
-            } else {
-                &[]
-            },
-            ..Default::default()
+        let (modules, layout) = (&self.modules, &self.layout);
+        let cache_key = CacheKey {
+            family: Family::Scene,
+            target: key,
         };
-        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(&format!("cena {:?}", key.kind)),
-            layout: Some(&self.layout),
-            vertex: wgpu::VertexState {
-                module,
-                entry_point: Some(spec.vs),
-                compilation_options: options.clone(),
-                buffers: &buffers,
-            },
-            primitive: spec.primitive,
-            depth_stencil: Some(depth_state(spec.depth_write)),
-            multisample: multisample(key.samples),
-            fragment: Some(wgpu::FragmentState {
-                module,
-                entry_point: Some(spec.fs),
-                compilation_options: options,
-                targets: &targets,
-            }),
-            multiview_mask: None,
-            cache: None,
-        })
+        self.cache
+            .get_or_build(cache_key, |_| build(device, modules, layout, key))
     }
+}
+
+/// Builds the scene pipeline `key` from the shader modules and layout.
+fn build(
+    device: &wgpu::Device,
+    modules: &HashMap<ShaderKind, wgpu::ShaderModule>,
+    pipeline_layout: &wgpu::PipelineLayout,
+    key: PipelineKey,
+) -> wgpu::RenderPipeline {
+    let spec = Spec::of(key);
+    let module = &modules[&spec.shader];
+    let mut buffers: Vec<Option<wgpu::VertexBufferLayout>> = Vec::new();
+    match spec.vertices {
+        Vertices::Mesh => buffers.push(Some(mesh_vertex_layout())),
+        Vertices::Bary => buffers.push(Some(BaryVertex::layout())),
+        Vertices::Line => buffers.push(Some(LineVertex::layout())),
+        Vertices::None => {}
+    }
+    if spec.vertices != Vertices::None {
+        buffers.push(Some(InstanceRaw::layout()));
+    }
+    let targets = [Some(color_target(key.format))];
+    let lit = [light_constant(&key)];
+    let options = wgpu::PipelineCompilationOptions {
+        constants: if spec.shader == ShaderKind::Lit {
+            &lit
+        } else {
+            &[]
+        },
+        ..Default::default()
+    };
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(&format!("cena {:?}", key.kind)),
+        layout: Some(pipeline_layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some(spec.vs),
+            compilation_options: options.clone(),
+            buffers: &buffers,
+        },
+        primitive: spec.primitive,
+        depth_stencil: Some(depth_state(spec.depth_write)),
+        multisample: multisample(key.samples),
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some(spec.fs),
+            compilation_options: options,
+            targets: &targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -16,7 +16,9 @@ use cena_mesh::Mesh;
 use wgpu::util::DeviceExt;
 
 use crate::gpu::Gpu;
-use crate::pipelines::{PipelineKey, Pipelines, color_target, depth_state, multisample};
+use crate::pipelines::{
+    CacheKey, Family, PipelineCache, PipelineKey, Pipelines, color_target, depth_state, multisample,
+};
 use crate::shaders::{self, LightBinding};
 
 /// Meshes (levels) of at most this many triangle-list indices are pulled;
@@ -74,7 +76,6 @@ pub(crate) struct Pulling {
     pub layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
     module: wgpu::ShaderModule,
-    cache: HashMap<PipelineKey, wgpu::RenderPipeline>,
     /// Largest instance buffer that can be bound whole as storage.
     pub max_binding: u64,
     /// Per pulled mesh (by its vertex buffer): the merged index buffer.
@@ -115,7 +116,6 @@ impl Pulling {
             layout,
             pipeline_layout,
             module,
-            cache: HashMap::new(),
             max_binding: device.limits().max_storage_buffer_binding_size,
             merged: HashMap::new(),
         }
@@ -123,10 +123,11 @@ impl Pulling {
 
     /// The pipeline for `key`'s target, samples and culling, Phong or
     /// Gouraud per `phong` (`key.kind` is replaced: pulled meshes are
-    /// always a triangle list), built on first use.
+    /// always a triangle list), from the renderer's one `cache`.
     pub fn get(
-        &mut self,
+        &self,
         device: &wgpu::Device,
+        cache: &mut PipelineCache,
         key: PipelineKey,
         phong: bool,
     ) -> wgpu::RenderPipeline {
@@ -138,12 +139,11 @@ impl Pulling {
             },
             ..key
         };
-        if let Some(p) = self.cache.get(&key) {
-            return p.clone();
-        }
-        let p = self.build(device, key, phong);
-        self.cache.insert(key, p.clone());
-        p
+        let cache_key = CacheKey {
+            family: Family::Pulled { phong },
+            target: key,
+        };
+        cache.get_or_build(cache_key, |_| self.build(device, key, phong))
     }
 
     fn build(&self, device: &wgpu::Device, key: PipelineKey, phong: bool) -> wgpu::RenderPipeline {
@@ -282,25 +282,31 @@ mod tests {
     fn both_pulling_pipelines_build_on_the_noop_backend() {
         let gpu = Gpu::noop().expect("noop backend (wgpu feature `noop`)");
         let pipelines = Pipelines::new(&gpu.device, LightBinding::Storage);
-        let mut pulling = Pulling::new(&gpu.device, &pipelines);
+        let pulling = Pulling::new(&gpu.device, &pipelines);
+        let mut cache = PipelineCache::default();
+        let key_of = |samples, backface| PipelineKey {
+            kind: crate::pipelines::PipelineKind::Lines,
+            format: wgpu::TextureFormat::Rgba8Unorm,
+            samples,
+            backface,
+            lights: if backface {
+                1
+            } else {
+                crate::pipelines::LIGHTS_DYNAMIC
+            },
+        };
         for phong in [false, true] {
             for (samples, backface) in [(1, true), (4, false)] {
-                let key = PipelineKey {
-                    kind: crate::pipelines::PipelineKind::Lines,
-                    format: wgpu::TextureFormat::Rgba8Unorm,
-                    samples,
-                    backface,
-                    lights: if backface {
-                        1
-                    } else {
-                        crate::pipelines::LIGHTS_DYNAMIC
-                    },
-                };
+                let key = key_of(samples, backface);
                 let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
-                pulling.get(&gpu.device, key, phong);
+                pulling.get(&gpu.device, &mut cache, key, phong);
                 let err = pollster::block_on(scope.pop());
                 assert!(err.is_none(), "phong {phong}, {key:?}: {err:?}");
             }
         }
+        // Built once each, into the one cache, and found there again.
+        assert_eq!(cache.len(), 4);
+        pulling.get(&gpu.device, &mut cache, key_of(1, true), false);
+        assert_eq!(cache.len(), 4);
     }
 }
