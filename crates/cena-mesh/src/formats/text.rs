@@ -16,11 +16,12 @@ pub(crate) fn push_u32(out: &mut Vec<u8>, v: u32, buf: &mut itoa::Buffer) {
     out.extend_from_slice(buf.format(v).as_bytes());
 }
 
-/// The longest text [`push_f32`] writes: a sign, `0.`, five zeros and nine
-/// digits (`-0.0000012345678`).
-const FLOAT_TEXT: usize = 24;
+/// The longest text [`push_f32`] writes for a number without its sign:
+/// `0.`, five zeros and nine digits (`0.0000012345678`, 16 bytes).
+const FLOAT_TEXT: usize = 16;
 
-/// One number's text, as [`push_f32`] writes it, keyed by its bits.
+/// A finite number's text without its sign, as [`push_f32`] writes it
+/// for the number's magnitude, keyed by the magnitude's bits.
 #[derive(Clone, Copy)]
 struct Slot {
     bits: u32,
@@ -28,91 +29,102 @@ struct Slot {
     text: [u8; FLOAT_TEXT],
 }
 
+const SIGN: u32 = 0x8000_0000;
+
 impl Slot {
-    fn new(v: f32, b: &mut ryu::Buffer) -> Self {
-        let s = b.format(v).as_bytes();
+    /// `magnitude`'s text: finite and without a sign bit.
+    fn new(magnitude: f32, b: &mut ryu::Buffer) -> Self {
+        let s = b.format_finite(magnitude).as_bytes();
         let s = s.strip_suffix(b".0").unwrap_or(s);
         let mut text = [0; FLOAT_TEXT];
         text[..s.len()].copy_from_slice(s);
         Slot {
-            bits: v.to_bits(),
+            bits: magnitude.to_bits(),
             len: s.len() as u32,
             text,
         }
     }
 }
 
-/// Pairs of slots per column of numbers: 2 × 512 × 32 bytes = 32 KiB.
-const SETS: usize = 512;
-
-/// How many lines go by between looks at each column's hit rate.
+/// How many lines go by between looks at each table's hit rate.
 const REVIEW: u32 = 1024;
 
-/// [`push_f32`] for columns of numbers that repeat (a grid's coordinates,
-/// texture coordinates, constant normals): each column remembers its last
-/// number and a two-way table of recent ones, so a repeated number is
-/// copied instead of formatted again; a number equal to the one three
-/// columns to its left (a unit sphere's normal and position) is copied from
-/// it. A column whose table seldom hits (every number new) stops using it
-/// until the next [`ColumnCache::start_block`], so it costs no memory
-/// traffic. The text is exactly [`push_f32`]'s: a slot only ever holds
-/// what [`push_f32`] wrote for its bits.
+/// [`push_f32`] for lines of numbers that repeat, in magnitude (a grid's
+/// coordinates, texture coordinates, constant normals, the mirror images
+/// of a symmetric model): each column remembers its last number, and each
+/// group of columns (a vertex's position, its normal, its texture
+/// coordinates) shares a two-way table of recent magnitudes, so a repeated
+/// number is copied, with its sign, instead of formatted again; a number
+/// equal to the one three columns to its left (a unit sphere's normal and
+/// position) is copied from it. A group whose table seldom hits stops using
+/// it until the next [`ColumnCache::start_block`], so numbers that never
+/// repeat cost no memory traffic.
+///
+/// The text is exactly [`push_f32`]'s: ryu writes a negative number as `-`
+/// and its magnitude's text, a slot only ever holds what ryu wrote for its
+/// bits, and numbers that are not finite (whose text has no sign) go
+/// straight to [`push_f32`].
 pub(crate) struct ColumnCache {
     ryu: ryu::Buffer,
+    /// Each column's last number, whole (sign included) in `bits`.
     last: [Slot; COLUMNS],
-    table: Vec<Slot>,
-    use_table: [bool; COLUMNS],
-    lookups: [u32; COLUMNS],
-    hits: [u32; COLUMNS],
+    group: [usize; COLUMNS],
+    tables: Vec<Vec<Slot>>,
+    shift: Vec<u32>,
+    use_table: Vec<bool>,
+    lookups: Vec<u32>,
+    hits: Vec<u32>,
     lines: u32,
-    line: [u8; COLUMNS * (FLOAT_TEXT + 1)],
+    line: [u8; COLUMNS * (FLOAT_TEXT + 2)],
 }
 
 /// The most numbers [`ColumnCache::push_line`] writes on one line.
 pub(crate) const COLUMNS: usize = 8;
 
 impl ColumnCache {
-    pub(crate) fn new() -> Self {
+    /// A cache for lines whose column `k` belongs to group `group[k]`
+    /// (0, 1, …), each group's table with `2 << bits[g]` slots.
+    pub(crate) fn new(group: [usize; COLUMNS], bits: &[u32]) -> Self {
         let mut ryu = ryu::Buffer::new();
         let zero = Slot::new(0.0, &mut ryu);
+        let groups = bits.len();
+        assert!(group.iter().all(|&g| g < groups) && bits.iter().all(|b| (1..32).contains(b)));
         ColumnCache {
             ryu,
             last: [zero; COLUMNS],
-            table: vec![zero; COLUMNS * 2 * SETS],
-            use_table: [true; COLUMNS],
-            lookups: [0; COLUMNS],
-            hits: [0; COLUMNS],
+            group,
+            tables: bits.iter().map(|&b| vec![zero; 2 << b]).collect(),
+            shift: bits.iter().map(|&b| 32 - b).collect(),
+            use_table: vec![true; groups],
+            lookups: vec![0; groups],
+            hits: vec![0; groups],
             lines: 0,
-            line: [0; COLUMNS * (FLOAT_TEXT + 1)],
+            line: [0; COLUMNS * (FLOAT_TEXT + 2)],
         }
     }
 
-    /// Gives every column its table back (a new stretch of lines may
+    /// Gives every group its table back (a new stretch of lines may
     /// repeat where the last did not).
     pub(crate) fn start_block(&mut self) {
-        self.use_table = [true; COLUMNS];
-        self.lookups = [0; COLUMNS];
-        self.hits = [0; COLUMNS];
+        self.use_table.fill(true);
+        self.lookups.fill(0);
+        self.hits.fill(0);
         self.lines = 0;
     }
 
-    /// Turns off the tables of the columns that hit less than a quarter
-    /// of the time.
+    /// Turns off the tables that hit less than a quarter of the time.
     fn review(&mut self) {
-        for c in 0..COLUMNS {
-            if self.use_table[c]
-                && self.lookups[c] >= REVIEW / 4
-                && self.hits[c] * 4 < self.lookups[c]
-            {
-                self.use_table[c] = false;
+        for g in 0..self.tables.len() {
+            if self.lookups[g] >= REVIEW / 4 && self.hits[g] * 4 < self.lookups[g] {
+                self.use_table[g] = false;
             }
         }
-        self.lookups = [0; COLUMNS];
-        self.hits = [0; COLUMNS];
+        self.lookups.fill(0);
+        self.hits.fill(0);
     }
 
-    /// Puts `v`'s text in `column`'s last slot, formatting it only when no
-    /// memory holds it.
+    /// Puts finite `v`'s magnitude's text in `column`'s last slot (with
+    /// `v`'s bits), formatting it only when no memory holds it.
     #[inline]
     fn remember(&mut self, column: usize, v: f32) {
         let bits = v.to_bits();
@@ -123,26 +135,31 @@ impl ColumnCache {
             self.last[column] = self.last[column - 3];
             return;
         }
-        if !self.use_table[column] {
-            self.last[column] = Slot::new(v, &mut self.ryu);
-            return;
-        }
-        self.lookups[column] += 1;
-        let set = (bits.wrapping_mul(0x9E37_79B1) >> 23) as usize & (SETS - 1);
-        let i = (column * SETS + set) * 2;
-        let found = if self.table[i].bits == bits {
-            self.hits[column] += 1;
-            self.table[i]
-        } else if self.table[i + 1].bits == bits {
-            self.hits[column] += 1;
-            self.table.swap(i, i + 1);
-            self.table[i]
+        let magnitude = bits & !SIGN;
+        let g = self.group[column];
+        let mut found = if !self.use_table[g] {
+            Slot::new(f32::from_bits(magnitude), &mut self.ryu)
         } else {
-            let s = Slot::new(v, &mut self.ryu);
-            self.table[i + 1] = self.table[i];
-            self.table[i] = s;
-            s
+            self.lookups[g] += 1;
+            let table = &mut self.tables[g];
+            // The top bits of a multiplicative hash pick the set.
+            let set = magnitude.wrapping_mul(0x9E37_79B1) >> self.shift[g];
+            let i = 2 * set as usize;
+            if table[i].bits == magnitude {
+                self.hits[g] += 1;
+                table[i]
+            } else if table[i + 1].bits == magnitude {
+                self.hits[g] += 1;
+                table.swap(i, i + 1);
+                table[i]
+            } else {
+                let s = Slot::new(f32::from_bits(magnitude), &mut self.ryu);
+                table[i + 1] = table[i];
+                table[i] = s;
+                s
+            }
         };
+        found.bits = bits;
         self.last[column] = found;
     }
 
@@ -151,10 +168,24 @@ impl ColumnCache {
     #[inline]
     pub(crate) fn push_line<const N: usize>(&mut self, out: &mut Vec<u8>, values: [f32; N]) {
         const { assert!(N > 0 && N <= COLUMNS) };
+        if !values.iter().all(|v| v.is_finite()) {
+            // Rare (only a hand-made mesh has them): the plain way.
+            let mut b = ryu::Buffer::new();
+            for (k, &v) in values.iter().enumerate() {
+                if k > 0 {
+                    out.push(b' ');
+                }
+                push_f32(out, v, &mut b);
+            }
+            out.push(b'\n');
+            return;
+        }
         let mut at = 0;
         for (k, v) in values.into_iter().enumerate() {
             self.remember(k, v);
             let s = &self.last[k];
+            self.line[at] = b'-';
+            at += (s.bits >> 31) as usize;
             self.line[at..at + FLOAT_TEXT].copy_from_slice(&s.text);
             at += s.len as usize;
             self.line[at] = b' ';

@@ -11,6 +11,13 @@ use crate::{Mesh, Primitives, Vertex};
 
 const BLOCK: usize = 32 * 1024;
 
+/// The columns of a vertex line that share a table of numbers: position,
+/// normal, texture coordinates.
+const GROUPS: [usize; 8] = [0, 0, 0, 1, 1, 1, 2, 2];
+/// Each group's table has `2 << bits` slots of 24 bytes (192, 192 and
+/// 48 KiB: together they stay in a core's cache).
+const TABLE_BITS: [u32; 3] = [12, 12, 10];
+
 fn format_vertices(vs: &[Vertex], out: &mut Vec<u8>) {
     thread_local! {
         // Kept for the thread's next block: a grid's numbers recur.
@@ -18,7 +25,7 @@ fn format_vertices(vs: &[Vertex], out: &mut Vec<u8>) {
     }
     out.reserve(vs.len() * 72);
     CACHE.with_borrow_mut(|cache| {
-        let cache = cache.get_or_insert_with(|| Box::new(ColumnCache::new()));
+        let cache = cache.get_or_insert_with(|| Box::new(ColumnCache::new(GROUPS, &TABLE_BITS)));
         cache.start_block();
         for v in vs {
             let [x, y, z] = v.position;

@@ -289,3 +289,46 @@ fn repair_normals(mesh: &mut Mesh, flagged: &[usize]) {
         };
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Six bumpy patches side by side, none degenerate.
+    fn strip_of_patches() -> PatchSet {
+        let mut points = Vec::new();
+        let mut patches = Vec::new();
+        for p in 0..6u32 {
+            let first = points.len() as u32;
+            for i in 0..4 {
+                for j in 0..4 {
+                    let (x, z) = (f64::from(p * 3 + j), f64::from(i));
+                    points.push([x, ((x * 0.7).sin() + (z * 1.3).cos()) * 0.5, z]);
+                }
+            }
+            patches.push(std::array::from_fn(|k| first + k as u32));
+        }
+        PatchSet { patches, points }
+    }
+
+    #[test]
+    fn sampling_on_several_threads_gives_each_patch_as_alone() {
+        let set = strip_of_patches();
+        let t = 100;
+        let whole = tessellate(&set, t);
+        assert!(
+            whole.vertices.len() >= PARALLEL_VERTICES,
+            "enough for threads"
+        );
+        let per = (t as usize + 1).pow(2);
+        for p in 0..set.patches.len() {
+            let alone = PatchSet {
+                patches: vec![set.patches[p]],
+                points: set.points.clone(),
+            };
+            let one = tessellate(&alone, t);
+            assert!(one.vertices.len() < PARALLEL_VERTICES, "one thread");
+            assert_eq!(one.vertices, whole.vertices[p * per..(p + 1) * per]);
+        }
+    }
+}
