@@ -194,7 +194,7 @@ impl ColumnCache {
         self.line[at - 1] = b'\n';
         out.extend_from_slice(&self.line[..at]);
         self.lines += 1;
-        if self.lines % REVIEW == 0 {
+        if self.lines.is_multiple_of(REVIEW) {
             self.review();
         }
     }
