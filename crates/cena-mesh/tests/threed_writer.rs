@@ -224,11 +224,7 @@ fn any_numbers_at_all_are_written_as_the_reference_writes_them() {
     let n = vertices.len() as u32;
     let strips = Primitives::Strips(
         (0..500)
-            .map(|s| {
-                (0..s % 37)
-                    .map(|k| (s * 131 + k * 7) % n)
-                    .collect()
-            })
+            .map(|s| (0..s % 37).map(|k| (s * 131 + k * 7) % n).collect())
             .collect(),
     );
     let mesh = Mesh {
