@@ -1,6 +1,7 @@
 //! Scene files for cena. Both XML dialects (the course's `<world>` and the
-//! 2021 `<scene>`) load into one [`Scene`], so the renderer and the viewer
-//! never know which dialect a file was written in.
+//! 2021 `<scene>`) load into one [`Scene`], so the renderer never knows
+//! which dialect a file was written in; the dialect only picks the [`Look`]
+//! the app draws it in.
 //!
 //! Loading reads only XML: mesh and texture files are recorded (each
 //! distinct file once, as a [`MeshId`] or [`TextureId`]) and checked for

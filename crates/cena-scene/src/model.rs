@@ -8,7 +8,8 @@
 use glam::{Mat3, Mat4, Vec3};
 use std::path::PathBuf;
 
-/// Which XML dialect a scene came from. Only `inspect` reports it.
+/// Which XML dialect a scene came from: it picks the scene's look
+/// ([`crate::Look::for_dialect`]), and `inspect` reports it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Dialect {
     /// The course's `<world>` root.
