@@ -18,9 +18,6 @@ pub(crate) struct GpuLevel {
     pub indices: wgpu::Buffer,
     pub index_count: u32,
     pub strip: bool,
-    /// The level for vertex pulling (`pulling.rs`); `None` above its size
-    /// threshold.
-    pub pulled: Option<crate::pulling::PulledMesh>,
 }
 
 /// Per mesh: the geometric error and triangle count of each level, full
@@ -47,8 +44,6 @@ pub(crate) struct GpuMesh {
     /// Coarser levels, finest first (level `i + 1` of [`LodInfo`]).
     pub levels: Vec<GpuLevel>,
     pub lod: LodInfo,
-    /// The full mesh for vertex pulling, as [`GpuLevel::pulled`].
-    pub pulled: Option<crate::pulling::PulledMesh>,
     /// Kept to build the wireframe and normal buffers when first needed.
     cpu: Mesh,
     wire: Option<(wgpu::Buffer, u32)>,
@@ -94,7 +89,6 @@ impl GpuMesh {
                     indices,
                     index_count: idx.len() as u32,
                     strip,
-                    pulled: crate::pulling::pulled_mesh(device, &level.mesh),
                 }
             })
             .collect();
@@ -109,7 +103,6 @@ impl GpuMesh {
             strip_ranges,
             levels,
             lod,
-            pulled: crate::pulling::pulled_mesh(device, &mesh),
             cpu: mesh,
             wire: None,
             normals: None,

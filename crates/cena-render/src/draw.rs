@@ -169,34 +169,23 @@ impl SceneRenderer {
             let Some(mesh) = self.mesh_mut(mesh_id) else {
                 continue;
             };
-            let (strip, vb, ib, count, pulled) =
-                match level.checked_sub(1).and_then(|l| mesh.levels.get(l)) {
-                    Some(l) => (
-                        l.strip,
-                        l.vertices.clone(),
-                        l.indices.clone(),
-                        l.index_count,
-                        l.pulled.clone(),
-                    ),
-                    None => (
-                        mesh.strip,
-                        mesh.vertices.clone(),
-                        mesh.indices.clone(),
-                        mesh.index_count,
-                        mesh.pulled.clone(),
-                    ),
-                };
+            let (strip, vb, ib, count) = match level.checked_sub(1).and_then(|l| mesh.levels.get(l))
+            {
+                Some(l) => (
+                    l.strip,
+                    l.vertices.clone(),
+                    l.indices.clone(),
+                    l.index_count,
+                ),
+                None => (
+                    mesh.strip,
+                    mesh.vertices.clone(),
+                    mesh.indices.clone(),
+                    mesh.index_count,
+                ),
+            };
             if count == 0 {
                 continue;
-            }
-            let pull = !wire && frame.options.pulling && !per_instance;
-            if pull && let Some(mesh) = pulled.as_ref() {
-                let phong = frame.options.shading == Shading::Phong;
-                let n = self.draw_pulled(gpu, pass, key, &bind, mesh, range.clone(), phong);
-                if n > 0 {
-                    calls += n;
-                    continue;
-                }
             }
             if bary {
                 let Some(mesh) = self.mesh_mut(mesh_id) else {
@@ -266,50 +255,6 @@ impl SceneRenderer {
         }
         pass.set_vertex_buffer(0, self.instance_buf.slice(..));
         draw_ranges(range, per_instance, |r| pass.draw(0..CORNERS, r))
-    }
-
-    /// One non-instanced draw of the group `range` through vertex pulling
-    /// (`pulling.rs`), one per chunk; returns the draw calls, 0 where this
-    /// group keeps the instanced draw.
-    #[allow(clippy::too_many_arguments)]
-    fn draw_pulled(
-        &mut self,
-        gpu: &Gpu,
-        pass: &mut wgpu::RenderPass<'static>,
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
-        bind: &wgpu::BindGroup,
-        mesh: &crate::pulling::PulledMesh,
-        range: std::ops::Range<u32>,
-        phong: bool,
-    ) -> u32 {
-        let Some(pulling) = self.pulling.as_mut() else {
-            return 0;
-        };
-        if self.instance_buf.size() > pulling.max_binding {
-            return 0;
-        }
-        let n = mesh.indices.len() as u32;
-        let Some(draws) = crate::pulling::chunk_draws(range, n, mesh.vertex_count()) else {
-            return 0;
-        };
-        let merged = pulling.merged(&gpu.device, mesh);
-        let p = pulling.get(
-            &gpu.device,
-            &mut self.pipelines.cache,
-            key(PipelineKind::Lines),
-            phong,
-        );
-        let group = pulling.bind_group(&gpu.device, &self.instance_buf, &mesh.vertices);
-        pass.set_pipeline(&p);
-        pass.set_bind_group(1, bind, &[]);
-        pass.set_bind_group(2, &group, &[]);
-        pass.set_index_buffer(merged.slice(..), wgpu::IndexFormat::Uint32);
-        let mut calls = 0;
-        for (indices, base) in draws {
-            pass.draw_indexed(indices, base, 0..1);
-            calls += 1;
-        }
-        calls
     }
 
     fn draw_overlays(

@@ -65,13 +65,6 @@ pub struct RenderOptions {
     /// One draw call per mesh, level and texture; off draws each instance
     /// on its own (for measuring what instancing saves).
     pub instancing: bool,
-    /// Draw big groups of a small mesh (at most 384 triangle-list indices,
-    /// at least 64 instances) without instancing, as indexed draws whose
-    /// vertex shader reads instance and vertex from storage buffers. Off by
-    /// default: on lavapipe it measured at par with instancing, see
-    /// docs/performance.md; kept so other drivers can be measured. Ignored where the adapter cannot read
-    /// storage buffers in the vertex stage, and when `instancing` is off.
-    pub pulling: bool,
     /// Draw generator spheres too small to show their facets as one
     /// camera-facing quad that ray-casts the exact sphere (`impostor.rs`):
     /// two triangles instead of dozens. Part of the level of detail, so
@@ -106,7 +99,6 @@ impl Default for RenderOptions {
             lod: true,
             sort: true,
             instancing: true,
-            pulling: false,
             impostors: true,
             far_lighting: true,
         }

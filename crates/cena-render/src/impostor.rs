@@ -338,6 +338,34 @@ mod tests {
     use super::*;
     use glam::{Quat, Vec3};
 
+    /// Impostor pipelines go into the renderer's one cache: built once per
+    /// key and found there again (this held for the removed vertex-pulling
+    /// pipelines too).
+    #[test]
+    fn impostor_pipelines_are_built_once_into_the_one_cache() {
+        let gpu = Gpu::noop().expect("noop backend (wgpu feature `noop`)");
+        let pipelines = Pipelines::new(&gpu.device, LightBinding::Storage);
+        let impostors = Impostors::new(&gpu, &pipelines);
+        let mut cache = PipelineCache::default();
+        let key = PipelineKey {
+            kind: crate::pipelines::PipelineKind::Lines,
+            format: wgpu::TextureFormat::Rgba8Unorm,
+            samples: 1,
+            backface: true,
+            lights: 1,
+        };
+        let variant = Variant {
+            textured: false,
+            far: false,
+            specular: false,
+            lights: 0,
+        };
+        impostors.get(&gpu.device, &mut cache, key, false, variant);
+        assert_eq!(cache.len(), 1);
+        impostors.get(&gpu.device, &mut cache, key, false, variant);
+        assert_eq!(cache.len(), 1);
+    }
+
     #[test]
     fn rotations_uniform_scales_and_mirrors_are_similarities() {
         let m = Mat4::from_scale_rotation_translation(

@@ -30,7 +30,6 @@ mod part_table;
 mod parts;
 mod pipelines;
 mod prepare;
-mod pulling;
 mod renderer;
 mod shaders;
 mod sky_cache;

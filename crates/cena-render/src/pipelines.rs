@@ -36,7 +36,7 @@ pub(crate) fn depth_state(write: bool) -> wgpu::DepthStencilState {
 }
 
 /// A read-only storage buffer the vertex stage reads by index (instances
-/// and vertices for vertex pulling and impostors).
+/// for pulled impostors).
 pub(crate) fn vertex_storage_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
@@ -147,8 +147,6 @@ pub(crate) fn light_constant(key: &PipelineKey) -> (&'static str, f64) {
 pub(crate) enum Family {
     /// The mesh, wire, line and sky pipelines of [`Pipelines`] (`kind`).
     Scene,
-    /// Vertex pulling (`pulling.rs`), Phong or Gouraud.
-    Pulled { phong: bool },
     /// Sphere impostors (`impostor.rs`), read from storage or instanced.
     Impostor {
         pulled: bool,
@@ -178,8 +176,8 @@ pub(crate) struct CacheKey {
     pub target: PipelineKey,
 }
 
-/// The renderer's one pipeline cache: every pipeline the scene, pulling
-/// and impostor paths build, by typed key, built on first use and kept
+/// The renderer's one pipeline cache: every pipeline the scene and
+/// impostor paths build, by typed key, built on first use and kept
 /// for the renderer's life (building one is milliseconds on a software
 /// rasteriser; a frame asks for a handful).
 #[derive(Default)]

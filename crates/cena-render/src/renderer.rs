@@ -15,7 +15,6 @@ use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw, LightRaw, LineVertex};
 use crate::impostor::Impostors;
 use crate::pipelines::Pipelines;
-use crate::pulling::Pulling;
 use crate::shaders::LightBinding;
 use crate::targets::Targets;
 
@@ -90,8 +89,6 @@ pub struct SceneRenderer {
     pub(crate) light_scratch: Vec<LightRaw>,
     pub(crate) line_scratch: Vec<LineVertex>,
     pub(crate) warned_light_cap: bool,
-    /// Vertex pulling, where the adapter supports it.
-    pub(crate) pulling: Option<Pulling>,
     /// Sphere impostors (`impostor.rs`), the last level of generator spheres.
     pub(crate) impostors: Impostors,
     /// glTF models drawn as one mesh per material (`parts.rs`).
@@ -121,7 +118,6 @@ impl SceneRenderer {
             (LightBinding::Uniform(n), n as usize)
         };
         let pipelines = Pipelines::new(device, binding);
-        let pulling = Pulling::supported(gpu, binding).then(|| Pulling::new(device, &pipelines));
         let impostors = Impostors::new(gpu, &pipelines);
         let sampler = device.create_sampler(&assets::sampler_desc());
         let base_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
@@ -194,7 +190,6 @@ impl SceneRenderer {
             light_scratch: Vec::new(),
             line_scratch: Vec::new(),
             warned_light_cap: false,
-            pulling,
             impostors,
             parts: Default::default(),
         };
@@ -359,13 +354,6 @@ impl SceneRenderer {
         &self.instances
     }
 
-    /// Whether big groups of small meshes can be drawn by vertex pulling
-    /// here (`RenderOptions::pulling`), so tests and benchmarks can say
-    /// which path they measured.
-    pub fn supports_pulling(&self) -> bool {
-        self.pulling.is_some()
-    }
-
     /// How many lights reach the shader at most on this adapter.
     pub fn max_lights(&self) -> usize {
         self.max_lights
@@ -440,7 +428,7 @@ fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("cena instances"),
         size: INSTANCE_SIZE * capacity.max(1) as u64,
-        // STORAGE too: vertex pulling reads the instances as an array.
+        // STORAGE too: pulled impostors read the instances as an array.
         usage: wgpu::BufferUsages::VERTEX
             | wgpu::BufferUsages::STORAGE
             | wgpu::BufferUsages::COPY_DST,

@@ -8,7 +8,6 @@ const LIT: &str = include_str!("shaders/lit.wgsl");
 const WIRE: &str = include_str!("shaders/wire.wgsl");
 const LINES: &str = include_str!("shaders/lines.wgsl");
 const SKY: &str = include_str!("shaders/sky.wgsl");
-const PULL: &str = include_str!("shaders/pull.wgsl");
 const IMPOSTOR: &str = include_str!("shaders/impostor.wgsl");
 const IMPOSTOR_FAR: &str = include_str!("shaders/impostor_far.wgsl");
 const IMPOSTOR_PULL: &str = include_str!("shaders/impostor_pull.wgsl");
@@ -57,12 +56,6 @@ pub(crate) fn source(kind: ShaderKind, lights: LightBinding) -> String {
     }
 }
 
-/// The lit shaders with the vertex-pulling entry points (`pulling.rs`);
-/// pulling is only used where the lights are a storage array.
-pub(crate) fn pull_source() -> String {
-    format!("{}\n{PULL}", source(ShaderKind::Lit, LightBinding::Storage))
-}
-
 /// The lit shaders with the sphere-impostor entry points (`impostor.rs`);
 /// `pulled` adds the storage-buffer vertex stage, which only adapters that
 /// read storage buffers there may compile.
@@ -102,11 +95,6 @@ mod tests {
         for kind in ShaderKind::ALL {
             validate(kind, LightBinding::Storage);
         }
-    }
-
-    #[test]
-    fn the_pulling_shader_parses_and_validates() {
-        check("pull", &pull_source());
     }
 
     #[test]

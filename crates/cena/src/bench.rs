@@ -53,11 +53,6 @@ pub struct Levers {
     /// Draw in document order instead of nearest first.
     #[arg(long)]
     pub no_sort: bool,
-    /// Draw big groups of small meshes by vertex pulling (one
-    /// non-instanced draw reading instances from storage buffers) instead
-    /// of instanced; off by default, as it measured no faster on lavapipe.
-    #[arg(long)]
-    pub pulling: bool,
     /// Draw small generator spheres as meshes instead of sphere impostors
     /// (a camera-facing quad that ray-casts the exact sphere).
     #[arg(long)]
@@ -74,7 +69,6 @@ impl Levers {
         options.instancing &= !self.no_instancing;
         options.lod &= !self.no_lod;
         options.sort &= !self.no_sort;
-        options.pulling |= self.pulling;
         options.impostors &= !self.no_impostors;
         options.far_lighting &= !self.no_far_lighting;
         options
@@ -224,7 +218,7 @@ fn report(
         .join("/");
     format!(
         "scene: {} ({}x{}, {}, look {}, msaa {}, {:?}{})\n\
-         levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}, impostors {}, far lighting {}, pulling {}\n\
+         levers: instancing {}, frustum culling {}, back-face culling {}, sort {}, lod {}, impostors {}, far lighting {}\n\
          load to first frame ready: {:.1} ms\n\
          instances: {} drawn, {} culled; per level of detail {}, impostors {} ({} lit from afar); triangles: {} drawn, {} culled\n\
          draw calls: {} models + {} overlays; lights: {}\n\
@@ -249,7 +243,6 @@ fn report(
         on(o.lod && !o.wireframe),
         on(o.lod && o.impostors && !o.wireframe && o.msaa <= 1),
         on(o.far_lighting),
-        on(o.pulling && o.instancing && !o.wireframe),
         ms(load),
         last.instances_drawn,
         last.instances_culled,

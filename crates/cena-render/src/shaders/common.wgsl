@@ -39,8 +39,7 @@ struct InstanceIn {
 };
 
 // `InstanceRaw` as a storage buffer holds it, for the paths that read
-// instances by index instead of as instanced attributes (pull.wgsl,
-// impostor_pull.wgsl).
+// instances by index instead of as instanced attributes (impostor_pull.wgsl).
 struct InstanceStore {
     m0: vec4<f32>,
     m1: vec4<f32>,
