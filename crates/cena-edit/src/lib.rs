@@ -162,6 +162,8 @@ enum Stored {
 #[derive(Debug, Clone)]
 pub struct SourceFile {
     path: PathBuf,
+    /// The canonical path, so one file named two ways is read once.
+    key: PathBuf,
     disk: Vec<u8>,
     stored: Stored,
     text: String,
@@ -225,11 +227,7 @@ impl Document {
         while next < doc.files.len() {
             let includes = locate::includes(&doc.files[next]);
             for inc in includes {
-                let key = std::fs::canonicalize(&inc).unwrap_or_else(|_| inc.clone());
-                let known = doc.files.iter().any(|f| {
-                    std::fs::canonicalize(&f.path).unwrap_or_else(|_| f.path.clone()) == key
-                });
-                if !known && inc.is_file() {
+                if doc.file_id(&inc).is_none() && inc.is_file() {
                     doc.read_file(&inc)?;
                 }
             }
@@ -246,6 +244,7 @@ impl Document {
         let (stored, text) = decode(&disk);
         self.files.push(SourceFile {
             path: path.to_path_buf(),
+            key: key(path),
             disk,
             stored,
             text,
@@ -258,9 +257,10 @@ impl Document {
         &self.files
     }
 
-    /// The file holding the include at `path`, if the document read it.
+    /// The file at `path` (however it is spelled), if the document read it.
     pub fn file_id(&self, path: &Path) -> Option<FileId> {
-        self.files.iter().position(|f| f.path == path)
+        let k = key(path);
+        self.files.iter().position(|f| f.key == k)
     }
 
     /// Whether any file differs from what is on disk (the viewer's title).
@@ -352,6 +352,11 @@ impl Document {
         }
         Ok(written)
     }
+}
+
+/// The canonical form of `path` (itself when it cannot be resolved).
+fn key(path: &Path) -> PathBuf {
+    std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
 }
 
 /// How the bytes are stored, and their text. UTF-8 (with or without a

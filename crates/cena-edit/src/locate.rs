@@ -32,12 +32,12 @@ fn repair(text: &str) -> Repaired {
     let mut i = 0;
     while i < text.len() {
         let rest = &text[i..];
-        if rest.starts_with("<!--") {
-            let Some(end) = rest[4..].find("-->") else {
+        if let Some(after) = rest.strip_prefix("<!--") {
+            let Some(end) = after.find("-->") else {
                 out.push_str(rest);
                 break;
             };
-            let body = &rest[4..4 + end];
+            let body = &after[..end];
             let mut fixed = String::with_capacity(body.len());
             let b = body.as_bytes();
             let mut k = 0;
@@ -190,8 +190,10 @@ pub(crate) fn includes(file: &SourceFile) -> Vec<PathBuf> {
         .collect()
 }
 
+/// An include's file, found as the loader finds it (case and slashes
+/// forgiven, [`cena_scene::locate_file`]).
 fn resolve(from: &Path, written: &str) -> PathBuf {
-    from.parent().unwrap_or(Path::new("")).join(written)
+    cena_scene::locate_file(from.parent().unwrap_or(Path::new("")), written).path
 }
 
 /// Collects the groups of file `id` under `parent` in the loader's order.
@@ -243,8 +245,6 @@ fn walk(
             && let Some(inc) = doc.file_id(&resolve(&p.file.path, f))
         {
             groups(doc, inc, chain, out);
-        } else if named(child, "models") || named(child, "transform") {
-            // Neither holds groups.
         }
         steps.pop();
     }
@@ -362,7 +362,7 @@ fn escape(value: &str, quote: char) -> String {
 /// The start tag of `n`: from its `<` to the `>` that closes it.
 fn start_tag(p: &Parsed, n: Node) -> Range<usize> {
     let start = n.range().start;
-    let end = match n.attributes().last() {
+    let end = match n.attributes().next_back() {
         Some(a) => a.range().end,
         None => start + 1 + qname_len(p, n),
     };
@@ -534,8 +534,6 @@ fn indent_of(text: &str, pos: usize) -> Option<&str> {
 /// spaces.
 fn indent_unit(p: &Parsed) -> String {
     let text = &p.file.text;
-    let root = p.xml.root_element();
-    let base = indent_of(text, root.range().start).unwrap_or("");
     for c in p.xml.descendants().filter(Node::is_element) {
         let Some(parent) = c.parent_element() else {
             continue;
@@ -550,7 +548,6 @@ fn indent_unit(p: &Parsed) -> String {
             return ci[pi.len()..].to_string();
         }
     }
-    let _ = base;
     "  ".to_string()
 }
 
