@@ -77,15 +77,15 @@ impl<'a> Chooser<'a> {
     ) -> Self {
         let o = frame.options;
         // The wireframe shows a mesh's own edges, so it keeps every level 0.
-        let lod = o.lod && !o.wireframe;
+        let lod = o.tuning.lod && !o.wireframe;
         Chooser {
             planes: frustum_planes(&frame.view_proj()),
             px_per_unit: frame.proj.y_axis.y.abs() * height.max(1) as f32 * 0.5,
             lod,
-            impostors: lod && o.impostors && o.msaa <= 1,
+            impostors: lod && o.tuning.impostors && o.msaa <= 1,
             gouraud: o.lighting && o.shading == crate::frame::Shading::Gouraud,
-            culling: o.culling,
-            sort: o.sort,
+            culling: o.tuning.culling,
+            sort: o.tuning.sort,
             depth_row: frame.view.row(2),
             near: frame.near,
             far,

@@ -138,7 +138,7 @@ impl SceneRenderer {
         let wire = frame.options.wireframe;
         let bary = wire && !gpu.caps.polygon_mode_line;
         let mut calls = 0;
-        let per_instance = !frame.options.instancing;
+        let per_instance = !frame.options.tuning.instancing;
         for oi in 0..self.draw_order.len() {
             let gi = self.draw_order[oi];
             let (mesh_id, level, texture, range, specular) = {

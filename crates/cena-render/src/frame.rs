@@ -40,8 +40,6 @@ pub struct RenderOptions {
     pub skybox: bool,
     /// Clear colour, RGBA 0–1.
     pub background: [f32; 4],
-    /// Skip instances whose bounding sphere is outside the view frustum.
-    pub culling: bool,
     /// Cull back faces (on in the references; off shows inside faces too).
     pub backface: bool,
     /// `GL_LIGHT_MODEL_AMBIENT`; the course references used 1,1,1.
@@ -56,6 +54,42 @@ pub struct RenderOptions {
     /// Off reads only the full-size image, which is closer to the course
     /// screenshots (see docs/rendering.md).
     pub mipmaps: bool,
+    /// The performance levers: how the picture is drawn, not what it
+    /// shows (all on by default; `cena bench` turns each off).
+    pub tuning: Tuning,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        Self {
+            wireframe: false,
+            axes: false,
+            curves: false,
+            normals: false,
+            bounds: false,
+            lighting: true,
+            shading: Shading::Gouraud,
+            msaa: 1,
+            skybox: true,
+            background: [0.0, 0.0, 0.0, 1.0],
+            backface: true,
+            global_ambient: Vec3::ONE,
+            normal_rule: NormalRule::Normalize,
+            filter: TextureFilter::Trilinear,
+            mipmaps: true,
+            tuning: Tuning::default(),
+        }
+    }
+}
+
+/// The performance levers of a frame: each changes how fast the picture
+/// is drawn, never what it shows (beyond the tolerances the tests allow).
+/// All on by default; `cena bench --no-…` and the viewer's panel turn them
+/// off to measure what each saves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Tuning {
+    /// Skip instances whose bounding sphere is outside the view frustum.
+    pub culling: bool,
     /// Draw small instances with coarser copies of their mesh (never in
     /// wireframe, which shows the mesh's own edges).
     pub lod: bool,
@@ -77,25 +111,10 @@ pub struct RenderOptions {
     pub far_lighting: bool,
 }
 
-impl Default for RenderOptions {
+impl Default for Tuning {
     fn default() -> Self {
         Self {
-            wireframe: false,
-            axes: false,
-            curves: false,
-            normals: false,
-            bounds: false,
-            lighting: true,
-            shading: Shading::Gouraud,
-            msaa: 1,
-            skybox: true,
-            background: [0.0, 0.0, 0.0, 1.0],
             culling: true,
-            backface: true,
-            global_ambient: Vec3::ONE,
-            normal_rule: NormalRule::Normalize,
-            filter: TextureFilter::Trilinear,
-            mipmaps: true,
             lod: true,
             sort: true,
             instancing: true,

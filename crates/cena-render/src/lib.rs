@@ -44,7 +44,7 @@ pub use cena_assets::lod::{LOD_TOLERANCE_PX, MAX_LEVELS as LOD_LEVELS};
 /// Texture decoding as the renderer runs it, now in `cena-assets`.
 pub use cena_assets::texture as texture_decode;
 pub use error::RenderError;
-pub use frame::{Frame, FrameStats, RenderOptions, Shading, look_at, perspective};
+pub use frame::{Frame, FrameStats, RenderOptions, Shading, Tuning, look_at, perspective};
 pub use gpu::{Capabilities, Gpu};
 pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, render_to_image};
 pub use renderer::{LoadSettings, RenderTarget, SceneRenderer};

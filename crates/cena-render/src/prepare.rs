@@ -37,9 +37,9 @@ impl SceneRenderer {
         let instances = self.parts.expand(scene, instances, &mut parts_scratch);
         let lights = frame.lights.unwrap_or(&scene.lights);
         let far = crate::impostor_far::FarLights::of(lights, frame.options.lighting)
-            .filter(|_| frame.options.far_lighting);
+            .filter(|_| frame.options.tuning.far_lighting);
         let mut stats = self.group_instances(instances, frame, height, far);
-        self.upload_instances(gpu, instances, frame.options.sort);
+        self.upload_instances(gpu, instances, frame.options.tuning.sort);
         self.parts.scratch = parts_scratch;
         stats.lights = self.write_lights(gpu, scene, frame);
         self.write_globals(gpu, frame, stats.lights);

@@ -3,7 +3,7 @@
 
 mod common;
 
-use cena_render::{Frame, RenderOptions, Shading};
+use cena_render::{Frame, RenderOptions, Shading, Tuning};
 use cena_scene::{Light, LightKind, Transform};
 use common::{SceneBuilder, directional, gpu, material, save};
 use glam::Vec3;
@@ -179,7 +179,10 @@ fn ten_thousand_instances_of_one_mesh_are_one_draw_call() {
     let target = cena_render::Offscreen::new(&gpu, 128, 128).unwrap();
     // Level of detail would split the far spheres into one call per level.
     let options = RenderOptions {
-        lod: false,
+        tuning: Tuning {
+            lod: false,
+            ..Tuning::default()
+        },
         ..RenderOptions::default()
     };
     let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, options);
@@ -205,7 +208,7 @@ fn frustum_culling_counts_what_it_skips() {
     let mut frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, RenderOptions::default());
     let stats = target.render(&gpu, &mut r, &b.scene, &frame);
     assert_eq!((stats.instances_drawn, stats.instances_culled), (1, 2));
-    frame.options.culling = false;
+    frame.options.tuning.culling = false;
     let stats = target.render(&gpu, &mut r, &b.scene, &frame);
     assert_eq!((stats.instances_drawn, stats.instances_culled), (3, 0));
 }

@@ -6,7 +6,7 @@
 mod common;
 
 use cena_compare::{Tolerance, check_match};
-use cena_render::{FrameStats, RenderOptions, Shading};
+use cena_render::{FrameStats, RenderOptions, Shading, Tuning};
 use cena_scene::Transform;
 use common::{SceneBuilder, gpu, material, out_dir};
 use glam::Vec3;
@@ -21,8 +21,11 @@ fn stats(b: &SceneBuilder, size: u32, options: RenderOptions) -> FrameStats {
 
 fn meshes_only(o: RenderOptions) -> RenderOptions {
     RenderOptions {
-        impostors: false,
-        lod: false,
+        tuning: Tuning {
+            impostors: false,
+            lod: false,
+            ..o.tuning
+        },
         ..o
     }
 }
@@ -58,7 +61,10 @@ fn a_far_grid_is_drawn_as_impostors_that_look_like_the_meshes() {
         // One instanced draw per quad (the path for adapters that cannot
         // read storage buffers in the vertex stage) draws the same picture.
         let instanced = RenderOptions {
-            instancing: false,
+            tuning: Tuning {
+                instancing: false,
+                ..on.tuning
+            },
             ..on
         };
         assert_eq!(stats(&b, 256, instanced).instances_impostor, 256);
@@ -196,7 +202,18 @@ fn impostors_stay_out_of_msaa_wireframe_stretched_and_near_spheres() {
     };
     assert_eq!(stats(&b, 256, wire).instances_impostor, 0);
     assert_eq!(
-        stats(&b, 256, RenderOptions { lod: false, ..o }).instances_impostor,
+        stats(
+            &b,
+            256,
+            RenderOptions {
+                tuning: Tuning {
+                    lod: false,
+                    ..o.tuning
+                },
+                ..o
+            }
+        )
+        .instances_impostor,
         0
     );
 

@@ -9,7 +9,7 @@
 mod common;
 
 use cena_compare::{Tolerance, check_match};
-use cena_render::{RenderOptions, Shading};
+use cena_render::{RenderOptions, Shading, Tuning};
 use cena_scene::{Light, LightKind, Material, Transform};
 use common::{SceneBuilder, directional, gpu, out_dir};
 use glam::Vec3;
@@ -37,7 +37,10 @@ fn shiny(diffuse: Vec3) -> Material {
 
 fn full(o: RenderOptions) -> RenderOptions {
     RenderOptions {
-        far_lighting: false,
+        tuning: Tuning {
+            far_lighting: false,
+            ..o.tuning
+        },
         ..o
     }
 }

@@ -4,7 +4,7 @@
 mod common;
 
 use cena_compare::{Tolerance, check_match};
-use cena_render::RenderOptions;
+use cena_render::{RenderOptions, Tuning};
 use common::{SceneBuilder, gpu, material, out_dir};
 use glam::Vec3;
 
@@ -36,10 +36,13 @@ fn far_grid_uses_coarse_levels_and_looks_the_same() {
     // Mesh levels only: sphere impostors, the last level, have their own
     // tests (impostor.rs).
     let on = RenderOptions {
-        impostors: false,
+        tuning: Tuning {
+            impostors: false,
+            ..Tuning::default()
+        },
         ..RenderOptions::default()
     };
-    let off = RenderOptions { lod: false, ..on };
+    let off = no_lod(on);
     let per_level = levels(&b, 256, on);
     assert!(
         per_level[1..].iter().sum::<u32>() > 200,
@@ -69,7 +72,7 @@ fn near_spheres_keep_full_detail_and_identical_pixels() {
     let on = RenderOptions::default();
     assert_eq!(levels(&b, 512, on)[0], 1);
     let with = b.render(&gpu, 512, on);
-    let without = b.render(&gpu, 512, RenderOptions { lod: false, ..on });
+    let without = b.render(&gpu, 512, no_lod(on));
     check_match("lod_near", &with, &without, &Tolerance::EXACT, &out_dir())
         .unwrap_or_else(|e| panic!("{e}"));
 }
@@ -85,4 +88,14 @@ fn wireframe_never_changes_level() {
         ..RenderOptions::default()
     };
     assert_eq!(levels(&b, 256, wire)[0], 256);
+}
+
+fn no_lod(o: RenderOptions) -> RenderOptions {
+    RenderOptions {
+        tuning: Tuning {
+            lod: false,
+            ..o.tuning
+        },
+        ..o
+    }
 }

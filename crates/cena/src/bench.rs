@@ -66,11 +66,12 @@ pub struct Levers {
 impl Levers {
     /// `options` with these levers applied.
     pub fn apply(&self, mut options: RenderOptions) -> RenderOptions {
-        options.instancing &= !self.no_instancing;
-        options.lod &= !self.no_lod;
-        options.sort &= !self.no_sort;
-        options.impostors &= !self.no_impostors;
-        options.far_lighting &= !self.no_far_lighting;
+        let t = &mut options.tuning;
+        t.instancing &= !self.no_instancing;
+        t.lod &= !self.no_lod;
+        t.sort &= !self.no_sort;
+        t.impostors &= !self.no_impostors;
+        t.far_lighting &= !self.no_far_lighting;
         options
     }
 }
@@ -236,13 +237,13 @@ fn report(
         o.msaa,
         o.shading,
         if o.wireframe { ", wireframe" } else { "" },
-        on(o.instancing),
-        on(o.culling),
+        on(o.tuning.instancing),
+        on(o.tuning.culling),
         on(o.backface),
-        on(o.sort),
-        on(o.lod && !o.wireframe),
-        on(o.lod && o.impostors && !o.wireframe && o.msaa <= 1),
-        on(o.far_lighting),
+        on(o.tuning.sort),
+        on(o.tuning.lod && !o.wireframe),
+        on(o.tuning.lod && o.tuning.impostors && !o.wireframe && o.msaa <= 1),
+        on(o.tuning.far_lighting),
         ms(load),
         last.instances_drawn,
         last.instances_culled,

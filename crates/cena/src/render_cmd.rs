@@ -6,7 +6,9 @@ mod output;
 
 use std::path::PathBuf;
 
-use cena_render::{Frame, Gpu, LoadSettings, Offscreen, RenderOptions, SceneRenderer, Shading};
+use cena_render::{
+    Frame, Gpu, LoadSettings, Offscreen, RenderOptions, SceneRenderer, Shading, Tuning,
+};
 use cena_scene::{Look, Scene};
 use glam::Vec3;
 
@@ -181,9 +183,12 @@ impl LookArgs {
             msaa,
             skybox: !self.no_skybox,
             background: [bg.x, bg.y, bg.z, 1.0],
-            culling: !self.no_frustum_culling,
             backface: !self.no_backface_culling,
             mipmaps: !self.no_mipmaps,
+            tuning: Tuning {
+                culling: !self.no_frustum_culling,
+                ..Tuning::default()
+            },
             ..RenderOptions::default()
         }
         .with_look(self.look_for(scene).rules(scene.dialect));

@@ -133,7 +133,7 @@ fn inspector(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
             ui.checkbox(&mut o.normals, "normals (N)");
             ui.checkbox(&mut o.bounds, "bounds (B)");
             ui.checkbox(&mut o.lighting, "lighting (L)");
-            ui.checkbox(&mut o.culling, "frustum culling");
+            ui.checkbox(&mut o.tuning.culling, "frustum culling");
             ui.horizontal(|ui| {
                 ui.label("look");
                 let before = v.look;
