@@ -277,10 +277,7 @@ impl Document {
     /// scene's groups depth first, an `<input>`'s top-level groups (and
     /// theirs) at its place. `groups()[i]` is `Scene::nodes[i]`'s element.
     pub fn groups(&self) -> Vec<ElemRef> {
-        let mut out = Vec::new();
-        let mut chain = Vec::new();
-        locate::groups(self, 0, &mut chain, &mut out);
-        out
+        locate::groups(self, 0, &mut Vec::new(), &mut Default::default())
     }
 
     /// Applies `edit`; on success it can be undone, and the redo history is

@@ -1,6 +1,7 @@
 //! Finding elements in a file's text through roxmltree's source ranges,
 //! and turning an [`Edit`] into one text splice.
 
+use std::collections::HashMap;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -196,57 +197,67 @@ fn resolve(from: &Path, written: &str) -> PathBuf {
     cena_scene::locate_file(from.parent().unwrap_or(Path::new("")), written).path
 }
 
-/// Collects the groups of file `id` under `parent` in the loader's order.
+/// The groups of file `id` in the loader's order, its includes' expanded
+/// at their places. Each file is parsed once (`memo`): an include used
+/// many times is copied, not read again.
 pub(crate) fn groups(
     doc: &crate::Document,
     id: FileId,
     chain: &mut Vec<FileId>,
-    out: &mut Vec<ElemRef>,
-) {
+    memo: &mut HashMap<FileId, Vec<ElemRef>>,
+) -> Vec<ElemRef> {
+    if let Some(done) = memo.get(&id) {
+        return done.clone();
+    }
     if chain.contains(&id) {
-        return;
+        return Vec::new();
     }
     chain.push(id);
     let file = &doc.files[id];
     let mut holder = String::new();
+    let mut out = Vec::new();
     if let Ok(p) = parse(file, &mut holder) {
-        walk(
+        let mut w = Walk {
             doc,
-            &p,
+            p: &p,
             id,
-            p.xml.root_element(),
-            &mut Vec::new(),
             chain,
-            out,
-        );
+            memo,
+        };
+        w.walk(p.xml.root_element(), &mut Vec::new(), &mut out);
     }
     chain.pop();
+    memo.insert(id, out.clone());
+    out
 }
 
-fn walk(
-    doc: &crate::Document,
-    p: &Parsed,
+/// What [`groups`] carries down one file's tree.
+struct Walk<'a, 'p> {
+    doc: &'a crate::Document,
+    p: &'a Parsed<'p>,
     id: FileId,
-    node: Node,
-    steps: &mut Vec<usize>,
-    chain: &mut Vec<FileId>,
-    out: &mut Vec<ElemRef>,
-) {
-    for (i, child) in elements(node).enumerate() {
-        steps.push(i);
-        if named(child, "group") {
-            out.push(ElemRef {
-                file: id,
-                steps: steps.clone(),
-            });
-            walk(doc, p, id, child, steps, chain, out);
-        } else if named(child, "input")
-            && let Some(f) = child.attribute("file")
-            && let Some(inc) = doc.file_id(&resolve(&p.file.path, f))
-        {
-            groups(doc, inc, chain, out);
+    chain: &'a mut Vec<FileId>,
+    memo: &'a mut HashMap<FileId, Vec<ElemRef>>,
+}
+
+impl Walk<'_, '_> {
+    fn walk(&mut self, node: Node, steps: &mut Vec<usize>, out: &mut Vec<ElemRef>) {
+        for (i, child) in elements(node).enumerate() {
+            steps.push(i);
+            if named(child, "group") {
+                out.push(ElemRef {
+                    file: self.id,
+                    steps: steps.clone(),
+                });
+                self.walk(child, steps, out);
+            } else if named(child, "input")
+                && let Some(f) = child.attribute("file")
+                && let Some(inc) = self.doc.file_id(&resolve(&self.p.file.path, f))
+            {
+                out.extend(groups(self.doc, inc, self.chain, self.memo));
+            }
+            steps.pop();
         }
-        steps.pop();
     }
 }
 

@@ -28,12 +28,19 @@ fn xml_files(dir: &Path, out: &mut Vec<PathBuf>) {
 fn round_trip(files: &[PathBuf], only_loadable: bool) -> usize {
     let mut editable = 0;
     for path in files {
-        if only_loadable
-            && cena_scene::load_with(path, &LoadOptions { check_files: false }).is_err()
-        {
+        let scene = cena_scene::load_with(path, &LoadOptions { check_files: false });
+        if only_loadable && scene.is_err() {
             continue;
         }
         let mut doc = Document::load(path).unwrap_or_else(|e| panic!("{e}"));
+        if let Ok(scene) = &scene
+            && doc.files().iter().all(|f| !f.text().is_empty())
+            && doc.dialect(0).is_some()
+        {
+            // The document's groups are the scene's nodes, one for one.
+            let groups = doc.groups();
+            assert_eq!(groups.len(), scene.nodes.len(), "{}", path.display());
+        }
         let before: Vec<Vec<u8>> = doc
             .files()
             .iter()
