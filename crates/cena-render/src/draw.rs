@@ -139,10 +139,10 @@ impl SceneRenderer {
         let bary = wire && !gpu.caps.polygon_mode_line;
         let mut calls = 0;
         let per_instance = !frame.options.tuning.instancing;
-        for oi in 0..self.draw_order.len() {
-            let gi = self.draw_order[oi];
+        for oi in 0..self.prep.draw_order().len() {
+            let gi = self.prep.draw_order()[oi];
             let (mesh_id, level, texture, range, specular) = {
-                let g = &self.group_table.groups[gi];
+                let g = &self.prep.groups()[gi];
                 (g.mesh, g.level, g.texture, g.range.clone(), g.specular)
             };
             if range.is_empty() {
@@ -291,10 +291,10 @@ impl SceneRenderer {
         if o.normals || o.bounds {
             let instances = self.instance_buf.clone();
             pass.set_vertex_buffer(1, instances.slice(..));
-            for gi in 0..self.group_table.groups.len() {
+            for gi in 0..self.prep.groups().len() {
                 let (mesh_id, range) = (
-                    self.group_table.groups[gi].mesh,
-                    self.group_table.groups[gi].range.clone(),
+                    self.prep.groups()[gi].mesh,
+                    self.prep.groups()[gi].range.clone(),
                 );
                 if range.is_empty() {
                     continue;

@@ -2,64 +2,61 @@
 //! into draw calls, sorting, and the uploads of instances, lights, globals
 //! and overlays. Nothing here allocates once the scratch vectors have grown.
 
-use cena_scene::{Instance, Scene};
-use glam::{Mat4, Vec4};
+use cena_scene::Instance;
 
 use crate::assets::LodInfo;
-use crate::choose::Group;
-use crate::choose::{Chooser, PARALLEL_CHOICE_MIN, Partial, add_stats};
-use crate::frame::{Frame, FrameStats};
+use crate::choose::{Chooser, Group, GroupTable, PARALLEL_CHOICE_MIN, Partial, add_stats};
+use crate::frame::FrameStats;
 use crate::gpu::Gpu;
-use crate::gpu_types::{Globals, InstanceRaw};
+use crate::gpu_types::InstanceRaw;
 use crate::impostor::{self, LEVEL_SLOTS};
-use crate::renderer::SceneRenderer;
 use crate::work;
 
 /// The upload belt's chunk size; a frame with more instances than fit gets
 /// a chunk of its own size, which later frames then reuse.
 const UPLOAD_CHUNK: u64 = 1 << 20;
 
-impl SceneRenderer {
-    /// Culls, picks levels, groups and uploads `instances` for a frame
-    /// `height` pixels tall, without encoding or submitting anything: what
-    /// [`SceneRenderer::render_instances`] does before drawing, public so a
-    /// benchmark can time the CPU side alone.
-    pub fn prepare_frame(
-        &mut self,
-        gpu: &Gpu,
-        scene: &Scene,
-        instances: &[Instance],
-        frame: &Frame<'_>,
-        height: u32,
-    ) -> FrameStats {
-        let start = std::time::Instant::now();
-        let mut parts_scratch = std::mem::take(&mut self.parts.scratch);
-        let instances = self.parts.expand(scene, instances, &mut parts_scratch);
-        let lights = frame.lights.unwrap_or(&scene.lights);
-        let far = crate::impostor_far::FarLights::of(lights, frame.options.lighting)
-            .filter(|_| frame.options.tuning.far_lighting);
-        let mut stats = self.group_instances(instances, frame, height, far);
-        self.upload_instances(gpu, instances, frame.options.tuning.sort);
-        self.parts.scratch = parts_scratch;
-        stats.lights = self.write_lights(gpu, scene, frame);
-        self.write_globals(gpu, frame, stats.lights);
-        self.write_overlay(gpu, scene, frame);
-        stats.cpu_prepare = start.elapsed();
-        stats
+/// A frame's preparation on the CPU, kept across frames for its capacity:
+/// the draw groups (mesh × level × texture), their drawing order, each
+/// choosing thread's groups, the sort scratch and the instance upload's
+/// staging belt.
+#[derive(Default)]
+pub(crate) struct FramePrep {
+    /// This frame's groups, kept across frames.
+    group_table: GroupTable,
+    /// Group indices in drawing order (nearest first when sorting).
+    draw_order: Vec<usize>,
+    sort_scratch: Vec<(u32, u32)>,
+    nearest_scratch: Vec<(u32, usize)>,
+    /// A group's members in sorted order, swapped in for them.
+    member_scratch: Vec<u32>,
+    /// Each choosing thread's groups (`choose::Partial`), kept for their capacity.
+    partials: Vec<Partial>,
+    /// Mapped staging chunks for the instance upload, reused every frame.
+    upload_belt: Option<wgpu::util::StagingBelt>,
+}
+
+impl FramePrep {
+    /// This frame's groups; their `range`s are set by [`FramePrep::arrange`].
+    pub fn groups(&self) -> &[Group] {
+        &self.group_table.groups
+    }
+
+    /// Indices into [`FramePrep::groups`] in drawing order.
+    pub fn draw_order(&self) -> &[usize] {
+        &self.draw_order
+    }
+
+    /// Forgets the groups (the scene's meshes changed).
+    pub fn clear(&mut self) {
+        self.group_table.clear();
     }
 
     /// Culls each instance and files it under its (mesh, level, texture):
     /// for a big frame in pieces shared between threads (`work`), each
     /// piece filling groups of its own, appended in piece order (the same
     /// groups and members as one thread gives).
-    fn group_instances(
-        &mut self,
-        instances: &[Instance],
-        frame: &Frame<'_>,
-        height: u32,
-        far: Option<crate::impostor_far::FarLights>,
-    ) -> FrameStats {
-        let chooser = Chooser::new(frame, height, far, &self.mesh_info, &self.mesh_lods);
+    pub fn group(&mut self, chooser: &Chooser<'_>, instances: &[Instance]) -> FrameStats {
         let mut partials = std::mem::take(&mut self.partials);
         let threads = work::threads_for(instances.len(), PARALLEL_CHOICE_MIN);
         let count = if threads > 1 {
@@ -71,7 +68,7 @@ impl SceneRenderer {
         partials.resize_with(pieces.len(), Partial::default);
         let jobs: Vec<_> = partials.iter_mut().zip(pieces).collect();
         work::share(jobs, threads, |(partial, range)| {
-            partial.fill(&chooser, &instances[range.clone()], range.start);
+            partial.fill(chooser, &instances[range.clone()], range.start);
         });
         self.group_table.clear_members();
         let mut stats = FrameStats::default();
@@ -95,57 +92,12 @@ impl SceneRenderer {
         stats
     }
 
-    /// Writes every group's instances straight into a mapped staging chunk
-    /// of the upload belt, which is reused frame after frame (no staging
-    /// allocation, no page faults, one copy of each instance), then has the
-    /// GPU copy it into the instance buffer.
-    fn upload_instances(&mut self, gpu: &Gpu, instances: &[Instance], sort: bool) {
-        self.arrange(sort);
-        let total: usize = self
-            .group_table
-            .groups
-            .iter()
-            .map(|g| g.members.len())
-            .sum();
-        self.ensure_instance_capacity(&gpu.device, total);
-        let bytes = total as u64 * std::mem::size_of::<InstanceRaw>() as u64;
-        let Some(size) = wgpu::BufferSize::new(bytes) else {
-            return;
-        };
-        // Runs the map callbacks of chunks the GPU has finished copying, so
-        // they return to the belt instead of new ones being made (a
-        // benchmark that never draws would otherwise never poll).
-        let _ = gpu.device.poll(wgpu::PollType::Poll);
-        let mut belt = self
-            .upload_belt
-            .take()
-            .unwrap_or_else(|| wgpu::util::StagingBelt::new(gpu.device.clone(), UPLOAD_CHUNK));
-        let mut encoder = gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("cena instance upload"),
-            });
-        {
-            let mut view = belt.write_buffer(&mut encoder, &self.instance_buf, 0, size);
-            let slots = view.slice(..).into_chunks::<RAW_SIZE>().0;
-            let writer = RawWriter {
-                groups: &self.group_table.groups,
-                lods: &self.mesh_lods,
-                instances,
-            };
-            writer.write_all(slots, total);
-        }
-        belt.finish();
-        gpu.queue.submit([encoder.finish()]);
-        belt.recall();
-        self.upload_belt = Some(belt);
-    }
-
     /// Orders each group's members (with `sort`, nearest first), gives the
     /// groups consecutive ranges of the instance buffer, and sets the draw
     /// order (with `sort`, the groups by their nearest instance, so the
     /// depth test rejects hidden fragments before they are shaded).
-    fn arrange(&mut self, sort: bool) {
+    /// Returns how many instances the groups hold.
+    pub fn arrange(&mut self, sort: bool) -> usize {
         self.draw_order.clear();
         let mut order = std::mem::take(&mut self.sort_scratch);
         let mut nearest = std::mem::take(&mut self.nearest_scratch);
@@ -180,67 +132,54 @@ impl SceneRenderer {
         self.sort_scratch = order;
         self.nearest_scratch = nearest;
         self.member_scratch = sorted;
+        at as usize
     }
 
-    fn write_lights(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) -> u32 {
-        let lights = frame.lights.unwrap_or(&scene.lights);
-        let mut scratch = std::mem::take(&mut self.light_scratch);
-        let dropped = crate::lights::pack(lights, frame.view, self.max_lights, &mut scratch);
-        if dropped > 0 && !self.warned_light_cap {
-            self.warned_light_cap = true;
-            tracing::warn!(
-                "{}: {} lights, but this adapter takes at most {}; the {dropped} dimmest are left out",
-                scene.source.display(),
-                lights.len(),
-                self.max_lights
-            );
-        }
-        self.ensure_light_capacity(&gpu.device, scratch.len());
-        if !scratch.is_empty() {
-            gpu.queue
-                .write_buffer(&self.lights_buf, 0, bytemuck::cast_slice(&scratch));
-        }
-        let n = scratch.len() as u32;
-        self.light_scratch = scratch;
-        n
-    }
-
-    fn write_globals(&self, gpu: &Gpu, frame: &Frame<'_>, light_count: u32) {
-        let mut rot = frame.view;
-        rot.w_axis = Vec4::W;
-        let o = &frame.options;
-        let globals = Globals {
-            view: frame.view.to_cols_array_2d(),
-            view_proj: frame.view_proj().to_cols_array_2d(),
-            sky_inv: (frame.proj * rot).inverse().to_cols_array_2d(),
-            global_ambient: o.global_ambient.extend(1.0).to_array(),
-            flags: [light_count, o.lighting as u32, o.normal_rule_flag(), 0],
-            proj: frame.proj.to_cols_array_2d(),
+    /// Writes every group's instances straight into a mapped staging chunk
+    /// of the upload belt, which is reused frame after frame (no staging
+    /// allocation, no page faults, one copy of each instance), then has the
+    /// GPU copy it into the instance buffer.
+    /// `total` is what [`FramePrep::arrange`] returned; `buffer` holds at
+    /// least that many instances.
+    pub fn upload(
+        &mut self,
+        gpu: &Gpu,
+        buffer: &wgpu::Buffer,
+        lods: &[LodInfo],
+        instances: &[Instance],
+        total: usize,
+    ) {
+        let bytes = total as u64 * std::mem::size_of::<InstanceRaw>() as u64;
+        let Some(size) = wgpu::BufferSize::new(bytes) else {
+            return;
         };
-        gpu.queue
-            .write_buffer(&self.globals_buf, 0, bytemuck::bytes_of(&globals));
-    }
-
-    /// The two overlay instances (identity, skybox) and the axes and curve lines.
-    fn write_overlay(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) {
-        let sky = self.skybox_matrix(scene, frame);
-        let raws = [InstanceRaw::plain(Mat4::IDENTITY), InstanceRaw::plain(sky)];
-        gpu.queue
-            .write_buffer(&self.overlay_instances, 0, bytemuck::cast_slice(&raws));
-        let mut lines = std::mem::take(&mut self.line_scratch);
-        lines.clear();
-        if frame.options.axes {
-            crate::overlay::axes(&mut lines);
+        // Runs the map callbacks of chunks the GPU has finished copying, so
+        // they return to the belt instead of new ones being made (a
+        // benchmark that never draws would otherwise never poll).
+        let _ = gpu.device.poll(wgpu::PollType::Poll);
+        let mut belt = self
+            .upload_belt
+            .take()
+            .unwrap_or_else(|| wgpu::util::StagingBelt::new(gpu.device.clone(), UPLOAD_CHUNK));
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("cena instance upload"),
+            });
+        {
+            let mut view = belt.write_buffer(&mut encoder, buffer, 0, size);
+            let slots = view.slice(..).into_chunks::<RAW_SIZE>().0;
+            let writer = RawWriter {
+                groups: &self.group_table.groups,
+                lods,
+                instances,
+            };
+            writer.write_all(slots, total);
         }
-        if frame.options.curves {
-            crate::overlay::curves(&scene.curves(frame.time), &mut lines);
-        }
-        self.ensure_line_capacity(&gpu.device, lines.len());
-        if !lines.is_empty() {
-            gpu.queue
-                .write_buffer(&self.line_buf, 0, bytemuck::cast_slice(&lines));
-        }
-        self.line_scratch = lines;
+        belt.finish();
+        gpu.queue.submit([encoder.finish()]);
+        belt.recall();
+        self.upload_belt = Some(belt);
     }
 }
 
@@ -327,7 +266,7 @@ fn depth_key(d: f32) -> u32 {
 mod tests {
     use super::*;
     use cena_scene::{Material, MeshId, NodeId};
-    use glam::Vec3;
+    use glam::{Mat4, Vec3};
 
     /// The upload written in pieces by several threads holds exactly what
     /// one thread writes: every group's members, in order, at its range.

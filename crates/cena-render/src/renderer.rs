@@ -4,17 +4,20 @@
 use std::path::PathBuf;
 
 use cena_scene::{Instance, MeshId, Scene, TextureFilter, TextureId};
-use glam::Vec3;
+use glam::{Mat4, Vec3, Vec4};
 use tracing::warn;
 
 use cena_assets::MeshBounds;
 
 use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, LodInfo};
+use crate::choose::Chooser;
 use crate::error::RenderError;
+use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, InstanceRaw, LightRaw, LineVertex};
 use crate::impostor::Impostors;
 use crate::pipelines::Pipelines;
+use crate::prepare::FramePrep;
 use crate::shaders::LightBinding;
 use crate::targets::Targets;
 
@@ -74,18 +77,9 @@ pub struct SceneRenderer {
     pub(crate) warnings: Vec<String>,
     // Per-frame scratch, kept to avoid allocating every frame.
     pub(crate) instances: Vec<Instance>,
-    /// This frame's groups (mesh × level × texture), kept across frames.
-    pub(crate) group_table: crate::choose::GroupTable,
-    /// Group indices in drawing order (nearest first when sorting).
-    pub(crate) draw_order: Vec<usize>,
-    pub(crate) sort_scratch: Vec<(u32, u32)>,
-    pub(crate) nearest_scratch: Vec<(u32, usize)>,
-    /// A group's members in sorted order, swapped in for them.
-    pub(crate) member_scratch: Vec<u32>,
-    /// Each choosing thread's groups (`choose::Partial`), kept for their capacity.
-    pub(crate) partials: Vec<crate::choose::Partial>,
-    /// Mapped staging chunks for the instance upload, reused every frame.
-    pub(crate) upload_belt: Option<wgpu::util::StagingBelt>,
+    /// Culling, level choice, grouping, sorting and the instance upload
+    /// (`prepare.rs`).
+    pub(crate) prep: FramePrep,
     pub(crate) light_scratch: Vec<LightRaw>,
     pub(crate) line_scratch: Vec<LineVertex>,
     pub(crate) warned_light_cap: bool,
@@ -180,13 +174,7 @@ impl SceneRenderer {
             settings: *settings,
             warnings: Vec::new(),
             instances: Vec::new(),
-            group_table: Default::default(),
-            draw_order: Vec::new(),
-            sort_scratch: Vec::new(),
-            nearest_scratch: Vec::new(),
-            member_scratch: Vec::new(),
-            partials: Vec::new(),
-            upload_belt: None,
+            prep: FramePrep::default(),
             light_scratch: Vec::new(),
             line_scratch: Vec::new(),
             warned_light_cap: false,
@@ -301,8 +289,101 @@ impl SceneRenderer {
         self.texture_paths = texture_paths;
         self.parts
             .fill_bounds(&self.mesh_paths, &mut self.mesh_info);
-        self.group_table.clear();
+        self.prep.clear();
         Ok(())
+    }
+
+    /// Culls, picks levels, groups and uploads `instances` for a frame
+    /// `height` pixels tall, without encoding or submitting anything: what
+    /// [`SceneRenderer::render_instances`] does before drawing, public so a
+    /// benchmark can time the CPU side alone.
+    pub fn prepare_frame(
+        &mut self,
+        gpu: &Gpu,
+        scene: &Scene,
+        instances: &[Instance],
+        frame: &Frame<'_>,
+        height: u32,
+    ) -> FrameStats {
+        let start = std::time::Instant::now();
+        let mut parts_scratch = std::mem::take(&mut self.parts.scratch);
+        let instances = self.parts.expand(scene, instances, &mut parts_scratch);
+        let lights = frame.lights.unwrap_or(&scene.lights);
+        let far = crate::impostor_far::FarLights::of(lights, frame.options.lighting)
+            .filter(|_| frame.options.tuning.far_lighting);
+        let chooser = Chooser::new(frame, height, far, &self.mesh_info, &self.mesh_lods);
+        let mut stats = self.prep.group(&chooser, instances);
+        let total = self.prep.arrange(frame.options.tuning.sort);
+        self.ensure_instance_capacity(&gpu.device, total);
+        self.prep
+            .upload(gpu, &self.instance_buf, &self.mesh_lods, instances, total);
+        self.parts.scratch = parts_scratch;
+        stats.lights = self.write_lights(gpu, scene, frame);
+        self.write_globals(gpu, frame, stats.lights);
+        self.write_overlay(gpu, scene, frame);
+        stats.cpu_prepare = start.elapsed();
+        stats
+    }
+
+    fn write_lights(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) -> u32 {
+        let lights = frame.lights.unwrap_or(&scene.lights);
+        let mut scratch = std::mem::take(&mut self.light_scratch);
+        let dropped = crate::lights::pack(lights, frame.view, self.max_lights, &mut scratch);
+        if dropped > 0 && !self.warned_light_cap {
+            self.warned_light_cap = true;
+            tracing::warn!(
+                "{}: {} lights, but this adapter takes at most {}; the {dropped} dimmest are left out",
+                scene.source.display(),
+                lights.len(),
+                self.max_lights
+            );
+        }
+        self.ensure_light_capacity(&gpu.device, scratch.len());
+        if !scratch.is_empty() {
+            gpu.queue
+                .write_buffer(&self.lights_buf, 0, bytemuck::cast_slice(&scratch));
+        }
+        let n = scratch.len() as u32;
+        self.light_scratch = scratch;
+        n
+    }
+
+    fn write_globals(&self, gpu: &Gpu, frame: &Frame<'_>, light_count: u32) {
+        let mut rot = frame.view;
+        rot.w_axis = Vec4::W;
+        let o = &frame.options;
+        let globals = Globals {
+            view: frame.view.to_cols_array_2d(),
+            view_proj: frame.view_proj().to_cols_array_2d(),
+            sky_inv: (frame.proj * rot).inverse().to_cols_array_2d(),
+            global_ambient: o.global_ambient.extend(1.0).to_array(),
+            flags: [light_count, o.lighting as u32, o.normal_rule_flag(), 0],
+            proj: frame.proj.to_cols_array_2d(),
+        };
+        gpu.queue
+            .write_buffer(&self.globals_buf, 0, bytemuck::bytes_of(&globals));
+    }
+
+    /// The two overlay instances (identity, skybox) and the axes and curve lines.
+    fn write_overlay(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) {
+        let sky = self.skybox_matrix(scene, frame);
+        let raws = [InstanceRaw::plain(Mat4::IDENTITY), InstanceRaw::plain(sky)];
+        gpu.queue
+            .write_buffer(&self.overlay_instances, 0, bytemuck::cast_slice(&raws));
+        let mut lines = std::mem::take(&mut self.line_scratch);
+        lines.clear();
+        if frame.options.axes {
+            crate::overlay::axes(&mut lines);
+        }
+        if frame.options.curves {
+            crate::overlay::curves(&scene.curves(frame.time), &mut lines);
+        }
+        self.ensure_line_capacity(&gpu.device, lines.len());
+        if !lines.is_empty() {
+            gpu.queue
+                .write_buffer(&self.line_buf, 0, bytemuck::cast_slice(&lines));
+        }
+        self.line_scratch = lines;
     }
 
     pub(crate) fn warn(&mut self, message: String) {

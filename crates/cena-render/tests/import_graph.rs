@@ -136,7 +136,7 @@ fn the_modules_import_each_other_without_a_circle() {
     );
     // The reading finds the edges it must (files adding methods use the
     // renderer; the renderer uses the culling maths).
-    assert!(g["prepare"].contains("renderer"), "{:?}", g["prepare"]);
+    assert!(g["draw"].contains("renderer"), "{:?}", g["draw"]);
     assert!(g["renderer"].contains("cull"), "{:?}", g["renderer"]);
     if let Some(cycle) = find_cycle(&g) {
         let edges: Vec<String> = g
