@@ -263,6 +263,17 @@ impl Document {
         self.files.iter().position(|f| f.key == k)
     }
 
+    /// The files whose bytes on disk are no longer those last read or
+    /// saved: someone else changed them, and the viewer must ask before a
+    /// save overwrites them (a file that cannot be read counts as changed).
+    pub fn changed_on_disk(&self) -> Vec<FileId> {
+        (0..self.files.len())
+            .filter(|&i| {
+                std::fs::read(&self.files[i].path).map_or(true, |b| b != self.files[i].disk)
+            })
+            .collect()
+    }
+
     /// Whether any file differs from what is on disk (the viewer's title).
     pub fn is_changed(&self) -> bool {
         self.files.iter().any(SourceFile::is_changed)

@@ -363,3 +363,24 @@ fn a_repaired_slip_is_kept_and_not_cut_into() {
     doc.save().unwrap();
     assert_eq!(load(&path).nodes[1].name.as_deref(), Some("c"));
 }
+
+#[test]
+fn a_change_on_disk_is_seen_before_a_save_overwrites_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = write(dir.path(), "w.xml", WORLD);
+    let mut doc = Document::load(&path).unwrap();
+    assert!(doc.changed_on_disk().is_empty());
+    doc.apply(Edit::InsertGroup {
+        parent: ElemRef {
+            file: 0,
+            steps: vec![],
+        },
+        index: 0,
+        name: None,
+    })
+    .unwrap();
+    std::fs::write(&path, WORLD.replace("name='a'", "name='theirs'")).unwrap();
+    assert_eq!(doc.changed_on_disk(), vec![0]);
+    doc.save().unwrap();
+    assert!(doc.changed_on_disk().is_empty());
+}
