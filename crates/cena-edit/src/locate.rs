@@ -146,8 +146,9 @@ fn parse<'a>(file: &'a SourceFile, holder: &'a mut String) -> Result<Parsed<'a>,
             col: p.col,
             message: format!(
                 "cannot edit this file: {e}; the loader may read it through a repair that \
-                 moves text (an unquoted value, a misplaced `<?xml …?>`), which editing \
-                 does not follow (expected well-formed XML, quotes around every value)"
+                 moves or drops text (an unquoted value, a misplaced `<?xml …?>`, something \
+                 after the root element), which editing does not follow (expected \
+                 well-formed XML, quotes around every value)"
             ),
         }
     })?;
@@ -469,6 +470,17 @@ fn set_transform(
             format!("expected a <group>, found <{}>", group.tag_name().name()),
         ));
     }
+    let finite = match t {
+        StaticTransform::Translate(v) | StaticTransform::Scale(v) => v.is_finite(),
+        StaticTransform::Rotate { angle_deg, axis } => angle_deg.is_finite() && axis.is_finite(),
+    };
+    if !finite {
+        return Err(at_error(
+            p.file,
+            group.range().start,
+            format!("{t:?} is not finite (expected finite numbers, as the loader requires)"),
+        ));
+    }
     let (kind, values): (&str, Vec<(&str, String)>) = match t {
         StaticTransform::Translate(v) => (
             "translate",
@@ -614,7 +626,11 @@ fn insert_child(p: &Parsed, parent: Node, index: usize, markup: &str) -> (Range<
         };
         return (slash..tag.end, body);
     }
-    let inner = tag.end..parent.range().end - (3 + qname_len(p, parent));
+    // The end tag may carry spaces (`</group >`): find its `</`.
+    let end_tag = text[tag.end..parent.range().end]
+        .rfind("</")
+        .map_or(parent.range().end, |i| tag.end + i);
+    let inner = tag.end..end_tag;
     let inner_text = &text[inner.clone()];
     if inline {
         return (inner.end..inner.end, markup.to_string());

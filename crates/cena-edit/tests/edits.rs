@@ -384,3 +384,32 @@ fn a_change_on_disk_is_seen_before_a_save_overwrites_it() {
     doc.save().unwrap();
     assert!(doc.changed_on_disk().is_empty());
 }
+
+#[test]
+fn an_end_tag_with_spaces_and_non_finite_values_are_handled() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = write(
+        dir.path(),
+        "s.xml",
+        "<scene>\n  <group name=\"x\">\n  </group >\n</scene>\n",
+    );
+    let mut doc = Document::load(&path).unwrap();
+    let g = doc.groups()[0].clone();
+    let e = doc
+        .apply(Edit::SetTransform {
+            group: g.clone(),
+            transform: StaticTransform::Scale(Vec3::new(f32::NAN, 1.0, 1.0)),
+        })
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("s.xml:2:3:") && e.contains("not finite"), "{e}");
+    doc.apply(Edit::SetTransform {
+        group: g,
+        transform: StaticTransform::Scale(Vec3::splat(0.5)),
+    })
+    .unwrap();
+    assert_eq!(
+        doc.files()[0].text(),
+        "<scene>\n  <group name=\"x\">\n    <scale x=\"0.5\" y=\"0.5\" z=\"0.5\"/>\n  </group >\n</scene>\n"
+    );
+}
