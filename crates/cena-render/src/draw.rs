@@ -282,12 +282,7 @@ impl SceneRenderer {
             self.texture_bind_group(tint, false, TextureFilter::Linear),
             &[],
         );
-        if !self.line_scratch.is_empty() {
-            pass.set_vertex_buffer(0, self.line_buf.slice(..));
-            pass.set_vertex_buffer(1, self.overlay_instances.slice(..));
-            pass.draw(0..self.line_scratch.len() as u32, 0..1);
-            calls += 1;
-        }
+        calls += self.overlay.draw_lines(pass);
         if o.normals || o.bounds {
             let instances = self.instance_buf.clone();
             pass.set_vertex_buffer(1, instances.slice(..));

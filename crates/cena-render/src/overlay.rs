@@ -1,9 +1,89 @@
 //! Line geometry for the axes and the animation paths.
 
 use cena_scene::{Curve, Scene, TextureId};
-use glam::Vec3;
+use glam::{Mat4, Vec3};
 
-use crate::gpu_types::LineVertex;
+use crate::frame::Frame;
+use crate::gpu::Gpu;
+use crate::gpu_types::{InstanceRaw, LineVertex};
+
+/// The frame's overlay on the GPU: its two instances (slot 0 identity for
+/// the axes and curves, slot 1 the skybox's matrix) and the axes and curve
+/// lines, with the buffer that holds them (it only ever grows).
+pub(crate) struct Overlay {
+    instances: wgpu::Buffer,
+    line_buf: wgpu::Buffer,
+    line_capacity: usize,
+    lines: Vec<LineVertex>,
+}
+
+impl Overlay {
+    pub fn new(device: &wgpu::Device) -> Self {
+        let instances = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("cena instances"),
+            size: 2 * std::mem::size_of::<InstanceRaw>() as u64,
+            usage: wgpu::BufferUsages::VERTEX
+                | wgpu::BufferUsages::STORAGE
+                | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Self {
+            instances,
+            line_buf: line_buffer(device, 64),
+            line_capacity: 64,
+            lines: Vec::new(),
+        }
+    }
+
+    /// The two overlay instances (identity, `sky`), as a vertex buffer.
+    pub fn instances(&self) -> &wgpu::Buffer {
+        &self.instances
+    }
+
+    /// Writes the two overlay instances and this frame's axes and curve lines.
+    pub fn write(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>, sky: Mat4) {
+        let raws = [InstanceRaw::plain(Mat4::IDENTITY), InstanceRaw::plain(sky)];
+        gpu.queue
+            .write_buffer(&self.instances, 0, bytemuck::cast_slice(&raws));
+        self.lines.clear();
+        if frame.options.axes {
+            axes(&mut self.lines);
+        }
+        if frame.options.curves {
+            curves(&scene.curves(frame.time), &mut self.lines);
+        }
+        let n = self.lines.len();
+        if n > self.line_capacity {
+            self.line_capacity = n.next_power_of_two();
+            self.line_buf = line_buffer(&gpu.device, self.line_capacity);
+        }
+        if !self.lines.is_empty() {
+            gpu.queue
+                .write_buffer(&self.line_buf, 0, bytemuck::cast_slice(&self.lines));
+        }
+    }
+
+    /// Draws the lines written last (with the lines pipeline and texture
+    /// already set); returns the draw calls.
+    pub fn draw_lines(&self, pass: &mut wgpu::RenderPass<'static>) -> u32 {
+        if self.lines.is_empty() {
+            return 0;
+        }
+        pass.set_vertex_buffer(0, self.line_buf.slice(..));
+        pass.set_vertex_buffer(1, self.instances.slice(..));
+        pass.draw(0..self.lines.len() as u32, 0..1);
+        1
+    }
+}
+
+fn line_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("cena overlay lines"),
+        size: (std::mem::size_of::<LineVertex>() * capacity.max(1)) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
 
 /// Half-length of each axis line: long enough to cross any course scene,
 /// and clipped by the far plane anyway.

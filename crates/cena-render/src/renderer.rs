@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use cena_scene::{Instance, MeshId, Scene, TextureFilter, TextureId};
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Vec3, Vec4};
 use tracing::warn;
 
 use cena_assets::MeshBounds;
@@ -14,8 +14,9 @@ use crate::choose::Chooser;
 use crate::error::RenderError;
 use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
-use crate::gpu_types::{Globals, InstanceRaw, LightRaw, LineVertex};
+use crate::gpu_types::{Globals, InstanceRaw, LightRaw};
 use crate::impostor::Impostors;
+use crate::overlay::Overlay;
 use crate::pipelines::Pipelines;
 use crate::prepare::FramePrep;
 use crate::shaders::LightBinding;
@@ -66,10 +67,8 @@ pub struct SceneRenderer {
     pub(crate) max_lights: usize,
     pub(crate) instance_buf: wgpu::Buffer,
     pub(crate) instance_capacity: usize,
-    /// Slot 0: identity (axes, curves); slot 1: the skybox.
-    pub(crate) overlay_instances: wgpu::Buffer,
-    pub(crate) line_buf: wgpu::Buffer,
-    pub(crate) line_capacity: usize,
+    /// The overlay's instances and lines (`overlay.rs`).
+    pub(crate) overlay: Overlay,
     pub(crate) targets: Option<Targets>,
     /// The last still camera's equirectangular sky (`skybox.rs`).
     pub(crate) sky_cache: crate::sky_cache::SkyCache,
@@ -81,7 +80,6 @@ pub struct SceneRenderer {
     /// (`prepare.rs`).
     pub(crate) prep: FramePrep,
     pub(crate) light_scratch: Vec<LightRaw>,
-    pub(crate) line_scratch: Vec<LineVertex>,
     pub(crate) warned_light_cap: bool,
     /// Sphere impostors (`impostor.rs`), the last level of generator spheres.
     pub(crate) impostors: Impostors,
@@ -152,9 +150,7 @@ impl SceneRenderer {
         let mut renderer = Self {
             instance_buf: instance_buffer(device, instance_capacity),
             instance_capacity,
-            overlay_instances: instance_buffer(device, 2),
-            line_buf: line_buffer(device, 64),
-            line_capacity: 64,
+            overlay: Overlay::new(device),
             pipelines,
             cache: AssetCache::default(),
             mesh_paths: Vec::new(),
@@ -176,7 +172,6 @@ impl SceneRenderer {
             instances: Vec::new(),
             prep: FramePrep::default(),
             light_scratch: Vec::new(),
-            line_scratch: Vec::new(),
             warned_light_cap: false,
             impostors,
             parts: Default::default(),
@@ -320,7 +315,8 @@ impl SceneRenderer {
         self.parts.scratch = parts_scratch;
         stats.lights = self.write_lights(gpu, scene, frame);
         self.write_globals(gpu, frame, stats.lights);
-        self.write_overlay(gpu, scene, frame);
+        let sky = self.skybox_matrix(scene, frame);
+        self.overlay.write(gpu, scene, frame, sky);
         stats.cpu_prepare = start.elapsed();
         stats
     }
@@ -362,28 +358,6 @@ impl SceneRenderer {
         };
         gpu.queue
             .write_buffer(&self.globals_buf, 0, bytemuck::bytes_of(&globals));
-    }
-
-    /// The two overlay instances (identity, skybox) and the axes and curve lines.
-    fn write_overlay(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) {
-        let sky = self.skybox_matrix(scene, frame);
-        let raws = [InstanceRaw::plain(Mat4::IDENTITY), InstanceRaw::plain(sky)];
-        gpu.queue
-            .write_buffer(&self.overlay_instances, 0, bytemuck::cast_slice(&raws));
-        let mut lines = std::mem::take(&mut self.line_scratch);
-        lines.clear();
-        if frame.options.axes {
-            crate::overlay::axes(&mut lines);
-        }
-        if frame.options.curves {
-            crate::overlay::curves(&scene.curves(frame.time), &mut lines);
-        }
-        self.ensure_line_capacity(&gpu.device, lines.len());
-        if !lines.is_empty() {
-            gpu.queue
-                .write_buffer(&self.line_buf, 0, bytemuck::cast_slice(&lines));
-        }
-        self.line_scratch = lines;
     }
 
     pub(crate) fn warn(&mut self, message: String) {
@@ -482,14 +456,6 @@ impl SceneRenderer {
             self.instance_buf = instance_buffer(device, self.instance_capacity);
         }
     }
-
-    /// Makes room for `n` overlay line vertices.
-    pub(crate) fn ensure_line_capacity(&mut self, device: &wgpu::Device, n: usize) {
-        if n > self.line_capacity {
-            self.line_capacity = n.next_power_of_two();
-            self.line_buf = line_buffer(device, self.line_capacity);
-        }
-    }
 }
 
 fn lights_buffer(device: &wgpu::Device, binding: LightBinding, capacity: usize) -> wgpu::Buffer {
@@ -513,15 +479,6 @@ fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
         usage: wgpu::BufferUsages::VERTEX
             | wgpu::BufferUsages::STORAGE
             | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
-}
-
-fn line_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("cena overlay lines"),
-        size: (std::mem::size_of::<LineVertex>() * capacity.max(1)) as u64,
-        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     })
 }

@@ -102,7 +102,7 @@ impl SceneRenderer {
         binds: &[wgpu::BindGroup],
         key: &dyn Fn(PipelineKind) -> PipelineKey,
     ) -> u32 {
-        let overlay = self.overlay_instances.clone();
+        let overlay = self.overlay.instances().clone();
         let Some(mesh) = self.mesh_mut(model) else {
             return 0;
         };
