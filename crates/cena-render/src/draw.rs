@@ -113,7 +113,7 @@ impl SceneRenderer {
                     multiview_mask: None,
                 })
                 .forget_lifetime();
-            pass.set_bind_group(0, &self.globals_bg, &[]);
+            pass.set_bind_group(0, self.uniforms.bind_group(), &[]);
             stats.overlay_draw_calls += match &sky {
                 CachedSky::Copied => 0,
                 CachedSky::DrawBack(bind) => self.draw_sky_back(gpu, &mut pass, bind, &key),

@@ -36,6 +36,7 @@ mod sky_cache;
 mod skybox;
 mod targets;
 mod texture_load;
+mod uniforms;
 mod work;
 
 /// Mesh bounds come from the asset stage; re-exported for the app.

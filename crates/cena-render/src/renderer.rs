@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use cena_scene::{Instance, MeshId, Scene, TextureFilter, TextureId};
-use glam::{Vec3, Vec4};
+use glam::Vec3;
 use tracing::warn;
 
 use cena_assets::MeshBounds;
@@ -14,13 +14,13 @@ use crate::choose::Chooser;
 use crate::error::RenderError;
 use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
-use crate::gpu_types::{Globals, InstanceRaw, LightRaw};
+use crate::gpu_types::InstanceRaw;
 use crate::impostor::Impostors;
 use crate::overlay::Overlay;
 use crate::pipelines::Pipelines;
 use crate::prepare::FramePrep;
-use crate::shaders::LightBinding;
 use crate::targets::Targets;
+use crate::uniforms::Uniforms;
 
 /// How to treat missing files while loading.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -60,11 +60,8 @@ pub struct SceneRenderer {
     pub(crate) white: GpuTexture,
     pub(crate) checker: GpuTexture,
     pub(crate) samplers: assets::Samplers,
-    pub(crate) globals_buf: wgpu::Buffer,
-    pub(crate) lights_buf: wgpu::Buffer,
-    pub(crate) lights_capacity: usize,
-    pub(crate) globals_bg: wgpu::BindGroup,
-    pub(crate) max_lights: usize,
+    /// Globals and lights, group 0 (`uniforms.rs`).
+    pub(crate) uniforms: Uniforms,
     pub(crate) instance_buf: wgpu::Buffer,
     pub(crate) instance_capacity: usize,
     /// The overlay's instances and lines (`overlay.rs`).
@@ -79,15 +76,12 @@ pub struct SceneRenderer {
     /// Culling, level choice, grouping, sorting and the instance upload
     /// (`prepare.rs`).
     pub(crate) prep: FramePrep,
-    pub(crate) light_scratch: Vec<LightRaw>,
-    pub(crate) warned_light_cap: bool,
     /// Sphere impostors (`impostor.rs`), the last level of generator spheres.
     pub(crate) impostors: Impostors,
     /// glTF models drawn as one mesh per material (`parts.rs`).
     pub(crate) parts: crate::part_table::PartTable,
 }
 
-const LIGHT_SIZE: u64 = std::mem::size_of::<LightRaw>() as u64;
 const INSTANCE_SIZE: u64 = std::mem::size_of::<InstanceRaw>() as u64;
 
 impl SceneRenderer {
@@ -101,14 +95,7 @@ impl SceneRenderer {
         settings: &LoadSettings,
     ) -> Result<Self, RenderError> {
         let device = &gpu.device;
-        let limits = device.limits();
-        let (binding, max_lights) = if gpu.caps.storage_in_vertex {
-            let max = (limits.max_storage_buffer_binding_size / LIGHT_SIZE).min(1 << 16);
-            (LightBinding::Storage, max as usize)
-        } else {
-            let n = (limits.max_uniform_buffer_binding_size / LIGHT_SIZE).clamp(1, 256) as u32;
-            (LightBinding::Uniform(n), n as usize)
-        };
+        let (binding, max_lights) = Uniforms::binding_for(gpu);
         let pipelines = Pipelines::new(device, binding);
         let impostors = Impostors::new(gpu, &pipelines);
         let sampler = device.create_sampler(&assets::sampler_desc());
@@ -134,18 +121,7 @@ impl SceneRenderer {
             cena_assets::checkerboard(),
             "missing texture",
         );
-        let globals_buf = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("cena globals"),
-            size: std::mem::size_of::<Globals>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let lights_capacity = match binding {
-            LightBinding::Storage => 8,
-            LightBinding::Uniform(n) => n as usize,
-        };
-        let lights_buf = lights_buffer(device, binding, lights_capacity);
-        let globals_bg = globals_bind_group(device, &pipelines, &globals_buf, &lights_buf);
+        let uniforms = Uniforms::new(device, &pipelines, max_lights);
         let instance_capacity = 64;
         let mut renderer = Self {
             instance_buf: instance_buffer(device, instance_capacity),
@@ -160,19 +136,13 @@ impl SceneRenderer {
             white,
             checker,
             samplers,
-            globals_buf,
-            lights_buf,
-            lights_capacity,
-            globals_bg,
-            max_lights,
+            uniforms,
             targets: None,
             sky_cache: Default::default(),
             settings: *settings,
             warnings: Vec::new(),
             instances: Vec::new(),
             prep: FramePrep::default(),
-            light_scratch: Vec::new(),
-            warned_light_cap: false,
             impostors,
             parts: Default::default(),
         };
@@ -313,51 +283,14 @@ impl SceneRenderer {
         self.prep
             .upload(gpu, &self.instance_buf, &self.mesh_lods, instances, total);
         self.parts.scratch = parts_scratch;
-        stats.lights = self.write_lights(gpu, scene, frame);
-        self.write_globals(gpu, frame, stats.lights);
+        stats.lights = self
+            .uniforms
+            .write_lights(gpu, &self.pipelines, scene, frame);
+        self.uniforms.write_globals(gpu, frame, stats.lights);
         let sky = self.skybox_matrix(scene, frame);
         self.overlay.write(gpu, scene, frame, sky);
         stats.cpu_prepare = start.elapsed();
         stats
-    }
-
-    fn write_lights(&mut self, gpu: &Gpu, scene: &Scene, frame: &Frame<'_>) -> u32 {
-        let lights = frame.lights.unwrap_or(&scene.lights);
-        let mut scratch = std::mem::take(&mut self.light_scratch);
-        let dropped = crate::lights::pack(lights, frame.view, self.max_lights, &mut scratch);
-        if dropped > 0 && !self.warned_light_cap {
-            self.warned_light_cap = true;
-            tracing::warn!(
-                "{}: {} lights, but this adapter takes at most {}; the {dropped} dimmest are left out",
-                scene.source.display(),
-                lights.len(),
-                self.max_lights
-            );
-        }
-        self.ensure_light_capacity(&gpu.device, scratch.len());
-        if !scratch.is_empty() {
-            gpu.queue
-                .write_buffer(&self.lights_buf, 0, bytemuck::cast_slice(&scratch));
-        }
-        let n = scratch.len() as u32;
-        self.light_scratch = scratch;
-        n
-    }
-
-    fn write_globals(&self, gpu: &Gpu, frame: &Frame<'_>, light_count: u32) {
-        let mut rot = frame.view;
-        rot.w_axis = Vec4::W;
-        let o = &frame.options;
-        let globals = Globals {
-            view: frame.view.to_cols_array_2d(),
-            view_proj: frame.view_proj().to_cols_array_2d(),
-            sky_inv: (frame.proj * rot).inverse().to_cols_array_2d(),
-            global_ambient: o.global_ambient.extend(1.0).to_array(),
-            flags: [light_count, o.lighting as u32, o.normal_rule_flag(), 0],
-            proj: frame.proj.to_cols_array_2d(),
-        };
-        gpu.queue
-            .write_buffer(&self.globals_buf, 0, bytemuck::bytes_of(&globals));
     }
 
     pub(crate) fn warn(&mut self, message: String) {
@@ -368,7 +301,8 @@ impl SceneRenderer {
     /// Builds the pipelines the first frame will need, so it is not slow.
     fn warm_up(&mut self, gpu: &Gpu, format: wgpu::TextureFormat, lights: usize) {
         use crate::pipelines::{PipelineKey, PipelineKind};
-        let lights = crate::pipelines::light_count_key(lights.min(self.max_lights) as u32);
+        let lights =
+            crate::pipelines::light_count_key(lights.min(self.uniforms.max_lights()) as u32);
         for strip in [true, false] {
             let key = PipelineKey {
                 kind: PipelineKind::Gouraud { strip },
@@ -411,7 +345,7 @@ impl SceneRenderer {
 
     /// How many lights reach the shader at most on this adapter.
     pub fn max_lights(&self) -> usize {
-        self.max_lights
+        self.uniforms.max_lights()
     }
 
     pub(crate) fn mesh_mut(&mut self, mesh: MeshId) -> Option<&mut GpuMesh> {
@@ -438,17 +372,6 @@ impl SceneRenderer {
         }
     }
 
-    /// Makes room for `n` lights, growing the storage buffer (and its bind group).
-    pub(crate) fn ensure_light_capacity(&mut self, device: &wgpu::Device, n: usize) {
-        if n <= self.lights_capacity || self.pipelines.light_binding != LightBinding::Storage {
-            return;
-        }
-        self.lights_capacity = n.next_power_of_two();
-        self.lights_buf = lights_buffer(device, LightBinding::Storage, self.lights_capacity);
-        self.globals_bg =
-            globals_bind_group(device, &self.pipelines, &self.globals_buf, &self.lights_buf);
-    }
-
     /// Makes room for `n` instances; the buffer only ever grows.
     pub(crate) fn ensure_instance_capacity(&mut self, device: &wgpu::Device, n: usize) {
         if n > self.instance_capacity {
@@ -456,19 +379,6 @@ impl SceneRenderer {
             self.instance_buf = instance_buffer(device, self.instance_capacity);
         }
     }
-}
-
-fn lights_buffer(device: &wgpu::Device, binding: LightBinding, capacity: usize) -> wgpu::Buffer {
-    let usage = match binding {
-        LightBinding::Storage => wgpu::BufferUsages::STORAGE,
-        LightBinding::Uniform(_) => wgpu::BufferUsages::UNIFORM,
-    };
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("cena lights"),
-        size: LIGHT_SIZE * capacity.max(1) as u64,
-        usage: usage | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
 }
 
 fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
@@ -480,27 +390,5 @@ fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
             | wgpu::BufferUsages::STORAGE
             | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
-    })
-}
-
-fn globals_bind_group(
-    device: &wgpu::Device,
-    pipelines: &Pipelines,
-    globals: &wgpu::Buffer,
-    lights: &wgpu::Buffer,
-) -> wgpu::BindGroup {
-    device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("cena globals"),
-        layout: &pipelines.globals_layout,
-        entries: &[
-            wgpu::BindGroupEntry {
-                binding: 0,
-                resource: globals.as_entire_binding(),
-            },
-            wgpu::BindGroupEntry {
-                binding: 1,
-                resource: lights.as_entire_binding(),
-            },
-        ],
     })
 }

@@ -248,7 +248,7 @@ impl SceneRenderer {
                 multiview_mask: None,
             })
             .forget_lifetime();
-        pass.set_bind_group(0, &self.globals_bg, &[]);
+        pass.set_bind_group(0, self.uniforms.bind_group(), &[]);
         match want.source {
             SkySource::Equirect(texture) => {
                 self.draw_equirect(gpu, &mut pass, texture, want.filter, key);
