@@ -165,7 +165,7 @@ impl SceneRenderer {
                 calls += self.draw_impostors(gpu, pass, key, &bind, range, per_instance, variant);
                 continue;
             }
-            let instances = self.instance_buf.clone();
+            let instances = self.prep.instance_buffer().clone();
             let Some(mesh) = self.mesh_mut(mesh_id) else {
                 continue;
             };
@@ -233,7 +233,7 @@ impl SceneRenderer {
         variant: crate::impostor::Variant,
     ) -> u32 {
         use crate::impostor::{CORNERS, PER_DRAW};
-        let pulled = !per_instance && self.impostors.pulls(&self.instance_buf);
+        let pulled = !per_instance && self.impostors.pulls(&self.prep.instance_buffer());
         let p = self.impostors.get(
             &gpu.device,
             &mut self.pipelines.cache,
@@ -243,7 +243,11 @@ impl SceneRenderer {
         );
         pass.set_pipeline(&p);
         pass.set_bind_group(1, bind, &[]);
-        if pulled && let Some(group) = self.impostors.bind_group(&gpu.device, &self.instance_buf) {
+        if pulled
+            && let Some(group) = self
+                .impostors
+                .bind_group(&gpu.device, &self.prep.instance_buffer())
+        {
             pass.set_bind_group(2, &group, &[]);
             let mut calls = 0;
             for start in range.clone().step_by(PER_DRAW as usize) {
@@ -253,7 +257,7 @@ impl SceneRenderer {
             }
             return calls;
         }
-        pass.set_vertex_buffer(0, self.instance_buf.slice(..));
+        pass.set_vertex_buffer(0, self.prep.instance_buffer().slice(..));
         draw_ranges(range, per_instance, |r| pass.draw(0..CORNERS, r))
     }
 
@@ -284,7 +288,7 @@ impl SceneRenderer {
         );
         calls += self.overlay.draw_lines(pass);
         if o.normals || o.bounds {
-            let instances = self.instance_buf.clone();
+            let instances = self.prep.instance_buffer().clone();
             pass.set_vertex_buffer(1, instances.slice(..));
             for gi in 0..self.prep.groups().len() {
                 let (mesh_id, range) = (

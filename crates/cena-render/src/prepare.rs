@@ -19,9 +19,11 @@ const UPLOAD_CHUNK: u64 = 1 << 20;
 /// A frame's preparation on the CPU, kept across frames for its capacity:
 /// the draw groups (mesh × level × texture), their drawing order, each
 /// choosing thread's groups, the sort scratch and the instance upload's
-/// staging belt.
-#[derive(Default)]
+/// staging belt and the instance buffer it fills.
 pub(crate) struct FramePrep {
+    /// Every drawn instance, grouped; it only ever grows.
+    instance_buf: wgpu::Buffer,
+    instance_capacity: usize,
     /// This frame's groups, kept across frames.
     group_table: GroupTable,
     /// Group indices in drawing order (nearest first when sorting).
@@ -37,6 +39,27 @@ pub(crate) struct FramePrep {
 }
 
 impl FramePrep {
+    pub fn new(device: &wgpu::Device) -> Self {
+        let instance_capacity = 64;
+        Self {
+            instance_buf: instance_buffer(device, instance_capacity),
+            instance_capacity,
+            group_table: GroupTable::default(),
+            draw_order: Vec::new(),
+            sort_scratch: Vec::new(),
+            nearest_scratch: Vec::new(),
+            member_scratch: Vec::new(),
+            partials: Vec::new(),
+            upload_belt: None,
+        }
+    }
+
+    /// The frame's instances in group order, as [`FramePrep::upload`]
+    /// wrote them.
+    pub fn instance_buffer(&self) -> &wgpu::Buffer {
+        &self.instance_buf
+    }
+
     /// This frame's groups; their `range`s are set by [`FramePrep::arrange`].
     pub fn groups(&self) -> &[Group] {
         &self.group_table.groups
@@ -139,16 +162,12 @@ impl FramePrep {
     /// of the upload belt, which is reused frame after frame (no staging
     /// allocation, no page faults, one copy of each instance), then has the
     /// GPU copy it into the instance buffer.
-    /// `total` is what [`FramePrep::arrange`] returned; `buffer` holds at
-    /// least that many instances.
-    pub fn upload(
-        &mut self,
-        gpu: &Gpu,
-        buffer: &wgpu::Buffer,
-        lods: &[LodInfo],
-        instances: &[Instance],
-        total: usize,
-    ) {
+    /// `total` is what [`FramePrep::arrange`] returned.
+    pub fn upload(&mut self, gpu: &Gpu, lods: &[LodInfo], instances: &[Instance], total: usize) {
+        if total > self.instance_capacity {
+            self.instance_capacity = total.next_power_of_two();
+            self.instance_buf = instance_buffer(&gpu.device, self.instance_capacity);
+        }
         let bytes = total as u64 * std::mem::size_of::<InstanceRaw>() as u64;
         let Some(size) = wgpu::BufferSize::new(bytes) else {
             return;
@@ -167,7 +186,7 @@ impl FramePrep {
                 label: Some("cena instance upload"),
             });
         {
-            let mut view = belt.write_buffer(&mut encoder, buffer, 0, size);
+            let mut view = belt.write_buffer(&mut encoder, &self.instance_buf, 0, size);
             let slots = view.slice(..).into_chunks::<RAW_SIZE>().0;
             let writer = RawWriter {
                 groups: &self.group_table.groups,
@@ -181,6 +200,18 @@ impl FramePrep {
         belt.recall();
         self.upload_belt = Some(belt);
     }
+}
+
+fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("cena instances"),
+        size: (RAW_SIZE * capacity.max(1)) as u64,
+        // STORAGE too: pulled impostors read the instances as an array.
+        usage: wgpu::BufferUsages::VERTEX
+            | wgpu::BufferUsages::STORAGE
+            | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
 }
 
 /// Bytes of one instance in the upload.

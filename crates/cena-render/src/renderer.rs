@@ -14,7 +14,6 @@ use crate::choose::Chooser;
 use crate::error::RenderError;
 use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
-use crate::gpu_types::InstanceRaw;
 use crate::impostor::Impostors;
 use crate::overlay::Overlay;
 use crate::pipelines::Pipelines;
@@ -62,8 +61,6 @@ pub struct SceneRenderer {
     pub(crate) samplers: assets::Samplers,
     /// Globals and lights, group 0 (`uniforms.rs`).
     pub(crate) uniforms: Uniforms,
-    pub(crate) instance_buf: wgpu::Buffer,
-    pub(crate) instance_capacity: usize,
     /// The overlay's instances and lines (`overlay.rs`).
     pub(crate) overlay: Overlay,
     pub(crate) targets: Option<Targets>,
@@ -81,8 +78,6 @@ pub struct SceneRenderer {
     /// glTF models drawn as one mesh per material (`parts.rs`).
     pub(crate) parts: crate::part_table::PartTable,
 }
-
-const INSTANCE_SIZE: u64 = std::mem::size_of::<InstanceRaw>() as u64;
 
 impl SceneRenderer {
     /// Uploads every mesh and texture `scene` uses. `target_format` is the
@@ -122,10 +117,7 @@ impl SceneRenderer {
             "missing texture",
         );
         let uniforms = Uniforms::new(device, &pipelines, max_lights);
-        let instance_capacity = 64;
         let mut renderer = Self {
-            instance_buf: instance_buffer(device, instance_capacity),
-            instance_capacity,
             overlay: Overlay::new(device),
             pipelines,
             cache: AssetCache::default(),
@@ -142,7 +134,7 @@ impl SceneRenderer {
             settings: *settings,
             warnings: Vec::new(),
             instances: Vec::new(),
-            prep: FramePrep::default(),
+            prep: FramePrep::new(device),
             impostors,
             parts: Default::default(),
         };
@@ -279,9 +271,7 @@ impl SceneRenderer {
         let chooser = Chooser::new(frame, height, far, &self.mesh_info, &self.mesh_lods);
         let mut stats = self.prep.group(&chooser, instances);
         let total = self.prep.arrange(frame.options.tuning.sort);
-        self.ensure_instance_capacity(&gpu.device, total);
-        self.prep
-            .upload(gpu, &self.instance_buf, &self.mesh_lods, instances, total);
+        self.prep.upload(gpu, &self.mesh_lods, instances, total);
         self.parts.scratch = parts_scratch;
         stats.lights = self
             .uniforms
@@ -371,24 +361,4 @@ impl SceneRenderer {
             (true, TextureFilter::Trilinear) => &t.with_mips,
         }
     }
-
-    /// Makes room for `n` instances; the buffer only ever grows.
-    pub(crate) fn ensure_instance_capacity(&mut self, device: &wgpu::Device, n: usize) {
-        if n > self.instance_capacity {
-            self.instance_capacity = n.next_power_of_two();
-            self.instance_buf = instance_buffer(device, self.instance_capacity);
-        }
-    }
-}
-
-fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("cena instances"),
-        size: INSTANCE_SIZE * capacity.max(1) as u64,
-        // STORAGE too: pulled impostors read the instances as an array.
-        usage: wgpu::BufferUsages::VERTEX
-            | wgpu::BufferUsages::STORAGE
-            | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
 }
