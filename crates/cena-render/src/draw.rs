@@ -233,7 +233,7 @@ impl SceneRenderer {
         variant: crate::impostor::Variant,
     ) -> u32 {
         use crate::impostor::{CORNERS, PER_DRAW};
-        let pulled = !per_instance && self.impostors.pulls(&self.prep.instance_buffer());
+        let pulled = !per_instance && self.impostors.pulls(self.prep.instance_buffer());
         let p = self.impostors.get(
             &gpu.device,
             &mut self.pipelines.cache,
@@ -246,7 +246,7 @@ impl SceneRenderer {
         if pulled
             && let Some(group) = self
                 .impostors
-                .bind_group(&gpu.device, &self.prep.instance_buffer())
+                .bind_group(&gpu.device, self.prep.instance_buffer())
         {
             pass.set_bind_group(2, &group, &[]);
             let mut calls = 0;
