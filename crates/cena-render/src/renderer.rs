@@ -283,6 +283,22 @@ impl SceneRenderer {
         stats
     }
 
+    /// Decodes and uploads the scene's textures not yet in the cache
+    /// (`texture_load.rs`).
+    fn load_textures(&mut self, gpu: &Gpu, scene: &Scene) {
+        let load = crate::texture_load::TextureLoad {
+            layout: &self.pipelines.texture_layout,
+            samplers: &self.samplers,
+            checker: &self.checker,
+        };
+        for w in load.load(gpu, scene, &mut self.cache.textures) {
+            if w.print {
+                warn!("{}", w.message);
+            }
+            self.warnings.push(w.message);
+        }
+    }
+
     pub(crate) fn warn(&mut self, message: String) {
         warn!("{message}");
         self.warnings.push(message);

@@ -4,20 +4,42 @@
 use cena_assets::{AssetWarning, AssetWarningKind};
 use cena_scene::Scene;
 
-use crate::assets;
-use crate::gpu::Gpu;
-use crate::renderer::SceneRenderer;
+use std::collections::HashMap;
+use std::path::PathBuf;
 
-impl SceneRenderer {
-    /// Decodes and uploads the scene's textures not yet in the cache, a few
-    /// at a time on the machine's threads (`cena_assets::decode_textures`); one
-    /// that cannot be read warns and shows the checkerboard.
-    pub(crate) fn load_textures(&mut self, gpu: &Gpu, scene: &Scene) {
+use crate::assets::{self, GpuTexture};
+use crate::gpu::Gpu;
+
+/// A warning from loading textures, and whether to print it (a missing
+/// file the scene loader already warned about is only listed).
+pub(crate) struct TextureWarning {
+    pub message: String,
+    pub print: bool,
+}
+
+/// What loading textures reads besides the scene.
+pub(crate) struct TextureLoad<'a> {
+    pub layout: &'a wgpu::BindGroupLayout,
+    pub samplers: &'a assets::Samplers,
+    /// Shown for a texture that cannot be read.
+    pub checker: &'a GpuTexture,
+}
+
+impl TextureLoad<'_> {
+    /// Decodes and uploads the scene's textures not yet in `textures`, a
+    /// few at a time on the machine's threads
+    /// (`cena_assets::decode_textures`); one that cannot be read warns and
+    /// shows the checkerboard. Returns the warnings, in order.
+    pub fn load(
+        &self,
+        gpu: &Gpu,
+        scene: &Scene,
+        textures: &mut HashMap<PathBuf, GpuTexture>,
+    ) -> Vec<TextureWarning> {
+        let mut out = Vec::new();
         let mut missing: Vec<&cena_scene::FileRef> = Vec::new();
         for file in &scene.textures {
-            if !self.cache.textures.contains_key(&file.path)
-                && !missing.iter().any(|m| m.path == file.path)
-            {
+            if !textures.contains_key(&file.path) && !missing.iter().any(|m| m.path == file.path) {
                 missing.push(file);
             }
         }
@@ -33,13 +55,16 @@ impl SceneRenderer {
                                 path: file.path.clone(),
                                 warnings: d.warnings,
                             };
-                            self.warn(AssetWarning::at(file, kind).to_string());
+                            out.push(TextureWarning {
+                                message: AssetWarning::at(file, kind).to_string(),
+                                print: true,
+                            });
                         }
                         assets::upload_levels(
                             &gpu.device,
                             &gpu.queue,
-                            &self.pipelines.texture_layout,
-                            &self.samplers,
+                            self.layout,
+                            self.samplers,
                             &d.levels,
                             &file.written,
                         )
@@ -55,16 +80,16 @@ impl SceneRenderer {
                         // any other failure (say, of a file found under
                         // another case, warned about for that) is printed.
                         let warned = scene.warnings.iter().any(|w| w.span == file.span);
-                        if warned && !file.path.is_file() {
-                            self.warnings.push(message);
-                        } else {
-                            self.warn(message);
-                        }
+                        out.push(TextureWarning {
+                            message,
+                            print: !warned || file.path.is_file(),
+                        });
                         self.checker.clone()
                     }
                 };
-                self.cache.textures.insert(file.path.clone(), tex);
+                textures.insert(file.path.clone(), tex);
             }
         }
+        out
     }
 }
