@@ -370,7 +370,10 @@ fn key(path: &Path) -> PathBuf {
 /// How the bytes are stored, and their text. UTF-8 (with or without a
 /// BOM) is editable; UTF-16 and other bytes are kept as read.
 fn decode(disk: &[u8]) -> (Stored, String) {
-    if disk.starts_with(b"\xFF\xFE") || disk.starts_with(b"\xFE\xFF") || looks_utf16(disk) {
+    if disk.starts_with(b"\xFF\xFE")
+        || disk.starts_with(b"\xFE\xFF")
+        || cena_scene::looks_utf16(disk)
+    {
         return (Stored::Other("UTF-16"), String::new());
     }
     let (bom, body) = match disk.strip_prefix(b"\xEF\xBB\xBF") {
@@ -381,26 +384,6 @@ fn decode(disk: &[u8]) -> (Stored, String) {
         Ok(s) => (Stored::Utf8 { bom }, s.to_owned()),
         Err(_) => (Stored::Other("Latin-1 (Windows-1252)"), String::new()),
     }
-}
-
-/// UTF-16 without a BOM, as the loader recognises it: whitespace and `<`
-/// as two-byte units.
-fn looks_utf16(bytes: &[u8]) -> bool {
-    for little in [true, false] {
-        for pair in bytes.chunks_exact(2) {
-            let (c, zero) = if little {
-                (pair[0], pair[1])
-            } else {
-                (pair[1], pair[0])
-            };
-            match (c, zero) {
-                (b'<', 0) => return true,
-                (b' ' | b'\t' | b'\r' | b'\n', 0) => {}
-                _ => break,
-            }
-        }
-    }
-    false
 }
 
 /// Whether two byte ranges share a byte, or an empty range lies inside the

@@ -112,6 +112,14 @@ fn decode_utf16(bytes: &[u8]) -> Option<Decoded> {
     })
 }
 
+/// Whether `bytes` are UTF-16 without a byte-order mark, as the loader
+/// recognises it (ASCII whitespace and then `<`, in either byte order):
+/// shared with the editor, which must know the file's encoding as the
+/// loader read it.
+pub fn looks_utf16(bytes: &[u8]) -> bool {
+    utf16_opens_with_tag(bytes, true) || utf16_opens_with_tag(bytes, false)
+}
+
 /// Whether `bytes`, read as UTF-16 in the given order, hold ASCII
 /// whitespace and then `<`.
 fn utf16_opens_with_tag(bytes: &[u8], little: bool) -> bool {

@@ -41,6 +41,7 @@ mod xml;
 use std::path::Path;
 
 pub use common::{DEFAULT_WINDOW, WINDOW_2021};
+pub use encoding::looks_utf16;
 pub use error::SceneError;
 pub use eval::{CURVE_SAMPLES, Curve, normal_matrix};
 pub use eval_parallel::{EvalPlan, PARALLEL_MIN_WORK};
