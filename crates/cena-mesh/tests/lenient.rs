@@ -8,6 +8,8 @@
 
 use std::fmt::Debug;
 use std::path::{Path, PathBuf};
+
+use cena_testkit::lenient;
 use std::sync::{Arc, Mutex};
 
 use tracing::field::{Field, Visit};
@@ -15,7 +17,7 @@ use tracing::span::{Attributes, Id, Record};
 use tracing::{Event, Level, Metadata};
 
 fn corpus() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/lenient")
+    lenient::corpus()
 }
 
 /// Collects the messages of warnings (and errors) logged while it is the
@@ -61,31 +63,15 @@ fn read_logged(path: &Path) -> (Result<cena_mesh::Mesh, String>, Vec<String>) {
     (mesh, warnings)
 }
 
-/// The `EXPECTED` rows for `.3d` files: (file, line:col, fragment).
-fn expected() -> Vec<(String, String, String)> {
-    let table = std::fs::read_to_string(corpus().join("EXPECTED")).unwrap();
-    table
-        .lines()
-        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
-        .filter_map(|l| {
-            let cols: Vec<&str> = l.splitn(3, " | ").collect();
-            assert_eq!(cols.len(), 3, "EXPECTED: bad row {l:?}");
-            cols[0]
-                .ends_with(".3d")
-                .then(|| (cols[0].into(), cols[1].into(), cols[2].into()))
-        })
-        .collect()
-}
-
 #[test]
 fn every_lenient_model_loads_finite_with_exactly_its_warnings() {
-    let rows = expected();
-    let mut files: Vec<String> = std::fs::read_dir(corpus())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".3d") && n != "tri.3d")
+    // The `.3d` rows; the `.xml` ones are cena-scene's.
+    let rows: Vec<_> = lenient::expected()
+        .into_iter()
+        .filter(|r| r.file.ends_with(".3d"))
         .collect();
-    files.sort();
+    let mut files = lenient::files(".3d");
+    files.retain(|n| n != "tri.3d");
     assert!(files.len() >= 6, "the corpus shrank: {files:?}");
     let mut problems = Vec::new();
     for file in &files {
@@ -108,27 +94,10 @@ fn every_lenient_model_loads_finite_with_exactly_its_warnings() {
                 problems.push(format!("{file}: vertex {i} normal {:?}", v.normal));
             }
         }
-        let want: Vec<_> = rows.iter().filter(|r| &r.0 == file).collect();
         let place = |at: &str| format!("{}:{at}: ", path.display());
-        let fits = got.len() == want.len()
-            && got
-                .iter()
-                .zip(&want)
-                .all(|(g, (_, at, frag))| g.starts_with(&place(at)) && g.contains(frag.as_str()));
-        if !fits {
-            problems.push(format!(
-                "{file}: expected {:#?}\ngot {got:#?}",
-                want.iter()
-                    .map(|r| format!("{} {}", r.1, r.2))
-                    .collect::<Vec<_>>()
-            ));
-        }
+        problems.extend(lenient::mismatch(file, &rows, &got, place));
     }
-    for (file, ..) in &rows {
-        if !corpus().join(file).exists() {
-            problems.push(format!("EXPECTED names {file}, which is not in the folder"));
-        }
-    }
+    problems.extend(lenient::missing_files(&rows));
     assert!(problems.is_empty(), "{}", problems.join("\n\n"));
 }
 

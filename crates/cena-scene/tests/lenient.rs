@@ -10,27 +10,14 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use cena_scene::{Scene, Transform};
+use cena_testkit::lenient;
 use common::fails_at;
 
 fn corpus() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/lenient")
-}
-
-/// The `EXPECTED` rows: (file, line:col, fragment).
-fn expected() -> Vec<(String, String, String)> {
-    let table = std::fs::read_to_string(corpus().join("EXPECTED")).unwrap();
-    table
-        .lines()
-        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
-        .map(|l| {
-            let cols: Vec<&str> = l.splitn(3, " | ").collect();
-            assert_eq!(cols.len(), 3, "EXPECTED: bad row {l:?}");
-            (cols[0].into(), cols[1].into(), cols[2].into())
-        })
-        .collect()
+    lenient::corpus()
 }
 
 fn warnings(s: &Scene) -> Vec<String> {
@@ -42,13 +29,8 @@ fn warnings(s: &Scene) -> Vec<String> {
 
 #[test]
 fn every_lenient_scene_loads_with_exactly_its_warnings() {
-    let rows = expected();
-    let mut files: Vec<String> = std::fs::read_dir(corpus())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".xml"))
-        .collect();
-    files.sort();
+    let rows = lenient::expected();
+    let files = lenient::files(".xml");
     assert!(files.len() >= 8, "the corpus shrank: {files:?}");
     let mut problems = Vec::new();
     for file in &files {
@@ -59,30 +41,14 @@ fn every_lenient_scene_loads_with_exactly_its_warnings() {
                 continue;
             }
         };
-        let got = warnings(&scene);
-        let want: Vec<_> = rows.iter().filter(|r| &r.0 == file).collect();
-        let fits = got.len() == want.len()
-            && got
-                .iter()
-                .zip(&want)
-                .all(|(g, (_, at, frag))| g.starts_with(&format!("{at} ")) && g.contains(frag));
-        if !fits {
-            problems.push(format!(
-                "{file}: expected {:#?}\ngot {got:#?}",
-                want.iter()
-                    .map(|r| format!("{} {}", r.1, r.2))
-                    .collect::<Vec<_>>()
-            ));
-        }
+        problems.extend(lenient::mismatch(file, &rows, &warnings(&scene), |at| {
+            format!("{at} ")
+        }));
         if scene.world_transforms(0.0).len() != 1 {
             problems.push(format!("{file}: expected one model drawn"));
         }
     }
-    for (file, ..) in &rows {
-        if !corpus().join(file).exists() {
-            problems.push(format!("EXPECTED names {file}, which is not in the folder"));
-        }
-    }
+    problems.extend(lenient::missing_files(&rows));
     assert!(problems.is_empty(), "{}", problems.join("\n\n"));
 }
 

@@ -20,6 +20,8 @@
 //!
 //! Dev-dependency only; nothing here belongs in a shipped binary.
 
+pub mod lenient;
+
 use std::fmt::Display;
 use std::path::{Path, PathBuf};
 
