@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 use cena_render::{Frame, FrameStats, Gpu, LoadSettings, Offscreen, RenderOptions, SceneRenderer};
 
 use crate::UsageError;
-use crate::render_cmd::LookArgs;
+use crate::cli_args::LookArgs;
 
 /// Arguments of `cena bench`.
 #[derive(clap::Args, Debug)]

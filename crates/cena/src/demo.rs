@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 use anyhow::Context as _;
 
 use crate::UsageError;
-use crate::render_cmd::{LookArgs, RenderRequest, image_size, render_scene_to_image};
+use crate::cli_args::LookArgs;
+use crate::headless::{RenderRequest, image_size, render_scene_to_image};
 
 /// The demo scene, relative to the workspace root.
 const SCENE: &str = "scenes/solar-system.xml";
@@ -95,7 +96,7 @@ pub fn find_scene() -> anyhow::Result<PathBuf> {
     for dir in scene_roots() {
         let candidate = dir.join(SCENE);
         if candidate.is_file() {
-            return Ok(candidate);
+            return Ok(tidy_path(&candidate));
         }
         tried.push(candidate);
     }
@@ -105,6 +106,22 @@ pub fn find_scene() -> anyhow::Result<PathBuf> {
         list.join(", ")
     ))
     .into())
+}
+
+/// `path` as a person would write it in a message: without `..` detours
+/// through the source tree, and relative to the current folder when it is
+/// inside it (`scenes/solar-system.xml`, not
+/// `crates/cena/../../scenes/solar-system.xml`).
+pub fn tidy_path(path: &Path) -> PathBuf {
+    let Ok(full) = path.canonicalize() else {
+        return path.to_path_buf();
+    };
+    std::env::current_dir()
+        .ok()
+        .and_then(|cwd| cwd.canonicalize().ok())
+        .and_then(|cwd| full.strip_prefix(cwd).ok().map(Path::to_path_buf))
+        .filter(|rel| !rel.as_os_str().is_empty())
+        .unwrap_or(full)
 }
 
 fn scene_roots() -> Vec<PathBuf> {
@@ -171,7 +188,7 @@ fn render_png(scene_path: &Path, out: &Path, args: &Args) -> anyhow::Result<(u32
         keep_going: false,
     };
     let image = render_scene_to_image(&gpu, &scene, &req)?;
-    crate::render_cmd::write_png_atomic(&image, out)?;
+    crate::png_output::write_png_atomic(&image, out)?;
     Ok((width, height))
 }
 
@@ -183,5 +200,19 @@ mod tests {
     fn the_demo_scene_is_found_from_the_sources() {
         let p = find_scene().expect("scenes/solar-system.xml is committed");
         assert!(p.ends_with(SCENE), "{}", p.display());
+    }
+
+    #[test]
+    fn a_path_through_the_sources_is_tidied() {
+        let roundabout = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(SCENE);
+        let tidy = tidy_path(&roundabout);
+        assert!(tidy.ends_with(SCENE), "{}", tidy.display());
+        assert!(
+            !tidy
+                .components()
+                .any(|c| c == std::path::Component::ParentDir),
+            "{} still has a `..`",
+            tidy.display()
+        );
     }
 }

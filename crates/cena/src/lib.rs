@@ -2,14 +2,17 @@
 //! and `engine` binaries.
 
 pub mod bench;
+pub mod cli_args;
 pub mod conformance;
 pub mod demo;
 pub mod export;
 mod frame_report;
 pub mod generate;
 mod gpu_timer;
+pub mod headless;
 pub mod inspect;
 pub mod logging;
+pub mod png_output;
 pub mod render_cmd;
 pub mod view;
 

@@ -59,7 +59,7 @@ pub struct Args {
     pub height: Option<u32>,
     /// How the first frame looks (the keys toggle these afterwards).
     #[command(flatten)]
-    pub look: crate::render_cmd::LookArgs,
+    pub look: crate::cli_args::LookArgs,
 }
 
 /// Opens the viewer and returns when its window closes.
@@ -72,7 +72,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .into());
     }
     if let Some(path) = &args.screenshot {
-        crate::render_cmd::check_png_output("--screenshot", path)?;
+        crate::png_output::check_png_output("--screenshot", path)?;
     }
     if args.frames == Some(0) {
         return Err(crate::UsageError("--frames 0: expected at least 1 frame".into()).into());

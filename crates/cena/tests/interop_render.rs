@@ -13,7 +13,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use cena::render_cmd::{LookArgs, RenderRequest, render_scene_to_image};
+use cena::cli_args::LookArgs;
+use cena::headless::{RenderRequest, render_scene_to_image};
 use cena_compare::{Tolerance, check_match};
 use cena_render::Gpu;
 
@@ -38,7 +39,7 @@ fn render(gpu: &Gpu, scene_file: &Path, time: f32) -> image::RgbaImage {
         time,
         look: LookArgs {
             look: Some(cena_scene::Look::Modern),
-            shading: Some(cena::render_cmd::ShadingArg::Gouraud),
+            shading: Some(cena::cli_args::ShadingArg::Gouraud),
             ..LookArgs::default()
         },
         keep_going: false,

@@ -4,7 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use cena::render_cmd::{LookArgs, RenderRequest, render_scene_to_image};
+use cena::cli_args::LookArgs;
+use cena::headless::{RenderRequest, render_scene_to_image};
 use glam::Vec3;
 
 /// The phase-4 folder copied to a temporary one, with our generator's models.

@@ -16,7 +16,10 @@ fn without_a_display_the_demo_writes_a_png_and_says_so() {
     }
     let dir = tempfile::tempdir().expect("temp dir");
     let out = dir.path().join("demo.png");
+    // Run from the workspace root, as the README does.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let run = cena()
+        .current_dir(&root)
         .args(["demo", "--width", "320", "--height", "180", "-o"])
         .arg(&out)
         .output()
@@ -28,6 +31,10 @@ fn without_a_display_the_demo_writes_a_png_and_says_so() {
     assert!(
         stdout.contains(&out.display().to_string()),
         "does not say where: {stdout}"
+    );
+    assert!(
+        stdout.contains("Rendered scenes/solar-system.xml "),
+        "the scene's path is not the tidy one a user would write: {stdout}"
     );
     let img = image::open(&out).expect("a readable PNG").to_rgba8();
     assert_eq!(img.dimensions(), (320, 180));

@@ -11,7 +11,8 @@
 
 mod scenes_support;
 
-use cena::render_cmd::{LookArgs, RenderRequest, render_scene_to_image};
+use cena::cli_args::LookArgs;
+use cena::headless::{RenderRequest, render_scene_to_image};
 use cena_compare::Tolerance;
 use glam::Vec3;
 use scenes_support::{evidence_dir, gpu, load_clean, scenes_dir};

@@ -8,7 +8,7 @@ mod scenes_support;
 
 use std::path::Path;
 
-use cena::render_cmd::LookArgs;
+use cena::cli_args::LookArgs;
 use cena_render::{Frame, Gpu, LoadSettings, Offscreen, SceneRenderer};
 use cena_scene::{Scene, Transform};
 use glam::{Vec3, Vec4Swizzles};

@@ -14,7 +14,8 @@ use cena_render::{Frame, LoadSettings, Offscreen, SceneRenderer};
 use super::discover::{Look, TestCase};
 use super::prepare::prepare;
 use super::timefit;
-use crate::render_cmd::{LookArgs, RenderRequest, ShadingArg};
+use crate::cli_args::{LookArgs, ShadingArg};
+use crate::headless::RenderRequest;
 
 /// A line pixel matches when the other image has one within this distance.
 pub const LINE_TOLERANCE_PX: f32 = 2.0;

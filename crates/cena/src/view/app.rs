@@ -32,7 +32,7 @@ pub struct Settings {
     pub report_fps: bool,
     pub time: f32,
     pub keep_going: bool,
-    pub look: crate::render_cmd::LookArgs,
+    pub look: crate::cli_args::LookArgs,
 }
 
 /// The winit application: settings until the window exists, then the
@@ -439,7 +439,7 @@ impl Running {
                 .paint(&self.gpu.device, &self.gpu.queue, capture.view(), (w, h));
         }
         let img = capture.read(&self.gpu)?;
-        crate::render_cmd::write_png_atomic(&img, path)?;
+        crate::png_output::write_png_atomic(&img, path)?;
         println!("screenshot: {}", path.display());
         Ok(())
     }

@@ -70,7 +70,7 @@ mod tests {
         let first = timestamped_path(&scene, now);
         assert_eq!(first, dir.path().join("solar-19700101-000100-000.png"));
         let img = image::RgbaImage::from_pixel(2, 2, image::Rgba([1, 2, 3, 255]));
-        crate::render_cmd::write_png_atomic(&img, &first).unwrap();
+        crate::png_output::write_png_atomic(&img, &first).unwrap();
         let second = timestamped_path(&scene, now);
         assert_ne!(first, second);
         let back = image::open(&first).unwrap().to_rgba8();

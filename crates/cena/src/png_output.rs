@@ -1,4 +1,6 @@
-//! Output files of `cena render`: frame-number patterns and atomic PNG writes.
+//! PNG files the app writes (renders, screenshots, the demo, conformance
+//! sheets): frame-number patterns, checks before work starts, and atomic
+//! writes through `cena-io`.
 
 use std::path::{Path, PathBuf};
 
