@@ -188,4 +188,3 @@ impl LookArgs {
         Ok(c)
     }
 }
-

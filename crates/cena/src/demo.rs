@@ -204,7 +204,9 @@ mod tests {
 
     #[test]
     fn a_path_through_the_sources_is_tidied() {
-        let roundabout = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(SCENE);
+        let roundabout = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../..")
+            .join(SCENE);
         let tidy = tidy_path(&roundabout);
         assert!(tidy.ends_with(SCENE), "{}", tidy.display());
         assert!(

@@ -60,4 +60,3 @@ pub fn image_size(
     }
     Ok((width, height))
 }
-
