@@ -33,6 +33,7 @@
 //! ```
 
 mod locate;
+mod query;
 
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -40,6 +41,7 @@ use std::path::{Path, PathBuf};
 use glam::Vec3;
 
 pub use locate::Dialect;
+pub use query::escape_attr;
 
 /// Why an edit, a load or a save did not happen. Errors about a place name
 /// it as `file:line:col`.
@@ -130,6 +132,14 @@ pub enum Edit {
         parent: ElemRef,
         index: usize,
         name: Option<String>,
+    },
+    /// Inserts `markup` (one element, checked to be well-formed; build
+    /// attribute values with [`escape_attr`]) as element child number
+    /// `index` of `parent`, in the file's indentation, like `InsertGroup`.
+    InsertElement {
+        parent: ElemRef,
+        index: usize,
+        markup: String,
     },
     /// Deletes the element, with its line when it stands alone on it.
     Delete { at: ElemRef },

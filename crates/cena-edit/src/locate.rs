@@ -124,7 +124,10 @@ fn at_error(file: &SourceFile, pos: usize, message: impl Into<String>) -> EditEr
 }
 
 /// Parses `file` for editing, keeping the repaired text in `holder`.
-fn parse<'a>(file: &'a SourceFile, holder: &'a mut String) -> Result<Parsed<'a>, EditError> {
+pub(crate) fn parse<'a>(
+    file: &'a SourceFile,
+    holder: &'a mut String,
+) -> Result<Parsed<'a>, EditError> {
     if let Stored::Other(encoding) = file.stored {
         return Err(EditError::Encoding {
             path: file.path.clone(),
@@ -170,11 +173,11 @@ pub(crate) fn dialect(file: &SourceFile) -> Option<Dialect> {
     }
 }
 
-fn elements<'a, 'i>(n: Node<'a, 'i>) -> impl Iterator<Item = Node<'a, 'i>> {
+pub(crate) fn elements<'a, 'i>(n: Node<'a, 'i>) -> impl Iterator<Item = Node<'a, 'i>> {
     n.children().filter(Node::is_element)
 }
 
-fn named(n: Node, name: &str) -> bool {
+pub(crate) fn named(n: Node, name: &str) -> bool {
     n.is_element() && n.tag_name().name().eq_ignore_ascii_case(name)
 }
 
@@ -263,7 +266,7 @@ impl Walk<'_, '_> {
 }
 
 /// The element `r` names in a parsed file.
-fn find<'a, 'i>(p: &'a Parsed<'i>, r: &ElemRef) -> Result<Node<'a, 'i>, EditError> {
+pub(crate) fn find<'a, 'i>(p: &'a Parsed<'i>, r: &ElemRef) -> Result<Node<'a, 'i>, EditError> {
     let mut n = p.xml.root_element();
     for &s in &r.steps {
         n = elements(n).nth(s).ok_or_else(|| EditError::NoElement {
@@ -279,7 +282,7 @@ pub(crate) fn plan(doc: &crate::Document, edit: &Edit) -> Result<Splice, EditErr
     let file_id = match edit {
         Edit::SetAttr { at, .. } | Edit::Delete { at } | Edit::Duplicate { at } => at.file,
         Edit::SetTransform { group, .. } => group.file,
-        Edit::InsertGroup { parent, .. } => parent.file,
+        Edit::InsertGroup { parent, .. } | Edit::InsertElement { parent, .. } => parent.file,
     };
     let file = doc.files.get(file_id).ok_or_else(|| EditError::NoElement {
         path: PathBuf::from(format!("file #{file_id}")),
@@ -307,6 +310,15 @@ pub(crate) fn plan(doc: &crate::Document, edit: &Edit) -> Result<Splice, EditErr
                 None => "<group/>".to_string(),
             };
             insert_child(&p, n, *index, &markup)
+        }
+        Edit::InsertElement {
+            parent,
+            index,
+            markup,
+        } => {
+            let n = find(&p, parent)?;
+            check_markup(file, n.range().start, markup)?;
+            insert_child(&p, n, *index, markup)
         }
         Edit::Delete { at } => {
             let n = find(&p, at)?;
@@ -356,8 +368,21 @@ pub(crate) fn plan(doc: &crate::Document, edit: &Edit) -> Result<Splice, EditErr
     })
 }
 
+/// Refuses markup that is not one well-formed element, so an insert can
+/// never leave the file unparseable.
+fn check_markup(file: &SourceFile, pos: usize, markup: &str) -> Result<(), EditError> {
+    match Xml::parse(markup) {
+        Ok(x) if x.root().children().count() == 1 => Ok(()),
+        _ => Err(at_error(
+            file,
+            pos,
+            format!("cannot insert `{markup}` (expected one well-formed element)"),
+        )),
+    }
+}
+
 /// Escapes a value for an attribute quoted with `quote`.
-fn escape(value: &str, quote: char) -> String {
+pub(crate) fn escape(value: &str, quote: char) -> String {
     let mut out = String::with_capacity(value.len());
     for c in value.chars() {
         match c {

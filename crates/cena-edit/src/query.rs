@@ -1,0 +1,135 @@
+//! Reading a document's elements (their children, attributes and tags) and
+//! the history and saving operations the viewer builds on: merging a drag
+//! into one undo step, and saving the scene under another name.
+
+use std::path::{Path, PathBuf};
+
+use crate::locate::{elements, find, named, parse};
+use crate::{Document, Edit, EditError, ElemRef};
+
+/// Escapes `value` for an attribute written in double quotes (for the
+/// markup of [`Edit::InsertElement`]).
+pub fn escape_attr(value: &str) -> String {
+    crate::locate::escape(value, '"')
+}
+
+impl Document {
+    /// The element children of `at` whose tag is `name` (case-insensitive,
+    /// as the loader reads tags), in document order. Empty when `at` names
+    /// nothing or its file does not parse.
+    pub fn children(&self, at: &ElemRef, name: &str) -> Vec<ElemRef> {
+        let Some(file) = self.files.get(at.file) else {
+            return Vec::new();
+        };
+        let mut holder = String::new();
+        let Ok(p) = parse(file, &mut holder) else {
+            return Vec::new();
+        };
+        let Ok(n) = find(&p, at) else {
+            return Vec::new();
+        };
+        elements(n)
+            .enumerate()
+            .filter(|(_, c)| named(*c, name))
+            .map(|(i, _)| {
+                let mut steps = at.steps.clone();
+                steps.push(i);
+                ElemRef {
+                    file: at.file,
+                    steps,
+                }
+            })
+            .collect()
+    }
+
+    /// The first child of `at` named `name`, if any.
+    pub fn child(&self, at: &ElemRef, name: &str) -> Option<ElemRef> {
+        self.children(at, name).into_iter().next()
+    }
+
+    /// The root element of file `file` (the scene is file 0).
+    pub fn root(file: crate::FileId) -> ElemRef {
+        ElemRef {
+            file,
+            steps: Vec::new(),
+        }
+    }
+
+    /// The value of attribute `name` of `at` (unescaped; the name matched
+    /// case-insensitively, as the loader does), if present.
+    pub fn attr(&self, at: &ElemRef, name: &str) -> Option<String> {
+        let file = self.files.get(at.file)?;
+        let mut holder = String::new();
+        let p = parse(file, &mut holder).ok()?;
+        let n = find(&p, at).ok()?;
+        n.attributes()
+            .find(|a| a.name().eq_ignore_ascii_case(name))
+            .map(|a| a.value().to_string())
+    }
+
+    /// The element's tag name, if `at` names an element.
+    pub fn tag(&self, at: &ElemRef) -> Option<String> {
+        let file = self.files.get(at.file)?;
+        let mut holder = String::new();
+        let p = parse(file, &mut holder).ok()?;
+        let n = find(&p, at).ok()?;
+        Some(n.tag_name().name().to_string())
+    }
+
+    /// The 1-based line of the element's start (for messages and the panel).
+    pub fn line_of(&self, at: &ElemRef) -> Option<u32> {
+        let file = self.files.get(at.file)?;
+        let mut holder = String::new();
+        let p = parse(file, &mut holder).ok()?;
+        let n = find(&p, at).ok()?;
+        Some(file.text[..n.range().start].matches('\n').count() as u32 + 1)
+    }
+
+    /// Applies `edit` in place of the last undo step: a gizmo drag or a
+    /// dragged number makes many edits, and one undo should take back the
+    /// whole gesture. The last step is undone and `edit` planned on the text
+    /// before it, so the caller must amend only with an edit that sets
+    /// absolute values on the same element as that step (the last one
+    /// wins). With nothing to amend it is [`Document::apply`]. On error the
+    /// document is as it was.
+    pub fn amend(&mut self, edit: Edit) -> Result<(), EditError> {
+        if !self.can_undo() {
+            return self.apply(edit);
+        }
+        let redo = std::mem::take(&mut self.redo);
+        self.undo()?;
+        match crate::locate::plan(self, &edit) {
+            Ok(splice) => {
+                self.splice(&splice);
+                self.undo.push(vec![splice]);
+                self.redo.clear();
+                Ok(())
+            }
+            Err(e) => {
+                self.redo()?;
+                self.redo = redo;
+                Err(e)
+            }
+        }
+    }
+
+    /// Writes the scene to `path` instead of its own file (changed includes
+    /// are written in place, as [`Document::save`] does), and from then on
+    /// the document is that file: later saves go there. Includes are found
+    /// relative to the scene's folder, so saving into another folder may
+    /// leave them behind; the paths written are returned.
+    pub fn save_as(&mut self, path: &Path) -> Result<Vec<PathBuf>, EditError> {
+        let bytes = self.files[0].bytes();
+        cena_io::write_bytes_atomic(path, &bytes).map_err(|reason| EditError::Io {
+            path: path.to_path_buf(),
+            reason,
+        })?;
+        let scene = &mut self.files[0];
+        scene.path = path.to_path_buf();
+        scene.key = crate::key(path);
+        scene.disk = bytes;
+        let mut written = vec![path.to_path_buf()];
+        written.extend(self.save()?);
+        Ok(written)
+    }
+}
