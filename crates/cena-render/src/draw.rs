@@ -6,7 +6,7 @@ use cena_scene::{Instance, Scene, TextureFilter};
 
 use crate::frame::{Frame, FrameStats, Shading};
 use crate::gpu::Gpu;
-use crate::pipelines::{PipelineKey, PipelineKind};
+use crate::pipelines::{PipelineKind, TargetKey};
 use crate::renderer::{RenderTarget, SceneRenderer};
 use crate::sky_cache::CachedSky;
 use crate::skybox::sky_filter;
@@ -69,8 +69,7 @@ impl SceneRenderer {
             self.targets = Some(Targets::new(&gpu.device, w, h, samples, target.format));
         }
         let lights = crate::pipelines::light_count_key(stats.lights);
-        let key = |kind| PipelineKey {
-            kind,
+        let key = TargetKey {
             format: target.format,
             samples,
             backface: o.backface,
@@ -81,7 +80,7 @@ impl SceneRenderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("cena frame"),
             });
-        let sky = self.sky_from_cache(gpu, &mut encoder, target, scene, frame, &key);
+        let sky = self.sky_from_cache(gpu, &mut encoder, target, scene, frame, key);
         let sky_copied = matches!(sky, CachedSky::Copied);
         stats.sky_reused = !matches!(sky, CachedSky::No);
         {
@@ -116,14 +115,14 @@ impl SceneRenderer {
             pass.set_bind_group(0, self.uniforms.bind_group(), &[]);
             stats.overlay_draw_calls += match &sky {
                 CachedSky::Copied => 0,
-                CachedSky::DrawBack(bind) => self.draw_sky_back(gpu, &mut pass, bind, &key),
+                CachedSky::DrawBack(bind) => self.draw_sky_back(gpu, &mut pass, bind, key),
                 CachedSky::No if o.skybox => {
-                    self.draw_skybox(gpu, &mut pass, scene, sky_filter(o.filter), &key)
+                    self.draw_skybox(gpu, &mut pass, scene, sky_filter(o.filter), key)
                 }
                 CachedSky::No => 0,
             };
-            stats.draw_calls += self.draw_models(gpu, &mut pass, frame, &key);
-            stats.overlay_draw_calls += self.draw_overlays(gpu, &mut pass, scene, frame, &key);
+            stats.draw_calls += self.draw_models(gpu, &mut pass, frame, key);
+            stats.overlay_draw_calls += self.draw_overlays(gpu, &mut pass, scene, frame, key);
         }
         gpu.queue.submit([encoder.finish()]);
     }
@@ -133,7 +132,7 @@ impl SceneRenderer {
         gpu: &Gpu,
         pass: &mut wgpu::RenderPass<'static>,
         frame: &Frame<'_>,
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        key: TargetKey,
     ) -> u32 {
         let wire = frame.options.wireframe;
         let bary = wire && !gpu.caps.polygon_mode_line;
@@ -157,7 +156,7 @@ impl SceneRenderer {
                     far,
                     specular,
                     lights: if far && frame.options.lighting {
-                        key(PipelineKind::Lines).lights
+                        key.lights
                     } else {
                         0
                     },
@@ -193,7 +192,7 @@ impl SceneRenderer {
                 };
                 let (buf, n) = mesh.wire_buffer(&gpu.device);
                 let buf = buf.clone();
-                let p = self.pipelines.get(&gpu.device, key(PipelineKind::WireBary));
+                let p = self.pipelines.get(&gpu.device, PipelineKind::WireBary, key);
                 pass.set_pipeline(&p);
                 pass.set_bind_group(1, &bind, &[]);
                 pass.set_vertex_buffer(0, buf.slice(..));
@@ -205,7 +204,7 @@ impl SceneRenderer {
                     (false, Shading::Gouraud) => PipelineKind::Gouraud { strip },
                     (false, Shading::Phong) => PipelineKind::Phong { strip },
                 };
-                let p = self.pipelines.get(&gpu.device, key(kind));
+                let p = self.pipelines.get(&gpu.device, kind, key);
                 pass.set_pipeline(&p);
                 pass.set_bind_group(1, &bind, &[]);
                 pass.set_vertex_buffer(0, vb.slice(..));
@@ -226,7 +225,7 @@ impl SceneRenderer {
         &mut self,
         gpu: &Gpu,
         pass: &mut wgpu::RenderPass<'static>,
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        key: TargetKey,
         bind: &wgpu::BindGroup,
         range: std::ops::Range<u32>,
         per_instance: bool,
@@ -234,13 +233,9 @@ impl SceneRenderer {
     ) -> u32 {
         use crate::impostor::{CORNERS, PER_DRAW};
         let pulled = !per_instance && self.impostors.pulls(self.prep.instance_buffer());
-        let p = self.impostors.get(
-            &gpu.device,
-            &mut self.pipelines.cache,
-            key(PipelineKind::Lines),
-            pulled,
-            variant,
-        );
+        let p = self
+            .impostors
+            .get(&gpu.device, &mut self.pipelines.cache, key, pulled, variant);
         pass.set_pipeline(&p);
         pass.set_bind_group(1, bind, &[]);
         if pulled
@@ -267,14 +262,14 @@ impl SceneRenderer {
         pass: &mut wgpu::RenderPass<'static>,
         scene: &Scene,
         frame: &Frame<'_>,
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        key: TargetKey,
     ) -> u32 {
         let o = frame.options;
         if !(o.axes || o.curves || o.normals || o.bounds) {
             return 0;
         }
         let mut calls = 0;
-        let p = self.pipelines.get(&gpu.device, key(PipelineKind::Lines));
+        let p = self.pipelines.get(&gpu.device, PipelineKind::Lines, key);
         pass.set_pipeline(&p);
         // The axes are tinted by the last model's texture (overlay.rs).
         let tint = o

@@ -19,7 +19,7 @@ use glam::Mat4;
 use crate::gpu::Gpu;
 use crate::gpu_types::InstanceRaw;
 use crate::pipelines::{
-    CacheKey, Family, PipelineCache, PipelineKey, Pipelines, color_target, depth_state, multisample,
+    CacheKey, Family, PipelineCache, Pipelines, TargetKey, color_target, depth_state, multisample,
 };
 use crate::shaders::{self, LightBinding};
 
@@ -204,20 +204,21 @@ impl Impostors {
             .is_some_and(|p| instances.size() <= p.max_binding)
     }
 
-    /// The pipeline for `key`'s target and samples, pulled or instanced,
-    /// of shader `variant`, from the renderer's one `cache`.
+    /// The pipeline for the frame's `target`, pulled or instanced, of
+    /// shader `variant`, from the renderer's one `cache`. Impostors cull
+    /// nothing (a quad faces the camera), so the target's culling is left
+    /// out of the key.
     pub fn get(
         &self,
         device: &wgpu::Device,
         cache: &mut PipelineCache,
-        key: PipelineKey,
+        target: TargetKey,
         pulled: bool,
         variant: Variant,
     ) -> wgpu::RenderPipeline {
-        let key = PipelineKey {
-            kind: crate::pipelines::PipelineKind::Lines,
+        let key = TargetKey {
             backface: false,
-            ..key
+            ..target
         };
         let pulled = pulled && self.pulled.is_some();
         let cache_key = CacheKey {
@@ -230,7 +231,7 @@ impl Impostors {
     fn build(
         &self,
         device: &wgpu::Device,
-        (key, pulled, variant): (PipelineKey, bool, Variant),
+        (key, pulled, variant): (TargetKey, bool, Variant),
     ) -> wgpu::RenderPipeline {
         let flag = |b: bool| if b { 1.0 } else { 0.0 };
         let constants = [
@@ -347,8 +348,7 @@ mod tests {
         let pipelines = Pipelines::new(&gpu.device, LightBinding::Storage);
         let impostors = Impostors::new(&gpu, &pipelines);
         let mut cache = PipelineCache::default();
-        let key = PipelineKey {
-            kind: crate::pipelines::PipelineKind::Lines,
+        let key = TargetKey {
             format: wgpu::TextureFormat::Rgba8Unorm,
             samples: 1,
             backface: true,

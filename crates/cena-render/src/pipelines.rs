@@ -1,6 +1,8 @@
 //! Render pipelines, created on first use and kept per (kind, target format,
-//! sample count, back-face culling), so the viewer's surface format and the
-//! offscreen Rgba8Unorm share one renderer.
+//! sample count, back-face culling, light count), so the viewer's surface
+//! format and the offscreen Rgba8Unorm share one renderer. A frame works
+//! out its [`TargetKey`] once and passes that value to whatever builds a
+//! pipeline; each asks for its own [`PipelineKind`] with it.
 
 use std::collections::HashMap;
 
@@ -75,6 +77,7 @@ pub(crate) enum PipelineKind {
     },
     /// Barycentric-edge wireframe on an expanded triangle list.
     WireBary,
+    /// The overlay's line lists (axes, curves, normals, bounds).
     Lines,
     /// `clockwise_front`: the box is seen from inside (`culling="inverted"`).
     SkyBox {
@@ -109,9 +112,11 @@ impl PipelineKind {
     }
 }
 
+/// What every pipeline of a frame shares beyond its kind: the target it
+/// draws into and the frame's specialisation. Worked out once per frame
+/// and passed by value to the scene, sky and impostor draws.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub(crate) struct PipelineKey {
-    pub kind: PipelineKind,
+pub(crate) struct TargetKey {
     pub format: wgpu::TextureFormat,
     pub samples: u32,
     pub backface: bool,
@@ -127,7 +132,7 @@ pub(crate) const LIGHTS_DYNAMIC: u32 = u32::MAX;
 /// count; more lights share the dynamic loop.
 pub(crate) const MAX_SPECIALISED_LIGHTS: u32 = 8;
 
-/// The `lights` of a pipeline key for a frame with `count` lights.
+/// The `lights` of a [`TargetKey`] for a frame with `count` lights.
 pub(crate) fn light_count_key(count: u32) -> u32 {
     if count <= MAX_SPECIALISED_LIGHTS {
         count
@@ -137,16 +142,16 @@ pub(crate) fn light_count_key(count: u32) -> u32 {
 }
 
 /// The pipeline-overridable constant every lit shader module declares.
-pub(crate) fn light_constant(key: &PipelineKey) -> (&'static str, f64) {
-    ("LIGHT_COUNT", f64::from(key.lights))
+pub(crate) fn light_constant(target: &TargetKey) -> (&'static str, f64) {
+    ("LIGHT_COUNT", f64::from(target.lights))
 }
 
 /// Which shaders a cached pipeline comes from, with what picks its entry
 /// points beyond the target: with the target, the key of the one cache.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub(crate) enum Family {
-    /// The mesh, wire, line and sky pipelines of [`Pipelines`] (`kind`).
-    Scene,
+    /// The mesh, wire, line and sky pipelines of [`Pipelines`].
+    Scene(PipelineKind),
     /// Sphere impostors (`impostor.rs`), read from storage or instanced.
     Impostor {
         pulled: bool,
@@ -173,7 +178,7 @@ pub(crate) struct ImpostorVariant {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub(crate) struct CacheKey {
     pub family: Family,
-    pub target: PipelineKey,
+    pub target: TargetKey,
 }
 
 /// The renderer's one pipeline cache: every pipeline the scene and
@@ -283,26 +288,33 @@ impl Pipelines {
         }
     }
 
-    /// The pipeline for `key`, built on first use.
-    pub fn get(&mut self, device: &wgpu::Device, key: PipelineKey) -> wgpu::RenderPipeline {
+    /// The pipeline of `kind` for `target`, built on first use.
+    pub fn get(
+        &mut self,
+        device: &wgpu::Device,
+        kind: PipelineKind,
+        target: TargetKey,
+    ) -> wgpu::RenderPipeline {
         let (modules, layout) = (&self.modules, &self.layout);
         let cache_key = CacheKey {
-            family: Family::Scene,
-            target: key,
+            family: Family::Scene(kind),
+            target,
         };
         self.cache
-            .get_or_build(cache_key, |_| build(device, modules, layout, key))
+            .get_or_build(cache_key, |_| build(device, modules, layout, kind, target))
     }
 }
 
-/// Builds the scene pipeline `key` from the shader modules and layout.
+/// Builds the scene pipeline of `kind` for `key` from the shader modules
+/// and layout.
 fn build(
     device: &wgpu::Device,
     modules: &HashMap<ShaderKind, wgpu::ShaderModule>,
     pipeline_layout: &wgpu::PipelineLayout,
-    key: PipelineKey,
+    kind: PipelineKind,
+    key: TargetKey,
 ) -> wgpu::RenderPipeline {
-    let spec = Spec::of(key);
+    let spec = Spec::of(kind, key);
     let module = &modules[&spec.shader];
     let mut buffers: Vec<Option<wgpu::VertexBufferLayout>> = Vec::new();
     match spec.vertices {
@@ -325,7 +337,7 @@ fn build(
         ..Default::default()
     };
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(&format!("cena {:?}", key.kind)),
+        label: Some(&format!("cena {kind:?}")),
         layout: Some(pipeline_layout),
         vertex: wgpu::VertexState {
             module,
@@ -366,7 +378,7 @@ struct Spec {
 }
 
 impl Spec {
-    fn of(key: PipelineKey) -> Self {
+    fn of(kind: PipelineKind, key: TargetKey) -> Self {
         let cull = key.backface.then_some(wgpu::Face::Back);
         let tri = |strip: bool, cull, front_face, polygon_mode| wgpu::PrimitiveState {
             topology: if strip {
@@ -392,7 +404,7 @@ impl Spec {
         };
         use PipelineKind as K;
         use ShaderKind as S;
-        match key.kind {
+        match kind {
             K::Gouraud { strip } => spec(
                 S::Lit,
                 "vs_gouraud",
@@ -497,17 +509,16 @@ mod tests {
                     for (samples, backface, lights) in
                         [(1, true, 0), (4, false, 3), (1, true, LIGHTS_DYNAMIC)]
                     {
-                        let key = PipelineKey {
-                            kind,
+                        let key = TargetKey {
                             format,
                             samples,
                             backface,
                             lights,
                         };
                         let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
-                        pipelines.get(&gpu.device, key);
+                        pipelines.get(&gpu.device, kind, key);
                         let err = pollster::block_on(scope.pop());
-                        assert!(err.is_none(), "{key:?} with {binding:?}: {err:?}");
+                        assert!(err.is_none(), "{kind:?} {key:?} with {binding:?}: {err:?}");
                     }
                 }
             }

@@ -306,18 +306,18 @@ impl SceneRenderer {
 
     /// Builds the pipelines the first frame will need, so it is not slow.
     fn warm_up(&mut self, gpu: &Gpu, format: wgpu::TextureFormat, lights: usize) {
-        use crate::pipelines::{PipelineKey, PipelineKind};
+        use crate::pipelines::{PipelineKind, TargetKey};
         let lights =
             crate::pipelines::light_count_key(lights.min(self.uniforms.max_lights()) as u32);
+        let target = TargetKey {
+            format,
+            samples: 1,
+            backface: true,
+            lights,
+        };
         for strip in [true, false] {
-            let key = PipelineKey {
-                kind: PipelineKind::Gouraud { strip },
-                format,
-                samples: 1,
-                backface: true,
-                lights,
-            };
-            self.pipelines.get(&gpu.device, key);
+            self.pipelines
+                .get(&gpu.device, PipelineKind::Gouraud { strip }, target);
         }
     }
 

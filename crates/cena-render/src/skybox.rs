@@ -6,7 +6,7 @@ use glam::{Mat4, Vec3};
 
 use crate::frame::Frame;
 use crate::gpu::Gpu;
-use crate::pipelines::{PipelineKey, PipelineKind};
+use crate::pipelines::{PipelineKind, TargetKey};
 use crate::renderer::SceneRenderer;
 use crate::sky_cache::{CachedSky, KeptSky, SkyKey, SkySource};
 
@@ -47,7 +47,7 @@ impl SceneRenderer {
         pass: &mut wgpu::RenderPass<'static>,
         scene: &Scene,
         filter: TextureFilter,
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        key: TargetKey,
     ) -> u32 {
         match &scene.skybox {
             None => 0,
@@ -84,9 +84,9 @@ impl SceneRenderer {
         pass: &mut wgpu::RenderPass<'_>,
         texture: cena_scene::TextureId,
         filter: TextureFilter,
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        key: TargetKey,
     ) -> u32 {
-        let p = self.pipelines.get(&gpu.device, key(PipelineKind::Equirect));
+        let p = self.pipelines.get(&gpu.device, PipelineKind::Equirect, key);
         pass.set_pipeline(&p);
         pass.set_bind_group(1, self.texture_bind_group(Some(texture), true, filter), &[]);
         pass.draw(0..3, 0..1);
@@ -100,7 +100,7 @@ impl SceneRenderer {
         model: cena_scene::MeshId,
         culling: Culling,
         binds: &[wgpu::BindGroup],
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        key: TargetKey,
     ) -> u32 {
         let overlay = self.overlay.instances().clone();
         let Some(mesh) = self.mesh_mut(model) else {
@@ -113,7 +113,7 @@ impl SceneRenderer {
             strip,
             clockwise_front: culling == Culling::Inverted,
         };
-        let p = self.pipelines.get(&gpu.device, key(kind));
+        let p = self.pipelines.get(&gpu.device, kind, key);
         pass.set_pipeline(&p);
         pass.set_vertex_buffer(0, vb.slice(..));
         pass.set_vertex_buffer(1, overlay.slice(..));
@@ -145,12 +145,12 @@ impl SceneRenderer {
         target: &crate::renderer::RenderTarget<'_>,
         scene: &Scene,
         frame: &Frame<'_>,
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        key: TargetKey,
     ) -> CachedSky {
         let Some(sky) = &scene.skybox else {
             return CachedSky::No;
         };
-        if !frame.options.skybox || key(PipelineKind::Equirect).samples > 1 {
+        if !frame.options.skybox || key.samples > 1 {
             return CachedSky::No;
         }
         let want = SkyKey {
@@ -196,9 +196,9 @@ impl SceneRenderer {
         gpu: &Gpu,
         pass: &mut wgpu::RenderPass<'static>,
         bind: &wgpu::BindGroup,
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        key: TargetKey,
     ) -> u32 {
-        let p = self.pipelines.get(&gpu.device, key(PipelineKind::SkyCopy));
+        let p = self.pipelines.get(&gpu.device, PipelineKind::SkyCopy, key);
         pass.set_pipeline(&p);
         pass.set_bind_group(1, bind, &[]);
         pass.draw(0..3, 0..1);
@@ -211,7 +211,7 @@ impl SceneRenderer {
         encoder: &mut wgpu::CommandEncoder,
         want: SkyKey,
         target: &crate::renderer::RenderTarget<'_>,
-        key: &dyn Fn(PipelineKind) -> PipelineKey,
+        key: TargetKey,
     ) -> KeptSky {
         let reuse = self
             .sky_cache
