@@ -240,10 +240,10 @@ impl Impostors {
         ];
         let name = match (variant.far, variant.textured) {
             (true, textured) => crate::impostor_far::variant_name(textured, variant.lights),
-            (false, true) => "impostor".to_string(),
-            (false, false) => "impostor_plain".to_string(),
+            (false, true) => "impostor",
+            (false, false) => "impostor_plain",
         };
-        let (vs_pulled, vs_instanced, fs) = entry_points(&name);
+        let (vs_pulled, vs_instanced, fs) = entry_points(name);
         let options = wgpu::PipelineCompilationOptions {
             constants: &constants,
             ..Default::default()

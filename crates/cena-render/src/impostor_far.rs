@@ -1,14 +1,15 @@
 //! Sphere impostors lit from afar (`shaders/impostor_far.wgsl`): when a
-//! frame's lights allow it, and the WGSL of its entry points.
+//! frame's lights allow it, and which shader variant a group takes.
 //!
 //! Every varying costs a software rasteriser per triangle (set-up) and per
 //! block of pixels (interpolation), whether the fragment shader reads it or
 //! not: on the 4,096-sphere grid, dropping the unused ones (a second
 //! light's, the texture axes of an untextured group) took the frame from
-//! about 50 to 66 fps. So each (textured, light count) pair gets its own
-//! varyings and entry points, generated here into one module.
-
-use std::fmt::Write;
+//! about 50 to 66 fps. So each (textured, light count) pair has its own
+//! varyings and entry points, written out in the static
+//! `shaders/impostor_far_variants.wgsl` (override constants cannot change
+//! a struct); the pipeline picks one by entry point and specialises the
+//! rest with override constants, as every other pipeline does.
 
 use glam::Vec3;
 
@@ -75,133 +76,18 @@ impl FarLights {
     }
 }
 
-/// The name of the variant for `textured` models under `lights` lights
-/// (its entry points: `impostor::entry_points`).
-pub(crate) fn variant_name(textured: bool, lights: u32) -> String {
-    format!(
-        "far_{}{lights}",
-        if textured { "textured" } else { "plain" }
-    )
-}
+/// The far-lit variants, by light count: their names in
+/// shaders/impostor_far_variants.wgsl (entry points:
+/// `impostor::entry_points`).
+const PLAIN: [&str; FAR_LIGHTS + 1] = ["far_plain0", "far_plain1", "far_plain2"];
+const TEXTURED: [&str; FAR_LIGHTS + 1] = ["far_textured0", "far_textured1", "far_textured2"];
 
-/// The varyings and entry points of every variant; `pulled` adds the
-/// vertex stages that read instances from storage (impostor_pull.wgsl
-/// must come first).
-pub(crate) fn wgsl(pulled: bool) -> String {
-    let mut out = String::new();
-    for textured in [false, true] {
-        for lights in 0..=FAR_LIGHTS as u32 {
-            variant(&mut out, textured, lights, pulled);
-        }
-    }
-    out
-}
-
-fn variant(out: &mut String, textured: bool, lights: u32, pulled: bool) {
-    let name = variant_name(textured, lights);
-    let ty = format!("Out_{name}");
-    varyings(out, &ty, textured, lights);
-    vertex_stages(out, &name, &ty, textured, lights, pulled);
-    fragment_stage(out, &name, &ty, textured, lights);
-}
-
-/// The variant's vertex-to-fragment struct: only what its fragment reads.
-fn varyings(out: &mut String, ty: &str, textured: bool, lights: u32) {
-    let _ = write!(
-        out,
-        "struct {ty} {{\n    @builtin(position) clip: vec4<f32>,\n    \
-         @location(0) on_ray: vec3<f32>,\n    \
-         @location(1) @interpolate(flat) sphere: vec4<f32>,\n    \
-         @location(2) @interpolate(flat) base: vec4<f32>,\n"
-    );
-    let mut loc = 3;
-    if textured {
-        for axis in ["x", "y", "z"] {
-            let _ = writeln!(
-                out,
-                "    @location({loc}) @interpolate(flat) axis_{axis}: vec3<f32>,"
-            );
-            loc += 1;
-        }
-    }
-    for j in 0..lights {
-        for part in ["a", "b", "c"] {
-            let _ = writeln!(
-                out,
-                "    @location({loc}) @interpolate(flat) {part}{j}: vec4<f32>,"
-            );
-            loc += 1;
-        }
-    }
-    out.push_str("};\n\n");
-}
-
-/// The shared vertex function and its instanced and pulled entry points.
-fn vertex_stages(
-    out: &mut String,
-    name: &str,
-    ty: &str,
-    textured: bool,
-    lights: u32,
-    pulled: bool,
-) {
-    let _ = write!(
-        out,
-        "fn {name}_vertex(k: u32, i: InstanceIn) -> {ty} {{\n    \
-         let q = impostor_quad(k, i);\n    let m = impostor_material(i);\n    \
-         var base = select(far_base(m), m.diffuse, globals.flags.y == 0u);\n"
-    );
-    for j in 0..lights {
-        let _ = writeln!(
-            out,
-            "    let l{j} = far_light({j}u, q.sphere.xyz, m);\n    base += l{j}.ambient;"
-        );
-    }
-    let _ = write!(
-        out,
-        "    return {ty}(q.clip, q.on_ray, q.sphere, vec4<f32>(base, m.shininess)"
-    );
-    if textured {
-        out.push_str(", q.axis_x, q.axis_y, q.axis_z");
-    }
-    for j in 0..lights {
-        let _ = write!(out, ", l{j}.l_kd_r, l{j}.h_kd_g, l{j}.ks_kd_b");
-    }
-    out.push_str(");\n}\n\n");
-
-    let _ = write!(
-        out,
-        "@vertex\nfn vs_{name}(@builtin(vertex_index) k: u32, i: InstanceIn) -> {ty} {{\n    \
-         return {name}_vertex(k, i);\n}}\n\n"
-    );
-    if pulled {
-        let _ = write!(
-            out,
-            "@vertex\nfn vs_{name}_pulled(@builtin(vertex_index) k: u32) -> {ty} {{\n    \
-             return {name}_vertex(k, instance_from_store(impostor_instances[k / 6u]));\n}}\n\n"
-        );
-    }
-}
-
-/// The fragment entry point: the ray cast, one term per light, the texel.
-fn fragment_stage(out: &mut String, name: &str, ty: &str, textured: bool, lights: u32) {
-    let _ = write!(
-        out,
-        "@fragment\nfn fs_{name}(f: {ty}) -> ImpostorFragment {{\n    \
-         let r = ray_hit(f.on_ray, f.sphere);\n    var c = f.base.xyz;\n"
-    );
-    for j in 0..lights {
-        let _ = writeln!(
-            out,
-            "    c += far_term(r.normal, f.a{j}, f.b{j}, f.c{j}, f.base.w);"
-        );
-    }
-    if textured {
-        out.push_str("    let t = impostor_texel(r.normal, f.axis_x, f.axis_y, f.axis_z);\n");
-    } else {
-        out.push_str("    let t = vec3<f32>(1.0);\n");
-    }
-    out.push_str("    return far_fragment(r, c, t);\n}\n\n");
+/// The name of the variant for `textured` models under `lights` lights (at
+/// most [`FAR_LIGHTS`]; more use the last, which [`FarLights::of`] never
+/// lets happen).
+pub(crate) fn variant_name(textured: bool, lights: u32) -> &'static str {
+    let names = if textured { &TEXTURED } else { &PLAIN };
+    names[(lights as usize).min(FAR_LIGHTS)]
 }
 
 #[cfg(test)]
@@ -238,18 +124,26 @@ mod tests {
         assert!(FarLights::of(&[spot(180.0)], true).is_some_and(|f| f.far_from(Vec3::ZERO, 1.0)));
     }
 
+    /// The static variants match `FAR_LIGHTS`: every (textured, light
+    /// count) has its entry points, and the instanced module has no pulled
+    /// stage (an adapter without storage in the vertex stage compiles it).
     #[test]
     fn every_variant_has_its_entry_points() {
-        let src = wgsl(true);
+        use crate::shaders::{LightBinding, impostor_source};
+        let src = impostor_source(LightBinding::Storage, true);
+        let instanced = impostor_source(LightBinding::Storage, false);
         for textured in [false, true] {
             for lights in 0..=FAR_LIGHTS as u32 {
-                let (pulled, instanced, fragment) =
-                    crate::impostor::entry_points(&variant_name(textured, lights));
-                for e in [pulled, instanced, fragment] {
+                let (pulled, vs, fs) =
+                    crate::impostor::entry_points(variant_name(textured, lights));
+                for e in [&pulled, &vs, &fs] {
                     assert!(src.contains(&format!("fn {e}(")), "{e}");
+                }
+                for e in [&vs, &fs] {
+                    assert!(instanced.contains(&format!("fn {e}(")), "{e}");
                 }
             }
         }
-        assert!(!wgsl(false).contains("_pulled("));
+        assert!(!instanced.contains("_pulled("));
     }
 }

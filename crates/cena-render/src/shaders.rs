@@ -10,6 +10,7 @@ const LINES: &str = include_str!("shaders/lines.wgsl");
 const SKY: &str = include_str!("shaders/sky.wgsl");
 const IMPOSTOR: &str = include_str!("shaders/impostor.wgsl");
 const IMPOSTOR_FAR: &str = include_str!("shaders/impostor_far.wgsl");
+const IMPOSTOR_FAR_VARIANTS: &str = include_str!("shaders/impostor_far_variants.wgsl");
 const IMPOSTOR_PULL: &str = include_str!("shaders/impostor_pull.wgsl");
 
 /// How the shaders see the light list.
@@ -61,13 +62,15 @@ pub(crate) fn source(kind: ShaderKind, lights: LightBinding) -> String {
 /// read storage buffers there may compile.
 pub(crate) fn impostor_source(lights: LightBinding, pulled: bool) -> String {
     let lit = source(ShaderKind::Lit, lights);
-    if pulled {
-        let far = crate::impostor_far::wgsl(true);
-        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_FAR}\n{IMPOSTOR_PULL}\n{far}")
-    } else {
-        let far = crate::impostor_far::wgsl(false);
-        format!("{lit}\n{IMPOSTOR}\n{IMPOSTOR_FAR}\n{far}")
-    }
+    let pull = if pulled { IMPOSTOR_PULL } else { "" };
+    [
+        lit.as_str(),
+        IMPOSTOR,
+        IMPOSTOR_FAR,
+        IMPOSTOR_FAR_VARIANTS,
+        pull,
+    ]
+    .join("\n")
 }
 
 #[cfg(test)]
