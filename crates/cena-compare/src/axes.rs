@@ -53,6 +53,8 @@ pub struct AxisLine {
 /// What [`detect_axes`] found, per colour: X (red), Y (green), Z (blue).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axes {
+    /// The strongest line of each colour, X, Y, Z in that order; `None`
+    /// when the picture has too few pixels of that colour for a line.
     pub lines: [Option<AxisLine>; 3],
     /// Whether the picture shows the axes.
     pub shown: bool,

@@ -77,8 +77,11 @@ pub enum Frame {
     /// A title bar `rows` high starting at row `top`, of this colour (its
     /// middle row's dominant colour).
     TitleBar {
+        /// First row of the title bar in the screenshot.
         top: u32,
+        /// Height of the title bar in pixels.
         rows: u32,
+        /// RGB of its middle row's dominant colour.
         colour: [u8; 3],
     },
 }

@@ -40,10 +40,12 @@ impl Mask {
         })
     }
 
+    /// Columns in the mask, the width of the image it was made from.
     pub fn width(&self) -> u32 {
         self.width
     }
 
+    /// Rows in the mask, the height of the image it was made from.
     pub fn height(&self) -> u32 {
         self.height
     }

@@ -27,7 +27,9 @@ pub struct LineScore {
     pub recall: f64,
     /// Harmonic mean of precision and recall.
     pub f_score: f64,
+    /// Line pixels in our mask.
     pub ours_pixels: u64,
+    /// Line pixels in the reference mask.
     pub reference_pixels: u64,
 }
 
@@ -120,7 +122,9 @@ pub struct SurfaceScore {
     /// Mean RGB error (0–1) on the intersection of the masks; 0 when both
     /// images are entirely black, 1 when they cover disjoint pixels.
     pub mean_rgb_error: f64,
+    /// Non-black pixels in our image.
     pub ours_pixels: u64,
+    /// Non-black pixels in the reference image.
     pub reference_pixels: u64,
 }
 
@@ -159,6 +163,8 @@ pub struct Stats {
     pub max_abs: f64,
     /// Fraction of pixels with some channel differing by more than the slack.
     pub fraction_differing: f64,
+    /// Pixels compared (width × height); 0 for empty images, whose
+    /// fractions are then 0.
     pub pixels: u64,
 }
 

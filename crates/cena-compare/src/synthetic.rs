@@ -9,6 +9,7 @@ use image::{Rgba, RgbaImage};
 /// How a title bar is filled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TitleFill {
+    /// One RGB colour over the whole bar.
     Solid([u8; 3]),
     /// A vertical gradient from the top row's colour to the bottom row's.
     Gradient([u8; 3], [u8; 3]),
@@ -19,6 +20,7 @@ pub enum TitleFill {
 pub struct WindowStyle {
     /// Title bar rows (0: no title bar).
     pub title_rows: u32,
+    /// The title bar's background.
     pub title: TitleFill,
     /// The title text's and buttons' colour.
     pub text: [u8; 3],

@@ -11,26 +11,40 @@ pub enum MeshError {
     /// parameter as the course command line calls it.
     #[error("{name} = {value}: {allowed}")]
     InvalidParameter {
+        /// The parameter's name (`radius`, `slices`, `R + r`, …).
         name: &'static str,
+        /// The value given, as text.
         value: String,
+        /// What the parameter accepts, as a phrase for the message.
         allowed: String,
     },
     /// Text that does not fit the expected grammar.
     #[error("{}:{line}:{col}: {message}", path.display())]
     Syntax {
+        /// The file being read.
         path: PathBuf,
+        /// 1-based line of the problem.
         line: usize,
+        /// 1-based column of the problem, in bytes from the line's start.
         col: usize,
+        /// What was expected and what was found.
         message: String,
     },
     /// A file that is structurally wrong in a way without one position
     /// (binary formats, counts that disagree with the data).
     #[error("{}: {message}", path.display())]
-    Invalid { path: PathBuf, message: String },
+    Invalid {
+        /// The file being read.
+        path: PathBuf,
+        /// What is wrong with it.
+        message: String,
+    },
     /// The operating system refused a read or a write.
     #[error("{}: {error}", path.display())]
     Io {
+        /// The file that could not be read or written.
         path: PathBuf,
+        /// The operating system's error.
         error: std::io::Error,
     },
     /// A request bigger than the vertex limit; pass `--force` (or a larger
@@ -38,10 +52,18 @@ pub enum MeshError {
     #[error(
         "this would create about {estimate} vertices, more than the limit of {limit}; use --force to build it anyway"
     )]
-    TooLarge { estimate: u64, limit: u64 },
+    TooLarge {
+        /// How many vertices the request would create.
+        estimate: u64,
+        /// The limit it exceeds: the caller's, or the 32-bit index limit.
+        limit: u64,
+    },
     /// The extension does not name a format this crate knows.
     #[error("{}: unknown model format (expected .3d, .obj, .ply, .glb or .gltf)", path.display())]
-    UnknownFormat { path: PathBuf },
+    UnknownFormat {
+        /// The file whose extension was not recognised.
+        path: PathBuf,
+    },
 }
 
 impl MeshError {

@@ -9,12 +9,18 @@ use bytemuck::{Pod, Zeroable};
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
 pub struct Vertex {
+    /// Position in model space, in scene units (byte offset 0).
     pub position: [f32; 3],
+    /// Normal for lighting (byte offset 12); unit length in everything the
+    /// generators and readers produce.
     pub normal: [f32; 3],
+    /// Texture coordinates `(s, t)` with the origin at the image's bottom
+    /// left, as in OpenGL (byte offset 24).
     pub uv: [f32; 2],
 }
 
 impl Vertex {
+    /// A vertex from its three attributes, usable in `const` tables.
     pub const fn new(position: [f32; 3], normal: [f32; 3], uv: [f32; 2]) -> Self {
         Self {
             position,
@@ -38,7 +44,10 @@ pub enum Primitives {
 /// from outside (OpenGL's default front face).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mesh {
+    /// The vertices the indices of `primitives` refer to.
     pub vertices: Vec<Vertex>,
+    /// Triangles as strips or a list; every index must be below
+    /// `vertices.len()` (the readers reject files that break this).
     pub primitives: Primitives,
 }
 

@@ -17,46 +17,82 @@ pub const DEFAULT_VERTEX_LIMIT: u64 = 50_000_000;
 /// each direction.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Shape {
+    /// A square in the XZ plane, centred, facing +Y (`generator plane`).
     Plane {
+        /// Side of the square.
         length: f32,
+        /// Quads along each side (at least 1).
         divisions: u32,
     },
+    /// An axis-aligned box centred at the origin (`generator box`).
     Box {
+        /// Side along X.
         x: f32,
+        /// Side along Y.
         y: f32,
+        /// Side along Z.
         z: f32,
+        /// Quads along each edge of every face (at least 1).
         divisions: u32,
     },
+    /// A sphere centred at the origin (`generator sphere`).
     Sphere {
+        /// Distance from the centre to the surface.
         radius: f32,
+        /// Divisions around Y (at least 3).
         slices: u32,
+        /// Divisions from pole to pole (at least 2).
         stacks: u32,
     },
+    /// A cone with its base on the XZ plane and its apex at `y = height`
+    /// (`generator cone`).
     Cone {
+        /// Radius of the base disc.
         radius: f32,
+        /// Height of the apex above the base.
         height: f32,
+        /// Divisions around Y (at least 3).
         slices: u32,
+        /// Divisions from base to apex (at least 1).
         stacks: u32,
     },
+    /// A capped cylinder about Y, centred at the origin (`generator cylinder`).
     Cylinder {
+        /// Radius of the side and the caps.
         radius: f32,
+        /// Full height, from `-height/2` to `+height/2`.
         height: f32,
+        /// Divisions around Y (at least 3).
         slices: u32,
+        /// Divisions along the height (at least 1).
         stacks: u32,
     },
+    /// A torus about Y (`generator torus R r SLICES STACKS`).
     Torus {
+        /// From the centre to the middle of the tube (`R`).
         major: f32,
+        /// Radius of the tube (`r`); must be smaller than `major`.
         minor: f32,
+        /// Divisions around Y (at least 3).
         slices: u32,
+        /// Divisions around the tube (at least 3).
         stacks: u32,
     },
+    /// A flat two-sided annulus in the XZ plane, as for planet rings
+    /// (`generator ring`); `inner` 0 makes a disc.
     Ring {
+        /// Radius of the hole (`Rin`, 0 or more).
         inner: f32,
+        /// Radius of the outer rim (`Rout`), greater than `inner`.
         outer: f32,
+        /// Divisions around Y (at least 3).
         slices: u32,
     },
+    /// Bézier patches read from a `.patch` file (`generator patch`).
     Patch {
+        /// The patches to tessellate; at least one.
         patches: PatchSet,
+        /// Quads along each side of every patch (at least 1).
         tessellation: u32,
     },
 }

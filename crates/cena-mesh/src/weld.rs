@@ -10,7 +10,11 @@ use crate::{Mesh, Primitives, Vertex};
 /// Triangles over welded positions.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Welded {
+    /// One position per welded vertex: the first of each group met, in
+    /// mesh order.
     pub positions: Vec<[f32; 3]>,
+    /// The mesh's triangles as indices into `positions`, winding kept;
+    /// those that collapsed to a line or a point are dropped.
     pub triangles: Vec<[u32; 3]>,
 }
 
@@ -88,6 +92,8 @@ pub struct EdgeReport {
 }
 
 impl EdgeReport {
+    /// No holes, no edge shared by more than two triangles and no flipped
+    /// neighbour: a closed, consistently oriented surface.
     pub fn is_watertight(&self) -> bool {
         *self == Self::default()
     }

@@ -10,8 +10,13 @@ use crate::workspace_root;
 /// (`line:col`) and a fragment of its text.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ExpectedWarning {
+    /// The file's name inside [`corpus`] (`….xml` or `….3d`).
     pub file: String,
+    /// Where the warning points, `line:col` as the table writes it;
+    /// [`mismatch`]'s `place` turns it into the prefix the warning must
+    /// start with.
     pub at: String,
+    /// Text the warning must contain somewhere (not the whole message).
     pub fragment: String,
 }
 

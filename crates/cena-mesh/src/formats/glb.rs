@@ -38,13 +38,20 @@ pub struct GlbBuilder {
 /// material) can share the same vertex and index data.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct GlbGeometry {
+    /// Accessor of the `VEC3` positions (with min/max), glTF's `POSITION`.
     pub position: usize,
+    /// Accessor of the `VEC3` normals, glTF's `NORMAL`.
     pub normal: usize,
+    /// Accessor of the `VEC2` texture coordinates (v already flipped to
+    /// glTF's top-left origin), glTF's `TEXCOORD_0`.
     pub uv: usize,
+    /// Accessor of the `u32` triangle-list indices.
     pub indices: usize,
 }
 
 impl GlbBuilder {
+    /// An empty document with an empty binary buffer; add objects, then
+    /// [`GlbBuilder::finish`].
     pub fn new() -> Self {
         Self::default()
     }

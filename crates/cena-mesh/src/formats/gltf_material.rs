@@ -18,19 +18,28 @@ pub const DIELECTRIC_F0: f32 = 0.04;
 /// which this crate does not depend on).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GlMaterial {
+    /// Colour reflected from the lights, by the angle to each.
     pub diffuse: Vec3,
+    /// Colour reflected from the scene's ambient light.
     pub ambient: Vec3,
+    /// Colour of the highlight.
     pub specular: Vec3,
+    /// Colour the surface gives off on its own, lit or not.
     pub emissive: Vec3,
+    /// Blinn-Phong exponent of the highlight, OpenGL's 0–128 (higher is
+    /// sharper).
     pub shininess: f32,
 }
 
 /// How a texture repeats outside 0–1; wgpu has all three of glTF's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum TextureWrap {
+    /// The image tiles (glTF's default, `REPEAT`).
     #[default]
     Repeat,
+    /// Coordinates outside 0–1 take the edge texel (`CLAMP_TO_EDGE`).
     ClampToEdge,
+    /// The image tiles, every other copy mirrored (`MIRRORED_REPEAT`).
     MirroredRepeat,
 }
 
@@ -39,7 +48,9 @@ pub enum TextureWrap {
 pub struct GltfTexture {
     /// Index into [`super::GltfModel::images`].
     pub image: usize,
+    /// How the texture repeats along `s` (u, across the image).
     pub wrap_s: TextureWrap,
+    /// How the texture repeats along `t` (v, up and down the image).
     pub wrap_t: TextureWrap,
     /// `KHR_texture_transform` as a matrix on glTF UVs; the reader has
     /// already applied it to the part's texture coordinates.
@@ -51,15 +62,22 @@ pub struct GltfTexture {
 pub struct GltfMaterial {
     /// The material's index in the file.
     pub index: usize,
+    /// The material's `name` in the file, for messages; glTF does not
+    /// require one.
     pub name: Option<String>,
     /// RGBA, linear, 0–1; alpha is read but not drawn.
     pub base_color: [f32; 4],
     /// `emissiveFactor` times `KHR_materials_emissive_strength`.
     pub emissive: [f32; 3],
+    /// `metallicFactor`, 0 (dielectric) to 1 (metal), as read (not clamped).
     pub metallic: f32,
+    /// `roughnessFactor`, 0 (mirror) to 1 (fully rough), as read (not
+    /// clamped).
     pub roughness: f32,
     /// `KHR_materials_unlit`.
     pub unlit: bool,
+    /// The base-colour texture; `None` when there is none or it reads a UV
+    /// set other than the first (the reader then warns).
     pub base_color_texture: Option<GltfTexture>,
     /// The fixed-function material `cena export` kept in `extras.cena`,
     /// when it still agrees with the factors (a tool that changed the

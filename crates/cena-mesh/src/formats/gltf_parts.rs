@@ -21,6 +21,9 @@ use crate::{Mesh, MeshError};
 /// materials use.
 #[derive(Debug, Clone)]
 pub struct GltfModel {
+    /// One part per material that has triangles, in the order primitives
+    /// first use them (primitives with no material share one part); never
+    /// empty.
     pub parts: Vec<GltfPart>,
     /// Indexed by [`GltfTexture::image`].
     pub images: Vec<GltfImage>,
@@ -32,6 +35,8 @@ pub struct GltfModel {
 /// The primitives of one material, placed in the file's root coordinates.
 #[derive(Debug, Clone)]
 pub struct GltfPart {
+    /// Every triangle of this material, with node transforms applied and v
+    /// flipped to cena's bottom-left origin.
     pub mesh: Mesh,
     /// `None` for primitives with no material: those take the scene's.
     pub material: Option<GltfMaterial>,

@@ -35,10 +35,16 @@ use crate::{Mesh, MeshError};
 /// The file formats, as the extension names them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModelFormat {
+    /// `.3d`: the course's text format, in any of its [`ThreeDLayout`]s.
     ThreeD,
+    /// `.obj`: Wavefront OBJ, read through `tobj`.
     Obj,
+    /// `.ply`: Stanford PLY, read from ASCII or binary, written binary.
     Ply,
+    /// `.glb`: binary glTF 2.0, one self-contained file.
     Glb,
+    /// `.gltf`: JSON glTF 2.0, whose buffers and images may be files
+    /// beside it.
     Gltf,
 }
 

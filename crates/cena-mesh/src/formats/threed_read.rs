@@ -28,7 +28,12 @@ pub enum ThreeDLayout {
     /// triangle: `width` 5 (`x y z s t`), 6 (`x y z nx ny nz`) or 8
     /// (`x y z nx ny nz s t`), after a count line (of vertices or of
     /// triangles) or not.
-    VertexSoup { width: u8, counted: bool },
+    VertexSoup {
+        /// Numbers on each vertex line: 5, 6 or 8.
+        width: u8,
+        /// Whether a count line comes before the vertex lines.
+        counted: bool,
+    },
 }
 
 impl std::fmt::Display for ThreeDLayout {

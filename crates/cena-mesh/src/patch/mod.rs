@@ -11,7 +11,10 @@ pub use tessellate::{evaluate, tessellate};
 /// into one shared list of control points.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PatchSet {
+    /// Each patch's 16 control-point indices into `points`, row-major; the
+    /// parser rejects an index past the end.
     pub patches: Vec<[u32; 16]>,
+    /// The control points, in the file's order and units.
     pub points: Vec<[f64; 3]>,
 }
 
