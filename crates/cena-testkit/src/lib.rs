@@ -21,6 +21,7 @@
 //! Dev-dependency only; nothing here belongs in a shipped binary.
 
 pub mod lenient;
+pub mod tally;
 
 use std::fmt::Display;
 use std::path::{Path, PathBuf};
@@ -64,6 +65,16 @@ impl Need {
             );
         }
         eprintln!("skipping: {why} (set {}=1 to fail instead)", self.var());
+        tally::record(self.label(), &why.to_string());
+    }
+
+    /// What is missing, in the words of the end-of-run summary.
+    pub const fn label(self) -> &'static str {
+        match self {
+            Need::Gpu => "a GPU adapter",
+            Need::Display => "a display",
+            Need::Course => "the course files",
+        }
     }
 
     /// `Some(value)` when `found` is `Ok`; otherwise [`missing`](Self::missing)
@@ -85,6 +96,7 @@ impl Need {
 /// `skipping: …` line saying why it cannot be required; the caller returns.
 pub fn skip_unrequirable(why: impl Display, cannot_require_because: impl Display) {
     eprintln!("skipping: {why} (cannot be required: {cannot_require_because})");
+    tally::record(tally::UNREQUIRABLE, &why.to_string());
 }
 
 /// The shared folder: `CENA_SHARED`, else `<workspace root>/../shared`.
