@@ -4,17 +4,20 @@
 //! The renderer (`cena-render`) asks this crate to read a scene's model
 //! and texture files, decode images within cena's limits, build their mip
 //! chains, and make each mesh's coarser levels of detail; it then only
-//! uploads what comes back. What loads, but not as written, comes back as
+//! uploads what comes back, each piece under a typed key ([`MeshKey`],
+//! [`TextureKey`]) rather than a path. What loads, but not as written, comes back as
 //! an [`AssetWarning`] at the scene's `file:line:col`. Keeping this work
 //! here means a hostile or broken file is tested and fuzzed on any machine
 //! (`fuzz/`'s texture target links this crate), and `cargo tree -p
 //! cena-assets` has no wgpu.
 
+pub mod key;
 pub mod lod;
 pub mod model;
 pub mod texture;
 pub mod warning;
 
+pub use key::{LoadId, MeshKey, TextureKey};
 pub use lod::{LOD_TOLERANCE_PX, Level, MAX_LEVELS};
 pub use model::{LoadedModel, MeshBounds, PreparedMesh, load_mesh, load_model};
 pub use texture::{

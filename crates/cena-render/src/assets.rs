@@ -1,13 +1,12 @@
-//! Meshes and textures on the GPU, each uploaded once and kept by path, so a
-//! hot reload re-uploads only the files that changed.
+//! Meshes and textures on the GPU, each uploaded once and kept by its
+//! asset key (`cena_assets::MeshKey`, `TextureKey`), so a hot reload
+//! re-uploads only the files that changed.
 
-use std::collections::HashMap;
-use std::ops::Range;
-use std::path::PathBuf;
-
-use cena_assets::{MeshBounds, PreparedMesh};
+use cena_assets::{MeshBounds, MeshKey, PreparedMesh, TextureKey};
 use cena_mesh::Mesh;
 use glam::Vec3;
+use std::collections::HashMap;
+use std::ops::Range;
 use wgpu::util::DeviceExt;
 
 use crate::gpu_types::{BaryVertex, LineVertex};
@@ -396,11 +395,11 @@ pub(crate) fn upload_levels(
     }
 }
 
-/// Everything uploaded, by resolved path.
+/// Everything uploaded, by asset key.
 #[derive(Default)]
 pub(crate) struct AssetCache {
-    pub meshes: HashMap<PathBuf, GpuMesh>,
-    pub textures: HashMap<PathBuf, GpuTexture>,
+    pub meshes: HashMap<MeshKey, GpuMesh>,
+    pub textures: HashMap<TextureKey, GpuTexture>,
 }
 
 #[cfg(test)]

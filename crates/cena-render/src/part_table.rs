@@ -6,11 +6,10 @@
 //! renderer holds a table and asks it.
 
 use std::collections::HashMap;
-use std::ffi::OsString;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use cena_assets::MeshBounds;
+use cena_assets::{LoadId, MeshBounds, MeshKey, TextureKey};
 use cena_mesh::formats::TextureWrap;
 use cena_scene::{Instance, Material, MaterialSource, MeshId, Scene, TextureId};
 
@@ -18,7 +17,7 @@ use crate::assets::Samplers;
 
 /// One part as loaded: the cache keys of its mesh and texture.
 pub(crate) struct LoadedPart {
-    pub mesh_key: PathBuf,
+    pub mesh_key: MeshKey,
     pub material: Option<Material>,
     pub texture: Option<usize>,
 }
@@ -31,7 +30,7 @@ pub(crate) struct LoadedParts {
     pub bounds: MeshBounds,
     pub parts: Vec<LoadedPart>,
     /// Cache keys of the model's textures (one per image and wrap mode).
-    pub textures: Vec<PathBuf>,
+    pub textures: Vec<TextureKey>,
 }
 
 /// What one scene instance of a model with parts becomes: one of these per part.
@@ -47,9 +46,9 @@ struct PartEntry {
 #[derive(Default)]
 pub(crate) struct PartTable {
     models: HashMap<PathBuf, LoadedParts>,
-    /// Each load gets new cache keys, so a reload that fails leaves the
-    /// old parts' meshes in the cache for the old tables.
-    generation: u64,
+    /// Each load gets new cache keys ([`LoadId`]), so a reload that fails
+    /// leaves the old parts' meshes in the cache for the old tables.
+    loads: u64,
     /// Per scene `MeshId`: the entries that replace it.
     by_mesh: Vec<Option<Range<usize>>>,
     entries: Vec<PartEntry>,
@@ -59,18 +58,11 @@ pub(crate) struct PartTable {
     pub scratch: Vec<Instance>,
 }
 
-/// A cache key no real file can have (it holds a NUL).
-pub(crate) fn part_key(path: &Path, generation: u64, what: &str, index: usize) -> PathBuf {
-    let mut s: OsString = path.as_os_str().to_owned();
-    s.push(format!("\0{generation}\0{what}{index}"));
-    PathBuf::from(s)
-}
-
 impl PartTable {
-    /// A fresh generation for the cache keys of a model being loaded.
-    pub fn next_generation(&mut self) -> u64 {
-        self.generation += 1;
-        self.generation
+    /// A fresh load for the cache keys of a model being loaded.
+    pub fn next_load(&mut self) -> LoadId {
+        self.loads += 1;
+        LoadId(self.loads)
     }
 
     /// Keeps a loaded model's parts under its file's path.
@@ -144,8 +136,8 @@ impl PartTable {
     pub fn layout(
         &mut self,
         scene: &Scene,
-        mesh_paths: &mut Vec<Option<PathBuf>>,
-        texture_paths: &mut Vec<PathBuf>,
+        mesh_paths: &mut Vec<Option<MeshKey>>,
+        texture_paths: &mut Vec<TextureKey>,
     ) {
         let table = self;
         table
@@ -155,7 +147,8 @@ impl PartTable {
         table.by_mesh.clear();
         table.by_mesh.resize(mesh_paths.len(), None);
         for i in 0..mesh_paths.len() {
-            let Some(loaded) = mesh_paths[i].as_ref().and_then(|p| table.models.get(p)) else {
+            let loaded = mesh_paths[i].as_ref().and_then(MeshKey::whole_file);
+            let Some(loaded) = loaded.and_then(|p| table.models.get(p)) else {
                 continue;
             };
             let first_texture = texture_paths.len();
@@ -177,7 +170,7 @@ impl PartTable {
     /// picking and the follow camera, which see the scene's instances.
     pub fn fill_bounds(
         &self,
-        mesh_paths: &[Option<PathBuf>],
+        mesh_paths: &[Option<MeshKey>],
         mesh_info: &mut [Option<MeshBounds>],
     ) {
         for (i, range) in self.by_mesh.iter().enumerate() {
@@ -186,31 +179,12 @@ impl PartTable {
             }
             let bounds = mesh_paths[i]
                 .as_ref()
+                .and_then(MeshKey::whole_file)
                 .and_then(|p| self.models.get(p))
                 .map(|m| m.bounds);
             if let Some(slot) = mesh_info.get_mut(i) {
                 *slot = bounds;
             }
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn part_keys_are_distinct_and_never_a_real_path() {
-        let p = Path::new("/models/ship.glb");
-        let a = part_key(p, 1, "part", 0);
-        let b = part_key(p, 2, "part", 0);
-        let c = part_key(p, 1, "texture", 0);
-        assert!(a != b && a != c && b != c);
-        assert!(a.as_os_str().to_string_lossy().contains('\0'));
-        assert!(
-            a.as_os_str()
-                .to_string_lossy()
-                .starts_with("/models/ship.glb")
-        );
     }
 }

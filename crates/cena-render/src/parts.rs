@@ -11,16 +11,16 @@
 //! replaces the file's textures, an XML colour replaces the file's
 //! materials, and otherwise the file's own are used.
 
-use std::path::PathBuf;
-
-use cena_assets::{AssetWarning, AssetWarningKind, MeshBounds, PreparedMesh};
+use cena_assets::{
+    AssetWarning, AssetWarningKind, LoadId, MeshBounds, MeshKey, PreparedMesh, TextureKey,
+};
 use cena_mesh::formats::{GltfModel, TextureWrap};
 use cena_scene::{FileRef, Material};
 
 use crate::assets::{self, GpuMesh, Samplers};
 use crate::error::RenderError;
 use crate::gpu::Gpu;
-use crate::part_table::{LoadedPart, LoadedParts, part_key};
+use crate::part_table::{LoadedPart, LoadedParts};
 use crate::renderer::SceneRenderer;
 
 /// The fixed-function material of a glTF one (see `cena_mesh`'s mapping).
@@ -60,13 +60,17 @@ impl SceneRenderer {
             };
             self.warn(AssetWarning::at(file, kind).to_string());
         }
-        let generation = self.parts.next_generation();
-        let textures = self.part_textures(gpu, file, &model, generation)?;
+        let load = self.parts.next_load();
+        let textures = self.part_textures(gpu, file, &model, load)?;
         let bounds = MeshBounds::of(&model.merged());
         let restart = gpu.caps.primitive_restart;
         let mut parts = Vec::with_capacity(model.parts.len());
         for (k, part) in model.parts.into_iter().enumerate() {
-            let key = part_key(&file.path, generation, "part", k);
+            let key = MeshKey::Part {
+                file: file.path.clone(),
+                load,
+                index: k,
+            };
             let label = format!("{} part {k}", file.written);
             let texture = part.material.as_ref().and_then(|m| {
                 let t = m.base_color_texture.as_ref()?;
@@ -101,8 +105,8 @@ impl SceneRenderer {
         gpu: &Gpu,
         file: &FileRef,
         model: &GltfModel,
-        generation: u64,
-    ) -> Result<Vec<((usize, TextureWrap, TextureWrap), PathBuf)>, RenderError> {
+        load: LoadId,
+    ) -> Result<Vec<((usize, TextureWrap, TextureWrap), TextureKey)>, RenderError> {
         let mut out = Vec::new();
         for t in model
             .parts
@@ -143,7 +147,11 @@ impl SceneRenderer {
                     None
                 }
             };
-            let key = part_key(&file.path, generation, "texture", out.len());
+            let key = TextureKey::Embedded {
+                file: file.path.clone(),
+                load,
+                index: out.len(),
+            };
             let tex = match pixels {
                 Some(img) => {
                     let label = format!("{} {}", file.written, image.label);

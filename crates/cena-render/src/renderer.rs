@@ -7,7 +7,7 @@ use cena_scene::{Instance, MeshId, Scene, TextureFilter, TextureId};
 use glam::Vec3;
 use tracing::warn;
 
-use cena_assets::MeshBounds;
+use cena_assets::{MeshBounds, MeshKey, TextureKey};
 
 use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, LodInfo};
 use crate::choose::Chooser;
@@ -49,13 +49,13 @@ pub struct SceneRenderer {
     pub(crate) pipelines: Pipelines,
     pub(crate) cache: AssetCache,
     /// Per `MeshId`: the cache key, or `None` where the model failed to load.
-    pub(crate) mesh_paths: Vec<Option<PathBuf>>,
+    pub(crate) mesh_paths: Vec<Option<MeshKey>>,
     /// Per `MeshId`: its bounds, so the per-instance loop never hashes a path.
     pub(crate) mesh_info: Vec<Option<MeshBounds>>,
     /// Per `MeshId`: its levels of detail (a single level for failed ones).
     pub(crate) mesh_lods: Vec<LodInfo>,
     /// Per `TextureId`: the cache key (a failed one maps to a checkerboard).
-    pub(crate) texture_paths: Vec<PathBuf>,
+    pub(crate) texture_paths: Vec<TextureKey>,
     pub(crate) white: GpuTexture,
     pub(crate) checker: GpuTexture,
     pub(crate) samplers: assets::Samplers,
@@ -157,16 +157,17 @@ impl SceneRenderer {
         let mut removed_meshes = Vec::new();
         let stale_parts = self.parts.forget(changed);
         for path in changed {
-            if let Some(m) = self.cache.meshes.remove(path) {
-                removed_meshes.push((path.clone(), m));
+            let key = MeshKey::File(path.clone());
+            if let Some(m) = self.cache.meshes.remove(&key) {
+                removed_meshes.push((key, m));
             }
-            self.cache.textures.remove(path);
+            self.cache.textures.remove(&TextureKey::File(path.clone()));
         }
         match self.sync(gpu, scene) {
             Ok(()) => Ok(()),
             Err(e) => {
-                for (path, m) in removed_meshes {
-                    self.cache.meshes.entry(path).or_insert(m);
+                for (key, m) in removed_meshes {
+                    self.cache.meshes.entry(key).or_insert(m);
                 }
                 self.parts.restore(stale_parts);
                 Err(e)
@@ -179,7 +180,8 @@ impl SceneRenderer {
         self.warnings.clear();
         let mut mesh_paths = Vec::with_capacity(scene.meshes.len());
         for (i, file) in scene.meshes.iter().enumerate() {
-            if !self.cache.meshes.contains_key(&file.path) && !self.parts.has(&file.path) {
+            let key = MeshKey::File(file.path.clone());
+            if !self.cache.meshes.contains_key(&key) && !self.parts.has(&file.path) {
                 let merged = cena_assets::model::is_skybox_model(scene, i);
                 match cena_assets::load_model(&file.path, merged) {
                     Ok(cena_assets::LoadedModel::Mesh(mesh)) => {
@@ -196,7 +198,7 @@ impl SceneRenderer {
                             &file.written,
                             restart,
                         );
-                        self.cache.meshes.insert(file.path.clone(), gpu_mesh);
+                        self.cache.meshes.insert(key.clone(), gpu_mesh);
                     }
                     Ok(cena_assets::LoadedModel::Parts(model)) => {
                         self.add_parts(gpu, file, model)?;
@@ -216,19 +218,22 @@ impl SceneRenderer {
                     }
                 }
             }
-            mesh_paths.push(Some(file.path.clone()));
+            mesh_paths.push(Some(key));
         }
         self.load_textures(gpu, scene);
-        let mut texture_paths: Vec<PathBuf> =
-            scene.textures.iter().map(|f| f.path.clone()).collect();
+        let mut texture_paths: Vec<TextureKey> = scene
+            .textures
+            .iter()
+            .map(|f| TextureKey::File(f.path.clone()))
+            .collect();
         self.parts
             .layout(scene, &mut mesh_paths, &mut texture_paths);
         // Sets, so a scene of many distinct files keeps its cache in linear
         // time (a list search here made 20,000 files take 20 s).
-        let keep_meshes: std::collections::HashSet<&PathBuf> =
+        let keep_meshes: std::collections::HashSet<&MeshKey> =
             mesh_paths.iter().flatten().collect();
         self.cache.meshes.retain(|p, _| keep_meshes.contains(p));
-        let keep_textures: std::collections::HashSet<&PathBuf> = texture_paths.iter().collect();
+        let keep_textures: std::collections::HashSet<&TextureKey> = texture_paths.iter().collect();
         self.cache.textures.retain(|p, _| keep_textures.contains(p));
         self.mesh_info = mesh_paths
             .iter()

@@ -1,11 +1,10 @@
 //! Loading a scene's textures: decoded and their mip chains made on the
 //! machine's threads, a few at a time, then uploaded in order.
 
-use cena_assets::{AssetWarning, AssetWarningKind};
+use cena_assets::{AssetWarning, AssetWarningKind, TextureKey};
 use cena_scene::Scene;
 
 use std::collections::HashMap;
-use std::path::PathBuf;
 
 use crate::assets::{self, GpuTexture};
 use crate::gpu::Gpu;
@@ -34,12 +33,14 @@ impl TextureLoad<'_> {
         &self,
         gpu: &Gpu,
         scene: &Scene,
-        textures: &mut HashMap<PathBuf, GpuTexture>,
+        textures: &mut HashMap<TextureKey, GpuTexture>,
     ) -> Vec<TextureWarning> {
         let mut out = Vec::new();
         let mut missing: Vec<&cena_scene::FileRef> = Vec::new();
         for file in &scene.textures {
-            if !textures.contains_key(&file.path) && !missing.iter().any(|m| m.path == file.path) {
+            if !textures.contains_key(&TextureKey::File(file.path.clone()))
+                && !missing.iter().any(|m| m.path == file.path)
+            {
                 missing.push(file);
             }
         }
@@ -87,7 +88,7 @@ impl TextureLoad<'_> {
                         self.checker.clone()
                     }
                 };
-                textures.insert(file.path.clone(), tex);
+                textures.insert(TextureKey::File(file.path.clone()), tex);
             }
         }
         out
