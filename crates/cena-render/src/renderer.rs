@@ -75,8 +75,8 @@ pub struct SceneRenderer {
     pub(crate) prep: FramePrep,
     /// Sphere impostors (`impostor.rs`), the last level of generator spheres.
     pub(crate) impostors: Impostors,
-    /// glTF models drawn as one mesh per material (`parts.rs`).
-    pub(crate) parts: crate::part_table::PartTable,
+    /// glTF models drawn as one mesh per material (`gltf_load.rs`).
+    pub(crate) gltf: crate::gltf_parts::GltfParts,
 }
 
 impl SceneRenderer {
@@ -136,7 +136,7 @@ impl SceneRenderer {
             instances: Vec::new(),
             prep: FramePrep::new(device),
             impostors,
-            parts: Default::default(),
+            gltf: Default::default(),
         };
         renderer.sync(gpu, scene)?;
         renderer.warm_up(gpu, target_format, scene.lights.len());
@@ -155,7 +155,7 @@ impl SceneRenderer {
         // A changed sky image keeps its `TextureId`: the kept sky is stale.
         self.sky_cache = Default::default();
         let mut removed_meshes = Vec::new();
-        let stale_parts = self.parts.forget(changed);
+        let stale_parts = self.gltf.forget(changed);
         for path in changed {
             let key = MeshKey::File(path.clone());
             if let Some(m) = self.cache.meshes.remove(&key) {
@@ -169,7 +169,7 @@ impl SceneRenderer {
                 for (key, m) in removed_meshes {
                     self.cache.meshes.entry(key).or_insert(m);
                 }
-                self.parts.restore(stale_parts);
+                self.gltf.restore(stale_parts);
                 Err(e)
             }
         }
@@ -181,7 +181,7 @@ impl SceneRenderer {
         let mut mesh_paths = Vec::with_capacity(scene.meshes.len());
         for (i, file) in scene.meshes.iter().enumerate() {
             let key = MeshKey::File(file.path.clone());
-            if !self.cache.meshes.contains_key(&key) && !self.parts.has(&file.path) {
+            if !self.cache.meshes.contains_key(&key) && !self.gltf.has(&file.path) {
                 let merged = cena_assets::model::is_skybox_model(scene, i);
                 match cena_assets::load_model(&file.path, merged) {
                     Ok(cena_assets::LoadedModel::Mesh(mesh)) => {
@@ -226,8 +226,7 @@ impl SceneRenderer {
             .iter()
             .map(|f| TextureKey::File(f.path.clone()))
             .collect();
-        self.parts
-            .layout(scene, &mut mesh_paths, &mut texture_paths);
+        self.gltf.layout(scene, &mut mesh_paths, &mut texture_paths);
         // Sets, so a scene of many distinct files keeps its cache in linear
         // time (a list search here made 20,000 files take 20 s).
         let keep_meshes: std::collections::HashSet<&MeshKey> =
@@ -249,8 +248,7 @@ impl SceneRenderer {
             .collect();
         self.mesh_paths = mesh_paths;
         self.texture_paths = texture_paths;
-        self.parts
-            .fill_bounds(&self.mesh_paths, &mut self.mesh_info);
+        self.gltf.fill_bounds(&self.mesh_paths, &mut self.mesh_info);
         self.prep.clear();
         Ok(())
     }
@@ -268,8 +266,8 @@ impl SceneRenderer {
         height: u32,
     ) -> FrameStats {
         let start = std::time::Instant::now();
-        let mut parts_scratch = std::mem::take(&mut self.parts.scratch);
-        let instances = self.parts.expand(scene, instances, &mut parts_scratch);
+        let mut parts_scratch = std::mem::take(&mut self.gltf.scratch);
+        let instances = self.gltf.expand(scene, instances, &mut parts_scratch);
         let lights = frame.lights.unwrap_or(&scene.lights);
         let far = crate::impostor_far::FarLights::of(lights, frame.options.lighting)
             .filter(|_| frame.options.tuning.far_lighting);
@@ -277,7 +275,7 @@ impl SceneRenderer {
         let mut stats = self.prep.group(&chooser, instances);
         let total = self.prep.arrange(frame.options.tuning.sort);
         self.prep.upload(gpu, &self.mesh_lods, instances, total);
-        self.parts.scratch = parts_scratch;
+        self.gltf.scratch = parts_scratch;
         stats.lights = self
             .uniforms
             .write_lights(gpu, &self.pipelines, scene, frame);

@@ -1,8 +1,8 @@
 //! The table of models with parts (glTF files drawn as one mesh per
-//! material, see `parts.rs` for their loading): which `MeshId`s and
+//! material, see `gltf_load.rs` for their loading): which `MeshId`s and
 //! `TextureId`s a model's parts take after the scene's own, and how an
 //! instance of such a model becomes one instance per part each frame
-//! ([`PartTable::expand`]). No GPU calls and no renderer state: the
+//! ([`GltfParts::expand`]). No GPU calls and no renderer state: the
 //! renderer holds a table and asks it.
 
 use std::collections::HashMap;
@@ -44,7 +44,7 @@ struct PartEntry {
 /// Every model with parts the renderer holds, and how this scene's
 /// instances of them expand.
 #[derive(Default)]
-pub(crate) struct PartTable {
+pub(crate) struct GltfParts {
     models: HashMap<PathBuf, LoadedParts>,
     /// Each load gets new cache keys ([`LoadId`]), so a reload that fails
     /// leaves the old parts' meshes in the cache for the old tables.
@@ -58,7 +58,7 @@ pub(crate) struct PartTable {
     pub scratch: Vec<Instance>,
 }
 
-impl PartTable {
+impl GltfParts {
     /// A fresh load for the cache keys of a model being loaded.
     pub fn next_load(&mut self) -> LoadId {
         self.loads += 1;
@@ -76,7 +76,7 @@ impl PartTable {
     }
 
     /// Forgets the models among `changed` (a hot reload reads them again)
-    /// and returns them, for [`PartTable::restore`] if the reload fails.
+    /// and returns them, for [`GltfParts::restore`] if the reload fails.
     pub fn forget(&mut self, changed: &[PathBuf]) -> StaleParts {
         StaleParts(
             changed
@@ -86,7 +86,7 @@ impl PartTable {
         )
     }
 
-    /// Puts back what [`PartTable::forget`] took, where nothing replaced it.
+    /// Puts back what [`GltfParts::forget`] took, where nothing replaced it.
     pub fn restore(&mut self, stale: StaleParts) {
         for (path, parts) in stale.0 {
             self.models.entry(path).or_insert(parts);

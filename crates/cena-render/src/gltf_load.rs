@@ -6,7 +6,7 @@
 //! scene's own (and each of its textures a `TextureId` after the scene's),
 //! so it is culled, given levels of detail, grouped and instanced like any
 //! other. Before a frame is grouped, an instance of such a model becomes one
-//! instance per part (`PartTable::expand`, in `part_table.rs`), its material and texture
+//! instance per part (`GltfParts::expand`, in `gltf_parts.rs`), its material and texture
 //! chosen by the precedence in `docs/interop.md`: an XML `<texture>`
 //! replaces the file's textures, an XML colour replaces the file's
 //! materials, and otherwise the file's own are used.
@@ -19,8 +19,8 @@ use cena_scene::{FileRef, Material};
 
 use crate::assets::{self, GpuMesh, Samplers};
 use crate::error::RenderError;
+use crate::gltf_parts::{LoadedPart, LoadedParts};
 use crate::gpu::Gpu;
-use crate::part_table::{LoadedPart, LoadedParts};
 use crate::renderer::SceneRenderer;
 
 /// The fixed-function material of a glTF one (see `cena_mesh`'s mapping).
@@ -60,7 +60,7 @@ impl SceneRenderer {
             };
             self.warn(AssetWarning::at(file, kind).to_string());
         }
-        let load = self.parts.next_load();
+        let load = self.gltf.next_load();
         let textures = self.part_textures(gpu, file, &model, load)?;
         let bounds = MeshBounds::of(&model.merged());
         let restart = gpu.caps.primitive_restart;
@@ -93,7 +93,7 @@ impl SceneRenderer {
             parts,
             textures: textures.into_iter().map(|(_, key)| key).collect(),
         };
-        self.parts.insert(file.path.clone(), loaded);
+        self.gltf.insert(file.path.clone(), loaded);
         Ok(())
     }
 
@@ -184,7 +184,7 @@ impl SceneRenderer {
                 label,
             );
         }
-        let samplers = self.parts.samplers.entry((s, t)).or_insert_with(|| {
+        let samplers = self.gltf.samplers.entry((s, t)).or_insert_with(|| {
             let desc = wgpu::SamplerDescriptor {
                 label: Some("cena glTF sampler"),
                 address_mode_u: address(s),
