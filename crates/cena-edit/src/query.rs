@@ -67,6 +67,19 @@ impl Document {
             .map(|a| a.value().to_string())
     }
 
+    /// How attribute `name` of `at` is spelled in the file (the loader
+    /// matches names case-insensitively; a `SetAttr` must use the written
+    /// spelling or it adds a second attribute), if present.
+    pub fn attr_spelling(&self, at: &ElemRef, name: &str) -> Option<String> {
+        let file = self.files.get(at.file)?;
+        let mut holder = String::new();
+        let p = parse(file, &mut holder).ok()?;
+        let n = find(&p, at).ok()?;
+        n.attributes()
+            .find(|a| a.name().eq_ignore_ascii_case(name))
+            .map(|a| a.name().to_string())
+    }
+
     /// The element's tag name, if `at` names an element.
     pub fn tag(&self, at: &ElemRef) -> Option<String> {
         let file = self.files.get(at.file)?;
@@ -85,31 +98,72 @@ impl Document {
         Some(file.text[..n.range().start].matches('\n').count() as u32 + 1)
     }
 
-    /// Applies `edit` in place of the last undo step: a gizmo drag or a
+    /// Applies several edits as one undo step (a light's position is three
+    /// attributes, one gesture). Each is planned on the text the previous
+    /// ones left. On error the document is as it was.
+    pub fn apply_all(&mut self, edits: Vec<Edit>) -> Result<(), EditError> {
+        let mut step = Vec::with_capacity(edits.len());
+        for edit in edits {
+            match crate::locate::plan(self, &edit) {
+                Ok(splice) => {
+                    self.splice(&splice);
+                    step.push(splice);
+                }
+                Err(e) => {
+                    self.unsplice(&step);
+                    return Err(e);
+                }
+            }
+        }
+        if !step.is_empty() {
+            self.undo.push(step);
+            self.redo.clear();
+        }
+        Ok(())
+    }
+
+    /// Applies `edits` in place of the last undo step: a gizmo drag or a
     /// dragged number makes many edits, and one undo should take back the
-    /// whole gesture. The last step is undone and `edit` planned on the text
-    /// before it, so the caller must amend only with an edit that sets
-    /// absolute values on the same element as that step (the last one
-    /// wins). With nothing to amend it is [`Document::apply`]. On error the
-    /// document is as it was.
-    pub fn amend(&mut self, edit: Edit) -> Result<(), EditError> {
+    /// whole gesture. The last step is undone and the edits planned on the
+    /// text before it, so the caller must amend only with edits that set
+    /// absolute values on the same elements as that step (the last ones
+    /// win). With nothing to amend it is [`Document::apply_all`]. On error
+    /// the document is as it was.
+    pub fn amend_all(&mut self, edits: Vec<Edit>) -> Result<(), EditError> {
         if !self.can_undo() {
-            return self.apply(edit);
+            return self.apply_all(edits);
         }
         let redo = std::mem::take(&mut self.redo);
         self.undo()?;
-        match crate::locate::plan(self, &edit) {
-            Ok(splice) => {
-                self.splice(&splice);
-                self.undo.push(vec![splice]);
-                self.redo.clear();
-                Ok(())
-            }
+        let undone = self.redo.pop();
+        match self.apply_all(edits) {
+            Ok(()) => Ok(()),
             Err(e) => {
-                self.redo()?;
+                if let Some(step) = undone {
+                    for s in &step {
+                        self.splice(s);
+                    }
+                    self.undo.push(step);
+                }
                 self.redo = redo;
                 Err(e)
             }
+        }
+    }
+
+    /// [`Document::amend_all`] with one edit.
+    pub fn amend(&mut self, edit: Edit) -> Result<(), EditError> {
+        self.amend_all(vec![edit])
+    }
+
+    fn unsplice(&mut self, step: &[crate::Splice]) {
+        for s in step.iter().rev() {
+            self.splice(&crate::Splice {
+                file: s.file,
+                at: s.at,
+                old: s.new.clone(),
+                new: s.old.clone(),
+            });
         }
     }
 

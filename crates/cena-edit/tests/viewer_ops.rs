@@ -118,3 +118,25 @@ fn save_as_writes_the_new_file_and_leaves_the_old_one() {
     assert_eq!(d.files()[0].path(), other);
     assert!(d.changed_on_disk().is_empty());
 }
+
+#[test]
+fn apply_all_is_one_step_and_all_or_nothing() {
+    let (_dir, _path, mut d) = doc(WORLD);
+    let lights = d.child(&Document::root(0), "lights").unwrap();
+    let light = d.children(&lights, "light").remove(0);
+    let set = |n: &str, v: &str| Edit::SetAttr {
+        at: light.clone(),
+        name: n.into(),
+        value: v.into(),
+    };
+    d.apply_all(vec![set("posx", "7"), set("posy", "8")])
+        .unwrap();
+    assert!(d.files()[0].text().contains("posx='7' posy=\"8\""));
+    let bad = Edit::Delete {
+        at: Document::root(0),
+    };
+    assert!(d.apply_all(vec![set("posz", "9"), bad]).is_err());
+    assert!(!d.files()[0].text().contains("\"9\""), "rolled back");
+    d.undo().unwrap();
+    assert_eq!(d.files()[0].text(), WORLD);
+}

@@ -8,6 +8,11 @@
 mod app;
 pub mod camera;
 pub mod clock;
+mod edit;
+mod edit_gizmo;
+mod edit_panel;
+mod edit_props;
+mod edit_script;
 mod fps;
 mod gui;
 pub mod hot_reload;

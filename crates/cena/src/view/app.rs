@@ -65,6 +65,9 @@ pub(super) struct Running {
     /// A press that began over the panel belongs to egui, not the camera.
     gui_press: bool,
     final_shot_taken: bool,
+    /// Ctrl and Shift, for the edit shortcuts.
+    modifiers: winit::keyboard::ModifiersState,
+    title: String,
 }
 
 impl App {
@@ -222,6 +225,8 @@ impl Running {
             gpu_label,
             gui_press: false,
             final_shot_taken: false,
+            modifiers: Default::default(),
+            title: String::new(),
         })
     }
 
@@ -242,6 +247,7 @@ impl Running {
         match event {
             WindowEvent::Resized(size) => self.resize(size.width, size.height),
             WindowEvent::Focused(false) => self.viewer.release_all(),
+            WindowEvent::ModifiersChanged(m) => self.modifiers = m.state(),
             WindowEvent::KeyboardInput { event, .. } => {
                 if self.gui.wants_keyboard() {
                     return;
@@ -250,6 +256,10 @@ impl Running {
                     return;
                 };
                 let pressed = event.state == ElementState::Pressed;
+                let (ctrl, shift) = (self.modifiers.control_key(), self.modifiers.shift_key());
+                if ctrl && pressed && !event.repeat && self.viewer.edit_shortcut(key, ctrl, shift) {
+                    return;
+                }
                 if !(event.repeat && pressed && !super::keymap::is_motion_key(key)) {
                     self.viewer.key(key, pressed, &self.renderer);
                 }
@@ -292,8 +302,10 @@ impl Running {
             super::scripted::apply(self, script)?;
         }
         self.poll_reload(Instant::now());
+        self.sync_edits();
         self.viewer.update(wall_dt, &self.renderer);
         self.run_gui();
+        self.sync_edits();
         self.draw()?;
         for path in std::mem::take(&mut self.viewer.screenshots) {
             self.save_screenshot(&path)?;
@@ -322,11 +334,33 @@ impl Running {
         let Some(changed) = w.poll(now) else {
             return false;
         };
+        if !self.viewer.edit_before_reload() {
+            return true;
+        }
         let files = self.viewer.reload(&self.gpu, &mut self.renderer, &changed);
         if let Some(w) = self.watcher.as_mut() {
             w.set_files(files);
         }
         true
+    }
+
+    /// Shows the edited document, follows a "save as" with the watcher,
+    /// and keeps the title's unsaved mark current.
+    pub(super) fn sync_edits(&mut self) {
+        self.viewer.sync_edits(&self.gpu, &mut self.renderer);
+        if std::mem::take(&mut self.viewer.rewatch)
+            && let Some(w) = self.watcher.as_mut()
+        {
+            w.set_files(viewer::watch_list(
+                &self.viewer.scene,
+                &self.viewer.scene_path,
+            ));
+        }
+        let title = self.viewer.title();
+        if title != self.title {
+            self.window.set_title(&title);
+            self.title = title;
+        }
     }
 
     fn run_gui(&mut self) {
@@ -340,7 +374,17 @@ impl Running {
             match a {
                 UiAction::Focus(node) => self.viewer.focus_node(node, &self.renderer),
                 UiAction::Follow(r) => self.viewer.follow_instance(r, &self.renderer),
-                UiAction::Select(r) => self.viewer.selected = Some(r),
+                UiAction::Select(r) => {
+                    self.viewer.selected = Some(r);
+                    if self.viewer.edit.on {
+                        self.viewer.select_group(r.node);
+                    }
+                }
+                UiAction::SelectGroup(node) => {
+                    if self.viewer.edit.on {
+                        self.viewer.select_group(node);
+                    }
+                }
                 UiAction::ResetCamera => self.viewer.camera.reset(),
                 UiAction::CycleCamera => self
                     .viewer

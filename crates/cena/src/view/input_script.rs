@@ -20,6 +20,7 @@
 //! Paths are relative to the script's folder.
 
 use super::keymap::Key;
+pub use edit_cmds::{EditCommand, GroupName, LightValue};
 use glam::Vec2;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -55,6 +56,8 @@ pub enum Command {
     },
     Screenshot(PathBuf),
     Note(String),
+    /// An edit-mode command (see `edit_cmds`).
+    Editing(EditCommand),
 }
 
 /// One scripted event and the line it came from (for messages).
@@ -95,8 +98,7 @@ pub struct Script {
     pub events: Vec<Event>,
 }
 
-const COMMANDS: &str =
-    "key, down, up, drag, scroll, click, move, edit, wait-reload, screenshot, note";
+const COMMANDS: &str = "key, down, up, drag, scroll, click, move, edit, wait-reload, screenshot, note, or an edit command";
 
 impl Script {
     /// Reads and parses a script file.
@@ -288,12 +290,18 @@ impl<'a> LineParser<'a> {
                 self.next = self.words.len();
                 Command::Note(text)
             }
-            _ => {
-                return Err(self.err(
-                    col,
-                    format!("unknown command '{name}' (expected {COMMANDS})"),
-                ));
-            }
+            other => match self.edit_command(other)? {
+                Some(c) => c,
+                None => {
+                    return Err(self.err(
+                        col,
+                        format!(
+                            "unknown command '{name}' (expected {COMMANDS}: {})",
+                            edit_cmds::EDIT_COMMANDS
+                        ),
+                    ));
+                }
+            },
         };
         self.finish()?;
         Ok(Event {
@@ -321,5 +329,6 @@ impl<'a> LineParser<'a> {
     }
 }
 
+mod edit_cmds;
 #[cfg(test)]
 mod tests;

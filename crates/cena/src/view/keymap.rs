@@ -123,6 +123,8 @@ pub enum Action {
     TogglePanel,
     CycleCamera,
     ResetCamera,
+    ToggleEditMode,
+    CycleTool,
     Quit,
 }
 
@@ -194,6 +196,18 @@ pub const BINDINGS: &[(Key, Action, &str, &str)] = &[
         "H",
         "back to the scene camera",
     ),
+    (
+        Key::Letter('G'),
+        Action::ToggleEditMode,
+        "G",
+        "edit mode (gizmo, fields, save)",
+    ),
+    (
+        Key::Letter('T'),
+        Action::CycleTool,
+        "T",
+        "edit: gizmo move, rotate, scale",
+    ),
     (Key::Escape, Action::Quit, "Esc", "quit"),
 ];
 
@@ -206,6 +220,8 @@ pub const CONTROLS: &[(&str, &str)] = &[
     ("W A S D / arrows", "orbit: turn · free-fly: move"),
     ("Q / E", "orbit: zoom out / in · free-fly: down / up"),
     ("Shift", "faster"),
+    ("Ctrl+Z / Ctrl+Shift+Z", "edit: undo / redo"),
+    ("Ctrl+S", "edit: save"),
 ];
 
 pub fn action_for(key: Key) -> Option<Action> {

@@ -15,6 +15,8 @@ pub enum UiAction {
     Focus(NodeId),
     Follow(InstanceRef),
     Select(InstanceRef),
+    /// A group in the tree (edit mode selects it for editing).
+    SelectGroup(NodeId),
     ResetCamera,
     CycleCamera,
 }
@@ -48,6 +50,9 @@ pub fn build(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
             .show(ui, |ui| {
                 egui::ScrollArea::both().show(ui, |ui| inspector(ui, v, gpu, actions));
             });
+    }
+    if v.edit.on {
+        super::edit_gizmo::paint(ui.ctx(), v);
     }
     if v.show_help {
         // No fade: a screenshot taken just after F1 caught the window half
@@ -101,6 +106,13 @@ fn inspector(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
         .file_name()
         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
     ui.heading(name);
+    let mut on = v.edit.on;
+    if ui.checkbox(&mut on, "edit mode (G)").changed() {
+        v.toggle_edit_mode();
+    }
+    if v.edit.on {
+        super::edit_panel::section(ui, v);
+    }
     egui::CollapsingHeader::new("Frame")
         .default_open(true)
         .show(ui, |ui| stats(ui, v, gpu));
@@ -309,7 +321,7 @@ fn tree(ui: &mut egui::Ui, v: &Viewer, id: NodeId, index: usize, actions: &mut V
         Some(n) if !n.is_empty() => n.clone(),
         _ => format!("group {index}"),
     };
-    let selected = v.selected.is_some_and(|s| s.node == id);
+    let selected = v.selected.is_some_and(|s| s.node == id) || v.edit_node() == Some(id);
     let text = if selected {
         RichText::new(label).strong().color(Color32::YELLOW)
     } else {
@@ -359,6 +371,7 @@ fn tree(ui: &mut egui::Ui, v: &Viewer, id: NodeId, index: usize, actions: &mut V
             }
         });
     if header.header_response.clicked() {
+        actions.push(UiAction::SelectGroup(id));
         actions.push(UiAction::Focus(id));
     }
 }

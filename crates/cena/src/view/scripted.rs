@@ -68,6 +68,7 @@ fn run(r: &mut Running, e: &Event) -> anyhow::Result<()> {
         Command::WaitReload { timeout_ms } => wait_reload(r, *timeout_ms)?,
         Command::Screenshot(path) => r.viewer.screenshots.push(path.clone()),
         Command::Note(text) => println!("note (frame {}): {text}", e.frame),
+        Command::Editing(c) => super::edit_script::run(r, c)?,
     }
     Ok(())
 }

@@ -81,11 +81,16 @@ pub struct Viewer {
     pub reloads: u64,
     /// This frame's instances, evaluated at `clock.time`.
     pub instances: Vec<Instance>,
+    /// Edit mode's session (see `edit.rs`).
+    pub edit: super::edit::Editor,
+    /// The scene moved to another file (save as): the watcher's set must
+    /// be remade.
+    pub rewatch: bool,
     /// How the scene's evaluation is shared between threads (remade on reload).
     eval_plan: cena_scene::EvalPlan,
     held: HashSet<Key>,
     press: Option<Press>,
-    pointer: Vec2,
+    pub(super) pointer: Vec2,
 }
 
 /// The scene camera as a view and lens.
@@ -151,6 +156,8 @@ impl Viewer {
             screenshots: Vec::new(),
             reloads: 0,
             instances: Vec::new(),
+            edit: Default::default(),
+            rewatch: false,
             eval_plan: scene.eval_plan(None),
             scene,
             held: HashSet::new(),
@@ -217,6 +224,11 @@ impl Viewer {
                 }
             }
             Action::ResetCamera => self.camera.reset(),
+            Action::ToggleEditMode => self.toggle_edit_mode(),
+            Action::CycleTool => {
+                self.edit.tool = self.edit.tool.next();
+                println!("gizmo: {}", self.edit.tool.label());
+            }
             Action::Quit => self.quit = true,
         }
     }
@@ -301,6 +313,9 @@ impl Viewer {
     pub fn pointer_moved(&mut self, pos: Vec2) {
         let delta = pos - self.pointer;
         self.pointer = pos;
+        if self.gizmo_moved(pos) {
+            return;
+        }
         let Some(p) = &mut self.press else { return };
         p.last = pos;
         if (pos - p.start).length() > CLICK_SLOP {
@@ -313,6 +328,9 @@ impl Viewer {
     }
 
     pub fn button(&mut self, button: Button, pressed: bool, renderer: &SceneRenderer) {
+        if self.gizmo_button(button, pressed) {
+            return;
+        }
         if pressed {
             self.press = Some(Press {
                 button,
@@ -342,6 +360,11 @@ impl Viewer {
             .filter_map(|(k, i)| renderer.world_sphere(i).map(|(c, r)| (k, c, r)));
         let hit = picking::pick(origin, dir, spheres).map(|k| InstanceRef::of(&self.instances[k]));
         self.selected = hit;
+        if self.edit.on
+            && let Some(r) = hit
+        {
+            self.select_group(r.node);
+        }
         match hit {
             Some(r) => println!("picked: {}", self.describe(r)),
             None => println!("picked: nothing"),
@@ -399,6 +422,31 @@ impl Viewer {
         }
     }
 
+    /// Shows a newly read scene (a reload, or the edited document), keeping
+    /// the camera and the picks that still exist.
+    pub fn adopt_scene(&mut self, scene: Scene, renderer: &SceneRenderer) {
+        let (view, lens) = home(&scene);
+        let radius = scene_radius(&scene, renderer, view.target);
+        self.camera.set_home(view, lens, radius);
+        self.lights = scene.lights.clone();
+        self.warnings = scene.warnings.iter().map(|w| w.to_string()).collect();
+        self.warnings.extend(renderer.warnings().iter().cloned());
+        self.eval_plan = scene.eval_plan(None);
+        self.scene = scene;
+        // Handles of the old scene may not exist in the new one.
+        self.scene
+            .world_transforms_parallel(self.clock.time, &self.eval_plan, &mut self.instances);
+        let exists = |r: &Option<InstanceRef>, v: &[Instance]| {
+            r.is_some_and(|r| v.iter().any(|i| InstanceRef::of(i) == r))
+        };
+        if !exists(&self.selected, &self.instances) {
+            self.selected = None;
+        }
+        if !exists(&self.follow, &self.instances) {
+            self.follow = None;
+        }
+    }
+
     /// Loads the scene again after a change on disk. On any error the last
     /// good scene stays on screen and the error is kept for the window;
     /// it returns the files to watch from now on.
@@ -421,29 +469,7 @@ impl Viewer {
             });
         match result {
             Ok(scene) => {
-                let (view, lens) = home(&scene);
-                let radius = scene_radius(&scene, renderer, view.target);
-                self.camera.set_home(view, lens, radius);
-                self.lights = scene.lights.clone();
-                self.warnings = scene.warnings.iter().map(|w| w.to_string()).collect();
-                self.warnings.extend(renderer.warnings().iter().cloned());
-                self.eval_plan = scene.eval_plan(None);
-                self.scene = scene;
-                // Handles of the old scene may not exist in the new one.
-                self.scene.world_transforms_parallel(
-                    self.clock.time,
-                    &self.eval_plan,
-                    &mut self.instances,
-                );
-                let exists = |r: &Option<InstanceRef>, v: &[Instance]| {
-                    r.is_some_and(|r| v.iter().any(|i| InstanceRef::of(i) == r))
-                };
-                if !exists(&self.selected, &self.instances) {
-                    self.selected = None;
-                }
-                if !exists(&self.follow, &self.instances) {
-                    self.follow = None;
-                }
+                self.adopt_scene(scene, renderer);
                 if self.error.take().is_some() {
                     println!("reloaded {} (fixed)", names.join(", "));
                 } else {
