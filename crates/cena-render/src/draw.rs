@@ -1,59 +1,62 @@
-//! One frame: evaluate, cull and group instances, upload, encode, submit.
+//! One frame's drawing: the prepared groups encoded into one render pass
+//! (sky, models, overlays) and submitted.
 
-use std::time::Instant;
-
-use cena_scene::{Instance, Scene, TextureFilter};
+use cena_scene::{Scene, TextureFilter};
 
 use crate::frame::{Frame, FrameStats, Shading};
 use crate::gpu::Gpu;
-use crate::pipelines::{PipelineKind, TargetKey};
-use crate::renderer::{RenderTarget, SceneRenderer};
+use crate::impostor::Impostors;
+use crate::overlay::Overlay;
+use crate::pipelines::{PipelineKind, Pipelines, TargetKey};
+use crate::prepare::FramePrep;
+use crate::registry::GpuAssets;
 use crate::sky_cache::CachedSky;
-use crate::skybox::sky_filter;
-use crate::targets::Targets;
+use crate::skybox::{SkyDraw, SkyRenderer, sky_filter};
+use crate::targets::{RenderTarget, Targets};
+use crate::uniforms::Uniforms;
 
-impl SceneRenderer {
-    /// Draws `scene` at `frame.time` into `target`: evaluates the scene
-    /// graph, culls, and draws one call per mesh+texture group.
-    pub fn render(
-        &mut self,
-        gpu: &Gpu,
-        target: &RenderTarget<'_>,
-        scene: &Scene,
-        frame: &Frame<'_>,
-    ) -> FrameStats {
-        let mut instances = std::mem::take(&mut self.instances);
-        scene.world_transforms_into(frame.time, &mut instances);
-        let stats = self.render_instances(gpu, target, scene, &instances, frame);
-        self.instances = instances;
-        stats
-    }
+/// The draw pass: encodes a prepared frame (the sky, the models' groups,
+/// the overlays) into one render pass and submits it. It owns the depth
+/// and MSAA targets; everything it draws from is lent in a [`FrameDraw`].
+#[derive(Default)]
+pub(crate) struct DrawPass {
+    targets: Option<Targets>,
+}
 
-    /// Like [`SceneRenderer::render`] with instances the caller evaluated
-    /// (the viewer's follow camera, benchmarks of the GPU side alone).
-    pub fn render_instances(
-        &mut self,
-        gpu: &Gpu,
-        target: &RenderTarget<'_>,
-        scene: &Scene,
-        instances: &[Instance],
-        frame: &Frame<'_>,
-    ) -> FrameStats {
-        let mut stats = self.prepare_frame(gpu, scene, instances, frame, target.height);
-        let prepared = Instant::now();
-        self.encode(gpu, target, scene, frame, &mut stats);
-        stats.cpu_encode = prepared.elapsed();
-        stats
-    }
+/// The renderer's parts a frame's drawing reads (and builds pipelines and
+/// wire buffers in), lent for one [`DrawPass::encode`].
+pub(crate) struct FrameDraw<'a> {
+    pub gpu: &'a Gpu,
+    pub pipelines: &'a mut Pipelines,
+    pub assets: &'a mut GpuAssets,
+    pub prep: &'a FramePrep,
+    pub uniforms: &'a Uniforms,
+    pub overlay: &'a Overlay,
+    pub impostors: &'a Impostors,
+    pub sky: &'a mut SkyRenderer,
+}
 
-    fn encode(
+impl DrawPass {
+    /// Encodes and submits the frame `prep` made into `target`, adding its
+    /// draw calls to `stats`.
+    pub fn encode(
         &mut self,
-        gpu: &Gpu,
+        cx: FrameDraw<'_>,
         target: &RenderTarget<'_>,
         scene: &Scene,
         frame: &Frame<'_>,
         stats: &mut FrameStats,
     ) {
+        let FrameDraw {
+            gpu,
+            pipelines,
+            assets,
+            prep,
+            uniforms,
+            overlay,
+            impostors,
+            sky,
+        } = cx;
         let o = frame.options;
         let samples = if o.msaa > 1 && gpu.supports_msaa(target.format, o.msaa) {
             o.msaa
@@ -80,11 +83,25 @@ impl SceneRenderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("cena frame"),
             });
-        let sky = self.sky_from_cache(gpu, &mut encoder, target, scene, frame, key);
-        let sky_copied = matches!(sky, CachedSky::Copied);
-        stats.sky_reused = !matches!(sky, CachedSky::No);
+        let targets = self.targets.as_ref().expect("made above");
+        let mut sky_cx = SkyDraw {
+            gpu,
+            pipelines,
+            assets,
+            overlay: overlay.instances(),
+            globals: uniforms.bind_group(),
+            key,
+        };
+        let cached = sky.cached(
+            &mut sky_cx,
+            &mut encoder,
+            (target, &targets.depth),
+            scene,
+            frame,
+        );
+        let sky_copied = matches!(cached, CachedSky::Copied);
+        stats.sky_reused = !matches!(cached, CachedSky::No);
         {
-            let targets = self.targets.as_ref().expect("made above");
             let (view, resolve) = match &targets.msaa {
                 Some(m) => (m, Some(target.view)),
                 None => (target.view, None),
@@ -112,28 +129,48 @@ impl SceneRenderer {
                     multiview_mask: None,
                 })
                 .forget_lifetime();
-            pass.set_bind_group(0, self.uniforms.bind_group(), &[]);
-            stats.overlay_draw_calls += match &sky {
+            pass.set_bind_group(0, uniforms.bind_group(), &[]);
+            stats.overlay_draw_calls += match &cached {
                 CachedSky::Copied => 0,
-                CachedSky::DrawBack(bind) => self.draw_sky_back(gpu, &mut pass, bind, key),
+                CachedSky::DrawBack(bind) => sky.draw_back(&mut sky_cx, &mut pass, bind),
                 CachedSky::No if o.skybox => {
-                    self.draw_skybox(gpu, &mut pass, scene, sky_filter(o.filter), key)
+                    sky.draw(&mut sky_cx, &mut pass, scene, sky_filter(o.filter))
                 }
                 CachedSky::No => 0,
             };
-            stats.draw_calls += self.draw_models(gpu, &mut pass, frame, key);
-            stats.overlay_draw_calls += self.draw_overlays(gpu, &mut pass, scene, frame, key);
+            let mut models = Models {
+                gpu,
+                pipelines,
+                assets,
+                prep,
+                key,
+            };
+            stats.draw_calls += models.draw(&mut pass, impostors, frame);
+            stats.overlay_draw_calls += models.overlays(&mut pass, overlay, scene, frame);
         }
         gpu.queue.submit([encoder.finish()]);
     }
+}
 
-    fn draw_models(
+/// The models' groups and overlays of one pass, with what they draw from.
+struct Models<'a> {
+    gpu: &'a Gpu,
+    pipelines: &'a mut Pipelines,
+    assets: &'a mut GpuAssets,
+    prep: &'a FramePrep,
+    key: TargetKey,
+}
+
+impl Models<'_> {
+    /// One draw (or one per instance without instancing) per group, in
+    /// the prepared order.
+    fn draw(
         &mut self,
-        gpu: &Gpu,
         pass: &mut wgpu::RenderPass<'static>,
+        impostors: &Impostors,
         frame: &Frame<'_>,
-        key: TargetKey,
     ) -> u32 {
+        let (gpu, key) = (self.gpu, self.key);
         let wire = frame.options.wireframe;
         let bary = wire && !gpu.caps.polygon_mode_line;
         let mut calls = 0;
@@ -148,6 +185,7 @@ impl SceneRenderer {
                 continue;
             }
             let bind = self
+                .assets
                 .texture_bind_group(texture, frame.options.mipmaps, frame.options.filter)
                 .clone();
             if let Some(far) = crate::impostor::impostor_level(level) {
@@ -161,11 +199,11 @@ impl SceneRenderer {
                         0
                     },
                 };
-                calls += self.draw_impostors(gpu, pass, key, &bind, range, per_instance, variant);
+                calls += self.impostors(pass, impostors, &bind, range, per_instance, variant);
                 continue;
             }
             let instances = self.prep.instance_buffer().clone();
-            let Some(mesh) = self.mesh_mut(mesh_id) else {
+            let Some(mesh) = self.assets.mesh_mut(mesh_id) else {
                 continue;
             };
             let (strip, vb, ib, count) = match level.checked_sub(1).and_then(|l| mesh.levels.get(l))
@@ -187,7 +225,7 @@ impl SceneRenderer {
                 continue;
             }
             if bary {
-                let Some(mesh) = self.mesh_mut(mesh_id) else {
+                let Some(mesh) = self.assets.mesh_mut(mesh_id) else {
                     continue;
                 };
                 let (buf, n) = mesh.wire_buffer(&gpu.device);
@@ -216,32 +254,33 @@ impl SceneRenderer {
         calls
     }
 
-    #[allow(clippy::too_many_arguments)]
     /// Sphere impostors for instances `range`: non-instanced draws of
     /// [`crate::impostor::PER_DRAW`] quads whose vertex shader reads each
     /// quad's instance from storage where the adapter can, else one
     /// instanced draw of a quad.
-    fn draw_impostors(
+    fn impostors(
         &mut self,
-        gpu: &Gpu,
         pass: &mut wgpu::RenderPass<'static>,
-        key: TargetKey,
+        impostors: &Impostors,
         bind: &wgpu::BindGroup,
         range: std::ops::Range<u32>,
         per_instance: bool,
         variant: crate::impostor::Variant,
     ) -> u32 {
         use crate::impostor::{CORNERS, PER_DRAW};
-        let pulled = !per_instance && self.impostors.pulls(self.prep.instance_buffer());
-        let p = self
-            .impostors
-            .get(&gpu.device, &mut self.pipelines.cache, key, pulled, variant);
+        let gpu = self.gpu;
+        let pulled = !per_instance && impostors.pulls(self.prep.instance_buffer());
+        let p = impostors.get(
+            &gpu.device,
+            &mut self.pipelines.cache,
+            self.key,
+            pulled,
+            variant,
+        );
         pass.set_pipeline(&p);
         pass.set_bind_group(1, bind, &[]);
         if pulled
-            && let Some(group) = self
-                .impostors
-                .bind_group(&gpu.device, self.prep.instance_buffer())
+            && let Some(group) = impostors.bind_group(&gpu.device, self.prep.instance_buffer())
         {
             pass.set_bind_group(2, &group, &[]);
             let mut calls = 0;
@@ -256,14 +295,15 @@ impl SceneRenderer {
         draw_ranges(range, per_instance, |r| pass.draw(0..CORNERS, r))
     }
 
-    fn draw_overlays(
+    /// The overlay's lines, then each group's normals and bounds boxes.
+    fn overlays(
         &mut self,
-        gpu: &Gpu,
         pass: &mut wgpu::RenderPass<'static>,
+        overlay: &Overlay,
         scene: &Scene,
         frame: &Frame<'_>,
-        key: TargetKey,
     ) -> u32 {
+        let (gpu, key) = (self.gpu, self.key);
         let o = frame.options;
         if !(o.axes || o.curves || o.normals || o.bounds) {
             return 0;
@@ -278,10 +318,11 @@ impl SceneRenderer {
             .flatten();
         pass.set_bind_group(
             1,
-            self.texture_bind_group(tint, false, TextureFilter::Linear),
+            self.assets
+                .texture_bind_group(tint, false, TextureFilter::Linear),
             &[],
         );
-        calls += self.overlay.draw_lines(pass);
+        calls += overlay.draw_lines(pass);
         if o.normals || o.bounds {
             let instances = self.prep.instance_buffer().clone();
             pass.set_vertex_buffer(1, instances.slice(..));
@@ -293,7 +334,7 @@ impl SceneRenderer {
                 if range.is_empty() {
                     continue;
                 }
-                let Some(mesh) = self.mesh_mut(mesh_id) else {
+                let Some(mesh) = self.assets.mesh_mut(mesh_id) else {
                     continue;
                 };
                 if o.normals {

@@ -17,11 +17,13 @@ use cena_assets::{
 use cena_mesh::formats::{GltfModel, TextureWrap};
 use cena_scene::{FileRef, Material};
 
-use crate::assets::{self, GpuMesh, Samplers};
+use std::collections::HashMap;
+
+use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, Samplers};
 use crate::error::RenderError;
 use crate::gltf_parts::{LoadedPart, LoadedParts};
 use crate::gpu::Gpu;
-use crate::renderer::SceneRenderer;
+use crate::warnings::Warnings;
 
 /// The fixed-function material of a glTF one (see `cena_mesh`'s mapping).
 fn scene_material(m: &cena_mesh::formats::GltfMaterial) -> Material {
@@ -43,25 +45,42 @@ fn address(w: TextureWrap) -> wgpu::AddressMode {
     }
 }
 
-impl SceneRenderer {
-    /// Uploads a model's parts and their textures. A texture that fails to
+/// What loading a glTF model's parts reads and writes besides the model:
+/// the registry lends its layout, samplers and checkerboard, the samplers
+/// of other wrap modes it keeps, and the warnings it collects.
+pub(crate) struct GltfLoad<'a> {
+    pub layout: &'a wgpu::BindGroupLayout,
+    pub samplers: &'a Samplers,
+    /// Shown for an image that cannot be decoded (with `keep_going`).
+    pub checker: &'a GpuTexture,
+    pub keep_going: bool,
+    /// Samplers for the wrap modes other than repeat-repeat, made on first
+    /// use and kept by the registry.
+    pub wrap_samplers: &'a mut HashMap<(TextureWrap, TextureWrap), Samplers>,
+    pub warnings: &'a mut Warnings,
+}
+
+impl GltfLoad<'_> {
+    /// Uploads a model's parts and their textures into `cache` under keys
+    /// of `load`, and returns their table entry. A texture that fails to
     /// decode is an error naming the file and the image, or with
     /// `keep_going` a warning and a checkerboard.
-    pub(crate) fn add_parts(
+    pub fn load(
         &mut self,
         gpu: &Gpu,
         file: &FileRef,
         model: GltfModel,
-    ) -> Result<(), RenderError> {
+        load: LoadId,
+        cache: &mut AssetCache,
+    ) -> Result<LoadedParts, RenderError> {
         for message in &model.warnings {
             let kind = AssetWarningKind::Gltf {
                 path: file.path.clone(),
                 message: message.clone(),
             };
-            self.warn(AssetWarning::at(file, kind).to_string());
+            self.warnings.push(AssetWarning::at(file, kind).to_string());
         }
-        let load = self.gltf.next_load();
-        let textures = self.part_textures(gpu, file, &model, load)?;
+        let textures = self.part_textures(gpu, file, &model, load, cache)?;
         let bounds = MeshBounds::of(&model.merged());
         let restart = gpu.caps.primitive_restart;
         let mut parts = Vec::with_capacity(model.parts.len());
@@ -81,20 +100,18 @@ impl SceneRenderer {
             let material = part.material.as_ref().map(scene_material);
             let gpu_mesh =
                 GpuMesh::upload(&gpu.device, PreparedMesh::new(part.mesh), &label, restart);
-            self.cache.meshes.insert(key.clone(), gpu_mesh);
+            cache.meshes.insert(key.clone(), gpu_mesh);
             parts.push(LoadedPart {
                 mesh_key: key,
                 material,
                 texture,
             });
         }
-        let loaded = LoadedParts {
+        Ok(LoadedParts {
             bounds,
             parts,
             textures: textures.into_iter().map(|(_, key)| key).collect(),
-        };
-        self.gltf.insert(file.path.clone(), loaded);
-        Ok(())
+        })
     }
 
     /// Decodes and uploads each (image, wrap mode) the parts use; returns
@@ -106,6 +123,7 @@ impl SceneRenderer {
         file: &FileRef,
         model: &GltfModel,
         load: LoadId,
+        cache: &mut AssetCache,
     ) -> Result<Vec<((usize, TextureWrap, TextureWrap), TextureKey)>, RenderError> {
         let mut out = Vec::new();
         for t in model
@@ -130,7 +148,7 @@ impl SceneRenderer {
                             image: image.label.clone(),
                             warnings: d.warnings,
                         };
-                        self.warn(AssetWarning::at(file, kind).to_string());
+                        self.warnings.push(AssetWarning::at(file, kind).to_string());
                     }
                     Some(d.image)
                 }
@@ -140,10 +158,11 @@ impl SceneRenderer {
                         span: file.span.clone(),
                         message: format!("{}: {why}", image.label),
                     };
-                    if !self.settings.keep_going {
+                    if !self.keep_going {
                         return Err(err);
                     }
-                    self.warn(format!("{err}; showing a checkerboard (--keep-going)"));
+                    self.warnings
+                        .push(format!("{err}; showing a checkerboard (--keep-going)"));
                     None
                 }
             };
@@ -159,7 +178,7 @@ impl SceneRenderer {
                 }
                 None => self.checker.clone(),
             };
-            self.cache.textures.insert(key.clone(), tex);
+            cache.textures.insert(key.clone(), tex);
             out.push((id, key));
         }
         Ok(out)
@@ -172,19 +191,19 @@ impl SceneRenderer {
         label: &str,
         s: TextureWrap,
         t: TextureWrap,
-    ) -> assets::GpuTexture {
-        let layout = &self.pipelines.texture_layout;
+    ) -> GpuTexture {
+        let layout = self.layout;
         if (s, t) == (TextureWrap::Repeat, TextureWrap::Repeat) {
             return assets::upload_texture(
                 &gpu.device,
                 &gpu.queue,
                 layout,
-                &self.samplers,
+                self.samplers,
                 img,
                 label,
             );
         }
-        let samplers = self.gltf.samplers.entry((s, t)).or_insert_with(|| {
+        let samplers = self.wrap_samplers.entry((s, t)).or_insert_with(|| {
             let desc = wgpu::SamplerDescriptor {
                 label: Some("cena glTF sampler"),
                 address_mode_u: address(s),

@@ -10,10 +10,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 use cena_assets::{LoadId, MeshBounds, MeshKey, TextureKey};
-use cena_mesh::formats::TextureWrap;
 use cena_scene::{Instance, Material, MaterialSource, MeshId, Scene, TextureId};
-
-use crate::assets::Samplers;
 
 /// One part as loaded: the cache keys of its mesh and texture.
 pub(crate) struct LoadedPart {
@@ -52,10 +49,6 @@ pub(crate) struct GltfParts {
     /// Per scene `MeshId`: the entries that replace it.
     by_mesh: Vec<Option<Range<usize>>>,
     entries: Vec<PartEntry>,
-    /// Samplers for the wrap modes other than repeat-repeat, made on first use.
-    pub samplers: HashMap<(TextureWrap, TextureWrap), Samplers>,
-    /// The expanded instances of the last frame.
-    pub scratch: Vec<Instance>,
 }
 
 impl GltfParts {

@@ -30,6 +30,7 @@ mod offscreen;
 mod overlay;
 mod pipelines;
 mod prepare;
+mod registry;
 mod renderer;
 mod shaders;
 mod sky_cache;
@@ -37,6 +38,7 @@ mod skybox;
 mod targets;
 mod texture_load;
 mod uniforms;
+mod warnings;
 mod work;
 
 /// Mesh bounds come from the asset stage; re-exported for the app.
@@ -48,4 +50,5 @@ pub use error::RenderError;
 pub use frame::{Frame, FrameStats, RenderOptions, Shading, Tuning, look_at, perspective};
 pub use gpu::{Capabilities, Gpu};
 pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, render_to_image};
-pub use renderer::{LoadSettings, RenderTarget, SceneRenderer};
+pub use renderer::{LoadSettings, SceneRenderer};
+pub use targets::RenderTarget;

@@ -6,7 +6,8 @@ use cena_scene::Scene;
 use crate::error::RenderError;
 use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
-use crate::renderer::{RenderTarget, SceneRenderer};
+use crate::renderer::SceneRenderer;
+use crate::targets::RenderTarget;
 
 /// The offscreen colour format: non-sRGB, so values match the OpenGL
 /// references, which had no colour conversion.

@@ -1,16 +1,24 @@
 //! The scene renderer: loads a scene's meshes and textures once, then draws
 //! frames of it into any texture view.
+//!
+//! `SceneRenderer` is made of components, each a struct with private
+//! fields in its own file, which the methods here call: the GPU registry
+//! of meshes and textures (`registry.rs`), the pipelines (`pipelines.rs`),
+//! the globals and lights (`uniforms.rs`), the frame's groups and instance
+//! upload (`prepare.rs`), the impostor pipelines (`impostor.rs`), the
+//! overlay (`overlay.rs`), the sky and its cache (`skybox.rs`) and the
+//! draw pass with its depth and MSAA targets (`draw.rs`). No other file
+//! adds methods to `SceneRenderer`.
 
 use std::path::PathBuf;
 
-use cena_scene::{Instance, MeshId, Scene, TextureFilter, TextureId};
+use cena_scene::{Instance, MeshId, Scene};
 use glam::Vec3;
-use tracing::warn;
 
-use cena_assets::{MeshBounds, MeshKey, TextureKey};
+use cena_assets::MeshBounds;
 
-use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, LodInfo};
 use crate::choose::Chooser;
+use crate::draw::{DrawPass, FrameDraw};
 use crate::error::RenderError;
 use crate::frame::{Frame, FrameStats};
 use crate::gpu::Gpu;
@@ -18,8 +26,11 @@ use crate::impostor::Impostors;
 use crate::overlay::Overlay;
 use crate::pipelines::Pipelines;
 use crate::prepare::FramePrep;
-use crate::targets::Targets;
+use crate::registry::GpuAssets;
+use crate::skybox::SkyRenderer;
+use crate::targets::RenderTarget;
 use crate::uniforms::Uniforms;
+use crate::warnings::Warnings;
 
 /// How to treat missing files while loading.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -29,54 +40,30 @@ pub struct LoadSettings {
     pub keep_going: bool,
 }
 
-/// Where a frame goes: any texture view (a surface's or an offscreen one)
-/// with its size and format. The renderer owns depth and MSAA targets.
-#[derive(Debug, Clone, Copy)]
-pub struct RenderTarget<'a> {
-    pub view: &'a wgpu::TextureView,
-    pub width: u32,
-    pub height: u32,
-    pub format: wgpu::TextureFormat,
-    /// The texture behind `view`, where the caller has it: with
-    /// `COPY_DST` usage, an unchanged sky is copied in instead of drawn
-    /// again (`skybox.rs`).
-    pub texture: Option<&'a wgpu::Texture>,
-}
-
 /// Draws one scene. Create it once per scene (or keep it across hot reloads
 /// with [`SceneRenderer::reload`]); call [`SceneRenderer::render`] per frame.
 pub struct SceneRenderer {
-    pub(crate) pipelines: Pipelines,
-    pub(crate) cache: AssetCache,
-    /// Per `MeshId`: the cache key, or `None` where the model failed to load.
-    pub(crate) mesh_paths: Vec<Option<MeshKey>>,
-    /// Per `MeshId`: its bounds, so the per-instance loop never hashes a path.
-    pub(crate) mesh_info: Vec<Option<MeshBounds>>,
-    /// Per `MeshId`: its levels of detail (a single level for failed ones).
-    pub(crate) mesh_lods: Vec<LodInfo>,
-    /// Per `TextureId`: the cache key (a failed one maps to a checkerboard).
-    pub(crate) texture_paths: Vec<TextureKey>,
-    pub(crate) white: GpuTexture,
-    pub(crate) checker: GpuTexture,
-    pub(crate) samplers: assets::Samplers,
-    /// Globals and lights, group 0 (`uniforms.rs`).
-    pub(crate) uniforms: Uniforms,
-    /// The overlay's instances and lines (`overlay.rs`).
-    pub(crate) overlay: Overlay,
-    pub(crate) targets: Option<Targets>,
-    /// The last still camera's equirectangular sky (`skybox.rs`).
-    pub(crate) sky_cache: crate::sky_cache::SkyCache,
-    pub(crate) settings: LoadSettings,
-    pub(crate) warnings: Vec<String>,
-    // Per-frame scratch, kept to avoid allocating every frame.
-    pub(crate) instances: Vec<Instance>,
-    /// Culling, level choice, grouping, sorting and the instance upload
-    /// (`prepare.rs`).
-    pub(crate) prep: FramePrep,
-    /// Sphere impostors (`impostor.rs`), the last level of generator spheres.
-    pub(crate) impostors: Impostors,
-    /// glTF models drawn as one mesh per material (`gltf_load.rs`).
-    pub(crate) gltf: crate::gltf_parts::GltfParts,
+    pipelines: Pipelines,
+    /// Meshes and textures on the GPU, by `MeshId` and `TextureId`.
+    assets: GpuAssets,
+    /// Globals and lights, group 0.
+    uniforms: Uniforms,
+    /// The overlay's instances and lines.
+    overlay: Overlay,
+    /// The sky and the last still camera's sky.
+    sky: SkyRenderer,
+    /// The render pass and its depth and MSAA targets.
+    pass: DrawPass,
+    settings: LoadSettings,
+    warnings: Warnings,
+    /// The last frame's instances, kept to avoid allocating every frame.
+    instances: Vec<Instance>,
+    /// The last frame's instances with glTF parts expanded.
+    expanded: Vec<Instance>,
+    /// Culling, level choice, grouping, sorting and the instance upload.
+    prep: FramePrep,
+    /// Sphere impostors, the last level of generator spheres.
+    impostors: Impostors,
 }
 
 impl SceneRenderer {
@@ -93,50 +80,21 @@ impl SceneRenderer {
         let (binding, max_lights) = Uniforms::binding_for(gpu);
         let pipelines = Pipelines::new(device, binding);
         let impostors = Impostors::new(gpu, &pipelines);
-        let sampler = device.create_sampler(&assets::sampler_desc());
-        let base_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            label: Some("cena repeat sampler, base level only"),
-            lod_max_clamp: 0.0,
-            ..assets::sampler_desc()
-        });
-        let layout = &pipelines.texture_layout;
-        let white_img = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
-        let samplers = assets::Samplers {
-            mip: sampler,
-            base: base_sampler,
-            nearest_mip: device.create_sampler(&assets::nearest_mip_desc()),
-        };
-        let white =
-            assets::upload_texture(device, &gpu.queue, layout, &samplers, white_img, "white");
-        let checker = assets::upload_texture(
-            device,
-            &gpu.queue,
-            layout,
-            &samplers,
-            cena_assets::checkerboard(),
-            "missing texture",
-        );
+        let assets = GpuAssets::new(gpu, &pipelines.texture_layout);
         let uniforms = Uniforms::new(device, &pipelines, max_lights);
         let mut renderer = Self {
             overlay: Overlay::new(device),
             pipelines,
-            cache: AssetCache::default(),
-            mesh_paths: Vec::new(),
-            mesh_info: Vec::new(),
-            mesh_lods: Vec::new(),
-            texture_paths: Vec::new(),
-            white,
-            checker,
-            samplers,
+            assets,
             uniforms,
-            targets: None,
-            sky_cache: Default::default(),
+            sky: SkyRenderer::default(),
+            pass: DrawPass::default(),
             settings: *settings,
-            warnings: Vec::new(),
+            warnings: Warnings::default(),
             instances: Vec::new(),
+            expanded: Vec::new(),
             prep: FramePrep::new(device),
             impostors,
-            gltf: Default::default(),
         };
         renderer.sync(gpu, scene)?;
         renderer.warm_up(gpu, target_format, scene.lights.len());
@@ -153,104 +111,68 @@ impl SceneRenderer {
         changed: &[PathBuf],
     ) -> Result<(), RenderError> {
         // A changed sky image keeps its `TextureId`: the kept sky is stale.
-        self.sky_cache = Default::default();
-        let mut removed_meshes = Vec::new();
-        let stale_parts = self.gltf.forget(changed);
-        for path in changed {
-            let key = MeshKey::File(path.clone());
-            if let Some(m) = self.cache.meshes.remove(&key) {
-                removed_meshes.push((key, m));
-            }
-            self.cache.textures.remove(&TextureKey::File(path.clone()));
-        }
+        self.sky.clear();
+        let stale = self.assets.forget(changed);
         match self.sync(gpu, scene) {
             Ok(()) => Ok(()),
             Err(e) => {
-                for (key, m) in removed_meshes {
-                    self.cache.meshes.entry(key).or_insert(m);
-                }
-                self.gltf.restore(stale_parts);
+                self.assets.restore(stale);
                 Err(e)
             }
         }
     }
 
-    /// Loads what `scene` names and the cache lacks, drops what it no longer names.
+    /// Loads what `scene` names and the registry lacks, drops what it no longer names.
     fn sync(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), RenderError> {
         self.warnings.clear();
-        let mut mesh_paths = Vec::with_capacity(scene.meshes.len());
-        for (i, file) in scene.meshes.iter().enumerate() {
-            let key = MeshKey::File(file.path.clone());
-            if !self.cache.meshes.contains_key(&key) && !self.gltf.has(&file.path) {
-                let merged = cena_assets::model::is_skybox_model(scene, i);
-                match cena_assets::load_model(&file.path, merged) {
-                    Ok(cena_assets::LoadedModel::Mesh(mesh)) => {
-                        // A six-texture skybox splits its model's strips into
-                        // six blocks, one per face; the asset stage says
-                        // when they do not split so.
-                        for w in cena_assets::mesh_warnings(file, &mesh, merged) {
-                            self.warn(w.to_string());
-                        }
-                        let restart = gpu.caps.primitive_restart;
-                        let gpu_mesh = GpuMesh::upload(
-                            &gpu.device,
-                            cena_assets::PreparedMesh::new(mesh),
-                            &file.written,
-                            restart,
-                        );
-                        self.cache.meshes.insert(key.clone(), gpu_mesh);
-                    }
-                    Ok(cena_assets::LoadedModel::Parts(model)) => {
-                        self.add_parts(gpu, file, model)?;
-                    }
-                    Err(message) => {
-                        let err = RenderError::Model {
-                            path: file.path.clone(),
-                            span: file.span.clone(),
-                            message,
-                        };
-                        if !self.settings.keep_going {
-                            return Err(err);
-                        }
-                        self.warn(format!("{err}; not drawn (--keep-going)"));
-                        mesh_paths.push(None);
-                        continue;
-                    }
-                }
-            }
-            mesh_paths.push(Some(key));
-        }
-        self.load_textures(gpu, scene);
-        let mut texture_paths: Vec<TextureKey> = scene
-            .textures
-            .iter()
-            .map(|f| TextureKey::File(f.path.clone()))
-            .collect();
-        self.gltf.layout(scene, &mut mesh_paths, &mut texture_paths);
-        // Sets, so a scene of many distinct files keeps its cache in linear
-        // time (a list search here made 20,000 files take 20 s).
-        let keep_meshes: std::collections::HashSet<&MeshKey> =
-            mesh_paths.iter().flatten().collect();
-        self.cache.meshes.retain(|p, _| keep_meshes.contains(p));
-        let keep_textures: std::collections::HashSet<&TextureKey> = texture_paths.iter().collect();
-        self.cache.textures.retain(|p, _| keep_textures.contains(p));
-        self.mesh_info = mesh_paths
-            .iter()
-            .map(|p| Some(self.cache.meshes.get(p.as_ref()?)?.bounds))
-            .collect();
-        self.mesh_lods = mesh_paths
-            .iter()
-            .map(|p| {
-                p.as_ref()
-                    .and_then(|p| self.cache.meshes.get(p))
-                    .map_or(LodInfo::default(), |m| m.lod)
-            })
-            .collect();
-        self.mesh_paths = mesh_paths;
-        self.texture_paths = texture_paths;
-        self.gltf.fill_bounds(&self.mesh_paths, &mut self.mesh_info);
+        let keep_going = self.settings.keep_going;
+        self.assets
+            .sync(gpu, scene, keep_going, &mut self.warnings)?;
         self.prep.clear();
         Ok(())
+    }
+
+    /// Draws `scene` at `frame.time` into `target`: evaluates the scene
+    /// graph, culls, and draws one call per mesh+texture group.
+    pub fn render(
+        &mut self,
+        gpu: &Gpu,
+        target: &RenderTarget<'_>,
+        scene: &Scene,
+        frame: &Frame<'_>,
+    ) -> FrameStats {
+        let mut instances = std::mem::take(&mut self.instances);
+        scene.world_transforms_into(frame.time, &mut instances);
+        let stats = self.render_instances(gpu, target, scene, &instances, frame);
+        self.instances = instances;
+        stats
+    }
+
+    /// Like [`SceneRenderer::render`] with instances the caller evaluated
+    /// (the viewer's follow camera, benchmarks of the GPU side alone).
+    pub fn render_instances(
+        &mut self,
+        gpu: &Gpu,
+        target: &RenderTarget<'_>,
+        scene: &Scene,
+        instances: &[Instance],
+        frame: &Frame<'_>,
+    ) -> FrameStats {
+        let mut stats = self.prepare_frame(gpu, scene, instances, frame, target.height);
+        let prepared = std::time::Instant::now();
+        let cx = FrameDraw {
+            gpu,
+            pipelines: &mut self.pipelines,
+            assets: &mut self.assets,
+            prep: &self.prep,
+            uniforms: &self.uniforms,
+            overlay: &self.overlay,
+            impostors: &self.impostors,
+            sky: &mut self.sky,
+        };
+        self.pass.encode(cx, target, scene, frame, &mut stats);
+        stats.cpu_encode = prepared.elapsed();
+        stats
     }
 
     /// Culls, picks levels, groups and uploads `instances` for a frame
@@ -266,45 +188,23 @@ impl SceneRenderer {
         height: u32,
     ) -> FrameStats {
         let start = std::time::Instant::now();
-        let mut parts_scratch = std::mem::take(&mut self.gltf.scratch);
-        let instances = self.gltf.expand(scene, instances, &mut parts_scratch);
+        let instances = self.assets.expand(scene, instances, &mut self.expanded);
         let lights = frame.lights.unwrap_or(&scene.lights);
         let far = crate::impostor_far::FarLights::of(lights, frame.options.lighting)
             .filter(|_| frame.options.tuning.far_lighting);
-        let chooser = Chooser::new(frame, height, far, &self.mesh_info, &self.mesh_lods);
+        let (info, lods) = (self.assets.mesh_info(), self.assets.mesh_lods());
+        let chooser = Chooser::new(frame, height, far, info, lods);
         let mut stats = self.prep.group(&chooser, instances);
         let total = self.prep.arrange(frame.options.tuning.sort);
-        self.prep.upload(gpu, &self.mesh_lods, instances, total);
-        self.gltf.scratch = parts_scratch;
+        self.prep.upload(gpu, lods, instances, total);
         stats.lights = self
             .uniforms
             .write_lights(gpu, &self.pipelines, scene, frame);
         self.uniforms.write_globals(gpu, frame, stats.lights);
-        let sky = self.skybox_matrix(scene, frame);
+        let sky = crate::skybox::skybox_matrix(&self.assets, scene, frame);
         self.overlay.write(gpu, scene, frame, sky);
         stats.cpu_prepare = start.elapsed();
         stats
-    }
-
-    /// Decodes and uploads the scene's textures not yet in the cache
-    /// (`texture_load.rs`).
-    fn load_textures(&mut self, gpu: &Gpu, scene: &Scene) {
-        let load = crate::texture_load::TextureLoad {
-            layout: &self.pipelines.texture_layout,
-            samplers: &self.samplers,
-            checker: &self.checker,
-        };
-        for w in load.load(gpu, scene, &mut self.cache.textures) {
-            if w.print {
-                warn!("{}", w.message);
-            }
-            self.warnings.push(w.message);
-        }
-    }
-
-    pub(crate) fn warn(&mut self, message: String) {
-        warn!("{message}");
-        self.warnings.push(message);
     }
 
     /// Builds the pipelines the first frame will need, so it is not slow.
@@ -327,12 +227,12 @@ impl SceneRenderer {
     /// What loading recovered from (missing textures, skipped models), for
     /// the viewer to show; each message names the file.
     pub fn warnings(&self) -> &[String] {
-        &self.warnings
+        self.warnings.all()
     }
 
     /// The bounds of a mesh in its own coordinates; `None` if it failed to load.
     pub fn mesh_bounds(&self, mesh: MeshId) -> Option<MeshBounds> {
-        self.mesh_info.get(mesh.0 as usize).copied().flatten()
+        self.assets.mesh_bounds(mesh)
     }
 
     /// An instance's bounding sphere in world space (centre, radius), for
@@ -355,29 +255,5 @@ impl SceneRenderer {
     /// How many lights reach the shader at most on this adapter.
     pub fn max_lights(&self) -> usize {
         self.uniforms.max_lights()
-    }
-
-    pub(crate) fn mesh_mut(&mut self, mesh: MeshId) -> Option<&mut GpuMesh> {
-        let path = self.mesh_paths.get(mesh.0 as usize)?.as_ref()?;
-        self.cache.meshes.get_mut(path)
-    }
-
-    /// The bind group of a texture (white for none), sampled with the
-    /// look's filter, or the full-size level alone when `mipmaps` is off.
-    pub(crate) fn texture_bind_group(
-        &self,
-        texture: Option<TextureId>,
-        mipmaps: bool,
-        filter: TextureFilter,
-    ) -> &wgpu::BindGroup {
-        let t = texture
-            .and_then(|t| self.texture_paths.get(t.0 as usize))
-            .and_then(|p| self.cache.textures.get(p))
-            .unwrap_or(&self.white);
-        match (mipmaps, filter) {
-            (false, _) | (true, TextureFilter::Linear) => &t.base_only,
-            (true, TextureFilter::NearestMipmapLinear) => &t.nearest_mips,
-            (true, TextureFilter::Trilinear) => &t.with_mips,
-        }
     }
 }

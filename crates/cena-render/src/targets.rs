@@ -1,7 +1,22 @@
-//! The depth buffer and the MSAA colour buffer, owned by the renderer and
-//! remade when the frame size, sample count or format changes.
+//! Where a frame goes ([`RenderTarget`], the caller's) and the depth and
+//! MSAA colour buffers the draw pass keeps for it, remade when the frame
+//! size, sample count or format changes.
 
 use crate::pipelines::DEPTH_FORMAT;
+
+/// Where a frame goes: any texture view (a surface's or an offscreen one)
+/// with its size and format. The renderer owns depth and MSAA targets.
+#[derive(Debug, Clone, Copy)]
+pub struct RenderTarget<'a> {
+    pub view: &'a wgpu::TextureView,
+    pub width: u32,
+    pub height: u32,
+    pub format: wgpu::TextureFormat,
+    /// The texture behind `view`, where the caller has it: with
+    /// `COPY_DST` usage, an unchanged sky is copied in instead of drawn
+    /// again (`skybox.rs`).
+    pub texture: Option<&'a wgpu::Texture>,
+}
 
 pub(crate) struct Targets {
     pub width: u32,

@@ -1,8 +1,9 @@
-//! The modules of cena-render import each other without a circle (issue
-//! 18): a file that adds methods to `SceneRenderer` may use `renderer`,
-//! but `renderer` and the helpers it uses must not reach back. Read from
-//! the source text: every `crate::module` named outside `#[cfg(test)]`
-//! code is an edge.
+//! The modules of cena-render import each other without a circle, and
+//! `SceneRenderer` is made of components (issue 18): `renderer.rs` uses
+//! its components, none of them reaches back, and no file but
+//! `renderer.rs` adds methods to `SceneRenderer`. Read from the source
+//! text: every `crate::module` named outside `#[cfg(test)]` code is an
+//! edge.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -134,10 +135,17 @@ fn the_modules_import_each_other_without_a_circle() {
         g.len(),
         g.keys()
     );
-    // The reading finds the edges it must (files adding methods use the
-    // renderer; the renderer uses the culling maths).
-    assert!(g["draw"].contains("renderer"), "{:?}", g["draw"]);
+    // The reading finds the edges it must (the renderer uses its
+    // components and the culling maths).
+    assert!(g["renderer"].contains("draw"), "{:?}", g["renderer"]);
     assert!(g["renderer"].contains("cull"), "{:?}", g["renderer"]);
+    let users: Vec<&String> = g
+        .iter()
+        .filter(|(_, used)| used.contains("renderer"))
+        .map(|(name, _)| name)
+        .collect();
+    // Only the public wrappers round it may name the renderer.
+    assert_eq!(users, ["offscreen"], "modules that use renderer");
     if let Some(cycle) = find_cycle(&g) {
         let edges: Vec<String> = g
             .iter()
@@ -170,5 +178,48 @@ fn the_cycle_finder_finds_a_planted_circle() {
     assert_eq!(
         uses("use crate::{frame::{Frame, X}, gpu::Gpu};\nlet x = crate::cull::f();"),
         BTreeSet::from(["frame".into(), "gpu".into(), "cull".into()])
+    );
+}
+
+/// Each source file's text, by module name.
+fn sources() -> Vec<(String, String)> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir(&src).expect("src is readable") {
+        let path = entry.expect("directory entry").path();
+        if path.extension().is_some_and(|e| e == "rs") {
+            let name = path.file_stem().unwrap().to_string_lossy().into_owned();
+            out.push((name, std::fs::read_to_string(&path).expect("readable")));
+        }
+    }
+    out
+}
+
+#[test]
+fn only_renderer_rs_adds_methods_to_scene_renderer() {
+    let with_impl: Vec<String> = sources()
+        .into_iter()
+        .filter(|(_, text)| text.contains("impl SceneRenderer"))
+        .map(|(name, _)| name)
+        .collect();
+    assert_eq!(with_impl, ["renderer"]);
+    let (_, text) = sources()
+        .into_iter()
+        .find(|(name, _)| name == "renderer")
+        .expect("renderer.rs");
+    assert_eq!(
+        text.matches("impl SceneRenderer").count(),
+        1,
+        "one impl block"
+    );
+    // Its fields are private: the struct's body has no `pub` field.
+    let body = text
+        .split("pub struct SceneRenderer {")
+        .nth(1)
+        .and_then(|rest| rest.split("\n}").next())
+        .expect("the struct");
+    assert!(
+        !body.contains("pub"),
+        "SceneRenderer has a public field:{body}"
     );
 }
