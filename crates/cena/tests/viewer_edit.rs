@@ -75,7 +75,10 @@ fn a_set_translate_saved_changes_one_line() {
         6,
         "0 key G\n1 select Marker\n2 set translate 1.5 2.2 -3\n3 save\n",
     );
-    assert!(out.contains("selected: Marker") && out.contains("saved: "), "{out}");
+    assert!(
+        out.contains("selected: Marker") && out.contains("saved: "),
+        "{out}"
+    );
     let diff = changed_lines(SCENE, &scene(dir.path()));
     assert_eq!(
         diff,
@@ -98,14 +101,22 @@ fn a_gizmo_drag_moves_along_its_axis_and_undoes_in_one_step() {
         8,
         "0 key G\n1 click 128,79\n2 drag 140,79 180,79\n3 save\n4 undo\n5 save\n",
     );
-    assert!(out.contains("picked: Marker") && out.contains("selected: Marker"), "{out}");
+    assert!(
+        out.contains("picked: Marker") && out.contains("selected: Marker"),
+        "{out}"
+    );
     let saved: Vec<&str> = out.lines().filter(|l| l.starts_with("saved:")).collect();
     assert_eq!(saved.len(), 2, "{out}");
     // After the drag's save the x grew (and only x); one undo took the whole
     // drag back, and the second save restored the file byte for byte.
     assert_eq!(scene(dir.path()), SCENE, "{out}");
     let dir = setup();
-    run(&wrap, dir.path(), 5, "0 key G\n1 click 128,79\n2 drag 140,79 180,79\n3 save\n");
+    run(
+        &wrap,
+        dir.path(),
+        5,
+        "0 key G\n1 click 128,79\n2 drag 140,79 180,79\n3 save\n",
+    );
     let diff = changed_lines(SCENE, &scene(dir.path()));
     assert_eq!(diff.len(), 1, "{diff:?}");
     let x: f32 = diff[0]
@@ -131,7 +142,10 @@ fn undo_across_a_save_and_redo() {
     );
     // Each save is followed by at most one reload: none loops.
     let reloads = out.matches("reloaded").count();
-    assert!((1..=3).contains(&reloads), "{reloads} reloads for 3 saves: {out}");
+    assert!(
+        (1..=3).contains(&reloads),
+        "{reloads} reloads for 3 saves: {out}"
+    );
     let text = scene(dir.path());
     assert!(
         text.contains("  <group name=\"Ball\">\n    <transform><scale x=\"2\" y=\"2\" z=\"2\"/></transform>\n    <models>")
@@ -208,13 +222,19 @@ fn the_saved_scene_is_the_edited_one() {
         );
     write(dir.path(), "expected.xml", &expected);
     let inspect = |f: &str| stdout(&cena_ok(dir.path(), &["inspect", "--json", f]));
-    assert_eq!(inspect("scene.xml"), inspect("expected.xml"), "{}", scene(dir.path()));
+    // Warnings name their file; everything else must be equal.
+    let expected = inspect("expected.xml").replace("expected.xml:", "scene.xml:");
+    assert_eq!(inspect("scene.xml"), expected, "{}", scene(dir.path()));
 }
 
 #[test]
 fn edit_commands_in_a_script_are_checked_before_the_window_opens() {
     let dir = setup();
-    write(dir.path(), "bad.txt", "0 select #1\n1 set translate 1 x 3\n");
+    write(
+        dir.path(),
+        "bad.txt",
+        "0 select @1\n1 set translate 1 x 3\n",
+    );
     let out = std::process::Command::new(cena())
         .current_dir(dir.path())
         .args(["view", "scene.xml", "--script", "bad.txt"])
@@ -222,5 +242,8 @@ fn edit_commands_in_a_script_are_checked_before_the_window_opens() {
         .expect("cena view");
     assert!(!out.status.success());
     let err = stderr(&out);
-    assert!(err.contains("bad.txt:2:19: expected a number, found 'x'"), "{err}");
+    assert!(
+        err.contains("bad.txt:2:19: expected a number, found 'x'"),
+        "{err}"
+    );
 }

@@ -3,7 +3,7 @@
 //! ```text
 //! 5  key G                         # edit mode on (a key like any other)
 //! 6  select Sun / group 1          # a group by its path in the panel
-//! 6  select #3                     # ... or by its number (1 = first group)
+//! 6  select @3                     # ... or by its number (1 = first group)
 //! 7  set translate 1 2 3           # the selected group's static transforms
 //! 7  set rotate 90 0 1 0
 //! 7  set scale 2 2 2
@@ -90,15 +90,15 @@ impl LineParser<'_> {
     pub(super) fn edit_command(&mut self, name: &str) -> Result<Option<Command>, ScriptError> {
         let c = match name {
             "select" => {
-                let (col, _) = self.word("a group path or #N")?;
+                let (col, _) = self.word("a group path or @N")?;
                 self.next -= 1;
                 let text = self.rest_taken();
-                match text.strip_prefix('#') {
+                match text.strip_prefix('@') {
                     Some(n) => match n.parse::<usize>() {
                         Ok(n) if n >= 1 => EditCommand::Select(GroupName::Number(n)),
                         _ => {
                             return Err(
-                                self.err(col, format!("expected #N (1 or more), found '{text}'"))
+                                self.err(col, format!("expected @N (1 or more), found '{text}'"))
                             );
                         }
                     },

@@ -108,3 +108,61 @@ fn columns_count_characters_not_bytes() {
     );
     assert!(error("1 note ok\n1 ção").starts_with("keys.txt:2:3: unknown command 'ção'"));
 }
+
+#[test]
+fn parses_edit_commands() {
+    use super::edit_cmds::{EditCommand as E, GroupName, LightValue};
+    let s = parse(
+        "0 select Sun / group 1\n0 select @3\n1 set translate 1 2 3\n1 set rotate 90 0 1 0\n\
+         1 set scale 2 2 2\n1 set name A B\n2 set light 1 cutoff 30\n2 set light 2 diffuse 1 0.5 0\n\
+         2 set camera\n3 undo\n3 redo\n4 save\n4 save b.xml\n5 resolve keep\n5 resolve save-as c.xml\n\
+         6 add-group\n6 add-group Moon\n6 duplicate\n6 delete\n7 add-model m.3d\n7 generate sphere 1 8 8\n",
+    )
+    .expect("valid edit script");
+    let cmds: Vec<E> = s
+        .events
+        .iter()
+        .map(|e| match &e.command {
+            Command::Editing(c) => c.clone(),
+            other => panic!("not an edit command: {other:?}"),
+        })
+        .collect();
+    assert_eq!(
+        cmds,
+        vec![
+            E::Select(GroupName::Path("Sun / group 1".into())),
+            E::Select(GroupName::Number(3)),
+            E::Translate(glam::Vec3::new(1.0, 2.0, 3.0)),
+            E::Rotate(90.0, glam::Vec3::Y),
+            E::Scale(glam::Vec3::splat(2.0)),
+            E::Name("A B".into()),
+            E::Light(1, LightValue::Cutoff(30.0)),
+            E::Light(2, LightValue::Diffuse(glam::Vec3::new(1.0, 0.5, 0.0))),
+            E::Camera,
+            E::Undo,
+            E::Redo,
+            E::Save(None),
+            E::Save(Some(PathBuf::from("/s/b.xml"))),
+            E::KeepMine,
+            E::SaveAsTheirs(PathBuf::from("/s/c.xml")),
+            E::AddGroup(None),
+            E::AddGroup(Some("Moon".into())),
+            E::Duplicate,
+            E::Delete,
+            E::AddModel("m.3d".into()),
+            E::Generate("sphere".into(), "1 8 8".into()),
+        ]
+    );
+}
+
+#[test]
+fn edit_command_errors_point_at_the_word() {
+    assert_eq!(
+        error("1 set translate 1 x 3"),
+        "keys.txt:1:19: expected a number, found 'x'"
+    );
+    assert!(error("1 set colour 1").starts_with("keys.txt:1:7: unknown setting 'colour'"));
+    assert!(error("1 select @0").starts_with("keys.txt:1:10: expected @N"));
+    assert!(error("1 resolve maybe").starts_with("keys.txt:1:11: expected keep, theirs"));
+    assert!(error("1 set light 1 glow 1").starts_with("keys.txt:1:15: unknown light field"));
+}
