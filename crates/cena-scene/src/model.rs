@@ -202,9 +202,32 @@ pub struct Warning {
     pub message: String,
 }
 
+/// Which scene a [`Scene`] is: a number given anew to each scene built (a
+/// load, or [`SceneId::new`]) and kept by its clones, so a renderer built
+/// for one scene can refuse another instead of drawing it with the wrong
+/// meshes and textures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct SceneId(u64);
+
+impl SceneId {
+    /// An id no scene built before has.
+    pub fn new() -> Self {
+        static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+        Self(NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed))
+    }
+}
+
+impl Default for SceneId {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 /// The whole scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
+    /// This scene's identity (new for each load; a clone keeps it).
+    pub id: SceneId,
     pub dialect: Dialect,
     pub source: PathBuf,
     pub window: Window,

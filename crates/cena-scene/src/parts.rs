@@ -88,6 +88,7 @@ pub(crate) fn load_source(
     stats.groups = l.total.groups;
     stats.instances = l.total.instances;
     Ok(Scene {
+        id: crate::model::SceneId::new(),
         dialect,
         source,
         window,
