@@ -67,7 +67,7 @@ pub(super) struct Running {
     final_shot_taken: bool,
     /// Ctrl and Shift, for the edit shortcuts.
     modifiers: winit::keyboard::ModifiersState,
-    title: String,
+    pub(super) title: String,
 }
 
 impl App {
@@ -342,25 +342,6 @@ impl Running {
             w.set_files(files);
         }
         true
-    }
-
-    /// Shows the edited document, follows a "save as" with the watcher,
-    /// and keeps the title's unsaved mark current.
-    pub(super) fn sync_edits(&mut self) {
-        self.viewer.sync_edits(&self.gpu, &mut self.renderer);
-        if std::mem::take(&mut self.viewer.rewatch)
-            && let Some(w) = self.watcher.as_mut()
-        {
-            w.set_files(viewer::watch_list(
-                &self.viewer.scene,
-                &self.viewer.scene_path,
-            ));
-        }
-        let title = self.viewer.title();
-        if title != self.title {
-            self.window.set_title(&title);
-            self.title = title;
-        }
     }
 
     fn run_gui(&mut self) {

@@ -133,3 +133,24 @@ pub(super) fn run(r: &mut Running, c: &C) -> anyhow::Result<()> {
     r.sync_edits();
     Ok(())
 }
+
+impl Running {
+    /// Shows the edited document, follows a "save as" with the watcher,
+    /// and keeps the title's unsaved mark current.
+    pub(super) fn sync_edits(&mut self) {
+        self.viewer.sync_edits(&self.gpu, &mut self.renderer);
+        if std::mem::take(&mut self.viewer.rewatch)
+            && let Some(w) = self.watcher.as_mut()
+        {
+            w.set_files(super::viewer::watch_list(
+                &self.viewer.scene,
+                &self.viewer.scene_path,
+            ));
+        }
+        let title = self.viewer.title();
+        if title != self.title {
+            self.window.set_title(&title);
+            self.title = title;
+        }
+    }
+}

@@ -13,6 +13,8 @@ use std::path::{Path, PathBuf};
 use std::sync::mpsc::{Receiver, channel};
 use std::time::{Duration, Instant};
 
+use cena_scene::Scene;
+
 pub const QUIET: Duration = Duration::from_millis(80);
 pub const MAX_WAIT: Duration = Duration::from_millis(300);
 
@@ -140,6 +142,47 @@ impl FileWatcher {
     pub fn pending(&self) -> bool {
         self.debounce.pending()
     }
+}
+
+// What the viewer watches, and how its paths compare with the watcher's.
+
+/// Every file whose change should reload: the scene and its includes,
+/// models and textures.
+pub fn watch_list(scene: &Scene, scene_path: &Path) -> Vec<PathBuf> {
+    let mut files = vec![scene_path.to_path_buf()];
+    files.extend(scene.sources.iter().cloned());
+    files.extend(scene.meshes.iter().map(|f| f.path.clone()));
+    files.extend(scene.textures.iter().map(|f| f.path.clone()));
+    files
+}
+
+/// The files the scene on disk names, whether or not they exist (empty when
+/// its XML does not parse): what a failed reload waits for.
+pub(super) fn attempted_files(scene_path: &Path) -> Vec<PathBuf> {
+    let opts = cena_scene::LoadOptions { check_files: false };
+    cena_scene::load_with(scene_path, &opts)
+        .map(|scene| watch_list(&scene, scene_path))
+        .unwrap_or_default()
+}
+
+/// The watcher reports absolute, resolved paths; the renderer knows files
+/// by the paths the scene resolved. Both spellings are passed on.
+pub(super) fn as_written(scene: &Scene, changed: &[PathBuf]) -> Vec<PathBuf> {
+    let mut out = changed.to_vec();
+    let files = scene.meshes.iter().chain(&scene.textures);
+    for f in files {
+        if changed.contains(&normalise(&f.path)) && !out.contains(&f.path) {
+            out.push(f.path.clone());
+        }
+    }
+    out
+}
+
+pub(super) fn short(p: &Path) -> String {
+    p.file_name().map_or_else(
+        || p.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
 }
 
 #[cfg(test)]

@@ -3,13 +3,15 @@
 
 use super::camera::{CameraRig, Lens, Subject, View};
 use super::clock::Clock;
+pub use super::hot_reload::watch_list;
+use super::hot_reload::{as_written, attempted_files, short};
 use super::keymap::{self, Action, Key};
 use super::picking;
 use cena_render::{Frame, FrameStats, Gpu, RenderOptions, SceneRenderer};
 use cena_scene::{Instance, Light, NodeId, Scene, Transform};
 use glam::{Vec2, Vec3};
 use std::collections::HashSet;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// A mouse button as the viewer uses it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -489,43 +491,4 @@ impl Viewer {
         }
         watch_list(&self.scene, &self.scene_path)
     }
-}
-
-/// Every file whose change should reload: the scene and its includes,
-/// models and textures.
-pub fn watch_list(scene: &Scene, scene_path: &Path) -> Vec<PathBuf> {
-    let mut files = vec![scene_path.to_path_buf()];
-    files.extend(scene.sources.iter().cloned());
-    files.extend(scene.meshes.iter().map(|f| f.path.clone()));
-    files.extend(scene.textures.iter().map(|f| f.path.clone()));
-    files
-}
-
-/// The files the scene on disk names, whether or not they exist (empty when
-/// its XML does not parse): what a failed reload waits for.
-fn attempted_files(scene_path: &Path) -> Vec<PathBuf> {
-    let opts = cena_scene::LoadOptions { check_files: false };
-    cena_scene::load_with(scene_path, &opts)
-        .map(|scene| watch_list(&scene, scene_path))
-        .unwrap_or_default()
-}
-
-/// The watcher reports absolute, resolved paths; the renderer knows files
-/// by the paths the scene resolved. Both spellings are passed on.
-fn as_written(scene: &Scene, changed: &[PathBuf]) -> Vec<PathBuf> {
-    let mut out = changed.to_vec();
-    let files = scene.meshes.iter().chain(&scene.textures);
-    for f in files {
-        if changed.contains(&super::hot_reload::normalise(&f.path)) && !out.contains(&f.path) {
-            out.push(f.path.clone());
-        }
-    }
-    out
-}
-
-fn short(p: &Path) -> String {
-    p.file_name().map_or_else(
-        || p.display().to_string(),
-        |n| n.to_string_lossy().into_owned(),
-    )
 }
