@@ -106,9 +106,10 @@ fn prepare(bencher: Bencher, n: usize) {
     s.scene.world_transforms_into(1.0, &mut instances);
     let f = frame(&s.scene, 1.0);
     bencher.counter(ItemsCount::new(n)).bench_local(|| {
-        let stats =
-            s.renderer
-                .prepare_frame(&s.gpu, &s.scene, divan::black_box(&instances), &f, 768);
+        let stats = s
+            .renderer
+            .prepare_frame(&s.gpu, &s.scene, divan::black_box(&instances), &f, 768)
+            .expect("the renderer's own scene");
         stats.instances_drawn
     });
 }
@@ -183,5 +184,6 @@ fn cpu_frame(
     let f = frame(scene, t);
     renderer
         .prepare_frame(gpu, scene, instances, &f, 768)
+        .expect("the renderer's own scene")
         .instances_drawn
 }

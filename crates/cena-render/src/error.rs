@@ -34,6 +34,17 @@ pub enum RenderError {
         what: &'static str,
         index: u32,
     },
+    /// A scene other than the one the renderer was built for or last
+    /// reloaded with: its mesh and texture ids would name the wrong files.
+    #[error(
+        "{}: this renderer holds the meshes and textures of another scene ({}); build or reload it with this one first",
+        source_file.display(),
+        built_for.display()
+    )]
+    OtherScene {
+        source_file: PathBuf,
+        built_for: PathBuf,
+    },
     /// A requested render size the device cannot hold.
     #[error("render size {width}x{height} is outside 1..={max} on this adapter")]
     BadSize { width: u32, height: u32, max: u32 },

@@ -108,14 +108,15 @@ impl Offscreen {
         &self.view
     }
 
-    /// Renders one frame into the texture (no readback).
+    /// Renders one frame into the texture (no readback); fails as
+    /// [`SceneRenderer::render`] does.
     pub fn render(
         &self,
         gpu: &Gpu,
         renderer: &mut SceneRenderer,
         scene: &Scene,
         frame: &Frame<'_>,
-    ) -> FrameStats {
+    ) -> Result<FrameStats, RenderError> {
         renderer.render(gpu, &self.target(), scene, frame)
     }
 
@@ -193,6 +194,6 @@ pub fn render_to_image(
     frame: &Frame<'_>,
 ) -> Result<image::RgbaImage, RenderError> {
     let target = Offscreen::new(gpu, width, height)?;
-    target.render(gpu, renderer, scene, frame);
+    target.render(gpu, renderer, scene, frame)?;
     target.read(gpu)
 }

@@ -12,6 +12,7 @@
 
 use std::path::PathBuf;
 
+use cena_scene::model::SceneId;
 use cena_scene::{Instance, MeshId, Scene};
 use glam::Vec3;
 
@@ -55,6 +56,8 @@ pub struct SceneRenderer {
     /// The render pass and its depth and MSAA targets.
     pass: DrawPass,
     settings: LoadSettings,
+    /// The scene the registry's ids are for, and its file.
+    scene: (SceneId, PathBuf),
     warnings: Warnings,
     /// The last frame's instances, kept to avoid allocating every frame.
     instances: Vec<Instance>,
@@ -90,6 +93,7 @@ impl SceneRenderer {
             sky: SkyRenderer::default(),
             pass: DrawPass::default(),
             settings: *settings,
+            scene: (scene.id, scene.source.clone()),
             warnings: Warnings::default(),
             instances: Vec::new(),
             expanded: Vec::new(),
@@ -114,7 +118,10 @@ impl SceneRenderer {
         self.sky.clear();
         let stale = self.assets.forget(changed);
         match self.sync(gpu, scene) {
-            Ok(()) => Ok(()),
+            Ok(()) => {
+                self.scene = (scene.id, scene.source.clone());
+                Ok(())
+            }
             Err(e) => {
                 self.assets.restore(stale);
                 Err(e)
@@ -132,15 +139,30 @@ impl SceneRenderer {
         Ok(())
     }
 
+    /// `scene` is the one this renderer's meshes and textures are for, or
+    /// [`RenderError::OtherScene`].
+    fn check_scene(&self, scene: &Scene) -> Result<(), RenderError> {
+        if scene.id == self.scene.0 {
+            return Ok(());
+        }
+        Err(RenderError::OtherScene {
+            source_file: scene.source.clone(),
+            built_for: self.scene.1.clone(),
+        })
+    }
+
     /// Draws `scene` at `frame.time` into `target`: evaluates the scene
-    /// graph, culls, and draws one call per mesh+texture group.
+    /// graph, culls, and draws one call per mesh+texture group. `scene`
+    /// must be the one the renderer was built for or last reloaded with
+    /// ([`RenderError::OtherScene`]).
     pub fn render(
         &mut self,
         gpu: &Gpu,
         target: &RenderTarget<'_>,
         scene: &Scene,
         frame: &Frame<'_>,
-    ) -> FrameStats {
+    ) -> Result<FrameStats, RenderError> {
+        self.check_scene(scene)?;
         let mut instances = std::mem::take(&mut self.instances);
         scene.world_transforms_into(frame.time, &mut instances);
         let stats = self.render_instances(gpu, target, scene, &instances, frame);
@@ -157,8 +179,8 @@ impl SceneRenderer {
         scene: &Scene,
         instances: &[Instance],
         frame: &Frame<'_>,
-    ) -> FrameStats {
-        let mut stats = self.prepare_frame(gpu, scene, instances, frame, target.height);
+    ) -> Result<FrameStats, RenderError> {
+        let mut stats = self.prepare_frame(gpu, scene, instances, frame, target.height)?;
         let prepared = std::time::Instant::now();
         let cx = FrameDraw {
             gpu,
@@ -172,7 +194,7 @@ impl SceneRenderer {
         };
         self.pass.encode(cx, target, scene, frame, &mut stats);
         stats.cpu_encode = prepared.elapsed();
-        stats
+        Ok(stats)
     }
 
     /// Culls, picks levels, groups and uploads `instances` for a frame
@@ -186,7 +208,8 @@ impl SceneRenderer {
         instances: &[Instance],
         frame: &Frame<'_>,
         height: u32,
-    ) -> FrameStats {
+    ) -> Result<FrameStats, RenderError> {
+        self.check_scene(scene)?;
         let start = std::time::Instant::now();
         let instances = self.assets.expand(scene, instances, &mut self.expanded);
         let lights = frame.lights.unwrap_or(&scene.lights);
@@ -204,7 +227,7 @@ impl SceneRenderer {
         let sky = crate::skybox::skybox_matrix(&self.assets, scene, frame);
         self.overlay.write(gpu, scene, frame, sky);
         stats.cpu_prepare = start.elapsed();
-        stats
+        Ok(stats)
     }
 
     /// Builds the pipelines the first frame will need, so it is not slow.

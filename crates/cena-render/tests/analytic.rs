@@ -186,7 +186,9 @@ fn ten_thousand_instances_of_one_mesh_are_one_draw_call() {
         ..RenderOptions::default()
     };
     let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, options);
-    let stats = target.render(&gpu, &mut r, &b.scene, &frame);
+    let stats = target
+        .render(&gpu, &mut r, &b.scene, &frame)
+        .expect("its own scene");
     assert_eq!(stats.draw_calls, 1, "{stats:?}");
     assert_eq!(stats.instances_drawn, 10_000, "{stats:?}");
     assert_eq!(stats.instances_culled, 0, "{stats:?}");
@@ -206,10 +208,14 @@ fn frustum_culling_counts_what_it_skips() {
     let mut r = b.renderer(&gpu);
     let target = cena_render::Offscreen::new(&gpu, 64, 64).unwrap();
     let mut frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, RenderOptions::default());
-    let stats = target.render(&gpu, &mut r, &b.scene, &frame);
+    let stats = target
+        .render(&gpu, &mut r, &b.scene, &frame)
+        .expect("its own scene");
     assert_eq!((stats.instances_drawn, stats.instances_culled), (1, 2));
     frame.options.tuning.culling = false;
-    let stats = target.render(&gpu, &mut r, &b.scene, &frame);
+    let stats = target
+        .render(&gpu, &mut r, &b.scene, &frame)
+        .expect("its own scene");
     assert_eq!((stats.instances_drawn, stats.instances_culled), (3, 0));
 }
 

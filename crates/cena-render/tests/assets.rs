@@ -138,3 +138,36 @@ fn reload_reuploads_a_changed_model() {
     );
     assert_eq!(r.mesh_bounds(mesh).unwrap(), after);
 }
+
+/// A renderer holds one scene's meshes and textures by id: given another
+/// scene it refuses with a typed error naming both files, draws nothing,
+/// and takes the other scene once reloaded with it.
+#[test]
+fn a_renderer_refuses_a_scene_it_was_not_built_for() {
+    let Some(gpu) = gpu() else { return };
+    let (mut a, mesh) = facing_plane();
+    a.model(mesh, vec![], material(Vec3::ONE, Vec3::ZERO), None);
+    let (mut b, other) = facing_plane();
+    b.model(other, vec![], material(Vec3::ONE, Vec3::ZERO), None);
+    let mut r = a.renderer(&gpu);
+    let frame = cena_render::Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, unlit());
+    let err = cena_render::render_to_image(&gpu, &mut r, &b.scene, (64, 64), &frame)
+        .expect_err("another scene is refused");
+    assert!(matches!(err, RenderError::OtherScene { .. }), "{err:?}");
+    let msg = err.to_string();
+    assert!(msg.contains(&b.scene.source.display().to_string()), "{msg}");
+    assert!(msg.contains("another scene"), "{msg}");
+    let instances = b.scene.world_transforms(0.0);
+    assert!(matches!(
+        r.prepare_frame(&gpu, &b.scene, &instances, &frame, 64),
+        Err(RenderError::OtherScene { .. })
+    ));
+    // A clone is the same scene; a reload adopts the new one.
+    let same = a.scene.clone();
+    cena_render::render_to_image(&gpu, &mut r, &same, (64, 64), &frame).expect("a clone");
+    r.reload(&gpu, &b.scene, &[]).expect("reload");
+    cena_render::render_to_image(&gpu, &mut r, &b.scene, (64, 64), &frame).expect("reloaded");
+    let err = cena_render::render_to_image(&gpu, &mut r, &a.scene, (64, 64), &frame)
+        .expect_err("the old scene is now the other one");
+    assert!(matches!(err, RenderError::OtherScene { .. }));
+}

@@ -427,7 +427,9 @@ fn instances_and_culling_count_parts() {
     let scene = f.scene(&world(models));
     let (mut r, frame) = renderer_and_frame(&gpu, &scene);
     let target = cena_render::Offscreen::new(&gpu, SIZE, SIZE).unwrap();
-    let stats = r.render(&gpu, &target.target(), &scene, &frame);
+    let stats = r
+        .render(&gpu, &target.target(), &scene, &frame)
+        .expect("its own scene");
     assert_eq!(
         stats.instances_drawn, 4,
         "two instances × two parts: {stats:?}"

@@ -211,7 +211,9 @@ fn sky_reuse_matches_fresh_frames(gpu: &cena_render::Gpu, copyable: bool, boxed:
             texture: target.target().texture.filter(|_| copyable),
             ..target.target()
         };
-        let stats = kept.render(gpu, &into, &b.scene, &frame);
+        let stats = kept
+            .render(gpu, &into, &b.scene, &frame)
+            .expect("its own scene");
         reused.push(stats.sky_reused);
         let got = target.read(gpu).unwrap();
         let want = fresh(&camera, t);
@@ -249,7 +251,9 @@ fn a_reloaded_sky_image_replaces_the_kept_sky() {
     let mut r = b.renderer(&gpu);
     let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, RenderOptions::default());
     let draw = |r: &mut cena_render::SceneRenderer| {
-        let stats = r.render(&gpu, &target.target(), &b.scene, &frame);
+        let stats = r
+            .render(&gpu, &target.target(), &b.scene, &frame)
+            .expect("its own scene");
         (
             stats.sky_reused,
             target.read(&gpu).unwrap().get_pixel(8, 8).0,

@@ -117,7 +117,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         scene.world_transforms_parallel(t, &plan, &mut instances);
         let eval = start.elapsed();
         let timed = timer.as_mut().is_some_and(|t| t.begin(&gpu));
-        let stats = renderer.render_instances(&gpu, &target.target(), &scene, &instances, &frame);
+        let stats =
+            renderer.render_instances(&gpu, &target.target(), &scene, &instances, &frame)?;
         if let Some(t) = timer.as_mut().filter(|_| timed) {
             t.end(&gpu);
         }

@@ -77,7 +77,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     match args.frames {
         None => {
             let frame = std::time::Instant::now();
-            target.render(&gpu, &mut renderer, &scene, &frame_at(args.time));
+            target.render(&gpu, &mut renderer, &scene, &frame_at(args.time))?;
             let image = target.read(&gpu)?;
             tracing::info!(
                 "evaluate and draw: {:.1} ms (the frame, read back)",
@@ -95,7 +95,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             );
             for i in 0..n {
                 let t = args.time + i as f32 / args.fps;
-                target.render(&gpu, &mut renderer, &scene, &frame_at(t));
+                target.render(&gpu, &mut renderer, &scene, &frame_at(t))?;
                 write_png_atomic(&target.read(&gpu)?, &pattern.path(i))?;
                 bar.inc(1);
             }

@@ -29,7 +29,9 @@ fn render_times(gpu: &Gpu, scene: &Scene, look: &LookArgs, times: &[f32]) -> Vec
         .iter()
         .map(|&t| {
             let frame = Frame::from_scene_camera(&camera, aspect, t, look.options(gpu, scene));
-            target.render(gpu, &mut r, scene, &frame);
+            target
+                .render(gpu, &mut r, scene, &frame)
+                .expect("the renderer's own scene");
             target.read(gpu).expect("read back")
         })
         .collect();

@@ -53,6 +53,7 @@ pub fn frame_stats(b: &SceneBuilder, size: u32, options: RenderOptions) -> cena_
     let target = cena_render::Offscreen::new(&gpu, size, size).expect("offscreen target");
     let frame = Frame::from_scene_camera(&b.scene.camera, 1.0, 0.0, options);
     r.render(&gpu, &target.target(), &b.scene, &frame)
+        .expect("the renderer's own scene")
 }
 
 /// A scene under construction, with its files in a temporary folder.

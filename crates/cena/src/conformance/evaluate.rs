@@ -185,7 +185,7 @@ impl<'g> Shots<'g> {
         let aspect = self.target.width as f32 / self.target.height as f32;
         let frame = Frame::from_scene_camera(&self.camera, aspect, time as f32, self.options);
         self.target
-            .render(self.gpu, &mut self.renderer, &self.scene, &frame);
+            .render(self.gpu, &mut self.renderer, &self.scene, &frame)?;
         Ok(self.target.read(self.gpu)?)
     }
 }

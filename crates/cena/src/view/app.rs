@@ -406,7 +406,7 @@ impl Running {
             &self.viewer.scene,
             &self.viewer.instances,
             &frame,
-        );
+        )?;
         self.viewer.stats = stats;
         self.gui.paint(
             &self.gpu.device,
@@ -458,7 +458,7 @@ impl Running {
             &self.viewer.scene,
             &self.viewer.instances,
             &frame,
-        );
+        )?;
         if format == self.config.format {
             self.gui
                 .paint(&self.gpu.device, &self.gpu.queue, capture.view(), (w, h));
