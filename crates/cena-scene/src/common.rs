@@ -110,7 +110,7 @@ pub(crate) fn camera(cx: &mut Cx, n: XNode, base: Camera) -> Result<Camera, Scen
     let mut cam = base;
     let xyz = ["x", "y", "z"];
     for c in cx.children(n) {
-        match tag(c).as_str() {
+        match &*tag(c) {
             "position" => {
                 cx.known_attrs(c, &xyz);
                 cam.position = cx.vec3(c, xyz, Vec3::ZERO)?;

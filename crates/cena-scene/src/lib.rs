@@ -18,6 +18,7 @@
 
 mod after_root;
 pub mod animation;
+mod chunked;
 mod color_state;
 mod common;
 mod curve_limits;

@@ -2,6 +2,7 @@
 //! both dialects use to read attributes: case-insensitive names, numbers
 //! that must be finite, warnings for whatever is not understood.
 
+use std::borrow::Cow;
 use std::collections::HashMap;
 use std::path::{Component, Path, PathBuf};
 
@@ -221,14 +222,24 @@ pub(crate) struct Cx<'s> {
     pub l: &'s mut Loader,
     pub src: &'s SourceText,
     pub dir: PathBuf,
+    /// Where in the file the parsed piece that nodes come from starts: 0
+    /// for a file parsed whole, a child's offset when it is read on its
+    /// own ([`crate::chunked`]). Added to every offset roxmltree gives.
+    pub base: usize,
     /// The last model file name as written and its id: files of many
     /// models mostly repeat one name, which then needs no path work.
     last_mesh: Option<(String, MeshId)>,
 }
 
-/// Lower-case tag name, since real files vary the case.
-pub(crate) fn tag(n: XNode) -> String {
-    n.tag_name().name().to_ascii_lowercase()
+/// Lower-case tag name, since real files vary the case (borrowed when it
+/// is lower case already, as nearly every name is).
+pub(crate) fn tag<'i>(n: XNode<'_, 'i>) -> Cow<'i, str> {
+    let name = n.tag_name().name();
+    if name.bytes().any(|b| b.is_ascii_uppercase()) {
+        Cow::Owned(name.to_ascii_lowercase())
+    } else {
+        Cow::Borrowed(name)
+    }
 }
 
 impl Cx<'_> {
@@ -238,6 +249,7 @@ impl Cx<'_> {
             l,
             src,
             dir,
+            base: 0,
             last_mesh: None,
         }
     }
@@ -245,7 +257,12 @@ impl Cx<'_> {
     /// Where `n` is in its file; the offsets of the `<input>`s that
     /// splice the file in are put before it when the scene is built.
     pub fn doc_key(&self, n: XNode) -> DocKey {
-        vec![n.range().start as u32]
+        vec![self.offset(n) as u32]
+    }
+
+    /// The byte offset of `n` in the parsed text of its file.
+    pub fn offset(&self, n: XNode) -> usize {
+        self.base + n.range().start
     }
 
     /// An error at the `<light>` `c` when the scene already has `so_far`
@@ -284,11 +301,11 @@ impl Cx<'_> {
     }
 
     pub fn span(&self, n: XNode) -> Span {
-        self.src.span_at(n.range().start)
+        self.src.span_at(self.offset(n))
     }
 
     pub fn attr_span(&self, a: &Attribute) -> Span {
-        self.src.span_at(a.range().start)
+        self.src.span_at(self.base + a.range().start)
     }
 
     pub fn warn(&mut self, span: Span, message: impl Into<String>) {
@@ -345,7 +362,7 @@ impl Cx<'_> {
                 let text = c.text().unwrap_or("");
                 if let Some(off) = text.find(|ch: char| !ch.is_whitespace()) {
                     let shown: String = text.trim().chars().take(20).collect();
-                    let span = self.src.span_at(c.range().start + off);
+                    let span = self.src.span_at(self.offset(c) + off);
                     self.warn(
                         span,
                         format!("stray text `{shown}` in <{}> ignored", n.tag_name().name()),

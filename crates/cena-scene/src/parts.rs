@@ -12,7 +12,7 @@ use crate::limits::{Limits, LoadStats};
 use crate::loader::{Cx, Entry, LoadOptions, Loader, Template, XNode, tag};
 use crate::model::{Camera, Dialect, Light, NodeId, Scene, Skybox, Span, Window};
 use crate::xml::{self, SourceText};
-use crate::{repair, scene2021, world};
+use crate::{chunked, repair, scene2021, world};
 
 /// What the root element's children said, before defaults are filled in.
 #[derive(Default)]
@@ -37,25 +37,31 @@ pub(crate) fn load_source(
     l.bytes_read = src.text.len() as u64;
     l.note_source(&src.path);
     l.include_chain.push(include_key(&src.path));
-    let (repaired, mut w) = repair::repair(&src);
-    l.warnings.append(&mut w);
+    let repaired = repaired_text(&src, &mut l.warnings);
+    let text = repaired.as_deref().unwrap_or(&src.text);
+    let outlined = chunked::outline(text);
+    let skeleton = outlined.as_ref().and_then(chunked::Outline::parse_skeleton);
+    let outline = outlined.as_ref().filter(|_| skeleton.is_some());
     let mut spare = String::new();
-    let doc = xml::parse_forgiving(&src, &repaired, &mut spare, &mut l.warnings)?;
+    let doc = match skeleton {
+        Some(d) => d,
+        None => xml::parse_forgiving(&src, text, &mut spare, &mut l.warnings)?,
+    };
     let mut parts = Parts::default();
     let root = doc.root_element();
-    let dialect = {
+    let read = {
         let mut cx = Cx::new(&mut l, &src);
-        match tag(root).as_str() {
-            "world" => {
-                world::world(&mut cx, root, &mut parts)?;
-                Dialect::World
-            }
+        match &*tag(root) {
+            "world" => world::world(&mut cx, root, outline, &mut parts).map(|()| Dialect::World),
             "scene" => {
-                scene2021::scene(&mut cx, root, &mut parts)?;
-                Dialect::Scene2021
+                scene2021::scene(&mut cx, root, outline, &mut parts).map(|()| Dialect::Scene2021)
             }
-            other => return Err(bad_root(&cx, root, other)),
+            other => Err(bad_root(&cx, root, other)),
         }
+    };
+    let dialect = match outline {
+        Some(o) => o.finish(&src, text, read)?,
+        None => read?,
     };
     let camera = parts.camera.unwrap_or(match dialect {
         Dialect::World => Camera::WORLD_DEFAULT,
@@ -68,6 +74,7 @@ pub(crate) fn load_source(
     // The DOM and the text go before the scene is built: only the files'
     // templates are left to copy.
     drop(doc);
+    drop(outlined);
     drop(spare);
     drop(repaired);
     let source = src.path.clone();
@@ -103,6 +110,14 @@ pub(crate) fn load_source(
         animation,
         sources: l.sources,
     })
+}
+
+/// The text to parse: `None` when the repairs changed nothing, so the
+/// file's own text is parsed and a big file is not held twice.
+fn repaired_text(src: &SourceText, warnings: &mut Vec<crate::Warning>) -> Option<String> {
+    let (repaired, mut w) = repair::repair(src);
+    warnings.append(&mut w);
+    (repaired != src.text).then_some(repaired)
 }
 
 fn bad_root(cx: &Cx, root: XNode, found: &str) -> SceneError {
@@ -162,7 +177,7 @@ pub(crate) fn include(cx: &mut Cx, n: XNode, parent: Option<NodeId>) -> Result<(
     cx.l.entries.push(Entry::Include {
         template,
         parent,
-        offset: n.range().start as u32,
+        offset: cx.offset(n) as u32,
         span,
     });
     Ok(())
@@ -231,22 +246,44 @@ fn read_include(cx: &mut Cx, n: XNode, path: &Path, span: Span) -> Result<Vec<u8
 /// Reads the groups of an included file into the loader's entries, at the
 /// file's own top level.
 fn include_source(l: &mut Loader, src: &SourceText) -> Result<(), SceneError> {
-    let (repaired, mut w) = repair::repair(src);
-    l.warnings.append(&mut w);
+    let repaired = repaired_text(src, &mut l.warnings);
+    let text = repaired.as_deref().unwrap_or(&src.text);
+    let outlined = chunked::outline(text);
+    let skeleton = outlined.as_ref().and_then(chunked::Outline::parse_skeleton);
+    let outline = outlined.as_ref().filter(|_| skeleton.is_some());
     let mut spare = String::new();
-    let doc = xml::parse_forgiving(src, &repaired, &mut spare, &mut l.warnings)?;
+    let doc = match skeleton {
+        Some(d) => d,
+        None => xml::parse_forgiving(src, text, &mut spare, &mut l.warnings)?,
+    };
     let root = doc.root_element();
-    let mut cx = Cx::new(l, src);
+    let read = include_groups(&mut Cx::new(l, src), root, outline);
+    match outline {
+        Some(o) => o.finish(src, text, read),
+        None => read,
+    }
+}
+
+/// The groups and includes of an included file's root, in order; the rest
+/// is ignored with a warning.
+fn include_groups(
+    cx: &mut Cx,
+    root: XNode,
+    outline: Option<&chunked::Outline>,
+) -> Result<(), SceneError> {
     let name = tag(root);
     if name != "scene" && name != "world" {
-        return Err(bad_root(&cx, root, &name));
+        return Err(bad_root(cx, root, &name));
     }
     cx.known_attrs(root, &[]);
+    let kids = chunked::children(cx, root, outline);
     let mut groups = Vec::new();
-    for c in cx.children(root) {
-        if matches!(tag(c).as_str(), "group" | "input") {
-            groups.push(c);
-        } else {
+    for i in 0..kids.len() {
+        if matches!(&*kids.tag(i), "group" | "input") {
+            groups.push(i);
+            continue;
+        }
+        kids.with(cx, i, |cx, c| {
             let span = cx.span(c);
             let what = c.tag_name().name().to_string();
             cx.warn(
@@ -255,11 +292,14 @@ fn include_source(l: &mut Loader, src: &SourceText) -> Result<(), SceneError> {
                     "<{what}> in an included file ignored (only its groups and includes are used)"
                 ),
             );
+            Ok(())
+        })?;
+    }
+    kids.each(cx, &groups, |cx, g| {
+        if name == "world" {
+            world::groups_of(cx, vec![g], None)
+        } else {
+            scene2021::groups_of(cx, vec![g], None)
         }
-    }
-    if name == "world" {
-        world::groups_of(&mut cx, groups, None)
-    } else {
-        scene2021::groups_of(&mut cx, groups, None)
-    }
+    })
 }

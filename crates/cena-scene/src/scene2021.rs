@@ -5,6 +5,7 @@
 
 use glam::Vec3;
 
+use crate::chunked::{self, Outline};
 use crate::color_state::DocKey;
 use crate::common::{self, invalid, nonzero};
 use crate::error::SceneError;
@@ -15,21 +16,38 @@ use crate::model::{
 use crate::parts::{self, Parts};
 use crate::world;
 
-/// Reads the children of `<scene>` into `parts`.
-pub(crate) fn scene(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), SceneError> {
+/// Reads the children of `<scene>` into `parts`; with an `outline`, the
+/// file is read one child at a time ([`crate::chunked`]).
+pub(crate) fn scene(
+    cx: &mut Cx,
+    root: XNode,
+    outline: Option<&Outline>,
+    parts: &mut Parts,
+) -> Result<(), SceneError> {
     cx.known_attrs(root, &[]);
+    let kids = chunked::children(cx, root, outline);
     let mut groups = Vec::new();
-    for c in cx.children(root) {
-        match tag(c).as_str() {
-            "group" | "input" => groups.push(c),
-            "lights" => lights(cx, c, &mut parts.lights)?,
-            "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
-            "camera" => parts.camera = Some(common::camera(cx, c, Camera::ORBIT_2021)?),
-            "window" => parts.window = Some(common::window(cx, c)?),
-            _ => cx.unknown_element(c, "scene", "group, lights, skybox, camera, window or input"),
+    for i in 0..kids.len() {
+        let name = kids.tag(i);
+        if matches!(&*name, "group" | "input") {
+            groups.push(i);
+            continue;
         }
+        kids.with(cx, i, |cx, c| {
+            match &*name {
+                "lights" => lights(cx, c, &mut parts.lights)?,
+                "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
+                "camera" => parts.camera = Some(common::camera(cx, c, Camera::ORBIT_2021)?),
+                "window" => parts.window = Some(common::window(cx, c)?),
+                _ => {
+                    cx.unknown_element(c, "scene", "group, lights, skybox, camera, window or input")
+                }
+            }
+            Ok(())
+        })?;
     }
-    groups_of(cx, groups, None)
+    kids.each(cx, &groups, |cx, g| groups_of(cx, vec![g], None))?;
+    Ok(())
 }
 
 /// A group waiting to be read: its element (or an `<input>`) and the node
@@ -73,10 +91,7 @@ fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<GroupRead<'a, 'i>, Sce
     let mut model_els = Vec::new();
     for c in cx.children(g) {
         let name = tag(c);
-        if matches!(
-            name.as_str(),
-            "translate" | "rotate" | "scale" | "transform"
-        ) && !model_els.is_empty()
+        if matches!(&*name, "translate" | "rotate" | "scale" | "transform") && !model_els.is_empty()
         {
             let span = cx.span(c);
             cx.warn(
@@ -84,7 +99,7 @@ fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<GroupRead<'a, 'i>, Sce
                 format!("<{name}> after <models> still applies to the whole group"),
             );
         }
-        match name.as_str() {
+        match &*name {
             "translate" => node
                 .transforms
                 .push(fixed_up(world::translate(cx, c, "fwd")?)),
@@ -144,7 +159,7 @@ fn world_form(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), Sce
     );
     cx.known_attrs(t, &[]);
     for c in cx.children(t) {
-        match tag(c).as_str() {
+        match &*tag(c) {
             "translate" => out.push(fixed_up(world::translate(cx, c, "fwd")?)),
             "rotate" => out.push(rotate(cx, c)?),
             "scale" => out.push(scale(cx, c)?),
@@ -285,7 +300,7 @@ fn model(cx: &mut Cx, c: XNode) -> Result<(Model, bool), SceneError> {
     // The course dialect's children (`<texture file>`, `<color>`) mean what
     // they say there: applied, with a warning naming the form.
     for k in cx.children(c) {
-        match tag(k).as_str() {
+        match &*tag(k) {
             "texture" | "color" => {
                 let span = cx.span(k);
                 cx.warn(

@@ -3,6 +3,7 @@
 
 use glam::Vec3;
 
+use crate::chunked::{self, Outline};
 use crate::common::{self, attr_invalid, invalid, nonzero};
 use crate::error::SceneError;
 use crate::loader::{Cx, XNode, parse_number, tag};
@@ -11,21 +12,37 @@ use crate::parts::Parts;
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
 
-/// Reads the children of `<world>` into `parts`.
-pub(crate) fn world(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), SceneError> {
+/// Reads the children of `<world>` into `parts`; with an `outline`, the
+/// file is read one child at a time ([`crate::chunked`]).
+pub(crate) fn world(
+    cx: &mut Cx,
+    root: XNode,
+    outline: Option<&Outline>,
+    parts: &mut Parts,
+) -> Result<(), SceneError> {
     cx.known_attrs(root, &[]);
+    let kids = chunked::children(cx, root, outline);
     let mut groups = Vec::new();
-    for c in cx.children(root) {
-        match tag(c).as_str() {
-            "window" => parts.window = Some(common::window(cx, c)?),
-            "camera" => {
-                parts.camera = Some(common::camera(cx, c, crate::model::Camera::WORLD_DEFAULT)?)
-            }
-            "lights" => lights(cx, c, &mut parts.lights)?,
-            "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
-            "group" | "input" => groups.push(c),
-            _ => cx.unknown_element(c, "world", "window, camera, lights, skybox, group or input"),
+    for i in 0..kids.len() {
+        let name = kids.tag(i);
+        if matches!(&*name, "group" | "input") {
+            groups.push(i);
+            continue;
         }
+        kids.with(cx, i, |cx, c| {
+            match &*name {
+                "window" => parts.window = Some(common::window(cx, c)?),
+                "camera" => {
+                    parts.camera = Some(common::camera(cx, c, crate::model::Camera::WORLD_DEFAULT)?)
+                }
+                "lights" => lights(cx, c, &mut parts.lights)?,
+                "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
+                _ => {
+                    cx.unknown_element(c, "world", "window, camera, lights, skybox, group or input")
+                }
+            }
+            Ok(())
+        })?;
     }
     if parts.camera.is_none() {
         let span = cx.span(root);
@@ -34,7 +51,10 @@ pub(crate) fn world(cx: &mut Cx, root: XNode, parts: &mut Parts) -> Result<(), S
             "no <camera>; using one on +Z at distance 10 looking at the origin",
         );
     }
-    groups_of(cx, groups, None)
+    // One top-level group at a time: the same order as all at once, as
+    // each is read depth first.
+    kids.each(cx, &groups, |cx, g| groups_of(cx, vec![g], None))?;
+    Ok(())
 }
 
 /// Reads `<group>` (and `<input>`) elements and all their descendants into
@@ -69,7 +89,7 @@ fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<(Node, Vec<XNode<'a, '
     let mut children = Vec::new();
     let mut seen_transform = false;
     for c in cx.children(g) {
-        match tag(c).as_str() {
+        match &*tag(c) {
             "transform" => {
                 if seen_transform {
                     let span = cx.span(c);
@@ -100,7 +120,7 @@ fn scene_form(cx: &mut Cx, c: XNode) -> Result<Transform, SceneError> {
              inside <transform>); applied in document order"
         ),
     );
-    match tag(c).as_str() {
+    match &*tag(c) {
         "translate" => translate(cx, c, "align"),
         "rotate" => crate::scene2021::rotate(cx, c),
         _ => {
@@ -114,7 +134,7 @@ fn scene_form(cx: &mut Cx, c: XNode) -> Result<Transform, SceneError> {
 fn transforms(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), SceneError> {
     cx.known_attrs(t, &[]);
     for c in cx.children(t) {
-        match tag(c).as_str() {
+        match &*tag(c) {
             "translate" => out.push(translate(cx, c, "align")?),
             "rotate" => out.push(rotate(cx, c, XYZ)?),
             "scale" => {
@@ -267,7 +287,7 @@ fn model(cx: &mut Cx, c: XNode) -> Result<Model, SceneError> {
 /// A `<model>`'s `<texture>` or `<color>` child, applied to `model`; the
 /// 2021 reader uses it too for files that mix the forms.
 pub(crate) fn model_child(cx: &mut Cx, k: XNode, model: &mut Model) -> Result<(), SceneError> {
-    match tag(k).as_str() {
+    match &*tag(k) {
         "texture" => {
             cx.known_attrs(k, &["file"]);
             let f = cx.required(k, "file", "the image file, such as earth.jpg")?;
@@ -313,7 +333,7 @@ fn color(cx: &mut Cx, k: XNode) -> Result<Material, SceneError> {
     cx.known_attrs(k, &[]);
     let mut mat = Material::WORLD_DEFAULT;
     for c in cx.children(k) {
-        match tag(c).as_str() {
+        match &*tag(c) {
             "diffuse" => mat.diffuse = rgb255(cx, c, mat.diffuse)?,
             "ambient" => mat.ambient = rgb255(cx, c, mat.ambient)?,
             "specular" => mat.specular = rgb255(cx, c, mat.specular)?,
@@ -464,7 +484,7 @@ pub(crate) fn light(cx: &mut Cx, c: XNode) -> Result<Light, SceneError> {
     };
     let mut light = Light::gl_default(kind);
     for k in cx.children(c) {
-        match tag(k).as_str() {
+        match &*tag(k) {
             "diffuse" => light.diffuse = rgb255(cx, k, light.diffuse)?,
             "ambient" => light.ambient = rgb255(cx, k, light.ambient)?,
             "specular" => light.specular = rgb255(cx, k, light.specular)?,

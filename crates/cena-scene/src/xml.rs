@@ -18,7 +18,7 @@ use crate::model::{Span, Warning};
 /// The most XML nodes one file may hold; a guard against pathological input
 /// rather than a limit any real scene meets (a million-instance benchmark
 /// scene holds about ten million nodes).
-const NODES_LIMIT: u32 = 50_000_000;
+pub(crate) const NODES_LIMIT: u32 = 50_000_000;
 
 /// A scene file's text with a line index for turning offsets into spans.
 pub(crate) struct SourceText {
@@ -164,7 +164,7 @@ impl SourceText {
 }
 
 /// The byte offset of a 1-based line and column (in characters) in `text`.
-fn offset_of_pos(text: &str, pos: roxmltree::TextPos) -> usize {
+pub(crate) fn offset_of_pos(text: &str, pos: roxmltree::TextPos) -> usize {
     let mut start = 0;
     for _ in 1..pos.row {
         match text[start..].find('\n') {
@@ -182,13 +182,30 @@ pub(crate) fn parse<'i>(
     src: &SourceText,
     repaired: &'i str,
 ) -> Result<roxmltree::Document<'i>, SceneError> {
-    let opts = roxmltree::ParsingOptions {
+    roxmltree::Document::parse_with_options(repaired, options()).map_err(|e| SceneError::Xml {
+        span: src.span_of_pos(repaired, e.pos()),
+        message: xml_message(&e),
+    })
+}
+
+/// How every scene text is parsed.
+pub(crate) fn options<'i>() -> roxmltree::ParsingOptions<'i> {
+    roxmltree::ParsingOptions {
         allow_dtd: true,
         nodes_limit: NODES_LIMIT,
         ..Default::default()
-    };
-    roxmltree::Document::parse_with_options(repaired, opts).map_err(|e| SceneError::Xml {
-        span: src.span_of_pos(repaired, e.pos()),
+    }
+}
+
+/// Parses `part`, a piece of the parsed text starting at byte `base`; an
+/// error names its place in the whole text.
+pub(crate) fn parse_part<'i>(
+    src: &SourceText,
+    part: &'i str,
+    base: usize,
+) -> Result<roxmltree::Document<'i>, SceneError> {
+    roxmltree::Document::parse_with_options(part, options()).map_err(|e| SceneError::Xml {
+        span: src.span_at(base + offset_of_pos(part, e.pos())),
         message: xml_message(&e),
     })
 }
