@@ -19,6 +19,8 @@ use cena_scene::{FileRef, Material};
 
 use std::collections::HashMap;
 
+use crate::warnings::RenderWarning;
+
 use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, Samplers};
 use crate::error::RenderError;
 use crate::gltf_parts::{LoadedPart, LoadedParts};
@@ -78,7 +80,7 @@ impl GltfLoad<'_> {
                 path: file.path.clone(),
                 message: message.clone(),
             };
-            self.warnings.push(AssetWarning::at(file, kind).to_string());
+            self.warnings.push(AssetWarning::at(file, kind));
         }
         let textures = self.part_textures(gpu, file, &model, load, cache)?;
         let bounds = MeshBounds::of(&model.merged());
@@ -148,21 +150,24 @@ impl GltfLoad<'_> {
                             image: image.label.clone(),
                             warnings: d.warnings,
                         };
-                        self.warnings.push(AssetWarning::at(file, kind).to_string());
+                        self.warnings.push(AssetWarning::at(file, kind));
                     }
                     Some(d.image)
                 }
                 Err(why) => {
-                    let err = RenderError::Model {
+                    if !self.keep_going {
+                        return Err(RenderError::Model {
+                            path: file.path.clone(),
+                            span: file.span.clone(),
+                            message: format!("{}: {why}", image.label),
+                        });
+                    }
+                    self.warnings.push(RenderWarning::GltfImageUnreadable {
                         path: file.path.clone(),
                         span: file.span.clone(),
-                        message: format!("{}: {why}", image.label),
-                    };
-                    if !self.keep_going {
-                        return Err(err);
-                    }
-                    self.warnings
-                        .push(format!("{err}; showing a checkerboard (--keep-going)"));
+                        image: image.label.clone(),
+                        message: why.to_string(),
+                    });
                     None
                 }
             };

@@ -52,3 +52,4 @@ pub use gpu::{Capabilities, Gpu};
 pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, render_to_image};
 pub use renderer::{LoadSettings, SceneRenderer};
 pub use targets::RenderTarget;
+pub use warnings::RenderWarning;

@@ -19,7 +19,7 @@ use crate::gltf_load::GltfLoad;
 use crate::gltf_parts::{GltfParts, StaleParts};
 use crate::gpu::Gpu;
 use crate::texture_load::TextureLoad;
-use crate::warnings::Warnings;
+use crate::warnings::{RenderWarning, Warnings};
 
 /// The meshes and textures on the GPU, and the scene's ids for them.
 pub(crate) struct GpuAssets {
@@ -133,7 +133,7 @@ impl GpuAssets {
                         // six blocks, one per face; the asset stage says
                         // when they do not split so.
                         for w in cena_assets::mesh_warnings(file, &mesh, merged) {
-                            warnings.push(w.to_string());
+                            warnings.push(w);
                         }
                         let restart = gpu.caps.primitive_restart;
                         let gpu_mesh = GpuMesh::upload(
@@ -158,15 +158,18 @@ impl GpuAssets {
                         self.gltf.insert(file.path.clone(), loaded);
                     }
                     Err(message) => {
-                        let err = RenderError::Model {
+                        if !keep_going {
+                            return Err(RenderError::Model {
+                                path: file.path.clone(),
+                                span: file.span.clone(),
+                                message,
+                            });
+                        }
+                        warnings.push(RenderWarning::ModelNotDrawn {
                             path: file.path.clone(),
                             span: file.span.clone(),
                             message,
-                        };
-                        if !keep_going {
-                            return Err(err);
-                        }
-                        warnings.push(format!("{err}; not drawn (--keep-going)"));
+                        });
                         mesh_keys.push(None);
                         continue;
                     }

@@ -249,7 +249,7 @@ impl SceneRenderer {
 
     /// What loading recovered from (missing textures, skipped models), for
     /// the viewer to show; each message names the file.
-    pub fn warnings(&self) -> &[String] {
+    pub fn warnings(&self) -> &[crate::RenderWarning] {
         self.warnings.all()
     }
 

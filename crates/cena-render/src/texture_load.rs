@@ -12,7 +12,7 @@ use crate::gpu::Gpu;
 /// A warning from loading textures, and whether to print it (a missing
 /// file the scene loader already warned about is only listed).
 pub(crate) struct TextureWarning {
-    pub message: String,
+    pub message: AssetWarning,
     pub print: bool,
 }
 
@@ -57,7 +57,7 @@ impl TextureLoad<'_> {
                                 warnings: d.warnings,
                             };
                             out.push(TextureWarning {
-                                message: AssetWarning::at(file, kind).to_string(),
+                                message: AssetWarning::at(file, kind),
                                 print: true,
                             });
                         }
@@ -75,7 +75,7 @@ impl TextureLoad<'_> {
                             path: file.path.clone(),
                             reason,
                         };
-                        let message = AssetWarning::at(file, kind).to_string();
+                        let message = AssetWarning::at(file, kind);
                         // A missing file the loader already warned about is
                         // kept for the viewer's list but not printed twice;
                         // any other failure (say, of a file found under

@@ -28,7 +28,9 @@ fn a_missing_texture_warns_with_its_name_and_shows_a_checkerboard() {
     b.model(mesh, vec![], material(Vec3::ONE, Vec3::ZERO), Some(tex));
     let r = b.renderer(&gpu);
     assert!(
-        r.warnings().iter().any(|w| w.contains("nowhere.png")),
+        r.warnings()
+            .iter()
+            .any(|w| w.to_string().contains("nowhere.png")),
         "warnings: {:?}",
         r.warnings()
     );
@@ -108,7 +110,18 @@ fn a_missing_model_fails_with_its_path_and_scene_line() {
         &LoadSettings { keep_going: true },
     )
     .expect("keep_going renders the rest");
-    assert!(kept.warnings().iter().any(|w| w.contains("ghost.3d")));
+    // Typed: the kind says the model was left out, and the text says where.
+    let left_out: Vec<_> = kept
+        .warnings()
+        .iter()
+        .filter(|w| matches!(w, cena_render::RenderWarning::ModelNotDrawn { path, .. } if path.ends_with("ghost.3d")))
+        .collect();
+    assert_eq!(left_out.len(), 1, "{:?}", kept.warnings());
+    let text = left_out[0].to_string();
+    assert!(
+        text.contains("scene.xml:11:5") && text.ends_with("not drawn (--keep-going)"),
+        "{text}"
+    );
 }
 
 #[test]

@@ -146,7 +146,7 @@ fn render_with(
         .expect("renderer loads the scene");
     let frame = Frame::from_scene_camera(&scene.camera, 1.0, 0.0, RenderOptions::default());
     let img = cena_render::render_to_image(gpu, &mut r, scene, (SIZE, SIZE), &frame).unwrap();
-    (img, r.warnings().to_vec())
+    (img, r.warnings().iter().map(ToString::to_string).collect())
 }
 
 fn render(gpu: &Gpu, scene: &Scene) -> image::RgbaImage {

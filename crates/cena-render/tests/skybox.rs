@@ -89,7 +89,7 @@ fn a_skybox_model_without_six_blocks_is_warned_about() {
             faces,
         });
         let r = b.renderer(&gpu);
-        let said = r.warnings().iter().any(|w| {
+        let said = r.warnings().iter().map(ToString::to_string).any(|w| {
             w.contains(&format!("skybox model {name} has")) && w.contains("not six equal blocks")
         });
         assert_eq!(said, warned, "{name}: {:?}", r.warnings());

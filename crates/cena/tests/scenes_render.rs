@@ -39,7 +39,11 @@ fn render_times(gpu: &Gpu, scene: &Scene, look: &LookArgs, times: &[f32]) -> Vec
         r.warnings().is_empty(),
         "{} renders with warnings:\n{}",
         scene.source.display(),
-        r.warnings().join("\n")
+        r.warnings()
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+            .join("\n")
     );
     images
 }

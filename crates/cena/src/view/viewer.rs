@@ -133,7 +133,7 @@ impl Viewer {
         let radius = scene_radius(&scene, renderer, view.target);
         let viewport = Vec2::new(scene.window.width as f32, scene.window.height as f32);
         let mut warnings: Vec<String> = scene.warnings.iter().map(|w| w.to_string()).collect();
-        warnings.extend(renderer.warnings().iter().cloned());
+        warnings.extend(renderer.warnings().iter().map(|w| w.to_string()));
         Self {
             scene_path,
             lights: scene.lights.clone(),
@@ -432,7 +432,8 @@ impl Viewer {
         self.camera.set_home(view, lens, radius);
         self.lights = scene.lights.clone();
         self.warnings = scene.warnings.iter().map(|w| w.to_string()).collect();
-        self.warnings.extend(renderer.warnings().iter().cloned());
+        self.warnings
+            .extend(renderer.warnings().iter().map(|w| w.to_string()));
         self.eval_plan = scene.eval_plan(None);
         self.scene = scene;
         // Handles of the old scene may not exist in the new one.
