@@ -135,7 +135,7 @@ mod tests {
             written: "box.3d".into(),
             path: PathBuf::from("/s/box.3d"),
             span: Span {
-                file: PathBuf::from("scene.xml"),
+                file: PathBuf::from("scene.xml").into(),
                 line: 3,
                 col: 5,
             },

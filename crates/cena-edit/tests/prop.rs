@@ -168,7 +168,13 @@ fn run(text: &str, ops: &[Op]) {
     let got: Vec<_> = scene
         .nodes
         .iter()
-        .map(|n| (n.name.clone(), n.parent, n.transforms.clone()))
+        .map(|n| {
+            (
+                n.name.as_deref().map(str::to_string),
+                n.parent,
+                n.transforms.clone(),
+            )
+        })
         .collect();
     let mut want = Vec::new();
     flat(&model, None, &mut want);

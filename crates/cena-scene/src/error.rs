@@ -182,8 +182,8 @@ impl std::fmt::Display for Warning {
 fn snippet(span: &Span, text: Option<(&Path, &str)>) -> String {
     let owned;
     let source = match text {
-        Some((p, t)) if p == span.file => t,
-        _ => match std::fs::read(&span.file) {
+        Some((p, t)) if *p == span.file => t,
+        _ => match std::fs::read(&*span.file) {
             Ok(bytes) => {
                 // Decoded as the loader did, so a UTF-16 or Latin-1 line
                 // shows as text rather than as raw bytes.

@@ -399,7 +399,7 @@ impl Cx<'_> {
     pub fn group_node(&mut self, g: XNode) -> Node {
         self.known_attrs(g, &["name"]);
         Node {
-            name: self.attr(g, "name").map(|a| a.value().to_string()),
+            name: self.attr(g, "name").map(|a| a.value().into()),
             parent: None,
             transforms: Vec::new(),
             models: Vec::new(),

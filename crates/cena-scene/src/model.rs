@@ -6,7 +6,8 @@
 //! viewer can keep them across frames and a reload builds a new scene.
 
 use glam::{Mat3, Mat4, Vec3};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// Which XML dialect a scene came from: it picks the scene's look
 /// ([`crate::Look::for_dialect`]), and `inspect` reports it.
@@ -21,9 +22,89 @@ pub enum Dialect {
 /// A place in a source file, for messages that point at what was written.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct Span {
-    pub file: PathBuf,
+    pub file: SourcePath,
     pub line: u32,
     pub col: u32,
+}
+
+/// The file a [`Span`] is in: one shared allocation per file, however many
+/// spans point into it (a scene of a million groups has two million
+/// spans), used as a [`Path`].
+#[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
+pub struct SourcePath(Arc<PathBuf>);
+
+impl std::ops::Deref for SourcePath {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl AsRef<Path> for SourcePath {
+    fn as_ref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl std::fmt::Debug for SourcePath {
+    /// As the path itself.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl From<PathBuf> for SourcePath {
+    fn from(p: PathBuf) -> Self {
+        SourcePath(Arc::new(p))
+    }
+}
+
+impl From<&Path> for SourcePath {
+    fn from(p: &Path) -> Self {
+        SourcePath(Arc::new(p.to_path_buf()))
+    }
+}
+
+impl From<&PathBuf> for SourcePath {
+    fn from(p: &PathBuf) -> Self {
+        SourcePath(Arc::new(p.clone()))
+    }
+}
+
+impl From<&str> for SourcePath {
+    fn from(p: &str) -> Self {
+        SourcePath(Arc::new(PathBuf::from(p)))
+    }
+}
+
+impl From<SourcePath> for PathBuf {
+    fn from(p: SourcePath) -> Self {
+        Arc::unwrap_or_clone(p.0)
+    }
+}
+
+impl PartialEq<Path> for SourcePath {
+    fn eq(&self, other: &Path) -> bool {
+        self.0.as_path() == other
+    }
+}
+
+impl PartialEq<PathBuf> for SourcePath {
+    fn eq(&self, other: &PathBuf) -> bool {
+        *self.0 == *other
+    }
+}
+
+impl PartialEq<SourcePath> for PathBuf {
+    fn eq(&self, other: &SourcePath) -> bool {
+        *self == *other.0
+    }
+}
+
+impl PartialEq<SourcePath> for Path {
+    fn eq(&self, other: &SourcePath) -> bool {
+        self == other.0.as_path()
+    }
 }
 
 impl std::fmt::Display for Span {
@@ -154,7 +235,8 @@ pub struct Model {
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Node {
-    pub name: Option<String>,
+    /// The `name` attribute, if any.
+    pub name: Option<Box<str>>,
     pub parent: Option<NodeId>,
     /// In document order; the world matrix is their product left to right.
     pub transforms: Vec<Transform>,

@@ -13,7 +13,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 use crate::error::SceneError;
-use crate::model::{Span, Warning};
+use crate::model::{SourcePath, Span, Warning};
 
 /// The most XML nodes one file may hold; a guard against pathological input
 /// rather than a limit any real scene meets (a million-instance benchmark
@@ -23,6 +23,8 @@ pub(crate) const NODES_LIMIT: u32 = 50_000_000;
 /// A scene file's text with a line index for turning offsets into spans.
 pub(crate) struct SourceText {
     pub path: PathBuf,
+    /// `path`, shared by every span into this text.
+    file: SourcePath,
     pub text: String,
     line_starts: Vec<usize>,
     /// The last column computed, as (byte offset, 1-based column). Spans are
@@ -108,6 +110,7 @@ impl SourceText {
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
         SourceText {
             path: path.to_path_buf(),
+            file: path.into(),
             text,
             line_starts,
             last_col: Cell::new((0, 1)),
@@ -143,7 +146,7 @@ impl SourceText {
             + base;
         self.last_col.set((pos, col));
         Span {
-            file: self.path.clone(),
+            file: self.file.clone(),
             line: line as u32,
             col: col as u32,
         }
@@ -154,7 +157,7 @@ impl SourceText {
     fn span_of_pos(&self, parsed: &str, pos: roxmltree::TextPos) -> Span {
         if self.offsets.borrow().is_empty() {
             return Span {
-                file: self.path.clone(),
+                file: self.file.clone(),
                 line: pos.row,
                 col: pos.col,
             };

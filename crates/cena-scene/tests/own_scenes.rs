@@ -106,7 +106,7 @@ fn full_2021_include_splices_groups_in_place() {
     let names: Vec<_> = earth
         .children
         .iter()
-        .map(|c| s.nodes[c.0 as usize].name.clone().unwrap_or_default())
+        .map(|c| s.nodes[c.0 as usize].name.as_deref().unwrap_or_default())
         .collect();
     assert_eq!(names, ["moon", "moon 2"]);
     // ../sphere.3d from parts/ is the same file as sphere.3d: one mesh id.

@@ -169,8 +169,8 @@ impl Exporter<'_> {
         let node = &self.scene.nodes[id.0 as usize];
         let base = node
             .name
-            .clone()
-            .unwrap_or_else(|| format!("group {}", id.0));
+            .as_deref()
+            .map_or_else(|| format!("group {}", id.0), str::to_string);
         let st = stages::stages(&node.transforms);
         let mut first = None;
         let mut last: Option<usize> = None;

@@ -88,7 +88,7 @@ fn in_source_order(warnings: &[cena_scene::Warning]) -> Vec<&cena_scene::Warning
     let mut keyed: Vec<_> = warnings
         .iter()
         .map(|w| {
-            let file = match files.iter().position(|f| *f == w.span.file) {
+            let file = match files.iter().position(|f| **f == *w.span.file) {
                 Some(i) => i,
                 None => {
                     files.push(&w.span.file);

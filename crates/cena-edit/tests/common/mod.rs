@@ -16,7 +16,7 @@ pub fn load(path: &Path) -> Scene {
 /// edit must keep, whatever lines moved.
 pub fn shape(mut s: Scene) -> Scene {
     let blank = Span {
-        file: PathBuf::new(),
+        file: PathBuf::new().into(),
         line: 0,
         col: 0,
     };

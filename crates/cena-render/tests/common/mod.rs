@@ -108,7 +108,7 @@ impl SceneBuilder {
 
     fn span(&self, line: u32) -> Span {
         Span {
-            file: self.scene.source.clone(),
+            file: self.scene.source.clone().into(),
             line,
             col: 5,
         }

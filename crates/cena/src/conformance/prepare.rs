@@ -91,7 +91,7 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
                     mesh.span.col as usize,
                 );
                 if let Some(mut cmd) = by_name {
-                    cmd.origin = mesh.span.file.clone();
+                    cmd.origin = mesh.span.file.to_path_buf();
                     if let Some(n) = &cmd.note {
                         notes.push(format!("{}: {n}", cmd.at()));
                     }
@@ -169,7 +169,7 @@ fn extra_sources(scene: &cena_scene::Scene) -> Vec<FileRef> {
                 written: rel.to_string_lossy().into_owned(),
                 path: p.clone(),
                 span: cena_scene::Span {
-                    file: scene.source.clone(),
+                    file: scene.source.clone().into(),
                     line: 0,
                     col: 0,
                 },

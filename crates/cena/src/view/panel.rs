@@ -318,7 +318,7 @@ fn tree(ui: &mut egui::Ui, v: &Viewer, id: NodeId, index: usize, actions: &mut V
         return;
     };
     let label = match &node.name {
-        Some(n) if !n.is_empty() => n.clone(),
+        Some(n) if !n.is_empty() => n.to_string(),
         _ => format!("group {index}"),
     };
     let selected = v.selected.is_some_and(|s| s.node == id) || v.edit_node() == Some(id);

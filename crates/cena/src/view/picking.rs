@@ -55,7 +55,7 @@ pub fn node_path(scene: &Scene, node: NodeId) -> String {
             .and_then(|s| s.iter().position(|c| *c == id))
             .map_or(0, |i| i + 1);
         parts.push(match &n.name {
-            Some(name) if !name.is_empty() => name.clone(),
+            Some(name) if !name.is_empty() => name.to_string(),
             _ => format!("group {index}"),
         });
         cur = n.parent;
