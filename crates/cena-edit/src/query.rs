@@ -42,6 +42,61 @@ impl Document {
             .collect()
     }
 
+    /// The control points of `group`'s curves — each `<translate>` with a
+    /// `time` attribute, written directly in the group (2021 `<scene>`) or
+    /// inside a `<transform>` (course `<world>`, or the 2021 dialect's
+    /// block) — in document order, which is the loader's order of the
+    /// group's Catmull-Rom transforms: one list of `<point>` elements per
+    /// curve (other children of the translate are skipped, as the loader
+    /// skips them). A point is edited with [`Edit::SetAttr`] on its `x`,
+    /// `y`, `z`; the curve's `time` is another element's attribute and
+    /// stays as written.
+    pub fn curve_points(&self, group: &ElemRef) -> Vec<Vec<ElemRef>> {
+        let Some(file) = self.files.get(group.file) else {
+            return Vec::new();
+        };
+        let mut holder = String::new();
+        let Ok(p) = parse(file, &mut holder) else {
+            return Vec::new();
+        };
+        let Ok(g) = find(&p, group) else {
+            return Vec::new();
+        };
+        let at = |steps: &[usize]| ElemRef {
+            file: group.file,
+            steps: group.steps.iter().chain(steps).copied().collect(),
+        };
+        let timed = |n: roxmltree::Node| {
+            named(n, "translate")
+                && n.attributes()
+                    .any(|a| a.name().eq_ignore_ascii_case("time"))
+        };
+        let points = |n: roxmltree::Node, steps: &[usize]| -> Vec<ElemRef> {
+            elements(n)
+                .enumerate()
+                .filter(|(_, c)| named(*c, "point"))
+                .map(|(k, _)| {
+                    let mut s = steps.to_vec();
+                    s.push(k);
+                    at(&s)
+                })
+                .collect()
+        };
+        let mut curves = Vec::new();
+        for (i, c) in elements(g).enumerate() {
+            if timed(c) {
+                curves.push(points(c, &[i]));
+            } else if named(c, "transform") {
+                for (j, t) in elements(c).enumerate() {
+                    if timed(t) {
+                        curves.push(points(t, &[i, j]));
+                    }
+                }
+            }
+        }
+        curves
+    }
+
     /// The first child of `at` named `name`, if any.
     pub fn child(&self, at: &ElemRef, name: &str) -> Option<ElemRef> {
         self.children(at, name).into_iter().next()

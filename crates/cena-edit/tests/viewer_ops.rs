@@ -140,3 +140,31 @@ fn apply_all_is_one_step_and_all_or_nothing() {
     d.undo().unwrap();
     assert_eq!(d.files()[0].text(), WORLD);
 }
+
+#[test]
+fn curve_points_are_found_in_both_dialects_and_set_alone() {
+    let world = "<world>\n  <group>\n    <transform>\n      <translate x=\"1\"/>\n      <translate time=\"4\">\n        <point x=\"1\" y=\"0\" z=\"0\"/>\n        <point x=\"0\" y=\"1\" z=\"0\"/>\n      </translate>\n    </transform>\n  </group>\n</world>\n";
+    let scene = "<scene>\n  <group>\n    <rotate time=\"3\" axisY=\"1\"/>\n    <translate time=\"4\"><point x=\"1\"/><!-- c --><point y='1'/></translate>\n    <transform><translate time=\"5\"><point z=\"2\"/></translate></transform>\n  </group>\n</scene>\n";
+    for (text, counts) in [(world, vec![2]), (scene, vec![2, 1])] {
+        let (_dir, path, mut d) = doc(text);
+        let g = d.groups()[0].clone();
+        let curves = d.curve_points(&g);
+        assert_eq!(curves.iter().map(Vec::len).collect::<Vec<_>>(), counts);
+        let p = curves[0][1].clone();
+        assert_eq!(d.tag(&p).as_deref(), Some("point"));
+        d.apply(Edit::SetAttr {
+            at: p,
+            name: "y".into(),
+            value: "2.5".into(),
+        })
+        .unwrap();
+        d.save().unwrap();
+        let saved = std::fs::read_to_string(&path).unwrap();
+        let expected = if text == world {
+            world.replace("x=\"0\" y=\"1\"", "x=\"0\" y=\"2.5\"")
+        } else {
+            scene.replace("y='1'", "y='2.5'")
+        };
+        assert_eq!(saved, expected);
+    }
+}

@@ -11,6 +11,7 @@ pub mod clock;
 mod edit;
 mod edit_gizmo;
 mod edit_panel;
+mod edit_points;
 mod edit_props;
 mod edit_script;
 mod fps;

@@ -247,3 +247,181 @@ fn edit_commands_in_a_script_are_checked_before_the_window_opens() {
         "{err}"
     );
 }
+
+/// A group on a curve, in each dialect: its points lie in the plane z = 0
+/// facing the camera (10 away, 60° lens, 256 px: 22.2 px a unit), so point
+/// 2 at (0, 2, 0) is at pixel (128, 83.7). The loop takes 1000 s, so the
+/// box (and the gizmo with it) stays near point 1.
+const CURVE_WORLD: &str = r#"<world>
+  <window width="256" height="256"/>
+  <camera>
+    <position x="0" y="0" z="10"/>
+    <lookAt x="0" y="0" z="0"/>
+    <up x="0" y="1" z="0"/>
+    <projection fov="60" near="1" far="1000"/>
+  </camera>
+  <!-- the orbit: keep -- this comment -->
+  <group name="Orbit">
+    <transform>
+      <translate time="1000" align="false">
+        <point x="2" y="0" z="0"/>
+        <point x='0' y="2" z="0"/>
+        <point x="-2" y="0"   z="0"/>
+        <point x="0" y="-2" z="0"/>
+      </translate>
+    </transform>
+    <models> <model file="box.3d"/> </models>
+  </group>
+</world>
+"#;
+
+const CURVE_2021: &str = "<scene>\r
+  <window width=\"256\" height=\"256\"/>\r
+  <camera>\r
+    <position x=\"0\" y=\"0\" z=\"10\"/>\r
+    <lookAt x=\"0\" y=\"0\" z=\"0\"/>\r
+    <up x=\"0\" y=\"1\" z=\"0\"/>\r
+    <projection fov=\"60\" near=\"1\" far=\"1000\"/>\r
+  </camera>\r
+  <group name=\"Orbit\">\r
+    <translate time=\"1000\" fwd=\"false\"><point x=\"2\" y=\"0\" z=\"0\"/>\r
+      <point x='0' y=\"2\" z=\"0\"/>\r
+      <point x=\"-2\" y=\"0\"   z=\"0\"/>\r
+      <point x=\"0\" y=\"-2\"/> <!-- z left out: 0 -->\r
+    </translate>\r
+    <models><model file=\"box.3d\"/></models>\r
+  </group>\r
+</scene>\r
+";
+
+fn curve_setup(text: &str) -> tempfile::TempDir {
+    let dir = models();
+    write(dir.path(), "scene.xml", text);
+    dir
+}
+
+#[test]
+fn set_point_changes_only_that_point_in_both_dialects() {
+    let Some(wrap) = display() else { return };
+    for (text, before, after) in [
+        (
+            CURVE_WORLD,
+            r#"        <point x="-2" y="0"   z="0"/>"#,
+            r#"        <point x="-2.5" y="0"   z="1"/>"#,
+        ),
+        (
+            CURVE_2021,
+            "      <point x=\"-2\" y=\"0\"   z=\"0\"/>\r",
+            "      <point x=\"-2.5\" y=\"0\"   z=\"1\"/>\r",
+        ),
+    ] {
+        let dir = curve_setup(text);
+        let out = run(
+            &wrap,
+            dir.path(),
+            5,
+            "0 select Orbit\n1 set point 3 -2.5 0 1\n2 save\n",
+        );
+        assert!(out.contains("saved: "), "{out}");
+        let saved = scene(dir.path());
+        let diff: Vec<(String, String)> = text
+            .split('\n')
+            .zip(saved.split('\n'))
+            .filter(|(a, b)| a != b)
+            .map(|(a, b)| (a.to_string(), b.to_string()))
+            .collect();
+        assert_eq!(diff, vec![(before.into(), after.into())], "{saved}");
+        assert_eq!(saved.len(), text.len() + 2);
+        // Only the coordinates that change are written: one the file leaves
+        // out stays out. Undo across the save gives the bytes back.
+        let dir = curve_setup(text);
+        run(
+            &wrap,
+            dir.path(),
+            5,
+            "0 select Orbit\n1 set point 4 0 -3 0\n2 save\n",
+        );
+        assert_eq!(scene(dir.path()), text.replace("y=\"-2\"", "y=\"-3\""));
+        let dir = curve_setup(text);
+        run(
+            &wrap,
+            dir.path(),
+            7,
+            "0 select Orbit\n1 set point 4 0 -3 0\n2 save\n3 undo\n4 save\n",
+        );
+        assert_eq!(scene(dir.path()), text, "undo restored the bytes");
+    }
+}
+
+#[test]
+fn a_point_drag_moves_it_in_the_view_plane_and_undoes_in_one_step() {
+    let Some(wrap) = display() else { return };
+    for text in [CURVE_WORLD, CURVE_2021] {
+        let dir = curve_setup(text);
+        let out = run(
+            &wrap,
+            dir.path(),
+            5,
+            "0 select Orbit\n1 drag 128,84 150,84\n2 save\n",
+        );
+        assert!(out.contains("dragging point 2"), "{out}");
+        let saved = scene(dir.path());
+        let diff: Vec<(&str, &str)> = text
+            .lines()
+            .zip(saved.lines())
+            .filter(|(a, b)| a != b)
+            .collect();
+        assert_eq!(diff.len(), 1, "{saved}");
+        let (was, now) = diff[0];
+        assert!(was.contains("<point x='0' y=\"2\" z=\"0\"/>"), "{was}");
+        let x: f32 = now
+            .split("x='")
+            .nth(1)
+            .and_then(|r| r.split('\'').next())
+            .and_then(|v| v.parse().ok())
+            .unwrap_or_else(|| panic!("no x='…' in {now}"));
+        assert!((x - 1.0).abs() < 0.15, "22 px right is about 1 unit: {x}");
+        assert!(now.ends_with("' y=\"2\" z=\"0\"/>"), "{now}");
+        // One drag, one undo step: undo and save give the bytes back.
+        let dir = curve_setup(text);
+        let out = run(
+            &wrap,
+            dir.path(),
+            7,
+            "0 select Orbit\n1 drag 128,84 150,100\n2 save\n3 undo\n4 save\n",
+        );
+        assert_eq!(out.matches("saved:").count(), 2, "{out}");
+        assert_eq!(scene(dir.path()), text, "{out}");
+    }
+}
+
+#[test]
+fn the_scale_gizmo_centre_scales_uniformly() {
+    let Some(wrap) = display() else { return };
+    let dir = setup();
+    // The Ball is at the centre of the view; T twice is the scale tool.
+    run(
+        &wrap,
+        dir.path(),
+        6,
+        "0 select Ball\n0 key T\n0 key T\n1 drag 128,128 150,128\n2 save\n",
+    );
+    let text = scene(dir.path());
+    let scale = text
+        .split("<scale ")
+        .nth(1)
+        .and_then(|r| r.split("/>").next())
+        .unwrap_or_else(|| panic!("no scale in {text}"));
+    let f: Vec<f32> = ["x", "y", "z"]
+        .iter()
+        .map(|a| {
+            scale
+                .split(&format!("{a}=\""))
+                .nth(1)
+                .and_then(|r| r.split('"').next())
+                .and_then(|v| v.parse().ok())
+                .unwrap_or_else(|| panic!("no {a} in {scale}"))
+        })
+        .collect();
+    assert!(f[0] > 1.2 && f[0] == f[1] && f[1] == f[2], "{scale}");
+}

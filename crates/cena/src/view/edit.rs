@@ -74,6 +74,8 @@ pub struct Editor {
     /// the next edit of the same gesture replaces it in the history.
     gesture: Option<String>,
     pub drag: Option<super::edit_gizmo::Drag>,
+    /// A curve control point being dragged.
+    pub point_drag: Option<super::edit_points::PointDrag>,
     /// Numbers each gizmo drag, so each is its own gesture.
     pub serial: u64,
     pub forms: super::edit_panel::Forms,
@@ -138,6 +140,9 @@ impl Viewer {
             return false;
         };
         let amend = gesture.is_some() && gesture == self.edit.gesture;
+        // A gesture back where it began has no edits: its step is gone (an
+        // empty amend drops it), so its next edit must start a new one.
+        let gesture = if edits.is_empty() { None } else { gesture };
         let result = if amend {
             doc.amend_all(edits)
         } else {

@@ -41,11 +41,15 @@ struct Gizmo {
     handles: Vec<Option<Handle>>,
 }
 
+/// The scale tool's centre handle: all three factors together.
+const UNIFORM: usize = 3;
+
 /// A handle being dragged: everything measured at the press, so the edit
 /// each move makes depends only on how far the pointer went.
 #[derive(Debug, Clone)]
 pub struct Drag {
     tool: Tool,
+    /// 0–2: an axis; [`UNIFORM`]: the scale tool's centre.
     axis: usize,
     start: Vec2,
     centre: Vec2,
@@ -60,7 +64,7 @@ pub struct Drag {
     gesture: String,
 }
 
-fn world_of(scene: &Scene, id: NodeId, t: f32) -> Mat4 {
+pub(super) fn world_of(scene: &Scene, id: NodeId, t: f32) -> Mat4 {
     let mut m = Mat4::IDENTITY;
     let mut cur = Some(id);
     while let Some(n) = cur {
@@ -72,7 +76,7 @@ fn world_of(scene: &Scene, id: NodeId, t: f32) -> Mat4 {
 
 /// One transform's matrix at `t` (a curve counts as its start: the frame
 /// is only used to orient handles).
-fn matrix(tr: &Transform, t: f32) -> Mat4 {
+pub(super) fn matrix(tr: &Transform, t: f32) -> Mat4 {
     let rot = |deg: f32, axis: Vec3| {
         let a = axis.try_normalize().unwrap_or(Vec3::Y);
         Mat4::from_axis_angle(a, deg.to_radians())
@@ -120,12 +124,12 @@ fn dist_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f32 {
 
 /// `v` to the nearest `1/per` (dividing, so 1.804 stays 1.804 when
 /// printed, not 1.8040001).
-fn round_to(v: f32, per: f32) -> f32 {
+pub(super) fn round_to(v: f32, per: f32) -> f32 {
     (v * per).round() / per
 }
 
 impl Viewer {
-    fn project(&self, p: Vec3) -> Option<Vec2> {
+    pub(super) fn project(&self, p: Vec3) -> Option<Vec2> {
         let f = self.frame();
         let clip = f.proj * f.view * p.extend(1.0);
         if clip.w <= 1e-6 {
@@ -183,6 +187,9 @@ impl Viewer {
 
     /// The handle under `pos`, if any (the nearest within [`GRAB`]).
     fn handle_at(g: &Gizmo, tool: Tool, pos: Vec2) -> Option<usize> {
+        if tool == Tool::Scale && (pos - g.centre).length() < GRAB + 2.0 {
+            return Some(UNIFORM);
+        }
         let mut best: Option<(f32, usize)> = None;
         for (i, h) in g.handles.iter().enumerate() {
             let Some(h) = h else { continue };
@@ -208,9 +215,12 @@ impl Viewer {
 
     /// A press on a handle starts a gizmo drag (true: the camera must not
     /// take it); its release ends the drag.
+    /// A press on a handle (or on a curve's control point) starts a drag
+    /// (true: the camera must not take it); its release ends the drag.
     pub fn gizmo_button(&mut self, button: Button, pressed: bool) -> bool {
         if !pressed {
-            return self.edit.drag.take().is_some();
+            let point = self.edit.point_drag.take().is_some();
+            return self.edit.drag.take().is_some() || point;
         }
         if button != Button::Left {
             return false;
@@ -220,10 +230,17 @@ impl Viewer {
         };
         let tool = self.edit.tool;
         let Some(axis) = Self::handle_at(&g, tool, self.pointer) else {
-            return false;
+            return self.point_press();
         };
-        let Some(h) = &g.handles[axis] else {
-            return false;
+        // The centre: right or up grows, over the longest handle's length.
+        let (dir, px_per_unit, length, toward_eye) = match g.handles.get(axis) {
+            Some(Some(h)) => (h.dir, h.px_per_unit, h.length, h.toward_eye),
+            Some(None) => return self.point_press(),
+            None => {
+                let longest = g.handles.iter().flatten().map(|h| h.length);
+                let length = longest.fold(0.0, f32::max);
+                (Vec2::new(1.0, -1.0).normalize(), 1.0, length, false)
+            }
         };
         let angle = (self.pointer - g.centre).to_angle();
         self.edit.serial += 1;
@@ -232,10 +249,10 @@ impl Viewer {
             axis,
             start: self.pointer,
             centre: g.centre,
-            dir: h.dir,
-            px_per_unit: h.px_per_unit.max(1e-6),
-            length: h.length.max(1.0),
-            toward_eye: h.toward_eye,
+            dir,
+            px_per_unit: px_per_unit.max(1e-6),
+            length: length.max(1.0),
+            toward_eye,
             turned: 0.0,
             last_angle: angle,
             from: self.static_transforms(node),
@@ -246,11 +263,13 @@ impl Viewer {
 
     /// The pointer moved during a gizmo drag: one edit, amending the drag's.
     pub fn gizmo_moved(&mut self, pos: Vec2) -> bool {
+        if self.point_moved(pos) {
+            return true;
+        }
         let Some(d) = self.edit.drag.as_mut() else {
             return false;
         };
         let along = (pos - d.start).dot(d.dir);
-        let e = Vec3::AXES[d.axis];
         let (t0, (a0, axis0), s0) = d.from;
         let transform = match d.tool {
             Tool::Move => {
@@ -261,7 +280,11 @@ impl Viewer {
             Tool::Scale => {
                 let f = (1.0 + along / d.length).max(0.01);
                 let mut s = s0;
-                s[d.axis] = round_to(s0[d.axis] * f, 1000.0);
+                for i in 0..3 {
+                    if d.axis == i || d.axis == UNIFORM {
+                        s[i] = round_to(s0[i] * f, 1000.0);
+                    }
+                }
                 StaticTransform::Scale(s)
             }
             Tool::Rotate => {
@@ -278,7 +301,7 @@ impl Viewer {
                 // about an axis pointing at the eye lowers the angle.
                 let sign = if d.toward_eye { -1.0 } else { 1.0 };
                 let deg = round_to(sign * d.turned.to_degrees(), 10.0);
-                rotate_about(a0, axis0, e, deg)
+                rotate_about(a0, axis0, Vec3::AXES[d.axis], deg)
             }
         };
         let gesture = Some(d.gesture.clone());
@@ -347,6 +370,22 @@ pub fn paint(ctx: &egui::Context, v: &Viewer) {
                 painter.rect_filled(r, 0.0, colour);
             }
         }
+    }
+    if v.edit.tool == Tool::Scale {
+        // The uniform-scale handle.
+        let hot = active.or(hover) == Some(UNIFORM);
+        let colour = if hot {
+            egui::Color32::YELLOW
+        } else {
+            egui::Color32::WHITE
+        };
+        let r = egui::Rect::from_center_size(pt(g.centre), egui::vec2(11.0, 11.0));
+        painter.rect_stroke(
+            r,
+            0.0,
+            egui::Stroke::new(if hot { 3.0 } else { 2.0 }, colour),
+            egui::StrokeKind::Middle,
+        );
     }
     painter.circle_filled(pt(g.centre), 3.5, egui::Color32::WHITE);
 }

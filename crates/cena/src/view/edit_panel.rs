@@ -156,6 +156,7 @@ fn selected(ui: &mut egui::Ui, v: &mut Viewer) {
     if drag3(ui, "scale", &mut s, 0.01) {
         v.edit_transform(StaticTransform::Scale(s), key("s"));
     }
+    super::edit_points::fields(ui, v);
     if let Some(parent) = v.scene.nodes[node.0 as usize].parent
         && ui.small_button("select the parent group").clicked()
     {

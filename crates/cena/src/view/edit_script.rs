@@ -56,6 +56,7 @@ pub(super) fn run(r: &mut Running, c: &C) -> anyhow::Result<()> {
             ),
             None => bail!("set name: nothing selected"),
         },
+        C::Point(n, p) => v.edit_point(n.wrapping_sub(1), *p, None),
         C::Light(n, value) => {
             let Some(doc) = &v.edit.doc else {
                 bail!("set light: the document did not load");

@@ -52,6 +52,7 @@ pub fn build(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
             });
     }
     if v.edit.on {
+        super::edit_points::paint(ui.ctx(), v);
         super::edit_gizmo::paint(ui.ctx(), v);
     }
     if v.show_help {

@@ -8,6 +8,7 @@
 //! 7  set rotate 90 0 1 0
 //! 7  set scale 2 2 2
 //! 7  set name Planet               # its name attribute
+//! 7  set point 2 4 0 -1            # its curves' control point 2 (1 = first)
 //! 8  set light 1 position 0 5 0    # position|direction|diffuse|ambient|specular|attenuation
 //! 8  set light 1 cutoff 30
 //! 8  set camera                    # the scene's camera from this view
@@ -20,7 +21,8 @@
 //! 13 generate sphere 1 16 16       # write sphere_1_16_16.3d beside the scene, add it
 //! ```
 //!
-//! A `drag` that starts on a gizmo handle drags the handle.
+//! A `drag` that starts on a gizmo handle (or a curve's control point)
+//! drags it.
 
 use super::{Command, LineParser, ScriptError};
 use glam::Vec3;
@@ -54,6 +56,9 @@ pub enum EditCommand {
     Rotate(f32, Vec3),
     Scale(Vec3),
     Name(String),
+    /// A control point of the selected group's curves (1-based, in
+    /// document order) and its new x y z.
+    Point(usize, Vec3),
     Light(usize, LightValue),
     Camera,
     Undo,
@@ -146,7 +151,7 @@ impl LineParser<'_> {
     }
 
     fn set(&mut self) -> Result<EditCommand, ScriptError> {
-        let (col, what) = self.word("translate, rotate, scale, name, light or camera")?;
+        let (col, what) = self.word("translate, rotate, scale, name, point, light or camera")?;
         Ok(match what.to_ascii_lowercase().as_str() {
             "translate" => EditCommand::Translate(self.vec3("a number")?),
             "rotate" => {
@@ -155,6 +160,10 @@ impl LineParser<'_> {
             }
             "scale" => EditCommand::Scale(self.vec3("a number")?),
             "name" => EditCommand::Name(self.rest_taken()),
+            "point" => {
+                let n = self.number::<usize>("a point number (1 = first)")?;
+                EditCommand::Point(n, self.vec3("a number")?)
+            }
             "camera" => EditCommand::Camera,
             "light" => {
                 let n = self.number::<usize>("a light number (1 = first)")?;
@@ -177,7 +186,7 @@ impl LineParser<'_> {
             }
             _ => {
                 return Err(self.err(col, format!(
-                    "unknown setting '{what}' (expected translate, rotate, scale, name, light or camera)"
+                    "unknown setting '{what}' (expected translate, rotate, scale, name, point, light or camera)"
                 )));
             }
         })

@@ -114,7 +114,7 @@ fn parses_edit_commands() {
     use super::edit_cmds::{EditCommand as E, GroupName, LightValue};
     let s = parse(
         "0 select Sun / group 1\n0 select @3\n1 set translate 1 2 3\n1 set rotate 90 0 1 0\n\
-         1 set scale 2 2 2\n1 set name A B\n2 set light 1 cutoff 30\n2 set light 2 diffuse 1 0.5 0\n\
+         1 set scale 2 2 2\n1 set name A B\n1 set point 2 4 0 -1.5\n2 set light 1 cutoff 30\n2 set light 2 diffuse 1 0.5 0\n\
          2 set camera\n3 undo\n3 redo\n4 save\n4 save b.xml\n5 resolve keep\n5 resolve save-as c.xml\n\
          6 add-group\n6 add-group Moon\n6 duplicate\n6 delete\n7 add-model m.3d\n7 generate sphere 1 8 8\n",
     )
@@ -136,6 +136,7 @@ fn parses_edit_commands() {
             E::Rotate(90.0, glam::Vec3::Y),
             E::Scale(glam::Vec3::splat(2.0)),
             E::Name("A B".into()),
+            E::Point(2, glam::Vec3::new(4.0, 0.0, -1.5)),
             E::Light(1, LightValue::Cutoff(30.0)),
             E::Light(2, LightValue::Diffuse(glam::Vec3::new(1.0, 0.5, 0.0))),
             E::Camera,
@@ -164,5 +165,6 @@ fn edit_command_errors_point_at_the_word() {
     assert!(error("1 set colour 1").starts_with("keys.txt:1:7: unknown setting 'colour'"));
     assert!(error("1 select @0").starts_with("keys.txt:1:10: expected @N"));
     assert!(error("1 resolve maybe").starts_with("keys.txt:1:11: expected keep, theirs"));
+    assert!(error("1 set point x 1 2 3").starts_with("keys.txt:1:13: expected a point number"));
     assert!(error("1 set light 1 glow 1").starts_with("keys.txt:1:15: unknown light field"));
 }
