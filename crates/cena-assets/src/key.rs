@@ -19,8 +19,11 @@ pub enum MeshKey {
     File(PathBuf),
     /// Part `index` (one mesh per material) of the glTF `file`, as `load` read it.
     Part {
+        /// The glTF file's path, resolved as the scene's `FileRef::path` is.
         file: PathBuf,
+        /// The load that read the parts; a reload gets a new one.
         load: LoadId,
+        /// The part's position in the model's part list, from 0.
         index: usize,
     },
 }
@@ -33,8 +36,12 @@ pub enum TextureKey {
     /// The `index`th distinct (image, wrap mode) the parts of the glTF
     /// `file` use, as `load` read it.
     Embedded {
+        /// The glTF file's path, resolved as the scene's `FileRef::path` is.
         file: PathBuf,
+        /// The load that read the image; a reload gets a new one.
         load: LoadId,
+        /// Which distinct (image, wrap mode) pair of this load, from 0, in
+        /// the order the parts first use them (not the glTF image index).
         index: usize,
     },
 }

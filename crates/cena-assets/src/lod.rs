@@ -35,8 +35,13 @@ pub(crate) fn build_levels(mesh: &Mesh) -> Vec<Level> {
     levels_of(mesh, generator_sphere(mesh))
 }
 
-/// [`build_levels`] for a mesh already checked with [`generator_sphere`]
-/// (the check regenerates the sphere, which is worth doing once).
+/// The coarser levels of `mesh` (the full mesh not included), finest
+/// first, each with well under the previous level's triangles; at most
+/// [`MAX_LEVELS`] − 1, so with the full mesh at most [`MAX_LEVELS`]; a mesh
+/// of under 16 triangles gets none. `sphere` is what
+/// [`generator_sphere`] said of it (the check regenerates the sphere,
+/// which is worth doing once): a sphere gets coarser spheres, any other
+/// mesh vertex clustering.
 pub fn levels_of(mesh: &Mesh, sphere: Option<(f32, u32, u32)>) -> Vec<Level> {
     let full = mesh.triangle_count();
     if full < 16 {
