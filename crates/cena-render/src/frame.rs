@@ -33,6 +33,7 @@ pub struct RenderOptions {
     pub bounds: bool,
     /// Off: each model shows its diffuse colour (times its texture), unlit.
     pub lighting: bool,
+    /// Whether lighting is per vertex (the references' look) or per pixel.
     pub shading: Shading,
     /// 1 or 4 samples. The renderer falls back to 1 where the adapter cannot.
     pub msaa: u32,
@@ -162,11 +163,14 @@ pub struct Frame<'a> {
     pub proj: Mat4,
     /// The camera position in world space (centres the skybox).
     pub eye: Vec3,
-    /// Near and far planes, which size the skybox so it is never clipped.
+    /// Near plane distance in world units, as given to `proj`; with
+    /// `far` it sizes the skybox so it is never clipped.
     pub near: f32,
+    /// Far plane distance in world units, as given to `proj`.
     pub far: f32,
     /// Scene time in seconds.
     pub time: f32,
+    /// What the frame shows and how it is drawn.
     pub options: RenderOptions,
     /// Lights to use instead of the scene's (the viewer's live edits).
     pub lights: Option<&'a [Light]>,
@@ -235,7 +239,10 @@ pub struct FrameStats {
     pub triangles: u64,
     /// Triangles of instances that culling skipped.
     pub triangles_culled: u64,
+    /// Instances that passed frustum culling and were drawn, impostors
+    /// included; a glTF model counts once per part.
     pub instances_drawn: u32,
+    /// Instances whose bounding sphere lay outside the view frustum.
     pub instances_culled: u32,
     /// Drawn instances at each level of detail (0 = the full mesh).
     pub instances_per_level: [u32; cena_assets::lod::MAX_LEVELS],

@@ -30,11 +30,18 @@ pub struct Capabilities {
 /// A device ready to draw. Fields are public so the viewer can configure its
 /// surface and egui with the same device.
 pub struct Gpu {
+    /// The instance the adapter came from; a window's surface must be made
+    /// from this one.
     pub instance: wgpu::Instance,
+    /// The adapter the device was made on.
     pub adapter: wgpu::Adapter,
+    /// The device every renderer, texture and buffer of this `Gpu` lives on.
     pub device: wgpu::Device,
+    /// The device's queue; all submissions go here.
     pub queue: wgpu::Queue,
+    /// The adapter's name, backend and driver, for logs and reports.
     pub info: wgpu::AdapterInfo,
+    /// What the adapter can do, read once when the device was made.
     pub caps: Capabilities,
 }
 

@@ -16,8 +16,11 @@ pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unor
 /// A reusable offscreen target with its readback buffer, for `cena render
 /// --frames`, the bench and tests (no reallocation per frame).
 pub struct Offscreen {
+    /// Width in pixels, 1..=[`Capabilities::max_texture_side`](crate::Capabilities::max_texture_side).
     pub width: u32,
+    /// Height in pixels, in the same range as `width`.
     pub height: u32,
+    /// The texture's format, one that [`Offscreen::can_read`] accepts.
     pub format: wgpu::TextureFormat,
     texture: wgpu::Texture,
     view: wgpu::TextureView,
@@ -26,6 +29,8 @@ pub struct Offscreen {
 }
 
 impl Offscreen {
+    /// A `width`×`height` target in [`OFFSCREEN_FORMAT`], or
+    /// [`RenderError::BadSize`] where the adapter cannot hold that size.
     pub fn new(gpu: &Gpu, width: u32, height: u32) -> Result<Self, RenderError> {
         Self::with_format(gpu, width, height, OFFSCREEN_FORMAT)
     }

@@ -8,9 +8,15 @@ use crate::pipelines::DEPTH_FORMAT;
 /// with its size and format. The renderer owns depth and MSAA targets.
 #[derive(Debug, Clone, Copy)]
 pub struct RenderTarget<'a> {
+    /// The colour view the frame is drawn into (resolved into, with MSAA).
     pub view: &'a wgpu::TextureView,
+    /// The view's width in pixels; it must match the view's texture.
     pub width: u32,
+    /// The view's height in pixels; it must match the view's texture. It
+    /// also sets how many pixels a mesh covers, which picks its level of
+    /// detail.
     pub height: u32,
+    /// The view's format; pipelines for a new format are built on first use.
     pub format: wgpu::TextureFormat,
     /// The texture behind `view`, where the caller has it: with
     /// `COPY_DST` usage, an unchanged sky is copied in instead of drawn
