@@ -497,6 +497,10 @@ impl AnimationTables {
             }
         }
         starts.push(entries.len() as u32);
+        if entries.is_empty() {
+            // No aligned curve: nothing to look up, and no 4 bytes a node.
+            starts = Vec::new();
+        }
         AnimationTables {
             starts,
             entries,

@@ -253,7 +253,7 @@ impl Children<'_, '_, '_> {
             Children::Chunks(o) => o,
         };
         let span = |i: usize| (o.children[i].0 as usize, o.children[i].1 as usize);
-        let mut buffer = String::new();
+        let mut text = String::new();
         let mut k = 0;
         while k < which.len() {
             let first = which[k];
@@ -262,16 +262,17 @@ impl Children<'_, '_, '_> {
             while last + 1 < which.len() && span(which[last + 1]).1 - start <= BATCH_BYTES {
                 last += 1;
             }
-            buffer.clear();
-            buffer.push_str(WRAP_OPEN);
-            buffer.push_str(&o.text[start..span(which[last]).1]);
-            buffer.push_str(WRAP_CLOSE);
+            text.clear();
+            text.push_str(WRAP_OPEN);
+            text.push_str(&o.text[start..span(which[last]).1]);
+            text.push_str(WRAP_CLOSE);
             // The children start after the root's start tag, so at least
             // the wrapper's length into the file.
             let base = start - WRAP_OPEN.len();
             // Checked by `Outline::check` when it matters; an error here
             // still names its place in the file.
-            let doc = crate::xml::parse_part(cx.src, &buffer, base)?;
+            let doc = roxmltree::Document::parse_with_options(&text, crate::xml::options())
+                .map_err(|e| crate::xml::part_error(cx.src, &text, base, &e))?;
             o.nodes.set(o.nodes.get() + doc.descendants().count());
             let outer = std::mem::replace(&mut cx.base, base);
             // The batch's elements are the children from `first` on, in order.

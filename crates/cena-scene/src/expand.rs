@@ -15,6 +15,11 @@ pub(crate) fn expand(
     mut templates: Vec<Template>,
     groups: u64,
 ) -> (Vec<Node>, Vec<NodeId>, ColorState) {
+    if let [only] = &mut templates[..]
+        && only.entries.iter().all(|e| matches!(e, Entry::Node(_)))
+    {
+        return in_place(only);
+    }
     // How often each file is spliced in: a file's template comes after
     // those of the files it includes (it is finished after them), so one
     // pass from the scene file down adds up every path.
@@ -39,6 +44,30 @@ pub(crate) fn expand(
         out.splice(&mut templates, root, None, &mut Vec::new());
     }
     (out.nodes, out.roots, out.colors)
+}
+
+/// A scene file that includes nothing: its entries are its nodes, in
+/// place (a flat scene of a million groups is never held twice), with
+/// their ids already the arena's.
+fn in_place(only: &mut Template) -> (Vec<Node>, Vec<NodeId>, ColorState) {
+    let mut nodes: Vec<Node> = std::mem::take(&mut only.entries)
+        .into_iter()
+        .filter_map(|e| match e {
+            Entry::Node(n) => Some(n),
+            Entry::Include { .. } => None,
+        })
+        .collect();
+    let mut roots = Vec::new();
+    for i in 0..nodes.len() {
+        let id = NodeId(i as u32);
+        match nodes[i].parent {
+            Some(p) if (p.0 as usize) < i => nodes[p.0 as usize].children.push(id),
+            _ => roots.push(id),
+        }
+    }
+    let mut colors = ColorState::default();
+    colors.splice(&only.colors, &[], |local| local);
+    (nodes, roots, colors)
 }
 
 struct Arena {

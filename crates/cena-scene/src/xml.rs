@@ -27,6 +27,8 @@ pub(crate) struct SourceText {
     file: SourcePath,
     pub text: String,
     line_starts: Vec<usize>,
+    /// Every character is one byte, so a column is a count of bytes.
+    ascii: bool,
     /// The last column computed, as (byte offset, 1-based column). Spans are
     /// asked for in document order, so counting on from the last one keeps a
     /// scene written on one long line linear rather than quadratic.
@@ -111,6 +113,7 @@ impl SourceText {
         SourceText {
             path: path.to_path_buf(),
             file: path.into(),
+            ascii: text.is_ascii(),
             text,
             line_starts,
             last_col: Cell::new((0, 1)),
@@ -139,11 +142,13 @@ impl SourceText {
         } else {
             (start, 1)
         };
-        let col = self
-            .text
-            .get(from..pos)
-            .map_or(pos - from, |s| s.chars().count())
-            + base;
+        let col = if self.ascii {
+            pos - from
+        } else {
+            self.text
+                .get(from..pos)
+                .map_or(pos - from, |s| s.chars().count())
+        } + base;
         self.last_col.set((pos, col));
         Span {
             file: self.file.clone(),
@@ -200,17 +205,18 @@ pub(crate) fn options<'i>() -> roxmltree::ParsingOptions<'i> {
     }
 }
 
-/// Parses `part`, a piece of the parsed text starting at byte `base`; an
-/// error names its place in the whole text.
-pub(crate) fn parse_part<'i>(
+/// The error of parsing `part`, a piece of the parsed text starting at
+/// byte `base`, named at its place in the whole text.
+pub(crate) fn part_error(
     src: &SourceText,
-    part: &'i str,
+    part: &str,
     base: usize,
-) -> Result<roxmltree::Document<'i>, SceneError> {
-    roxmltree::Document::parse_with_options(part, options()).map_err(|e| SceneError::Xml {
+    e: &roxmltree::Error,
+) -> SceneError {
+    SceneError::Xml {
         span: src.span_at(base + offset_of_pos(part, e.pos())),
-        message: xml_message(&e),
-    })
+        message: xml_message(e),
+    }
 }
 
 /// Parses repaired text, forgiving what follows the root element

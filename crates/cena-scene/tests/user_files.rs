@@ -354,7 +354,13 @@ fn input_works_in_world_groups() {
     assert_warns(&s, &[]);
     let names = |ids: &[cena_scene::NodeId]| -> Vec<String> {
         ids.iter()
-            .map(|id| s.nodes[id.0 as usize].name.as_deref().unwrap_or_default().to_string())
+            .map(|id| {
+                s.nodes[id.0 as usize]
+                    .name
+                    .as_deref()
+                    .unwrap_or_default()
+                    .to_string()
+            })
             .collect()
     };
     assert_eq!(names(&s.roots), ["top", "rings"]);
