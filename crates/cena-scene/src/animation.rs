@@ -353,16 +353,10 @@ impl UpTable {
     }
 
     /// The frame (X, Y) at loop fraction `u`, with X replaced by the exact
-    /// unit `tangent` when there is one.
+    /// unit `tangent` when there is one; four lanes wide (each lane rounds
+    /// as scalar code would).
     #[inline]
-    pub fn frame_at(&self, u: f32, tangent: Vec3) -> (Vec3, Vec3) {
-        let (x, y) = self.frame_at_a(u, tangent.into());
-        (x.into(), y.into())
-    }
-
-    /// [`UpTable::frame_at`] four lanes wide (each lane rounds as scalar code would).
-    #[inline]
-    pub(crate) fn frame_at_a(&self, u: f32, tangent: Vec3A) -> (Vec3A, Vec3A) {
+    pub fn frame_at(&self, u: f32, tangent: Vec3A) -> (Vec3A, Vec3A) {
         let len = self.frames.len();
         if len == 0 {
             let x = tangent.try_normalize().unwrap_or(Vec3A::X);
@@ -438,13 +432,8 @@ fn perpendicular_up(x: Vec3, seed: Vec3) -> Vec3 {
 
 /// The matrix placing a model at `pos` with its X axis along `x` and Y along
 /// `y` (both unit and perpendicular): the course's `glMultMatrixf(X, Y, Z, p)`.
-pub fn aligned_matrix(pos: Vec3, x: Vec3, y: Vec3) -> Mat4 {
-    aligned_matrix_a(pos.into(), x.into(), y.into())
-}
-
-/// [`aligned_matrix`] four lanes wide.
 #[inline(always)]
-pub(crate) fn aligned_matrix_a(pos: Vec3A, x: Vec3A, y: Vec3A) -> Mat4 {
+pub fn aligned_matrix(pos: Vec3A, x: Vec3A, y: Vec3A) -> Mat4 {
     let z = x.cross(y);
     Mat4::from_cols(x.extend(0.0), y.extend(0.0), z.extend(0.0), pos.extend(1.0))
 }

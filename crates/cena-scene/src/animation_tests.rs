@@ -111,7 +111,8 @@ fn frames(points: &[Vec3]) -> Vec<(Vec3, Vec3)> {
         .map(|i| {
             let u = (i as f32 / 2000.0).min(0.999_999);
             let (_, d) = catmull_rom(points, u);
-            table.frame_at(u, d)
+            let (x, y) = table.frame_at(u, d.into());
+            (x.into(), y.into())
         })
         .collect()
 }
@@ -145,7 +146,8 @@ fn aligned_frame_is_continuous_over_test_3_1() {
     assert_smooth_orthonormal(&loop_3_1());
     // At t = 0 the carried up starts from (0, 1, 0) made perpendicular to X.
     let p = loop_3_1();
-    let (x, y) = UpTable::build(&p).frame_at(0.0, catmull_rom(&p, 0.0).1);
+    let (x, y) = UpTable::build(&p).frame_at(0.0, catmull_rom(&p, 0.0).1.into());
+    let (x, y): (Vec3, Vec3) = (x.into(), y.into());
     let x_want = Vec3::new(4.0, -5.0, 0.0).normalize();
     assert!(near(x, x_want), "{x}");
     let y_want = (Vec3::Y - x_want * x_want.y).normalize();
@@ -179,7 +181,7 @@ fn coincident_points_give_a_finite_frame() {
         assert!(x.is_finite() && y.is_finite());
         assert!(x.dot(y).abs() < 1e-5);
     }
-    let m = aligned_matrix(Vec3::ONE, Vec3::X, Vec3::Y);
+    let m = aligned_matrix(Vec3A::ONE, Vec3A::X, Vec3A::Y);
     assert_eq!(m.z_axis.truncate(), Vec3::Z);
 }
 

@@ -7,6 +7,7 @@
 use glam::{DMat3, Mat3, Mat4, Vec3, Vec4};
 
 use crate::animation::{self, UpTable};
+use crate::eval_program::Program;
 use crate::model::{Instance, Node, NodeId, Scene, Transform};
 
 /// Samples per closed curve in [`Curve::points`].
@@ -35,19 +36,21 @@ impl Scene {
         out
     }
 
-    /// Like [`Scene::world_transforms`], reusing `out`'s allocation so a
-    /// viewer evaluating every frame does not allocate.
+    /// Like [`Scene::world_transforms`], reusing `out`'s allocation. The
+    /// tree is compiled for each call (`eval_program`); to evaluate a scene
+    /// frame after frame, keep an [`crate::EvalPlan`] and use
+    /// [`Scene::world_transforms_parallel`].
     pub fn world_transforms_into(&self, t: f32, out: &mut Vec<Instance>) {
-        out.clear();
-        self.walk(t, |id, node, _parent, world, rigid| {
-            out.extend(Self::node_instances(id, node, world, rigid));
-        });
+        Program::compile(self).evaluate_into(t, out);
     }
 
     /// The animation paths at time `t`, one per Catmull-Rom translate.
     pub fn curves(&self, t: f32) -> Vec<Curve> {
         let mut curves = Vec::new();
-        self.walk(t, |id, node, parent, _world, _rigid| {
+        Program::compile(self).parent_worlds(t, |id, parent| {
+            let Some(node) = self.nodes.get(id.0 as usize) else {
+                return;
+            };
             let mut m = parent;
             for (j, tr) in node.transforms.iter().enumerate() {
                 if let Transform::CatmullRom { points, .. } = tr {
@@ -119,25 +122,37 @@ impl Scene {
                     return Mat4::from_translation(pos);
                 }
                 let (x, y) = match self.animation.get(id, index as u32) {
-                    Some(table) => table.frame_at_a(u, der.into()),
-                    None => UpTable::for_curve(points, *fixed_up).frame_at_a(u, der.into()),
+                    Some(table) => table.frame_at(u, der.into()),
+                    None => UpTable::for_curve(points, *fixed_up).frame_at(u, der.into()),
                 };
-                animation::aligned_matrix_a(pos.into(), x, y)
+                animation::aligned_matrix(pos.into(), x, y)
             }
         }
     }
 
-    /// Visits every reachable node once, depth first in document order,
-    /// with its parent's world matrix and its own.
-    /// `rigid` says the world matrix is made only of translations,
-    /// rotations, aligned frames and unit scales (up to sign), so its upper
-    /// 3×3 is orthonormal.
-    fn walk(&self, t: f32, visit: impl FnMut(NodeId, &Node, Mat4, Mat4, bool)) {
-        self.walk_from(t, &self.roots, (Mat4::IDENTITY, true), visit);
+    /// The test oracle of evaluation: every instance at `t` by walking the
+    /// tree as the loader built it, which the compiled program
+    /// (`eval_program`, the one production path) must match bit for bit.
+    #[cfg(test)]
+    pub(crate) fn walk_instances(&self, t: f32) -> Vec<Instance> {
+        let mut out = Vec::new();
+        self.walk_from(
+            t,
+            &self.roots,
+            (Mat4::IDENTITY, true),
+            |id, node, _, world, rigid| {
+                out.extend(Self::node_instances(id, node, world, rigid));
+            },
+        );
+        out
     }
 
-    /// [`Scene::walk`] over the subtrees of `roots`, whose parent's world
-    /// matrix and rigidity are `parent`.
+    /// Visits every reachable node once, depth first in document order,
+    /// with its parent's world matrix and its own (the walk of the test
+    /// oracle). `rigid` says the world matrix is made only of
+    /// translations, rotations, aligned frames and unit scales (up to
+    /// sign), so its upper 3×3 is orthonormal.
+    #[cfg(test)]
     pub(crate) fn walk_from(
         &self,
         t: f32,
@@ -193,7 +208,7 @@ impl Scene {
     /// fewer per node than building the local matrix first; the same up to
     /// rounding order). A matrix that is not finite falls back to the
     /// parent's.
-    #[inline(always)]
+    #[cfg(test)]
     pub(crate) fn node_world(
         &self,
         id: NodeId,
@@ -214,7 +229,7 @@ impl Scene {
     }
 
     /// The instances of `node`'s models given its world matrix, in order.
-    #[inline(always)]
+    #[cfg(test)]
     pub(crate) fn node_instances(
         id: NodeId,
         node: &Node,

@@ -14,10 +14,8 @@
 
 use std::num::NonZeroUsize;
 
-use glam::Mat4;
-
 use crate::eval_program::{Program, World};
-use crate::model::{Instance, MeshId, NodeId, Scene};
+use crate::model::{Instance, Scene};
 
 /// Below this much work (`Program::work`: an instance's matrix product
 /// and output is one unit, a curve or spin worked out for one node three)
@@ -163,7 +161,8 @@ impl Scene {
     /// [`Scene::world_transforms_into`] by `plan` (made by
     /// [`Scene::eval_plan`] for this scene, unchanged since): the same
     /// instances in the same order, bit for bit, on the plan's threads. A
-    /// scene with more or fewer nodes than when planned is walked serially.
+    /// scene with more or fewer nodes than when planned is evaluated
+    /// afresh ([`Scene::world_transforms_into`]).
     pub fn world_transforms_parallel(&self, t: f32, plan: &EvalPlan, out: &mut Vec<Instance>) {
         let Some(program) = plan
             .program
@@ -173,14 +172,10 @@ impl Scene {
             self.world_transforms_into(t, out);
             return;
         };
-        if out.len() != program.instances {
-            out.clear();
-            out.resize(program.instances, PLACEHOLDER);
-        }
         if plan.runs.len() < 2 {
-            let motions = program.motions(t);
-            program.run((t, &motions), &program.items, &mut program.stack(), out);
+            program.evaluate_into(t, out);
         } else {
+            program.size(out);
             fill_parallel(program, t, plan, out);
         }
     }
@@ -294,23 +289,6 @@ fn fill_parallel(program: &Program, t: f32, plan: &EvalPlan, out: &mut [Instance
         go();
     });
 }
-
-/// Filler for the output's slots before they are all overwritten.
-const PLACEHOLDER: Instance = Instance {
-    node: NodeId(0),
-    model: 0,
-    mesh: MeshId(0),
-    texture: None,
-    material: crate::model::Material {
-        diffuse: glam::Vec3::ZERO,
-        ambient: glam::Vec3::ZERO,
-        specular: glam::Vec3::ZERO,
-        emissive: glam::Vec3::ZERO,
-        shininess: 0.0,
-    },
-    world: Mat4::IDENTITY,
-    rigid: true,
-};
 
 /// `count` contiguous runs of `tasks`, of about equal instance
 /// counts (empty runs dropped), each as spans: consecutive tasks under the

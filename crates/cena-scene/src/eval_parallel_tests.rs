@@ -6,6 +6,7 @@ use std::fmt::Write;
 use proptest::prelude::*;
 
 use super::*;
+use crate::model::NodeId;
 use crate::{LoadOptions, load_str_with};
 
 fn scene(xml: &str) -> Scene {
@@ -54,7 +55,7 @@ fn same_as_serial(s: &Scene, threads: usize, t: f32) -> EvalPlan {
     let plan = s.plan_with(threads, 1);
     let mut parallel = Vec::new();
     s.world_transforms_parallel(t, &plan, &mut parallel);
-    let serial = s.world_transforms(t);
+    let serial = s.walk_instances(t);
     assert_eq!(parallel.len(), serial.len());
     for (i, (p, q)) in parallel.iter().zip(&serial).enumerate() {
         assert_eq!(p, q, "instance {i} of {} ({threads} threads)", serial.len());

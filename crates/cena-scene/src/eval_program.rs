@@ -127,6 +127,23 @@ struct ModelRef {
     material: Material,
 }
 
+/// Filler for the output's slots before they are all overwritten.
+const PLACEHOLDER: Instance = Instance {
+    node: NodeId(0),
+    model: 0,
+    mesh: MeshId(0),
+    texture: None,
+    material: Material {
+        diffuse: Vec3::ZERO,
+        ambient: Vec3::ZERO,
+        specular: Vec3::ZERO,
+        emissive: Vec3::ZERO,
+        shininess: 0.0,
+    },
+    world: Mat4::IDENTITY,
+    rigid: true,
+};
+
 /// A parent's world matrix and whether it is rigid (see `eval::walk`).
 pub(crate) type World = (Mat4, bool);
 
@@ -270,9 +287,40 @@ impl Program {
                 if table == NOT_ALIGNED {
                     return Motion::Move(pos.into());
                 }
-                let (x, y) = self.tables[table as usize].frame_at_a(u, der);
-                Motion::Matrix(animation::aligned_matrix_a(pos, x, y))
+                let (x, y) = self.tables[table as usize].frame_at(u, der);
+                Motion::Matrix(animation::aligned_matrix(pos, x, y))
             }
+        }
+    }
+
+    /// Resizes `out` to this program's instances (their values are
+    /// overwritten by [`Program::run`]).
+    pub fn size(&self, out: &mut Vec<Instance>) {
+        if out.len() != self.instances {
+            out.clear();
+            out.resize(self.instances, PLACEHOLDER);
+        }
+    }
+
+    /// Every instance at `t`, in the walk's order, into `out`: the one
+    /// evaluation the scene's instances get (the threads of
+    /// `eval_parallel` run the same steps on parts of the tree).
+    pub fn evaluate_into(&self, t: f32, out: &mut Vec<Instance>) {
+        self.size(out);
+        let motions = self.motions(t);
+        self.run((t, &motions), &self.items, &mut self.stack(), out);
+    }
+
+    /// Calls `visit` with each item's node and its parent's world matrix at
+    /// `t`, in the walk's order.
+    pub fn parent_worlds(&self, t: f32, mut visit: impl FnMut(NodeId, Mat4)) {
+        let motions = self.motions(t);
+        let mut stack = self.stack();
+        for item in &self.items {
+            let d = item.depth as usize;
+            let parent = stack[d - 1];
+            visit(item.node, parent.0);
+            stack[d] = self.world(item, parent, (t, &motions));
         }
     }
 

@@ -38,7 +38,7 @@ fn compiled(s: &Scene, t: f32) -> Vec<Instance> {
 
 fn same_as_walk(s: &Scene) {
     for t in [0.0, 0.37, 2.5, 7.75, 1234.5, -3.0] {
-        let walked = s.world_transforms(t);
+        let walked = s.walk_instances(t);
         let program = compiled(s, t);
         assert_eq!(walked.len(), program.len(), "t = {t}");
         assert_eq!(bits_of(&walked), bits_of(&program), "t = {t}");
@@ -69,6 +69,32 @@ fn every_kind_of_transform_matches_the_walk() {
     let s = scene(EVERY_KIND);
     assert_eq!(s.world_transforms(0.0).len(), 8);
     same_as_walk(&s);
+}
+
+#[test]
+fn curves_hang_from_the_walks_parent_matrices() {
+    let s = scene(EVERY_KIND);
+    for t in [0.0, 0.37, 2.5] {
+        let mut parents = Vec::new();
+        s.walk_from(
+            t,
+            &s.roots,
+            (Mat4::IDENTITY, true),
+            |id, node, parent, _, _| {
+                if matches!(node.transforms.first(), Some(Transform::CatmullRom { .. })) {
+                    parents.push((id, parent));
+                }
+            },
+        );
+        let got: Vec<_> = s
+            .curves(t)
+            .into_iter()
+            .filter(|c| parents.iter().any(|(id, _)| *id == c.node))
+            .map(|c| (c.node, c.parent_world))
+            .collect();
+        assert!(!got.is_empty());
+        assert_eq!(got, parents, "t = {t}");
+    }
 }
 
 #[test]
@@ -182,7 +208,7 @@ fn repeated_animations_are_worked_out_once_with_the_walks_bits() {
     for t in [0.0, 1.3, 99.9] {
         let mut out = Vec::new();
         s.world_transforms_parallel(t, &plan, &mut out);
-        assert_eq!(bits_of(&out), bits_of(&s.world_transforms(t)), "t = {t}");
+        assert_eq!(bits_of(&out), bits_of(&s.walk_instances(t)), "t = {t}");
     }
 }
 

@@ -73,7 +73,8 @@ pub fn path_keys(points: &[Vec3], period: f32, align: bool, table: Option<&UpTab
         times.push(period * k as f32 / count as f32);
         positions.push(pos);
         if let (Some(rots), Some(table)) = (rotations.as_mut(), table) {
-            let (x, y) = table.frame_at(u, der);
+            let (x, y) = table.frame_at(u, der.into());
+            let (x, y) = (Vec3::from(x), Vec3::from(y));
             let q = Quat::from_mat3(&Mat3::from_cols(x, y, x.cross(y))).normalize();
             rots.push(continue_sign(rots.last().copied(), q));
         }
