@@ -86,7 +86,10 @@ pub(crate) fn load_source(
         colors: std::mem::take(&mut l.colors),
         counts: l.total,
     });
-    let (mut nodes, roots, colors) = crate::expand::expand(l.templates, l.total.groups);
+    let (mut nodes, mut roots, colors) = crate::expand::expand(l.templates, l.total.groups);
+    // Grown by doubling while the file was read: up to half of each is slack.
+    nodes.shrink_to_fit();
+    roots.shrink_to_fit();
     colors.apply(&mut nodes, parts.skybox.is_some());
     let animation = AnimationTables::build(&nodes);
     stats.build = build_start.elapsed();
