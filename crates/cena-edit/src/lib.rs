@@ -50,15 +50,23 @@ pub enum EditError {
     /// A file could not be read or written.
     #[error("{}: {reason}", path.display())]
     Io {
+        /// The file as the document names it: the scene, an include, or
+        /// the target of [`Document::save_as`].
         path: PathBuf,
+        /// The operating system's error, unchanged.
         reason: std::io::Error,
     },
     /// Something at a place in a file is not what the edit expected.
     #[error("{}:{line}:{col}: {message}", path.display())]
     At {
+        /// The file the place is in.
         path: PathBuf,
+        /// 1-based line of the place in the file's text.
         line: u32,
+        /// 1-based column on that line, counted in characters (Unicode
+        /// scalar values), not bytes; a byte-order mark is not counted.
         col: u32,
+        /// What was found and what was expected, for a person to read.
         message: String,
     },
     /// The file is not stored as UTF-8, and re-encoding it exactly is not
@@ -70,12 +78,22 @@ pub enum EditError {
         path.display()
     )]
     Encoding {
+        /// The file that refuses edits.
         path: PathBuf,
+        /// How the file is stored, for the message: `"UTF-16"` or
+        /// `"Latin-1 (Windows-1252)"` (any bytes that are not UTF-8).
         encoding: &'static str,
     },
     /// An [`ElemRef`] that names no element of the document.
     #[error("{}: no element at {steps:?} (expected a path of element indices from the root)", path.display())]
-    NoElement { path: PathBuf, steps: Vec<usize> },
+    NoElement {
+        /// The file the reference names; `file #N` when the document has
+        /// no file `N`.
+        path: PathBuf,
+        /// The reference's [`ElemRef::steps`] as given (empty when the
+        /// file itself is missing).
+        steps: Vec<usize>,
+    },
     /// Undo or redo with nothing to undo or redo.
     #[error("nothing to {0}")]
     Nothing(&'static str),
@@ -90,7 +108,12 @@ pub type FileId = usize;
 /// names a position: inserting or deleting a sibling before it moves it.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct ElemRef {
+    /// The file holding the element (an index into [`Document::files`]).
     pub file: FileId,
+    /// From the file's root element down: at each level, the 0-based
+    /// index among the parent's element children (text, comments and
+    /// processing instructions are not counted; every element is, whatever
+    /// its tag).
     pub steps: Vec<usize>,
 }
 
@@ -100,8 +123,17 @@ pub struct ElemRef {
 /// axisX axisY axisZ`) directly in `<group>`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum StaticTransform {
+    /// A `<translate>` by this offset, in the scene's units.
     Translate(Vec3),
-    Rotate { angle_deg: f32, axis: Vec3 },
+    /// A `<rotate>` (right-handed, as glRotate).
+    Rotate {
+        /// The angle in degrees (as written in the file, not radians).
+        angle_deg: f32,
+        /// The axis, written as given: not normalised here (the scene
+        /// normalises it when it evaluates the rotation).
+        axis: Vec3,
+    },
+    /// A `<scale>` by these factors along x, y and z.
     Scale(Vec3),
 }
 
@@ -113,8 +145,14 @@ pub enum Edit {
     /// quote style; a new attribute goes after the last one, with the
     /// element's own spacing between attributes.
     SetAttr {
+        /// The element whose start tag is changed.
         at: ElemRef,
+        /// The attribute's name, matched exactly (case and all) against
+        /// the written names: use [`Document::attr_spelling`] to set an
+        /// attribute the file spells differently, or a second one is added.
         name: String,
+        /// The new value, unescaped (`&`, `<` and the quote are escaped
+        /// when written).
         value: String,
     },
     /// Sets the first static transform of that kind in `group` (one without
@@ -122,30 +160,56 @@ pub enum Edit {
     /// other transforms, a rotate after the translates, a scale after both
     /// (in a course file inside `<transform>`, made when missing).
     SetTransform {
+        /// The `<group>` element; any other element is refused.
         group: ElemRef,
+        /// The transform to write; its kind picks which one is set, and
+        /// its numbers must be finite (as the loader requires) or the edit
+        /// is refused.
         transform: StaticTransform,
     },
     /// Inserts an empty `<group>` (named when `name` is given) as element
     /// child number `index` of `parent` (at the end when past the last),
     /// in the file's indentation.
     InsertGroup {
+        /// The element that gets the new group as a child (not checked to
+        /// be a group: the root takes top-level groups).
         parent: ElemRef,
+        /// The new group's 0-based position among `parent`'s element
+        /// children, counting every element, not only groups: the new
+        /// group's [`ElemRef`] is `parent`'s steps followed by `index`
+        /// (when not past the end).
         index: usize,
+        /// The group's `name` attribute, unescaped; none writes a bare
+        /// `<group/>`.
         name: Option<String>,
     },
     /// Inserts `markup` (one element, checked to be well-formed; build
     /// attribute values with [`escape_attr`]) as element child number
     /// `index` of `parent`, in the file's indentation, like `InsertGroup`.
     InsertElement {
+        /// The element that gets the new child.
         parent: ElemRef,
+        /// The new element's 0-based position among `parent`'s element
+        /// children, as in [`Edit::InsertGroup`].
         index: usize,
+        /// The element as text, written as given (its own spacing and
+        /// quotes kept); anything but one well-formed element is refused.
         markup: String,
     },
     /// Deletes the element, with its line when it stands alone on it.
-    Delete { at: ElemRef },
+    Delete {
+        /// The element to delete, with its children; the root element is
+        /// refused. Later siblings' [`ElemRef`]s shift down by one.
+        at: ElemRef,
+    },
     /// Inserts a copy of the element right after it (on its own lines when
     /// the element stands on its own lines).
-    Duplicate { at: ElemRef },
+    Duplicate {
+        /// The element to copy (its text byte for byte, children and
+        /// comments inside it included); the root element is refused. The
+        /// copy is child `at.steps.last() + 1` of the same parent.
+        at: ElemRef,
+    },
 }
 
 /// One replacement in one file's text, as applied (for undo: the inverse
