@@ -30,6 +30,7 @@ fn main() {
         }
     };
     let loaded = start.elapsed();
+    let peak_loaded = peak_mib();
     let eval_start = Instant::now();
     let instances = scene.world_transforms(0.0);
     let eval = eval_start.elapsed();
@@ -45,7 +46,18 @@ fn main() {
         stats.groups,
         instances.len()
     );
+    if let (Some(a), Some(b)) = (peak_loaded, peak_mib()) {
+        println!("peak resident: {a} MiB after loading, {b} MiB after evaluating");
+    }
     // The process ends here: freeing a million nodes one by one is no part
     // of loading (the app exits the same way).
     std::mem::forget(scene);
+}
+
+/// The process's peak resident memory so far (Linux's `VmHWM`), in MiB.
+fn peak_mib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024)
 }

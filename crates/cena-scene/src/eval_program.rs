@@ -28,7 +28,8 @@ use glam::{Mat4, Vec3, Vec3A};
 
 use crate::animation::{self, UpTable};
 use crate::eval::{is_rigid, mul_affine, translated};
-use crate::model::{Instance, Material, MeshId, NodeId, Scene, TextureId, Transform};
+use crate::eval_look::{Look, LookKey, PLACEHOLDER};
+use crate::model::{Instance, NodeId, Scene, Transform};
 
 /// A compiled copy of a scene's tree, made by [`Program::compile`].
 #[derive(Debug, Clone, Default)]
@@ -36,6 +37,8 @@ pub(crate) struct Program {
     /// One per node visit, in the walk's order (depth first, document order).
     pub items: Vec<Item>,
     ops: Vec<Op>,
+    /// The animated transforms of [`Op::Animated`].
+    animated: Vec<Animated>,
     /// Still rotations and scales, multiplied out at compile time.
     matrices: Vec<Mat4>,
     /// Segment cubics of every distinct curve (`animation::segment_cubic`).
@@ -43,6 +46,9 @@ pub(crate) struct Program {
     /// Up tables of the aligned curves, one per distinct curve.
     tables: Vec<UpTable>,
     models: Vec<ModelRef>,
+    /// What the models look like, each distinct look once (a grid of a
+    /// million copies of one model has one).
+    looks: Vec<Look>,
     /// Animated transforms that [`SHARE_MIN`] or more operations repeat
     /// exactly, worked out once per frame by [`Program::motions`].
     shared: Vec<Animated>,
@@ -70,7 +76,9 @@ enum Op {
     Translate(Vec3),
     /// A still rotation or scale: `matrices[i]`.
     Matrix(u32),
-    Animated(Animated),
+    /// `animated[i]`, worked out for this node (kept apart so an
+    /// operation is 16 bytes, not 40).
+    Animated(u32),
     /// `shared[i]`, whose value this frame is `motions[i]`.
     Shared(u32),
 }
@@ -118,31 +126,12 @@ const SHARE_MIN: usize = 4;
 
 const NOT_ALIGNED: u32 = u32::MAX;
 
-/// What an instance of a model copies.
+/// One model of a node: its index there and its look.
 #[derive(Debug, Clone, Copy)]
 struct ModelRef {
     index: u32,
-    mesh: MeshId,
-    texture: Option<TextureId>,
-    material: Material,
+    look: u32,
 }
-
-/// Filler for the output's slots before they are all overwritten.
-const PLACEHOLDER: Instance = Instance {
-    node: NodeId(0),
-    model: 0,
-    mesh: MeshId(0),
-    texture: None,
-    material: Material {
-        diffuse: Vec3::ZERO,
-        ambient: Vec3::ZERO,
-        specular: Vec3::ZERO,
-        emissive: Vec3::ZERO,
-        shininess: 0.0,
-    },
-    world: Mat4::IDENTITY,
-    rigid: true,
-};
 
 /// A parent's world matrix and whether it is rigid (see `eval::walk`).
 pub(crate) type World = (Mat4, bool);
@@ -157,6 +146,7 @@ impl Program {
             program: Program::default(),
             cubic_starts: HashMap::new(),
             table_slots: HashMap::new(),
+            look_slots: HashMap::new(),
         };
         scene.visit_tree(&scene.roots, 1, |id, _, depth| {
             b.item(id, depth);
@@ -164,6 +154,10 @@ impl Program {
         });
         let mut program = b.program;
         program.share_repeats();
+        // Grown by doubling: up to half of each is slack.
+        program.items.shrink_to_fit();
+        program.ops.shrink_to_fit();
+        program.models.shrink_to_fit();
         program
     }
 
@@ -172,12 +166,14 @@ impl Program {
     fn share_repeats(&mut self) {
         let mut uses: HashMap<AnimatedKey, (usize, Option<u32>)> = HashMap::new();
         for op in &self.ops {
-            if let Op::Animated(a) = op {
+            if let Op::Animated(i) = op {
+                let a = &self.animated[*i as usize];
                 uses.entry(AnimatedKey::of(a)).or_default().0 += 1;
             }
         }
         for op in &mut self.ops {
-            let Op::Animated(a) = *op else { continue };
+            let Op::Animated(i) = *op else { continue };
+            let a = self.animated[i as usize];
             let (count, slot) = uses.entry(AnimatedKey::of(&a)).or_default();
             if *count < SHARE_MIN {
                 continue;
@@ -226,12 +222,13 @@ impl Program {
             }
             let (world, rigid) = world;
             for (slot, m) in out[at..at + models.len()].iter_mut().zip(models) {
+                let look = &self.looks[m.look as usize];
                 *slot = Instance {
                     node: item.node,
                     model: m.index,
-                    mesh: m.mesh,
-                    texture: m.texture,
-                    material: m.material,
+                    mesh: look.mesh,
+                    texture: look.texture,
+                    material: look.material,
                     world,
                     rigid,
                 };
@@ -253,7 +250,7 @@ impl Program {
             m = match *op {
                 Op::Translate(v) => translated(m, v),
                 Op::Matrix(i) => mul_affine(m, self.matrices[i as usize]),
-                Op::Animated(a) => self.motion(a, t).apply(m),
+                Op::Animated(i) => self.motion(self.animated[i as usize], t).apply(m),
                 Op::Shared(i) => motions[i as usize].apply(m),
             };
         }
@@ -355,6 +352,8 @@ struct Builder<'a> {
     /// Program table by the scene's table (its address) or, for a scene
     /// without one, by the curve's exact bits.
     table_slots: HashMap<TableKey, u32>,
+    /// Where each distinct look is in the program's looks.
+    look_slots: HashMap<LookKey, u32>,
 }
 
 /// An animated transform by the exact bits of what it is made of: curves
@@ -397,14 +396,17 @@ impl Builder<'_> {
             self.program.ops.push(op);
         }
         let models_start = self.program.models.len() as u32;
-        self.program
-            .models
-            .extend(node.models.iter().enumerate().map(|(i, m)| ModelRef {
-                index: i as u32,
+        for (i, m) in node.models.iter().enumerate() {
+            let look = self.look(Look {
                 mesh: m.mesh,
                 texture: m.texture,
                 material: m.material,
-            }));
+            });
+            self.program.models.push(ModelRef {
+                index: i as u32,
+                look,
+            });
+        }
         self.program.instances += node.models.len();
         self.program.max_depth = self.program.max_depth.max(depth);
         self.program.items.push(Item {
@@ -423,7 +425,7 @@ impl Builder<'_> {
             Transform::Rotate { angle_deg, axis } => {
                 self.matrix(animation::rotation(*angle_deg, *axis))
             }
-            Transform::RotateTimed { period, axis } => Op::Animated(Animated::RotateTimed {
+            Transform::RotateTimed { period, axis } => self.animated(Animated::RotateTimed {
                 rate: animation::loop_rate(*period),
                 axis: *axis,
             }),
@@ -432,17 +434,40 @@ impl Builder<'_> {
                 period,
                 align,
                 fixed_up,
-            } => Op::Animated(Animated::Curve {
-                cubics: self.cubics(points),
-                segments: points.len() as u32,
-                rate: animation::loop_rate(*period),
-                table: if *align {
-                    self.table(id, j, points, *fixed_up)
-                } else {
-                    NOT_ALIGNED
-                },
-            }),
+            } => {
+                let curve = Animated::Curve {
+                    cubics: self.cubics(points),
+                    segments: points.len() as u32,
+                    rate: animation::loop_rate(*period),
+                    table: if *align {
+                        self.table(id, j, points, *fixed_up)
+                    } else {
+                        NOT_ALIGNED
+                    },
+                };
+                self.animated(curve)
+            }
         }
+    }
+
+    /// The index of `look` in the program's looks, added if it is new;
+    /// the last one is tried first, as neighbours mostly look alike.
+    fn look(&mut self, look: Look) -> u32 {
+        let looks = &mut self.program.looks;
+        if let Some(last) = looks.last()
+            && last.key() == look.key()
+        {
+            return looks.len() as u32 - 1;
+        }
+        *self.look_slots.entry(look.key()).or_insert_with(|| {
+            looks.push(look);
+            looks.len() as u32 - 1
+        })
+    }
+
+    fn animated(&mut self, a: Animated) -> Op {
+        self.program.animated.push(a);
+        Op::Animated(self.program.animated.len() as u32 - 1)
     }
 
     fn matrix(&mut self, m: Mat4) -> Op {

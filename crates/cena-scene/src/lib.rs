@@ -25,6 +25,7 @@ mod curve_limits;
 mod encoding;
 pub mod error;
 pub mod eval;
+mod eval_look;
 mod eval_parallel;
 mod eval_program;
 mod expand;
