@@ -280,7 +280,10 @@ impl Children<'_, '_, '_> {
             let mut at = first;
             let mut result = Ok(());
             for &i in &which[k..=last] {
-                let Some(c) = elements.nth(i - at) else { break };
+                // `which` increases, so `i` is never behind `at`.
+                let Some(c) = i.checked_sub(at).and_then(|skip| elements.nth(skip)) else {
+                    break;
+                };
                 at = i + 1;
                 result = f(cx, c);
                 if result.is_err() {
