@@ -286,6 +286,7 @@ mod tests {
             mesh: MeshId(i % 3),
             texture: i.is_multiple_of(4).then_some(TextureId(0)),
             material,
+            material_source: cena_scene::MaterialSource::Default,
             world: Mat4::from_translation(pos) * Mat4::from_scale(Vec3::splat(scale)),
             rigid: scale == 1.0,
         }

@@ -90,7 +90,6 @@ impl GltfParts {
     /// instance per part; `input` itself when the scene has none.
     pub fn expand<'a>(
         &self,
-        scene: &Scene,
         input: &'a [Instance],
         out: &'a mut Vec<Instance>,
     ) -> &'a [Instance] {
@@ -103,11 +102,7 @@ impl GltfParts {
                 out.push(*inst);
                 continue;
             };
-            let xml_material = scene
-                .nodes
-                .get(inst.node.0 as usize)
-                .and_then(|n| n.models.get(inst.model as usize))
-                .is_some_and(|m| m.material_source == MaterialSource::Xml);
+            let xml_material = inst.material_source == MaterialSource::Xml;
             for e in &self.entries[range.clone()] {
                 out.push(Instance {
                     mesh: e.mesh,

@@ -317,6 +317,7 @@ mod tests {
                     emissive: Vec3::ZERO,
                     shininess: 0.0,
                 },
+                material_source: cena_scene::MaterialSource::Default,
                 world: Mat4::from_translation(Vec3::new(i as f32, 0.0, 0.0)),
                 rigid: true,
             })

@@ -230,11 +230,10 @@ impl GpuAssets {
     /// scene has none.
     pub fn expand<'a>(
         &self,
-        scene: &Scene,
         input: &'a [Instance],
         out: &'a mut Vec<Instance>,
     ) -> &'a [Instance] {
-        self.gltf.expand(scene, input, out)
+        self.gltf.expand(input, out)
     }
 
     /// Per `MeshId`: its bounds (`None` where it failed to load).

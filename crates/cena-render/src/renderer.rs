@@ -211,7 +211,7 @@ impl SceneRenderer {
     ) -> Result<FrameStats, RenderError> {
         self.check_scene(scene)?;
         let start = std::time::Instant::now();
-        let instances = self.assets.expand(scene, instances, &mut self.expanded);
+        let instances = self.assets.expand(instances, &mut self.expanded);
         let lights = frame.lights.unwrap_or(&scene.lights);
         let far = crate::impostor_far::FarLights::of(lights, frame.options.lighting)
             .filter(|_| frame.options.tuning.far_lighting);

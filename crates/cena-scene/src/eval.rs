@@ -242,6 +242,7 @@ impl Scene {
             mesh: m.mesh,
             texture: m.texture,
             material: m.material,
+            material_source: m.material_source,
             world,
             rigid,
         })

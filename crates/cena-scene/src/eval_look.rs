@@ -3,10 +3,11 @@
 
 use glam::{Mat4, Vec3};
 
-use crate::model::{Instance, Material, MeshId, NodeId, TextureId};
+use crate::model::{Instance, Material, MaterialSource, MeshId, NodeId, TextureId};
 
-/// A look by its exact bits: mesh, texture, and the material's 13 numbers.
-pub(crate) type LookKey = (u32, Option<u32>, [u32; 13]);
+/// A look by its exact bits: mesh, texture, the material's 13 numbers and
+/// whether the XML wrote it.
+pub(crate) type LookKey = (u32, Option<u32>, [u32; 13], bool);
 
 /// What an instance of a model copies.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -14,6 +15,7 @@ pub(crate) struct Look {
     pub mesh: MeshId,
     pub texture: Option<TextureId>,
     pub material: Material,
+    pub material_source: MaterialSource,
 }
 
 impl Look {
@@ -28,7 +30,12 @@ impl Look {
             bits[3 * k..3 * k + 3].copy_from_slice(&v.to_array().map(f32::to_bits));
         }
         bits[12] = m.shininess.to_bits();
-        (self.mesh.0, self.texture.map(|t| t.0), bits)
+        (
+            self.mesh.0,
+            self.texture.map(|t| t.0),
+            bits,
+            self.material_source == MaterialSource::Xml,
+        )
     }
 }
 
@@ -45,6 +52,7 @@ pub(crate) const PLACEHOLDER: Instance = Instance {
         emissive: Vec3::ZERO,
         shininess: 0.0,
     },
+    material_source: MaterialSource::Default,
     world: Mat4::IDENTITY,
     rigid: true,
 };

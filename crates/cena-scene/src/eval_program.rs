@@ -229,6 +229,7 @@ impl Program {
                     mesh: look.mesh,
                     texture: look.texture,
                     material: look.material,
+                    material_source: look.material_source,
                     world,
                     rigid,
                 };
@@ -401,6 +402,7 @@ impl Builder<'_> {
                 mesh: m.mesh,
                 texture: m.texture,
                 material: m.material,
+                material_source: m.material_source,
             });
             self.program.models.push(ModelRef {
                 index: i as u32,

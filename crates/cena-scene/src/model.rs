@@ -338,6 +338,11 @@ pub struct Instance {
     pub mesh: MeshId,
     pub texture: Option<TextureId>,
     pub material: Material,
+    /// Whether `material` was written in the XML or is the dialect's
+    /// default: a model with its own materials (glTF) keeps them only in
+    /// the second case. Carried here so the renderer never looks the model
+    /// up in the scene tree per instance.
+    pub material_source: MaterialSource,
     pub world: Mat4,
     /// The world matrix is made only of translations, rotations, aligned
     /// frames and unit scales (up to sign): its upper 3×3 is orthonormal,
