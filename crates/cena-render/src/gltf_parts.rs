@@ -88,11 +88,7 @@ impl GltfParts {
 
     /// `input` with every instance of a model with parts replaced by one
     /// instance per part; `input` itself when the scene has none.
-    pub fn expand<'a>(
-        &self,
-        input: &'a [Instance],
-        out: &'a mut Vec<Instance>,
-    ) -> &'a [Instance] {
+    pub fn expand<'a>(&self, input: &'a [Instance], out: &'a mut Vec<Instance>) -> &'a [Instance] {
         if self.entries.is_empty() {
             return input;
         }
