@@ -222,7 +222,7 @@ impl Pipelines {
     pub fn new(device: &wgpu::Device, light_binding: LightBinding) -> Self {
         let lights_ty = match light_binding {
             LightBinding::Storage => wgpu::BufferBindingType::Storage { read_only: true },
-            LightBinding::Uniform(_) => wgpu::BufferBindingType::Uniform,
+            LightBinding::Uniform => wgpu::BufferBindingType::Uniform,
         };
         let buffer_entry = |binding, ty| wgpu::BindGroupLayoutEntry {
             binding,
@@ -499,7 +499,7 @@ mod tests {
     #[test]
     fn every_pipeline_builds_on_the_noop_backend() {
         let gpu = Gpu::noop().expect("noop backend (wgpu feature `noop`)");
-        for binding in [LightBinding::Storage, LightBinding::Uniform(170)] {
+        for binding in [LightBinding::Storage, LightBinding::Uniform] {
             let mut pipelines = Pipelines::new(&gpu.device, binding);
             for kind in PipelineKind::all(true) {
                 for format in [

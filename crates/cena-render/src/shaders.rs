@@ -1,24 +1,58 @@
-//! WGSL sources, assembled from shared pieces. The light list is declared as
-//! a runtime-sized storage array where the vertex stage can read storage
-//! buffers, else as a fixed uniform array sized from the adapter's limits.
+//! WGSL sources, joined at compile time from shared pieces (`concat!` of
+//! the files in `shaders/`): no WGSL text is built at run time. The light
+//! list is declared as a runtime-sized storage array where the vertex stage
+//! can read storage buffers, else as a uniform array of [`UNIFORM_LIGHTS`].
+//! Everything else that varies between pipelines is an override constant.
 
-const COMMON: &str = include_str!("shaders/common.wgsl");
-const LIGHTING: &str = include_str!("shaders/lighting.wgsl");
-const LIT: &str = include_str!("shaders/lit.wgsl");
-const WIRE: &str = include_str!("shaders/wire.wgsl");
-const LINES: &str = include_str!("shaders/lines.wgsl");
-const SKY: &str = include_str!("shaders/sky.wgsl");
-const IMPOSTOR: &str = include_str!("shaders/impostor.wgsl");
-const IMPOSTOR_FAR: &str = include_str!("shaders/impostor_far.wgsl");
-const IMPOSTOR_FAR_VARIANTS: &str = include_str!("shaders/impostor_far_variants.wgsl");
-const IMPOSTOR_PULL: &str = include_str!("shaders/impostor_pull.wgsl");
+/// The WGSL files of the lit module, in order, around the light list's
+/// declaration (`$decl`).
+macro_rules! lit {
+    ($decl:literal) => {
+        concat!(
+            include_str!("shaders/common.wgsl"),
+            "\n",
+            include_str!("shaders/lighting.wgsl"),
+            "\n",
+            include_str!($decl),
+            "\n",
+            include_str!("shaders/lit.wgsl"),
+        )
+    };
+}
+
+/// The lit module with the sphere-impostor entry points, optionally with
+/// the storage-buffer (pulled) vertex stages.
+macro_rules! impostor {
+    ($decl:literal) => {
+        concat!(
+            lit!($decl),
+            "\n",
+            include_str!("shaders/impostor.wgsl"),
+            "\n",
+            include_str!("shaders/impostor_far.wgsl"),
+            "\n",
+            include_str!("shaders/impostor_far_variants.wgsl"),
+            "\n",
+        )
+    };
+    ($decl:literal, pulled) => {
+        concat!(impostor!($decl), include_str!("shaders/impostor_pull.wgsl"))
+    };
+}
+
+/// Lights in the uniform form of the list: as many 96-byte lights as fit
+/// the 16 KiB that every adapter must allow a uniform binding (WebGL2's and
+/// downlevel limits included). `shaders/lights_uniform.wgsl` spells the same
+/// number; a test holds them equal.
+pub(crate) const UNIFORM_LIGHTS: u32 = 170;
 
 /// How the shaders see the light list.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub(crate) enum LightBinding {
+    /// A runtime-sized storage array.
     Storage,
-    /// A uniform array of this many lights.
-    Uniform(u32),
+    /// A uniform array of [`UNIFORM_LIGHTS`].
+    Uniform,
 }
 
 /// The shader modules, one source each.
@@ -35,42 +69,38 @@ impl ShaderKind {
 }
 
 /// The full WGSL text of one module.
-pub(crate) fn source(kind: ShaderKind, lights: LightBinding) -> String {
-    match kind {
-        ShaderKind::Lit => {
-            let decl = match lights {
-                LightBinding::Storage => {
-                    "@group(0) @binding(1) var<storage, read> lights: array<Light>;".to_string()
-                }
-                LightBinding::Uniform(n) => {
-                    format!("@group(0) @binding(1) var<uniform> lights: array<Light, {n}>;")
-                }
-            };
-            format!(
-                "{COMMON}\n{}\n{LIT}",
-                LIGHTING.replace("//LIGHTS_DECL", &decl)
-            )
-        }
-        ShaderKind::Wire => format!("{COMMON}\n{WIRE}"),
-        ShaderKind::Lines => format!("{COMMON}\n{LINES}"),
-        ShaderKind::Sky => format!("{COMMON}\n{SKY}"),
+pub(crate) fn source(kind: ShaderKind, lights: LightBinding) -> &'static str {
+    match (kind, lights) {
+        (ShaderKind::Lit, LightBinding::Storage) => lit!("shaders/lights_storage.wgsl"),
+        (ShaderKind::Lit, LightBinding::Uniform) => lit!("shaders/lights_uniform.wgsl"),
+        (ShaderKind::Wire, _) => concat!(
+            include_str!("shaders/common.wgsl"),
+            "\n",
+            include_str!("shaders/wire.wgsl")
+        ),
+        (ShaderKind::Lines, _) => concat!(
+            include_str!("shaders/common.wgsl"),
+            "\n",
+            include_str!("shaders/lines.wgsl")
+        ),
+        (ShaderKind::Sky, _) => concat!(
+            include_str!("shaders/common.wgsl"),
+            "\n",
+            include_str!("shaders/sky.wgsl")
+        ),
     }
 }
 
 /// The lit shaders with the sphere-impostor entry points (`impostor.rs`);
 /// `pulled` adds the storage-buffer vertex stage, which only adapters that
 /// read storage buffers there may compile.
-pub(crate) fn impostor_source(lights: LightBinding, pulled: bool) -> String {
-    let lit = source(ShaderKind::Lit, lights);
-    let pull = if pulled { IMPOSTOR_PULL } else { "" };
-    [
-        lit.as_str(),
-        IMPOSTOR,
-        IMPOSTOR_FAR,
-        IMPOSTOR_FAR_VARIANTS,
-        pull,
-    ]
-    .join("\n")
+pub(crate) fn impostor_source(lights: LightBinding, pulled: bool) -> &'static str {
+    match (lights, pulled) {
+        (LightBinding::Storage, false) => impostor!("shaders/lights_storage.wgsl"),
+        (LightBinding::Storage, true) => impostor!("shaders/lights_storage.wgsl", pulled),
+        (LightBinding::Uniform, false) => impostor!("shaders/lights_uniform.wgsl"),
+        (LightBinding::Uniform, true) => impostor!("shaders/lights_uniform.wgsl", pulled),
+    }
 }
 
 #[cfg(test)]
@@ -78,19 +108,18 @@ mod tests {
     use super::*;
 
     fn validate(kind: ShaderKind, lights: LightBinding) {
-        check(&format!("{kind:?}"), &source(kind, lights));
+        check(&format!("{kind:?}"), source(kind, lights));
     }
 
     fn check(kind: &str, src: &str) {
-        let src = src.to_string();
-        let module = naga::front::wgsl::parse_str(&src)
-            .unwrap_or_else(|e| panic!("{kind} does not parse:\n{}", e.emit_to_string(&src)));
+        let module = naga::front::wgsl::parse_str(src)
+            .unwrap_or_else(|e| panic!("{kind} does not parse:\n{}", e.emit_to_string(src)));
         naga::valid::Validator::new(
             naga::valid::ValidationFlags::all(),
             naga::valid::Capabilities::all(),
         )
         .validate(&module)
-        .unwrap_or_else(|e| panic!("{kind} is invalid:\n{}", e.emit_to_string(&src)));
+        .unwrap_or_else(|e| panic!("{kind} is invalid:\n{}", e.emit_to_string(src)));
     }
 
     #[test]
@@ -102,20 +131,35 @@ mod tests {
 
     #[test]
     fn the_impostor_shaders_parse_and_validate() {
-        check(
-            "impostor",
-            &impostor_source(LightBinding::Uniform(170), false),
-        );
+        check("impostor", impostor_source(LightBinding::Uniform, false));
         check(
             "impostor pulled",
-            &impostor_source(LightBinding::Storage, true),
+            impostor_source(LightBinding::Storage, true),
         );
     }
 
     #[test]
     fn every_shader_parses_and_validates_with_uniform_lights() {
         for kind in ShaderKind::ALL {
-            validate(kind, LightBinding::Uniform(170));
+            validate(kind, LightBinding::Uniform);
         }
+    }
+
+    #[test]
+    fn the_uniform_light_array_fits_every_adapter_and_matches_its_wgsl() {
+        let light = std::mem::size_of::<crate::gpu_types::LightRaw>() as u32;
+        assert!(
+            UNIFORM_LIGHTS * light <= 16384,
+            "{UNIFORM_LIGHTS} lights of {light} bytes exceed the 16 KiB uniform minimum"
+        );
+        assert!(
+            (UNIFORM_LIGHTS + 1) * light > 16384,
+            "{UNIFORM_LIGHTS} is not the most that fit"
+        );
+        let decl = format!("array<Light, {UNIFORM_LIGHTS}>");
+        assert!(
+            source(ShaderKind::Lit, LightBinding::Uniform).contains(&decl),
+            "lights_uniform.wgsl does not declare {decl}"
+        );
     }
 }

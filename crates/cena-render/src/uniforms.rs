@@ -8,7 +8,7 @@ use crate::frame::Frame;
 use crate::gpu::Gpu;
 use crate::gpu_types::{Globals, LightRaw};
 use crate::pipelines::Pipelines;
-use crate::shaders::LightBinding;
+use crate::shaders::{LightBinding, UNIFORM_LIGHTS};
 
 const LIGHT_SIZE: u64 = std::mem::size_of::<LightRaw>() as u64;
 
@@ -34,8 +34,8 @@ impl Uniforms {
             let max = (limits.max_storage_buffer_binding_size / LIGHT_SIZE).min(1 << 16);
             (LightBinding::Storage, max as usize)
         } else {
-            let n = (limits.max_uniform_buffer_binding_size / LIGHT_SIZE).clamp(1, 256) as u32;
-            (LightBinding::Uniform(n), n as usize)
+            // Fixed, so the WGSL is too (shaders::UNIFORM_LIGHTS).
+            (LightBinding::Uniform, UNIFORM_LIGHTS as usize)
         }
     }
 
@@ -49,7 +49,7 @@ impl Uniforms {
         let binding = pipelines.light_binding;
         let lights_capacity = match binding {
             LightBinding::Storage => 8,
-            LightBinding::Uniform(n) => n as usize,
+            LightBinding::Uniform => UNIFORM_LIGHTS as usize,
         };
         let lights_buf = lights_buffer(device, binding, lights_capacity);
         let bind_group = bind_group(device, pipelines, &globals_buf, &lights_buf);
@@ -135,7 +135,7 @@ impl Uniforms {
 fn lights_buffer(device: &wgpu::Device, binding: LightBinding, capacity: usize) -> wgpu::Buffer {
     let usage = match binding {
         LightBinding::Storage => wgpu::BufferUsages::STORAGE,
-        LightBinding::Uniform(_) => wgpu::BufferUsages::UNIFORM,
+        LightBinding::Uniform => wgpu::BufferUsages::UNIFORM,
     };
     device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("cena lights"),

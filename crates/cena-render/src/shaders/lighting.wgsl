@@ -10,7 +10,8 @@ struct Light {
     attenuation: vec4<f32>,
 };
 
-//LIGHTS_DECL
+// The light list `lights` is declared beside this file, in one of two
+// forms: lights_storage.wgsl or lights_uniform.wgsl (`shaders.rs`).
 
 // The frame's light count where the pipeline was specialised for it
 // (`pipelines::light_count_key`), else LIGHTS_DYNAMIC: read from globals.
