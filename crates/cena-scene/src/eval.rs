@@ -18,10 +18,16 @@ pub const CURVE_SAMPLES: usize = 100;
 /// curve's translate).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
+    /// The group whose transforms hold the curve's timed translate.
     pub node: NodeId,
+    /// Those coordinates to world ones at the curve's time: the enclosing
+    /// groups' transforms and the node's own before the curve's, outermost
+    /// first. Apply it to `points` and `control` to draw them in the scene.
     pub parent_world: Mat4,
     /// A closed loop of [`CURVE_SAMPLES`] points (the last joins the first).
     pub points: Vec<Vec3>,
+    /// The control points as written (the [`Transform::CatmullRom`]'s
+    /// `points`, in order), which the loop passes through.
     pub control: Vec<Vec3>,
 }
 

@@ -101,8 +101,11 @@ pub struct LoadStats {
     pub files: usize,
     /// Bytes of those files.
     pub bytes: u64,
-    /// Nodes (groups) and model instances of the built scene.
+    /// Nodes (groups) of the built scene, every inclusion of a file
+    /// counted.
     pub groups: u64,
+    /// Model instances of the built scene (the models of all its nodes),
+    /// counted likewise.
     pub instances: u64,
 }
 

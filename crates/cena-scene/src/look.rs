@@ -61,7 +61,10 @@ pub enum TextureFilter {
 pub struct LookRules {
     /// `GL_LIGHT_MODEL_AMBIENT`, the same in r, g and b.
     pub global_ambient: f32,
+    /// How normals are kept unit length, or not, after the model-view
+    /// transform; decides how scaled models are lit.
     pub normals: NormalRule,
+    /// How model textures are minified.
     pub filter: TextureFilter,
     /// Lighting per pixel instead of per vertex.
     pub per_pixel: bool,

@@ -22,8 +22,16 @@ pub enum Dialect {
 /// A place in a source file, for messages that point at what was written.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct Span {
+    /// The file the place is in: the scene file or the included file that
+    /// holds it, as the loader named it (not canonicalised).
     pub file: SourcePath,
+    /// 1-based line in the file as written; 0 in a span that points at no
+    /// place (`Span::default()`, or one made up for a file named only by
+    /// path).
     pub line: u32,
+    /// 1-based column on that line, counted in characters (Unicode scalar
+    /// values, a tab as one) of the text the user wrote, not of the
+    /// repaired text the loader parsed; 0 where `line` is 0.
     pub col: u32,
 }
 
@@ -124,46 +132,88 @@ pub struct MeshId(pub u32);
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct TextureId(pub u32);
 
+/// The window size the scene asks for: `<window>`, or the dialect's default
+/// (800 × 600 for `<world>`, the 2021 engine's 1366 × 768 for `<scene>`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Window {
+    /// Width of the drawing area in pixels; from a file, a whole number
+    /// from 1 to 16384.
     pub width: u32,
+    /// Height of the drawing area in pixels, 1 to 16384 likewise.
     pub height: u32,
 }
 
 /// A look-at camera with a vertical field of view in degrees.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Camera {
+    /// The eye, in world coordinates.
     pub position: Vec3,
+    /// The point the eye looks at, in world coordinates; the loader refuses
+    /// one equal to `position`.
     pub look_at: Vec3,
+    /// Which way is up on screen, in world coordinates: not normalised,
+    /// never zero from the loader, and only warned about when parallel to
+    /// the view direction (the roll is then arbitrary).
     pub up: Vec3,
+    /// The vertical field of view in degrees, between 0 and 180 exclusive
+    /// from the loader; the horizontal one follows from the window's aspect.
     pub fov_deg: f32,
+    /// Distance from the eye to the near clipping plane in world units,
+    /// greater than 0.
     pub near: f32,
+    /// Distance to the far clipping plane in world units, greater than
+    /// `near` (a `far / near` above 1e7 loads with a warning about depth
+    /// precision).
     pub far: f32,
 }
 
 /// Fixed-function material, every colour 0–1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
+    /// `GL_DIFFUSE` as RGB 0–1 (a `<world>` file writes 0–255; the loader
+    /// divides and clamps).
     pub diffuse: Vec3,
+    /// `GL_AMBIENT` as RGB 0–1, lit by the lights' ambient and the look's
+    /// global ambient.
     pub ambient: Vec3,
+    /// `GL_SPECULAR` as RGB 0–1.
     pub specular: Vec3,
+    /// `GL_EMISSION` as RGB 0–1: added whatever the lighting.
     pub emissive: Vec3,
+    /// `GL_SHININESS`, the specular exponent, 0–128 (the loader clamps
+    /// other values with a warning).
     pub shininess: f32,
 }
 
+/// What kind of light a [`Light`] is, with where it is. Lights are not in
+/// groups: every position and direction is in world coordinates.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum LightKind {
+    /// Shines every way from a point (OpenGL w = 1, no cone).
     Point {
+        /// Where the light is, in world coordinates.
         position: Vec3,
     },
     /// `direction` points *towards* the light (OpenGL w = 0).
     Directional {
+        /// Towards the light, in world coordinates: never zero from the
+        /// loader, not normalised (the renderer normalises it).
         direction: Vec3,
     },
+    /// A point light limited to a cone (`GL_SPOT_*`). A 2021 `POINT` light
+    /// given a cutoff below 180 is read as one.
     Spot {
+        /// Where the light is, in world coordinates.
         position: Vec3,
+        /// Where the cone points, from the light towards what it lights
+        /// (unlike [`LightKind::Directional`]): never zero from the
+        /// loader, not normalised.
         direction: Vec3,
+        /// `GL_SPOT_CUTOFF`: the cone's half-angle in degrees, 0 to 90, or
+        /// exactly 180 for no cone (lit all round, as a point light).
         cutoff_deg: f32,
+        /// `GL_SPOT_EXPONENT`, 0 to 128: how sharply the light falls off
+        /// from the cone's axis towards its edge (0: evenly).
         exponent: f32,
     },
 }
@@ -171,12 +221,19 @@ pub enum LightKind {
 /// An OpenGL-style light, every colour 0–1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Light {
+    /// Point, directional or spot, with its position and direction.
     pub kind: LightKind,
+    /// `GL_AMBIENT` as RGB 0–1 (black unless written).
     pub ambient: Vec3,
+    /// `GL_DIFFUSE` as RGB 0–1 (white unless written).
     pub diffuse: Vec3,
+    /// `GL_SPECULAR` as RGB 0–1 (white unless written).
     pub specular: Vec3,
     /// Constant, linear and quadratic attenuation factors.
     pub attenuation: [f32; 3],
+    /// Whether the renderer uses the light. The loader sets every light
+    /// on; a caller can switch one off without removing it, so the other
+    /// lights keep their indices.
     pub enabled: bool,
 }
 
@@ -184,21 +241,40 @@ pub struct Light {
 /// animation code.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Transform {
+    /// A `<translate x y z>`: this offset, in the coordinates the group's
+    /// earlier transforms leave (world units at the top level).
     Translate(Vec3),
+    /// A fixed `<rotate angle x y z>`, right-handed as `glRotate`.
     Rotate {
+        /// The angle in degrees, as written (not radians).
         angle_deg: f32,
+        /// The axis as written: never zero from the loader, normalised
+        /// when the rotation is evaluated (a zero axis gives no rotation).
         axis: Vec3,
     },
     /// 360° every `period` seconds.
     RotateTimed {
+        /// Seconds per full turn, greater than 0 from the loader (a period
+        /// that is not positive and finite does not turn).
         period: f32,
+        /// The axis as written, as in [`Transform::Rotate`].
         axis: Vec3,
     },
+    /// A `<scale x y z>`: these factors along x, y and z; one that is not a
+    /// unit scale (up to sign) makes the instance not [`Instance::rigid`].
     Scale(Vec3),
     /// A closed Catmull-Rom loop through `points`, once every `period` seconds.
     CatmullRom {
+        /// The control points in document order, at least 4 from the
+        /// loader, in the same coordinates as a [`Transform::Translate`];
+        /// the loop passes through each and closes from the last to the
+        /// first.
         points: Vec<Vec3>,
+        /// Seconds per loop, greater than 0 from the loader; the loop
+        /// starts at the first point at t = 0.
         period: f32,
+        /// Whether the model also turns to follow the path: its X axis
+        /// along the curve's direction of travel, instead of only moving.
         align: bool,
         /// With `align`: build the frame from the fixed up vector (0, 1, 0)
         /// every frame, `Z = X × Y0`, `Y = Z × X`, as the 2021 engine did,
@@ -224,8 +300,13 @@ pub enum MaterialSource {
 /// A model placed in a group.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
+    /// The model file, shared by every model that names the same file.
     pub mesh: MeshId,
+    /// The image on the model's texture coordinates; `None` when it has no
+    /// texture and is drawn in its material alone.
     pub texture: Option<TextureId>,
+    /// How it is lit: the XML's, or the dialect's default
+    /// ([`Material::WORLD_DEFAULT`], [`Material::GL_DEFAULT`]).
     pub material: Material,
     /// Whether `material` was written in the XML; see [`MaterialSource`].
     pub material_source: MaterialSource,
@@ -233,15 +314,25 @@ pub struct Model {
     pub span: Span,
 }
 
+/// One `<group>`: its transforms, its models and its child groups. A group
+/// in a file included several times is a node per inclusion.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Node {
     /// The `name` attribute, if any.
     pub name: Option<Box<str>>,
+    /// The enclosing group; `None` for a top-level group (one of
+    /// [`Scene::roots`]).
     pub parent: Option<NodeId>,
     /// In document order; the world matrix is their product left to right.
     pub transforms: Vec<Transform>,
+    /// The group's own models in document order; [`Instance::model`]
+    /// indexes them.
     pub models: Vec<Model>,
+    /// The child groups in document order (includes spliced in where their
+    /// `<input>` is); each one's `parent` is this node.
     pub children: Vec<NodeId>,
+    /// Where the `<group>` element is, in the file that holds it (an
+    /// included file for an included group).
     pub span: Span,
 }
 
@@ -256,10 +347,14 @@ pub struct FileRef {
     pub span: Span,
 }
 
+/// Which faces of a six-face skybox's model are drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Culling {
-    /// Seen from inside: front faces are the clockwise ones.
+    /// Seen from inside: front faces are the clockwise ones. What a
+    /// `<skybox>` without `culling` gets.
     Inverted,
+    /// `culling="normal"`: front faces are the counter-clockwise ones, as
+    /// for any model.
     Normal,
 }
 
@@ -267,12 +362,21 @@ pub enum Culling {
 /// right, front, back), or one image (equirectangular or a cross cube map).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Skybox {
+    /// The 2021 form, `<skybox model culling top bottom left right front
+    /// back>`: a box model with an image per face.
     SixFaces {
+        /// The box model, whose strips split into the six blocks.
         model: MeshId,
+        /// Which of the box's faces are drawn.
         culling: Culling,
+        /// The faces' images in the order top, bottom, left, right, front,
+        /// back (the model's blocks' order).
         faces: [TextureId; 6],
     },
+    /// `<skybox file>`: one image around the whole scene.
     Equirect {
+        /// The image, which the renderer wraps round the scene as an
+        /// equirectangular panorama.
         texture: TextureId,
     },
 }
@@ -280,7 +384,12 @@ pub enum Skybox {
 /// A warning: something the loader recovered from, with where it was.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Warning {
+    /// What was recovered from: the element or attribute, or the text the
+    /// repair changed.
     pub span: Span,
+    /// What was found and what was done about it, for a person to read,
+    /// without the span or a `warning:` prefix (`Display` and
+    /// [`Warning::render`] add them).
     pub message: String,
 }
 
@@ -310,16 +419,36 @@ impl Default for SceneId {
 pub struct Scene {
     /// This scene's identity (new for each load; a clone keeps it).
     pub id: SceneId,
+    /// Which root the scene file has; it picks the default look.
     pub dialect: Dialect,
+    /// The scene file's path as given to the loader (for a scene loaded
+    /// from a string, the path it was given), not canonicalised.
     pub source: PathBuf,
+    /// The window size the scene asks for (the dialect's default when the
+    /// file has no `<window>`).
     pub window: Window,
+    /// Where the scene is seen from (the dialect's default when the file
+    /// has no `<camera>`).
     pub camera: Camera,
+    /// The lights in document order, at most
+    /// [`crate::Limits::max_lights`] (beyond what it supports, the renderer
+    /// keeps the brightest).
     pub lights: Vec<Light>,
+    /// The node arena: [`NodeId`]`(i)` is `nodes[i]`. The loader builds it
+    /// in document order with includes spliced in, so a parent comes
+    /// before its children.
     pub nodes: Vec<Node>,
+    /// The top-level groups in document order (the nodes without a parent).
     pub roots: Vec<NodeId>,
+    /// The model files, indexed by [`MeshId`]: each distinct file once,
+    /// in the order first named.
     pub meshes: Vec<FileRef>,
+    /// The image files (model textures and skybox images), indexed by
+    /// [`TextureId`], each distinct file once.
     pub textures: Vec<FileRef>,
+    /// The `<skybox>`, if any (a second one in the file replaces the first).
     pub skybox: Option<Skybox>,
+    /// What the loader recovered from, in the order it was found.
     pub warnings: Vec<Warning>,
     /// Up-vector tables of the aligned curves, built once by the loader so
     /// evaluating an aligned instance costs O(1). A scene built by hand may
@@ -332,17 +461,23 @@ pub struct Scene {
 /// One model instance at a time t, ready to draw.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Instance {
+    /// The group the model is in.
     pub node: NodeId,
     /// Index into the node's `models`.
     pub model: u32,
+    /// The model's [`Model::mesh`].
     pub mesh: MeshId,
+    /// The model's [`Model::texture`].
     pub texture: Option<TextureId>,
+    /// The model's [`Model::material`].
     pub material: Material,
     /// Whether `material` was written in the XML or is the dialect's
     /// default: a model with its own materials (glTF) keeps them only in
     /// the second case. Carried here so the renderer never looks the model
     /// up in the scene tree per instance.
     pub material_source: MaterialSource,
+    /// Model to world coordinates at the instance's time: the product of
+    /// every enclosing group's transforms and its own, outermost first.
     pub world: Mat4,
     /// The world matrix is made only of translations, rotations, aligned
     /// frames and unit scales (up to sign): its upper 3×3 is orthonormal,
