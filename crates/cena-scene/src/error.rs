@@ -17,42 +17,83 @@ pub enum SceneError {
     // chain printed in full says it once.
     #[error("{}: cannot read the scene file: {reason}", path.display())]
     Io {
+        /// The file that could not be read, as its path was given.
         path: PathBuf,
+        /// The operating system's error, unchanged (its kind tells a
+        /// missing file from a refused one).
         reason: std::io::Error,
     },
     /// Not well-formed XML.
     #[error("{span}: malformed XML: {message}")]
-    Xml { span: Span, message: String },
+    Xml {
+        /// Where the parser stopped, in the text as the user wrote it
+        /// (the loader's repairs mapped back).
+        span: Span,
+        /// What is wrong, for a person to read: the parser's message
+        /// without its own position, which `span` gives.
+        message: String,
+    },
     /// An attribute whose value does not parse as what it must be.
     #[error("{span}: {attribute}=\"{value}\": expected {expected}")]
     BadValue {
+        /// Where the attribute is (its name's first character).
         span: Span,
+        /// The attribute's name as written, in its own case (the loader
+        /// matches names in any case).
         attribute: String,
+        /// The value as the parser read it: entities decoded, not trimmed.
         value: String,
+        /// What the value must be, for a person to read (`"a finite number
+        /// such as 1, -2.5 or 1e-3"`).
         expected: String,
     },
     /// A required attribute is absent.
     #[error("{span}: <{element}> needs the attribute {attribute} ({expected})")]
     MissingAttribute {
+        /// Where the element that lacks it starts.
         span: Span,
+        /// The element's name as written, without a namespace prefix.
         element: String,
+        /// The attribute it needs, in lower case (any case is accepted).
         attribute: String,
+        /// What the attribute is for, for a person to read (`"the model
+        /// file, such as sphere.3d"`).
         expected: String,
     },
     /// Well-formed, but what it says cannot be drawn (too few curve points,
     /// a zero axis, a far plane before the near one, ...).
     #[error("{span}: {message}")]
-    Invalid { span: Span, message: String },
+    Invalid {
+        /// The element (or attribute) whose meaning is refused.
+        span: Span,
+        /// What is wrong and what was expected, for a person to read.
+        message: String,
+    },
     /// A file the scene names does not exist.
     #[error("{span}: {what} file not found: {} (expected a file relative to the scene's folder)", path.display())]
     MissingFile {
+        /// The attribute that names the file (a `<model>`'s or an
+        /// `<input>`'s `file`).
         span: Span,
+        /// What kind of file, for the message: `"model"` or
+        /// `"included scene"`.
         what: &'static str,
+        /// Where the loader looked: the name resolved against the folder
+        /// of the file that wrote it.
         path: PathBuf,
     },
     /// `<input>` files include each other in a loop.
     #[error("{span}: include cycle: {}", chain_text(chain))]
-    IncludeCycle { span: Span, chain: Vec<PathBuf> },
+    IncludeCycle {
+        /// The `<input>` attribute that would enter a file already being
+        /// read.
+        span: Span,
+        /// The files being read when it was met, from the scene file down,
+        /// then the file named again, which is also earlier in the list:
+        /// the loop runs from there (canonical paths where the files
+        /// exist).
+        chain: Vec<PathBuf>,
+    },
     /// The scene expands (through its includes) to more than its
     /// [`crate::Limits`] allow: refused as soon as the count passes the
     /// budget, before the scene is built.
@@ -68,7 +109,11 @@ pub enum SceneError {
         span: Span,
         /// What was counted: "model instances", "groups", "curve points", ...
         what: &'static str,
+        /// The budget for `what`: the matching field of [`crate::Limits`].
         limit: u64,
+        /// The count when it was refused, more than `limit` (an `<input>`
+        /// of a file read before adds all it expands to at once, so it can
+        /// be far more).
         reached: u64,
         /// The `<input>` elements that led there, outermost first.
         chain: Vec<Span>,
@@ -83,8 +128,11 @@ pub enum SceneError {
         limit >> 20
     )]
     FileTooLarge {
+        /// The scene file, as its path was given.
         path: PathBuf,
+        /// Its size in bytes, as the file system reports it.
         size: u64,
+        /// The budget in bytes, [`crate::Limits::max_bytes`].
         limit: u64,
     },
 }
