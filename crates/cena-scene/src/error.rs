@@ -4,6 +4,8 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use cena_source::{Disk, Source};
+
 use crate::limits::thousands;
 use crate::model::{Span, Warning};
 
@@ -201,7 +203,17 @@ impl SceneError {
     pub fn render_with(&self, text: Option<(&Path, &str)>) -> String {
         let mut out = self.to_string();
         if let Some(span) = self.span() {
-            out.push_str(&snippet(span, text));
+            out.push_str(&snippet(span, text, &Disk));
+        }
+        out
+    }
+
+    /// Like [`SceneError::render`], reading the source line from `source`
+    /// (the one the scene was loaded from) instead of the disk.
+    pub fn render_from(&self, source: &dyn Source) -> String {
+        let mut out = self.to_string();
+        if let Some(span) = self.span() {
+            out.push_str(&snippet(span, None, source));
         }
         out
     }
@@ -210,11 +222,17 @@ impl SceneError {
 impl Warning {
     /// `file:line:col: warning: message` with the source line and caret.
     pub fn render(&self) -> String {
+        self.render_from(&Disk)
+    }
+
+    /// Like [`Warning::render`], reading the source line from `source`
+    /// (the one the scene was loaded from) instead of the disk.
+    pub fn render_from(&self, source: &dyn Source) -> String {
         format!(
             "{}: warning: {}{}",
             self.span,
             self.message,
-            snippet(&self.span, None)
+            snippet(&self.span, None, source)
         )
     }
 }
@@ -227,11 +245,11 @@ impl std::fmt::Display for Warning {
 
 /// `\n  line | source\n       |     ^` for the span, or "" when the line
 /// cannot be found.
-fn snippet(span: &Span, text: Option<(&Path, &str)>) -> String {
+fn snippet(span: &Span, text: Option<(&Path, &str)>, from: &dyn Source) -> String {
     let owned;
     let source = match text {
         Some((p, t)) if *p == span.file => t,
-        _ => match std::fs::read(&*span.file) {
+        _ => match from.read(&span.file) {
             Ok(bytes) => {
                 // Decoded as the loader did, so a UTF-16 or Latin-1 line
                 // shows as text rather than as raw bytes.

@@ -41,7 +41,12 @@ mod world;
 mod xml;
 
 use std::path::Path;
+use std::sync::Arc;
 
+/// Where a scene's files are read from ([`load_from`]): the `cena-source`
+/// crate, re-exported so callers need no dependency of their own.
+pub use cena_source as source;
+use cena_source::{Disk, EntryKind, Source};
 pub use common::{DEFAULT_WINDOW, WINDOW_2021};
 pub use encoding::looks_utf16;
 pub use error::SceneError;
@@ -51,7 +56,7 @@ pub use limits::{DEFAULT_MAX_INSTANCES, Limits, LoadStats};
 pub use loader::LoadOptions;
 pub use look::{Look, LookRules, NormalRule, TextureFilter};
 pub use model::*;
-pub use paths::{Located, locate_file};
+pub use paths::{Located, locate_file, locate_file_in};
 
 /// Loads the scene file at `path`, checking that its model files exist.
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
@@ -82,18 +87,44 @@ pub fn load_with_stats(
     limits: &Limits,
     stats: &mut LoadStats,
 ) -> Result<Scene, SceneError> {
+    load_from_with_stats(Arc::new(Disk), path, opts, limits, stats)
+}
+
+/// Loads the scene file at `path` from `source` (files held in memory,
+/// the viewer's unsaved edits over the disk, ...) rather than the disk:
+/// the scene, its includes and the files it names are all read, listed
+/// and checked there, under the process's budget. Paths, messages and
+/// warnings are those [`load_with`] gives for the same files on a Linux
+/// disk.
+pub fn load_from(
+    source: Arc<dyn Source>,
+    path: &Path,
+    opts: &LoadOptions,
+) -> Result<Scene, SceneError> {
+    let limits = Limits::process_default();
+    load_from_with_stats(source, path, opts, &limits, &mut LoadStats::default())
+}
+
+/// [`load_from`] under the budget `limits`, recording in `stats` where the
+/// time went.
+pub fn load_from_with_stats(
+    source: Arc<dyn Source>,
+    path: &Path,
+    opts: &LoadOptions,
+    limits: &Limits,
+    stats: &mut LoadStats,
+) -> Result<Scene, SceneError> {
     let start = std::time::Instant::now();
-    if let Ok(meta) = std::fs::metadata(path)
-        && meta.is_file()
-        && meta.len() > limits.max_bytes
+    if let Some(EntryKind::File { len }) = source.kind(path)
+        && len > limits.max_bytes
     {
         return Err(SceneError::FileTooLarge {
             path: path.to_path_buf(),
-            size: meta.len(),
+            size: len,
             limit: limits.max_bytes,
         });
     }
-    let bytes = std::fs::read(path).map_err(|reason| SceneError::Io {
+    let bytes = source.read(path).map_err(|reason| SceneError::Io {
         path: path.to_path_buf(),
         reason,
     })?;
@@ -101,7 +132,7 @@ pub fn load_with_stats(
     let src = xml::SourceText::decode(path, &bytes, &mut warnings);
     drop(bytes);
     stats.read = start.elapsed();
-    parts::load_source(src, opts, limits, warnings, stats)
+    parts::load_source(source, src, opts, limits, warnings, stats)
 }
 
 /// Loads a scene from its text; `path` is where it claims to live, used in
@@ -122,9 +153,22 @@ pub fn load_str_with_limits(
     opts: &LoadOptions,
     limits: &Limits,
 ) -> Result<Scene, SceneError> {
+    load_str_from(Arc::new(Disk), xml, path, opts, limits)
+}
+
+/// [`load_str_with_limits`] with the scene's includes read, and the files
+/// it names checked, in `source` instead of on the disk.
+pub fn load_str_from(
+    source: Arc<dyn Source>,
+    xml: &str,
+    path: &Path,
+    opts: &LoadOptions,
+    limits: &Limits,
+) -> Result<Scene, SceneError> {
     let text = xml.strip_prefix('\u{feff}').unwrap_or(xml).to_string();
     let mut stats = LoadStats::default();
     parts::load_source(
+        source,
         xml::SourceText::new(path, text),
         opts,
         limits,

@@ -4,7 +4,10 @@
 
 use std::borrow::Cow;
 use std::collections::HashMap;
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use cena_source::{Disk, EntryKind, Source};
 
 use glam::Vec3;
 use roxmltree::Attribute;
@@ -66,6 +69,8 @@ pub(crate) struct Template {
 #[derive(Default)]
 pub(crate) struct Loader {
     pub opts: LoadOptions,
+    /// Where files are read from (`None`: the disk).
+    source: Option<Arc<dyn Source>>,
     pub limits: Limits,
     /// The groups of the file being read.
     pub entries: Vec<Entry>,
@@ -95,12 +100,18 @@ pub(crate) struct Loader {
 }
 
 impl Loader {
-    pub fn new(opts: LoadOptions, limits: Limits) -> Loader {
+    pub fn new(opts: LoadOptions, limits: Limits, source: Arc<dyn Source>) -> Loader {
         Loader {
             opts,
             limits,
+            source: Some(source),
             ..Default::default()
         }
+    }
+
+    /// Where the scene's files are read from.
+    pub fn source(&self) -> &dyn Source {
+        self.source.as_deref().unwrap_or(&Disk)
     }
 
     /// Adds a node of the file being read under `parent` (or at the file's
@@ -496,7 +507,7 @@ impl Cx<'_> {
     /// The file the path in attribute `a` names ([`crate::locate_file`]),
     /// warning at the attribute when it had to forgive a `\` or the case.
     pub fn locate(&mut self, a: &Attribute) -> PathBuf {
-        let found = crate::paths::locate_file(&self.dir, a.value());
+        let found = crate::paths::locate_file_in(self.l.source(), &self.dir, a.value());
         if let Some(note) = found.note {
             let span = self.attr_span(a);
             self.warn(span, note);
@@ -529,8 +540,12 @@ impl Cx<'_> {
         let id = match self.l.mesh_ids.get(&path) {
             Some(&id) => id,
             None => {
-                if self.l.opts.check_files && path.exists() && !path.is_file() {
-                    let what = if path.is_dir() {
+                let kind = match self.l.opts.check_files {
+                    true => self.l.source().kind(&path),
+                    false => Some(EntryKind::File { len: 0 }),
+                };
+                if let Some(k @ (EntryKind::Dir | EntryKind::Other)) = kind {
+                    let what = if k == EntryKind::Dir {
                         "a folder"
                     } else {
                         "not a regular file"
@@ -543,7 +558,7 @@ impl Cx<'_> {
                         ),
                     });
                 }
-                if self.l.opts.check_files && !path.is_file() {
+                if kind.is_none() {
                     return Err(SceneError::MissingFile {
                         span: self.attr_span(a),
                         what: "model",
@@ -587,7 +602,7 @@ impl Cx<'_> {
     /// Records a texture not seen before, warning when it does not exist.
     fn new_texture(&mut self, a: &Attribute, path: PathBuf) -> TextureId {
         let span = self.attr_span(a);
-        if self.l.opts.check_files && !path.is_file() {
+        if self.l.opts.check_files && !self.l.source().is_file(&path) {
             self.warn(
                 span.clone(),
                 format!(
@@ -615,24 +630,5 @@ pub(crate) fn parse_number(s: &str) -> Option<f32> {
 /// Removes `.` and folds `..` without touching the file system, so the same
 /// file named two ways gets one id.
 pub(crate) fn normalize(p: &Path) -> PathBuf {
-    let mut out = PathBuf::new();
-    for c in p.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                if matches!(out.components().next_back(), Some(Component::Normal(_))) {
-                    out.pop();
-                } else {
-                    out.push("..");
-                }
-            }
-            other => out.push(other.as_os_str()),
-        }
-    }
-    // `.` next to a scene given by a bare name: the folder, not nothing
-    // (an empty path exists nowhere and prints as nothing).
-    if out.as_os_str().is_empty() {
-        out.push(".");
-    }
-    out
+    cena_source::normalize(p)
 }

@@ -2,6 +2,9 @@
 //! dialects produce into one [`Scene`].
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use cena_source::Source;
 
 use crate::animation::AnimationTables;
 use crate::common::{DEFAULT_WINDOW, WINDOW_2021};
@@ -23,8 +26,10 @@ pub(crate) struct Parts {
     pub skybox: Option<Skybox>,
 }
 
-/// Loads the scene whose text is `src`.
+/// Loads the scene whose text is `src`, reading its includes and checking
+/// the files it names in `source`.
 pub(crate) fn load_source(
+    source: Arc<dyn Source>,
     src: SourceText,
     opts: &LoadOptions,
     limits: &Limits,
@@ -32,11 +37,11 @@ pub(crate) fn load_source(
     stats: &mut LoadStats,
 ) -> Result<Scene, SceneError> {
     let parse_start = Instant::now();
-    let mut l = Loader::new(*opts, *limits);
+    let mut l = Loader::new(*opts, *limits, source);
     l.warnings.append(&mut warnings);
     l.bytes_read = src.text.len() as u64;
     l.note_source(&src.path);
-    l.include_chain.push(include_key(&src.path));
+    l.include_chain.push(include_key(l.source(), &src.path));
     let repaired = repaired_text(&src, &mut l.warnings);
     let text = repaired.as_deref().unwrap_or(&src.text);
     let outlined = chunked::outline(text);
@@ -132,8 +137,8 @@ fn bad_root(cx: &Cx, root: XNode, found: &str) -> SceneError {
 
 /// The key that identifies a file in the include chain: its canonical path
 /// where it exists, so `./a.xml` and `a.xml` are the same file.
-fn include_key(path: &Path) -> PathBuf {
-    std::fs::canonicalize(path).unwrap_or_else(|_| crate::loader::normalize(path))
+fn include_key(source: &dyn Source, path: &Path) -> PathBuf {
+    source.canonical(path)
 }
 
 /// `<input file="other.xml"/>`: splices the other scene's top-level
@@ -149,7 +154,7 @@ pub(crate) fn include(cx: &mut Cx, n: XNode, parent: Option<NodeId>) -> Result<(
     }
     let path = cx.locate(&file);
     let span = cx.attr_span(&file);
-    let key = include_key(&path);
+    let key = include_key(cx.l.source(), &path);
     let template = match cx.l.template_of.get(&key) {
         Some(&t) => {
             let counts = cx.l.templates[t as usize].counts;
@@ -212,7 +217,8 @@ fn read_template(l: &mut Loader, src: &SourceText) -> Result<u32, SceneError> {
 /// one that would pass the budget of bytes read (checked from its size
 /// before it is read).
 fn read_include(cx: &mut Cx, n: XNode, path: &Path, span: Span) -> Result<Vec<u8>, SceneError> {
-    if path.is_dir() {
+    let kind = cx.l.source().kind(path);
+    if kind == Some(cena_source::EntryKind::Dir) {
         return Err(SceneError::Invalid {
             span: cx.span(n),
             message: format!(
@@ -222,13 +228,13 @@ fn read_include(cx: &mut Cx, n: XNode, path: &Path, span: Span) -> Result<Vec<u8
             ),
         });
     }
-    if let Ok(meta) = std::fs::metadata(path) {
+    if let Some(cena_source::EntryKind::File { len }) = kind {
         // Refused from its size; counted for good from what is read.
         let before = cx.l.bytes_read;
-        cx.l.count_bytes(meta.len(), &span)?;
+        cx.l.count_bytes(len, &span)?;
         cx.l.bytes_read = before;
     }
-    let bytes = std::fs::read(path).map_err(|e| match e.kind() {
+    let bytes = cx.l.source().read(path).map_err(|e| match e.kind() {
         std::io::ErrorKind::NotFound => SceneError::MissingFile {
             span: span.clone(),
             what: "included scene",

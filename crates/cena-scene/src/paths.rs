@@ -5,6 +5,8 @@
 
 use std::path::{Component, Path, PathBuf};
 
+use cena_source::{Disk, Source};
+
 use crate::loader::normalize;
 
 /// Where a path written in a scene file leads.
@@ -30,17 +32,24 @@ pub struct Located {
 /// scene paths itself (the renderer's glTF side files, the conformance
 /// tool), so that all agree on which file a name means.
 pub fn locate_file(dir: &Path, written: &str) -> Located {
+    locate_file_in(&Disk, dir, written)
+}
+
+/// [`locate_file`] among the files of `source` (the disk, files held in
+/// memory, ...): the same rules, so the same warnings, wherever the files
+/// are.
+pub fn locate_file_in(source: &dyn Source, dir: &Path, written: &str) -> Located {
     let written = written.trim();
     let as_written = normalize(&dir.join(written));
     let not_found = || Located {
         path: as_written.clone(),
         note: None,
     };
-    if written.is_empty() || as_written.exists() {
+    if written.is_empty() || source.exists(&as_written) {
         return not_found();
     }
     let slashed = written.replace('\\', "/");
-    let Some((path, fixed)) = match_parts(dir, &slashed) else {
+    let Some((path, fixed)) = match_parts(source, dir, &slashed) else {
         return not_found();
     };
     let backslash = slashed != written;
@@ -60,17 +69,17 @@ pub fn locate_file(dir: &Path, written: &str) -> Located {
 /// `rel` under `dir`, each part as it is or else the one name in its folder
 /// that equals it ignoring case. Returns the path and `rel` as it should
 /// have been written.
-fn match_parts(dir: &Path, rel: &str) -> Option<(PathBuf, String)> {
+fn match_parts(source: &dyn Source, dir: &Path, rel: &str) -> Option<(PathBuf, String)> {
     let mut path = dir.to_path_buf();
     let mut fixed: Vec<String> = Vec::new();
     for part in Path::new(rel).components() {
         match part {
             Component::Normal(name) => {
                 let name = name.to_str()?;
-                let found = if path.join(name).exists() {
+                let found = if source.exists(&path.join(name)) {
                     name.to_string()
                 } else {
-                    only_match(&path, name)?
+                    only_match(source, &path, name)?
                 };
                 path.push(&found);
                 fixed.push(found);
@@ -88,20 +97,21 @@ fn match_parts(dir: &Path, rel: &str) -> Option<(PathBuf, String)> {
         }
     }
     let path = normalize(&path);
-    path.exists().then(|| (path, fixed.join("/")))
+    source.exists(&path).then(|| (path, fixed.join("/")))
 }
 
 /// The single entry of folder `dir` whose name equals `name` ignoring case.
-fn only_match(dir: &Path, name: &str) -> Option<String> {
+fn only_match(source: &dyn Source, dir: &Path, name: &str) -> Option<String> {
     let folder = if dir.as_os_str().is_empty() {
         Path::new(".")
     } else {
         dir
     };
     let wanted = name.to_lowercase();
-    let mut matches = std::fs::read_dir(folder)
+    let mut matches = source
+        .list(folder)
         .ok()?
-        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .into_iter()
         .filter(|n| n.to_lowercase() == wanted);
     let first = matches.next()?;
     matches.next().is_none().then_some(first)
