@@ -228,11 +228,7 @@ impl GpuAssets {
     /// `input` with every instance of a glTF model with parts replaced by
     /// one instance per part (`out` holds them); `input` itself when the
     /// scene has none.
-    pub fn expand<'a>(
-        &self,
-        input: &'a [Instance],
-        out: &'a mut Vec<Instance>,
-    ) -> &'a [Instance] {
+    pub fn expand<'a>(&self, input: &'a [Instance], out: &'a mut Vec<Instance>) -> &'a [Instance] {
         self.gltf.expand(input, out)
     }
 
