@@ -425,3 +425,83 @@ fn the_scale_gizmo_centre_scales_uniformly() {
         .collect();
     assert!(f[0] > 1.2 && f[0] == f[1] && f[1] == f[2], "{scale}");
 }
+
+/// A scene whose Marker comes from an include, `part.xml` ([`PART`]).
+const INCLUDING: &str = r#"<world>
+  <window width="256" height="256"/>
+  <camera>
+    <position x="0" y="0" z="10"/>
+    <lookAt x="0" y="0" z="0"/>
+    <up x="0" y="1" z="0"/>
+    <projection fov="60" near="1" far="1000"/>
+  </camera>
+  <lights> <light type="point" posx="4" posy="6" posz="8"/> </lights>
+  <group name="Ball">
+    <transform> <translate x="-2.5" y="0" z="0"/> </transform>
+    <models> <model file="sphere.3d"/> </models>
+  </group>
+  <input file="part.xml"/>
+</world>
+"#;
+
+const PART: &str = r#"<world>
+  <group name="Marker">
+    <transform> <translate x="1" y="0" z="0"/> <scale x="3" y="3" z="3"/> </transform>
+    <models> <model file="box.3d"> <color> <diffuse R="60" G="160" B="220"/> </color> </model> </models>
+  </group>
+</world>
+"#;
+
+#[test]
+fn an_edit_inside_an_include_shows_before_it_is_saved() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    write(dir.path(), "scene.xml", INCLUDING);
+    write(dir.path(), "part.xml", PART);
+    let original = render(dir.path(), "scene.xml", "original.png", &[]);
+    // The Marker moves well out of the window; the screenshot is taken
+    // frames after the edit and before the save.
+    let out = run(
+        &wrap,
+        dir.path(),
+        9,
+        "1 screenshot before.png\n2 select Marker\n2 set translate 40 0 0\n5 screenshot edited.png\n7 save\n",
+    );
+    assert!(
+        out.contains("selected: Marker") && out.contains("saved: "),
+        "{out}"
+    );
+    // The edit went to the include, one line, and the scene file is as it was.
+    assert_eq!(scene(dir.path()), INCLUDING);
+    let part = std::fs::read_to_string(dir.path().join("part.xml")).expect("part.xml");
+    assert_eq!(
+        changed_lines(PART, &part),
+        vec![(
+            r#"    <transform> <translate x="1" y="0" z="0"/> <scale x="3" y="3" z="3"/> </transform>"#
+                .into(),
+            r#"    <transform> <translate x="40" y="0" z="0"/> <scale x="3" y="3" z="3"/> </transform>"#
+                .into()
+        )]
+    );
+    // Before the save the window already showed the edited include: the
+    // picture `cena render` makes of the files as saved, not the original.
+    let saved = render(dir.path(), "scene.xml", "saved.png", &[]);
+    assert!(
+        coverage(&original) > coverage(&saved) + 0.02,
+        "the Marker left the picture: {} / {}",
+        coverage(&original),
+        coverage(&saved)
+    );
+    assert_matches(
+        "include-before-edit",
+        &load(&dir.path().join("before.png")),
+        &original,
+        &SAME_FRAME,
+    );
+    assert_matches(
+        "include-edited-unsaved",
+        &load(&dir.path().join("edited.png")),
+        &saved,
+        &SAME_FRAME,
+    );
+}

@@ -10,7 +10,8 @@ use super::keymap::Key;
 use super::viewer::Viewer;
 use cena_edit::{Document, Edit, ElemRef, StaticTransform};
 use cena_render::{Gpu, SceneRenderer};
-use cena_scene::{NodeId, Transform};
+use cena_scene::source::{Disk, Memory, Overlay};
+use cena_scene::{LoadOptions, NodeId, Transform};
 use glam::Vec3;
 use std::path::{Path, PathBuf};
 
@@ -375,8 +376,12 @@ impl Viewer {
             return;
         }
         let Some(doc) = &self.edit.doc else { return };
-        let text = doc.files()[0].text().to_string();
-        let result = cena_scene::load_str(&text, &self.scene_path)
+        // The edited text of the scene and of each include it read, over
+        // the disk: an edit inside an included file shows at once, before
+        // it is saved, and each file reads as its save would write it.
+        let edited: Memory = doc.files().iter().map(|f| (f.path(), f.bytes())).collect();
+        let source = std::sync::Arc::new(Overlay::new(edited, Disk));
+        let result = cena_scene::load_from(source, &self.scene_path, &LoadOptions::default())
             .map_err(|e| e.to_string())
             .and_then(|s| {
                 renderer
