@@ -18,6 +18,6 @@ pub mod shape;
 pub mod weld;
 
 pub use error::MeshError;
-pub use formats::{ModelFormat, read_model, write_model};
+pub use formats::{ModelFormat, read_model, read_model_from, write_model};
 pub use mesh::{Mesh, Primitives, Vertex};
 pub use shape::{DEFAULT_VERTEX_LIMIT, Shape};

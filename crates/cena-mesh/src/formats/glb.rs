@@ -287,3 +287,13 @@ pub fn mesh_to_glb(mesh: &Mesh) -> Vec<u8> {
 pub fn read_gltf(path: &Path, bytes: &[u8]) -> Result<Mesh, MeshError> {
     super::gltf_read::read_gltf_posed(path, bytes, None)
 }
+
+/// [`read_gltf`] with a `.gltf` (given with empty `bytes`) and its
+/// external buffers read from `source` instead of the disk.
+pub fn read_gltf_from(
+    source: &dyn cena_source::Source,
+    path: &Path,
+    bytes: &[u8],
+) -> Result<Mesh, MeshError> {
+    super::gltf_read::read_gltf_posed_from(source, path, bytes, None)
+}

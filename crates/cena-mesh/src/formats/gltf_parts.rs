@@ -5,7 +5,8 @@
 //! Primitives that share a material merge into one part (one draw call per
 //! material, however many nodes the file has); node transforms are applied
 //! as in the merged reader. Images are read as bytes (from a GLB buffer
-//! view, a `data:` URI or a file next to the `.gltf`) but not decoded: the
+//! view, a `data:` URI or a file next to the `.gltf`, through the same
+//! [`Source`] as the file itself) but not decoded: the
 //! renderer decodes them under its texture limits and says which image
 //! failed.
 
@@ -14,7 +15,9 @@ use std::path::Path;
 use glam::{Mat3, Vec2};
 
 use super::gltf_material::{GltfMaterial, GltfTexture, TextureWrap, material_of};
-use super::gltf_read::{Imported, MeshSink, each_primitive, import, no_triangles};
+use cena_source::{Disk, Source};
+
+use super::gltf_read::{Imported, MeshSink, each_primitive, import, no_triangles, read_uri};
 use crate::{Mesh, MeshError};
 
 /// A glTF file's triangles, one part per material, and the images those
@@ -85,7 +88,18 @@ pub fn read_gltf_parts(
     bytes: &[u8],
     time: Option<f32>,
 ) -> Result<GltfModel, MeshError> {
-    let file = import(path, bytes)?;
+    read_gltf_parts_from(&Disk, path, bytes, time)
+}
+
+/// [`read_gltf_parts`] with a `.gltf` (given with empty `bytes`), its
+/// external buffers and its images read from `source` instead of the disk.
+pub fn read_gltf_parts_from(
+    source: &dyn Source,
+    path: &Path,
+    bytes: &[u8],
+    time: Option<f32>,
+) -> Result<GltfModel, MeshError> {
+    let file = import(source, path, bytes)?;
     let mut warnings = Vec::new();
     let materials: Vec<GltfMaterial> = file
         .doc
@@ -134,7 +148,7 @@ pub fn read_gltf_parts(
     if missing_normals {
         warnings.push("some meshes have no normals; computed smooth ones".into());
     }
-    let images = read_images(&file, &mut parts);
+    let images = read_images(source, &file, &mut parts);
     Ok(GltfModel {
         parts,
         images,
@@ -154,7 +168,7 @@ fn transform_uvs(vertices: &mut [crate::Vertex], m: Mat3) {
 
 /// Reads the images the parts' textures name, renumbering them densely in
 /// the order first used (a file's unused images are never read).
-fn read_images(file: &Imported, parts: &mut [GltfPart]) -> Vec<GltfImage> {
+fn read_images(source: &dyn Source, file: &Imported, parts: &mut [GltfPart]) -> Vec<GltfImage> {
     let mut order: Vec<usize> = Vec::new();
     for part in parts.iter_mut() {
         let Some(tex) = part
@@ -175,7 +189,7 @@ fn read_images(file: &Imported, parts: &mut [GltfPart]) -> Vec<GltfImage> {
     order
         .into_iter()
         .map(|i| match file.doc.images().nth(i) {
-            Some(image) => read_image(file, &image),
+            Some(image) => read_image(source, file, &image),
             None => GltfImage {
                 label: format!("image {i}"),
                 bytes: Err("no such image in the file".into()),
@@ -184,7 +198,7 @@ fn read_images(file: &Imported, parts: &mut [GltfPart]) -> Vec<GltfImage> {
         .collect()
 }
 
-fn read_image(file: &Imported, image: &gltf::Image) -> GltfImage {
+fn read_image(source: &dyn Source, file: &Imported, image: &gltf::Image) -> GltfImage {
     let label = match (image.name(), image.source()) {
         (Some(name), _) => format!("image {} ('{name}')", image.index()),
         (None, gltf::image::Source::Uri { uri, .. }) if !uri.starts_with("data:") => {
@@ -204,11 +218,12 @@ fn read_image(file: &Imported, image: &gltf::Image) -> GltfImage {
                 )),
             }
         }
-        gltf::image::Source::Uri { uri, .. } => {
-            gltf::buffer::Data::from_source(gltf::buffer::Source::Uri(uri), file.base.as_deref())
-                .map(|d| d.0)
-                .map_err(|e| describe_uri_error(uri, file.base.as_deref(), e))
-        }
+        gltf::image::Source::Uri { uri, .. } => match read_uri(source, file.base.as_deref(), uri) {
+            Some(read) => read.map_err(|e| describe_uri_error(uri, file.base.as_deref(), e)),
+            None => Err(format!(
+                "cannot read '{uri}': its %-escapes do not decode to UTF-8 text"
+            )),
+        },
     };
     GltfImage { label, bytes }
 }

@@ -15,6 +15,8 @@ use std::path::Path;
 use glam::{Mat3, Mat4, Quat, Vec3};
 use gltf::animation::Interpolation;
 
+use cena_source::{Disk, Source};
+
 use crate::normals::NormalRepair;
 use crate::{Mesh, MeshError, Primitives, Vertex};
 
@@ -30,13 +32,17 @@ pub(super) struct Imported {
     pub base: Option<std::path::PathBuf>,
 }
 
-pub(super) fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
+pub(super) fn import(
+    source: &dyn Source,
+    path: &Path,
+    bytes: &[u8],
+) -> Result<Imported, MeshError> {
     let is_text = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("gltf"));
     let owned;
     let bytes = if is_text && bytes.is_empty() {
-        owned = std::fs::read(path).map_err(|e| MeshError::io(path, e))?;
+        owned = source.read(path).map_err(|e| MeshError::io(path, e))?;
         &owned[..]
     } else {
         bytes
@@ -45,11 +51,17 @@ pub(super) fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => std::path::PathBuf::from("."),
     });
+    // `None` (a panic in the gltf crate, or a URI whose %-escapes are not
+    // UTF-8, where the gltf crate's own importer panicked) is one message.
     let imported = without_panicking(|| {
-        let gltf::Gltf { document, blob } = gltf::Gltf::from_slice(bytes)?;
-        let buffers = gltf::import_buffers(&document, base.as_deref(), blob)?;
-        Ok::<_, gltf::Error>((document, buffers))
+        let gltf::Gltf { document, blob } = match gltf::Gltf::from_slice(bytes) {
+            Ok(g) => g,
+            Err(e) => return Some(Err(e)),
+        };
+        let buffers = import_buffers(source, &document, base.as_deref(), blob)?;
+        Some(buffers.map(|b| (document, b)))
     })
+    .flatten()
     .ok_or_else(|| {
         MeshError::invalid(
             path,
@@ -57,19 +69,98 @@ pub(super) fn import(path: &Path, bytes: &[u8]) -> Result<Imported, MeshError> {
         )
     })?;
     let (doc, buffers) =
-        imported.map_err(|e| match (&e, missing_buffer(bytes, base.as_deref())) {
-            (gltf::Error::Io(_), Some(missing)) => MeshError::invalid(path, missing),
-            _ => MeshError::invalid(
-                path,
-                unsupported_extension(&e.to_string()).unwrap_or_else(|| {
-                    format!(
-                        "not a readable glTF file: {}",
-                        e.to_string().trim_end_matches(';')
-                    )
-                }),
-            ),
-        })?;
+        imported.map_err(
+            |e| match (&e, missing_buffer(source, bytes, base.as_deref())) {
+                (gltf::Error::Io(_), Some(missing)) => MeshError::invalid(path, missing),
+                _ => MeshError::invalid(
+                    path,
+                    unsupported_extension(&e.to_string()).unwrap_or_else(|| {
+                        format!(
+                            "not a readable glTF file: {}",
+                            e.to_string().trim_end_matches(';')
+                        )
+                    }),
+                ),
+            },
+        )?;
     Ok(Imported { doc, buffers, base })
+}
+
+/// The document's buffers, as `gltf::import_buffers` reads them (the GLB's
+/// binary chunk, `data:` URIs, files relative to `base`, each zero-padded
+/// to a multiple of 4 and no shorter than its declared length) but with
+/// files read from `source`. `None` for a URI whose %-escapes do not
+/// decode to UTF-8.
+fn import_buffers(
+    source: &dyn Source,
+    document: &gltf::Document,
+    base: Option<&Path>,
+    mut blob: Option<Vec<u8>>,
+) -> Option<gltf::Result<Vec<gltf::buffer::Data>>> {
+    let mut buffers = Vec::new();
+    for buffer in document.buffers() {
+        let data = match buffer.source() {
+            gltf::buffer::Source::Bin => {
+                gltf::buffer::Data::from_source_and_blob(gltf::buffer::Source::Bin, None, &mut blob)
+            }
+            gltf::buffer::Source::Uri(uri) => read_uri(source, base, uri)?.map(gltf::buffer::Data),
+        };
+        let data = match data {
+            Ok(d) => d,
+            Err(e) => return Some(Err(e)),
+        };
+        if data.len() < buffer.length() {
+            return Some(Err(gltf::Error::BufferLength {
+                buffer: buffer.index(),
+                expected: buffer.length(),
+                actual: data.len(),
+            }));
+        }
+        buffers.push(data);
+    }
+    Some(Ok(buffers))
+}
+
+/// The bytes a buffer's or image's URI names, zero-padded to a multiple of
+/// 4, resolved as the gltf crate resolves them but with files read from
+/// `source`: `data:` URIs decoded (by the gltf crate, which reads no file
+/// for them), `file:` URIs as absolute paths, and anything without a
+/// scheme percent-decoded and taken relative to `base`, the `.gltf`'s
+/// folder. With no `base` (a `.glb`) only `data:` URIs are read. `None`
+/// when the %-escapes do not decode to UTF-8.
+pub(super) fn read_uri(
+    source: &dyn Source,
+    base: Option<&Path>,
+    uri: &str,
+) -> Option<gltf::Result<Vec<u8>>> {
+    let file = if uri.contains(':') {
+        if uri.starts_with("data:") {
+            let data = gltf::buffer::Data::from_source(gltf::buffer::Source::Uri(uri), None);
+            return Some(data.map(|d| d.0));
+        }
+        match uri
+            .strip_prefix("file://")
+            .or_else(|| uri.strip_prefix("file:"))
+        {
+            Some(rest) => std::path::PathBuf::from(rest),
+            None => return Some(Err(gltf::Error::UnsupportedScheme)),
+        }
+    } else {
+        let decoded = urlencoding::decode(uri).ok()?;
+        match base {
+            Some(base) => base.join(&*decoded),
+            None => return Some(Err(gltf::Error::ExternalReferenceInSliceImport)),
+        }
+    };
+    if base.is_none() {
+        return Some(Err(gltf::Error::ExternalReferenceInSliceImport));
+    }
+    Some(source.read(&file).map_err(gltf::Error::Io).map(|mut data| {
+        while data.len() % 4 != 0 {
+            data.push(0);
+        }
+        data
+    }))
 }
 
 /// The message for a file that requires an extension cena does not read
@@ -97,13 +188,13 @@ fn unsupported_extension(error: &str) -> Option<String> {
 
 /// Which external buffer of a `.gltf` is missing, named as its JSON writes
 /// it and as cena looked for it (the gltf crate's error names neither).
-fn missing_buffer(bytes: &[u8], base: Option<&Path>) -> Option<String> {
+fn missing_buffer(source: &dyn Source, bytes: &[u8], base: Option<&Path>) -> Option<String> {
     let base = base?;
     let gltf = gltf::Gltf::from_slice(bytes).ok()?;
     gltf.buffers().find_map(|b| match b.source() {
         gltf::buffer::Source::Uri(uri) if !uri.starts_with("data:") => {
             let file = base.join(uri);
-            (!file.is_file()).then(|| {
+            (!source.is_file(&file)).then(|| {
                 format!(
                     "buffer {} ('{uri}') not found: expected the file {}",
                     b.index(),
@@ -144,7 +235,18 @@ fn without_panicking<T>(f: impl FnOnce() -> T) -> Option<T> {
 /// `None` gives the rest pose; `Some(t)` plays every animation to `t`
 /// seconds (each looping over its own length).
 pub fn read_gltf_posed(path: &Path, bytes: &[u8], time: Option<f32>) -> Result<Mesh, MeshError> {
-    let file = import(path, bytes)?;
+    read_gltf_posed_from(&Disk, path, bytes, time)
+}
+
+/// [`read_gltf_posed`] with a `.gltf` (given with empty `bytes`) and its
+/// external buffers read from `source` instead of the disk.
+pub fn read_gltf_posed_from(
+    source: &dyn Source,
+    path: &Path,
+    bytes: &[u8],
+    time: Option<f32>,
+) -> Result<Mesh, MeshError> {
+    let file = import(source, path, bytes)?;
     let mut out = MeshSink::default();
     each_primitive(path, &file, time, |mesh, prim, world| {
         out.append(path, &file, mesh, prim, world)

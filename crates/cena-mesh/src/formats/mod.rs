@@ -1,5 +1,7 @@
 //! Model files: the native `.3d` and the interchange formats, chosen by
-//! extension. Writes go to a temporary file in the destination folder that
+//! extension. Reads go through a [`cena_source::Source`] (the `…_from`
+//! functions; the others read the disk), so the same readers serve files
+//! held in memory, a `.gltf`'s buffers and images included. Writes go to a temporary file in the destination folder that
 //! is renamed into place, so a failed run never leaves a partial model.
 
 mod glb;
@@ -18,13 +20,17 @@ mod threed_write;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-pub use glb::{GlbBuilder, GlbGeometry, mesh_to_glb, read_gltf};
+use cena_source::{Disk, Source};
+
+pub use glb::{GlbBuilder, GlbGeometry, mesh_to_glb, read_gltf, read_gltf_from};
 pub use gltf_material::{
     AMBIENT_FRACTION, DIELECTRIC_F0, GlMaterial, GltfMaterial, GltfTexture, TextureWrap,
     shininess_for_roughness, uv_matrix,
 };
-pub use gltf_parts::{GltfImage, GltfModel, GltfPart, read_gltf_parts, wrap_name};
-pub use gltf_read::read_gltf_posed;
+pub use gltf_parts::{
+    GltfImage, GltfModel, GltfPart, read_gltf_parts, read_gltf_parts_from, wrap_name,
+};
+pub use gltf_read::{read_gltf_posed, read_gltf_posed_from};
 pub use obj::{read_obj, write_obj};
 pub use ply::{read_ply, write_ply};
 pub use threed_read::{ThreeDLayout, read_3d};
@@ -72,18 +78,27 @@ pub(crate) fn warn_repaired(path: &Path, repair: crate::normals::NormalRepair, v
     }
 }
 
-fn read_bytes(path: &Path) -> Result<Vec<u8>, MeshError> {
-    std::fs::read(path).map_err(|e| MeshError::io(path, e))
+fn read_bytes(source: &dyn Source, path: &Path) -> Result<Vec<u8>, MeshError> {
+    source.read(path).map_err(|e| MeshError::io(path, e))
 }
 
-/// Reads a model, choosing the format by extension.
+/// Reads a model from the disk, choosing the format by extension
+/// ([`read_model_from`] with [`Disk`]).
 pub fn read_model(path: &Path) -> Result<Mesh, MeshError> {
+    read_model_from(&Disk, path)
+}
+
+/// Reads a model from `source` (files in memory, the disk, ...), choosing
+/// the format by extension; a `.gltf`'s buffers are read there too, next
+/// to it. Meshes, messages and errors are those of [`read_model`] for the
+/// same files on disk.
+pub fn read_model_from(source: &dyn Source, path: &Path) -> Result<Mesh, MeshError> {
     let format = ModelFormat::from_path(path)
         .ok_or_else(|| MeshError::UnknownFormat { path: path.into() })?;
     if format == ModelFormat::Gltf {
-        return read_gltf(path, &[]);
+        return read_gltf_from(source, path, &[]);
     }
-    let bytes = read_bytes(path)?;
+    let bytes = read_bytes(source, path)?;
     match format {
         ModelFormat::ThreeD => read_3d(path, &bytes).map(|(m, layout)| {
             // Which of the layouts users wrote this file turned out to be
@@ -93,13 +108,21 @@ pub fn read_model(path: &Path) -> Result<Mesh, MeshError> {
         }),
         ModelFormat::Obj => read_obj(path, &bytes),
         ModelFormat::Ply => read_ply(path, &bytes),
-        ModelFormat::Glb | ModelFormat::Gltf => read_gltf(path, &bytes),
+        ModelFormat::Glb | ModelFormat::Gltf => read_gltf_from(source, path, &bytes),
     }
 }
 
 /// Reads a `.3d` file and says which layout it had.
 pub fn read_3d_file(path: &Path) -> Result<(Mesh, ThreeDLayout), MeshError> {
-    read_3d(path, &read_bytes(path)?)
+    read_3d_file_from(&Disk, path)
+}
+
+/// [`read_3d_file`] from `source` instead of the disk.
+pub fn read_3d_file_from(
+    source: &dyn Source,
+    path: &Path,
+) -> Result<(Mesh, ThreeDLayout), MeshError> {
+    read_3d(path, &read_bytes(source, path)?)
 }
 
 /// Writes a model atomically, choosing the format by extension (`.gltf` is

@@ -4,7 +4,7 @@
 mod parse;
 mod tessellate;
 
-pub use parse::{parse_patch_file, parse_patch_str};
+pub use parse::{parse_patch_file, parse_patch_file_from, parse_patch_str};
 pub use tessellate::{evaluate, tessellate};
 
 /// Patches as the file gives them: each a 4×4 grid of indices, row-major,

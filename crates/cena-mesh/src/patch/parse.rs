@@ -172,7 +172,15 @@ fn plural(n: usize) -> &'static str {
 
 /// Reads a `.patch` file; errors carry the path, line and column.
 pub fn parse_patch_file(path: &Path) -> Result<PatchSet, MeshError> {
-    let bytes = std::fs::read(path).map_err(|e| MeshError::io(path, e))?;
+    parse_patch_file_from(&cena_source::Disk, path)
+}
+
+/// [`parse_patch_file`] with the file read from `source` instead of the disk.
+pub fn parse_patch_file_from(
+    source: &dyn cena_source::Source,
+    path: &Path,
+) -> Result<PatchSet, MeshError> {
+    let bytes = source.read(path).map_err(|e| MeshError::io(path, e))?;
     let text = std::str::from_utf8(&bytes).map_err(|e| {
         let (line, col) = line_col(&bytes, e.valid_up_to());
         let bad = bytes[e.valid_up_to()];
