@@ -3,20 +3,28 @@
 //! layout users wrote plus `.obj`, `.ply` and glTF, and the glTF reader
 //! that keeps a file's parts (one mesh per material). A mesh read here
 //! leaves with its bounds and its coarser levels of detail (`lod.rs`), so
-//! the renderer has nothing left to compute before it uploads.
+//! the renderer has nothing left to compute before it uploads. Files are
+//! read through a [`Source`] (the `…_from` functions; the others read the
+//! disk).
 
 use std::path::Path;
 
 use cena_mesh::Mesh;
 use cena_mesh::formats::{GltfModel, ModelFormat};
 use cena_scene::{Scene, Skybox};
+use cena_source::{Disk, Source};
 use glam::Vec3;
 
 use crate::lod::{self, Level};
 
 /// Reads a model file; the error text says what was wrong and where.
 pub fn load_mesh(path: &Path) -> Result<Mesh, String> {
-    cena_mesh::read_model(path).map_err(|e| e.to_string())
+    load_mesh_from(&Disk, path)
+}
+
+/// [`load_mesh`] from `source` instead of the disk.
+pub fn load_mesh_from(source: &dyn Source, path: &Path) -> Result<Mesh, String> {
+    cena_mesh::read_model_from(source, path).map_err(|e| e.to_string())
 }
 
 /// What reading a model file gave.
@@ -31,26 +39,37 @@ pub enum LoadedModel {
 /// parts, unless `merged` (a skybox model, which is split by strips).
 /// The error does not repeat the path: the caller's message names it.
 pub fn load_model(path: &Path, merged: bool) -> Result<LoadedModel, String> {
+    load_model_from(&Disk, path, merged)
+}
+
+/// [`load_model`] from `source` instead of the disk: the model file and,
+/// for a `.gltf`, its buffers and images, all read there.
+pub fn load_model_from(
+    source: &dyn Source,
+    path: &Path,
+    merged: bool,
+) -> Result<LoadedModel, String> {
     let gltf = matches!(
         ModelFormat::from_path(path),
         Some(ModelFormat::Glb | ModelFormat::Gltf)
     );
     if !gltf || merged {
-        return load_mesh(path).map(LoadedModel::Mesh);
+        return load_mesh_from(source, path).map(LoadedModel::Mesh);
     }
     let bytes = if ModelFormat::from_path(path) == Some(ModelFormat::Glb) {
-        std::fs::read(path).map_err(|e| e.to_string())?
+        source.read(path).map_err(|e| e.to_string())?
     } else {
         Vec::new()
     };
-    let model = cena_mesh::formats::read_gltf_parts(path, &bytes, None).map_err(|e| {
-        // The error already starts with the path, which the caller adds.
-        let text = e.to_string();
-        let prefix = format!("{}: ", path.display());
-        text.strip_prefix(&prefix)
-            .map(str::to_string)
-            .unwrap_or(text)
-    })?;
+    let model =
+        cena_mesh::formats::read_gltf_parts_from(source, path, &bytes, None).map_err(|e| {
+            // The error already starts with the path, which the caller adds.
+            let text = e.to_string();
+            let prefix = format!("{}: ", path.display());
+            text.strip_prefix(&prefix)
+                .map(str::to_string)
+                .unwrap_or(text)
+        })?;
     if model.parts.iter().all(|p| p.material.is_none()) {
         return Ok(LoadedModel::Mesh(model.merged()));
     }

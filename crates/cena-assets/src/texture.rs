@@ -6,6 +6,7 @@
 use std::io::Cursor;
 use std::path::Path;
 
+use cena_source::{Disk, Source};
 use rayon::prelude::*;
 
 /// No texture side above this is accepted, whatever the GPU allows: larger
@@ -262,8 +263,18 @@ pub struct DecodedLevels {
 /// of a textured scene's load time. The caller passes a few at a time so
 /// that only those are held in memory at once.
 pub fn decode_textures(paths: &[&Path], gpu_max_side: u32) -> Vec<Result<DecodedLevels, String>> {
+    decode_textures_from(&Disk, paths, gpu_max_side)
+}
+
+/// [`decode_textures`] with the files read from `source` instead of the
+/// disk.
+pub fn decode_textures_from(
+    source: &dyn Source,
+    paths: &[&Path],
+    gpu_max_side: u32,
+) -> Vec<Result<DecodedLevels, String>> {
     let one = |path: &&Path| {
-        decode_image(path, gpu_max_side).map(|d| DecodedLevels {
+        decode_image_from(source, path, gpu_max_side).map(|d| DecodedLevels {
             levels: mip_chain(d.image),
             warnings: d.warnings,
         })
@@ -277,7 +288,16 @@ pub fn decode_textures(paths: &[&Path], gpu_max_side: u32) -> Vec<Result<Decoded
 /// Decodes an image file, saying why it could not be; an image above the
 /// GPU's maximum texture side comes back downscaled, with a warning.
 pub fn decode_image(path: &Path, gpu_max_side: u32) -> Result<DecodedTexture, String> {
-    let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
+    decode_image_from(&Disk, path, gpu_max_side)
+}
+
+/// [`decode_image`] with the file read from `source` instead of the disk.
+pub fn decode_image_from(
+    source: &dyn Source,
+    path: &Path,
+    gpu_max_side: u32,
+) -> Result<DecodedTexture, String> {
+    let bytes = source.read(path).map_err(|e| e.to_string())?;
     decode_texture(&bytes, gpu_max_side)
 }
 
