@@ -12,6 +12,7 @@ use std::path::PathBuf;
 use cena_assets::{MeshBounds, MeshKey, TextureKey};
 use cena_mesh::formats::TextureWrap;
 use cena_scene::{Instance, MeshId, Scene, TextureFilter, TextureId};
+use cena_source::Source;
 
 use crate::assets::{self, AssetCache, GpuMesh, GpuTexture, LodInfo, Samplers};
 use crate::error::RenderError;
@@ -118,6 +119,7 @@ impl GpuAssets {
     pub fn sync(
         &mut self,
         gpu: &Gpu,
+        source: &dyn Source,
         scene: &Scene,
         keep_going: bool,
         warnings: &mut Warnings,
@@ -127,7 +129,7 @@ impl GpuAssets {
             let key = MeshKey::File(file.path.clone());
             if !self.cache.meshes.contains_key(&key) && !self.gltf.has(&file.path) {
                 let merged = cena_assets::model::is_skybox_model(scene, i);
-                match cena_assets::load_model(&file.path, merged) {
+                match cena_assets::load_model_from(source, &file.path, merged) {
                     Ok(cena_assets::LoadedModel::Mesh(mesh)) => {
                         // A six-texture skybox splits its model's strips into
                         // six blocks, one per face; the asset stage says
@@ -177,7 +179,7 @@ impl GpuAssets {
             }
             mesh_keys.push(Some(key));
         }
-        self.load_textures(gpu, scene, warnings);
+        self.load_textures(gpu, source, scene, warnings);
         let mut texture_keys: Vec<TextureKey> = scene
             .textures
             .iter()
@@ -210,8 +212,15 @@ impl GpuAssets {
 
     /// Decodes and uploads the scene's textures not yet in the cache
     /// (`texture_load.rs`).
-    fn load_textures(&mut self, gpu: &Gpu, scene: &Scene, warnings: &mut Warnings) {
+    fn load_textures(
+        &mut self,
+        gpu: &Gpu,
+        source: &dyn Source,
+        scene: &Scene,
+        warnings: &mut Warnings,
+    ) {
         let load = TextureLoad {
+            source,
             layout: &self.layout,
             samplers: &self.samplers,
             checker: &self.checker,

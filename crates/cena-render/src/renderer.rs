@@ -11,9 +11,11 @@
 //! adds methods to `SceneRenderer`.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use cena_scene::model::SceneId;
 use cena_scene::{Instance, MeshId, Scene};
+use cena_source::{Disk, Source};
 use glam::Vec3;
 
 use cena_assets::MeshBounds;
@@ -56,6 +58,9 @@ pub struct SceneRenderer {
     /// The render pass and its depth and MSAA targets.
     pass: DrawPass,
     settings: LoadSettings,
+    /// Where model and texture files are read: the disk, unless built
+    /// with [`SceneRenderer::new_from`].
+    source: Arc<dyn Source>,
     /// The scene the registry's ids are for, and its file.
     scene: (SceneId, PathBuf),
     warnings: Warnings,
@@ -79,6 +84,21 @@ impl SceneRenderer {
         target_format: wgpu::TextureFormat,
         settings: &LoadSettings,
     ) -> Result<Self, RenderError> {
+        Self::new_from(gpu, scene, target_format, settings, Arc::new(Disk))
+    }
+
+    /// [`SceneRenderer::new`] with the scene's model and texture files (a
+    /// `.gltf`'s buffers and images included) read from `source` (files
+    /// held in memory, edits over the disk, ...) instead of the disk; hot
+    /// reloads read there too, until [`SceneRenderer::reload_from`] names
+    /// another.
+    pub fn new_from(
+        gpu: &Gpu,
+        scene: &Scene,
+        target_format: wgpu::TextureFormat,
+        settings: &LoadSettings,
+        source: Arc<dyn Source>,
+    ) -> Result<Self, RenderError> {
         let device = &gpu.device;
         let (binding, max_lights) = Uniforms::binding_for(gpu);
         let pipelines = Pipelines::new(device, binding);
@@ -93,6 +113,7 @@ impl SceneRenderer {
             sky: SkyRenderer::default(),
             pass: DrawPass::default(),
             settings: *settings,
+            source,
             scene: (scene.id, scene.source.clone()),
             warnings: Warnings::default(),
             instances: Vec::new(),
@@ -114,6 +135,21 @@ impl SceneRenderer {
         scene: &Scene,
         changed: &[PathBuf],
     ) -> Result<(), RenderError> {
+        self.reload_from(gpu, scene, changed, self.source.clone())
+    }
+
+    /// [`SceneRenderer::reload`] with files read from `source` from now on
+    /// (say, the viewer's unsaved edits over the disk); the files in
+    /// `changed` are those whose bytes differ there. On error the renderer
+    /// keeps its old assets and its old source.
+    pub fn reload_from(
+        &mut self,
+        gpu: &Gpu,
+        scene: &Scene,
+        changed: &[PathBuf],
+        source: Arc<dyn Source>,
+    ) -> Result<(), RenderError> {
+        let previous = std::mem::replace(&mut self.source, source);
         // A changed sky image keeps its `TextureId`: the kept sky is stale.
         self.sky.clear();
         let stale = self.assets.forget(changed);
@@ -124,6 +160,7 @@ impl SceneRenderer {
             }
             Err(e) => {
                 self.assets.restore(stale);
+                self.source = previous;
                 Err(e)
             }
         }
@@ -133,8 +170,13 @@ impl SceneRenderer {
     fn sync(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), RenderError> {
         self.warnings.clear();
         let keep_going = self.settings.keep_going;
-        self.assets
-            .sync(gpu, scene, keep_going, &mut self.warnings)?;
+        self.assets.sync(
+            gpu,
+            self.source.as_ref(),
+            scene,
+            keep_going,
+            &mut self.warnings,
+        )?;
         self.prep.clear();
         Ok(())
     }

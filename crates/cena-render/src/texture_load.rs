@@ -3,6 +3,7 @@
 
 use cena_assets::{AssetWarning, AssetWarningKind, TextureKey};
 use cena_scene::Scene;
+use cena_source::Source;
 
 use std::collections::HashMap;
 
@@ -18,6 +19,8 @@ pub(crate) struct TextureWarning {
 
 /// What loading textures reads besides the scene.
 pub(crate) struct TextureLoad<'a> {
+    /// Where the texture files are read.
+    pub source: &'a dyn Source,
     pub layout: &'a wgpu::BindGroupLayout,
     pub samplers: &'a assets::Samplers,
     /// Shown for a texture that cannot be read.
@@ -27,7 +30,7 @@ pub(crate) struct TextureLoad<'a> {
 impl TextureLoad<'_> {
     /// Decodes and uploads the scene's textures not yet in `textures`, a
     /// few at a time on the machine's threads
-    /// (`cena_assets::decode_textures`); one that cannot be read warns and
+    /// (`cena_assets::decode_textures_from`); one that cannot be read warns and
     /// shows the checkerboard. Returns the warnings, in order.
     pub fn load(
         &self,
@@ -47,7 +50,8 @@ impl TextureLoad<'_> {
         let batch = 2 * std::thread::available_parallelism().map_or(1, |n| n.get());
         for files in missing.chunks(batch) {
             let paths: Vec<&std::path::Path> = files.iter().map(|f| f.path.as_path()).collect();
-            let decoded = cena_assets::decode_textures(&paths, gpu.caps.max_texture_side);
+            let decoded =
+                cena_assets::decode_textures_from(self.source, &paths, gpu.caps.max_texture_side);
             for (file, result) in files.iter().zip(decoded) {
                 let tex = match result {
                     Ok(d) => {
@@ -83,7 +87,7 @@ impl TextureLoad<'_> {
                         let warned = scene.warnings.iter().any(|w| w.span == file.span);
                         out.push(TextureWarning {
                             message,
-                            print: !warned || file.path.is_file(),
+                            print: !warned || self.source.is_file(&file.path),
                         });
                         self.checker.clone()
                     }
