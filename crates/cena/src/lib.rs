@@ -15,6 +15,8 @@ pub mod logging;
 pub mod png_output;
 pub mod render_cmd;
 pub mod view;
+pub mod web_cmd;
+pub mod web_serve;
 
 use std::process::ExitCode;
 

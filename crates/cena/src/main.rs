@@ -5,7 +5,7 @@
 
 use clap::{Parser, Subcommand};
 
-use cena::{bench, conformance, demo, export, generate, inspect, render_cmd, view};
+use cena::{bench, conformance, demo, export, generate, inspect, render_cmd, view, web_cmd};
 
 #[derive(Parser)]
 #[command(name = "cena", version, about = "A 3D scene engine and mesh generator")]
@@ -40,6 +40,8 @@ enum Command {
     Bench(bench::Args),
     /// Write a whole scene, with its animation, as one glTF 2.0 binary.
     Export(export::Args),
+    /// Serve the browser viewer (web/dist) and a scene folder on 127.0.0.1.
+    Web(web_cmd::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -67,6 +69,7 @@ fn main() -> std::process::ExitCode {
         Command::Demo(a) => demo::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Export(a) => export::run(a),
+        Command::Web(a) => web_cmd::run(a),
     };
     cena::exit_code(result)
 }
