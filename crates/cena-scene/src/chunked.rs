@@ -192,7 +192,7 @@ pub(crate) fn children<'o, 'a, 'i>(
 ) -> Children<'o, 'a, 'i> {
     match outline {
         Some(o) => Children::Chunks(o),
-        None => Children::Dom(cx.children(root)),
+        None => Children::Dom(cx.children(root).collect()),
     }
 }
 

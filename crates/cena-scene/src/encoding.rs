@@ -62,6 +62,28 @@ pub(crate) fn decode(bytes: &[u8]) -> Decoded {
     Decoded { text, note }
 }
 
+/// [`decode`] without a copy for the common case, a UTF-8 file (with or
+/// without a byte-order mark), which decodes to its own text and no note:
+/// the bytes are validated and become the string in place. Any other file
+/// gives its bytes back, unchanged, for [`decode`].
+pub(crate) fn decode_utf8(mut bytes: Vec<u8>) -> Result<String, Vec<u8>> {
+    const BOM: &[u8] = b"\xEF\xBB\xBF";
+    if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) || looks_utf16(&bytes) {
+        return Err(bytes);
+    }
+    let bom = bytes.starts_with(BOM);
+    if bom {
+        bytes.drain(..BOM.len());
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let mut bytes = e.into_bytes();
+        if bom {
+            bytes.splice(0..0, BOM.iter().copied());
+        }
+        bytes
+    })
+}
+
 /// UTF-16 with a byte order mark (as Windows Notepad's "Unicode" saves),
 /// or without one when the file starts with `<` as UTF-16 would write it
 /// (after blank lines or spaces, which some files have before `<?xml`).
@@ -281,5 +303,32 @@ mod tests {
             "\n  <?xml version=\"1.0\" encoding=\"ISO-8859-1\"?><a>é</a>"
         );
         assert!(d.note.is_none(), "{:?}", d.note.map(|n| n.message));
+    }
+
+    #[test]
+    fn utf8_is_decoded_in_place_as_decode_reads_it() {
+        let mut latin = b"<a>\xe9</a>".to_vec();
+        for bytes in [
+            b"<world/>".to_vec(),
+            b"\xEF\xBB\xBF<world>\xc3\xa9</world>".to_vec(),
+            b"\xEF\xBB\xBF<a>\xe9</a>".to_vec(),
+            std::mem::take(&mut latin),
+            utf16("<world/>", true, true),
+            utf16("\n<world/>", false, false),
+            b"".to_vec(),
+            b"\xEF\xBB\xBF".to_vec(),
+        ] {
+            let d = decode(&bytes);
+            match decode_utf8(bytes.clone()) {
+                Ok(text) => {
+                    assert_eq!(text, d.text, "{bytes:?}");
+                    assert!(d.note.is_none(), "{bytes:?}");
+                }
+                Err(back) => {
+                    assert_eq!(back, bytes, "given back unchanged");
+                    assert!(d.note.is_some(), "{bytes:?}");
+                }
+            }
+        }
     }
 }

@@ -129,8 +129,7 @@ pub fn load_from_with_stats(
         reason,
     })?;
     let mut warnings = Vec::new();
-    let src = xml::SourceText::decode(path, &bytes, &mut warnings);
-    drop(bytes);
+    let src = xml::SourceText::decode(path, bytes, &mut warnings);
     stats.read = start.elapsed();
     parts::load_source(source, src, opts, limits, warnings, stats)
 }

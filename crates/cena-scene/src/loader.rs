@@ -129,8 +129,8 @@ impl Loader {
         node.parent = parent;
         // A vector's first push reserves room for four: most groups have
         // one transform and one model, so that is three quarters waste.
-        node.transforms.shrink_to_fit();
-        node.models.shrink_to_fit();
+        fit(&mut node.transforms);
+        fit(&mut node.models);
         self.entries.push(Entry::Node(node));
         Ok(id)
     }
@@ -363,13 +363,15 @@ impl Cx<'_> {
     }
 
     /// The element children of `n`, warning about stray text between them
-    /// (such as the extra `>` of `/>>`), which is ignored.
-    pub fn children<'a, 'i>(&mut self, n: XNode<'a, 'i>) -> Vec<XNode<'a, 'i>> {
-        let mut out = Vec::new();
+    /// (such as the extra `>` of `/>>`), which is ignored. Every warning is
+    /// made before the first element is handed out, as when they were
+    /// gathered into a vector, but no vector is allocated.
+    pub fn children<'a, 'i>(
+        &mut self,
+        n: XNode<'a, 'i>,
+    ) -> impl Iterator<Item = XNode<'a, 'i>> + use<'a, 'i> {
         for c in n.children() {
-            if c.is_element() {
-                out.push(c);
-            } else if c.is_text() {
+            if c.is_text() {
                 let text = c.text().unwrap_or("");
                 if let Some(off) = text.find(|ch: char| !ch.is_whitespace()) {
                     let shown: String = text.trim().chars().take(20).collect();
@@ -381,7 +383,7 @@ impl Cx<'_> {
                 }
             }
         }
-        out
+        n.children().filter(|c| c.is_element())
     }
 
     /// Runs `each` on every `<item>` child of a list element such as
@@ -618,6 +620,29 @@ impl Cx<'_> {
             span,
         });
         id
+    }
+}
+
+/// Pushes `x` onto a group's transforms or models, the first into a block
+/// of exactly one (most groups have one of each), so that [`fit`] seldom
+/// has anything to do.
+pub(crate) fn push_one<T>(v: &mut Vec<T>, x: T) {
+    if v.capacity() == 0 {
+        v.reserve_exact(1);
+    }
+    v.push(x);
+}
+
+/// Moves `v`'s elements into a block of exactly their size and frees the
+/// old one. Not `shrink_to_fit`: shrinking in place leaves each block's
+/// tail as a small free chunk that malloc never hands out again (its size
+/// is one no node asks for), about 100 bytes of waste a group; a freed
+/// whole block is what the next group's first push asks for.
+fn fit<T>(v: &mut Vec<T>) {
+    if v.capacity() > v.len() {
+        let mut exact = Vec::with_capacity(v.len());
+        exact.append(v);
+        *v = exact;
     }
 }
 

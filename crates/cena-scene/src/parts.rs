@@ -123,6 +123,9 @@ pub(crate) fn load_source(
 /// The text to parse: `None` when the repairs changed nothing, so the
 /// file's own text is parsed and a big file is not held twice.
 fn repaired_text(src: &SourceText, warnings: &mut Vec<crate::Warning>) -> Option<String> {
+    if !repair::may_repair(&src.text) {
+        return None;
+    }
     let (repaired, mut w) = repair::repair(src);
     warnings.append(&mut w);
     (repaired != src.text).then_some(repaired)
@@ -171,8 +174,7 @@ pub(crate) fn include(cx: &mut Cx, n: XNode, parent: Option<NodeId>) -> Result<(
             cx.l.enter_include(key.clone(), &span)?;
             cx.l.note_source(&path);
             let mut warnings = Vec::new();
-            let src = SourceText::decode(&path, &bytes, &mut warnings);
-            drop(bytes);
+            let src = SourceText::decode(&path, bytes, &mut warnings);
             cx.l.warnings.append(&mut warnings);
             cx.l.input_spans.push(span.clone());
             let t = read_template(cx.l, &src)?;
@@ -306,9 +308,9 @@ fn include_groups(
     }
     kids.each(cx, &groups, |cx, g| {
         if name == "world" {
-            world::groups_of(cx, vec![g], None)
+            world::groups_of(cx, [g], None)
         } else {
-            scene2021::groups_of(cx, vec![g], None)
+            scene2021::groups_of(cx, [g], None)
         }
     })
 }

@@ -99,6 +99,49 @@ pub(crate) fn repair(src: &SourceText) -> (String, Vec<Warning>) {
     (out, warnings)
 }
 
+/// Whether [`repair`] might change `text`: `false` only when it surely
+/// would not (and so would warn about nothing), which a few fast searches
+/// tell far more cheaply than repairing. They look for what each repair
+/// needs, wherever it is (inside quoted values, CDATA or text too, where
+/// the repair would leave it: a `true` there only costs the repair): a
+/// misplaced declaration, `<>`, `--` (any comment, whose end is one, so
+/// the comments' checks are the repair's own), an `=` not followed by a
+/// quote, and a `/` followed by a blank or another `/` (an empty-element
+/// end written `/ >` or `//>` starts so).
+pub(crate) fn may_repair(text: &str) -> bool {
+    if misplaced_declaration(text).is_some() || text.contains("<>") || text.contains("--") {
+        return true;
+    }
+    let b = text.as_bytes();
+    // An `=` or `/` at `p` that a repair may start at.
+    let suspect = |p: usize| match b[p] {
+        b'=' => !matches!(b.get(p + 1), Some(b'"' | b'\'')),
+        b'/' => b
+            .get(p + 1)
+            .is_some_and(|&n| n == b'/' || n.is_ascii_whitespace()),
+        _ => false,
+    };
+    // Eight bytes at a time: a word's bytes equal to `=` or `/` are found
+    // by the zero-byte trick (which may also flag a byte next to one, so
+    // `suspect` looks at the byte itself), and only those are looked at.
+    const ONES: u64 = u64::from_le_bytes([1; 8]);
+    const HIGH: u64 = ONES << 7;
+    let zeros = |v: u64| v.wrapping_sub(ONES) & !v & HIGH;
+    let words = b.chunks_exact(8);
+    let tail = b.len() - words.remainder().len();
+    for (k, w) in words.enumerate() {
+        let w = u64::from_le_bytes(w.try_into().expect("eight bytes"));
+        let mut hits = zeros(w ^ (ONES * u64::from(b'='))) | zeros(w ^ (ONES * u64::from(b'/')));
+        while hits != 0 {
+            if suspect(k * 8 + hits.trailing_zeros() as usize / 8) {
+                return true;
+            }
+            hits &= hits - 1;
+        }
+    }
+    (tail..b.len()).any(suspect)
+}
+
 /// A `<?xml …?>` declaration that does not open the file, as tinyxml2
 /// (which the 2021 engine used) reads it but XML forbids.
 #[derive(Debug, PartialEq, Eq)]
@@ -414,6 +457,62 @@ mod tests {
 
     fn repaired(text: &str) -> (String, Vec<Warning>) {
         repair(&SourceText::new(Path::new("a.xml"), text.into()))
+    }
+
+    /// `may_repair` is `false` only where the repair changes nothing.
+    fn check_may_repair(text: &str) {
+        let (fixed, w) = repaired(text);
+        if !may_repair(text) {
+            assert_eq!(fixed, text, "may_repair said no repair");
+            assert!(w.is_empty(), "{text}: {w:?}");
+        }
+        if fixed != text {
+            assert!(may_repair(text), "{text}");
+        }
+    }
+
+    #[test]
+    fn may_repair_is_false_only_where_nothing_is_repaired() {
+        let plain = "<world>\n  <group><transform><translate x=\"1\" y='-2' z=\"0\"/></transform>\
+                     <models><model file=\"a/b.3d\"/></models></group>\n</world>\n";
+        assert!(!may_repair(plain));
+        for text in [
+            plain,
+            "<a><>\n</a>",
+            "<a><!-- x -- y --></a>",
+            "<a><!--- x ---></a>",
+            "<a x=1/>",
+            "<a x = \"1\"/>",
+            "<a x=\"1\" / >",
+            "<a x=\"1\"//>",
+            "<a x=\"1\"/\t>",
+            "\n\n<?xml version=\"1.0\"?><a/>",
+            "<!-- c --><?xml version=\"1.0\"?><a/>",
+            "<a k=\"/ >\"/>",
+            "<a>x=1 y=2</a>",
+            "<a x=\"1\" y=/>",
+            "<a x=",
+            "<a/",
+            "<a x=\"1\"/ ",
+            "<a>é=</a>",
+        ] {
+            check_may_repair(text);
+        }
+        // Every scene of the bad-input and lenient corpora.
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests");
+        let mut n = 0;
+        for dir in ["bad", "lenient"] {
+            for e in std::fs::read_dir(root.join(dir)).unwrap() {
+                let path = e.unwrap().path();
+                if path.extension().is_some_and(|x| x == "xml")
+                    && let Ok(text) = std::fs::read_to_string(&path)
+                {
+                    check_may_repair(&text);
+                    n += 1;
+                }
+            }
+        }
+        assert!(n > 10, "{n} files");
     }
 
     #[test]

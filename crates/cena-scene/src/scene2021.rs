@@ -9,7 +9,7 @@ use crate::chunked::{self, Outline};
 use crate::color_state::DocKey;
 use crate::common::{self, invalid, nonzero};
 use crate::error::SceneError;
-use crate::loader::{Cx, XNode, tag};
+use crate::loader::{Cx, XNode, push_one, tag};
 use crate::model::{
     Camera, Light, LightKind, Material, MaterialSource, Model, Node, NodeId, Transform,
 };
@@ -46,7 +46,7 @@ pub(crate) fn scene(
             Ok(())
         })?;
     }
-    kids.each(cx, &groups, |cx, g| groups_of(cx, vec![g], None))?;
+    kids.each(cx, &groups, |cx, g| groups_of(cx, [g], None))?;
     Ok(())
 }
 
@@ -57,13 +57,15 @@ type Work<'a, 'i> = (XNode<'a, 'i>, Option<NodeId>);
 /// Reads `<group>` (and `<input>`) elements with their descendants into
 /// nodes under `parent`, iteratively, counting each against the budget as
 /// it is added.
-pub(crate) fn groups_of(
+pub(crate) fn groups_of<'a, 'i: 'a>(
     cx: &mut Cx,
-    groups: Vec<XNode>,
+    groups: impl IntoIterator<Item = XNode<'a, 'i>>,
     parent: Option<NodeId>,
 ) -> Result<(), SceneError> {
-    let mut stack: Vec<Work> = groups.into_iter().rev().map(|g| (g, parent)).collect();
-    while let Some((g, p)) = stack.pop() {
+    // As [`world::groups_of`]: each group's descendants before the next.
+    let mut groups = groups.into_iter();
+    let mut stack: Vec<Work> = Vec::new();
+    while let Some((g, p)) = stack.pop().or_else(|| groups.next().map(|g| (g, parent))) {
         if tag(g) == "input" {
             parts::include(cx, g, p)?;
             continue;
@@ -100,11 +102,12 @@ fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<GroupRead<'a, 'i>, Sce
             );
         }
         match &*name {
-            "translate" => node
-                .transforms
-                .push(fixed_up(world::translate(cx, c, "fwd")?)),
-            "rotate" => node.transforms.push(rotate(cx, c)?),
-            "scale" => node.transforms.push(scale(cx, c)?),
+            "translate" => push_one(
+                &mut node.transforms,
+                fixed_up(world::translate(cx, c, "fwd")?),
+            ),
+            "rotate" => push_one(&mut node.transforms, rotate(cx, c)?),
+            "scale" => push_one(&mut node.transforms, scale(cx, c)?),
             "transform" => world_form(cx, c, &mut node.transforms)?,
             "color" => {
                 let value = group_color(cx, c)?;
@@ -160,9 +163,9 @@ fn world_form(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), Sce
     cx.known_attrs(t, &[]);
     for c in cx.children(t) {
         match &*tag(c) {
-            "translate" => out.push(fixed_up(world::translate(cx, c, "fwd")?)),
-            "rotate" => out.push(rotate(cx, c)?),
-            "scale" => out.push(scale(cx, c)?),
+            "translate" => push_one(out, fixed_up(world::translate(cx, c, "fwd")?)),
+            "rotate" => push_one(out, rotate(cx, c)?),
+            "scale" => push_one(out, scale(cx, c)?),
             _ => cx.unknown_element(c, "transform", "translate, rotate or scale"),
         }
     }
@@ -265,7 +268,7 @@ fn models(
         if tracks_color {
             keys.push((out.len() as u32, cx.doc_key(c)));
         }
-        out.push(model);
+        push_one(out, model);
         Ok(())
     })
 }

@@ -6,7 +6,7 @@ use glam::Vec3;
 use crate::chunked::{self, Outline};
 use crate::common::{self, attr_invalid, invalid, nonzero};
 use crate::error::SceneError;
-use crate::loader::{Cx, XNode, parse_number, tag};
+use crate::loader::{Cx, XNode, parse_number, push_one, tag};
 use crate::model::{Light, LightKind, Material, MaterialSource, Model, Node, NodeId, Transform};
 use crate::parts::Parts;
 
@@ -53,7 +53,7 @@ pub(crate) fn world(
     }
     // One top-level group at a time: the same order as all at once, as
     // each is read depth first.
-    kids.each(cx, &groups, |cx, g| groups_of(cx, vec![g], None))?;
+    kids.each(cx, &groups, |cx, g| groups_of(cx, [g], None))?;
     Ok(())
 }
 
@@ -62,14 +62,17 @@ pub(crate) fn world(
 /// stack. Each group and its models count against the budget as it is
 /// added ([`crate::loader::Loader::add_node`]), each include as it is
 /// spliced in.
-pub(crate) fn groups_of(
+pub(crate) fn groups_of<'a, 'i: 'a>(
     cx: &mut Cx,
-    groups: Vec<XNode>,
+    groups: impl IntoIterator<Item = XNode<'a, 'i>>,
     parent: Option<NodeId>,
 ) -> Result<(), SceneError> {
-    let mut stack: Vec<(XNode, Option<NodeId>)> =
-        groups.into_iter().rev().map(|g| (g, parent)).collect();
-    while let Some((g, p)) = stack.pop() {
+    // Each group's descendants are read before the next group: the stack
+    // holds only the groups still to visit below the one being read, so a
+    // group without children allocates nothing here.
+    let mut groups = groups.into_iter();
+    let mut stack: Vec<(XNode, Option<NodeId>)> = Vec::new();
+    while let Some((g, p)) = stack.pop().or_else(|| groups.next().map(|g| (g, parent))) {
         if tag(g) == "input" {
             crate::parts::include(cx, g, p)?;
             continue;
@@ -98,7 +101,7 @@ fn group<'a, 'i>(cx: &mut Cx, g: XNode<'a, 'i>) -> Result<(Node, Vec<XNode<'a, '
                 seen_transform = true;
                 transforms(cx, c, &mut node.transforms)?;
             }
-            "translate" | "rotate" | "scale" => node.transforms.push(scene_form(cx, c)?),
+            "translate" | "rotate" | "scale" => push_one(&mut node.transforms, scene_form(cx, c)?),
             "models" => models(cx, c, &mut node.models)?,
             "group" | "input" => children.push(c),
             _ => cx.unknown_element(c, "group", "transform, models, group or input"),
@@ -135,11 +138,11 @@ fn transforms(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), Sce
     cx.known_attrs(t, &[]);
     for c in cx.children(t) {
         match &*tag(c) {
-            "translate" => out.push(translate(cx, c, "align")?),
-            "rotate" => out.push(rotate(cx, c, XYZ)?),
+            "translate" => push_one(out, translate(cx, c, "align")?),
+            "rotate" => push_one(out, rotate(cx, c, XYZ)?),
             "scale" => {
                 cx.known_attrs(c, &XYZ);
-                out.push(Transform::Scale(cx.vec3(c, XYZ, Vec3::ONE)?));
+                push_one(out, Transform::Scale(cx.vec3(c, XYZ, Vec3::ONE)?));
             }
             _ => cx.unknown_element(c, "transform", "translate, rotate or scale"),
         }
@@ -157,7 +160,7 @@ pub(crate) fn translate(cx: &mut Cx, c: XNode, align_name: &str) -> Result<Trans
         let n = c.children().filter(|k| k.is_element()).count();
         cx.count_curve_points(c, n)?;
     }
-    let points_el: Vec<XNode> = cx.children(c);
+    let points_el: Vec<XNode> = cx.children(c).collect();
     let Some(time) = time else {
         cx.known_attrs(c, &XYZ);
         if !points_el.is_empty() {
@@ -260,7 +263,7 @@ pub(crate) fn rotate(cx: &mut Cx, c: XNode, axis: [&str; 3]) -> Result<Transform
 /// `<texture file>` and `<color>`.
 fn models(cx: &mut Cx, m: XNode, out: &mut Vec<Model>) -> Result<(), SceneError> {
     cx.each_item(m, "model", |cx, c| {
-        out.push(model(cx, c)?);
+        push_one(out, model(cx, c)?);
         Ok(())
     })
 }

@@ -33,6 +33,9 @@ pub(crate) struct SourceText {
     /// asked for in document order, so counting on from the last one keeps a
     /// scene written on one long line linear rather than quadratic.
     last_col: Cell<(usize, usize)>,
+    /// The 1-based line of the last span, where the next one most often is
+    /// (or on the line after), so most spans need no search of the lines.
+    last_line: Cell<usize>,
     /// How the text that is parsed (the repaired text) differs in length
     /// from `text`; empty until a repair changes a length.
     offsets: RefCell<OffsetMap>,
@@ -92,12 +95,18 @@ impl OffsetMap {
 
 impl SourceText {
     /// Decodes `bytes` ([`crate::encoding::decode`]), with a warning when
-    /// the encoding was guessed or is unusual for a scene file.
-    pub fn decode(path: &Path, bytes: &[u8], warnings: &mut Vec<Warning>) -> SourceText {
-        let decoded = crate::encoding::decode(bytes);
+    /// the encoding was guessed or is unusual for a scene file. A UTF-8
+    /// file's bytes become its text in place, so a big file is not held
+    /// twice while it is decoded.
+    pub fn decode(path: &Path, bytes: Vec<u8>, warnings: &mut Vec<Warning>) -> SourceText {
+        let bytes = match crate::encoding::decode_utf8(bytes) {
+            Ok(text) => return SourceText::new(path, text),
+            Err(bytes) => bytes,
+        };
+        let decoded = crate::encoding::decode(&bytes);
         if let Some(note) = decoded.note {
             // Where an editor showing the file as UTF-8 puts the offending byte.
-            let shown = SourceText::new(path, String::from_utf8_lossy(bytes).into_owned());
+            let shown = SourceText::new(path, String::from_utf8_lossy(&bytes).into_owned());
             warnings.push(Warning {
                 span: shown.span_at(note.at),
                 message: note.message,
@@ -117,6 +126,7 @@ impl SourceText {
             text,
             line_starts,
             last_col: Cell::new((0, 1)),
+            last_line: Cell::new(1),
             offsets: RefCell::new(OffsetMap::default()),
         }
     }
@@ -134,7 +144,20 @@ impl SourceText {
     pub fn span_at(&self, pos: usize) -> Span {
         let pos = self.offsets.borrow().to_original(pos);
         let pos = pos.min(self.text.len());
-        let line = self.line_starts.partition_point(|&s| s <= pos).max(1);
+        // The line `l` holds `pos` when it starts at or before it and the
+        // next does not: what the search finds, checked directly.
+        let holds = |l: usize| {
+            self.line_starts[l - 1] <= pos && self.line_starts.get(l).is_none_or(|&s| s > pos)
+        };
+        let last = self.last_line.get();
+        let line = if holds(last) {
+            last
+        } else if last < self.line_starts.len() && holds(last + 1) {
+            last + 1
+        } else {
+            self.line_starts.partition_point(|&s| s <= pos).max(1)
+        };
+        self.last_line.set(line);
         let start = self.line_starts[line - 1];
         let (last_pos, last_col) = self.last_col.get();
         let (from, base) = if last_pos >= start && last_pos <= pos {
@@ -295,7 +318,11 @@ mod tests {
     #[test]
     fn latin1_is_decoded_with_a_warning() {
         let mut w = Vec::new();
-        let s = SourceText::decode(Path::new("a.xml"), b"<a>\n<!-- \xe9 -->\n</a>", &mut w);
+        let s = SourceText::decode(
+            Path::new("a.xml"),
+            b"<a>\n<!-- \xe9 -->\n</a>".to_vec(),
+            &mut w,
+        );
         assert!(s.text.contains('é'));
         assert_eq!(w.len(), 1);
         assert_eq!(w[0].span.line, 2);
