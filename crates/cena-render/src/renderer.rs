@@ -223,7 +223,7 @@ impl SceneRenderer {
         frame: &Frame<'_>,
     ) -> Result<FrameStats, RenderError> {
         let mut stats = self.prepare_frame(gpu, scene, instances, frame, target.height)?;
-        let prepared = std::time::Instant::now();
+        let prepared = web_time::Instant::now();
         let cx = FrameDraw {
             gpu,
             pipelines: &mut self.pipelines,
@@ -252,7 +252,7 @@ impl SceneRenderer {
         height: u32,
     ) -> Result<FrameStats, RenderError> {
         self.check_scene(scene)?;
-        let start = std::time::Instant::now();
+        let start = web_time::Instant::now();
         let instances = self.assets.expand(instances, &mut self.expanded);
         let lights = frame.lights.unwrap_or(&scene.lights);
         let far = crate::impostor_far::FarLights::of(lights, frame.options.lighting)
