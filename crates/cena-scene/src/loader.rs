@@ -649,11 +649,65 @@ fn fit<T>(v: &mut Vec<T>) {
 /// Parses a finite f32, allowing surrounding spaces; NaN and infinities are
 /// refused because no transform or colour can use them.
 pub(crate) fn parse_number(s: &str) -> Option<f32> {
-    s.trim().parse::<f32>().ok().filter(|v| v.is_finite())
+    let s = s.trim();
+    // A whole number of up to seven digits (as most coordinates of
+    // generated scenes are) is exact in an f32: the same value the full
+    // parse gives, without it.
+    let digits = s.strip_prefix('-').unwrap_or(s);
+    if (1..=7).contains(&digits.len()) && digits.bytes().all(|b| b.is_ascii_digit()) {
+        let n = digits
+            .bytes()
+            .fold(0u32, |n, b| n * 10 + u32::from(b - b'0')) as f32;
+        return Some(if digits.len() < s.len() { -n } else { n });
+    }
+    s.parse::<f32>().ok().filter(|v| v.is_finite())
 }
 
 /// Removes `.` and folds `..` without touching the file system, so the same
 /// file named two ways gets one id.
 pub(crate) fn normalize(p: &Path) -> PathBuf {
     cena_source::normalize(p)
+}
+
+#[cfg(test)]
+mod number_tests {
+    use super::parse_number;
+
+    #[test]
+    fn whole_numbers_parse_as_the_full_parse_does() {
+        let std = |s: &str| s.trim().parse::<f32>().ok().filter(|v| v.is_finite());
+        let mut cases: Vec<String> = (0..10_000_000u32)
+            .step_by(997)
+            .chain([0, 1, 9, 10, 9_999_999, 8_388_609, 1_234_567])
+            .flat_map(|n| [format!("{n}"), format!("-{n}"), format!(" {n:07} ")])
+            .collect();
+        cases.extend(
+            [
+                "-0",
+                "00",
+                "-",
+                "",
+                " ",
+                "12345678",
+                "+5",
+                "1.5",
+                "-2.25",
+                "1e3",
+                "0x1",
+                "1 2",
+                "٣",
+                "-00000001",
+                "inf",
+                "NaN",
+            ]
+            .map(String::from),
+        );
+        for s in &cases {
+            assert_eq!(
+                parse_number(s).map(f32::to_bits),
+                std(s).map(f32::to_bits),
+                "{s:?}"
+            );
+        }
+    }
 }
