@@ -253,50 +253,114 @@ impl Children<'_, '_, '_> {
             Children::Chunks(o) => o,
         };
         let span = |i: usize| (o.children[i].0 as usize, o.children[i].1 as usize);
-        let mut text = String::new();
+        // The batches, as ranges `k..=last` of `which`.
+        let mut batches = Vec::new();
         let mut k = 0;
         while k < which.len() {
-            let first = which[k];
-            let start = span(first).0;
+            let start = span(which[k]).0;
             let mut last = k;
             while last + 1 < which.len() && span(which[last + 1]).1 - start <= BATCH_BYTES {
                 last += 1;
             }
-            text.clear();
-            text.push_str(WRAP_OPEN);
-            text.push_str(&o.text[start..span(which[last]).1]);
-            text.push_str(WRAP_CLOSE);
-            // The children start after the root's start tag, so at least
-            // the wrapper's length into the file.
-            let base = start - WRAP_OPEN.len();
-            // Checked by `Outline::check` when it matters; an error here
-            // still names its place in the file.
-            let doc = roxmltree::Document::parse_with_options(&text, crate::xml::options())
-                .map_err(|e| crate::xml::part_error(cx.src, &text, base, &e))?;
-            o.nodes.set(o.nodes.get() + doc.descendants().count());
-            let outer = std::mem::replace(&mut cx.base, base);
-            // The batch's elements are the children from `first` on, in order.
-            let mut elements = doc.root_element().children().filter(|n| n.is_element());
-            let mut at = first;
-            let mut result = Ok(());
-            for &i in &which[k..=last] {
-                // `which` increases, so `i` is never behind `at`.
-                let Some(c) = i.checked_sub(at).and_then(|skip| elements.nth(skip)) else {
-                    break;
-                };
-                at = i + 1;
-                result = f(cx, c);
-                if result.is_err() {
-                    break;
-                }
-            }
-            cx.base = outer;
-            result?;
+            batches.push((k, last));
             k = last + 1;
+        }
+        let text_of = |&(k, last): &(usize, usize)| {
+            let range = span(which[k]).0..span(which[last]).1;
+            let mut text = String::with_capacity(range.len() + WRAP_OPEN.len() + WRAP_CLOSE.len());
+            text.push_str(WRAP_OPEN);
+            text.push_str(&o.text[range]);
+            text.push_str(WRAP_CLOSE);
+            text
+        };
+        fn parse(text: &str) -> Result<roxmltree::Document<'_>, roxmltree::Error> {
+            roxmltree::Document::parse_with_options(text, crate::xml::options())
+        }
+        let two =
+            batches.len() > 1 && std::thread::available_parallelism().is_ok_and(|n| n.get() > 1);
+        if !two {
+            for b in &batches {
+                let text = text_of(b);
+                o.read_batch(cx, which, *b, &text, parse(&text), &mut f)?;
+            }
+            return Ok(());
+        }
+        // On two threads: one parses the batches of a wave in order while
+        // this one reads each into nodes as it comes, in the same order.
+        for wave in batches.chunks(WAVE) {
+            let texts: Vec<String> = wave.iter().map(text_of).collect();
+            let texts = &texts;
+            let mut result = Ok(());
+            std::thread::scope(|s| {
+                let (tx, rx) = std::sync::mpsc::sync_channel(IN_FLIGHT);
+                s.spawn(move || {
+                    for text in texts {
+                        // Stops when the reader has stopped (an error).
+                        if tx.send(parse(text)).is_err() {
+                            break;
+                        }
+                    }
+                });
+                for ((b, text), doc) in wave.iter().zip(texts).zip(rx) {
+                    result = o.read_batch(cx, which, *b, text, doc, &mut f);
+                    if result.is_err() {
+                        break;
+                    }
+                }
+            });
+            result?;
         }
         Ok(())
     }
 }
+
+impl Outline<'_> {
+    /// Runs `f` on the children `which[k..=last]`, which `text` (the
+    /// batch's, wrapped) parsed into `doc`, with `cx`'s offsets set to
+    /// where the batch is in the file.
+    fn read_batch(
+        &self,
+        cx: &mut Cx,
+        which: &[usize],
+        (k, last): (usize, usize),
+        text: &str,
+        doc: Result<roxmltree::Document, roxmltree::Error>,
+        f: &mut impl FnMut(&mut Cx, XNode) -> Result<(), SceneError>,
+    ) -> Result<(), SceneError> {
+        let first = which[k];
+        // The children start after the root's start tag, so at least the
+        // wrapper's length into the file.
+        let base = self.children[first].0 as usize - WRAP_OPEN.len();
+        // Checked by `Outline::check` when it matters; an error here still
+        // names its place in the file.
+        let doc = doc.map_err(|e| crate::xml::part_error(cx.src, text, base, &e))?;
+        self.nodes.set(self.nodes.get() + doc.descendants().count());
+        let outer = std::mem::replace(&mut cx.base, base);
+        // The batch's elements are the children from `first` on, in order.
+        let mut elements = doc.root_element().children().filter(|n| n.is_element());
+        let mut at = first;
+        let mut result = Ok(());
+        for &i in &which[k..=last] {
+            // `which` increases, so `i` is never behind `at`.
+            let Some(c) = i.checked_sub(at).and_then(|skip| elements.nth(skip)) else {
+                break;
+            };
+            at = i + 1;
+            result = f(cx, c);
+            if result.is_err() {
+                break;
+            }
+        }
+        cx.base = outer;
+        result
+    }
+}
+
+/// How many batches are parsed ahead at most on the second thread, and
+/// how many are cut out of the file at a time for it (about 4 MiB).
+const IN_FLIGHT: usize = 4;
+/// (Tests: a few, so that a file of some hundred kilobytes takes waves.)
+const WAVE: usize = if cfg!(test) { 4 } else { 64 };
 
 /// About how much text one batch of children is parsed in.
 const BATCH_BYTES: usize = 64 << 10;

@@ -120,3 +120,37 @@ fn errors_and_warnings_are_the_same_in_chunks() {
     let s = same(&format!("<scene>\n{ok}<odd a=\"1\"/>\n</scene>"));
     assert!(s.is_ok());
 }
+
+#[test]
+fn many_batches_read_on_two_threads_are_the_same() {
+    // About 800 KB: a dozen batches, in waves of four (the test's), parsed
+    // on a second thread; errors late in the file stop the reading there.
+    let group = |i: usize, x: &str| {
+        format!(
+            "  <group name=\"g{i}\"><transform><translate x={x} y=\"0\" z=\"0\"/></transform><models><model file=\"a.3d\"/></models></group>\n"
+        )
+    };
+    let file = |bad: Option<(usize, &str)>| {
+        let mut text = String::from("<world>\n<camera/>\n");
+        for i in 0..7_000 {
+            match bad {
+                Some((at, what)) if at == i => text.push_str(what),
+                _ => text.push_str(&group(i, &format!("\"{i}\""))),
+            }
+        }
+        text.push_str("</world>\n");
+        text
+    };
+    let s = same(&file(None)).expect("loads");
+    assert_eq!(s.nodes.len(), 7_000);
+    let bad_value = group(6_500, "\"x\"");
+    let e = same(&file(Some((6_500, &bad_value)))).unwrap_err();
+    assert!(e.contains("s.xml:6503:"), "{e}");
+    let e = same(&file(Some((5_000, "  <group></grp>\n")))).unwrap_err();
+    assert!(
+        e.contains("malformed XML") || e.contains("s.xml:5003:"),
+        "{e}"
+    );
+    let odd = same(&file(Some((3_000, "  <group><odd/></group>\n")))).expect("loads");
+    assert_eq!(odd.warnings.len(), 1, "{:?}", odd.warnings);
+}
