@@ -114,7 +114,7 @@ pub fn load_from_with_stats(
     limits: &Limits,
     stats: &mut LoadStats,
 ) -> Result<Scene, SceneError> {
-    let start = std::time::Instant::now();
+    let start = web_time::Instant::now();
     if let Some(EntryKind::File { len }) = source.kind(path)
         && len > limits.max_bytes
     {

@@ -9,7 +9,7 @@ use cena_source::Source;
 use crate::animation::AnimationTables;
 use crate::common::{DEFAULT_WINDOW, WINDOW_2021};
 use crate::error::SceneError;
-use std::time::Instant;
+use web_time::Instant;
 
 use crate::limits::{Limits, LoadStats};
 use crate::loader::{Cx, Entry, LoadOptions, Loader, Template, XNode, tag};
