@@ -92,7 +92,10 @@ fn every_model_and_patch_reads_the_same_from_memory_as_from_disk() {
         }
     }
     // Both kinds were compared: models that read and files that fail.
-    assert!(models > 40 && failed > 30, "{models} models, {failed} failed");
+    assert!(
+        models > 40 && failed > 30,
+        "{models} models, {failed} failed"
+    );
 }
 
 /// A quad facing +Z from `x0` to `x1`.
@@ -130,8 +133,10 @@ fn gltf_json(bin: &str, images: [&str; 2]) -> (Value, Vec<u8>) {
         let m = b.add_material(json!({"pbrMetallicRoughness": {
             "baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0,
             "baseColorTexture": {"index": k}}}));
-        prims.push(json!({"attributes": {"POSITION": g.position, "NORMAL": g.normal,
-            "TEXCOORD_0": g.uv}, "indices": g.indices, "material": m}));
+        prims.push(
+            json!({"attributes": {"POSITION": g.position, "NORMAL": g.normal,
+            "TEXCOORD_0": g.uv}, "indices": g.indices, "material": m}),
+        );
     }
     b.add_object("meshes", json!({ "primitives": prims }));
     let node = b.add_node(json!({"mesh": 0, "translation": [0.0, 0.0, 2.0]}));
@@ -199,7 +204,11 @@ fn a_gltf_with_external_buffers_and_images_reads_the_same_from_memory() {
     );
     let path = root.join("models/two.gltf");
     let disk = read_both_ways(None, &path);
-    assert!(disk.0.contains("image 0 ('tex/my%20red.png')"), "{}", disk.0);
+    assert!(
+        disk.0.contains("image 0 ('tex/my%20red.png')"),
+        "{}",
+        disk.0
+    );
     let on_disk = read_model(&path).unwrap();
     // With the files gone from the disk, only the memory can answer.
     drop(dir);
@@ -257,6 +266,9 @@ fn a_short_buffer_and_bad_uris_are_the_same_errors_in_memory_as_on_disk() {
         let path = root.join(name);
         let disk = read_model(&path).unwrap_err().to_string();
         assert!(disk.contains("not a readable glTF file"), "{disk}");
-        assert_eq!(read_model_from(&memory, &path).unwrap_err().to_string(), disk);
+        assert_eq!(
+            read_model_from(&memory, &path).unwrap_err().to_string(),
+            disk
+        );
     }
 }
