@@ -12,21 +12,6 @@ use cena_assets::{
 use cena_scene::{FileRef, LoadOptions, Scene};
 use cena_source::{Disk, Memory, Source};
 
-/// Every regular file under `dir`, recursively.
-fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            files_under(&p, out);
-        } else if p.is_file() {
-            out.push(p);
-        }
-    }
-}
-
 /// The scenes of the workspace and the course, loaded from the disk, and
 /// a memory holding every file of their folders.
 fn scenes_and_memory() -> (Vec<Scene>, Vec<PathBuf>, Memory) {
@@ -41,7 +26,7 @@ fn scenes_and_memory() -> (Vec<Scene>, Vec<PathBuf>, Memory) {
     }
     let mut files = Vec::new();
     for dir in dirs {
-        files_under(&dir, &mut files);
+        files.extend(cena_testkit::files_under(&dir));
     }
     let scenes = files
         .iter()

@@ -15,21 +15,6 @@ use cena_mesh::{Mesh, Primitives, Vertex, read_model, read_model_from};
 use cena_source::{Memory, Source};
 use serde_json::{Value, json};
 
-/// Every regular file under `dir`, recursively.
-fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            files_under(&p, out);
-        } else if p.is_file() {
-            out.push(p);
-        }
-    }
-}
-
 /// The files of the workspace's scenes, bad and lenient inputs, and of the
 /// course when it is here, with a memory holding them all.
 fn workspace_files() -> (Vec<PathBuf>, Memory) {
@@ -44,7 +29,7 @@ fn workspace_files() -> (Vec<PathBuf>, Memory) {
     }
     let mut files = Vec::new();
     for dir in dirs {
-        files_under(&dir, &mut files);
+        files.extend(cena_testkit::files_under(&dir));
     }
     let memory = files
         .iter()

@@ -12,21 +12,6 @@ use cena_render::{Frame, LoadSettings, OFFSCREEN_FORMAT, RenderOptions, SceneRen
 use cena_scene::LoadOptions;
 use cena_source::{Memory, Source};
 
-/// Every regular file under `dir`, recursively.
-fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            files_under(&p, out);
-        } else if p.is_file() {
-            out.push(p);
-        }
-    }
-}
-
 /// Where the memory keeps its copies: a folder no disk has.
 const ELSEWHERE: &str = "/cena-only-in-memory";
 
@@ -74,13 +59,13 @@ fn scenes_whose_files_are_only_in_memory_render_as_from_disk() {
         .collect();
     let mut files = Vec::new();
     for dir in ["scenes/models", "scenes/textures", "scenes/tests"] {
-        files_under(&root.join(dir), &mut files);
+        files.extend(cena_testkit::files_under(&root.join(dir)));
     }
     files.extend(scenes.iter().cloned());
     if let Some(course) = cena_testkit::course() {
         let course = std::fs::canonicalize(course).expect("the course folder");
         let mut course_files = Vec::new();
-        files_under(&course, &mut course_files);
+        course_files.extend(cena_testkit::files_under(&course));
         files.extend(course_files);
     }
     let is_xml = |f: &&PathBuf| f.extension().is_some_and(|x| x.eq_ignore_ascii_case("xml"));

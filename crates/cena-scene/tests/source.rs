@@ -4,26 +4,11 @@
 //! source lines, for every scene of the workspace, the bad-input corpus
 //! and the course.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use cena_scene::source::{Disk, Memory, Source};
 use cena_scene::{LoadOptions, Scene, SceneError, SceneId};
-
-/// Every regular file under `dir`, recursively.
-fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            files_under(&p, out);
-        } else if p.is_file() {
-            out.push(p);
-        }
-    }
-}
 
 /// What a load gave, comparable: the scene with one id (every load gets
 /// its own), each warning rendered with its source line; or the error,
@@ -59,7 +44,7 @@ fn folders() -> Vec<PathBuf> {
 fn every_scene_loads_the_same_from_memory_as_from_disk() {
     let mut files = Vec::new();
     for dir in folders() {
-        files_under(&dir, &mut files);
+        files.extend(cena_testkit::files_under(&dir));
     }
     let memory: Memory = files
         .iter()

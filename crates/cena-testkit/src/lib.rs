@@ -118,6 +118,28 @@ pub fn course_if_present() -> Option<PathBuf> {
     dir.is_dir().then_some(dir)
 }
 
+/// Every regular file under `dir`, recursively, in sorted order (none
+/// when it cannot be read): the corpus a test walks.
+pub fn files_under(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.is_file() {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
 /// The official course folder, or `None` after [`Need::Course`] said that
 /// the caller skips (or failed the test under `CENA_REQUIRE_COURSE`).
 #[track_caller]

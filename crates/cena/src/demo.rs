@@ -93,7 +93,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// beside the executable (an unpacked release), then in the current folder.
 pub fn find_scene() -> anyhow::Result<PathBuf> {
     let mut tried = Vec::new();
-    for dir in scene_roots() {
+    for dir in install_roots() {
         let candidate = dir.join(SCENE);
         if candidate.is_file() {
             return Ok(tidy_path(&candidate));
@@ -124,7 +124,11 @@ pub fn tidy_path(path: &Path) -> PathBuf {
         .unwrap_or(full)
 }
 
-fn scene_roots() -> Vec<PathBuf> {
+/// Where this binary's shipped files may be: the sources it was built
+/// from, beside the executable (`target/<profile>/cena` → the workspace;
+/// `<prefix>/bin/cena` → `<prefix>/share/cena`), then the current folder.
+/// The demo scene and `cena web`'s browser build are looked for here.
+pub(crate) fn install_roots() -> Vec<PathBuf> {
     let mut roots = vec![Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")];
     if let Ok(exe) = std::env::current_exe() {
         // target/<profile>/cena → the workspace; <prefix>/bin/cena → <prefix>/share/cena.

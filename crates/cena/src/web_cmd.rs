@@ -122,15 +122,10 @@ fn query_escape(s: &str) -> String {
 /// `web/dist`: next to the sources this binary was built from, then beside
 /// the executable (an unpacked release), then in the current folder.
 fn find_dist() -> anyhow::Result<PathBuf> {
-    let mut roots = vec![Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")];
-    if let Ok(exe) = std::env::current_exe() {
-        for up in exe.ancestors().skip(1).take(3) {
-            roots.push(up.to_path_buf());
-            roots.push(up.join("share/cena"));
-        }
-    }
-    roots.push(PathBuf::from("."));
-    let tried: Vec<PathBuf> = roots.iter().map(|r| r.join("web/dist")).collect();
+    let tried: Vec<PathBuf> = crate::demo::install_roots()
+        .iter()
+        .map(|r| r.join("web/dist"))
+        .collect();
     if let Some(found) = tried.iter().find(|d| d.join("index.html").is_file()) {
         return Ok(found.clone());
     }
