@@ -21,7 +21,7 @@ fn scenes_and_memory() -> (Vec<Scene>, Vec<PathBuf>, Memory) {
         root.join("tests/bad"),
         root.join("tests/lenient"),
     ];
-    if let Some(course) = cena_testkit::course() {
+    if let Some(course) = cena_testkit::course_if_present() {
         dirs.push(std::fs::canonicalize(course).expect("the course folder"));
     }
     let mut files = Vec::new();

@@ -62,7 +62,7 @@ fn scenes_whose_files_are_only_in_memory_render_as_from_disk() {
         files.extend(cena_testkit::files_under(&root.join(dir)));
     }
     files.extend(scenes.iter().cloned());
-    if let Some(course) = cena_testkit::course() {
+    if let Some(course) = cena_testkit::course_if_present() {
         let course = std::fs::canonicalize(course).expect("the course folder");
         let mut course_files = Vec::new();
         course_files.extend(cena_testkit::files_under(&course));

@@ -34,7 +34,7 @@ fn outcome(
 fn folders() -> Vec<PathBuf> {
     let root = std::fs::canonicalize(cena_testkit::workspace_root()).expect("the workspace");
     let mut dirs = vec![root.join("scenes"), root.join("tests/bad")];
-    if let Some(course) = cena_testkit::course() {
+    if let Some(course) = cena_testkit::course_if_present() {
         dirs.push(std::fs::canonicalize(course).expect("the course folder"));
     }
     dirs

@@ -30,9 +30,24 @@ fn main() -> ExitCode {
     );
     for (missing, n) in tally::totals(&skips) {
         println!("  {n:>4} for lack of {missing}");
-    }
-    for s in &skips {
-        println!("       {}: {}", s.test, s.why);
+        // Each reason once, with the tests it stopped (most share one).
+        let mut reasons: Vec<(&str, Vec<&str>)> = Vec::new();
+        for s in skips.iter().filter(|s| s.missing == missing) {
+            match reasons.iter_mut().find(|(why, _)| *why == s.why) {
+                Some((_, tests)) => tests.push(&s.test),
+                None => reasons.push((&s.why, vec![&s.test])),
+            }
+        }
+        for (why, tests) in reasons {
+            let shown: Vec<&str> = tests.iter().take(4).copied().collect();
+            let more = tests.len().saturating_sub(shown.len());
+            let more = if more > 0 {
+                format!(" and {more} more")
+            } else {
+                String::new()
+            };
+            println!("       {why}\n         ({}{more})", shown.join(", "));
+        }
     }
     println!(
         "  (set CENA_REQUIRE_GPU=1, CENA_REQUIRE_DISPLAY=1 or CENA_REQUIRE_COURSE=1 to make \
