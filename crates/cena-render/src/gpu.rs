@@ -124,8 +124,19 @@ impl Gpu {
     }
 
     /// Opens the device with the adapter's own limits and the optional
-    /// features we can use, and records the capabilities.
+    /// features we can use, and records the capabilities. Blocks until the
+    /// device is ready; in a browser, use [`Gpu::from_adapter_async`].
     pub fn from_adapter(
+        instance: wgpu::Instance,
+        adapter: wgpu::Adapter,
+    ) -> Result<Self, RenderError> {
+        pollster::block_on(Self::from_adapter_async(instance, adapter))
+    }
+
+    /// [`Gpu::from_adapter`] without blocking: on WebGPU the device comes by
+    /// a promise that only the browser's event loop can settle, so the web
+    /// build awaits this instead of blocking on it.
+    pub async fn from_adapter_async(
         instance: wgpu::Instance,
         adapter: wgpu::Adapter,
     ) -> Result<Self, RenderError> {
@@ -141,12 +152,13 @@ impl Gpu {
             ..Default::default()
         };
         let (device, queue) =
-            pollster::block_on(adapter.request_device(&desc)).map_err(|source| {
-                RenderError::Device {
+            adapter
+                .request_device(&desc)
+                .await
+                .map_err(|source| RenderError::Device {
                     adapter: info.name.clone(),
                     source,
-                }
-            })?;
+                })?;
         let caps = Capabilities {
             polygon_mode_line: features.contains(wgpu::Features::POLYGON_MODE_LINE),
             storage_in_vertex: downlevel

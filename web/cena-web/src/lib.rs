@@ -267,58 +267,11 @@ async fn start_gpu(
         })
         .await
         .map_err(|e| format!("no {backends:?} adapter for the canvas: {e}"))?;
-    let gpu = if adapter.get_info().backend == wgpu::Backend::Gl {
-        // wgpu-core's futures are ready at once, so cena-render's blocking
-        // constructor works here as it is.
-        Gpu::from_adapter(instance, adapter).map_err(|e| e.to_string())?
-    } else {
-        gpu_async(instance, adapter).await?
-    };
-    Ok((gpu, surface))
-}
-
-/// `Gpu::from_adapter` without blocking, for WebGPU, whose device arrives
-/// by a JS promise that `pollster::block_on` cannot wait for on the web.
-/// The same features, limits and capabilities; to be replaced by an async
-/// constructor in cena-render (docs/web.md).
-async fn gpu_async(instance: wgpu::Instance, adapter: wgpu::Adapter) -> Result<Gpu, String> {
-    let info = adapter.get_info();
-    let wanted = wgpu::Features::POLYGON_MODE_LINE | wgpu::Features::TIMESTAMP_QUERY;
-    let features = adapter.features() & wanted;
-    let limits = adapter.limits();
-    let downlevel = adapter.get_downlevel_capabilities();
-    let (device, queue) = adapter
-        .request_device(&wgpu::DeviceDescriptor {
-            label: Some("cena device"),
-            required_features: features,
-            required_limits: limits.clone(),
-            ..Default::default()
-        })
+    // Awaited, not blocked on: on WebGPU the device comes by a promise.
+    let gpu = Gpu::from_adapter_async(instance, adapter)
         .await
-        .map_err(|e| format!("cannot open the WebGPU device: {e}"))?;
-    let name = info.name.to_ascii_lowercase();
-    let caps = cena_render::Capabilities {
-        polygon_mode_line: features.contains(wgpu::Features::POLYGON_MODE_LINE),
-        storage_in_vertex: downlevel
-            .flags
-            .contains(wgpu::DownlevelFlags::VERTEX_STORAGE)
-            && limits.max_storage_buffers_per_shader_stage >= 1,
-        software: info.device_type == wgpu::DeviceType::Cpu
-            || ["llvmpipe", "lavapipe", "swiftshader"]
-                .iter()
-                .any(|s| name.contains(s)),
-        timestamps: features.contains(wgpu::Features::TIMESTAMP_QUERY),
-        max_texture_side: limits.max_texture_dimension_2d,
-        primitive_restart: true,
-    };
-    Ok(Gpu {
-        instance,
-        adapter,
-        device,
-        queue,
-        info,
-        caps,
-    })
+        .map_err(|e| e.to_string())?;
+    Ok((gpu, surface))
 }
 
 /// The adapter's name for the page; Chrome's WebGPU often leaves the name
