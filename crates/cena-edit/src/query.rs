@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::locate::{elements, find, named, parse};
-use crate::{Document, Edit, EditError, ElemRef};
+use crate::{Document, Edit, EditError, ElemRef, SourceFile};
 
 /// Escapes `value` for an attribute written in double quotes (for the
 /// markup of [`Edit::InsertElement`]).
@@ -14,32 +14,40 @@ pub fn escape_attr(value: &str) -> String {
 }
 
 impl Document {
+    /// `f` of the element `at` names, with its file's text; `None` when
+    /// `at` names nothing or its file does not parse. Every query here
+    /// reads the current text this way.
+    fn with_element<R>(
+        &self,
+        at: &ElemRef,
+        f: impl FnOnce(roxmltree::Node<'_, '_>, &SourceFile) -> R,
+    ) -> Option<R> {
+        let file = self.files.get(at.file)?;
+        let mut holder = String::new();
+        let p = parse(file, &mut holder).ok()?;
+        let n = find(&p, at).ok()?;
+        Some(f(n, file))
+    }
+
     /// The element children of `at` whose tag is `name` (case-insensitive,
     /// as the loader reads tags), in document order. Empty when `at` names
     /// nothing or its file does not parse.
     pub fn children(&self, at: &ElemRef, name: &str) -> Vec<ElemRef> {
-        let Some(file) = self.files.get(at.file) else {
-            return Vec::new();
-        };
-        let mut holder = String::new();
-        let Ok(p) = parse(file, &mut holder) else {
-            return Vec::new();
-        };
-        let Ok(n) = find(&p, at) else {
-            return Vec::new();
-        };
-        elements(n)
-            .enumerate()
-            .filter(|(_, c)| named(*c, name))
-            .map(|(i, _)| {
-                let mut steps = at.steps.clone();
-                steps.push(i);
-                ElemRef {
-                    file: at.file,
-                    steps,
-                }
-            })
-            .collect()
+        self.with_element(at, |n, _| {
+            elements(n)
+                .enumerate()
+                .filter(|(_, c)| named(*c, name))
+                .map(|(i, _)| {
+                    let mut steps = at.steps.clone();
+                    steps.push(i);
+                    ElemRef {
+                        file: at.file,
+                        steps,
+                    }
+                })
+                .collect()
+        })
+        .unwrap_or_default()
     }
 
     /// The control points of `group`'s curves — each `<translate>` with a
@@ -52,51 +60,50 @@ impl Document {
     /// `y`, `z`; the curve's `time` is another element's attribute and
     /// stays as written.
     pub fn curve_points(&self, group: &ElemRef) -> Vec<Vec<ElemRef>> {
-        let Some(file) = self.files.get(group.file) else {
-            return Vec::new();
-        };
-        let mut holder = String::new();
-        let Ok(p) = parse(file, &mut holder) else {
-            return Vec::new();
-        };
-        let Ok(g) = find(&p, group) else {
-            return Vec::new();
-        };
-        let at = |steps: &[usize]| ElemRef {
-            file: group.file,
-            steps: group.steps.iter().chain(steps).copied().collect(),
-        };
-        let timed = |n: roxmltree::Node| {
-            named(n, "translate")
-                && n.attributes()
-                    .any(|a| a.name().eq_ignore_ascii_case("time"))
-        };
-        let points = |n: roxmltree::Node, steps: &[usize]| -> Vec<ElemRef> {
-            elements(n)
-                .enumerate()
-                .filter(|(_, c)| named(*c, "point"))
-                .map(|(k, _)| {
-                    let mut s = steps.to_vec();
-                    s.push(k);
-                    at(&s)
-                })
-                .collect()
-        };
-        let mut curves = Vec::new();
-        for (i, c) in elements(g).enumerate() {
-            if timed(c) {
-                curves.push(points(c, &[i]));
-            } else if named(c, "transform") {
-                for (j, t) in elements(c).enumerate() {
-                    if timed(t) {
-                        curves.push(points(t, &[i, j]));
-                    }
+        self.with_element(group, |g, _| curves_of(g, group))
+            .unwrap_or_default()
+    }
+}
+
+/// The point lists of `g`'s timed translates ([`Document::curve_points`]);
+/// `group` names `g`.
+fn curves_of(g: roxmltree::Node<'_, '_>, group: &ElemRef) -> Vec<Vec<ElemRef>> {
+    let at = |steps: &[usize]| ElemRef {
+        file: group.file,
+        steps: group.steps.iter().chain(steps).copied().collect(),
+    };
+    let timed = |n: roxmltree::Node| {
+        named(n, "translate")
+            && n.attributes()
+                .any(|a| a.name().eq_ignore_ascii_case("time"))
+    };
+    let points = |n: roxmltree::Node, steps: &[usize]| -> Vec<ElemRef> {
+        elements(n)
+            .enumerate()
+            .filter(|(_, c)| named(*c, "point"))
+            .map(|(k, _)| {
+                let mut s = steps.to_vec();
+                s.push(k);
+                at(&s)
+            })
+            .collect()
+    };
+    let mut curves = Vec::new();
+    for (i, c) in elements(g).enumerate() {
+        if timed(c) {
+            curves.push(points(c, &[i]));
+        } else if named(c, "transform") {
+            for (j, t) in elements(c).enumerate() {
+                if timed(t) {
+                    curves.push(points(t, &[i, j]));
                 }
             }
         }
-        curves
     }
+    curves
+}
 
+impl Document {
     /// The first child of `at` named `name`, if any.
     pub fn child(&self, at: &ElemRef, name: &str) -> Option<ElemRef> {
         self.children(at, name).into_iter().next()
@@ -113,44 +120,34 @@ impl Document {
     /// The value of attribute `name` of `at` (unescaped; the name matched
     /// case-insensitively, as the loader does), if present.
     pub fn attr(&self, at: &ElemRef, name: &str) -> Option<String> {
-        let file = self.files.get(at.file)?;
-        let mut holder = String::new();
-        let p = parse(file, &mut holder).ok()?;
-        let n = find(&p, at).ok()?;
-        n.attributes()
-            .find(|a| a.name().eq_ignore_ascii_case(name))
-            .map(|a| a.value().to_string())
+        self.with_element(at, |n, _| {
+            n.attributes()
+                .find(|a| a.name().eq_ignore_ascii_case(name))
+                .map(|a| a.value().to_string())
+        })?
     }
 
     /// How attribute `name` of `at` is spelled in the file (the loader
     /// matches names case-insensitively; a `SetAttr` must use the written
     /// spelling or it adds a second attribute), if present.
     pub fn attr_spelling(&self, at: &ElemRef, name: &str) -> Option<String> {
-        let file = self.files.get(at.file)?;
-        let mut holder = String::new();
-        let p = parse(file, &mut holder).ok()?;
-        let n = find(&p, at).ok()?;
-        n.attributes()
-            .find(|a| a.name().eq_ignore_ascii_case(name))
-            .map(|a| a.name().to_string())
+        self.with_element(at, |n, _| {
+            n.attributes()
+                .find(|a| a.name().eq_ignore_ascii_case(name))
+                .map(|a| a.name().to_string())
+        })?
     }
 
     /// The element's tag name, if `at` names an element.
     pub fn tag(&self, at: &ElemRef) -> Option<String> {
-        let file = self.files.get(at.file)?;
-        let mut holder = String::new();
-        let p = parse(file, &mut holder).ok()?;
-        let n = find(&p, at).ok()?;
-        Some(n.tag_name().name().to_string())
+        self.with_element(at, |n, _| n.tag_name().name().to_string())
     }
 
     /// The 1-based line of the element's start (for messages and the panel).
     pub fn line_of(&self, at: &ElemRef) -> Option<u32> {
-        let file = self.files.get(at.file)?;
-        let mut holder = String::new();
-        let p = parse(file, &mut holder).ok()?;
-        let n = find(&p, at).ok()?;
-        Some(file.text[..n.range().start].matches('\n').count() as u32 + 1)
+        self.with_element(at, |n, file| {
+            file.text[..n.range().start].matches('\n').count() as u32 + 1
+        })
     }
 
     /// Applies several edits as one undo step (a light's position is three
