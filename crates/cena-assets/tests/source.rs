@@ -15,19 +15,7 @@ use cena_source::{Disk, Memory, Source};
 /// The scenes of the workspace and the course, loaded from the disk, and
 /// a memory holding every file of their folders.
 fn scenes_and_memory() -> (Vec<Scene>, Vec<PathBuf>, Memory) {
-    let root = std::fs::canonicalize(cena_testkit::workspace_root()).expect("the workspace");
-    let mut dirs = vec![
-        root.join("scenes"),
-        root.join("tests/bad"),
-        root.join("tests/lenient"),
-    ];
-    if let Some(course) = cena_testkit::course_if_present() {
-        dirs.push(std::fs::canonicalize(course).expect("the course folder"));
-    }
-    let mut files = Vec::new();
-    for dir in dirs {
-        files.extend(cena_testkit::files_under(&dir));
-    }
+    let files = cena_testkit::input_corpus();
     let scenes = files
         .iter()
         .filter(|f| f.extension().is_some_and(|x| x.eq_ignore_ascii_case("xml")))

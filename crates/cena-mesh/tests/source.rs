@@ -18,19 +18,7 @@ use serde_json::{Value, json};
 /// The files of the workspace's scenes, bad and lenient inputs, and of the
 /// course when it is here, with a memory holding them all.
 fn workspace_files() -> (Vec<PathBuf>, Memory) {
-    let root = std::fs::canonicalize(cena_testkit::workspace_root()).expect("the workspace");
-    let mut dirs = vec![
-        root.join("scenes"),
-        root.join("tests/bad"),
-        root.join("tests/lenient"),
-    ];
-    if let Some(course) = cena_testkit::course_if_present() {
-        dirs.push(std::fs::canonicalize(course).expect("the course folder"));
-    }
-    let mut files = Vec::new();
-    for dir in dirs {
-        files.extend(cena_testkit::files_under(&dir));
-    }
+    let files = cena_testkit::input_corpus();
     let memory = files
         .iter()
         .map(|f| (f, std::fs::read(f).expect("readable")))

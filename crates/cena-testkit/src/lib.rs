@@ -140,6 +140,24 @@ pub fn files_under(dir: &Path) -> Vec<PathBuf> {
     out
 }
 
+/// Every file of the repository's input corpus — `scenes/`, `tests/bad/`,
+/// `tests/lenient/` — and of the course when it is here (without a skip:
+/// the callers run on the rest), as canonical paths, sorted by folder.
+pub fn input_corpus() -> Vec<PathBuf> {
+    let root = workspace_root()
+        .canonicalize()
+        .expect("the workspace root exists");
+    let mut dirs = vec![
+        root.join("scenes"),
+        root.join("tests/bad"),
+        root.join("tests/lenient"),
+    ];
+    if let Some(course) = course_if_present() {
+        dirs.push(course.canonicalize().expect("the course folder exists"));
+    }
+    dirs.iter().flat_map(|d| files_under(d)).collect()
+}
+
 /// The official course folder, or `None` after [`Need::Course`] said that
 /// the caller skips (or failed the test under `CENA_REQUIRE_COURSE`).
 #[track_caller]
