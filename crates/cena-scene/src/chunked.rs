@@ -220,6 +220,26 @@ impl Children<'_, '_, '_> {
         }
     }
 
+    /// Runs `f` on every child but the groups and includes, in order, with
+    /// its lower-case tag; returns the indices of the groups and includes,
+    /// which each dialect reads afterwards with its own `groups_of`.
+    pub fn others(
+        &self,
+        cx: &mut Cx,
+        mut f: impl FnMut(&mut Cx, &str, XNode) -> Result<(), SceneError>,
+    ) -> Result<Vec<usize>, SceneError> {
+        let mut groups = Vec::new();
+        for i in 0..self.len() {
+            let name = self.tag(i);
+            if matches!(&*name, "group" | "input") {
+                groups.push(i);
+                continue;
+            }
+            self.with(cx, i, |cx, c| f(cx, &name, c))?;
+        }
+        Ok(groups)
+    }
+
     /// Runs `f` on child `i`, with `cx`'s offsets set to where the child
     /// is in the file.
     pub fn with(

@@ -26,26 +26,16 @@ pub(crate) fn scene(
 ) -> Result<(), SceneError> {
     cx.known_attrs(root, &[]);
     let kids = chunked::children(cx, root, outline);
-    let mut groups = Vec::new();
-    for i in 0..kids.len() {
-        let name = kids.tag(i);
-        if matches!(&*name, "group" | "input") {
-            groups.push(i);
-            continue;
+    let groups = kids.others(cx, |cx, name, c| {
+        match name {
+            "lights" => lights(cx, c, &mut parts.lights)?,
+            "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
+            "camera" => parts.camera = Some(common::camera(cx, c, Camera::ORBIT_2021)?),
+            "window" => parts.window = Some(common::window(cx, c)?),
+            _ => cx.unknown_element(c, "scene", "group, lights, skybox, camera, window or input"),
         }
-        kids.with(cx, i, |cx, c| {
-            match &*name {
-                "lights" => lights(cx, c, &mut parts.lights)?,
-                "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
-                "camera" => parts.camera = Some(common::camera(cx, c, Camera::ORBIT_2021)?),
-                "window" => parts.window = Some(common::window(cx, c)?),
-                _ => {
-                    cx.unknown_element(c, "scene", "group, lights, skybox, camera, window or input")
-                }
-            }
-            Ok(())
-        })?;
-    }
+        Ok(())
+    })?;
     kids.each(cx, &groups, |cx, g| groups_of(cx, [g], None))?;
     Ok(())
 }

@@ -22,28 +22,18 @@ pub(crate) fn world(
 ) -> Result<(), SceneError> {
     cx.known_attrs(root, &[]);
     let kids = chunked::children(cx, root, outline);
-    let mut groups = Vec::new();
-    for i in 0..kids.len() {
-        let name = kids.tag(i);
-        if matches!(&*name, "group" | "input") {
-            groups.push(i);
-            continue;
-        }
-        kids.with(cx, i, |cx, c| {
-            match &*name {
-                "window" => parts.window = Some(common::window(cx, c)?),
-                "camera" => {
-                    parts.camera = Some(common::camera(cx, c, crate::model::Camera::WORLD_DEFAULT)?)
-                }
-                "lights" => lights(cx, c, &mut parts.lights)?,
-                "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
-                _ => {
-                    cx.unknown_element(c, "world", "window, camera, lights, skybox, group or input")
-                }
+    let groups = kids.others(cx, |cx, name, c| {
+        match name {
+            "window" => parts.window = Some(common::window(cx, c)?),
+            "camera" => {
+                parts.camera = Some(common::camera(cx, c, crate::model::Camera::WORLD_DEFAULT)?)
             }
-            Ok(())
-        })?;
-    }
+            "lights" => lights(cx, c, &mut parts.lights)?,
+            "skybox" => common::set_skybox(cx, c, &mut parts.skybox)?,
+            _ => cx.unknown_element(c, "world", "window, camera, lights, skybox, group or input"),
+        }
+        Ok(())
+    })?;
     if parts.camera.is_none() {
         let span = cx.span(root);
         cx.warn(
