@@ -157,10 +157,7 @@ fn groups_are_inserted_deleted_and_duplicated_on_their_own_lines() {
     let dir = tempfile::tempdir().unwrap();
     let path = write(dir.path(), "w.xml", WORLD);
     let mut doc = Document::load(&path).unwrap();
-    let root = ElemRef {
-        file: 0,
-        steps: vec![],
-    };
+    let root = Document::root(0);
     doc.apply(Edit::InsertGroup {
         parent: root.clone(),
         index: 99,
@@ -274,10 +271,7 @@ fn crlf_files_stay_crlf() {
     })
     .unwrap();
     doc.apply(Edit::InsertGroup {
-        parent: ElemRef {
-            file: 0,
-            steps: vec![],
-        },
+        parent: Document::root(0),
         index: 0,
         name: None,
     })
@@ -371,10 +365,7 @@ fn a_change_on_disk_is_seen_before_a_save_overwrites_it() {
     let mut doc = Document::load(&path).unwrap();
     assert!(doc.changed_on_disk().is_empty());
     doc.apply(Edit::InsertGroup {
-        parent: ElemRef {
-            file: 0,
-            steps: vec![],
-        },
+        parent: Document::root(0),
         index: 0,
         name: None,
     })

@@ -4,7 +4,7 @@
 
 mod common;
 
-use cena_edit::{Document, Edit, ElemRef, StaticTransform};
+use cena_edit::{Document, Edit, StaticTransform};
 use cena_scene::{NodeId, Transform};
 use common::{load, write};
 use glam::Vec3;
@@ -128,10 +128,7 @@ fn run(text: &str, ops: &[Op]) {
                 let i = i % (all.len() + 1);
                 let parent = if i == all.len() {
                     model.push(new);
-                    ElemRef {
-                        file: 0,
-                        steps: vec![],
-                    }
+                    Document::root(0)
                 } else {
                     at(&mut model, &all[i]).kids.push(new);
                     groups[i].clone()

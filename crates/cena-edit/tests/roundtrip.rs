@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use cena_edit::{Document, Edit, ElemRef};
+use cena_edit::{Document, Edit};
 use cena_scene::LoadOptions;
 
 fn xml_files(dir: &Path, out: &mut Vec<PathBuf>) {
@@ -60,10 +60,7 @@ fn round_trip(files: &[PathBuf], only_loadable: bool) -> usize {
             "{}",
             path.display()
         );
-        let root = ElemRef {
-            file: 0,
-            steps: vec![],
-        };
+        let root = Document::root(0);
         let edit = Edit::SetAttr {
             at: root,
             name: "cena-edit-probe".into(),
