@@ -3,29 +3,18 @@
 //! URI, external file) and wrap modes, and the mapping onto cena's
 //! fixed-function material.
 
+mod common;
+
+use common::quad;
+
 use std::path::Path;
 
 use cena_mesh::formats::{
     GlbBuilder, GlbGeometry, TextureWrap, read_gltf, read_gltf_parts, shininess_for_roughness,
     uv_matrix,
 };
-use cena_mesh::{Mesh, Primitives, Vertex};
 use glam::{Vec2, Vec3};
 use serde_json::{Value, json};
-
-/// A quad facing +Z with cena UVs (t up): (0, 0) at its bottom left.
-fn quad(x0: f32, x1: f32) -> Mesh {
-    let n = [0.0, 0.0, 1.0];
-    Mesh {
-        vertices: vec![
-            Vertex::new([x0, -0.5, 0.0], n, [0.0, 0.0]),
-            Vertex::new([x1, -0.5, 0.0], n, [1.0, 0.0]),
-            Vertex::new([x1, 0.5, 0.0], n, [1.0, 1.0]),
-            Vertex::new([x0, 0.5, 0.0], n, [0.0, 1.0]),
-        ],
-        primitives: Primitives::Triangles(vec![0, 1, 2, 0, 2, 3]),
-    }
-}
 
 fn primitive(g: GlbGeometry, material: Option<usize>) -> Value {
     let mut p = json!({"attributes": {"POSITION": g.position, "NORMAL": g.normal,

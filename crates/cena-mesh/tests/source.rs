@@ -4,6 +4,10 @@
 //! workspace (scenes, bad inputs, lenient inputs) and the course, and
 //! `.gltf` files whose buffers and images are files beside them.
 
+mod common;
+
+use common::quad;
+
 use std::path::{Path, PathBuf};
 
 use cena_mesh::formats::{
@@ -11,7 +15,7 @@ use cena_mesh::formats::{
     read_gltf_posed_from,
 };
 use cena_mesh::patch::{parse_patch_file, parse_patch_file_from};
-use cena_mesh::{Mesh, Primitives, Vertex, read_model, read_model_from};
+use cena_mesh::{read_model, read_model_from};
 use cena_source::{Memory, Source};
 use serde_json::{Value, json};
 
@@ -69,20 +73,6 @@ fn every_model_and_patch_reads_the_same_from_memory_as_from_disk() {
         models > 40 && failed > 30,
         "{models} models, {failed} failed"
     );
-}
-
-/// A quad facing +Z from `x0` to `x1`.
-fn quad(x0: f32, x1: f32) -> Mesh {
-    let n = [0.0, 0.0, 1.0];
-    Mesh {
-        vertices: vec![
-            Vertex::new([x0, -0.5, 0.0], n, [0.0, 0.0]),
-            Vertex::new([x1, -0.5, 0.0], n, [1.0, 0.0]),
-            Vertex::new([x1, 0.5, 0.0], n, [1.0, 1.0]),
-            Vertex::new([x0, 0.5, 0.0], n, [0.0, 1.0]),
-        ],
-        primitives: Primitives::Triangles(vec![0, 1, 2, 0, 2, 3]),
-    }
 }
 
 fn png(rgba: [u8; 4]) -> Vec<u8> {
