@@ -6,7 +6,7 @@
 //! is missing the test prints one `skipping: …` line and returns, unless
 //! the resource's `CENA_REQUIRE_*` variable is set: then the test fails,
 //! naming what is missing and the variable that demanded it. CI sets all
-//! three (`.ci/run`), so a broken adapter, a missing Xvfb or a wrong
+//! four (`.ci/run`), so a broken adapter, a missing Xvfb or a wrong
 //! `CENA_SHARED` cannot pass there as "skipped".
 //!
 //! | need | variable | what counts as present |
@@ -14,6 +14,7 @@
 //! | [`Need::Gpu`] | `CENA_REQUIRE_GPU` | an adapter opens (lavapipe or llvmpipe is enough), with the capabilities the test asks for |
 //! | [`Need::Display`] | `CENA_REQUIRE_DISPLAY` | `DISPLAY` is set, or Xvfb can be started |
 //! | [`Need::Course`] | `CENA_REQUIRE_COURSE` | `$CENA_SHARED/course` (default `../shared/course`) holds the file |
+//! | [`Need::Browser`] | `CENA_REQUIRE_BROWSER` | the browser build (`web/dist`, from `scripts/build-web.sh`), node with `web/tests/node_modules` (`npm ci`), and chromium |
 //!
 //! A variable demands its resource when it is set to anything but the
 //! empty string or `0`.
@@ -35,6 +36,9 @@ pub enum Need {
     Display,
     /// The official course files under `CENA_SHARED`.
     Course,
+    /// The browser build, node with puppeteer-core, and a chromium to
+    /// drive: the browser test's tools, which `.ci/run` installs.
+    Browser,
 }
 
 impl Need {
@@ -44,6 +48,7 @@ impl Need {
             Need::Gpu => "CENA_REQUIRE_GPU",
             Need::Display => "CENA_REQUIRE_DISPLAY",
             Need::Course => "CENA_REQUIRE_COURSE",
+            Need::Browser => "CENA_REQUIRE_BROWSER",
         }
     }
 
@@ -74,6 +79,7 @@ impl Need {
             Need::Gpu => "a GPU adapter",
             Need::Display => "a display",
             Need::Course => "the course files",
+            Need::Browser => "the browser build and chromium",
         }
     }
 
