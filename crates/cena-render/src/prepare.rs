@@ -172,6 +172,21 @@ impl FramePrep {
         let Some(size) = wgpu::BufferSize::new(bytes) else {
             return;
         };
+        let writer = RawWriter {
+            groups: &self.group_table.groups,
+            lods,
+            instances,
+        };
+        if gpu.info.backend == wgpu::Backend::BrowserWebGpu {
+            // The browser's WebGPU maps a recalled chunk only once the page
+            // yields to its event loop, and `getMappedRange` on a chunk the
+            // belt took back before then fails: the queue's own staging
+            // copy has no such wait.
+            if let Some(mut view) = gpu.queue.write_buffer_with(&self.instance_buf, 0, size) {
+                writer.write_all(view.slice(..).into_chunks::<RAW_SIZE>().0, total);
+            }
+            return;
+        }
         // Runs the map callbacks of chunks the GPU has finished copying, so
         // they return to the belt instead of new ones being made (a
         // benchmark that never draws would otherwise never poll).
@@ -188,11 +203,6 @@ impl FramePrep {
         {
             let mut view = belt.write_buffer(&mut encoder, &self.instance_buf, 0, size);
             let slots = view.slice(..).into_chunks::<RAW_SIZE>().0;
-            let writer = RawWriter {
-                groups: &self.group_table.groups,
-                lods,
-                instances,
-            };
             writer.write_all(slots, total);
         }
         belt.finish();
