@@ -17,7 +17,7 @@ mod text;
 mod threed_read;
 mod threed_write;
 
-use std::io::{BufWriter, Write};
+use std::io::BufWriter;
 use std::path::Path;
 
 use cena_source::{Disk, Source};
@@ -134,12 +134,23 @@ pub fn write_model(path: &Path, mesh: &Mesh) -> Result<(), MeshError> {
         }
         Some(f) => f,
     };
-    write_atomic(path, |w| match format {
+    write_atomic(path, |w| encode_model(format, mesh, w))
+}
+
+/// Writes a model in `format` to any writer: a file ([`write_model`]) or
+/// memory, where the browser keeps the models it generates. `.gltf` is
+/// written as `.glb`, the self-contained form.
+pub fn encode_model(
+    format: ModelFormat,
+    mesh: &Mesh,
+    w: &mut impl std::io::Write,
+) -> std::io::Result<()> {
+    match format {
         ModelFormat::ThreeD => write_3d(mesh, w),
         ModelFormat::Obj => write_obj(mesh, w),
         ModelFormat::Ply => write_ply(mesh, w),
         ModelFormat::Glb | ModelFormat::Gltf => w.write_all(&mesh_to_glb(mesh)),
-    })
+    }
 }
 
 /// Runs `fill` on a buffered temporary file next to `path`, then renames it
