@@ -6,13 +6,16 @@
 //
 //   node web/tests/browser.mjs --out DIR [--backend webgl2|webgpu|auto]
 //        [--folder COURSE_TEST_FOLDER] [--pick SCENE.xml] [--broken BROKEN_FOLDER]
+//        [--frames N]
 //
 // Steps: 1. the demo at ?time=30&paused; 2. its first frame, screenshot
 // DIR/web-demo-BACKEND.png; 3. (in Rust) compared with cena render;
 // 4. --folder uploaded through the page's own folder input, --pick chosen in
 // its scene list, screenshot DIR/web-course-BACKEND.png; 5. --broken
 // uploaded the same way, the text of #messages recorded. Everything the
-// page said goes to DIR/web-BACKEND.json. Exits 1 when a step fails.
+// page said goes to DIR/web-BACKEND.json. With --frames N the demo must
+// draw N frames without an error before the screenshot (a fault that shows
+// only after the first frames). Exits 1 when a step fails.
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -29,7 +32,7 @@ function args() {
   const argv = process.argv.slice(2);
   for (let i = 0; i < argv.length; i += 2) {
     const key = argv[i].replace(/^--/, '');
-    if (!['out', 'backend', 'folder', 'pick', 'broken'].includes(key) || argv[i + 1] === undefined) {
+    if (!['out', 'backend', 'folder', 'pick', 'broken', 'frames'].includes(key) || argv[i + 1] === undefined) {
       console.error(`unknown or incomplete argument ${argv[i]}`);
       process.exit(2);
     }
@@ -119,8 +122,17 @@ async function run(opt) {
     const t0 = Date.now();
     await page.goto(`${base}/?time=30&paused${param}`);
     let d = await waitForScene(page, 0);
-    report.demo = { ...d, wallMs: Date.now() - t0, messages: await messages(page) };
-    if (d.error) throw new Error(`the demo did not load: ${d.error}`);
+    const wallMs = Date.now() - t0;
+    if (opt.frames && !d.error) {
+      await page.waitForFunction(
+        (n) => Number(document.body.dataset.frames) >= n || document.body.dataset.error,
+        { timeout: timeoutMs, polling: 50 },
+        Number(opt.frames),
+      );
+      d = await data(page);
+    }
+    report.demo = { ...d, wallMs, messages: await messages(page) };
+    if (d.error) throw new Error(`the demo failed: ${d.error}`);
     const shot = (name) => path.join(opt.out, `web-${name}-${opt.backend}.png`);
     await (await page.$('#cena')).screenshot({ path: shot('demo') });
     // Step 4: a course folder through the page's own input.
