@@ -11,14 +11,10 @@
 //! same for every test, and nothing is tuned per test: a miss is a bug to
 //! find in the geometry, the camera, the transforms or the lighting.
 
-mod commands;
 mod discover;
 mod evaluate;
-mod pairing;
 mod prepare;
-mod reorder;
 mod report;
-mod scripts;
 mod timefit;
 
 use std::path::{Path, PathBuf};

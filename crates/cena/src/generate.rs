@@ -3,15 +3,14 @@
 //! format the output's extension names.
 
 mod help;
-mod parse;
 
 use std::path::{Path, PathBuf};
 
+use cena_kit::WordsError;
 use cena_mesh::shape::UvLayout;
-use cena_mesh::{DEFAULT_VERTEX_LIMIT, Mesh, MeshError, write_model};
+use cena_mesh::{DEFAULT_VERTEX_LIMIT, Mesh, write_model};
 
 pub use help::HELP;
-pub use parse::parse_shape;
 
 use crate::UsageError;
 
@@ -119,13 +118,13 @@ pub fn build_primitive(args: &[String]) -> anyhow::Result<Mesh> {
     build_limited(args, UvLayout::default(), Some(DEFAULT_VERTEX_LIMIT))
 }
 
+/// The generator's words into a mesh ([`cena_kit::build_mesh`], a patch
+/// file read from the disk); bad words are a [`UsageError`], so the
+/// binaries' messages and exit codes are the grammar's.
 fn build_limited(args: &[String], layout: UvLayout, limit: Option<u64>) -> anyhow::Result<Mesh> {
-    let shape = parse_shape(args)?;
-    shape.build_with(layout, limit).map_err(|e| match e {
-        MeshError::InvalidParameter { .. } | MeshError::TooLarge { .. } => {
-            UsageError(format!("{}: {e}", args[0])).into()
-        }
-        other => anyhow::Error::new(other),
+    cena_kit::build_mesh(&cena_source::Disk, args, layout, limit).map_err(|e| match e {
+        WordsError::Usage(message) => UsageError(message).into(),
+        WordsError::Mesh(e) => anyhow::Error::new(e),
     })
 }
 

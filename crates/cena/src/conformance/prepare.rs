@@ -3,17 +3,15 @@
 //! names, and the models made there by our own generator from the commands
 //! in the test's script and the XML's comments.
 
-use std::collections::HashSet;
 use std::path::{Component, Path, PathBuf};
 
 use anyhow::{Context, anyhow};
+use cena_kit::{GeneratorCommand, How};
+use cena_mesh::{Mesh, ModelFormat};
 use cena_scene::{FileRef, LoadOptions};
+use cena_source::Disk;
 
-use super::commands::{self, GeneratorCommand};
 use super::discover::TestCase;
-use super::pairing::{self, ModelRef};
-use super::reorder::{self, Checked};
-use super::scripts;
 
 /// A test ready to render.
 #[derive(Debug, Clone)]
@@ -25,12 +23,12 @@ pub struct Prepared {
 }
 
 /// Copies `case`'s scene and files into `out_dir/<name>/` and generates its
-/// models there, with the commands of its scripts and comments (see
-/// [`super::pairing`] for which command makes which model).
+/// models there, with the commands of its scripts and comments: which
+/// command makes which model, and making it, are [`cena_kit`]'s, the steps
+/// the browser takes for a model its files lack.
 pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
     let dir = out_dir.join(&case.name);
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let src_dir = case.xml.parent().unwrap_or(Path::new("."));
     let bytes =
         std::fs::read(&case.xml).with_context(|| format!("cannot read {}", case.xml.display()))?;
     let text = String::from_utf8_lossy(&bytes);
@@ -53,60 +51,23 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
     let scene_dir = (0..above).fold(dir.clone(), |d, _| d.join("scene"));
     let xml = scene_dir.join(file_name);
     copy(&case.xml, &xml)?;
-    let mut notes = Vec::new();
-    let mut comments = commands::extract(&text);
-    for c in &mut comments {
-        c.origin = case.xml.clone();
-    }
-    let mut models: Vec<(PathBuf, &FileRef, ModelRef)> = Vec::new();
-    let mut made = HashSet::new();
+    // Every model's place in the working folder, checked before any is made.
     for mesh in &scene.meshes {
-        let dest = dest_in(&scene_dir, &dir, mesh)?;
-        if made.insert(dest.clone()) {
-            let model = ModelRef {
-                written: mesh.written.clone(),
-                line: mesh.span.line as usize,
-                col: mesh.span.col as usize,
-            };
-            models.push((dest, mesh, model));
-        }
+        dest_in(&scene_dir, &dir, mesh)?;
     }
-    let script = script_commands(&case.xml, &models, &mut notes);
-    let refs: Vec<ModelRef> = models.iter().map(|(_, _, m)| m.clone()).collect();
-    let pairings = pairing::pair(&refs, &script, &comments);
-    for ((dest, mesh, _), pairing) in models.iter().zip(pairings) {
-        notes.extend(pairing.notes);
-        match pairing.command {
-            Some(cmd) => {
-                if let Some(n) = &cmd.note {
-                    notes.push(format!("{}: {n}", cmd.at()));
-                }
-                generate(&cmd, dest, src_dir, &mut notes)?;
+    let plan = cena_kit::plan(&Disk, &scene, &text);
+    let mut notes = plan.notes;
+    for model in plan.models {
+        let dest = dest_in(&scene_dir, &dir, &model.file)?;
+        notes.extend(model.notes);
+        match model.how {
+            How::Command(cmd) => {
+                let mesh = cena_kit::make(&Disk, &cmd, &plan.dir, &mut notes)
+                    .map_err(anyhow::Error::new)?;
+                write(&cmd, &mesh, &dest)?;
             }
-            None if mesh.path.is_file() => copy(&mesh.path, dest)?,
-            None => {
-                let by_name = commands::from_file_name(
-                    &mesh.written,
-                    mesh.span.line as usize,
-                    mesh.span.col as usize,
-                );
-                if let Some(mut cmd) = by_name {
-                    cmd.origin = mesh.span.file.to_path_buf();
-                    if let Some(n) = &cmd.note {
-                        notes.push(format!("{}: {n}", cmd.at()));
-                    }
-                    generate(&cmd, dest, src_dir, &mut notes)?;
-                    continue;
-                }
-                return Err(anyhow!(
-                    "{}:{}:{}: model {} has no generator command in the comments or a script, \
-                     no file, and a name that spells none",
-                    mesh.span.file.display(),
-                    mesh.span.line,
-                    mesh.span.col,
-                    mesh.written
-                ));
-            }
+            How::InSource => copy(&model.file.path, &dest)?,
+            How::Unmade(e) => return Err(anyhow::Error::new(e)),
         }
     }
     for file in scene.textures.iter().chain(&extra_sources(&scene)) {
@@ -117,43 +78,6 @@ pub fn prepare(case: &TestCase, out_dir: &Path) -> anyhow::Result<Prepared> {
         }
     }
     Ok(Prepared { xml, notes })
-}
-
-/// The generator commands of the test's scripts. The test's own script
-/// (`test_N_M.sh`, `.bat`, `.cmd`) counts whole; a Makefile serves the
-/// whole folder, so only its commands that write one of this scene's
-/// models by name count.
-fn script_commands(
-    xml: &Path,
-    models: &[(PathBuf, &FileRef, ModelRef)],
-    notes: &mut Vec<String>,
-) -> Vec<GeneratorCommand> {
-    let mut out = Vec::new();
-    for path in scripts::scripts_for(xml) {
-        let cmds = match scripts::read_script(&path) {
-            Ok(c) => c,
-            Err(e) => {
-                notes.push(format!("{}: cannot read it: {e}", path.display()));
-                continue;
-            }
-        };
-        let is_makefile = path.file_name().is_some_and(|n| {
-            n.to_string_lossy()
-                .to_ascii_lowercase()
-                .ends_with("makefile")
-        });
-        let name = |s: &str| {
-            let s = s.replace('\\', "/").to_ascii_lowercase();
-            s.rsplit('/').next().unwrap_or(&s).to_string()
-        };
-        out.extend(cmds.into_iter().filter(|c| {
-            !is_makefile
-                || models
-                    .iter()
-                    .any(|(_, _, m)| name(&m.written) == name(&c.output))
-        }));
-    }
-    out
 }
 
 /// Included scene files other than the test itself, as file references.
@@ -225,67 +149,24 @@ fn dest_in(scene_dir: &Path, dir: &Path, file: &FileRef) -> anyhow::Result<PathB
     }
 }
 
-/// Runs one generator command with the output redirected to `dest` and any
-/// `.patch` file resolved from the test's folder upwards, its numbers put
-/// in order first if they are in the wrong one (see [`super::reorder`]).
-fn generate(
-    cmd: &GeneratorCommand,
-    dest: &Path,
-    src_dir: &Path,
-    notes: &mut Vec<String>,
-) -> anyhow::Result<()> {
-    let at = || format!("{}:{}:{}", cmd.origin.display(), cmd.line, cmd.col);
-    let last = cmd.words.len() - 1;
-    let mut params = cmd.words[..last].to_vec();
-    for w in &mut params {
-        if w.to_ascii_lowercase().ends_with(".patch") {
-            let found = commands::find_patch(w, src_dir).ok_or_else(|| {
-                anyhow!(
-                    "{}: patch file {w} not found in {} or any folder above it",
-                    at(),
-                    src_dir.display()
-                )
-            })?;
-            *w = found.to_string_lossy().into_owned();
-        }
-    }
-    match reorder::check(&params) {
-        Checked::Valid => {}
-        Checked::Reordered { params: fixed, why } => {
-            // As written, the patch file as the command names it.
-            let mut shown: Vec<String> = fixed.clone();
-            for (i, w) in shown.iter_mut().enumerate() {
-                if w.to_ascii_lowercase().ends_with(".patch") {
-                    *w = cmd.words[i].clone();
-                }
-            }
-            notes.push(format!(
-                "{}: `{}` is refused ({why}); the only valid order of its numbers, \
-                 `generator {} {}`, is used",
-                cmd.at(),
-                cmd.spelled(),
-                shown.join(" "),
-                cmd.output
-            ));
-            params = fixed;
-        }
-        Checked::Invalid { why, valid_orders } => {
-            let orders = if valid_orders > 1 {
-                format!(" ({valid_orders} orders of its numbers would be valid, so none is chosen)")
-            } else {
-                String::new()
-            };
-            return Err(anyhow!("{}: `{}`: {why}{orders}", at(), cmd.spelled()));
-        }
-    }
+/// Writes the mesh `cmd` made to `dest`, in the format its extension
+/// names, as the `generator` binary would with `dest` as its output; an
+/// error starts with the command's place and words.
+fn write(cmd: &GeneratorCommand, mesh: &Mesh, dest: &Path) -> anyhow::Result<()> {
+    let context = || format!("{}: {}", cmd.place(), cmd.spelled());
     if let Some(parent) = dest.parent() {
         std::fs::create_dir_all(parent)?;
     }
-    let mut words = params;
-    words.push(dest.to_string_lossy().into_owned());
-    crate::generate::generate_from_args(&words, false)
-        .with_context(|| format!("{}: {}", at(), cmd.spelled()))?;
-    Ok(())
+    if matches!(ModelFormat::from_path(dest), Some(ModelFormat::Gltf) | None) {
+        return Err(anyhow!(
+            "OUT '{}': the output file must end in .3d, .obj, .ply or .glb",
+            dest.display()
+        ))
+        .with_context(context);
+    }
+    cena_mesh::write_model(dest, mesh)
+        .map_err(anyhow::Error::new)
+        .with_context(context)
 }
 
 fn copy(from: &Path, to: &Path) -> anyhow::Result<()> {

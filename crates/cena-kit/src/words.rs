@@ -1,12 +1,30 @@
-//! The course command lines, word by word. Every error names the argument
-//! and says what is allowed, in one line.
+//! The course command lines, word by word: the generator's grammar, the
+//! words after `generator` (no output file) into a [`Shape`]. Every error
+//! names the argument and says what is allowed, in one line. The `generator`
+//! binary, `cena generate`, conformance and the browser all read words here,
+//! so they accept and refuse the same commands with the same messages.
 
 use std::path::Path;
 
-use cena_mesh::Shape;
-use cena_mesh::patch::parse_patch_file;
+use cena_mesh::patch::parse_patch_file_from;
+use cena_mesh::shape::UvLayout;
+use cena_mesh::{Mesh, MeshError, Shape};
+use cena_source::Source;
 
-use crate::UsageError;
+/// Why the generator's words make no shape.
+#[derive(Debug, thiserror::Error)]
+pub enum WordsError {
+    /// The words are wrong: a primitive, a parameter or their number. The
+    /// message is one line naming the argument and what is allowed (the
+    /// `generator` binary prints it as a usage error).
+    #[error("{0}")]
+    Usage(String),
+    /// The words are right but the mesh is not: a `.patch` file that cannot
+    /// be read or parsed (the message names its file, line and column), or
+    /// a build that failed for another reason.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+}
 
 const PRIMITIVES: &str = "plane, box, sphere, cone, cylinder, torus, ring, patch or bezier";
 
@@ -26,14 +44,14 @@ fn not_a_number(word: &str) -> String {
 
 /// A size: a finite number greater than 0 (or, with `zero_ok`, 0 or more)
 /// that an `f32` holds as a normal float.
-fn size_in(primitive: &str, name: &str, word: &str, zero_ok: bool) -> Result<f32, UsageError> {
+fn size_in(primitive: &str, name: &str, word: &str, zero_ok: bool) -> Result<f32, WordsError> {
     let allowed = if zero_ok {
         "a number, 0 or more"
     } else {
         "a number greater than 0"
     };
     let fail = |why: &str| {
-        UsageError(format!(
+        WordsError::Usage(format!(
             "{primitive}: {name} must be {allowed}, got '{word}', {why}"
         ))
     };
@@ -52,12 +70,12 @@ fn size_in(primitive: &str, name: &str, word: &str, zero_ok: bool) -> Result<f32
     }
     let v32 = v as f32;
     if !v32.is_finite() {
-        Err(UsageError(format!(
+        Err(WordsError::Usage(format!(
             "{primitive}: {name} must be {allowed} and at most about 3.4e38, got '{word}', which is too large"
         )))
     } else if v32 < f32::MIN_POSITIVE {
         // Subnormal or zero as a float: every vertex would be 0.
-        Err(UsageError(format!(
+        Err(WordsError::Usage(format!(
             "{primitive}: {name} must be at least about 1.2e-38, got '{word}', which is too small"
         )))
     } else {
@@ -65,20 +83,20 @@ fn size_in(primitive: &str, name: &str, word: &str, zero_ok: bool) -> Result<f32
     }
 }
 
-fn size(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
+fn size(primitive: &str, name: &str, word: &str) -> Result<f32, WordsError> {
     size_in(primitive, name, word, false)
 }
 
 /// [`size`] that also takes 0 (a ring's RIN: 0 makes a disc).
-fn size_or_zero(primitive: &str, name: &str, word: &str) -> Result<f32, UsageError> {
+fn size_or_zero(primitive: &str, name: &str, word: &str) -> Result<f32, WordsError> {
     size_in(primitive, name, word, true)
 }
 
 /// A count: a whole number of at least `min` that a `u32` holds. `10.0` is
 /// a whole number too, as students often write it.
-fn count(primitive: &str, name: &str, word: &str, min: u32) -> Result<u32, UsageError> {
+fn count(primitive: &str, name: &str, word: &str, min: u32) -> Result<u32, WordsError> {
     let fail = |why: &str| {
-        UsageError(format!(
+        WordsError::Usage(format!(
             "{primitive}: {name} must be a whole number of at least {min}, got '{word}', {why}"
         ))
     };
@@ -123,7 +141,7 @@ fn count(primitive: &str, name: &str, word: &str, min: u32) -> Result<u32, Usage
 
 /// Too few or too many parameters: `expected` is how many the forms take,
 /// smallest first (e.g. `[2, 3, 4]` for `box`).
-fn arity(primitive: &str, usage: &str, got: usize, expected: &[usize]) -> UsageError {
+fn arity(primitive: &str, usage: &str, got: usize, expected: &[usize]) -> WordsError {
     let (lo, hi) = (expected[0], expected[expected.len() - 1]);
     let which = if got < lo { "too few" } else { "too many" };
     let want = match expected {
@@ -132,17 +150,20 @@ fn arity(primitive: &str, usage: &str, got: usize, expected: &[usize]) -> UsageE
         _ => format!("{lo} to {hi}"),
     };
     let plural = if got == 1 { "" } else { "s" };
-    UsageError(format!(
+    WordsError::Usage(format!(
         "{primitive}: {which} parameters before the output file ({got} parameter{plural}, expected {want}); usage: generator {primitive} {usage} OUT"
     ))
 }
 
 /// Parses `primitive params...` (no output file) into a [`Shape`]. For
-/// `patch`/`bezier` the patch file is read here; its errors name the file,
-/// line and column.
-pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
+/// `patch`/`bezier` the patch file is read here, from `source` (the disk,
+/// or the files dropped on a web page); its errors name the file, line and
+/// column.
+pub fn parse_shape(source: &dyn Source, args: &[String]) -> Result<Shape, WordsError> {
     let Some((name, p)) = args.split_first() else {
-        return Err(UsageError(format!("expected a primitive: {PRIMITIVES}")).into());
+        return Err(WordsError::Usage(format!(
+            "expected a primitive: {PRIMITIVES}"
+        )));
     };
     let prim = name.to_ascii_lowercase();
     let n = p.len();
@@ -157,7 +178,7 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
                     1
                 },
             },
-            _ => return Err(arity(prim, "LENGTH [DIVISIONS]", n, &[1, 2]).into()),
+            _ => return Err(arity(prim, "LENGTH [DIVISIONS]", n, &[1, 2])),
         },
         "box" => match n {
             2 => {
@@ -180,14 +201,17 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
                 },
             },
             _ => {
-                return Err(
-                    arity(prim, "LENGTH DIVISIONS | X Y Z [DIVISIONS]", n, &[2, 3, 4]).into(),
-                );
+                return Err(arity(
+                    prim,
+                    "LENGTH DIVISIONS | X Y Z [DIVISIONS]",
+                    n,
+                    &[2, 3, 4],
+                ));
             }
         },
         "sphere" => {
             if n != 3 {
-                return Err(arity(prim, "RADIUS SLICES STACKS", n, &[3]).into());
+                return Err(arity(prim, "RADIUS SLICES STACKS", n, &[3]));
             }
             Shape::Sphere {
                 radius: size(prim, "RADIUS", &p[0])?,
@@ -197,7 +221,7 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
         }
         "cone" | "cylinder" => {
             if n != 4 {
-                return Err(arity(prim, "RADIUS HEIGHT SLICES STACKS", n, &[4]).into());
+                return Err(arity(prim, "RADIUS HEIGHT SLICES STACKS", n, &[4]));
             }
             let (radius, height) = (size(prim, "RADIUS", &p[0])?, size(prim, "HEIGHT", &p[1])?);
             let slices = count(prim, "SLICES", &p[2], 3)?;
@@ -220,14 +244,13 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
         }
         "torus" => {
             if n != 4 {
-                return Err(arity(prim, "R r SLICES STACKS", n, &[4]).into());
+                return Err(arity(prim, "R r SLICES STACKS", n, &[4]));
             }
             let (major, minor) = (size(prim, "R", &p[0])?, size(prim, "r", &p[1])?);
             if minor >= major {
-                return Err(UsageError(format!(
+                return Err(WordsError::Usage(format!(
                     "torus: r (the tube radius, {minor}) must be smaller than R ({major})"
-                ))
-                .into());
+                )));
             }
             Shape::Torus {
                 major,
@@ -238,15 +261,14 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
         }
         "ring" => {
             if n != 3 {
-                return Err(arity(prim, "RIN ROUT SLICES", n, &[3]).into());
+                return Err(arity(prim, "RIN ROUT SLICES", n, &[3]));
             }
             let inner = size_or_zero(prim, "RIN", &p[0])?;
             let outer = size(prim, "ROUT", &p[1])?;
             if outer <= inner {
-                return Err(UsageError(format!(
+                return Err(WordsError::Usage(format!(
                     "ring: ROUT ({outer}) must be greater than RIN ({inner})"
-                ))
-                .into());
+                )));
             }
             Shape::Ring {
                 inner,
@@ -256,21 +278,41 @@ pub fn parse_shape(args: &[String]) -> anyhow::Result<Shape> {
         }
         "patch" | "bezier" => {
             if n != 2 {
-                return Err(arity(prim, "FILE.patch TESSELLATION", n, &[2]).into());
+                return Err(arity(prim, "FILE.patch TESSELLATION", n, &[2]));
             }
             let tessellation = count(prim, "TESSELLATION", &p[1], 1)?;
-            let patches = parse_patch_file(Path::new(&p[0]))?;
+            let patches = parse_patch_file_from(source, Path::new(&p[0]))?;
             Shape::Patch {
                 patches,
                 tessellation,
             }
         }
         other => {
-            return Err(UsageError(format!(
+            return Err(WordsError::Usage(format!(
                 "unknown primitive '{other}': expected {PRIMITIVES}"
-            ))
-            .into());
+            )));
         }
     };
     Ok(shape)
+}
+
+/// Builds the mesh the words ask for (no output file), e.g. `["sphere",
+/// "1", "10", "10"]`, in texture layout `layout`, refusing more than
+/// `limit` vertices when there is one: [`parse_shape`] then
+/// [`Shape::build_with`], a bad parameter or a too-large request being a
+/// [`WordsError::Usage`] that starts with the primitive, as the generator
+/// says it.
+pub fn build_mesh(
+    source: &dyn Source,
+    args: &[String],
+    layout: UvLayout,
+    limit: Option<u64>,
+) -> Result<Mesh, WordsError> {
+    let shape = parse_shape(source, args)?;
+    shape.build_with(layout, limit).map_err(|e| match e {
+        MeshError::InvalidParameter { .. } | MeshError::TooLarge { .. } => {
+            WordsError::Usage(format!("{}: {e}", args[0]))
+        }
+        other => WordsError::Mesh(other),
+    })
 }

@@ -8,6 +8,8 @@
 
 use std::path::{Path, PathBuf};
 
+use cena_source::Source;
+
 /// Primitive names an output file may start with, and the generator word
 /// each stands for.
 const PREFIXES: &[(&str, &str)] = &[
@@ -44,8 +46,10 @@ pub struct GeneratorCommand {
     pub words: Vec<String>,
     /// The output file as written (the last word).
     pub output: String,
-    /// Line and column of the comment, 1-based, for messages.
+    /// Line of the comment (or script line), 1-based, for messages.
     pub line: usize,
+    /// Column of the comment (or of the `generator` word in a script),
+    /// 1-based, for messages.
     pub col: usize,
     /// What was repaired, if anything, to say in the report.
     pub note: Option<String>,
@@ -62,6 +66,11 @@ impl GeneratorCommand {
             .file_name()
             .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
         format!("{name}:{}:{}", self.line, self.col)
+    }
+
+    /// `file:line:col` of the command, the file's whole path, for errors.
+    pub fn place(&self) -> String {
+        format!("{}:{}:{}", self.origin.display(), self.line, self.col)
     }
 
     /// The command as written after `generator`, for notes.
@@ -239,17 +248,18 @@ pub fn from_file_name(written: &str, line: usize, col: usize) -> Option<Generato
     })
 }
 
-/// Finds a `.patch` file a command names: in the test's folder first, then
-/// in each folder above it (the course keeps `teapot.patch` at the top).
-pub fn find_patch(written: &str, test_dir: &Path) -> Option<PathBuf> {
+/// Finds a `.patch` file a command names, in `source`: in the test's
+/// folder first, then in each folder above it (the course keeps
+/// `teapot.patch` at the top).
+pub fn find_patch(source: &dyn Source, written: &str, test_dir: &Path) -> Option<PathBuf> {
     let p = Path::new(written);
     if p.is_absolute() {
-        return p.is_file().then(|| p.to_path_buf());
+        return source.is_file(p).then(|| p.to_path_buf());
     }
     test_dir
         .ancestors()
         .map(|dir| dir.join(p))
-        .find(|candidate| candidate.is_file())
+        .find(|candidate| source.is_file(candidate))
 }
 
 #[cfg(test)]
@@ -349,19 +359,31 @@ mod tests {
 
     #[test]
     fn patch_files_are_found_in_parent_folders() {
-        let root = tempfile::tempdir().unwrap();
-        let phase = root.path().join("phase_3");
-        std::fs::create_dir(&phase).unwrap();
-        std::fs::write(root.path().join("teapot.patch"), "1").unwrap();
+        let root = Path::new("course");
+        let phase = root.join("phase_3");
+        let mut files = cena_source::Memory::new();
+        files.insert(phase.join("test_3_1.xml"), b"<world/>".to_vec());
+        files.insert(root.join("teapot.patch"), b"1".to_vec());
         assert_eq!(
-            find_patch("teapot.patch", &phase),
-            Some(root.path().join("teapot.patch"))
+            find_patch(&files, "teapot.patch", &phase),
+            Some(root.join("teapot.patch"))
         );
-        std::fs::write(phase.join("teapot.patch"), "2").unwrap();
+        files.insert(phase.join("teapot.patch"), b"2".to_vec());
         assert_eq!(
-            find_patch("teapot.patch", &phase),
+            find_patch(&files, "teapot.patch", &phase),
             Some(phase.join("teapot.patch"))
         );
-        assert_eq!(find_patch("missing.patch", &phase), None);
+        assert_eq!(find_patch(&files, "missing.patch", &phase), None);
+        // A bare scene name's folder is the empty path: the root of the files.
+        assert_eq!(
+            find_patch(&files, "teapot.patch", Path::new("")),
+            None,
+            "only course/teapot.patch exists"
+        );
+        files.insert("teapot.patch", b"3".to_vec());
+        assert_eq!(
+            find_patch(&files, "teapot.patch", Path::new("")),
+            Some(PathBuf::from("teapot.patch"))
+        );
     }
 }

@@ -15,12 +15,14 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use super::commands::{self, GeneratorCommand};
+use cena_source::Source;
 
-/// The scripts that may hold a test's generator commands, in the order
-/// they are read: the test's own `.sh`, `.bat` and `.cmd`, then the
-/// folder's Makefile.
-pub fn scripts_for(xml: &Path) -> Vec<PathBuf> {
+use crate::commands::{self, GeneratorCommand};
+
+/// The scripts in `source` that may hold a test's generator commands, in
+/// the order they are read: the test's own `.sh`, `.bat` and `.cmd`, then
+/// the folder's Makefile.
+pub fn scripts_for(source: &dyn Source, xml: &Path) -> Vec<PathBuf> {
     let Some(dir) = xml.parent() else {
         return Vec::new();
     };
@@ -28,21 +30,22 @@ pub fn scripts_for(xml: &Path) -> Vec<PathBuf> {
         .file_stem()
         .map(|s| s.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
-    let Ok(entries) = std::fs::read_dir(if dir.as_os_str().is_empty() {
+    let dir = if dir.as_os_str().is_empty() {
         Path::new(".")
     } else {
         dir
-    }) else {
+    };
+    let Ok(entries) = source.list(dir) else {
         return Vec::new();
     };
     let mut own = Vec::new();
     let mut makefiles = Vec::new();
-    for entry in entries.flatten() {
-        let path = entry.path();
-        if !path.is_file() {
+    for entry in entries {
+        let path = dir.join(&entry);
+        if !source.is_file(&path) {
             continue;
         }
-        let name = entry.file_name().to_string_lossy().to_ascii_lowercase();
+        let name = entry.to_ascii_lowercase();
         let is_own = ["sh", "bat", "cmd"]
             .iter()
             .any(|ext| name == format!("{stem}.{ext}"));
@@ -79,10 +82,10 @@ fn kind_of(path: &Path) -> Kind {
     }
 }
 
-/// Every generator command in a script, in order, each knowing its file,
-/// line and column.
-pub fn read_script(path: &Path) -> std::io::Result<Vec<GeneratorCommand>> {
-    let bytes = std::fs::read(path)?;
+/// Every generator command in the script at `path` in `source`, in order,
+/// each knowing its file, line and column.
+pub fn read_script(source: &dyn Source, path: &Path) -> std::io::Result<Vec<GeneratorCommand>> {
+    let bytes = source.read(path)?;
     let text = String::from_utf8_lossy(&bytes);
     let mut cmds = parse_script(&text, kind_of(path));
     for c in &mut cmds {
@@ -361,29 +364,47 @@ mod tests {
 
     #[test]
     fn scripts_beside_a_test_are_found_by_its_name() {
-        let dir = tempfile::tempdir().unwrap();
+        let mut files = cena_source::Memory::new();
         for f in [
             "test_1_1.xml",
             "test_1_1.sh",
             "TEST_1_1.BAT",
             "test_1_2.sh",
             "Makefile",
+            "test_1_1.cmd/not_a_script.txt",
         ] {
-            std::fs::write(dir.path().join(f), "").unwrap();
+            files.insert(Path::new("phase_1").join(f), Vec::new());
         }
-        let found: Vec<String> = scripts_for(&dir.path().join("test_1_1.xml"))
+        let found: Vec<String> = scripts_for(&files, Path::new("phase_1/test_1_1.xml"))
             .iter()
-            .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+            .map(|p| p.to_string_lossy().into_owned())
             .collect();
-        assert_eq!(found, ["TEST_1_1.BAT", "test_1_1.sh", "Makefile"]);
+        assert_eq!(
+            found,
+            [
+                "phase_1/TEST_1_1.BAT",
+                "phase_1/test_1_1.sh",
+                "phase_1/Makefile"
+            ]
+        );
+        // A scene given by a bare name: its folder is the working one.
+        files.insert("test_2_1.xml", Vec::new());
+        files.insert("test_2_1.sh", Vec::new());
+        assert_eq!(
+            scripts_for(&files, Path::new("test_2_1.xml")),
+            [Path::new("./test_2_1.sh")]
+        );
     }
 
     #[test]
     fn read_script_records_the_file() {
-        let dir = tempfile::tempdir().unwrap();
-        let p = dir.path().join("test_2_1.sh");
-        std::fs::write(&p, "generator sphere 1 8 8 s.3d\n").unwrap();
-        let cmds = read_script(&p).unwrap();
+        let mut files = cena_source::Memory::new();
+        let p = Path::new("kit/test_2_1.sh");
+        files.insert(p, b"generator sphere 1 8 8 s.3d\n".to_vec());
+        let cmds = read_script(&files, p).unwrap();
         assert_eq!(cmds[0].at(), "test_2_1.sh:1:1");
+        assert_eq!(cmds[0].origin, p);
+        let err = read_script(&files, Path::new("kit/none.sh")).unwrap_err();
+        assert_eq!(err.kind(), std::io::ErrorKind::NotFound);
     }
 }

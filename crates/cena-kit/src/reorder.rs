@@ -7,7 +7,9 @@
 //! in that order, with a note. With no valid order, or several, the
 //! command stays refused, with the parser's message.
 
-use crate::generate::parse_shape;
+use cena_source::Source;
+
+use crate::words::parse_shape;
 
 /// At most this many numbers are permuted (6! = 720 orders).
 const MAX_NUMBERS: usize = 6;
@@ -19,18 +21,30 @@ pub enum Checked {
     /// Valid as written.
     Valid,
     /// Invalid as written; this order of the same words is the only valid one.
-    Reordered { params: Vec<String>, why: String },
+    Reordered {
+        /// The words in the valid order.
+        params: Vec<String>,
+        /// The parser's message for the words as written.
+        why: String,
+    },
     /// Invalid, with the parser's message (and how many orders would be
     /// valid, when more than one).
-    Invalid { why: String, valid_orders: usize },
+    Invalid {
+        /// The parser's message for the words as written.
+        why: String,
+        /// How many other orders of the numbers are valid (0, or 2 and
+        /// more: with exactly one the command is [`Checked::Reordered`]).
+        valid_orders: usize,
+    },
 }
 
 /// Checks `params` (`["sphere", "8", "8", "1"]`) with the generator's own
-/// parser, trying the other orders of its numbers when it is refused.
-pub fn check(params: &[String]) -> Checked {
-    let why = match parse_shape(params) {
+/// parser, trying the other orders of its numbers when it is refused; a
+/// `.patch` file it names is read from `source`.
+pub fn check(source: &dyn Source, params: &[String]) -> Checked {
+    let why = match parse_shape(source, params) {
         Ok(_) => return Checked::Valid,
-        Err(e) => format!("{e:#}"),
+        Err(e) => crate::full_message(&e),
     };
     let slots: Vec<usize> = (1..params.len())
         .filter(|&i| params[i].trim().parse::<f64>().is_ok())
@@ -51,7 +65,7 @@ pub fn check(params: &[String]) -> Checked {
         for (&slot, v) in slots.iter().zip(perm) {
             candidate[slot] = v.clone();
         }
-        if parse_shape(&candidate).is_ok() {
+        if parse_shape(source, &candidate).is_ok() {
             orders.push(perm.to_vec());
         }
     });
@@ -100,6 +114,10 @@ mod tests {
 
     fn w(s: &str) -> Vec<String> {
         s.split_whitespace().map(str::to_string).collect()
+    }
+
+    fn check(params: &[String]) -> Checked {
+        super::check(&cena_source::Memory::new(), params)
     }
 
     #[test]

@@ -19,21 +19,26 @@
 
 use std::path::Path;
 
-use super::commands::{self, GeneratorCommand};
+use crate::commands::{self, GeneratorCommand};
 
 /// One `<model>` file of a scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelRef {
     /// The file as written in the scene.
     pub written: String,
+    /// Line of the `<model>`, 1-based, for notes.
     pub line: usize,
+    /// Column of the `<model>`, 1-based, for notes.
     pub col: usize,
 }
 
 /// The command chosen for a model, and what to say about the choice.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pairing {
+    /// The command that makes the model, or `None` when no rule found one.
     pub command: Option<GeneratorCommand>,
+    /// What the choice took (a disagreeing comment, an output named
+    /// otherwise), one line each, for the report.
     pub notes: Vec<String>,
 }
 
