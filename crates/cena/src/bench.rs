@@ -161,11 +161,11 @@ fn evaluation_line(plan: &cena_scene::EvalPlan) -> String {
     )
 }
 
-/// The GPU's share: [`crate::frame_report::gpu_line`] and, where there is
+/// The GPU's share: [`cena_view::report::gpu_line`] and, where there is
 /// a median, its part of the median frame.
 fn gpu_line(gpu: &Gpu, s: &[Sample], median: Duration) -> String {
     let times: Vec<Duration> = s.iter().filter_map(|x| x.gpu).collect();
-    match crate::frame_report::gpu_line(&times, gpu.caps.timestamps) {
+    match cena_view::report::gpu_line(&times, gpu.caps.timestamps) {
         (line, Some(g)) => format!(
             "{line}; {:.0}% of the median frame",
             100.0 * g.as_secs_f64() / median.as_secs_f64().max(1e-12)
@@ -260,7 +260,7 @@ fn report(
         ms(p95),
         s.len(),
         evaluation,
-        crate::frame_report::cpu_line(eval, prepare, encode, instances),
+        cena_view::report::cpu_line(eval, prepare, encode, instances),
         100.0 * cpu.as_secs_f64() / median.as_secs_f64().max(1e-12),
         gpu_line(gpu, s, median),
         1.0 / median.as_secs_f64().max(1e-12),

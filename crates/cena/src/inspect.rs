@@ -13,6 +13,7 @@ use cena_scene::{
     Culling, Light, LightKind, LoadOptions, Look, Material, Node, NormalRule, Scene, Skybox,
     TextureFilter, Transform, Warning,
 };
+use cena_view::text::{fmt_v, transform_text};
 use glam::Vec3;
 use serde_json::{Value, json};
 
@@ -316,10 +317,6 @@ fn file_materials(scene: &Scene, model: &cena_scene::Model) -> bool {
     gltf && model.material_source == cena_scene::MaterialSource::Default
 }
 
-fn fmt_v(v: Vec3) -> String {
-    format!("({} {} {})", v.x, v.y, v.z)
-}
-
 /// The human-readable tree, for `look`.
 pub fn tree(scene: &Scene, t: f32, look: Look) -> String {
     let mut out = Vec::new();
@@ -440,45 +437,6 @@ fn node_lines(s: &mut String, scene: &Scene, node: &Node, depth: usize) {
             fmt_v(mat.emissive),
             mat.shininess
         );
-    }
-}
-
-/// A transform in words, the one formatter for it (`cena inspect`'s tree,
-/// the viewer panel): `rotate 360° every 20 s about (0 1 0)`. A
-/// Catmull-Rom path lists its points only `with_points`.
-pub(crate) fn transform_text(tr: &Transform, with_points: bool) -> String {
-    match tr {
-        Transform::Translate(v) => format!("translate {}", fmt_v(*v)),
-        Transform::Rotate { angle_deg, axis } => {
-            format!("rotate {angle_deg}° about {}", fmt_v(*axis))
-        }
-        Transform::RotateTimed { period, axis } => {
-            format!("rotate 360° every {period} s about {}", fmt_v(*axis))
-        }
-        Transform::Scale(v) => format!("scale {}", fmt_v(*v)),
-        Transform::CatmullRom {
-            points,
-            period,
-            align,
-            ..
-        } => {
-            let mut s = format!(
-                "translate along a Catmull-Rom loop of {} points every {period} s{}",
-                points.len(),
-                if *align { ", aligned" } else { "" },
-            );
-            if with_points {
-                s.push_str(": ");
-                s.push_str(
-                    &points
-                        .iter()
-                        .map(|p| fmt_v(*p))
-                        .collect::<Vec<_>>()
-                        .join(" "),
-                );
-            }
-            s
-        }
     }
 }
 

@@ -6,7 +6,6 @@ pub mod cli_args;
 pub mod conformance;
 pub mod demo;
 pub mod export;
-mod frame_report;
 pub mod generate;
 mod gpu_timer;
 pub mod headless;

@@ -4,27 +4,30 @@
 //! `cena render`, so what you see is what the headless path writes. With
 //! `--frames N` the run is deterministic: frame k is drawn at scene time
 //! `--time + k/60` s (frames count from 0), whatever the wall clock does.
+//!
+//! The viewer itself (cameras, keys, mouse, picking, the panel and help)
+//! is `cena-view`'s, shared with the browser; what stays here is what
+//! needs the platform: the window and the blocking GPU start (`app.rs`),
+//! hot reload (`hot_reload.rs`), screenshots, input scripts, the
+//! `--report-fps` report, and edit mode, which reads and writes the scene
+//! files (`edit*.rs`, plugged into the viewer as its `Extension`).
 
 mod app;
-pub mod camera;
-pub mod clock;
 mod edit;
 mod edit_gizmo;
 mod edit_panel;
 mod edit_points;
 mod edit_props;
 mod edit_script;
-mod fps;
-mod gui;
 pub mod hot_reload;
 pub mod input_script;
-pub mod keymap;
-mod panel;
-pub mod picking;
 mod screenshot;
 mod scripted;
-pub mod surface;
-mod viewer;
+
+use cena_view::{keymap, picking};
+
+/// The native viewer: `cena-view`'s, with edit mode.
+type Viewer = cena_view::Viewer<edit::Editor>;
 
 use anyhow::Context as _;
 use std::path::PathBuf;

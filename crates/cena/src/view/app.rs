@@ -1,23 +1,21 @@
 //! The window: winit's event loop, the wgpu surface, and one frame of
 //! work per redraw (script events, hot reload, update, draw, screenshots).
 
-use super::gui::Gui;
-use super::hot_reload::FileWatcher;
+use super::Viewer;
+use super::edit::EditMode as _;
+use super::edit::Editor;
+use super::hot_reload::{self, FileWatcher};
 use super::input_script::Script;
-use super::keymap::Key;
-use super::panel::{self, UiAction};
-use super::viewer::{self, Button, Viewer};
-use super::{clock::Clock, surface};
 use anyhow::Context as _;
 use cena_render::Offscreen;
 use cena_render::{Gpu, LoadSettings, RenderTarget, SceneRenderer};
 use cena_scene::Scene;
-use glam::Vec2;
+use cena_view::{Screenshot, ViewerCore, clock::Clock, fps, surface};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 use winit::application::ApplicationHandler;
-use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow};
 use winit::window::{Window, WindowId};
 
@@ -50,23 +48,17 @@ pub(super) struct Running {
     config: wgpu::SurfaceConfiguration,
     pub gpu: Gpu,
     pub renderer: SceneRenderer,
-    gui: Gui,
-    pub viewer: Viewer,
+    /// The viewer and its egui, as in the browser.
+    pub core: ViewerCore<Editor>,
     pub watcher: Option<FileWatcher>,
-    last: Instant,
     capture: Option<Offscreen>,
     timer: Option<crate::gpu_timer::GpuTimer>,
     frame_times: Vec<f32>,
     /// Per timed frame, for `--report-fps`: the CPU's share (evaluation,
     /// preparation, encoding) and each GPU time that came back.
-    cpu_times: Vec<super::fps::CpuTime>,
+    cpu_times: Vec<fps::CpuTime>,
     gpu_times: Vec<std::time::Duration>,
-    gpu_label: String,
-    /// A press that began over the panel belongs to egui, not the camera.
-    gui_press: bool,
     final_shot_taken: bool,
-    /// Ctrl and Shift, for the edit shortcuts.
-    modifiers: winit::keyboard::ModifiersState,
     pub(super) title: String,
 }
 
@@ -104,10 +96,6 @@ impl ApplicationHandler for App {
             return;
         };
         let outcome = match event {
-            WindowEvent::CloseRequested => {
-                r.viewer.quit = true;
-                Ok(())
-            }
             WindowEvent::RedrawRequested => r.frame(&self.settings),
             other => {
                 r.input(&other);
@@ -121,7 +109,7 @@ impl ApplicationHandler for App {
         let Some(r) = self.running.as_mut() else {
             return;
         };
-        if r.viewer.quit {
+        if r.core.viewer.quit {
             if let Err(e) = r.finish(&self.settings) {
                 self.fail(event_loop, e);
             }
@@ -188,7 +176,7 @@ impl Running {
                 keep_going: s.keep_going,
             },
         )?;
-        let watcher = match FileWatcher::new(viewer::watch_list(&scene, &s.scene_path)) {
+        let watcher = match FileWatcher::new(hot_reload::watch_list(&scene, &s.scene_path)) {
             Ok(w) => Some(w),
             Err(e) => {
                 eprintln!("warning: {e:#}; edits will not reload");
@@ -199,13 +187,8 @@ impl Running {
         let mut viewer = Viewer::new(s.scene_path.clone(), scene, &renderer, clock);
         viewer.options = s.look.options(&gpu, &viewer.scene);
         viewer.look = s.look.look_for(&viewer.scene);
-        viewer.viewport = Vec2::new(config.width as f32, config.height as f32);
-        let gui = Gui::new(&window, &gpu.device, format);
-        let gpu_label = if gpu.caps.timestamps {
-            gpu.describe()
-        } else {
-            format!("{}, no timestamp queries", gpu.describe())
-        };
+        let size = winit::dpi::PhysicalSize::new(config.width, config.height);
+        let core = ViewerCore::new(&window, &gpu, format, size, viewer);
         let timer = crate::gpu_timer::GpuTimer::new(&gpu);
         Ok(Self {
             window,
@@ -213,19 +196,14 @@ impl Running {
             config,
             gpu,
             renderer,
-            gui,
-            viewer,
+            core,
             watcher,
-            last: Instant::now(),
             capture: None,
             timer,
             frame_times: Vec::new(),
             cpu_times: Vec::new(),
             gpu_times: Vec::new(),
-            gpu_label,
-            gui_press: false,
             final_shot_taken: false,
-            modifiers: Default::default(),
             title: String::new(),
         })
     }
@@ -237,91 +215,52 @@ impl Running {
         self.config.width = width;
         self.config.height = height;
         self.surface.configure(&self.gpu.device, &self.config);
-        self.viewer.viewport = Vec2::new(width as f32, height as f32);
+        self.core.resize(width, height);
     }
 
-    /// Window input: egui sees everything first; the camera gets what egui
-    /// does not want.
+    /// Window input, through the shared core (egui first, then the
+    /// viewer); a resize also reconfigures the surface.
     fn input(&mut self, event: &WindowEvent) {
-        let used = self.gui.on_window_event(&self.window, event);
-        match event {
-            WindowEvent::Resized(size) => self.resize(size.width, size.height),
-            WindowEvent::Focused(false) => self.viewer.release_all(),
-            WindowEvent::ModifiersChanged(m) => self.modifiers = m.state(),
-            WindowEvent::KeyboardInput { event, .. } => {
-                if self.gui.wants_keyboard() {
-                    return;
-                }
-                let Some(key) = Key::from_winit(&event.physical_key, &event.logical_key) else {
-                    return;
-                };
-                let pressed = event.state == ElementState::Pressed;
-                let (ctrl, shift) = (self.modifiers.control_key(), self.modifiers.shift_key());
-                if ctrl && pressed && !event.repeat && self.viewer.edit_shortcut(key, ctrl, shift) {
-                    return;
-                }
-                if !(event.repeat && pressed && !super::keymap::is_motion_key(key)) {
-                    self.viewer.key(key, pressed, &self.renderer);
-                }
-            }
-            WindowEvent::CursorMoved { position, .. } => {
-                let pos = Vec2::new(position.x as f32, position.y as f32);
-                self.viewer.pointer_moved(pos);
-            }
-            WindowEvent::MouseInput { state, button, .. } => {
-                let Some(b) = map_button(*button) else { return };
-                let pressed = *state == ElementState::Pressed;
-                if pressed {
-                    self.gui_press = used || self.gui.wants_pointer();
-                    if self.gui_press {
-                        return;
-                    }
-                }
-                self.viewer.button(b, pressed, &self.renderer);
-            }
-            WindowEvent::MouseWheel { delta, .. } => {
-                if used || self.gui.wants_pointer() {
-                    return;
-                }
-                let lines = match delta {
-                    MouseScrollDelta::LineDelta(_, y) => *y,
-                    MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
-                };
-                self.viewer.scroll(lines);
-            }
-            _ => {}
+        self.core.window_event(&self.window, &self.renderer, event);
+        if let WindowEvent::Resized(size) = event {
+            self.resize(size.width, size.height);
         }
     }
 
     /// One frame: script, reload, update, UI, draw, screenshots.
     fn frame(&mut self, s: &Settings) -> anyhow::Result<()> {
-        let now = Instant::now();
-        let wall_dt = (now - self.last).as_secs_f32();
-        self.last = now;
+        let wall_dt = self.core.wall_dt(Instant::now());
         if let Some(script) = &s.script {
             super::scripted::apply(self, script)?;
         }
         self.poll_reload(Instant::now());
         self.sync_edits();
-        self.viewer.update(wall_dt, &self.renderer);
-        self.run_gui();
+        self.core
+            .update(&self.window, &self.gpu, &self.renderer, wall_dt);
         self.sync_edits();
         self.draw()?;
-        for path in std::mem::take(&mut self.viewer.screenshots) {
+        for shot in std::mem::take(&mut self.core.viewer.screenshots) {
+            let path = match shot {
+                Screenshot::To(path) => path,
+                Screenshot::Key => super::screenshot::timestamped_path(
+                    &self.core.viewer.scene_path,
+                    std::time::SystemTime::now(),
+                ),
+            };
             self.save_screenshot(&path)?;
         }
-        if self.viewer.frames > 0 {
+        let v = &self.core.viewer;
+        if v.frames > 0 {
             self.frame_times.push(wall_dt);
-            let st = &self.viewer.stats;
-            self.cpu_times.push(super::fps::CpuTime {
-                eval: self.viewer.eval_time,
-                prepare: st.cpu_prepare,
-                encode: st.cpu_encode,
+            self.cpu_times.push(fps::CpuTime {
+                eval: v.eval_time,
+                prepare: v.stats.cpu_prepare,
+                encode: v.stats.cpu_encode,
             });
         }
-        self.viewer.frames += 1;
-        if s.frames.is_some_and(|n| self.viewer.frames >= n) {
-            self.viewer.quit = true;
+        self.core.end_frame();
+        if s.frames.is_some_and(|n| self.core.viewer.frames >= n) {
+            self.core.viewer.quit = true;
         }
         Ok(())
     }
@@ -334,44 +273,19 @@ impl Running {
         let Some(changed) = w.poll(now) else {
             return false;
         };
-        if !self.viewer.edit_before_reload() {
+        if !self.core.viewer.edit_before_reload() {
             return true;
         }
-        let files = self.viewer.reload(&self.gpu, &mut self.renderer, &changed);
+        let files = hot_reload::reload(
+            &mut self.core.viewer,
+            &self.gpu,
+            &mut self.renderer,
+            &changed,
+        );
         if let Some(w) = self.watcher.as_mut() {
             w.set_files(files);
         }
         true
-    }
-
-    fn run_gui(&mut self) {
-        let mut actions = Vec::new();
-        let (viewer, label) = (&mut self.viewer, &self.gpu_label);
-        self.gui
-            .run(&self.window, &self.gpu.device, &self.gpu.queue, |ui| {
-                panel::build(ui, viewer, label, &mut actions)
-            });
-        for a in actions {
-            match a {
-                UiAction::Focus(node) => self.viewer.focus_node(node, &self.renderer),
-                UiAction::Follow(r) => self.viewer.follow_instance(r, &self.renderer),
-                UiAction::Select(r) => {
-                    self.viewer.selected = Some(r);
-                    if self.viewer.edit.on {
-                        self.viewer.select_group(r.node);
-                    }
-                }
-                UiAction::SelectGroup(node) => {
-                    if self.viewer.edit.on {
-                        self.viewer.select_group(node);
-                    }
-                }
-                UiAction::ResetCamera => self.viewer.camera.reset(),
-                UiAction::CycleCamera => self
-                    .viewer
-                    .act(super::keymap::Action::CycleCamera, &self.renderer),
-            }
-        }
     }
 
     fn draw(&mut self) -> anyhow::Result<()> {
@@ -399,29 +313,15 @@ impl Running {
             texture: Some(&texture.texture),
         };
         let timed = self.timer.as_mut().is_some_and(|t| t.begin(&self.gpu));
-        let frame = self.viewer.frame();
-        let stats = self.renderer.render_instances(
-            &self.gpu,
-            &target,
-            &self.viewer.scene,
-            &self.viewer.instances,
-            &frame,
-        )?;
-        self.viewer.stats = stats;
-        self.gui.paint(
-            &self.gpu.device,
-            &self.gpu.queue,
-            &view,
-            (self.config.width, self.config.height),
-        );
+        self.core.draw(&self.gpu, &mut self.renderer, &target)?;
         if let Some(t) = self.timer.as_mut() {
             if timed {
                 t.end(&self.gpu);
             }
             // Each reading once: it comes back a frame or two late.
             if let Some(ms) = t.take_ms(&self.gpu) {
-                self.viewer.gpu_ms = Some(ms);
-                if self.viewer.frames > 0 {
+                self.core.viewer.gpu_ms = Some(ms);
+                if self.core.viewer.frames > 0 {
                     self.gpu_times
                         .push(std::time::Duration::from_secs_f64(f64::from(ms) / 1e3));
                 }
@@ -451,17 +351,14 @@ impl Running {
         let Some(capture) = self.capture.as_ref() else {
             return Ok(());
         };
-        let frame = self.viewer.frame();
-        self.renderer.render_instances(
-            &self.gpu,
-            &capture.target(),
-            &self.viewer.scene,
-            &self.viewer.instances,
-            &frame,
-        )?;
+        let target = capture.target();
+        // Drawn again with this frame's view and options; the window's
+        // frame counts stay as they were.
+        let v = &self.core.viewer;
+        self.renderer
+            .render_instances(&self.gpu, &target, &v.scene, &v.instances, &v.frame())?;
         if format == self.config.format {
-            self.gui
-                .paint(&self.gpu.device, &self.gpu.queue, capture.view(), (w, h));
+            self.core.paint_gui(&self.gpu, &target);
         }
         let img = capture.read(&self.gpu)?;
         crate::png_output::write_png_atomic(&img, path)?;
@@ -478,30 +375,21 @@ impl Running {
             self.save_screenshot(path)?;
         }
         if s.report_fps {
-            println!("{}", super::fps::fps_report(&self.frame_times));
-            let instances = self.viewer.instances.len();
+            println!("{}", fps::fps_report(&self.frame_times));
+            let v = &self.core.viewer;
             println!(
                 "{}",
-                super::fps::cpu_report(&self.cpu_times, instances, &self.viewer.stats)
+                fps::cpu_report(&self.cpu_times, v.instances.len(), &v.stats)
             );
             println!(
                 "{}",
-                crate::frame_report::gpu_line(&self.gpu_times, self.timer.is_some()).0
+                cena_view::report::gpu_line(&self.gpu_times, self.timer.is_some()).0
             );
             // The same last line as `cena bench`, for scripts that read either.
-            if let Some(fps) = super::fps::median_fps(&self.frame_times) {
+            if let Some(fps) = fps::median_fps(&self.frame_times) {
                 println!("{fps:.1} fps");
             }
         }
         Ok(())
-    }
-}
-
-fn map_button(b: MouseButton) -> Option<Button> {
-    match b {
-        MouseButton::Left => Some(Button::Left),
-        MouseButton::Right => Some(Button::Right),
-        MouseButton::Middle => Some(Button::Middle),
-        _ => None,
     }
 }

@@ -6,8 +6,9 @@
 //! the scene on screen is then read again from the document's text, once a
 //! frame, so what is shown is exactly what a save would write.
 
-use super::keymap::Key;
-use super::viewer::Viewer;
+use super::Viewer;
+use super::edit_gizmo::GizmoOps as _;
+use super::keymap::{Action, Key};
 use cena_edit::{Document, Edit, ElemRef, StaticTransform};
 use cena_render::{Gpu, SceneRenderer};
 use cena_scene::source::{Disk, Memory, Overlay};
@@ -82,9 +83,58 @@ pub struct Editor {
     pub forms: super::edit_panel::Forms,
 }
 
-impl Viewer {
+/// Edit mode on the viewer: the document, the selection, history and saving.
+pub(super) trait EditMode {
     /// `G`: edit mode on or off. Switching it on reads the document.
-    pub fn toggle_edit_mode(&mut self) {
+    fn toggle_edit_mode(&mut self);
+    fn load_document(&mut self);
+    fn edit_error(&mut self, e: String);
+    /// The node of the selected group in the scene on screen.
+    fn edit_node(&self) -> Option<NodeId>;
+    /// Selects a node's `<group>` for editing (a click, the tree, a script).
+    fn select_group(&mut self, node: NodeId);
+    /// Applies edits as one undo step; with a `gesture` equal to the last
+    /// edit's, they replace that step instead (one drag, one undo).
+    fn edit_apply(&mut self, edits: Vec<Edit>, gesture: Option<String>) -> bool;
+    /// Sets one static transform of the selected group.
+    fn edit_transform(&mut self, t: StaticTransform, gesture: Option<String>) -> bool;
+    fn edit_undo(&mut self) -> bool;
+    fn edit_redo(&mut self) -> bool;
+    fn history(&mut self, undo: bool) -> bool;
+    /// Ctrl+S: writes the changed files, unless one changed on disk since
+    /// it was read (then the prompt asks first).
+    fn edit_save(&mut self) -> bool;
+    /// "Save as": the document (and the viewer, and its hot reload) moves
+    /// to the new file.
+    fn edit_save_as(&mut self, path: &Path) -> bool;
+    fn raise_conflict(&mut self, paths: Vec<PathBuf>);
+    /// The prompt's answer.
+    fn resolve_conflict(&mut self, answer: Resolve) -> bool;
+    /// Before a hot reload: whether it should go ahead. A reload after our
+    /// own save finds the disk equal to the document and goes ahead (it
+    /// changes nothing, so it cannot loop; the selection is an element and
+    /// stays). Someone else's change with no unsaved edits is taken (the
+    /// document is read again); under unsaved edits it raises the prompt
+    /// and the scene stays as edited.
+    fn edit_before_reload(&mut self) -> bool;
+    /// Ctrl+Z, Ctrl+Shift+Z (or Ctrl+Y), Ctrl+S; true when the key was one.
+    fn edit_shortcut(&mut self, key: Key, ctrl: bool, shift: bool) -> bool;
+    /// Whether there are unsaved edits (the title's `*`).
+    fn unsaved(&self) -> bool;
+    /// The window title: the file, `*` for unsaved edits, the mode.
+    fn title(&self) -> String;
+    /// Once a frame: reads the scene again from the edited document, so
+    /// the window shows the edits. An edit the loader rejects keeps the
+    /// last scene and says why.
+    fn sync_edits(&mut self, gpu: &Gpu, renderer: &mut SceneRenderer);
+    /// The first static translate, rotate and scale of a node (identity
+    /// where it has none): what the fields and the gizmo start from.
+    fn static_transforms(&self, node: NodeId) -> (Vec3, (f32, Vec3), Vec3);
+}
+
+impl EditMode for Viewer {
+    /// `G`: edit mode on or off. Switching it on reads the document.
+    fn toggle_edit_mode(&mut self) {
         self.edit.on = !self.edit.on;
         if self.edit.on && self.edit.doc.is_none() {
             self.load_document();
@@ -114,7 +164,7 @@ impl Viewer {
     }
 
     /// The node of the selected group in the scene on screen.
-    pub fn edit_node(&self) -> Option<NodeId> {
+    fn edit_node(&self) -> Option<NodeId> {
         let doc = self.edit.doc.as_ref()?;
         let sel = self.edit.selected.as_ref()?;
         let i = doc.groups().iter().position(|g| g == sel)?;
@@ -122,7 +172,7 @@ impl Viewer {
     }
 
     /// Selects a node's `<group>` for editing (a click, the tree, a script).
-    pub fn select_group(&mut self, node: NodeId) {
+    fn select_group(&mut self, node: NodeId) {
         let Some(doc) = &self.edit.doc else { return };
         self.edit.selected = doc.groups().get(node.0 as usize).cloned();
         self.edit.gesture = None;
@@ -133,7 +183,7 @@ impl Viewer {
 
     /// Applies edits as one undo step; with a `gesture` equal to the last
     /// edit's, they replace that step instead (one drag, one undo).
-    pub fn edit_apply(&mut self, edits: Vec<Edit>, gesture: Option<String>) -> bool {
+    fn edit_apply(&mut self, edits: Vec<Edit>, gesture: Option<String>) -> bool {
         if self.edit.doc.is_none() {
             self.load_document();
         }
@@ -164,7 +214,7 @@ impl Viewer {
     }
 
     /// Sets one static transform of the selected group.
-    pub fn edit_transform(&mut self, t: StaticTransform, gesture: Option<String>) -> bool {
+    fn edit_transform(&mut self, t: StaticTransform, gesture: Option<String>) -> bool {
         let Some(group) = self.edit.selected.clone() else {
             self.edit_error("nothing selected (click a model or a group in the tree)".into());
             return false;
@@ -178,11 +228,11 @@ impl Viewer {
         )
     }
 
-    pub fn edit_undo(&mut self) -> bool {
+    fn edit_undo(&mut self) -> bool {
         self.history(true)
     }
 
-    pub fn edit_redo(&mut self) -> bool {
+    fn edit_redo(&mut self) -> bool {
         self.history(false)
     }
 
@@ -207,7 +257,7 @@ impl Viewer {
 
     /// Ctrl+S: writes the changed files, unless one changed on disk since
     /// it was read (then the prompt asks first).
-    pub fn edit_save(&mut self) -> bool {
+    fn edit_save(&mut self) -> bool {
         let Some(doc) = self.edit.doc.as_mut() else {
             return false;
         };
@@ -240,7 +290,7 @@ impl Viewer {
 
     /// "Save as": the document (and the viewer, and its hot reload) moves
     /// to the new file.
-    pub fn edit_save_as(&mut self, path: &Path) -> bool {
+    fn edit_save_as(&mut self, path: &Path) -> bool {
         let Some(doc) = self.edit.doc.as_mut() else {
             return false;
         };
@@ -274,7 +324,7 @@ impl Viewer {
     }
 
     /// The prompt's answer.
-    pub fn resolve_conflict(&mut self, answer: Resolve) -> bool {
+    fn resolve_conflict(&mut self, answer: Resolve) -> bool {
         self.edit.conflict = None;
         match answer {
             Resolve::KeepMine => {
@@ -311,7 +361,7 @@ impl Viewer {
     /// stays). Someone else's change with no unsaved edits is taken (the
     /// document is read again); under unsaved edits it raises the prompt
     /// and the scene stays as edited.
-    pub fn edit_before_reload(&mut self) -> bool {
+    fn edit_before_reload(&mut self) -> bool {
         let Some(doc) = &self.edit.doc else {
             return true;
         };
@@ -334,7 +384,7 @@ impl Viewer {
     }
 
     /// Ctrl+Z, Ctrl+Shift+Z (or Ctrl+Y), Ctrl+S; true when the key was one.
-    pub fn edit_shortcut(&mut self, key: Key, ctrl: bool, shift: bool) -> bool {
+    fn edit_shortcut(&mut self, key: Key, ctrl: bool, shift: bool) -> bool {
         if !ctrl {
             return false;
         }
@@ -349,12 +399,12 @@ impl Viewer {
     }
 
     /// Whether there are unsaved edits (the title's `*`).
-    pub fn unsaved(&self) -> bool {
+    fn unsaved(&self) -> bool {
         self.edit.doc.as_ref().is_some_and(Document::is_changed)
     }
 
     /// The window title: the file, `*` for unsaved edits, the mode.
-    pub fn title(&self) -> String {
+    fn title(&self) -> String {
         let file = self
             .scene_path
             .file_name()
@@ -371,7 +421,7 @@ impl Viewer {
     /// Once a frame: reads the scene again from the edited document, so
     /// the window shows the edits. An edit the loader rejects keeps the
     /// last scene and says why.
-    pub fn sync_edits(&mut self, gpu: &Gpu, renderer: &mut SceneRenderer) {
+    fn sync_edits(&mut self, gpu: &Gpu, renderer: &mut SceneRenderer) {
         if !std::mem::take(&mut self.edit.stale) {
             return;
         }
@@ -397,7 +447,7 @@ impl Viewer {
 
     /// The first static translate, rotate and scale of a node (identity
     /// where it has none): what the fields and the gizmo start from.
-    pub fn static_transforms(&self, node: NodeId) -> (Vec3, (f32, Vec3), Vec3) {
+    fn static_transforms(&self, node: NodeId) -> (Vec3, (f32, Vec3), Vec3) {
         let mut t = (None, None, None);
         if let Some(n) = self.scene.nodes.get(node.0 as usize) {
             for tr in &n.transforms {
@@ -416,5 +466,61 @@ impl Viewer {
             t.1.unwrap_or((0.0, Vec3::Y)),
             t.2.unwrap_or(Vec3::ONE),
         )
+    }
+}
+
+/// Edit mode plugged into the shared viewer: G and T, the Ctrl shortcuts,
+/// the gizmo's and the control points' drags, the picked group, and the
+/// panel's section and handles.
+impl cena_view::Extension for Editor {
+    fn action(v: &mut Viewer, action: Action) -> bool {
+        match action {
+            Action::ToggleEditMode => v.toggle_edit_mode(),
+            Action::CycleTool => {
+                v.edit.tool = v.edit.tool.next();
+                println!("gizmo: {}", v.edit.tool.label());
+            }
+            _ => return false,
+        }
+        true
+    }
+
+    fn shortcut(v: &mut Viewer, key: Key, ctrl: bool, shift: bool) -> bool {
+        v.edit_shortcut(key, ctrl, shift)
+    }
+
+    fn pointer_moved(v: &mut Viewer, pos: glam::Vec2) -> bool {
+        v.gizmo_moved(pos)
+    }
+
+    fn button(v: &mut Viewer, button: cena_view::Button, pressed: bool) -> bool {
+        v.gizmo_button(button, pressed)
+    }
+
+    fn selected(v: &mut Viewer, node: NodeId) {
+        if v.edit.on {
+            v.select_group(node);
+        }
+    }
+
+    fn highlighted(v: &Viewer) -> Option<NodeId> {
+        v.edit_node()
+    }
+
+    fn panel(ui: &mut egui::Ui, v: &mut Viewer) {
+        let mut on = v.edit.on;
+        if ui.checkbox(&mut on, "edit mode (G)").changed() {
+            v.toggle_edit_mode();
+        }
+        if v.edit.on {
+            super::edit_panel::section(ui, v);
+        }
+    }
+
+    fn paint(ctx: &egui::Context, v: &Viewer) {
+        if v.edit.on {
+            super::edit_points::paint(ctx, v);
+            super::edit_gizmo::paint(ctx, v);
+        }
     }
 }

@@ -8,10 +8,13 @@
 //! lives in the viewer, not in egui, so a scripted `drag` grabs a handle
 //! exactly as the mouse does.
 
+use super::Viewer;
+use super::edit::EditMode as _;
 use super::edit::Tool;
-use super::viewer::{Button, Viewer};
+use super::edit_points::PointOps as _;
 use cena_edit::StaticTransform;
 use cena_scene::{NodeId, Scene, Transform};
+use cena_view::Button;
 use glam::{Mat4, Quat, Vec2, Vec3};
 
 /// How near (pixels) the pointer must be to grab a handle.
@@ -36,7 +39,7 @@ struct Handle {
 }
 
 /// The gizmo of the selected group for the current tool.
-struct Gizmo {
+pub(super) struct Gizmo {
     centre: Vec2,
     handles: Vec<Option<Handle>>,
 }
@@ -128,8 +131,21 @@ pub(super) fn round_to(v: f32, per: f32) -> f32 {
     (v * per).round() / per
 }
 
-impl Viewer {
-    pub(super) fn project(&self, p: Vec3) -> Option<Vec2> {
+/// The gizmo on the viewer: projecting, its handles and their drags.
+pub(super) trait GizmoOps {
+    fn project(&self, p: Vec3) -> Option<Vec2>;
+    fn gizmo(&self) -> Option<Gizmo>;
+    /// A press on a handle starts a gizmo drag (true: the camera must not
+    /// take it); its release ends the drag.
+    /// A press on a handle (or on a curve's control point) starts a drag
+    /// (true: the camera must not take it); its release ends the drag.
+    fn gizmo_button(&mut self, button: Button, pressed: bool) -> bool;
+    /// The pointer moved during a gizmo drag: one edit, amending the drag's.
+    fn gizmo_moved(&mut self, pos: Vec2) -> bool;
+}
+
+impl GizmoOps for Viewer {
+    fn project(&self, p: Vec3) -> Option<Vec2> {
         let f = self.frame();
         let clip = f.proj * f.view * p.extend(1.0);
         if clip.w <= 1e-6 {
@@ -185,39 +201,11 @@ impl Viewer {
         Some(Gizmo { centre, handles })
     }
 
-    /// The handle under `pos`, if any (the nearest within [`GRAB`]).
-    fn handle_at(g: &Gizmo, tool: Tool, pos: Vec2) -> Option<usize> {
-        if tool == Tool::Scale && (pos - g.centre).length() < GRAB + 2.0 {
-            return Some(UNIFORM);
-        }
-        let mut best: Option<(f32, usize)> = None;
-        for (i, h) in g.handles.iter().enumerate() {
-            let Some(h) = h else { continue };
-            // An axis seen end-on cannot be dragged along.
-            if tool != Tool::Rotate && h.length < 6.0 {
-                continue;
-            }
-            // All three lines meet at the centre: a press there means none.
-            if tool != Tool::Rotate && (pos - g.centre).length() < GRAB + 2.0 {
-                continue;
-            }
-            let d = h
-                .points
-                .windows(2)
-                .map(|w| dist_to_segment(pos, w[0], w[1]))
-                .fold(f32::INFINITY, f32::min);
-            if d <= GRAB && best.is_none_or(|(bd, _)| d < bd) {
-                best = Some((d, i));
-            }
-        }
-        best.map(|(_, i)| i)
-    }
-
     /// A press on a handle starts a gizmo drag (true: the camera must not
     /// take it); its release ends the drag.
     /// A press on a handle (or on a curve's control point) starts a drag
     /// (true: the camera must not take it); its release ends the drag.
-    pub fn gizmo_button(&mut self, button: Button, pressed: bool) -> bool {
+    fn gizmo_button(&mut self, button: Button, pressed: bool) -> bool {
         if !pressed {
             let point = self.edit.point_drag.take().is_some();
             return self.edit.drag.take().is_some() || point;
@@ -229,7 +217,7 @@ impl Viewer {
             return false;
         };
         let tool = self.edit.tool;
-        let Some(axis) = Self::handle_at(&g, tool, self.pointer) else {
+        let Some(axis) = handle_at(&g, tool, self.pointer) else {
             return self.point_press();
         };
         // The centre: right or up grows, over the longest handle's length.
@@ -262,7 +250,7 @@ impl Viewer {
     }
 
     /// The pointer moved during a gizmo drag: one edit, amending the drag's.
-    pub fn gizmo_moved(&mut self, pos: Vec2) -> bool {
+    fn gizmo_moved(&mut self, pos: Vec2) -> bool {
         if self.point_moved(pos) {
             return true;
         }
@@ -310,6 +298,34 @@ impl Viewer {
     }
 }
 
+/// The handle under `pos`, if any (the nearest within [`GRAB`]).
+fn handle_at(g: &Gizmo, tool: Tool, pos: Vec2) -> Option<usize> {
+    if tool == Tool::Scale && (pos - g.centre).length() < GRAB + 2.0 {
+        return Some(UNIFORM);
+    }
+    let mut best: Option<(f32, usize)> = None;
+    for (i, h) in g.handles.iter().enumerate() {
+        let Some(h) = h else { continue };
+        // An axis seen end-on cannot be dragged along.
+        if tool != Tool::Rotate && h.length < 6.0 {
+            continue;
+        }
+        // All three lines meet at the centre: a press there means none.
+        if tool != Tool::Rotate && (pos - g.centre).length() < GRAB + 2.0 {
+            continue;
+        }
+        let d = h
+            .points
+            .windows(2)
+            .map(|w| dist_to_segment(pos, w[0], w[1]))
+            .fold(f32::INFINITY, f32::min);
+        if d <= GRAB && best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, i));
+        }
+    }
+    best.map(|(_, i)| i)
+}
+
 /// A rotation of `deg` about local axis `e` after the written one: the
 /// angle changes alone when the axes agree, else the two compose.
 fn rotate_about(angle0: f32, axis0: Vec3, e: Vec3, deg: f32) -> StaticTransform {
@@ -345,7 +361,7 @@ pub fn paint(ctx: &egui::Context, v: &Viewer) {
         egui::Id::unique("cena-gizmo"),
     ));
     let active = v.edit.drag.as_ref().map(|d| d.axis);
-    let hover = Viewer::handle_at(&g, v.edit.tool, v.pointer);
+    let hover = handle_at(&g, v.edit.tool, v.pointer);
     let colours = [
         egui::Color32::from_rgb(230, 60, 60),
         egui::Color32::from_rgb(70, 200, 70),

@@ -5,9 +5,10 @@
 //! through the viewer's document (`edit.rs`); nothing changes the scene
 //! directly.
 
+use super::Viewer;
+use super::edit::EditMode as _;
 use super::edit::{Resolve, Tool};
 use super::edit_props::{self as props, LightField, MaterialField};
-use super::viewer::Viewer;
 use cena_edit::{Document, Edit, StaticTransform, escape_attr};
 use cena_scene::LightKind;
 use egui::{Color32, RichText};

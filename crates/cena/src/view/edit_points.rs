@@ -6,9 +6,11 @@
 //! `x`/`y`/`z` attributes through the document — only the ones that
 //! change — so the curve's `time` (and its other points) stay as written.
 
+use super::Viewer;
+use super::edit::EditMode as _;
+use super::edit_gizmo::GizmoOps as _;
 use super::edit_gizmo::{matrix, round_to, world_of};
 use super::edit_props::num;
-use super::viewer::Viewer;
 use cena_edit::{Edit, ElemRef};
 use cena_scene::Transform;
 use glam::{Mat4, Vec2, Vec3};
@@ -69,12 +71,32 @@ fn point_edits(doc: &cena_edit::Document, at: &ElemRef, from: Vec3, to: Vec3) ->
         .collect()
 }
 
-impl Viewer {
+/// Curve control points on the viewer: their handles, drags and fields.
+pub(super) trait PointOps {
     /// The control points of the selected group's curves, in document
     /// order (`set point N` counts from 1 in this order). Empty when the
     /// document and the scene on screen disagree (an edit the loader
     /// refused is showing the last good scene).
-    pub fn curve_points(&self) -> Vec<CurvePoint> {
+    fn curve_points(&self) -> Vec<CurvePoint>;
+    /// The point handles on screen: (index, pixel position).
+    fn point_handles(&self) -> Vec<(usize, Vec2)>;
+    fn point_at(&self, pos: Vec2) -> Option<usize>;
+    /// A press on a point handle starts a point drag (true: the camera
+    /// must not take it).
+    fn point_press(&mut self) -> bool;
+    /// The pointer moved during a point drag: one edit, amending the drag's.
+    fn point_moved(&mut self, pos: Vec2) -> bool;
+    /// Sets control point `index` (0-based, as [`Viewer::curve_points`]
+    /// orders them) to `to`, writing the coordinates that change.
+    fn edit_point(&mut self, index: usize, to: Vec3, gesture: Option<String>) -> bool;
+}
+
+impl PointOps for Viewer {
+    /// The control points of the selected group's curves, in document
+    /// order (`set point N` counts from 1 in this order). Empty when the
+    /// document and the scene on screen disagree (an edit the loader
+    /// refused is showing the last good scene).
+    fn curve_points(&self) -> Vec<CurvePoint> {
         let (Some(doc), Some(group), Some(node)) =
             (&self.edit.doc, &self.edit.selected, self.edit_node())
         else {
@@ -150,7 +172,7 @@ impl Viewer {
 
     /// A press on a point handle starts a point drag (true: the camera
     /// must not take it).
-    pub fn point_press(&mut self) -> bool {
+    fn point_press(&mut self) -> bool {
         let Some(index) = self.point_at(self.pointer) else {
             return false;
         };
@@ -178,7 +200,7 @@ impl Viewer {
     }
 
     /// The pointer moved during a point drag: one edit, amending the drag's.
-    pub fn point_moved(&mut self, pos: Vec2) -> bool {
+    fn point_moved(&mut self, pos: Vec2) -> bool {
         let Some(d) = self.edit.point_drag.clone() else {
             return false;
         };
@@ -205,7 +227,7 @@ impl Viewer {
 
     /// Sets control point `index` (0-based, as [`Viewer::curve_points`]
     /// orders them) to `to`, writing the coordinates that change.
-    pub fn edit_point(&mut self, index: usize, to: Vec3, gesture: Option<String>) -> bool {
+    fn edit_point(&mut self, index: usize, to: Vec3, gesture: Option<String>) -> bool {
         let points = self.curve_points();
         let Some(p) = points.get(index) else {
             let msg = if self.edit.selected.is_none() {

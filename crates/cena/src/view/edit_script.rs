@@ -2,7 +2,9 @@
 //! through the same viewer methods as the panel and the keys.
 
 use super::app::Running;
+use super::edit::EditMode as _;
 use super::edit::Resolve;
+use super::edit_points::PointOps as _;
 use super::edit_props::{self as props, LightField};
 use super::input_script::{EditCommand as C, GroupName, LightValue};
 use anyhow::bail;
@@ -12,7 +14,7 @@ use cena_scene::NodeId;
 pub(super) fn run(r: &mut Running, c: &C) -> anyhow::Result<()> {
     // Scripted edits see the result of the ones before them.
     r.sync_edits();
-    let v = &mut r.viewer;
+    let v = &mut r.core.viewer;
     if v.edit.doc.is_none() && !matches!(c, C::Select(_)) {
         // Like the panel, any edit reads the document first.
         v.edit_apply(Vec::new(), None);
@@ -139,16 +141,16 @@ impl Running {
     /// Shows the edited document, follows a "save as" with the watcher,
     /// and keeps the title's unsaved mark current.
     pub(super) fn sync_edits(&mut self) {
-        self.viewer.sync_edits(&self.gpu, &mut self.renderer);
-        if std::mem::take(&mut self.viewer.rewatch)
+        self.core.viewer.sync_edits(&self.gpu, &mut self.renderer);
+        if std::mem::take(&mut self.core.viewer.rewatch)
             && let Some(w) = self.watcher.as_mut()
         {
-            w.set_files(super::viewer::watch_list(
-                &self.viewer.scene,
-                &self.viewer.scene_path,
+            w.set_files(super::hot_reload::watch_list(
+                &self.core.viewer.scene,
+                &self.core.viewer.scene_path,
             ));
         }
-        let title = self.viewer.title();
+        let title = self.core.viewer.title();
         if title != self.title {
             self.window.set_title(&title);
             self.title = title;

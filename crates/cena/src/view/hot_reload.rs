@@ -185,6 +185,49 @@ pub(super) fn short(p: &Path) -> String {
     )
 }
 
+/// Loads the scene again after a change on disk. On any error the last
+/// good scene stays on screen and the error is kept for the window; it
+/// returns the files to watch from now on.
+pub(super) fn reload(
+    v: &mut super::Viewer,
+    gpu: &cena_render::Gpu,
+    renderer: &mut cena_render::SceneRenderer,
+    changed: &[PathBuf],
+) -> Vec<PathBuf> {
+    v.reloads += 1;
+    let names: Vec<String> = changed.iter().map(|p| short(p)).collect();
+    let result = cena_scene::load(&v.scene_path)
+        .map_err(|e| e.to_string())
+        .and_then(|scene| {
+            let changed = as_written(&scene, changed);
+            renderer
+                .reload(gpu, &scene, &changed)
+                .map(|()| scene)
+                .map_err(|e| e.to_string())
+        });
+    match result {
+        Ok(scene) => {
+            v.adopt_scene(scene, renderer);
+            if v.error.take().is_some() {
+                println!("reloaded {} (fixed)", names.join(", "));
+            } else {
+                println!("reloaded {}", names.join(", "));
+            }
+        }
+        Err(e) => {
+            eprintln!("error: {e} (keeping the last good scene)");
+            v.error = Some(e);
+            // The failed version's files are watched too, so that making
+            // the model it is missing (the usual order: scene first, then
+            // the generator) reloads without touching the scene again.
+            let mut files = watch_list(&v.scene, &v.scene_path);
+            files.extend(attempted_files(&v.scene_path));
+            return files;
+        }
+    }
+    watch_list(&v.scene, &v.scene_path)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,8 +3,8 @@
 
 use super::app::Running;
 use super::input_script::{Button as SButton, Command, Event, Script};
-use super::viewer::Button;
 use anyhow::{Context as _, bail};
+use cena_view::Button;
 use std::time::{Duration, Instant};
 
 /// Pointer moves a scripted drag is split into, so it looks like a real one.
@@ -20,7 +20,7 @@ fn button(b: SButton) -> Button {
 
 /// Runs the events of the current frame.
 pub(super) fn apply(r: &mut Running, script: &Script) -> anyhow::Result<()> {
-    let frame = r.viewer.frames;
+    let frame = r.core.viewer.frames;
     let events: Vec<Event> = script.at(frame).cloned().collect();
     for e in events {
         run(r, &e).with_context(|| format!("script line {} (frame {})", e.line, e.frame))?;
@@ -30,7 +30,7 @@ pub(super) fn apply(r: &mut Running, script: &Script) -> anyhow::Result<()> {
 
 fn run(r: &mut Running, e: &Event) -> anyhow::Result<()> {
     let renderer = &r.renderer;
-    let v = &mut r.viewer;
+    let v = &mut r.core.viewer;
     match &e.command {
         Command::Key(k) => {
             v.key(*k, true, renderer);
@@ -66,7 +66,11 @@ fn run(r: &mut Running, e: &Event) -> anyhow::Result<()> {
             println!("edited {}", target.display());
         }
         Command::WaitReload { timeout_ms } => wait_reload(r, *timeout_ms)?,
-        Command::Screenshot(path) => r.viewer.screenshots.push(path.clone()),
+        Command::Screenshot(path) => r
+            .core
+            .viewer
+            .screenshots
+            .push(cena_view::Screenshot::To(path.clone())),
         Command::Note(text) => println!("note (frame {}): {text}", e.frame),
         Command::Editing(c) => super::edit_script::run(r, c)?,
     }
@@ -80,8 +84,8 @@ fn wait_reload(r: &mut Running, timeout_ms: u64) -> anyhow::Result<()> {
         bail!("wait-reload: hot reload is not running (the file watcher failed to start)");
     }
     let start = Instant::now();
-    let before = r.viewer.reloads;
-    while r.viewer.reloads == before {
+    let before = r.core.viewer.reloads;
+    while r.core.viewer.reloads == before {
         if start.elapsed() > Duration::from_millis(timeout_ms) {
             bail!("wait-reload: no reload within {timeout_ms} ms");
         }

@@ -24,8 +24,11 @@ const TRANSITION: f32 = 0.4;
 /// Where the camera is and what it looks at.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct View {
+    /// Where the camera is.
     pub eye: Vec3,
+    /// The point it looks at.
     pub target: Vec3,
+    /// Which way is up on screen.
     pub up: Vec3,
 }
 
@@ -59,12 +62,16 @@ impl View {
 /// The lens: vertical field of view and clip planes, from the scene.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Lens {
+    /// Vertical field of view in degrees.
     pub fov_y_deg: f32,
+    /// Near clipping distance.
     pub near: f32,
+    /// Far clipping distance.
     pub far: f32,
 }
 
 impl Lens {
+    /// The vertical field of view in radians.
     pub fn fov_y(&self) -> f32 {
         self.fov_y_deg.clamp(1.0, 179.0).to_radians()
     }
@@ -103,12 +110,16 @@ pub struct Motion {
 /// Which controller drives the view.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
+    /// Turns about a look-at point (the default).
     Orbit,
+    /// Flies through the scene with the movement keys.
     FreeFly,
+    /// Stays behind a moving model.
     Follow,
 }
 
 impl Mode {
+    /// The mode as the panel and stdout name it.
     pub fn label(self) -> &'static str {
         match self {
             Mode::Orbit => "orbit",
@@ -121,7 +132,9 @@ impl Mode {
 /// A model to follow: its world-space bounding-sphere centre and radius now.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Subject {
+    /// Its bounding sphere's centre.
     pub centre: Vec3,
+    /// Its bounding sphere's radius.
     pub radius: f32,
 }
 
@@ -138,6 +151,7 @@ enum Active {
 pub struct CameraRig {
     active: Active,
     home: View,
+    /// The lens every mode shares.
     pub lens: Lens,
     /// Scene size, for the free-fly speed.
     scene_radius: f32,
@@ -156,6 +170,7 @@ impl CameraRig {
         }
     }
 
+    /// Which camera is active.
     pub fn mode(&self) -> Mode {
         match self.active {
             Active::Orbit(_) => Mode::Orbit,
@@ -184,6 +199,7 @@ impl CameraRig {
         }
     }
 
+    /// Projection times view for a drawing `aspect` (width / height) wide.
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
         self.lens.matrix(aspect) * self.view().matrix()
     }

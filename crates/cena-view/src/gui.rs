@@ -10,6 +10,7 @@ use winit::window::Window;
 
 /// egui's context and its winit and wgpu halves.
 pub struct Gui {
+    /// The egui context (the panel builds into it each frame).
     pub ctx: egui::Context,
     state: egui_winit::State,
     renderer: Renderer,
@@ -54,6 +55,8 @@ fn fonts() -> egui::FontDefinitions {
 }
 
 impl Gui {
+    /// egui for a window drawn in `format`, with the fonts compiled in
+    /// and textures up to the device's largest side.
     pub fn new(window: &Window, device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
         let ctx = egui::Context::default();
         ctx.set_fonts(fonts());
@@ -83,22 +86,28 @@ impl Gui {
     }
 
     /// Passes a window event to egui; true if egui used it.
+    /// Gives egui a window event; true if egui used it (a click on the
+    /// panel, typing in a field).
     pub fn on_window_event(&mut self, window: &Window, event: &winit::event::WindowEvent) -> bool {
         self.state.on_window_event(window, event).consumed
     }
 
     /// Whether the pointer is over (or dragging) a panel, so the camera must
     /// not take the mouse.
+    /// The pointer is over egui (or dragging in it): the camera keeps still.
     pub fn wants_pointer(&self) -> bool {
         self.ctx.egui_wants_pointer_input()
     }
 
     /// Whether a text field or slider has keyboard focus.
+    /// A text field has the focus: keys are not the viewer's.
     pub fn wants_keyboard(&self) -> bool {
         self.ctx.egui_wants_keyboard_input()
     }
 
     /// Runs one egui pass and uploads its textures.
+    /// Runs one UI pass (`build` adds the widgets), uploads changed
+    /// textures and keeps the triangles for [`Gui::paint`].
     pub fn run(
         &mut self,
         window: &Window,
@@ -125,6 +134,8 @@ impl Gui {
     }
 
     /// Paints the last pass over `view` (keeping what is there).
+    /// Draws the last pass's triangles over `view` (which holds the scene:
+    /// loaded, not cleared), `size` its pixels.
     pub fn paint(
         &mut self,
         device: &wgpu::Device,

@@ -1,24 +1,37 @@
 //! The viewer's state and what input does to it, apart from the window:
 //! the same methods serve the keyboard and mouse and an input script.
 
-use super::camera::{CameraRig, Lens, Subject, View};
-use super::clock::Clock;
-pub use super::hot_reload::watch_list;
-use super::hot_reload::{as_written, attempted_files, short};
-use super::keymap::{self, Action, Key};
-use super::picking;
-use cena_render::{Frame, FrameStats, Gpu, RenderOptions, SceneRenderer};
+use crate::Extension;
+use crate::camera::{CameraRig, Lens, Subject, View};
+use crate::clock::Clock;
+use crate::keymap::{self, Action, Key};
+use crate::picking;
+use cena_render::{Frame, FrameStats, RenderOptions, SceneRenderer};
 use cena_scene::{Instance, Light, NodeId, Scene, Transform};
 use glam::{Vec2, Vec3};
 use std::collections::HashSet;
 use std::path::PathBuf;
 
-/// A mouse button as the viewer uses it.
+/// A mouse button as the viewer uses it (winit's, an input script's and
+/// the browser's buttons all map to these).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Button {
+    /// Turns the camera; a click picks.
     Left,
+    /// Pans the orbit camera.
     Right,
+    /// Pans the orbit camera, like the right button.
     Middle,
+}
+
+/// A screenshot asked for this frame; the app decides where it goes (the
+/// browser has no files to write).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Screenshot {
+    /// The F12 key: natively a timestamped file beside the scene.
+    Key,
+    /// A path an input script named.
+    To(PathBuf),
 }
 
 /// A press shorter than this (pixels) is a click, not a drag.
@@ -27,11 +40,14 @@ const CLICK_SLOP: f32 = 4.0;
 /// A model instance picked or followed: its node and index in the node's models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct InstanceRef {
+    /// The group the model belongs to.
     pub node: NodeId,
+    /// Its index among the group's `<model>`s.
     pub model: u32,
 }
 
 impl InstanceRef {
+    /// The model an evaluated instance draws.
     pub fn of(i: &Instance) -> Self {
         Self {
             node: i.node,
@@ -48,26 +64,39 @@ struct Press {
     moved: bool,
 }
 
-/// Everything the window shows and the panel edits.
-pub struct Viewer {
+/// Everything the window shows and the panel edits. `X` is what the
+/// platform adds ([`Extension`]; `()` for none, as in the browser).
+pub struct Viewer<X = ()> {
+    /// The scene's file (its name heads the panel); in a browser, the name
+    /// the page gave it.
     pub scene_path: PathBuf,
+    /// The scene on screen.
     pub scene: Scene,
     /// The scene's lights as edited live in the panel.
     pub lights: Vec<Light>,
+    /// The orbit, free-fly and follow cameras.
     pub camera: CameraRig,
+    /// Scene time.
     pub clock: Clock,
+    /// What the keys toggle (wireframe, axes, lighting, …) and the look.
     pub options: RenderOptions,
     /// The look `options` carries (the dialect's, `--look`, or the panel's).
     pub look: cena_scene::Look,
+    /// The inspector panel is open (Tab).
     pub show_panel: bool,
+    /// The help overlay is open (F1).
     pub show_help: bool,
+    /// The drawing's size in physical pixels, for the lens and the mouse.
     pub viewport: Vec2,
+    /// The model last picked (a click, the panel's tree).
     pub selected: Option<InstanceRef>,
+    /// The model the follow camera follows.
     pub follow: Option<InstanceRef>,
     /// The last reload's error (`file:line:col: ...`), shown until fixed.
     pub error: Option<String>,
     /// Warnings of the current scene and renderer, for the panel.
     pub warnings: Vec<String>,
+    /// The last frame's counts and CPU times, from the renderer.
     pub stats: FrameStats,
     /// GPU time of a recent frame (timestamp queries), where measurable.
     pub gpu_ms: Option<f32>,
@@ -75,24 +104,27 @@ pub struct Viewer {
     pub eval_time: std::time::Duration,
     /// Smoothed wall-clock frame time in seconds.
     pub frame_time: f32,
+    /// Frames drawn so far (the first is frame 0).
     pub frames: u64,
+    /// Esc or the window's close: the app ends the loop.
     pub quit: bool,
-    /// Screenshots asked for this frame (F12 or a script).
-    pub screenshots: Vec<PathBuf>,
+    /// Screenshots asked for this frame (F12 or a script), for the app.
+    pub screenshots: Vec<Screenshot>,
     /// Completed reload attempts, good or bad (scripts wait on it).
     pub reloads: u64,
     /// This frame's instances, evaluated at `clock.time`.
     pub instances: Vec<Instance>,
-    /// Edit mode's session (see `edit.rs`).
-    pub edit: super::edit::Editor,
-    /// The scene moved to another file (save as): the watcher's set must
-    /// be remade.
+    /// What the platform adds (natively, edit mode's session).
+    pub edit: X,
+    /// The scene moved to another file (save as): the app's file watcher
+    /// must be remade.
     pub rewatch: bool,
     /// How the scene's evaluation is shared between threads (remade on reload).
     eval_plan: cena_scene::EvalPlan,
     held: HashSet<Key>,
     press: Option<Press>,
-    pub(super) pointer: Vec2,
+    /// Where the pointer is, in physical pixels from the top left.
+    pub pointer: Vec2,
 }
 
 /// The scene camera as a view and lens.
@@ -127,7 +159,10 @@ fn scene_radius(scene: &Scene, renderer: &SceneRenderer, target: Vec3) -> f32 {
     }
 }
 
-impl Viewer {
+impl<X: Extension> Viewer<X> {
+    /// The viewer of a scene, with the camera at the scene's and the
+    /// renderer's warnings listed; `renderer` must be the scene's (the
+    /// camera's reach comes from its bounding spheres).
     pub fn new(scene_path: PathBuf, scene: Scene, renderer: &SceneRenderer, clock: Clock) -> Self {
         let (view, lens) = home(&scene);
         let radius = scene_radius(&scene, renderer, view.target);
@@ -158,7 +193,7 @@ impl Viewer {
             screenshots: Vec::new(),
             reloads: 0,
             instances: Vec::new(),
-            edit: Default::default(),
+            edit: X::default(),
             rewatch: false,
             eval_plan: scene.eval_plan(None),
             scene,
@@ -193,7 +228,11 @@ impl Viewer {
         self.press = None;
     }
 
+    /// Carries out a key's action (also the panel's buttons and scripts).
     pub fn act(&mut self, action: Action, renderer: &SceneRenderer) {
+        if X::action(self, action) {
+            return;
+        }
         let o = &mut self.options;
         match action {
             Action::ToggleWireframe => o.wireframe = !o.wireframe,
@@ -207,10 +246,7 @@ impl Viewer {
             Action::SlowerTime => self.clock.slower(),
             Action::StepBack => self.clock.step(-1),
             Action::StepForward => self.clock.step(1),
-            Action::Screenshot => self.screenshots.push(super::screenshot::timestamped_path(
-                &self.scene_path,
-                std::time::SystemTime::now(),
-            )),
+            Action::Screenshot => self.screenshots.push(Screenshot::Key),
             Action::ToggleHelp => self.show_help = !self.show_help,
             Action::TogglePanel => self.show_panel = !self.show_panel,
             Action::CycleCamera => {
@@ -218,7 +254,7 @@ impl Viewer {
                 let subject = target.and_then(|t| self.subject(t, renderer));
                 let before = self.camera.mode();
                 self.camera.cycle(subject);
-                if self.camera.mode() == super::camera::Mode::Follow {
+                if self.camera.mode() == crate::camera::Mode::Follow {
                     self.follow = target;
                 }
                 if before != self.camera.mode() {
@@ -226,11 +262,8 @@ impl Viewer {
                 }
             }
             Action::ResetCamera => self.camera.reset(),
-            Action::ToggleEditMode => self.toggle_edit_mode(),
-            Action::CycleTool => {
-                self.edit.tool = self.edit.tool.next();
-                println!("gizmo: {}", self.edit.tool.label());
-            }
+            // Edit mode is the app's (an Extension); without one they do nothing.
+            Action::ToggleEditMode | Action::CycleTool => {}
             Action::Quit => self.quit = true,
         }
     }
@@ -312,10 +345,11 @@ impl Viewer {
         }
     }
 
+    /// The pointer moved to `pos`: a held button drags the camera.
     pub fn pointer_moved(&mut self, pos: Vec2) {
         let delta = pos - self.pointer;
         self.pointer = pos;
-        if self.gizmo_moved(pos) {
+        if X::pointer_moved(self, pos) {
             return;
         }
         let Some(p) = &mut self.press else { return };
@@ -329,8 +363,10 @@ impl Viewer {
         }
     }
 
+    /// A mouse button went down or up; a left press and release that did
+    /// not move is a click, which picks.
     pub fn button(&mut self, button: Button, pressed: bool, renderer: &SceneRenderer) {
-        if self.gizmo_button(button, pressed) {
+        if X::button(self, button, pressed) {
             return;
         }
         if pressed {
@@ -348,6 +384,7 @@ impl Viewer {
         }
     }
 
+    /// The wheel turned by `lines` (positive: away from the user).
     pub fn scroll(&mut self, lines: f32) {
         self.camera.scroll(lines);
     }
@@ -362,10 +399,8 @@ impl Viewer {
             .filter_map(|(k, i)| renderer.world_sphere(i).map(|(c, r)| (k, c, r)));
         let hit = picking::pick(origin, dir, spheres).map(|k| InstanceRef::of(&self.instances[k]));
         self.selected = hit;
-        if self.edit.on
-            && let Some(r) = hit
-        {
-            self.select_group(r.node);
+        if let Some(r) = hit {
+            X::selected(self, r.node);
         }
         match hit {
             Some(r) => println!("picked: {}", self.describe(r)),
@@ -397,7 +432,7 @@ impl Viewer {
         } else {
             self.frame_time * 0.9 + wall_dt * 0.1
         };
-        let start = std::time::Instant::now();
+        let start = web_time::Instant::now();
         self.scene
             .world_transforms_parallel(self.clock.time, &self.eval_plan, &mut self.instances);
         self.eval_time = start.elapsed();
@@ -450,46 +485,30 @@ impl Viewer {
         }
     }
 
-    /// Loads the scene again after a change on disk. On any error the last
-    /// good scene stays on screen and the error is kept for the window;
-    /// it returns the files to watch from now on.
-    pub fn reload(
+    /// Shows a different scene (a file dropped on the page, another demo):
+    /// the camera goes to the new scene's, the picks and the extension's
+    /// state start afresh and time starts at `clock`. The panel, the help
+    /// overlay, the viewport and the key toggles stay as they were.
+    /// `renderer` must be the new scene's.
+    pub fn set_scene(
         &mut self,
-        gpu: &Gpu,
-        renderer: &mut SceneRenderer,
-        changed: &[PathBuf],
-    ) -> Vec<PathBuf> {
-        self.reloads += 1;
-        let names: Vec<String> = changed.iter().map(|p| short(p)).collect();
-        let result = cena_scene::load(&self.scene_path)
-            .map_err(|e| e.to_string())
-            .and_then(|scene| {
-                let changed = as_written(&scene, changed);
-                renderer
-                    .reload(gpu, &scene, &changed)
-                    .map(|()| scene)
-                    .map_err(|e| e.to_string())
-            });
-        match result {
-            Ok(scene) => {
-                self.adopt_scene(scene, renderer);
-                if self.error.take().is_some() {
-                    println!("reloaded {} (fixed)", names.join(", "));
-                } else {
-                    println!("reloaded {}", names.join(", "));
-                }
-            }
-            Err(e) => {
-                eprintln!("error: {e} (keeping the last good scene)");
-                self.error = Some(e);
-                // The failed version's files are watched too, so that making
-                // the model it is missing (the usual order: scene first, then
-                // the generator) reloads without touching the scene again.
-                let mut files = watch_list(&self.scene, &self.scene_path);
-                files.extend(attempted_files(&self.scene_path));
-                return files;
-            }
-        }
-        watch_list(&self.scene, &self.scene_path)
+        scene_path: PathBuf,
+        scene: Scene,
+        renderer: &SceneRenderer,
+        clock: Clock,
+    ) {
+        let mut next = Self::new(scene_path, scene, renderer, clock);
+        let (old, new) = (&self.options, &mut next.options);
+        new.wireframe = old.wireframe;
+        new.axes = old.axes;
+        new.curves = old.curves;
+        new.normals = old.normals;
+        new.bounds = old.bounds;
+        new.lighting = old.lighting;
+        next.show_panel = self.show_panel;
+        next.show_help = self.show_help;
+        next.viewport = self.viewport;
+        next.frames = self.frames;
+        *self = next;
     }
 }

@@ -40,13 +40,16 @@ pub fn fps_report(times: &[f32]) -> String {
 /// One frame's CPU time, by part.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct CpuTime {
+    /// Evaluating the scene's transforms.
     pub eval: Duration,
+    /// The renderer preparing the frame.
     pub prepare: Duration,
+    /// Encoding the draw calls.
     pub encode: Duration,
 }
 
 /// `cpu per frame: …` (the mean of each part over the timed frames,
-/// [`crate::frame_report::cpu_line`]) and the last frame's counts:
+/// [`crate::report::cpu_line`]) and the last frame's counts:
 /// instances, triangles and draw calls drawn and culled.
 pub fn cpu_report(times: &[CpuTime], instances: usize, last: &FrameStats) -> String {
     let n = times.len().max(1) as u32;
@@ -54,7 +57,7 @@ pub fn cpu_report(times: &[CpuTime], instances: usize, last: &FrameStats) -> Str
     format!(
         "{}\n\
          instances: {} drawn, {} culled; triangles: {} drawn, {} culled; draw calls: {} models + {} overlays",
-        crate::frame_report::cpu_line(
+        crate::report::cpu_line(
             mean(|t| t.eval),
             mean(|t| t.prepare),
             mean(|t| t.encode),

@@ -12,14 +12,20 @@ use glam::{Vec2, Vec3};
 /// Seconds for the eye to close ~63% of the gap to where it should be.
 const LAG: f32 = 0.25;
 
+/// The follow camera: an orbit about a moving model that keeps its angles as the model moves.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Follow {
+    /// The scene's up and the angles' zero.
     pub frame: UpFrame,
     /// The followed model's centre at the last update.
     pub target: Vec3,
+    /// Where the camera is.
     pub eye: Vec3,
+    /// Turn about up, radians.
     pub yaw: f32,
+    /// Elevation, radians, within the pole limit.
     pub pitch: f32,
+    /// Distance to the model's centre.
     pub distance: f32,
 }
 
@@ -50,6 +56,7 @@ impl Follow {
         self.target + self.frame.direction(self.yaw, self.pitch) * self.distance
     }
 
+    /// The camera as eye, target and up.
     pub fn view(&self) -> View {
         View {
             eye: self.eye,
@@ -58,12 +65,14 @@ impl Follow {
         }
     }
 
+    /// A drag turns the camera about the model.
     pub fn rotate_drag(&mut self, delta: Vec2, viewport: Vec2) {
         let k = std::f32::consts::PI / viewport.y.max(1.0);
         self.yaw -= delta.x * k;
         self.pitch = (self.pitch + delta.y * k).clamp(-MAX_PITCH, MAX_PITCH);
     }
 
+    /// The wheel zooms in (positive) or out.
     pub fn zoom(&mut self, lines: f32) {
         self.distance = (self.distance * 0.9f32.powf(lines)).clamp(1e-3, 1e7);
     }

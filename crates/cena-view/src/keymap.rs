@@ -9,19 +9,33 @@ use winit::keyboard::{Key as WKey, KeyCode, NamedKey, PhysicalKey};
 pub enum Key {
     /// A letter, upper case.
     Letter(char),
+    /// Space.
     Space,
+    /// Tab.
     Tab,
+    /// Escape.
     Escape,
+    /// `+` (also `=` and the keypad's).
     Plus,
+    /// `-` (also the keypad's).
     Minus,
+    /// `[`.
     BracketLeft,
+    /// `]`.
     BracketRight,
+    /// Arrow up.
     Up,
+    /// Arrow down.
     Down,
+    /// Arrow left.
     Left,
+    /// Arrow right.
     Right,
+    /// Either Shift.
     Shift,
+    /// F1.
     F1,
+    /// F12.
     F12,
 }
 
@@ -107,24 +121,43 @@ fn letter(code: KeyCode) -> Option<char> {
 /// What a key press does (movement keys are read as held state instead).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Action {
+    /// F: wireframe or solid.
     ToggleWireframe,
+    /// X: axes.
     ToggleAxes,
+    /// P: the animation paths.
     TogglePaths,
+    /// N: normals.
     ToggleNormals,
+    /// B: bounds.
     ToggleBounds,
+    /// L: lighting.
     ToggleLighting,
+    /// Space: pause.
     TogglePause,
+    /// `+`: faster.
     FasterTime,
+    /// `-`: slower.
     SlowerTime,
+    /// `[`: a frame back (paused).
     StepBack,
+    /// `]`: a frame on (paused).
     StepForward,
+    /// F12: a screenshot (the app saves it).
     Screenshot,
+    /// F1: the help overlay.
     ToggleHelp,
+    /// Tab: the inspector panel.
     TogglePanel,
+    /// C: the next camera mode.
     CycleCamera,
+    /// H: back to the scene's camera.
     ResetCamera,
+    /// G: edit mode (the app's extension).
     ToggleEditMode,
+    /// T: the next gizmo tool (edit mode).
     CycleTool,
+    /// Esc: quit.
     Quit,
 }
 
@@ -224,6 +257,7 @@ pub const CONTROLS: &[(&str, &str)] = &[
     ("Ctrl+S", "edit: save"),
 ];
 
+/// The press action bound to a key, if any.
 pub fn action_for(key: Key) -> Option<Action> {
     BINDINGS
         .iter()
@@ -245,12 +279,12 @@ pub fn is_motion_key(key: Key) -> bool {
 }
 
 /// The motion that a set of held keys asks for.
-pub fn motion(held: &std::collections::HashSet<Key>) -> crate::view::camera::Motion {
+pub fn motion(held: &std::collections::HashSet<Key>) -> crate::camera::Motion {
     let axis = |pos: &[Key], neg: &[Key]| {
         let on = |ks: &[Key]| ks.iter().any(|k| held.contains(k));
         (on(pos) as i32 - on(neg) as i32) as f32
     };
-    crate::view::camera::Motion {
+    crate::camera::Motion {
         forward: axis(&[Key::Letter('W'), Key::Up], &[Key::Letter('S'), Key::Down]),
         right: axis(
             &[Key::Letter('D'), Key::Right],

@@ -7,18 +7,21 @@ pub const FRAME_STEP: f32 = 1.0 / 60.0;
 const MIN_SPEED: f32 = 1.0 / 64.0;
 const MAX_SPEED: f32 = 64.0;
 
+/// Scene time and how it advances: speed, pause and the fixed step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Clock {
     /// Scene seconds.
     pub time: f32,
     /// Scene seconds per real second.
     pub speed: f32,
+    /// Time stands still (the camera still moves).
     pub paused: bool,
     /// `Some(step)`: every frame is this long, whatever the wall clock says.
     fixed: Option<f32>,
 }
 
 impl Clock {
+    /// A clock at `start` seconds; `fixed_step`: each frame is 1/60 s whatever the wall clock says (scripted runs).
     pub fn new(start: f32, fixed_step: bool) -> Self {
         Self {
             time: start,
@@ -42,14 +45,17 @@ impl Clock {
         }
     }
 
+    /// Space: pause or run.
     pub fn toggle_pause(&mut self) {
         self.paused = !self.paused;
     }
 
+    /// `+`: twice as fast (up to 64×).
     pub fn faster(&mut self) {
         self.speed = (self.speed * 2.0).min(MAX_SPEED);
     }
 
+    /// `-`: half as fast (down to 1/64).
     pub fn slower(&mut self) {
         self.speed = (self.speed * 0.5).max(MIN_SPEED);
     }
@@ -62,6 +68,7 @@ impl Clock {
         }
     }
 
+    /// Whether each frame is a fixed 1/60 s.
     pub fn is_fixed(&self) -> bool {
         self.fixed.is_some()
     }

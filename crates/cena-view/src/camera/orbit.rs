@@ -17,10 +17,15 @@ const ZOOM_PER_LINE: f32 = 0.9;
 /// Orbit state: look-at point, angles and distance.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Orbit {
+    /// The scene's up and the angles' zero.
     pub frame: UpFrame,
+    /// The look-at point it turns about.
     pub target: Vec3,
+    /// Turn about up, radians.
     pub yaw: f32,
+    /// Elevation, radians, within the pole limit.
     pub pitch: f32,
+    /// Distance from the target.
     pub radius: f32,
 }
 
@@ -40,10 +45,12 @@ impl Orbit {
         }
     }
 
+    /// Where the camera is.
     pub fn eye(&self) -> Vec3 {
         self.target + self.frame.direction(self.yaw, self.pitch) * self.radius
     }
 
+    /// The camera as eye, target and up.
     pub fn view(&self) -> View {
         View {
             eye: self.eye(),

@@ -3,8 +3,8 @@
 //! plain data (toggles, lights, time) and returns [`UiAction`]s for what
 //! needs the renderer (focusing, following).
 
-use super::keymap::{BINDINGS, CONTROLS};
-use super::viewer::{InstanceRef, Viewer};
+use crate::keymap::{BINDINGS, CONTROLS};
+use crate::{Extension, InstanceRef, Viewer};
 use cena_scene::{LightKind, NodeId, Transform};
 use egui::{Color32, RichText};
 use glam::Vec3;
@@ -12,17 +12,51 @@ use glam::Vec3;
 /// Requests from the panel that the app carries out after the UI pass.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum UiAction {
+    /// Point the orbit camera at a group's models (the tree, "Focus").
     Focus(NodeId),
+    /// Follow a model ("Follow").
     Follow(InstanceRef),
+    /// Pick a model (its line in the tree).
     Select(InstanceRef),
     /// A group in the tree (edit mode selects it for editing).
     SelectGroup(NodeId),
+    /// Back to the scene's camera ("Reset").
     ResetCamera,
+    /// The next camera mode ("Next mode").
     CycleCamera,
 }
 
-/// Builds this frame's UI.
-pub fn build(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiAction>) {
+/// Carries out what the panel asked for this frame, with the renderer
+/// that knows the models' bounds.
+pub fn apply<X: Extension>(
+    v: &mut Viewer<X>,
+    actions: impl IntoIterator<Item = UiAction>,
+    renderer: &cena_render::SceneRenderer,
+) {
+    for a in actions {
+        match a {
+            UiAction::Focus(node) => v.focus_node(node, renderer),
+            UiAction::Follow(r) => v.follow_instance(r, renderer),
+            UiAction::Select(r) => {
+                v.selected = Some(r);
+                X::selected(v, r.node);
+            }
+            UiAction::SelectGroup(node) => X::selected(v, node),
+            UiAction::ResetCamera => v.camera.reset(),
+            UiAction::CycleCamera => v.act(crate::keymap::Action::CycleCamera, renderer),
+        }
+    }
+}
+
+/// Builds this frame's UI: the reload-error banner, the inspector (Tab),
+/// what the extension paints and the help overlay (F1). `gpu` names the
+/// adapter for the panel's Frame section.
+pub fn build<X: Extension>(
+    ui: &mut egui::Ui,
+    v: &mut Viewer<X>,
+    gpu: &str,
+    actions: &mut Vec<UiAction>,
+) {
     if let Some(err) = &v.error {
         egui::Panel::bottom("cena-error")
             .frame(
@@ -51,10 +85,7 @@ pub fn build(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
                 egui::ScrollArea::both().show(ui, |ui| inspector(ui, v, gpu, actions));
             });
     }
-    if v.edit.on {
-        super::edit_points::paint(ui.ctx(), v);
-        super::edit_gizmo::paint(ui.ctx(), v);
-    }
+    X::paint(ui.ctx(), v);
     if v.show_help {
         // No fade: a screenshot taken just after F1 caught the window half
         // transparent, unreadable over a bright sky.
@@ -69,18 +100,35 @@ pub fn build(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
     }
 }
 
-/// Keys in two columns, then the mouse and movement controls, so the whole
-/// list fits a 512×512 course window.
-fn help(ui: &mut egui::Ui) {
+/// The help overlay's key rows: every binding, two to a row (the first
+/// half of the list down the left column, the rest down the right), so
+/// the whole list fits a 512×512 course window.
+pub fn help_rows() -> Vec<Vec<(&'static str, &'static str)>> {
     let half = BINDINGS.len().div_ceil(2);
+    (0..half)
+        .map(|row| {
+            BINDINGS
+                .iter()
+                .skip(row)
+                .step_by(half)
+                .take(2)
+                .map(|(_, _, key, what)| (*key, *what))
+                .collect()
+        })
+        .collect()
+}
+
+/// Keys in two columns ([`help_rows`]), then the mouse and movement
+/// controls.
+fn help(ui: &mut egui::Ui) {
     egui::Grid::new("cena-help-keys")
         .striped(true)
         .spacing([10.0, 2.0])
         .show(ui, |ui| {
-            for row in 0..half {
-                for (_, _, key, what) in BINDINGS.iter().skip(row).step_by(half).take(2) {
-                    ui.label(RichText::new(*key).monospace().strong());
-                    ui.label(RichText::new(*what).small());
+            for row in help_rows() {
+                for (key, what) in row {
+                    ui.label(RichText::new(key).monospace().strong());
+                    ui.label(RichText::new(what).small());
                 }
                 ui.end_row();
             }
@@ -101,19 +149,18 @@ fn v3(v: Vec3) -> String {
     format!("{:.2} {:.2} {:.2}", v.x, v.y, v.z)
 }
 
-fn inspector(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiAction>) {
+fn inspector<X: Extension>(
+    ui: &mut egui::Ui,
+    v: &mut Viewer<X>,
+    gpu: &str,
+    actions: &mut Vec<UiAction>,
+) {
     let name = v
         .scene_path
         .file_name()
         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
     ui.heading(name);
-    let mut on = v.edit.on;
-    if ui.checkbox(&mut on, "edit mode (G)").changed() {
-        v.toggle_edit_mode();
-    }
-    if v.edit.on {
-        super::edit_panel::section(ui, v);
-    }
+    X::panel(ui, v);
     egui::CollapsingHeader::new("Frame")
         .default_open(true)
         .show(ui, |ui| stats(ui, v, gpu));
@@ -198,7 +245,7 @@ fn inspector(ui: &mut egui::Ui, v: &mut Viewer, gpu: &str, actions: &mut Vec<UiA
     }
 }
 
-fn stats(ui: &mut egui::Ui, v: &Viewer, gpu: &str) {
+fn stats<X: Extension>(ui: &mut egui::Ui, v: &Viewer<X>, gpu: &str) {
     let s = &v.stats;
     let ms = |d: std::time::Duration| d.as_secs_f64() * 1000.0;
     let fps = if v.frame_time > 0.0 {
@@ -240,7 +287,7 @@ fn stats(ui: &mut egui::Ui, v: &Viewer, gpu: &str) {
     ui.add(egui::Label::new(RichText::new(format!("GPU: {gpu}")).small()).wrap());
 }
 
-fn time(ui: &mut egui::Ui, v: &mut Viewer) {
+fn time<X: Extension>(ui: &mut egui::Ui, v: &mut Viewer<X>) {
     let c = &mut v.clock;
     let longest = v
         .scene
@@ -272,7 +319,7 @@ fn time(ui: &mut egui::Ui, v: &mut Viewer) {
     );
 }
 
-fn lights(ui: &mut egui::Ui, v: &mut Viewer) {
+fn lights<X: Extension>(ui: &mut egui::Ui, v: &mut Viewer<X>) {
     for (i, light) in v.lights.iter_mut().enumerate() {
         ui.push_id(i, |ui| {
             ui.horizontal(|ui| {
@@ -314,7 +361,13 @@ fn lights(ui: &mut egui::Ui, v: &mut Viewer) {
     }
 }
 
-fn tree(ui: &mut egui::Ui, v: &Viewer, id: NodeId, index: usize, actions: &mut Vec<UiAction>) {
+fn tree<X: Extension>(
+    ui: &mut egui::Ui,
+    v: &Viewer<X>,
+    id: NodeId,
+    index: usize,
+    actions: &mut Vec<UiAction>,
+) {
     let Some(node) = v.scene.nodes.get(id.0 as usize) else {
         return;
     };
@@ -322,7 +375,7 @@ fn tree(ui: &mut egui::Ui, v: &Viewer, id: NodeId, index: usize, actions: &mut V
         Some(n) if !n.is_empty() => n.to_string(),
         _ => format!("group {index}"),
     };
-    let selected = v.selected.is_some_and(|s| s.node == id) || v.edit_node() == Some(id);
+    let selected = v.selected.is_some_and(|s| s.node == id) || X::highlighted(v) == Some(id);
     let text = if selected {
         RichText::new(label).strong().color(Color32::YELLOW)
     } else {
@@ -334,7 +387,7 @@ fn tree(ui: &mut egui::Ui, v: &Viewer, id: NodeId, index: usize, actions: &mut V
         .show(ui, |ui| {
             for t in &node.transforms {
                 ui.label(
-                    RichText::new(crate::inspect::transform_text(t, false))
+                    RichText::new(crate::text::transform_text(t, false))
                         .small()
                         .monospace(),
                 );
@@ -374,5 +427,22 @@ fn tree(ui: &mut egui::Ui, v: &Viewer, id: NodeId, index: usize, actions: &mut V
     if header.header_response.clicked() {
         actions.push(UiAction::SelectGroup(id));
         actions.push(UiAction::Focus(id));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_help_lists_every_key_once_and_the_mouse() {
+        let shown: Vec<(&str, &str)> = help_rows().into_iter().flatten().collect();
+        let bound: Vec<(&str, &str)> = BINDINGS.iter().map(|(_, _, k, w)| (*k, *w)).collect();
+        assert_eq!(shown.len(), bound.len());
+        for b in &bound {
+            assert!(shown.contains(b), "{b:?} is not in the help");
+        }
+        assert!(help_rows().iter().all(|row| row.len() <= 2));
+        assert!(CONTROLS.iter().any(|(input, _)| input.contains("drag")));
     }
 }

@@ -11,12 +11,7 @@ fn ms(d: Duration) -> f64 {
 /// `cpu per frame: T ms (scene E + prepare P + encode C); N ns per
 /// instance`: a frame's CPU parts, and evaluation plus preparation per
 /// instance.
-pub(crate) fn cpu_line(
-    eval: Duration,
-    prepare: Duration,
-    encode: Duration,
-    instances: usize,
-) -> String {
+pub fn cpu_line(eval: Duration, prepare: Duration, encode: Duration, instances: usize) -> String {
     let per_instance = (eval + prepare).as_secs_f64() * 1e9 / instances.max(1) as f64;
     format!(
         "cpu per frame: {:.3} ms (scene {:.3} + prepare {:.3} + encode {:.3}); {per_instance:.0} ns per instance",
@@ -30,7 +25,7 @@ pub(crate) fn cpu_line(
 /// `gpu per frame: median … ms over N timed frames (timestamp queries)`,
 /// or why there is none (`has_timer`: the adapter has timestamp queries),
 /// with the median itself for callers that relate it to the frame.
-pub(crate) fn gpu_line(times: &[Duration], has_timer: bool) -> (String, Option<Duration>) {
+pub fn gpu_line(times: &[Duration], has_timer: bool) -> (String, Option<Duration>) {
     let mut sorted = times.to_vec();
     sorted.sort();
     match sorted.get(sorted.len().saturating_sub(1) / 2) {

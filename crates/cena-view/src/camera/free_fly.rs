@@ -10,11 +10,16 @@ const LOOK_PER_HEIGHT: f32 = std::f32::consts::PI * 0.75;
 /// Shift multiplies the speed by this.
 const FAST: f32 = 4.0;
 
+/// The free-fly camera: WASD/QE move, a drag looks around.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FreeFly {
+    /// The scene's up and the angles' zero.
     pub frame: UpFrame,
+    /// Where the camera is.
     pub eye: Vec3,
+    /// Heading about up, radians.
     pub yaw: f32,
+    /// Elevation, radians, within the pole limit.
     pub pitch: f32,
     /// World units per second, from the scene's size.
     pub speed: f32,
@@ -24,6 +29,7 @@ pub struct FreeFly {
 }
 
 impl FreeFly {
+    /// A free-fly camera where `view` is, looking where it looks, moving `speed` world units a second.
     pub fn from_view(view: &View, speed: f32) -> Self {
         let frame = UpFrame::new(view.up);
         let (yaw, pitch) = frame.angles(view.target - view.eye);
@@ -37,10 +43,12 @@ impl FreeFly {
         }
     }
 
+    /// The unit vector it looks along.
     pub fn forward(&self) -> Vec3 {
         self.frame.direction(self.yaw, self.pitch)
     }
 
+    /// The camera as eye, target and up.
     pub fn view(&self) -> View {
         View {
             eye: self.eye,
@@ -61,6 +69,7 @@ impl FreeFly {
         self.speed = (self.speed * 1.25f32.powf(lines)).clamp(1e-3, 1e7);
     }
 
+    /// Moves by `motion` over `dt` seconds.
     pub fn update(&mut self, motion: &Motion, dt: f32) {
         let forward = self.forward();
         let right = forward.cross(self.frame.up).normalize();
