@@ -169,7 +169,7 @@ fn run(text: &str, ops: &[Op]) {
             (
                 n.name.as_deref().map(str::to_string),
                 n.parent,
-                n.transforms.clone(),
+                n.transforms.to_vec(),
             )
         })
         .collect();

@@ -17,6 +17,7 @@
 
 use glam::Vec3;
 
+use crate::loader::Materials;
 use crate::model::{MaterialSource, Node, NodeId};
 
 /// A position in the document with its includes spliced in: the byte
@@ -64,7 +65,8 @@ impl ColorState {
     /// Gives every recorded model the colour in force where it is drawn,
     /// in the steady state: a frame starts white when a skybox (drawn
     /// first) resets the colour, else with the document's last colour.
-    pub fn apply(mut self, nodes: &mut [Node], has_skybox: bool) {
+    /// The models' new materials are shared through `materials`.
+    pub fn apply(mut self, nodes: &mut [Node], has_skybox: bool, materials: &mut Materials) {
         self.colors.sort_by(|a, b| a.0.cmp(&b.0));
         let start = match self.colors.last() {
             Some((_, last)) if !has_skybox => Some(*last),
@@ -79,8 +81,10 @@ impl ColorState {
             else {
                 continue;
             };
-            model.material.ambient = color.unwrap_or(INITIAL);
-            model.material.diffuse = color.unwrap_or(INITIAL);
+            let mut material = *model.material;
+            material.ambient = color.unwrap_or(INITIAL);
+            material.diffuse = color.unwrap_or(INITIAL);
+            model.material = materials.intern(material);
             if color.is_some() {
                 model.material_source = MaterialSource::Xml;
             }
@@ -97,15 +101,15 @@ mod tests {
         let model = Model {
             mesh: MeshId(0),
             texture: None,
-            material: Material::GL_DEFAULT,
+            material: Material::GL_DEFAULT.into(),
             material_source: MaterialSource::Default,
             span: Span::default(),
         };
         Node {
             name: None,
             parent: None,
-            transforms: Vec::new(),
-            models: vec![model; models],
+            transforms: Default::default(),
+            models: vec![model; models].into(),
             children: Vec::new(),
             span: Span::default(),
         }
@@ -128,7 +132,7 @@ mod tests {
         s.model(vec![30], NodeId(0), 1);
         s.set(vec![40], Vec3::splat(0.25));
         s.model(vec![50], NodeId(0), 2);
-        s.apply(&mut nodes, true);
+        s.apply(&mut nodes, true, &mut Materials::default());
         assert_eq!(diffuse(&nodes), vec![1.0, 0.5, 0.25]);
         assert_eq!(nodes[0].models[0].material_source, MaterialSource::Default);
         assert_eq!(nodes[0].models[1].material_source, MaterialSource::Xml);
@@ -143,7 +147,7 @@ mod tests {
         s.set(vec![20], Vec3::splat(0.5));
         s.set(vec![25], Vec3::splat(0.75));
         s.model(vec![30], NodeId(0), 1);
-        s.apply(&mut nodes, false);
+        s.apply(&mut nodes, false, &mut Materials::default());
         assert_eq!(diffuse(&nodes), vec![0.75, 0.75]);
     }
 
@@ -156,7 +160,7 @@ mod tests {
         s.model(vec![3], NodeId(0), 0);
         s.set(vec![5, 400], Vec3::splat(0.5));
         s.model(vec![9], NodeId(0), 1);
-        s.apply(&mut nodes, true);
+        s.apply(&mut nodes, true, &mut Materials::default());
         assert_eq!(diffuse(&nodes), vec![1.0, 0.5]);
     }
 
@@ -165,7 +169,7 @@ mod tests {
         let mut nodes = vec![node(1)];
         let mut s = ColorState::default();
         s.model(vec![3], NodeId(0), 0);
-        s.apply(&mut nodes, false);
+        s.apply(&mut nodes, false, &mut Materials::default());
         assert_eq!(nodes[0].models[0].material.diffuse, Vec3::ONE);
         assert_eq!(nodes[0].models[0].material.ambient, Vec3::ONE);
     }

@@ -247,7 +247,7 @@ impl Scene {
             model: i as u32,
             mesh: m.mesh,
             texture: m.texture,
-            material: m.material,
+            material: *m.material,
             material_source: m.material_source,
             world,
             rigid,

@@ -149,7 +149,7 @@ fn a_plan_is_a_snapshot_and_a_changed_node_count_walks_afresh() {
     let plan = s.plan_with(2, 1);
     let before = s.world_transforms(0.5);
     // An edit that keeps the node count: the plan still gives the scene as planned.
-    s.nodes[1].models[0].material.diffuse = glam::Vec3::X;
+    std::sync::Arc::make_mut(&mut s.nodes[1].models[0].material).diffuse = glam::Vec3::X;
     let mut out = Vec::new();
     s.world_transforms_parallel(0.5, &plan, &mut out);
     assert_eq!(out, before);

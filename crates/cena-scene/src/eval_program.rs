@@ -401,7 +401,7 @@ impl Builder<'_> {
             let look = self.look(Look {
                 mesh: m.mesh,
                 texture: m.texture,
-                material: m.material,
+                material: *m.material,
                 material_source: m.material_source,
             });
             self.program.models.push(ModelRef {

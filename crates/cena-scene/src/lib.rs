@@ -29,6 +29,7 @@ mod eval_look;
 mod eval_parallel;
 mod eval_program;
 mod expand;
+mod few;
 mod limits;
 mod loader;
 pub mod look;

@@ -15,7 +15,7 @@ use roxmltree::Attribute;
 use crate::color_state::{ColorState, DocKey};
 use crate::error::SceneError;
 use crate::limits::{Counts, Limits};
-use crate::model::{FileRef, MeshId, Node, NodeId, Span, TextureId, Warning};
+use crate::model::{Few, FileRef, Material, MeshId, Node, NodeId, Span, TextureId, Warning};
 use crate::xml::SourceText;
 
 /// An element of the parsed XML tree.
@@ -97,6 +97,63 @@ pub(crate) struct Loader {
     /// The 2021 dialect's `<color>` state of the file being read, resolved
     /// once everything is read.
     pub colors: ColorState,
+    /// The distinct materials so far, so models share them.
+    pub materials: Materials,
+}
+
+/// The distinct materials of one load, each in one shared allocation that
+/// every model with that material points to ([`crate::Model::material`]):
+/// a million models of one colour hold one material.
+#[derive(Default)]
+pub(crate) struct Materials {
+    /// The material handed out last: models mostly repeat their
+    /// neighbour's, which then costs one comparison.
+    last: Option<Arc<Material>>,
+    /// Every distinct one, by its bits, up to [`MAX_SHARED_MATERIALS`].
+    seen: HashMap<[u32; 13], Arc<Material>>,
+}
+
+/// Past this many distinct materials (a scene of a colour per model)
+/// new ones are no longer remembered, so the table stays small; they are
+/// then shared only with their neighbours.
+const MAX_SHARED_MATERIALS: usize = 4096;
+
+impl Materials {
+    /// The shared allocation of `m`: one that holds exactly its bits (so
+    /// `-0.0` and `0.0` stay apart, as they were in each model's copy).
+    pub fn intern(&mut self, m: Material) -> Arc<Material> {
+        let key = material_bits(&m);
+        if let Some(last) = &self.last
+            && material_bits(last) == key
+        {
+            return last.clone();
+        }
+        let shared = match self.seen.get(&key) {
+            Some(a) => a.clone(),
+            None => {
+                let a = Arc::new(m);
+                if self.seen.len() < MAX_SHARED_MATERIALS {
+                    self.seen.insert(key, a.clone());
+                }
+                a
+            }
+        };
+        self.last = Some(shared.clone());
+        shared
+    }
+}
+
+/// A material's numbers as bits, its key in [`Materials`].
+fn material_bits(m: &Material) -> [u32; 13] {
+    let mut k = [0; 13];
+    let vs = [m.diffuse, m.ambient, m.specular, m.emissive];
+    for (i, v) in vs.iter().enumerate() {
+        k[3 * i] = v.x.to_bits();
+        k[3 * i + 1] = v.y.to_bits();
+        k[3 * i + 2] = v.z.to_bits();
+    }
+    k[12] = m.shininess.to_bits();
+    k
 }
 
 impl Loader {
@@ -127,10 +184,10 @@ impl Loader {
         self.check_budget(&node.span, &[])?;
         let id = NodeId(self.entries.len() as u32);
         node.parent = parent;
-        // A vector's first push reserves room for four: most groups have
-        // one transform and one model, so that is three quarters waste.
-        fit(&mut node.transforms);
-        fit(&mut node.models);
+        // A group's one transform and one model are inline; longer lists
+        // are moved into blocks of exactly their size.
+        node.transforms.fit();
+        node.models.fit();
         self.entries.push(Entry::Node(node));
         Ok(id)
     }
@@ -414,8 +471,8 @@ impl Cx<'_> {
         Node {
             name: self.attr(g, "name").map(|a| a.value().into()),
             parent: None,
-            transforms: Vec::new(),
-            models: Vec::new(),
+            transforms: Few::new(),
+            models: Few::new(),
             children: Vec::new(),
             span: self.span(g),
         }
@@ -623,27 +680,10 @@ impl Cx<'_> {
     }
 }
 
-/// Pushes `x` onto a group's transforms or models, the first into a block
-/// of exactly one (most groups have one of each), so that [`fit`] seldom
-/// has anything to do.
-pub(crate) fn push_one<T>(v: &mut Vec<T>, x: T) {
-    if v.capacity() == 0 {
-        v.reserve_exact(1);
-    }
+/// Pushes `x` onto a group's transforms or models: the first is kept
+/// inline ([`Few`]), so most groups allocate nothing for either.
+pub(crate) fn push_one<T>(v: &mut Few<T>, x: T) {
     v.push(x);
-}
-
-/// Moves `v`'s elements into a block of exactly their size and frees the
-/// old one. Not `shrink_to_fit`: shrinking in place leaves each block's
-/// tail as a small free chunk that malloc never hands out again (its size
-/// is one no node asks for), about 100 bytes of waste a group; a freed
-/// whole block is what the next group's first push asks for.
-fn fit<T>(v: &mut Vec<T>) {
-    if v.capacity() > v.len() {
-        let mut exact = Vec::with_capacity(v.len());
-        exact.append(v);
-        *v = exact;
-    }
 }
 
 /// Parses a finite f32, allowing surrounding spaces; NaN and infinities are

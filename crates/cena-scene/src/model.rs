@@ -9,6 +9,8 @@ use glam::{Mat3, Mat4, Vec3};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+pub use crate::few::Few;
+
 /// Which XML dialect a scene came from: it picks the scene's look
 /// ([`crate::Look::for_dialect`]), and `inspect` reports it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -306,8 +308,12 @@ pub struct Model {
     /// texture and is drawn in its material alone.
     pub texture: Option<TextureId>,
     /// How it is lit: the XML's, or the dialect's default
-    /// ([`Material::WORLD_DEFAULT`], [`Material::GL_DEFAULT`]).
-    pub material: Material,
+    /// ([`Material::WORLD_DEFAULT`], [`Material::GL_DEFAULT`]). Shared:
+    /// the loader gives every model with the same material one
+    /// allocation (a million models of one colour hold one material, not
+    /// a million 52-byte copies); read it through `Deref`, change one
+    /// model's with `Arc::make_mut`.
+    pub material: Arc<Material>,
     /// Whether `material` was written in the XML; see [`MaterialSource`].
     pub material_source: MaterialSource,
     /// Where the `<model>` element is, for errors about its file.
@@ -324,10 +330,11 @@ pub struct Node {
     /// [`Scene::roots`]).
     pub parent: Option<NodeId>,
     /// In document order; the world matrix is their product left to right.
-    pub transforms: Vec<Transform>,
+    /// A [`Few`]: a group's one transform needs no heap block of its own.
+    pub transforms: Few<Transform>,
     /// The group's own models in document order; [`Instance::model`]
-    /// indexes them.
-    pub models: Vec<Model>,
+    /// indexes them. A [`Few`], like `transforms`.
+    pub models: Few<Model>,
     /// The child groups in document order (includes spliced in where their
     /// `<input>` is); each one's `parent` is this node.
     pub children: Vec<NodeId>,

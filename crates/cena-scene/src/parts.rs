@@ -95,7 +95,7 @@ pub(crate) fn load_source(
     // Grown by doubling while the file was read: up to half of each is slack.
     nodes.shrink_to_fit();
     roots.shrink_to_fit();
-    colors.apply(&mut nodes, parts.skybox.is_some());
+    colors.apply(&mut nodes, parts.skybox.is_some(), &mut l.materials);
     let animation = AnimationTables::build(&nodes);
     stats.build = build_start.elapsed();
     stats.files = l.sources.len();

@@ -11,7 +11,7 @@ use crate::common::{self, invalid, nonzero};
 use crate::error::SceneError;
 use crate::loader::{Cx, XNode, push_one, tag};
 use crate::model::{
-    Camera, Light, LightKind, Material, MaterialSource, Model, Node, NodeId, Transform,
+    Camera, Few, Light, LightKind, Material, MaterialSource, Model, Node, NodeId, Transform,
 };
 use crate::parts::{self, Parts};
 use crate::world;
@@ -143,7 +143,7 @@ fn fixed_up(t: Transform) -> Transform {
 /// transforms. The intent is plain, so its children apply in document order
 /// (with `<scene>`'s defaults, as if written directly in the group), with a
 /// warning naming the form.
-fn world_form(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), SceneError> {
+fn world_form(cx: &mut Cx, t: XNode, out: &mut Few<Transform>) -> Result<(), SceneError> {
     let span = cx.span(t);
     cx.warn(
         span,
@@ -250,7 +250,7 @@ const MODEL_ATTRS: [&str; 20] = [
 fn models(
     cx: &mut Cx,
     m: XNode,
-    out: &mut Vec<Model>,
+    out: &mut Few<Model>,
     keys: &mut Vec<(u32, DocKey)>,
 ) -> Result<(), SceneError> {
     cx.each_item(m, "model", |cx, c| {
@@ -285,7 +285,7 @@ fn model(cx: &mut Cx, c: XNode) -> Result<(Model, bool), SceneError> {
     let mut model = Model {
         mesh,
         texture,
-        material,
+        material: cx.l.materials.intern(material),
         material_source,
         span,
     };

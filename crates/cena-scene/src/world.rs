@@ -7,7 +7,9 @@ use crate::chunked::{self, Outline};
 use crate::common::{self, attr_invalid, invalid, nonzero};
 use crate::error::SceneError;
 use crate::loader::{Cx, XNode, parse_number, push_one, tag};
-use crate::model::{Light, LightKind, Material, MaterialSource, Model, Node, NodeId, Transform};
+use crate::model::{
+    Few, Light, LightKind, Material, MaterialSource, Model, Node, NodeId, Transform,
+};
 use crate::parts::Parts;
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
@@ -124,7 +126,7 @@ fn scene_form(cx: &mut Cx, c: XNode) -> Result<Transform, SceneError> {
 }
 
 /// The children of `<transform>`, in document order.
-fn transforms(cx: &mut Cx, t: XNode, out: &mut Vec<Transform>) -> Result<(), SceneError> {
+fn transforms(cx: &mut Cx, t: XNode, out: &mut Few<Transform>) -> Result<(), SceneError> {
     cx.known_attrs(t, &[]);
     for c in cx.children(t) {
         match &*tag(c) {
@@ -251,7 +253,7 @@ pub(crate) fn rotate(cx: &mut Cx, c: XNode, axis: [&str; 3]) -> Result<Transform
 
 /// `<models>` with `<model file>` children, each with an optional
 /// `<texture file>` and `<color>`.
-fn models(cx: &mut Cx, m: XNode, out: &mut Vec<Model>) -> Result<(), SceneError> {
+fn models(cx: &mut Cx, m: XNode, out: &mut Few<Model>) -> Result<(), SceneError> {
     cx.each_item(m, "model", |cx, c| {
         push_one(out, model(cx, c)?);
         Ok(())
@@ -267,7 +269,7 @@ fn model(cx: &mut Cx, c: XNode) -> Result<Model, SceneError> {
     let mut model = Model {
         mesh,
         texture: None,
-        material: Material::WORLD_DEFAULT,
+        material: cx.l.materials.intern(Material::WORLD_DEFAULT),
         material_source: MaterialSource::Default,
         span,
     };
@@ -287,7 +289,8 @@ pub(crate) fn model_child(cx: &mut Cx, k: XNode, model: &mut Model) -> Result<()
             model.texture = Some(cx.texture(&f)?);
         }
         "color" => {
-            model.material = color(cx, k)?;
+            let material = color(cx, k)?;
+            model.material = cx.l.materials.intern(material);
             model.material_source = MaterialSource::Xml;
         }
         _ => cx.unknown_element(k, "model", "texture or color"),

@@ -150,7 +150,7 @@ fn the_colour_replaces_ambient_and_diffuse_attributes_but_not_the_rest() {
 </models></group></scene>"#
     );
     let s = load(&xml);
-    let m = s.nodes[0].models[0].material;
+    let m = *s.nodes[0].models[0].material;
     assert_eq!((m.ambient, m.diffuse), (Vec3::splat(0.3), Vec3::splat(0.3)));
     assert_eq!(m.specular, Vec3::new(0.5, 0.6, 0.7));
     assert_eq!(m.emissive, Vec3::new(0.1, 0.2, 0.3));

@@ -1,9 +1,11 @@
 //! How many bytes the scene model takes per static instance: a flat scene
 //! of groups, each a translate and a model, loaded with an allocator that
 //! counts what is live. The evaluated instances (`Instance`, what a frame
-//! draws) are counted apart. Issue 22 aims at 200 bytes; the bound here
-//! is today's figure with a little room, so the model cannot grow back
-//! unnoticed (docs/performance.md, "Huge scenes", has the figures).
+//! draws) are counted apart. The bound is issue 22's goal, 200 bytes with
+//! malloc's overhead: a group's one transform and one model are held in
+//! the node ([`cena_scene::Few`]) and the models share one material, so
+//! such an instance is its node and no heap block (140 bytes when this
+//! was written; docs/performance.md, "Huge scenes", has the figures).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicIsize, Ordering};
@@ -73,7 +75,7 @@ fn a_static_instance_takes_at_most_the_goal() {
     );
     assert_eq!(scene.nodes.len(), N);
     assert!(
-        with_overhead <= 280.0,
-        "{with_overhead:.0} bytes per instance"
+        with_overhead <= 200.0,
+        "{with_overhead:.0} bytes per instance, more than issue 22's 200"
     );
 }

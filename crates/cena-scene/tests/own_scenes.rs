@@ -123,7 +123,7 @@ fn full_2021_include_splices_groups_in_place() {
 fn full_2021_materials() {
     let s = load("2021/full.xml");
     let gold = Vec3::new(1.0, 0.8, 0.0);
-    let sun = node(&s, "sun").models[0].material;
+    let sun = *node(&s, "sun").models[0].material;
     // <color> is glColor under GL_COLOR_MATERIAL: ambient and diffuse.
     assert_eq!(sun.diffuse, gold);
     assert_eq!(sun.ambient, gold);
@@ -133,7 +133,7 @@ fn full_2021_materials() {
     // The colour is still in force in the child group, and replaces the
     // model's own ambR/diffR; specular and shine apply.
     assert_eq!(
-        e[0].material,
+        *e[0].material,
         Material {
             ambient: gold,
             diffuse: gold,
@@ -306,7 +306,7 @@ fn world_extensions() {
     };
     assert_eq!((exponent, cutoff_deg), (16.0, 20.0));
     let planet = node(&s, "planet");
-    let m = planet.models[0].material;
+    let m = *planet.models[0].material;
     assert_eq!(m.diffuse, Vec3::Z);
     assert_eq!(
         m.ambient,

@@ -177,7 +177,7 @@ fn unit_colours_in_world_warn_and_are_kept() {
             ("5:1", r#"did you mean R="255" G="255" B="255"?"#),
         ],
     );
-    let m = s.nodes[0].models[0].material;
+    let m = *s.nodes[0].models[0].material;
     assert_eq!(
         m.diffuse,
         Vec3::new(1.0, 0.5, 0.0) / 255.0,
@@ -416,7 +416,7 @@ fn input_in_world_reports_cycles_missing_files_and_folders() {
 }
 
 fn transforms_of(s: &Scene, node: usize) -> Vec<Transform> {
-    s.nodes[node].transforms.clone()
+    s.nodes[node].transforms.to_vec()
 }
 
 #[test]

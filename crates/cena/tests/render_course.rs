@@ -131,8 +131,9 @@ fn textured_models_use_the_default_material_and_match_4_6() {
     let mut white = scene.clone();
     for node in &mut white.nodes {
         for m in node.models.iter_mut().filter(|m| m.texture.is_some()) {
-            m.material.diffuse = Vec3::ONE;
-            m.material.ambient = Vec3::ONE;
+            let material = std::sync::Arc::make_mut(&mut m.material);
+            material.diffuse = Vec3::ONE;
+            material.ambient = Vec3::ONE;
         }
     }
     let white_img = render(&white, &gpu);

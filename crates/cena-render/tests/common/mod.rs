@@ -157,14 +157,15 @@ impl SceneBuilder {
         self.scene.nodes.push(Node {
             name: None,
             parent: None,
-            transforms,
+            transforms: transforms.into(),
             models: vec![Model {
                 mesh,
                 texture,
-                material,
+                material: material.into(),
                 material_source: cena_scene::MaterialSource::Xml,
                 span: span.clone(),
-            }],
+            }]
+            .into(),
             children: Vec::new(),
             span,
         });

@@ -205,7 +205,7 @@ fn models(ui: &mut egui::Ui, v: &mut Viewer, node: cena_scene::NodeId) {
     let mats: Vec<_> = v.scene.nodes[node.0 as usize]
         .models
         .iter()
-        .map(|m| m.material)
+        .map(|m| *m.material)
         .collect();
     for (k, (at, m)) in elems.iter().zip(mats).enumerate() {
         ui.push_id(("model", k), |ui| {
