@@ -55,10 +55,22 @@ pub(crate) struct Outline<'i> {
     nodes: Cell<usize>,
 }
 
+/// Whether `text` is big enough to be worth reading in chunks (and not
+/// too big for the outline's offsets).
+pub(crate) fn worth_chunking(text: &str) -> bool {
+    text.len() >= MIN_BYTES.with(Cell::get) && text.len() < u32::MAX as usize
+}
+
+/// Whether a second thread can run beside this one: the machine has more
+/// than one core, and threads at all (not in a browser).
+pub(crate) fn two_threads() -> bool {
+    std::thread::available_parallelism().is_ok_and(|n| n.get() > 1)
+}
+
 /// The outline of `text` if it is big enough to be worth reading in
 /// chunks and simple enough at its top level to be read that way.
 pub(crate) fn outline(text: &str) -> Option<Outline<'_>> {
-    if text.len() < MIN_BYTES.with(Cell::get) || text.len() >= u32::MAX as usize {
+    if !worth_chunking(text) {
         return None;
     }
     let b = text.as_bytes();
@@ -296,8 +308,7 @@ impl Children<'_, '_, '_> {
         fn parse(text: &str) -> Result<roxmltree::Document<'_>, roxmltree::Error> {
             roxmltree::Document::parse_with_options(text, crate::xml::options())
         }
-        let two =
-            batches.len() > 1 && std::thread::available_parallelism().is_ok_and(|n| n.get() > 1);
+        let two = batches.len() > 1 && two_threads();
         if !two {
             for b in &batches {
                 let text = text_of(b);
@@ -305,32 +316,139 @@ impl Children<'_, '_, '_> {
             }
             return Ok(());
         }
-        // On two threads: one parses the batches of a wave in order while
-        // this one reads each into nodes as it comes, in the same order.
+        // On two threads, both parsing: a second thread parses the batches
+        // of a wave in order, and this one reads each into nodes as it
+        // comes, in the same order; when the batch it needs next is not
+        // parsed yet, it parses the next one nobody has taken instead of
+        // waiting. Batches are read in order whoever parsed them, so every
+        // node, warning and error is what one thread gives.
         for wave in batches.chunks(WAVE) {
             let texts: Vec<String> = wave.iter().map(text_of).collect();
+            let shared = Shared::new(texts.len());
             let texts = &texts;
+            let shared = &shared;
             let mut result = Ok(());
             std::thread::scope(|s| {
-                let (tx, rx) = std::sync::mpsc::sync_channel(IN_FLIGHT);
                 s.spawn(move || {
-                    for text in texts {
-                        // Stops when the reader has stopped (an error).
-                        if tx.send(parse(text)).is_err() {
-                            break;
-                        }
+                    while let Some(j) = shared.claim() {
+                        shared.put(j, parse(&texts[j]));
                     }
                 });
-                for ((b, text), doc) in wave.iter().zip(texts).zip(rx) {
+                for (k, (b, text)) in wave.iter().zip(texts).enumerate() {
+                    let doc = loop {
+                        match shared.take_or_claim(k) {
+                            Ok(doc) => break doc,
+                            Err(j) => shared.put(j, parse(&texts[j])),
+                        }
+                    };
                     result = o.read_batch(cx, which, *b, text, doc, &mut f);
                     if result.is_err() {
                         break;
                     }
+                    shared.read_up_to(k + 1);
                 }
+                // Stops the second thread when this one stopped early.
+                shared.stop();
             });
             result?;
         }
         Ok(())
+    }
+}
+
+/// A parsed batch, or why it failed.
+type Parsed<'t> = Result<roxmltree::Document<'t>, roxmltree::Error>;
+
+/// The batches of one wave between the two threads that parse them:
+/// which is taken next, what is parsed and not read yet.
+struct Shared<'t> {
+    state: std::sync::Mutex<WaveState<'t>>,
+    /// Signalled when a batch is parsed, read or the reader stops.
+    changed: std::sync::Condvar,
+}
+
+struct WaveState<'t> {
+    /// The first batch not taken by either thread.
+    next: usize,
+    /// The first batch not read into nodes yet.
+    read: usize,
+    /// Parsed batches waiting to be read.
+    parsed: Vec<Option<Parsed<'t>>>,
+    /// The reader has stopped (an error): parse nothing more.
+    stopped: bool,
+}
+
+impl<'t> Shared<'t> {
+    fn new(n: usize) -> Self {
+        Shared {
+            state: std::sync::Mutex::new(WaveState {
+                next: 0,
+                read: 0,
+                parsed: (0..n).map(|_| None).collect(),
+                stopped: false,
+            }),
+            changed: std::sync::Condvar::new(),
+        }
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, WaveState<'t>> {
+        self.state.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The next batch for the second thread to parse, if any is left;
+    /// waits while [`IN_FLIGHT`] batches are taken ahead of the reader.
+    fn claim(&self) -> Option<usize> {
+        let mut st = self.lock();
+        loop {
+            if st.stopped || st.next >= st.parsed.len() {
+                return None;
+            }
+            if st.next < st.read + IN_FLIGHT {
+                st.next += 1;
+                return Some(st.next - 1);
+            }
+            st = self.changed.wait(st).unwrap_or_else(|e| e.into_inner());
+        }
+    }
+
+    /// Batch `k` parsed, or else a batch for the caller to parse while
+    /// the other thread parses `k`; waits when there is neither.
+    fn take_or_claim(&self, k: usize) -> Result<Parsed<'t>, usize> {
+        let mut st = self.lock();
+        loop {
+            if let Some(doc) = st.parsed.get_mut(k).and_then(Option::take) {
+                return Ok(doc);
+            }
+            if !st.stopped && st.next < st.parsed.len() && st.next < st.read + IN_FLIGHT {
+                st.next += 1;
+                return Err(st.next - 1);
+            }
+            st = self.changed.wait(st).unwrap_or_else(|e| e.into_inner());
+        }
+    }
+
+    /// Batch `j`, parsed (dropped when the reader has stopped).
+    fn put(&self, j: usize, doc: Parsed<'t>) {
+        if let Some(slot) = self.lock().parsed.get_mut(j) {
+            *slot = Some(doc);
+        }
+        self.changed.notify_all();
+    }
+
+    /// Batches before `k` are read: more may be parsed ahead.
+    fn read_up_to(&self, k: usize) {
+        self.lock().read = k;
+        self.changed.notify_all();
+    }
+
+    /// The reader is done with this wave, or stopped at an error.
+    fn stop(&self) {
+        let mut st = self.lock();
+        st.stopped = true;
+        // The documents not read go with the wave's texts.
+        st.parsed.clear();
+        drop(st);
+        self.changed.notify_all();
     }
 }
 
@@ -376,9 +494,11 @@ impl Outline<'_> {
     }
 }
 
-/// How many batches are parsed ahead at most on the second thread, and
-/// how many are cut out of the file at a time for it (about 4 MiB).
-const IN_FLIGHT: usize = 4;
+/// How many batches are parsed ahead of the reader at most (enough that
+/// the second thread seldom waits while this one reads a run of batches
+/// it parsed; each is some hundred kilobytes of DOM), and how many are cut
+/// out of the file at a time (about 4 MiB).
+const IN_FLIGHT: usize = 12;
 /// (Tests: a few, so that a file of some hundred kilobytes takes waves.)
 const WAVE: usize = if cfg!(test) { 4 } else { 64 };
 

@@ -42,9 +42,29 @@ pub(crate) fn load_source(
     l.bytes_read = src.text.len() as u64;
     l.note_source(&src.path);
     l.include_chain.push(include_key(l.source(), &src.path));
-    let repaired = repaired_text(&src, &mut l.warnings);
+    // A big file's check for repairs runs beside the scan for its
+    // children, which then is of the file as read: nearly always what is
+    // parsed, since the repairs are seldom needed; when they change the
+    // text, the repaired text is scanned instead. (One thread where there
+    // is one, as in a browser.)
+    let (repaired, scanned) = if chunked::worth_chunking(&src.text) && chunked::two_threads() {
+        let (may, scanned) = std::thread::scope(|s| {
+            let may = s.spawn(|| repair::may_repair(&src.text));
+            let scanned = chunked::outline(&src.text);
+            (may.join().unwrap_or(true), scanned)
+        });
+        let repaired = may
+            .then(|| repaired_anyway(&src, &mut l.warnings))
+            .flatten();
+        (repaired, Some(scanned))
+    } else {
+        (repaired_text(&src, &mut l.warnings), None)
+    };
     let text = repaired.as_deref().unwrap_or(&src.text);
-    let outlined = chunked::outline(text);
+    let outlined = match (&repaired, scanned) {
+        (None, Some(scanned)) => scanned,
+        _ => chunked::outline(text),
+    };
     let skeleton = outlined.as_ref().and_then(chunked::Outline::parse_skeleton);
     let outline = outlined.as_ref().filter(|_| skeleton.is_some());
     let mut spare = String::new();
@@ -126,6 +146,11 @@ fn repaired_text(src: &SourceText, warnings: &mut Vec<crate::Warning>) -> Option
     if !repair::may_repair(&src.text) {
         return None;
     }
+    repaired_anyway(src, warnings)
+}
+
+/// [`repaired_text`] once `may_repair` has said the repair may change it.
+fn repaired_anyway(src: &SourceText, warnings: &mut Vec<crate::Warning>) -> Option<String> {
     let (repaired, mut w) = repair::repair(src);
     warnings.append(&mut w);
     (repaired != src.text).then_some(repaired)
