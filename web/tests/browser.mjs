@@ -135,6 +135,32 @@ async function run(opt) {
     if (d.error) throw new Error(`the demo failed: ${d.error}`);
     const shot = (name) => path.join(opt.out, `web-${name}-${opt.backend}.png`);
     await (await page.$('#cena')).screenshot({ path: shot('demo') });
+    // The viewer's input, as in cena view: Tab opens the panel, F1 the
+    // help, a left drag turns the orbit camera (each screenshot must
+    // differ from the demo's; crates/cena/tests/browser.rs checks).
+    await page.focus('#cena');
+    const frameAfter = async () => {
+      const n = Number((await data(page)).frames);
+      await page.waitForFunction((k) => Number(document.body.dataset.frames) >= k + 3, { timeout: timeoutMs }, n);
+    };
+    await page.keyboard.press('F1');
+    await frameAfter();
+    await (await page.$('#cena')).screenshot({ path: shot('help') });
+    await page.keyboard.press('F1');
+    await page.keyboard.press('Tab');
+    await frameAfter();
+    await (await page.$('#cena')).screenshot({ path: shot('panel') });
+    const box = await (await page.$('#cena')).boundingBox();
+    const [cx, cy] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; i++) await page.mouse.move(cx + 20 * i, cy + 6 * i);
+    await page.mouse.up();
+    await frameAfter();
+    await (await page.$('#cena')).screenshot({ path: shot('dragged') });
+    // Tab again closes the panel (the course scene is compared without it).
+    await page.keyboard.press('Tab');
+    await frameAfter();
     // Step 4: a course folder through the page's own input.
     if (opt.folder) {
       const before = await upload(page, opt.folder);

@@ -89,6 +89,13 @@ impl Gui {
     /// Gives egui a window event; true if egui used it (a click on the
     /// panel, typing in a field).
     pub fn on_window_event(&mut self, window: &Window, event: &winit::event::WindowEvent) -> bool {
+        // Tab is the viewer's (the panel), not egui's focus key: given to
+        // egui, the Tab that opens the panel focused its first widget, and
+        // every key after it (Tab again, F1, the camera's) went to that
+        // widget until the scene was clicked.
+        if is_tab(event) {
+            return false;
+        }
         self.state.on_window_event(window, event).consumed
     }
 
@@ -178,4 +185,14 @@ impl Gui {
         }
         queue.submit(extra.into_iter().chain([encoder.finish()]));
     }
+}
+
+/// Whether the event is the Tab key, pressed or released.
+fn is_tab(event: &winit::event::WindowEvent) -> bool {
+    use winit::keyboard::{KeyCode, PhysicalKey};
+    matches!(
+        event,
+        winit::event::WindowEvent::KeyboardInput { event, .. }
+            if event.physical_key == PhysicalKey::Code(KeyCode::Tab)
+    )
 }

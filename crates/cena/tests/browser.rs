@@ -3,21 +3,18 @@
 //! `scripts/build-web.sh` built, compared with `cena render` through
 //! cena-compare.
 //!
-//! 1. the demo at `?time=30&paused`; 2. its first frame, a screenshot;
-//! 3. that screenshot against `cena render` of the same scene, time and
-//! size: IoU of the lit pixels ≥ 0.95 and mean RGB error ≤ 0.03;
-//! 4. a course test folder (phase 4) uploaded through the page's own folder
-//! input, its models made in the page by cena's generator from the XML
-//! comments, compared the same way with `cena conformance`'s working copy
-//! rendered by `cena render`; 5. a broken scene uploaded the same way shows
-//! its `file:line:col` and source line in the page, and the last good
-//! scene stays drawn.
-//!
-//! WebGPU is tried too (`--enable-unsafe-webgpu`, SwiftShader: chromium's
-//! WebGPU does not run on lavapipe here): the demo must draw 30 frames
-//! without an error. Its canvas cannot be compared: headless, this chromium
-//! reads a WebGPU canvas back as black, even one that only a plain clear to
-//! red has touched (docs/web.md), so the pictures are checked on WebGL2.
+//! - 1: the demo at `?time=30&paused`;
+//! - 2: its first frame, a screenshot;
+//! - 3: that screenshot against `cena render` of the same scene, time and
+//!   size: IoU of the lit pixels ≥ 0.95 and mean RGB error ≤ 0.03;
+//! - the viewer's input: F1 (help), Tab (panel) and a left drag (orbit)
+//!   each change the picture;
+//! - 4: a course test folder (phase 4) uploaded through the page's own
+//!   folder input, its models made in the page by cena's generator from
+//!   the XML comments, compared the same way with `cena conformance`'s
+//!   working copy rendered by `cena render`;
+//! - 5: a broken scene uploaded the same way shows its `file:line:col` and
+//!   source line in the page, and the last good scene stays drawn.
 //!
 //! Screenshots, native renders and `metrics.txt` are written to
 //! `target/browser-test/` (kept after the run). Needs [`Need::Browser`]
@@ -189,6 +186,32 @@ fn the_browser_draws_what_cena_render_draws() {
     let (ok, line) = score("demo, t = 30", &web_demo, &native_demo, &mut metrics);
     if !ok {
         failures.push(line);
+    }
+
+    // The viewer's input in the page: the panel (Tab), the help (F1) and a
+    // drag of the orbit camera each change the picture.
+    let demo_img = load_rgba(&web_demo).expect("the demo screenshot");
+    for (what, file) in [
+        ("Tab (panel)", "panel"),
+        ("F1 (help)", "help"),
+        ("a left drag (orbit)", "dragged"),
+    ] {
+        let path = out.join(format!("web-{file}-webgl2.png"));
+        let img = load_rgba(&path).expect("the input screenshot");
+        let changed = cena_compare::metrics::compare(&img, &demo_img)
+            .map(|s| s.fraction_differing)
+            .unwrap_or(0.0);
+        metrics.push_str(&format!(
+            "{what}: {:.1}% of pixels changed\n",
+            changed * 100.0
+        ));
+        if changed < 0.01 {
+            failures.push(format!(
+                "{what} changed only {:.2}% of the canvas ({})",
+                changed * 100.0,
+                path.display()
+            ));
+        }
     }
 
     // Step 4: the course scene, its models made natively by conformance.

@@ -10,7 +10,8 @@
 //! 3. loads the scene ([`load::load`]): over HTTP the scene, its includes
 //!    and every file it names, into a [`cena_source::Memory`]; the renderer
 //!    reads its models and textures from the same memory;
-//! 4. draws a frame on every animation frame ([`view::App`]).
+//! 4. runs cena-view's viewer on the canvas ([`view`]): the same panel,
+//!    keys, mouse, cameras, picking and help as `cena view`.
 //!
 //! Files dropped on the page or picked with its inputs come in through
 //! [`open_files`] (the page's script walks folders), and replace the scene;
@@ -44,9 +45,6 @@ use load::Origin;
 use page::{clear_messages, document, show_error};
 
 thread_local! {
-    /// The running page: the GPU, the canvas and the scene drawn. `None`
-    /// until the GPU has started.
-    static APP: RefCell<Option<view::App>> = const { RefCell::new(None) };
     /// The last drop, so another of its scenes can be chosen.
     static DROP: RefCell<Option<Memory>> = const { RefCell::new(None) };
 }
@@ -69,11 +67,9 @@ async fn run() -> Result<(), String> {
         .ok_or("the page has no <canvas id=\"cena\">")?
         .dyn_into()
         .map_err(|_| "#cena is not a canvas")?;
-    let (gpu, surface) = gpu::start(query.backends, canvas.clone()).await?;
     let scene_url = query.scene.clone();
-    let app = view::App::new(gpu, surface, canvas, query)?;
-    APP.with(|a| *a.borrow_mut() = Some(app));
-    view::animate();
+    // The GPU starts while the scene is fetched.
+    view::run(query, canvas)?;
     let (prefix, path) = load::split_url(&scene_url);
     let mut files = Memory::new();
     files.insert(&path, load::fetch_required(&prefix, &path).await?);
@@ -82,18 +78,12 @@ async fn run() -> Result<(), String> {
 }
 
 /// Loads the scene at `path` from `files` (completing them from `origin`)
-/// and makes it the one drawn; on failure the page keeps the last scene
+/// and hands it to the viewer; on failure the page keeps the last scene
 /// and shows the error.
 async fn open(files: Memory, path: PathBuf, origin: Origin) {
     clear_messages();
     match load::load(files, &path, &origin).await {
-        Ok(loaded) => APP.with(|a| {
-            if let Some(app) = a.borrow_mut().as_mut()
-                && let Err(e) = app.set_scene(loaded)
-            {
-                show_error(&e);
-            }
-        }),
+        Ok(loaded) => view::send(view::UserEvent::Loaded(Box::new(loaded))),
         Err(e) => show_error(&e),
     }
 }

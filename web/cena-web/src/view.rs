@@ -1,110 +1,229 @@
-//! The canvas and what is drawn on it, a frame per animation frame.
+//! The page's viewer: the canvas as a winit window, driven by cena-view's
+//! [`ViewerCore`] exactly as `cena view` drives its window — egui's panel
+//! and help, the keys, the mouse, the cameras and picking — with the
+//! frames drawn by the same `cena-render` code.
+//!
+//! The GPU starts and scenes load asynchronously (the browser answers by
+//! promises), so both arrive as [`UserEvent`]s through the event loop's
+//! proxy; a scene loaded before the GPU waits for it.
 
 use std::cell::RefCell;
-use std::rc::Rc;
+use std::sync::Arc;
 
-use cena_render::{Frame, Gpu, LoadSettings, RenderOptions, RenderTarget, SceneRenderer};
-use cena_scene::{Look, Scene};
-use wasm_bindgen::JsCast;
-use wasm_bindgen::prelude::*;
+use cena_render::{Gpu, LoadSettings, RenderOptions, RenderTarget, SceneRenderer};
+use cena_scene::Look;
+use cena_view::clock::Clock;
+use cena_view::{Viewer, ViewerCore};
+use winit::application::ApplicationHandler;
+use winit::event::WindowEvent;
+use winit::event_loop::{ActiveEventLoop, EventLoop, EventLoopProxy};
+use winit::platform::web::{EventLoopExtWebSys, WindowAttributesExtWebSys};
+use winit::window::{Window, WindowId};
 
 use crate::gpu;
 use crate::load::Loaded;
-use crate::page::{now_ms, set_data, set_text, show_error, show_message, window};
+use crate::page::{now_ms, set_data, set_text, show_error, show_message};
 use crate::query::Query;
 
-/// The scene drawn and what draws it.
-struct Drawn {
-    scene: Scene,
-    renderer: SceneRenderer,
-    options: RenderOptions,
-    /// `performance.now()` when it was loaded, for the running clock.
-    started: f64,
-    frames: u64,
+/// What the browser hands back later.
+pub enum UserEvent {
+    /// The GPU and the canvas surface, or why there are none.
+    Started(Result<Box<(Gpu, wgpu::Surface<'static>)>, String>),
+    /// A scene, loaded (its errors were shown already).
+    Loaded(Box<Loaded>),
 }
 
-/// The GPU, the canvas and the scene drawn (none until one loads).
-pub struct App {
+thread_local! {
+    /// How the page's exports ([`crate::open_files`]) reach the event loop.
+    static PROXY: RefCell<Option<EventLoopProxy<UserEvent>>> = const { RefCell::new(None) };
+}
+
+/// Hands a loaded scene to the viewer.
+pub fn send(event: UserEvent) {
+    PROXY.with(|p| {
+        if let Some(proxy) = p.borrow().as_ref() {
+            let _ = proxy.send_event(event);
+        }
+    });
+}
+
+/// Starts the event loop on the page's canvas; returns at once (the
+/// browser runs the loop).
+pub fn run(query: Query, canvas: web_sys::HtmlCanvasElement) -> Result<(), String> {
+    let event_loop = EventLoop::<UserEvent>::with_user_event()
+        .build()
+        .map_err(|e| format!("cannot start the page's event loop: {e}"))?;
+    PROXY.with(|p| *p.borrow_mut() = Some(event_loop.create_proxy()));
+    event_loop.spawn_app(WebApp {
+        query,
+        canvas: Some(canvas),
+        window: None,
+        gpu: None,
+        pending: None,
+        view: None,
+        frames: 0,
+        loads: 0,
+    });
+    Ok(())
+}
+
+/// The GPU and the canvas surface.
+struct Started {
     gpu: Gpu,
     surface: wgpu::Surface<'static>,
     config: wgpu::SurfaceConfiguration,
-    canvas: web_sys::HtmlCanvasElement,
+}
+
+/// The scene drawn, and what draws it.
+struct Shown {
+    core: ViewerCore,
+    renderer: SceneRenderer,
+    frames: u64,
+}
+
+struct WebApp {
     query: Query,
-    drawn: Option<Drawn>,
+    /// Until the window is made from it.
+    canvas: Option<web_sys::HtmlCanvasElement>,
+    window: Option<Arc<Window>>,
+    gpu: Option<Started>,
+    /// A scene that loaded before the GPU started.
+    pending: Option<Box<Loaded>>,
+    view: Option<Shown>,
     frames: u64,
     loads: u64,
 }
 
-impl App {
-    /// Configures the canvas surface and says on the page which backend
-    /// and adapter were chosen.
-    pub fn new(
-        gpu: Gpu,
-        surface: wgpu::Surface<'static>,
-        canvas: web_sys::HtmlCanvasElement,
-        query: Query,
-    ) -> Result<Self, String> {
-        let backend = gpu::backend_word(&gpu.info)?;
-        let adapter = gpu::adapter_name(&gpu.info);
-        set_data("backend", backend);
-        set_data("adapter", &adapter);
-        let name = if backend == "webgpu" {
-            "WebGPU"
-        } else {
-            "WebGL2"
+impl ApplicationHandler<UserEvent> for WebApp {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        let Some(canvas) = self.canvas.take() else {
+            return;
         };
-        set_text("backend", &format!("{name} · {adapter}"));
-        let caps = surface.get_capabilities(&gpu.adapter);
-        let format =
-            gpu::choose_format(&caps.formats).ok_or("the canvas offers no colour format")?;
-        let (width, height) = (canvas.width().max(1), canvas.height().max(1));
-        let mut config = surface
-            .get_default_config(&gpu.adapter, width, height)
-            .ok_or("the canvas surface is not supported by the adapter")?;
-        config.format = format;
-        config.present_mode = wgpu::PresentMode::AutoVsync;
-        // As natively: copying in lets an unchanged sky be reused.
-        config.usage =
-            wgpu::TextureUsages::RENDER_ATTACHMENT | (caps.usages & wgpu::TextureUsages::COPY_DST);
-        surface.configure(&gpu.device, &config);
-        Ok(App {
-            gpu,
-            surface,
-            config,
-            canvas,
-            query,
-            drawn: None,
-            frames: 0,
-            loads: 0,
-        })
+        // Keys and the wheel over the canvas move the camera, not the page.
+        let attrs = Window::default_attributes()
+            .with_canvas(Some(canvas.clone()))
+            .with_prevent_default(true)
+            .with_focusable(true);
+        let window = match event_loop.create_window(attrs) {
+            Ok(w) => Arc::new(w),
+            Err(e) => return show_error(&format!("cannot use the canvas as a window: {e}")),
+        };
+        let _ = canvas.focus();
+        self.window = Some(window);
+        let backends = self.query.backends;
+        wasm_bindgen_futures::spawn_local(async move {
+            send(UserEvent::Started(
+                gpu::start(backends, canvas).await.map(Box::new),
+            ));
+        });
     }
 
+    fn user_event(&mut self, _: &ActiveEventLoop, event: UserEvent) {
+        match event {
+            UserEvent::Started(Ok(started)) => {
+                let (gpu, surface) = *started;
+                match configure(gpu, surface) {
+                    Ok(started) => self.gpu = Some(started),
+                    Err(e) => return show_error(&e),
+                }
+                if let Some(loaded) = self.pending.take() {
+                    self.show(loaded);
+                }
+            }
+            UserEvent::Started(Err(e)) => show_error(&e),
+            UserEvent::Loaded(loaded) if self.gpu.is_none() => self.pending = Some(loaded),
+            UserEvent::Loaded(loaded) => self.show(loaded),
+        }
+    }
+
+    fn window_event(&mut self, _: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
+        let Some(window) = self.window.clone() else {
+            return;
+        };
+        if let WindowEvent::Resized(size) = &event
+            && let Some(g) = self.gpu.as_mut()
+            && size.width > 0
+            && size.height > 0
+        {
+            g.config.width = size.width;
+            g.config.height = size.height;
+            g.surface.configure(&g.gpu.device, &g.config);
+        }
+        if let WindowEvent::RedrawRequested = event {
+            if let Err(e) = self.draw(&window) {
+                show_error(&e);
+                self.view = None;
+            }
+            window.request_redraw();
+            return;
+        }
+        if let Some(v) = self.view.as_mut() {
+            v.core.window_event(&window, &v.renderer, &event);
+        }
+    }
+}
+
+/// The canvas surface in the native viewer's colour format.
+fn configure(gpu: Gpu, surface: wgpu::Surface<'static>) -> Result<Started, String> {
+    let backend = gpu::backend_word(&gpu.info)?;
+    let adapter = gpu::adapter_name(&gpu.info);
+    set_data("backend", backend);
+    set_data("adapter", &adapter);
+    let name = if backend == "webgpu" {
+        "WebGPU"
+    } else {
+        "WebGL2"
+    };
+    set_text("backend", &format!("{name} · {adapter}"));
+    let caps = surface.get_capabilities(&gpu.adapter);
+    let format = gpu::choose_format(&caps.formats).ok_or("the canvas offers no colour format")?;
+    let mut config = surface
+        .get_default_config(&gpu.adapter, 1280, 720)
+        .ok_or("the canvas surface is not supported by the adapter")?;
+    config.format = format;
+    config.present_mode = wgpu::PresentMode::AutoVsync;
+    // As natively: copying in lets an unchanged sky be reused.
+    config.usage =
+        wgpu::TextureUsages::RENDER_ATTACHMENT | (caps.usages & wgpu::TextureUsages::COPY_DST);
+    surface.configure(&gpu.device, &config);
+    Ok(Started {
+        gpu,
+        surface,
+        config,
+    })
+}
+
+impl WebApp {
     /// Makes `loaded` the scene drawn, at the size its `<window>` asks
     /// for, with `cena render`'s defaults: the dialect's look and the
-    /// adapter's default MSAA. The renderer's warnings go to the page.
-    pub fn set_scene(&mut self, loaded: Loaded) -> Result<(), String> {
-        let Loaded { scene, files } = loaded;
+    /// adapter's default MSAA. Warnings go to the page.
+    fn show(&mut self, loaded: Box<Loaded>) {
+        let (Some(window), Some(g)) = (self.window.clone(), self.gpu.as_mut()) else {
+            return;
+        };
+        let Loaded { scene, files } = *loaded;
         for w in &scene.warnings {
             show_message(&w.render_from(&*files));
         }
         let settings = LoadSettings { keep_going: true };
         let renderer =
-            SceneRenderer::new_from(&self.gpu, &scene, self.config.format, &settings, files)
-                .map_err(|e| e.to_string())?;
+            match SceneRenderer::new_from(&g.gpu, &scene, g.config.format, &settings, files) {
+                Ok(r) => r,
+                Err(e) => return show_error(&e.to_string()),
+            };
         for w in renderer.warnings() {
             show_message(&w.to_string());
         }
         let (width, height) = (scene.window.width.max(1), scene.window.height.max(1));
-        if (width, height) != (self.config.width, self.config.height) {
-            self.canvas.set_width(width);
-            self.canvas.set_height(height);
-            self.config.width = width;
-            self.config.height = height;
-            self.surface.configure(&self.gpu.device, &self.config);
+        if (width, height) != (g.config.width, g.config.height) {
+            let _ = window.request_inner_size(winit::dpi::PhysicalSize::new(width, height));
+            g.config.width = width;
+            g.config.height = height;
+            g.surface.configure(&g.gpu.device, &g.config);
         }
-        let msaa = self.gpu.default_msaa();
+        let msaa = g.gpu.default_msaa();
         let options = RenderOptions {
-            msaa: if self.gpu.supports_msaa(self.config.format, msaa) {
+            msaa: if g.gpu.supports_msaa(g.config.format, msaa) {
                 msaa
             } else {
                 1
@@ -112,32 +231,50 @@ impl App {
             ..RenderOptions::default()
         }
         .with_look(Look::for_dialect(scene.dialect).rules(scene.dialect));
-        set_data("scene", &scene.source.display().to_string());
+        let mut clock = Clock::new(self.query.time, false);
+        clock.paused = self.query.paused;
+        let path = scene.source.clone();
+        set_data("scene", &path.display().to_string());
         set_data("sceneFrames", "0");
+        match self.view.as_mut() {
+            Some(v) => {
+                v.core.viewer.set_scene(path, scene, &renderer, clock);
+                v.core.viewer.options = options;
+                v.renderer = renderer;
+                v.frames = 0;
+            }
+            None => {
+                let mut viewer = Viewer::new(path, scene, &renderer, clock);
+                viewer.options = options;
+                let size = winit::dpi::PhysicalSize::new(width, height);
+                let core = ViewerCore::new(&window, &g.gpu, g.config.format, size, viewer);
+                self.view = Some(Shown {
+                    core,
+                    renderer,
+                    frames: 0,
+                });
+            }
+        }
+        if let Some(v) = self.view.as_mut() {
+            v.core.resize(width, height);
+        }
         self.loads += 1;
         set_data("loads", &self.loads.to_string());
-        self.drawn = Some(Drawn {
-            scene,
-            renderer,
-            options,
-            started: now_ms(),
-            frames: 0,
-        });
-        Ok(())
+        window.request_redraw();
     }
 
-    fn draw(&mut self) -> Result<(), String> {
-        let Some(drawn) = self.drawn.as_mut() else {
+    fn draw(&mut self, window: &Window) -> Result<(), String> {
+        let (Some(g), Some(v)) = (self.gpu.as_mut(), self.view.as_mut()) else {
             return Ok(());
         };
-        let texture = match self.surface.get_current_texture() {
+        let texture = match g.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t)
             | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
             wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
                 return Ok(());
             }
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                self.surface.configure(&self.gpu.device, &self.config);
+                g.surface.configure(&g.gpu.device, &g.config);
                 return Ok(());
             }
             wgpu::CurrentSurfaceTexture::Validation => {
@@ -147,60 +284,29 @@ impl App {
         let view = texture.texture.create_view(&Default::default());
         let target = RenderTarget {
             view: &view,
-            width: self.config.width,
-            height: self.config.height,
-            format: self.config.format,
+            width: g.config.width,
+            height: g.config.height,
+            format: g.config.format,
             texture: Some(&texture.texture),
         };
-        let time = if self.query.paused {
-            self.query.time
-        } else {
-            self.query.time + ((now_ms() - drawn.started) / 1000.0) as f32
-        };
-        let camera = drawn.scene.camera;
-        let aspect = self.config.width as f32 / self.config.height.max(1) as f32;
-        let frame = Frame::from_scene_camera(&camera, aspect, time, drawn.options);
-        drawn
-            .renderer
-            .render(&self.gpu, &target, &drawn.scene, &frame)
+        v.core
+            .redraw(
+                window,
+                &g.gpu,
+                &mut v.renderer,
+                &target,
+                web_time::Instant::now(),
+            )
             .map_err(|e| e.to_string())?;
-        self.gpu.queue.present(texture);
+        window.pre_present_notify();
+        g.gpu.queue.present(texture);
         self.frames += 1;
-        drawn.frames += 1;
+        v.frames += 1;
         if self.frames == 1 {
             set_data("firstFrameMs", &format!("{:.0}", now_ms()));
         }
         set_data("frames", &self.frames.to_string());
-        set_data("sceneFrames", &drawn.frames.to_string());
+        set_data("sceneFrames", &v.frames.to_string());
         Ok(())
     }
-}
-
-/// Draws a frame on every `requestAnimationFrame`; a frame that fails
-/// stops the scene (its error shown), not the page: a new drop starts
-/// again.
-pub fn animate() {
-    type Callback = Closure<dyn FnMut()>;
-    let slot: Rc<RefCell<Option<Callback>>> = Rc::new(RefCell::new(None));
-    let again = slot.clone();
-    *slot.borrow_mut() = Some(Closure::new(move || {
-        crate::APP.with(|a| {
-            if let Some(app) = a.borrow_mut().as_mut()
-                && let Err(e) = app.draw()
-            {
-                show_error(&e);
-                app.drawn = None;
-            }
-        });
-        if let Some(cb) = again.borrow().as_ref() {
-            request_frame(cb);
-        }
-    }));
-    if let Some(cb) = slot.borrow().as_ref() {
-        request_frame(cb);
-    }
-}
-
-fn request_frame(cb: &Closure<dyn FnMut()>) {
-    let _ = window().request_animation_frame(cb.as_ref().unchecked_ref());
 }
