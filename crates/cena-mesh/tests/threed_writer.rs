@@ -249,3 +249,112 @@ fn empty_and_tiny_meshes_are_written_as_the_reference_writes_them() {
     };
     assert_same("one vertex", &one);
 }
+
+#[test]
+fn indices_are_written_as_the_reference_writes_them() {
+    // The writer adds a step to the text of the index two places back;
+    // these cross every digit count, carry through nines, reach u32::MAX,
+    // step by 0, 1, a row (101) and the largest step added in place
+    // (9999) and one more, go down, and jump at random.
+    let mut rng = Rng(0x2545_F491_4F6C_DD1D);
+    let mut strips: Vec<Vec<u32>> = Vec::new();
+    for step in [0u32, 1, 2, 9, 10, 101, 999, 9999, 10_000, 65_536] {
+        for start in [
+            0u32,
+            7,
+            89,
+            995,
+            99_990,
+            999_999 - 3 * step,
+            4_294_967_295 - 40 * step,
+        ] {
+            // Pairs as a grid strip has them: a row and the next.
+            let s = (0..40u32)
+                .flat_map(|k| [start + k / 2 * step, start.wrapping_add(k * step / 3)])
+                .collect();
+            strips.push(s);
+        }
+    }
+    strips.push((0..300).rev().collect());
+    strips.push(vec![9, 9, 10, 10, 99, 100, 999, 1000]);
+    strips.push(vec![u32::MAX, u32::MAX, 0, 0, u32::MAX - 1, u32::MAX]);
+    strips.push((0..2000).map(|_| rng.next() >> (rng.next() % 32)).collect());
+    strips.push(Vec::new());
+    // Long lines, and lines of one to three indices.
+    for n in [1, 2, 3, 5000, 7001] {
+        strips.push((0..n).map(|k| 1_000_000 - k * 3).collect());
+        strips.push(Vec::new());
+    }
+    let mesh = Mesh {
+        vertices: vec![Vertex::default(); 3],
+        primitives: Primitives::Strips(strips),
+    };
+    assert_same("indices", &mesh);
+}
+
+#[test]
+fn vertex_counts_around_the_blocks_are_written_as_the_reference_writes_them() {
+    // The writer formats 32 768 vertices a block, several blocks at once,
+    // counts that fill no block,
+    // one exactly, one and a vertex, and several with a ragged last block.
+    let mut rng = Rng(0xD1B5_4A32_D192_ED03);
+    let pool: Vec<f32> = (0..64).map(|k| k as f32 / 7.0 - 3.0).collect();
+    for n in [1usize, 2, 223, 32_767, 32_768, 32_769, 65_535, 98_305] {
+        let vertices = (0..n)
+            .map(|i| {
+                let mut p = |_| pool[rng.next() as usize % pool.len()];
+                let uv = [(i % 101) as f32 / 100.0, (i / 101) as f32 / 100.0];
+                Vertex::new([p(0), p(1), i as f32], [p(3), p(4), p(5)], uv)
+            })
+            .collect::<Vec<_>>();
+        let strips = (0..n as u32 / 2).map(|k| vec![2 * k, 2 * k + 1]).collect();
+        let mesh = Mesh {
+            vertices,
+            primitives: Primitives::Strips(strips),
+        };
+        assert_same(&format!("{n} vertices"), &mesh);
+    }
+}
+
+/// The writer formats magnitudes below 1e13 with zmij and the rest with
+/// ryu; this checks, over every f32 below 1e13 with either sign, that
+/// zmij's text is ryu's. Slow (about 3 × 10⁹ numbers): run with
+/// `cargo test --release -p cena-mesh --test threed_writer -- --ignored`.
+#[test]
+#[ignore = "exhaustive: minutes in release"]
+fn zmij_writes_ryus_text_for_every_f32_below_1e13() {
+    let limit = 1e13f32.to_bits();
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let per = limit.div_ceil(threads as u32);
+    let bad: u64 = std::thread::scope(|s| {
+        let parts: Vec<_> = (0..threads as u32)
+            .map(|t| {
+                s.spawn(move || {
+                    let (mut r, mut z) = (ryu::Buffer::new(), zmij::Buffer::new());
+                    let mut bad = 0u64;
+                    for bits in t * per..((t + 1) * per).min(limit) {
+                        for v in [f32::from_bits(bits), -f32::from_bits(bits)] {
+                            if r.format_finite(v) != z.format_finite(v) {
+                                if bad < 10 {
+                                    eprintln!(
+                                        "{bits:#x}: ryu {} zmij {}",
+                                        r.format(v),
+                                        z.format(v)
+                                    );
+                                }
+                                bad += 1;
+                            }
+                        }
+                    }
+                    bad
+                })
+            })
+            .collect();
+        parts.into_iter().map(|p| p.join().unwrap()).sum()
+    });
+    assert_eq!(bad, 0, "numbers whose text differs");
+    assert!(
+        f32::from_bits(limit - 1) < 1e13,
+        "the writer's bound is exclusive"
+    );
+}

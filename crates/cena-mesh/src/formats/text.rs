@@ -5,7 +5,12 @@
 /// Appends the shortest text that reads back as exactly `v`.
 #[inline]
 pub(crate) fn push_f32(out: &mut Vec<u8>, v: f32, buf: &mut ryu::Buffer) {
-    let s = buf.format(v).as_bytes();
+    let mut z = zmij::Buffer::new();
+    let s = if v.abs() < ZMIJ_BELOW {
+        z.format_finite(v).as_bytes()
+    } else {
+        buf.format(v).as_bytes()
+    };
     // ryu writes integral values as "1.0"; "1" reads back the same.
     let s = s.strip_suffix(b".0").unwrap_or(s);
     out.extend_from_slice(s);
@@ -31,10 +36,22 @@ struct Slot {
 
 const SIGN: u32 = 0x8000_0000;
 
+/// Below this magnitude zmij writes exactly ryu's text for every f32, and
+/// faster; from 1e13 up it writes a positive exponent as `e+13` where ryu
+/// writes `e13`, so those go to ryu (`tests/threed_writer.rs` has the
+/// exhaustive comparison, `--ignored`).
+pub(crate) const ZMIJ_BELOW: f32 = 1e13;
+
 impl Slot {
     /// `magnitude`'s text: finite and without a sign bit.
+    #[inline]
     fn new(magnitude: f32, b: &mut ryu::Buffer) -> Self {
-        let s = b.format_finite(magnitude).as_bytes();
+        let mut z = zmij::Buffer::new();
+        let s = if magnitude < ZMIJ_BELOW {
+            z.format_finite(magnitude).as_bytes()
+        } else {
+            b.format_finite(magnitude).as_bytes()
+        };
         let s = s.strip_suffix(b".0").unwrap_or(s);
         let mut text = [0; FLOAT_TEXT];
         text[..s.len()].copy_from_slice(s);
@@ -75,8 +92,11 @@ pub(crate) struct ColumnCache {
     lookups: Vec<u32>,
     hits: Vec<u32>,
     lines: u32,
-    line: [u8; COLUMNS * (FLOAT_TEXT + 2)],
+    line: [u8; LINE],
 }
+
+/// The longest line [`ColumnCache::push_line`] writes.
+const LINE: usize = COLUMNS * (FLOAT_TEXT + 2);
 
 /// The most numbers [`ColumnCache::push_line`] writes on one line.
 pub(crate) const COLUMNS: usize = 8;
@@ -99,7 +119,7 @@ impl ColumnCache {
             lookups: vec![0; groups],
             hits: vec![0; groups],
             lines: 0,
-            line: [0; COLUMNS * (FLOAT_TEXT + 2)],
+            line: [0; LINE],
         }
     }
 
