@@ -1,6 +1,7 @@
-//! Number formatting for the text formats: shortest round-trip floats (ryu)
-//! without a redundant `.0`, and integers through `itoa`, both appended to a
-//! byte buffer so no `fmt` machinery runs per number.
+//! Number formatting for the text formats: shortest round-trip floats
+//! (zmij, and ryu from 1e13 up) without a redundant `.0`, and integers
+//! through `itoa`, both appended to a byte buffer so no `fmt` machinery
+//! runs per number.
 
 /// Appends the shortest text that reads back as exactly `v`.
 #[inline]
