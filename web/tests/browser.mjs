@@ -6,7 +6,7 @@
 //
 //   node web/tests/browser.mjs --out DIR [--backend webgl2|webgpu|auto]
 //        [--folder COURSE_TEST_FOLDER] [--pick SCENE.xml] [--broken BROKEN_FOLDER]
-//        [--frames N]
+//        [--frames N] [--hosted URL]
 //
 // Steps: 1. the demo at ?time=30&paused; 2. its first frame, screenshot
 // DIR/web-demo-BACKEND.png; 3. (in Rust) compared with cena render;
@@ -15,7 +15,10 @@
 // uploaded the same way, the text of #messages recorded. Everything the
 // page said goes to DIR/web-BACKEND.json. With --frames N the demo must
 // draw N frames without an error before the screenshot (a fault that shows
-// only after the first frames). Exits 1 when a step fails.
+// only after the first frames). With --hosted URL (a page served by
+// `cena web SCENE`, whose query is ?scene=/scene/…) that page is opened
+// last, and screenshot DIR/web-hosted-BACKEND.png. Exits 1 when a step
+// fails.
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -32,7 +35,7 @@ function args() {
   const argv = process.argv.slice(2);
   for (let i = 0; i < argv.length; i += 2) {
     const key = argv[i].replace(/^--/, '');
-    if (!['out', 'backend', 'folder', 'pick', 'broken', 'frames'].includes(key) || argv[i + 1] === undefined) {
+    if (!['out', 'backend', 'folder', 'pick', 'broken', 'frames', 'hosted'].includes(key) || argv[i + 1] === undefined) {
       console.error(`unknown or incomplete argument ${argv[i]}`);
       process.exit(2);
     }
@@ -81,11 +84,11 @@ const messages = (page) => page.$eval('#messages', (e) => e.textContent);
 
 // Waits until the page has drawn a frame of a scene loaded after `loads`
 // earlier loads (or reports an error), and returns its dataset.
-async function waitForScene(page, loads) {
+async function waitForScene(page, loads, timeout = timeoutMs) {
   await page.waitForFunction(
     (n) => (Number(document.body.dataset.loads) > n && Number(document.body.dataset.sceneFrames) >= 1)
       || document.body.dataset.error,
-    { timeout: timeoutMs, polling: 50 },
+    { timeout, polling: 50 },
     loads,
   );
   // One more animation frame, so the canvas holds a presented frame.
@@ -112,11 +115,14 @@ async function run(opt) {
   const log = [];
   const report = { backend: opt.backend };
   let ok = true;
+  let page;
   try {
-    const page = await browser.newPage();
+    page = await browser.newPage();
     await page.setViewport({ width: 1400, height: 900, deviceScaleFactor: 1 });
     page.on('console', (m) => log.push(`${m.type()}: ${m.text()}`));
     page.on('pageerror', (e) => log.push(`pageerror: ${e.message}`));
+    page.on('requestfailed', (r) => log.push(`request failed: ${r.url()}: ${r.failure()?.errorText}`));
+    page.on('response', (r) => { if (r.status() >= 400) log.push(`HTTP ${r.status()}: ${r.url()}`); });
     const param = opt.backend === 'auto' ? '' : `&backend=${opt.backend}`;
     // Steps 1 and 2: the demo, its first frame, a screenshot of the canvas.
     const t0 = Date.now();
@@ -184,8 +190,30 @@ async function run(opt) {
       await page.waitForFunction((n) => Number(document.body.dataset.frames) > n, { timeout: timeoutMs }, frames);
       report.broken.framesAfter = Number((await data(page)).frames);
     }
+    // A hosted scene through ?scene=URL: its includes, models and
+    // textures fetched relative to it.
+    if (opt.hosted) {
+      await page.goto(`${opt.hosted}&time=30&paused${param}`);
+      report.hosted = { navigated: true };
+      try {
+        d = await waitForScene(page, 0, 45000);
+      } catch (e) {
+        // Seen twice in many runs on a loaded machine: the page loaded but
+        // never drew, with no request failing. Said in the report, and
+        // tried once more from a fresh load.
+        report.hostedRetry = { ...(await data(page)), messages: await messages(page), why: e.message };
+        await page.reload();
+        d = await waitForScene(page, 0);
+      }
+      report.hosted = { ...d, messages: await messages(page) };
+      if (d.error) throw new Error(`the hosted scene did not load: ${d.error}`);
+      await (await page.$('#cena')).screenshot({ path: shot('hosted') });
+    }
   } catch (e) {
     report.failure = e.message;
+    try {
+      report.lastPage = { url: page.url(), ...(await data(page)), messages: await messages(page) };
+    } catch (_) { /* the page is gone */ }
     ok = false;
   } finally {
     report.log = log;

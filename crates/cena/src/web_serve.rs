@@ -150,23 +150,32 @@ fn list_json(root: &Path) -> String {
 /// Answers requests until the process is stopped. A request that cannot be
 /// answered (the client went away) is logged and skipped.
 pub fn serve(server: &tiny_http::Server, routes: &Routes) {
-    for rq in server.incoming_requests() {
-        let reply = routes.reply(rq.method().as_str(), rq.url());
-        let result = match reply {
-            Reply::File(path, kind) => match std::fs::File::open(&path) {
-                Ok(f) => rq.respond(with_headers(tiny_http::Response::from_file(f), kind)),
-                Err(_) => rq.respond(text(404, "not found")),
-            },
-            Reply::List(json) => rq.respond(with_headers(
-                tiny_http::Response::from_string(json),
-                "application/json",
-            )),
-            Reply::NotFound => rq.respond(text(404, "not found")),
-            Reply::BadMethod => rq.respond(text(405, "only GET and HEAD")),
-        };
-        if let Err(e) = result {
-            tracing::warn!("cena web: a reply was not sent: {e}");
+    // A reply each on its own thread: a large file to a slow reader (the
+    // page's 7 MB module) must not hold back the scene's small files,
+    // which the browser test saw stall a page now and then.
+    std::thread::scope(|s| {
+        for rq in server.incoming_requests() {
+            s.spawn(move || answer(rq, routes));
         }
+    });
+}
+
+fn answer(rq: tiny_http::Request, routes: &Routes) {
+    let reply = routes.reply(rq.method().as_str(), rq.url());
+    let result = match reply {
+        Reply::File(path, kind) => match std::fs::File::open(&path) {
+            Ok(f) => rq.respond(with_headers(tiny_http::Response::from_file(f), kind)),
+            Err(_) => rq.respond(text(404, "not found")),
+        },
+        Reply::List(json) => rq.respond(with_headers(
+            tiny_http::Response::from_string(json),
+            "application/json",
+        )),
+        Reply::NotFound => rq.respond(text(404, "not found")),
+        Reply::BadMethod => rq.respond(text(405, "only GET and HEAD")),
+    };
+    if let Err(e) = result {
+        tracing::warn!("cena web: a reply was not sent: {e}");
     }
 }
 

@@ -117,6 +117,42 @@ fn score(name: &str, web: &Path, native: &Path, metrics: &mut String) -> (bool, 
     (true, line)
 }
 
+/// `cena web` stopped when dropped.
+struct Server(std::process::Child);
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+/// Starts `cena web` on a free port with the built page and `scene`'s
+/// folder, and returns it with the address it printed (the page with
+/// `?scene=/scene/NAME`).
+fn cena_web(root: &Path, scene: &Path) -> (Server, String) {
+    use std::io::BufRead;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cena"))
+        .args(["web", "--port", "0", "--dist"])
+        .arg(root.join("web/dist"))
+        .arg(scene)
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .expect("cena web runs");
+    let stdout = child.stdout.take().expect("piped stdout");
+    let server = Server(child);
+    let mut line = String::new();
+    std::io::BufReader::new(stdout)
+        .read_line(&mut line)
+        .expect("cena web says where it serves");
+    let url = line
+        .split_whitespace()
+        .find(|w| w.starts_with("http://127.0.0.1:"))
+        .unwrap_or_else(|| panic!("no address in {line:?}"))
+        .to_string();
+    (server, url)
+}
+
 /// A scene with an error at a known place: line 3, column 33.
 const BROKEN: &str = "<world>\n  <group>\n    <transform><translate x=\"1\" y=\"oops\" z=\"0\"/></transform>\n  </group>\n</world>\n";
 
@@ -138,10 +174,15 @@ fn the_browser_draws_what_cena_render_draws() {
     std::fs::create_dir_all(&broken).expect("the broken folder");
     std::fs::write(broken.join("broken.xml"), BROKEN).expect("the broken scene");
 
+    // `cena web` serving the page and a scene folder with an include.
+    let hosted_scene = root.join("scenes/tests/2021/full.xml");
+    let (_server, hosted_url) = cena_web(&root, &hosted_scene);
     let run = Command::new(&node)
         .env("CHROMIUM", &chromium)
         .arg(root.join("web/tests/browser.mjs"))
         .args(["--backend", "webgl2", "--pick", "test_4_1.xml"])
+        .arg("--hosted")
+        .arg(&hosted_url)
         .arg("--out")
         .arg(&out)
         .arg("--folder")
@@ -247,6 +288,33 @@ fn the_browser_draws_what_cena_render_draws() {
         "course test_4_1 (dropped folder), t = 30",
         &web_course,
         &native_course,
+        &mut metrics,
+    );
+    if !ok {
+        failures.push(line);
+    }
+
+    // A hosted scene (?scene=/scene/full.xml from `cena web`): its include
+    // and the files both name, fetched relative to it.
+    let web_hosted = out.join("web-hosted-webgl2.png");
+    let (w, h) = image::image_dimensions(&web_hosted).expect("the hosted screenshot");
+    let native_hosted = out.join("native-hosted.png");
+    cena(&[
+        "render",
+        hosted_scene.to_str().unwrap(),
+        "--time",
+        "30",
+        "--width",
+        &w.to_string(),
+        "--height",
+        &h.to_string(),
+        "-o",
+        native_hosted.to_str().unwrap(),
+    ]);
+    let (ok, line) = score(
+        "scenes/tests/2021/full.xml (served by cena web, with an include), t = 30",
+        &web_hosted,
+        &native_hosted,
         &mut metrics,
     );
     if !ok {
