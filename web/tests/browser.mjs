@@ -190,6 +190,14 @@ async function run(opt) {
       await page.waitForFunction((n) => Number(document.body.dataset.frames) > n, { timeout: timeoutMs }, frames);
       report.broken.framesAfter = Number((await data(page)).frames);
     }
+    // The demo animates: the same page without ?paused, two screenshots
+    // some frames apart (the Rust test requires them to differ).
+    await page.goto(`${base}/?time=30${param}`);
+    d = await waitForScene(page, 0);
+    if (d.error) throw new Error(`the running demo failed: ${d.error}`);
+    await (await page.$('#cena')).screenshot({ path: shot('running-a') });
+    await page.waitForFunction((n) => Number(document.body.dataset.frames) >= n + 10, { timeout: timeoutMs }, Number(d.frames));
+    await (await page.$('#cena')).screenshot({ path: shot('running-b') });
     // A hosted scene through ?scene=URL: its includes, models and
     // textures fetched relative to it.
     if (opt.hosted) {

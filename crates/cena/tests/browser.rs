@@ -255,6 +255,25 @@ fn the_browser_draws_what_cena_render_draws() {
         }
     }
 
+    // The demo animates when not paused.
+    let (a, b) = (
+        load_rgba(&out.join("web-running-a-webgl2.png")).expect("the running demo, first"),
+        load_rgba(&out.join("web-running-b-webgl2.png")).expect("the running demo, later"),
+    );
+    let moved = cena_compare::metrics::compare(&a, &b)
+        .map(|s| s.fraction_differing)
+        .unwrap_or(0.0);
+    metrics.push_str(&format!(
+        "the demo running: {:.2}% of pixels changed over 10 frames\n",
+        moved * 100.0
+    ));
+    if moved < 0.0005 {
+        failures.push(format!(
+            "the running demo did not move ({:.3}% changed)",
+            moved * 100.0
+        ));
+    }
+
     // Step 4: the course scene, its models made natively by conformance.
     let web_course = out.join("web-course-webgl2.png");
     let (w, h) = image::image_dimensions(&web_course).expect("the course screenshot");
