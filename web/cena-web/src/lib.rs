@@ -22,7 +22,10 @@
 //! (`webgpu` or `webgl2`), `adapter`, `frames` (frames drawn so far),
 //! `firstFrameMs` (`performance.now()` when the first frame was presented),
 //! `scene` (the path of the scene drawn), `sceneFrames` (frames drawn of
-//! it), `loads` (scenes loaded so far), and `error`.
+//! it), `loads` (scenes loaded so far), and `error`; on the way, `fetched`
+//! (the query's scene file arrived), `loaded` (a scene was loaded and
+//! handed to the viewer) and `received` (the viewer got it), so a test
+//! that waits in vain can say where the page stopped.
 
 #![cfg(target_arch = "wasm32")]
 
@@ -73,6 +76,7 @@ async fn run() -> Result<(), String> {
     let (prefix, path) = load::split_url(&scene_url);
     let mut files = Memory::new();
     files.insert(&path, load::fetch_required(&prefix, &path).await?);
+    page::set_data("fetched", &path.display().to_string());
     open(files, path, Origin::Http(prefix)).await;
     Ok(())
 }
@@ -83,7 +87,10 @@ async fn run() -> Result<(), String> {
 async fn open(files: Memory, path: PathBuf, origin: Origin) {
     clear_messages();
     match load::load(files, &path, &origin).await {
-        Ok(loaded) => view::send(view::UserEvent::Loaded(Box::new(loaded))),
+        Ok(loaded) => {
+            page::set_data("loaded", &path.display().to_string());
+            view::send(view::UserEvent::Loaded(Box::new(loaded)));
+        }
         Err(e) => show_error(&e),
     }
 }

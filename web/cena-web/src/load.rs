@@ -14,10 +14,10 @@ use std::sync::Arc;
 
 use cena_scene::{LoadOptions, Scene, SceneError};
 use cena_source::{Memory, Source};
-use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
 use wasm_bindgen_futures::JsFuture;
 
-use crate::page::{js, show_message, window};
+use crate::page::{js, show_message};
 
 /// Where missing files may come from.
 pub enum Origin {
@@ -104,11 +104,11 @@ async fn fetch_named(files: &mut Memory, probe: &Scene, prefix: &str) {
         .into_iter()
         .filter_map(|p| {
             let url = url_of(prefix, &p)?;
-            Some((p, window().fetch_with_str(&url)))
+            Some((p, fetch_body(&url)))
         })
         .collect();
     for (p, promise) in pending {
-        match response_bytes(promise).await {
+        match body_bytes(promise).await {
             Ok(Some(bytes)) => files.insert(&p, bytes),
             Ok(None) => {}
             Err(e) => show_message(&format!("{}: {e}", p.display())),
@@ -152,21 +152,34 @@ async fn fetch_optional(prefix: &str, path: &Path) -> Result<Option<Vec<u8>>, Lo
     let Some(url) = url_of(prefix, path) else {
         return Ok(None);
     };
-    response_bytes(window().fetch_with_str(&url)).await
+    body_bytes(fetch_body(&url)).await
 }
 
-/// The body of a fetch, `None` on an HTTP error status (a missing file).
-async fn response_bytes(promise: js_sys::Promise) -> Result<Option<Vec<u8>>, LoadError> {
-    let response: web_sys::Response = JsFuture::from(promise)
-        .await
-        .map_err(js)?
-        .dyn_into()
-        .map_err(js)?;
-    if !response.ok() {
+#[wasm_bindgen(inline_js = "export function fetch_body(url) { \
+    const once = (ms) => { \
+        const stop = new AbortController(); \
+        const timer = setTimeout(() => stop.abort(), ms); \
+        return fetch(url, { signal: stop.signal }) \
+            .then((r) => (r.ok ? r.arrayBuffer() : null)) \
+            .finally(() => clearTimeout(timer)); \
+    }; \
+    return once(15000).catch(() => once(60000)); }")]
+extern "C" {
+    /// `fetch(url)` with its body read as soon as it arrives: a promise of
+    /// an `ArrayBuffer`, or `null` on an HTTP error status. A request that
+    /// has not finished after 15 s is dropped and asked again once (60 s):
+    /// in headless chromium against `cena web`, one or two requests of a
+    /// burst (a scene's textures, all at once) now and then never
+    /// finished, though the server had sent every byte, and the page never
+    /// drew.
+    fn fetch_body(url: &str) -> js_sys::Promise;
+}
+
+/// What [`fetch_body`] promised: the bytes, or `None` for a missing file.
+async fn body_bytes(promise: js_sys::Promise) -> Result<Option<Vec<u8>>, LoadError> {
+    let body = JsFuture::from(promise).await.map_err(js)?;
+    if body.is_null() {
         return Ok(None);
     }
-    let buffer = JsFuture::from(response.array_buffer().map_err(js)?)
-        .await
-        .map_err(js)?;
-    Ok(Some(js_sys::Uint8Array::new(&buffer).to_vec()))
+    Ok(Some(js_sys::Uint8Array::new(&body).to_vec()))
 }

@@ -131,8 +131,14 @@ impl ApplicationHandler<UserEvent> for WebApp {
                 }
             }
             UserEvent::Started(Err(e)) => show_error(&e),
-            UserEvent::Loaded(loaded) if self.gpu.is_none() => self.pending = Some(loaded),
-            UserEvent::Loaded(loaded) => self.show(loaded),
+            UserEvent::Loaded(loaded) => {
+                set_data("received", &loaded.scene.source.display().to_string());
+                if self.gpu.is_none() {
+                    self.pending = Some(loaded);
+                } else {
+                    self.show(loaded);
+                }
+            }
         }
     }
 
