@@ -61,14 +61,3 @@ pub fn adapter_name(info: &wgpu::AdapterInfo) -> String {
         parts.join(" · ")
     }
 }
-
-/// The native viewer's choice (`cena_view`'s surface helper): a non-sRGB
-/// 8-bit format, so shader values go out unconverted as in `cena render`.
-pub fn choose_format(offered: &[wgpu::TextureFormat]) -> Option<wgpu::TextureFormat> {
-    use wgpu::TextureFormat as F;
-    [F::Bgra8Unorm, F::Rgba8Unorm]
-        .into_iter()
-        .find(|f| offered.contains(f))
-        .or_else(|| offered.iter().copied().find(|f| !f.is_srgb()))
-        .or_else(|| offered.first().copied())
-}

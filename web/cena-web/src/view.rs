@@ -13,6 +13,7 @@ use std::sync::Arc;
 use cena_render::{Gpu, LoadSettings, RenderOptions, RenderTarget, SceneRenderer};
 use cena_scene::Look;
 use cena_view::clock::Clock;
+use cena_view::surface;
 use cena_view::{Viewer, ViewerCore};
 use winit::application::ApplicationHandler;
 use winit::event::WindowEvent;
@@ -181,16 +182,19 @@ fn configure(gpu: Gpu, surface: wgpu::Surface<'static>) -> Result<Started, Strin
         "WebGL2"
     };
     set_text("backend", &format!("{name} · {adapter}"));
-    let caps = surface.get_capabilities(&gpu.adapter);
-    let format = gpu::choose_format(&caps.formats).ok_or("the canvas offers no colour format")?;
-    let mut config = surface
-        .get_default_config(&gpu.adapter, 1280, 720)
-        .ok_or("the canvas surface is not supported by the adapter")?;
-    config.format = format;
-    config.present_mode = wgpu::PresentMode::AutoVsync;
-    // As natively: copying in lets an unchanged sky be reused.
-    config.usage =
-        wgpu::TextureUsages::RENDER_ATTACHMENT | (caps.usages & wgpu::TextureUsages::COPY_DST);
+    // The canvas's size until a scene's <window> sets it.
+    let config = surface::configuration(
+        &surface,
+        &gpu.adapter,
+        (1280, 720),
+        wgpu::PresentMode::AutoVsync,
+    )
+    .map_err(|e| match e {
+        surface::NoConfiguration::NoFormat => "the canvas offers no colour format",
+        surface::NoConfiguration::Unsupported => {
+            "the canvas surface is not supported by the adapter"
+        }
+    })?;
     surface.configure(&gpu.device, &config);
     Ok(Started {
         gpu,
@@ -273,17 +277,14 @@ impl WebApp {
         let (Some(g), Some(v)) = (self.gpu.as_mut(), self.view.as_mut()) else {
             return Ok(());
         };
-        let texture = match g.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(t)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
-                return Ok(());
-            }
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+        let texture = match surface::next_texture(&g.surface) {
+            surface::Next::Draw(t) => t,
+            surface::Next::Skip => return Ok(()),
+            surface::Next::Reconfigure => {
                 g.surface.configure(&g.gpu.device, &g.config);
                 return Ok(());
             }
-            wgpu::CurrentSurfaceTexture::Validation => {
+            surface::Next::Invalid => {
                 return Err("the canvas surface reported a validation error".into());
             }
         };

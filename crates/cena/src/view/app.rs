@@ -153,19 +153,22 @@ impl Running {
             .context("cannot draw into the window (no wgpu surface)")?;
         let gpu = Gpu::for_surface(instance, &surface)?;
         let size = window.inner_size();
-        let caps = surface.get_capabilities(&gpu.adapter);
-        let format = surface::choose_format(&caps.formats).context(
-            "the window surface offers no colour format (under Xvfb the screen must be \
-                 24-bit: xvfb-run -s \"-screen 0 1280x1024x24\")",
-        )?;
-        let mut config = surface
-            .get_default_config(&gpu.adapter, size.width.max(1), size.height.max(1))
-            .context("the window surface is not supported by the adapter")?;
-        config.format = format;
-        config.present_mode = surface::present_mode(s.vsync);
-        // Copying in lets an unchanged sky be reused (SceneRenderer's sky cache).
-        config.usage =
-            wgpu::TextureUsages::RENDER_ATTACHMENT | (caps.usages & wgpu::TextureUsages::COPY_DST);
+        let config = surface::configuration(
+            &surface,
+            &gpu.adapter,
+            (size.width, size.height),
+            surface::present_mode(s.vsync),
+        )
+        .map_err(|e| match e {
+            surface::NoConfiguration::NoFormat => anyhow::anyhow!(
+                "the window surface offers no colour format (under Xvfb the screen must be \
+                 24-bit: xvfb-run -s \"-screen 0 1280x1024x24\")"
+            ),
+            surface::NoConfiguration::Unsupported => {
+                anyhow::anyhow!("the window surface is not supported by the adapter")
+            }
+        })?;
+        let format = config.format;
         surface.configure(&gpu.device, &config);
         tracing::info!("window surface {format:?}, {:?}", config.present_mode);
         let renderer = SceneRenderer::new(
@@ -289,18 +292,15 @@ impl Running {
     }
 
     fn draw(&mut self) -> anyhow::Result<()> {
-        let texture = match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(t)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
-                return Ok(());
-            }
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+        let texture = match surface::next_texture(&self.surface) {
+            surface::Next::Draw(t) => t,
+            surface::Next::Skip => return Ok(()),
+            surface::Next::Reconfigure => {
                 let size = self.window.inner_size();
                 self.resize(size.width, size.height);
                 return Ok(());
             }
-            wgpu::CurrentSurfaceTexture::Validation => {
+            surface::Next::Invalid => {
                 anyhow::bail!("the window surface reported a validation error")
             }
         };
