@@ -77,44 +77,126 @@ fn cena(args: &[&str]) {
     );
 }
 
-/// Scores `web` against `native`, appends the line to `metrics`, and
-/// returns it with whether it passes.
-fn score(name: &str, web: &Path, native: &Path, metrics: &mut String) -> (bool, String) {
-    let a = load_rgba(web).expect("the browser's screenshot reads");
-    let b = load_rgba(native).expect("the native render reads");
-    let line = match surface_score(&a, &b) {
-        Ok(s) => {
-            let pass = s.iou >= MIN_IOU && s.mean_rgb_error <= MAX_RGB_ERROR;
-            format!(
-                "{name}: IoU {:.4} (≥ {MIN_IOU}), mean RGB error {:.4} (≤ {MAX_RGB_ERROR}), lit \
-                 pixels {} web / {} native: {}",
-                s.iou,
-                s.mean_rgb_error,
-                s.ours_pixels,
-                s.reference_pixels,
-                if pass { "pass" } else { "FAIL" }
-            )
-        }
-        Err(e) => format!("{name}: cannot compare: {e}: FAIL"),
-    };
-    metrics.push_str(&line);
-    metrics.push('\n');
-    if !line.ends_with("pass") {
-        let diff = web.with_extension("diff.png");
-        if let Ok(d) = cena_compare::diff::abs_diff(&a, &b, 8.0) {
-            let _ = cena_compare::save_png(&d, &diff);
-        }
-        return (
-            false,
-            format!(
+/// What the test found: the lines for `metrics.txt`, and what failed.
+#[derive(Default)]
+struct Record {
+    metrics: String,
+    failures: Vec<String>,
+}
+
+impl Record {
+    fn note(&mut self, line: &str) {
+        self.metrics.push_str(line);
+        self.metrics.push('\n');
+    }
+
+    fn fail(&mut self, why: String) {
+        self.failures.push(why);
+    }
+
+    /// Scores `web` against `native` (IoU and mean RGB error), noting the
+    /// line, and a failure with the three images' paths when it misses.
+    fn score(&mut self, name: &str, web: &Path, native: &Path) {
+        let a = load_rgba(web).expect("the browser's screenshot reads");
+        let b = load_rgba(native).expect("the native render reads");
+        let line = match surface_score(&a, &b) {
+            Ok(s) => {
+                let pass = s.iou >= MIN_IOU && s.mean_rgb_error <= MAX_RGB_ERROR;
+                format!(
+                    "{name}: IoU {:.4} (≥ {MIN_IOU}), mean RGB error {:.4} (≤ {MAX_RGB_ERROR}), \
+                     lit pixels {} web / {} native: {}",
+                    s.iou,
+                    s.mean_rgb_error,
+                    s.ours_pixels,
+                    s.reference_pixels,
+                    if pass { "pass" } else { "FAIL" }
+                )
+            }
+            Err(e) => format!("{name}: cannot compare: {e}: FAIL"),
+        };
+        self.note(&line);
+        if !line.ends_with("pass") {
+            let diff = web.with_extension("diff.png");
+            if let Ok(d) = cena_compare::diff::abs_diff(&a, &b, 8.0) {
+                let _ = cena_compare::save_png(&d, &diff);
+            }
+            self.fail(format!(
                 "{line}\n  web {}, native {}, diff {}",
                 web.display(),
                 native.display(),
                 diff.display()
-            ),
-        );
+            ));
+        }
     }
-    (true, line)
+
+    /// Notes how much of the picture changed from `before` to `after`, and
+    /// a failure below `at_least` (a fraction of the pixels).
+    fn changed(&mut self, what: &str, before: &Path, after: &Path, at_least: f64) {
+        let a = load_rgba(before).expect("a screenshot reads");
+        let b = load_rgba(after).expect("a screenshot reads");
+        let changed = cena_compare::metrics::compare(&a, &b)
+            .map(|s| s.fraction_differing)
+            .unwrap_or(0.0);
+        self.note(&format!(
+            "{what}: {:.2}% of pixels changed",
+            changed * 100.0
+        ));
+        if changed < at_least {
+            self.fail(format!(
+                "{what} changed only {:.3}% of the canvas ({})",
+                changed * 100.0,
+                after.display()
+            ));
+        }
+    }
+}
+
+/// `cena render SCENE --time 30` at the size of the browser's screenshot
+/// `web`, into `native`.
+fn render_like(scene: &Path, web: &Path, native: &Path) {
+    let (w, h) = image::image_dimensions(web).expect("the browser's screenshot");
+    cena(&[
+        "render",
+        scene.to_str().unwrap(),
+        "--time",
+        "30",
+        "--width",
+        &w.to_string(),
+        "--height",
+        &h.to_string(),
+        "-o",
+        native.to_str().unwrap(),
+    ]);
+}
+
+/// Runs `web/tests/browser.mjs` with `args` on `backend`, writing into
+/// `out`, and returns its report; fails with what it printed if it failed.
+fn drive(
+    root: &Path,
+    tools: &(String, PathBuf),
+    backend: &str,
+    out: &Path,
+    args: &[&std::ffi::OsStr],
+) -> serde_json::Value {
+    let (node, chromium) = tools;
+    let run = Command::new(node)
+        .env("CHROMIUM", chromium)
+        .arg(root.join("web/tests/browser.mjs"))
+        .args(["--backend", backend])
+        .arg("--out")
+        .arg(out)
+        .args(args)
+        .output()
+        .expect("node runs");
+    let report =
+        std::fs::read_to_string(out.join(format!("web-{backend}.json"))).unwrap_or_default();
+    assert!(
+        run.status.success(),
+        "the browser driver failed on {backend}:\n{}{}\nreport: {report}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    serde_json::from_str(&report).expect("the report is JSON")
 }
 
 /// `cena web` stopped when dropped.
@@ -159,7 +241,7 @@ const BROKEN: &str = "<world>\n  <group>\n    <transform><translate x=\"1\" y=\"
 #[test]
 fn the_browser_draws_what_cena_render_draws() {
     let root = workspace_root().canonicalize().expect("the workspace root");
-    let (node, chromium) = match browser_tools(&root) {
+    let tools = match browser_tools(&root) {
         Ok(t) => t,
         Err(why) => return Need::Browser.missing(why),
     };
@@ -177,106 +259,56 @@ fn the_browser_draws_what_cena_render_draws() {
     // `cena web` serving the page and a scene folder with an include.
     let hosted_scene = root.join("scenes/tests/2021/full.xml");
     let (_server, hosted_url) = cena_web(&root, &hosted_scene);
-    let run = Command::new(&node)
-        .env("CHROMIUM", &chromium)
-        .arg(root.join("web/tests/browser.mjs"))
-        .args(["--backend", "webgl2", "--pick", "test_4_1.xml"])
-        .arg("--hosted")
-        .arg(&hosted_url)
-        .arg("--out")
-        .arg(&out)
-        .arg("--folder")
-        .arg(&folder)
-        .arg("--broken")
-        .arg(&broken)
-        .output()
-        .expect("node runs");
-    let report_path = out.join("web-webgl2.json");
-    let report = std::fs::read_to_string(&report_path).unwrap_or_default();
-    assert!(
-        run.status.success(),
-        "the browser driver failed:\n{}{}\nreport: {report}",
-        String::from_utf8_lossy(&run.stdout),
-        String::from_utf8_lossy(&run.stderr)
+    let report = drive(
+        &root,
+        &tools,
+        "webgl2",
+        &out,
+        &[
+            "--pick".as_ref(),
+            "test_4_1.xml".as_ref(),
+            "--hosted".as_ref(),
+            hosted_url.as_ref(),
+            "--folder".as_ref(),
+            folder.as_os_str(),
+            "--broken".as_ref(),
+            broken.as_os_str(),
+        ],
     );
-    let report: serde_json::Value = serde_json::from_str(&report).expect("the report is JSON");
+    let shot = |name: &str| out.join(format!("web-{name}-webgl2.png"));
+    let mut r = Record::default();
+    r.note(&format!(
+        "backend {} ({}); first frame at {} ms after navigation start",
+        report["demo"]["backend"], report["demo"]["adapter"], report["demo"]["firstFrameMs"]
+    ));
 
     // Step 3: the demo against cena render at the screenshot's size.
-    let web_demo = out.join("web-demo-webgl2.png");
-    let (w, h) = image::image_dimensions(&web_demo).expect("the demo screenshot");
-    let size = [w.to_string(), h.to_string()];
     let native_demo = out.join("native-demo.png");
-    let demo = root.join("scenes/solar-system.xml");
-    cena(&[
-        "render",
-        demo.to_str().unwrap(),
-        "--time",
-        "30",
-        "--width",
-        &size[0],
-        "--height",
-        &size[1],
-        "-o",
-        native_demo.to_str().unwrap(),
-    ]);
-    let mut metrics = format!(
-        "backend {} ({}); first frame at {} ms after navigation start\n",
-        report["demo"]["backend"], report["demo"]["adapter"], report["demo"]["firstFrameMs"]
+    render_like(
+        &root.join("scenes/solar-system.xml"),
+        &shot("demo"),
+        &native_demo,
     );
-    let mut failures = Vec::new();
-    let (ok, line) = score("demo, t = 30", &web_demo, &native_demo, &mut metrics);
-    if !ok {
-        failures.push(line);
-    }
+    r.score("demo, t = 30", &shot("demo"), &native_demo);
 
     // The viewer's input in the page: the panel (Tab), the help (F1) and a
-    // drag of the orbit camera each change the picture.
-    let demo_img = load_rgba(&web_demo).expect("the demo screenshot");
+    // drag of the orbit camera each change the picture; and the demo moves
+    // when not paused.
     for (what, file) in [
         ("Tab (panel)", "panel"),
         ("F1 (help)", "help"),
         ("a left drag (orbit)", "dragged"),
     ] {
-        let path = out.join(format!("web-{file}-webgl2.png"));
-        let img = load_rgba(&path).expect("the input screenshot");
-        let changed = cena_compare::metrics::compare(&img, &demo_img)
-            .map(|s| s.fraction_differing)
-            .unwrap_or(0.0);
-        metrics.push_str(&format!(
-            "{what}: {:.1}% of pixels changed\n",
-            changed * 100.0
-        ));
-        if changed < 0.01 {
-            failures.push(format!(
-                "{what} changed only {:.2}% of the canvas ({})",
-                changed * 100.0,
-                path.display()
-            ));
-        }
+        r.changed(what, &shot("demo"), &shot(file), 0.01);
     }
-
-    // The demo animates when not paused.
-    let (a, b) = (
-        load_rgba(&out.join("web-running-a-webgl2.png")).expect("the running demo, first"),
-        load_rgba(&out.join("web-running-b-webgl2.png")).expect("the running demo, later"),
+    r.changed(
+        "the demo running, over 10 frames",
+        &shot("running-a"),
+        &shot("running-b"),
+        0.0005,
     );
-    let moved = cena_compare::metrics::compare(&a, &b)
-        .map(|s| s.fraction_differing)
-        .unwrap_or(0.0);
-    metrics.push_str(&format!(
-        "the demo running: {:.2}% of pixels changed over 10 frames\n",
-        moved * 100.0
-    ));
-    if moved < 0.0005 {
-        failures.push(format!(
-            "the running demo did not move ({:.3}% changed)",
-            moved * 100.0
-        ));
-    }
 
     // Step 4: the course scene, its models made natively by conformance.
-    let web_course = out.join("web-course-webgl2.png");
-    let (w, h) = image::image_dimensions(&web_course).expect("the course screenshot");
     let conf = out.join("conformance");
     let xml = folder.join("test_4_1.xml");
     cena(&[
@@ -288,79 +320,47 @@ fn the_browser_draws_what_cena_render_draws() {
         "30",
     ]);
     let native_course = out.join("native-course.png");
-    let copy = conf.join("test_4_1/test_4_1.xml");
-    cena(&[
-        "render",
-        copy.to_str().unwrap(),
-        "--time",
-        "30",
-        "--width",
-        &w.to_string(),
-        "--height",
-        &h.to_string(),
-        "-o",
-        native_course.to_str().unwrap(),
-    ]);
-    let notes = report["course"]["messages"].as_str().unwrap_or("");
-    metrics.push_str(&format!("course notes in the page:\n{notes}\n"));
-    let (ok, line) = score(
-        "course test_4_1 (dropped folder), t = 30",
-        &web_course,
+    render_like(
+        &conf.join("test_4_1/test_4_1.xml"),
+        &shot("course"),
         &native_course,
-        &mut metrics,
     );
-    if !ok {
-        failures.push(line);
-    }
+    let notes = report["course"]["messages"].as_str().unwrap_or("");
+    r.note(&format!("course notes in the page:\n{notes}"));
+    r.score(
+        "course test_4_1 (dropped folder), t = 30",
+        &shot("course"),
+        &native_course,
+    );
 
     // A hosted scene (?scene=/scene/full.xml from `cena web`): its include
     // and the files both name, fetched relative to it.
-    let web_hosted = out.join("web-hosted-webgl2.png");
-    let (w, h) = image::image_dimensions(&web_hosted).expect("the hosted screenshot");
     let native_hosted = out.join("native-hosted.png");
-    cena(&[
-        "render",
-        hosted_scene.to_str().unwrap(),
-        "--time",
-        "30",
-        "--width",
-        &w.to_string(),
-        "--height",
-        &h.to_string(),
-        "-o",
-        native_hosted.to_str().unwrap(),
-    ]);
-    let (ok, line) = score(
+    render_like(&hosted_scene, &shot("hosted"), &native_hosted);
+    r.score(
         "scenes/tests/2021/full.xml (served by cena web, with an include), t = 30",
-        &web_hosted,
+        &shot("hosted"),
         &native_hosted,
-        &mut metrics,
     );
-    if !ok {
-        failures.push(line);
-    }
 
     // Step 5: the broken scene's place in the page, the last scene still drawn.
     let shown = report["broken"]["messages"].as_str().unwrap_or("");
-    metrics.push_str(&format!("broken scene, the page says:\n{shown}\n"));
+    r.note(&format!("broken scene, the page says:\n{shown}"));
     if !shown.contains("broken.xml:3:33") || !shown.contains("oops") {
-        failures.push(format!(
+        r.fail(format!(
             "the page does not show broken.xml:3:33 and its line: {shown:?}"
         ));
     }
-    let (before, after) = (
-        &report["broken"]["frames"],
-        &report["broken"]["framesAfter"],
-    );
-    metrics.push_str(&format!(
-        "frames drawn after the error: {before} then {after}\n"
+    r.note(&format!(
+        "frames drawn after the error: {} then {}",
+        report["broken"]["frames"], report["broken"]["framesAfter"]
     ));
-    std::fs::write(out.join("metrics.txt"), &metrics).expect("metrics.txt");
-    eprintln!("{metrics}");
+    std::fs::write(out.join("metrics.txt"), &r.metrics).expect("metrics.txt");
+    eprintln!("{}", r.metrics);
     assert!(
-        failures.is_empty(),
+        r.failures.is_empty(),
         "{}\n(all: {})",
-        failures.join("\n"),
+        r.failures.join("\n"),
         out.join("metrics.txt").display()
     );
 }
@@ -368,28 +368,19 @@ fn the_browser_draws_what_cena_render_draws() {
 #[test]
 fn webgpu_draws_frames_without_an_error() {
     let root = workspace_root().canonicalize().expect("the workspace root");
-    let (node, chromium) = match browser_tools(&root) {
+    let tools = match browser_tools(&root) {
         Ok(t) => t,
         Err(why) => return Need::Browser.missing(why),
     };
     let out = root.join("target/browser-test-webgpu");
     let _ = std::fs::remove_dir_all(&out);
-    let run = Command::new(&node)
-        .env("CHROMIUM", &chromium)
-        .arg(root.join("web/tests/browser.mjs"))
-        .args(["--backend", "webgpu", "--frames", "30"])
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .expect("node runs");
-    let report = std::fs::read_to_string(out.join("web-webgpu.json")).unwrap_or_default();
-    assert!(
-        run.status.success(),
-        "the browser driver failed on WebGPU:\n{}{}\nreport: {report}",
-        String::from_utf8_lossy(&run.stdout),
-        String::from_utf8_lossy(&run.stderr)
+    let report = drive(
+        &root,
+        &tools,
+        "webgpu",
+        &out,
+        &["--frames".as_ref(), "30".as_ref()],
     );
-    let report: serde_json::Value = serde_json::from_str(&report).expect("the report is JSON");
     assert_eq!(report["demo"]["backend"], "webgpu", "{report}");
     let frames: u64 = report["demo"]["frames"]
         .as_str()
