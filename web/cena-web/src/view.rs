@@ -10,8 +10,7 @@
 use std::cell::RefCell;
 use std::sync::Arc;
 
-use cena_render::{Gpu, LoadSettings, RenderOptions, RenderTarget, SceneRenderer};
-use cena_scene::Look;
+use cena_render::{Gpu, LoadSettings, RenderTarget, SceneRenderer};
 use cena_view::clock::Clock;
 use cena_view::surface;
 use cena_view::{Viewer, ViewerCore};
@@ -231,16 +230,10 @@ impl WebApp {
             g.config.height = height;
             g.surface.configure(&g.gpu.device, &g.config);
         }
-        let msaa = g.gpu.default_msaa();
-        let options = RenderOptions {
-            msaa: if g.gpu.supports_msaa(g.config.format, msaa) {
-                msaa
-            } else {
-                1
-            },
-            ..RenderOptions::default()
-        }
-        .with_look(Look::for_dialect(scene.dialect).rules(scene.dialect));
+        let msaa = match g.gpu.default_msaa() {
+            m if g.gpu.supports_msaa(g.config.format, m) => m,
+            _ => 1,
+        };
         let mut clock = Clock::new(self.query.time, false);
         clock.paused = self.query.paused;
         let path = scene.source.clone();
@@ -248,14 +241,13 @@ impl WebApp {
         set_data("sceneFrames", "0");
         match self.view.as_mut() {
             Some(v) => {
+                // Keeps the panel, the help and the display toggles.
                 v.core.viewer.set_scene(path, scene, &renderer, clock);
-                v.core.viewer.options = options;
                 v.renderer = renderer;
                 v.frames = 0;
             }
             None => {
-                let mut viewer = Viewer::new(path, scene, &renderer, clock);
-                viewer.options = options;
+                let viewer = Viewer::new(path, scene, &renderer, clock);
                 let size = winit::dpi::PhysicalSize::new(width, height);
                 let core = ViewerCore::new(&window, &g.gpu, g.config.format, size, viewer);
                 self.view = Some(Shown {
@@ -266,6 +258,9 @@ impl WebApp {
             }
         }
         if let Some(v) = self.view.as_mut() {
+            // The viewer took the dialect's look; `cena render` also takes
+            // the adapter's MSAA.
+            v.core.viewer.options.msaa = msaa;
             v.core.resize(width, height);
         }
         self.loads += 1;
