@@ -47,9 +47,14 @@ pub fn scenes(files: &Memory) -> Vec<PathBuf> {
         })
         .filter(|(_, text)| root_is_scene(text))
         .collect();
+    // Lower-cased once: each is searched for every other file's name.
+    let lower: Vec<(&Path, String)> = xml
+        .iter()
+        .map(|(p, text)| (*p, text.to_ascii_lowercase()))
+        .collect();
     let mut out: Vec<PathBuf> = xml
         .iter()
-        .filter(|(p, _)| !included_by_another(p, &xml))
+        .filter(|(p, _)| !included_by_another(p, &lower))
         .map(|(p, _)| p.to_path_buf())
         .collect();
     if out.is_empty() {
@@ -86,20 +91,18 @@ fn root_is_scene(text: &str) -> bool {
 }
 
 /// Whether another scene file names this one in a `file="…"` attribute
-/// (an `<input>` include), compared by file name, ignoring case.
-fn included_by_another(path: &Path, xml: &[(&Path, String)]) -> bool {
+/// (an `<input>` include), compared by file name, ignoring case; `lower`
+/// holds each scene file's text lower-cased.
+fn included_by_another(path: &Path, lower: &[(&Path, String)]) -> bool {
     let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
         return false;
     };
     let name = name.to_ascii_lowercase();
-    xml.iter().filter(|(p, _)| *p != path).any(|(_, text)| {
-        text.to_ascii_lowercase()
-            .split("file=")
-            .skip(1)
-            .any(|rest| {
-                let value = rest.trim_start_matches(['"', '\'']);
-                let value = value.split(['"', '\'']).next().unwrap_or("");
-                value.rsplit(['/', '\\']).next() == Some(name.as_str())
-            })
+    lower.iter().filter(|(p, _)| *p != path).any(|(_, text)| {
+        text.split("file=").skip(1).any(|rest| {
+            let value = rest.trim_start_matches(['"', '\'']);
+            let value = value.split(['"', '\'']).next().unwrap_or("");
+            value.rsplit(['/', '\\']).next() == Some(name.as_str())
+        })
     })
 }
