@@ -125,8 +125,16 @@ impl Offscreen {
         renderer.render(gpu, &self.target(), scene, frame)
     }
 
-    /// Copies the texture back and waits for it: the image as drawn.
-    pub fn read(&self, gpu: &Gpu) -> Result<image::RgbaImage, RenderError> {
+    /// Copies the texture back, waits for it, and hands `f` the mapped
+    /// rows (`padded_row` bytes apart, the first `width * 4` of each the
+    /// pixels, in the texture's own byte order): for a caller that copies
+    /// them somewhere of its own, such as the viewer's shared-memory
+    /// window, with no image in between.
+    pub fn read_rows<R>(
+        &self,
+        gpu: &Gpu,
+        f: impl FnOnce(&[u8], usize) -> R,
+    ) -> Result<R, RenderError> {
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -165,18 +173,26 @@ impl Offscreen {
         rx.recv()
             .map_err(|e| RenderError::Readback(e.to_string()))?
             .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let row = (self.width * 4) as usize;
-        let mut pixels = Vec::with_capacity(row * self.height as usize);
-        {
+        let out = {
             let data = slice
                 .get_mapped_range()
                 .map_err(|e| RenderError::Readback(e.to_string()))?;
-            for y in 0..self.height as usize {
-                let start = y * self.padded_row as usize;
-                pixels.extend_from_slice(&data[start..start + row]);
-            }
-        }
+            f(&data, self.padded_row as usize)
+        };
         self.readback.unmap();
+        Ok(out)
+    }
+
+    /// Copies the texture back and waits for it: the image as drawn.
+    pub fn read(&self, gpu: &Gpu) -> Result<image::RgbaImage, RenderError> {
+        let row = (self.width * 4) as usize;
+        let mut pixels = self.read_rows(gpu, |data, padded_row| {
+            let mut pixels = Vec::with_capacity(row * self.height as usize);
+            for line in data.chunks(padded_row) {
+                pixels.extend_from_slice(&line[..row]);
+            }
+            pixels
+        })?;
         if matches!(
             self.format,
             wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb

@@ -21,10 +21,12 @@ mod edit_props;
 mod edit_script;
 pub mod hot_reload;
 pub mod input_script;
+mod present;
 mod screenshot;
 mod scripted;
 
 use cena_view::{keymap, picking};
+pub use present::PresentMode;
 
 /// The native viewer: `cena-view`'s, with edit mode.
 type Viewer = cena_view::Viewer<edit::Editor>;
@@ -43,12 +45,21 @@ pub struct Args {
     /// Save the last frame shown (with the panel, if open) as PNG on exit.
     #[arg(long, value_name = "PNG")]
     pub screenshot: Option<PathBuf>,
+    /// Save what the window shows on exit as PNG, read back from the
+    /// window system (X11) rather than drawn again: checks the present path.
+    #[arg(long, value_name = "PNG")]
+    pub window_shot: Option<PathBuf>,
     /// Play input events from a file (see docs/viewer.md for the format).
     #[arg(long, value_name = "FILE")]
     pub script: Option<PathBuf>,
     /// Draw as fast as possible instead of at the display's refresh rate.
     #[arg(long)]
     pub no_vsync: bool,
+    /// How frames reach the window: `auto` draws offscreen and copies
+    /// through shared memory on a software adapter under X11 (faster there:
+    /// docs/performance.md), and uses the swap chain otherwise.
+    #[arg(long, value_enum, default_value_t = PresentMode::Auto)]
+    pub present: PresentMode,
     /// Print frame-time statistics on exit.
     #[arg(long)]
     pub report_fps: bool,
@@ -82,6 +93,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     if let Some(path) = &args.screenshot {
         crate::png_output::check_png_output("--screenshot", path)?;
+    }
+    if let Some(path) = &args.window_shot {
+        crate::png_output::check_png_output("--window-shot", path)?;
     }
     if args.frames == Some(0) {
         return Err(crate::UsageError("--frames 0: expected at least 1 frame".into()).into());
@@ -121,8 +135,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         scene_path: args.scene.clone(),
         frames: args.frames,
         screenshot: args.screenshot.clone(),
+        window_shot: args.window_shot.clone(),
         script,
         vsync: !args.no_vsync,
+        present: args.present,
         report_fps: args.report_fps,
         time: args.time,
         keep_going: args.keep_going,

@@ -73,6 +73,50 @@ fn frames_and_screenshot_match_cena_render_at_the_same_time() {
     );
 }
 
+/// What the display shows (read back from the X server with
+/// `--window-shot`) is the frame drawn, through either way of presenting:
+/// the swap chain, and the shared-memory copy a software adapter takes
+/// by default under X11.
+#[test]
+fn the_window_shows_the_drawn_frame_through_either_present_path() {
+    let Some(wrap) = display() else { return };
+    let dir = front_scene();
+    for present in ["shared-memory", "surface"] {
+        let shot = format!("shot-{present}.png");
+        let shown = format!("shown-{present}.png");
+        let out = view(
+            &wrap,
+            dir.path(),
+            &[
+                "scene.xml",
+                "--frames",
+                "30",
+                "--present",
+                present,
+                "--screenshot",
+                &shot,
+                "--window-shot",
+                &shown,
+            ],
+        );
+        assert_ok(&out, &format!("cena view --present {present}"));
+        assert!(
+            stdout(&out).contains(&format!("window shot: {shown}")),
+            "{}",
+            stdout(&out)
+        );
+        let shown = load(&dir.path().join(&shown));
+        let shot = load(&dir.path().join(&shot));
+        assert_eq!(shown.dimensions(), (WIDTH, WIDTH));
+        assert!(
+            coverage(&shown) > 0.02,
+            "the window shows nothing ({:.3} lit) with --present {present}",
+            coverage(&shown)
+        );
+        assert_matches(&format!("window-{present}"), &shown, &shot, &SAME_FRAME);
+    }
+}
+
 #[test]
 fn f_key_toggles_wireframe() {
     let Some(wrap) = display() else { return };

@@ -6,9 +6,10 @@ use super::edit::EditMode as _;
 use super::edit::Editor;
 use super::hot_reload::{self, FileWatcher};
 use super::input_script::Script;
+use super::present::{self, Begin, PresentMode, Presenter};
 use anyhow::Context as _;
 use cena_render::Offscreen;
-use cena_render::{Gpu, LoadSettings, RenderTarget, SceneRenderer};
+use cena_render::{Gpu, LoadSettings, SceneRenderer};
 use cena_scene::Scene;
 use cena_view::{Screenshot, ViewerCore, clock::Clock, fps, surface};
 use std::path::PathBuf;
@@ -25,8 +26,10 @@ pub struct Settings {
     pub scene_path: PathBuf,
     pub frames: Option<u64>,
     pub screenshot: Option<PathBuf>,
+    pub window_shot: Option<PathBuf>,
     pub script: Option<Script>,
     pub vsync: bool,
+    pub present: PresentMode,
     pub report_fps: bool,
     pub time: f32,
     pub keep_going: bool,
@@ -44,8 +47,8 @@ pub struct App {
 
 pub(super) struct Running {
     pub window: Arc<Window>,
-    surface: wgpu::Surface<'static>,
-    config: wgpu::SurfaceConfiguration,
+    /// The swap chain, or shared memory for a software adapter.
+    presenter: Presenter,
     pub gpu: Gpu,
     pub renderer: SceneRenderer,
     /// The viewer and its egui, as in the browser.
@@ -97,10 +100,7 @@ impl ApplicationHandler for App {
         };
         let outcome = match event {
             WindowEvent::RedrawRequested => r.frame(&self.settings),
-            other => {
-                r.input(&other);
-                Ok(())
-            }
+            other => r.input(&other),
         };
         if let Err(e) = outcome {
             self.fail(event_loop, e);
@@ -152,25 +152,33 @@ impl Running {
             .create_surface(window.clone())
             .context("cannot draw into the window (no wgpu surface)")?;
         let gpu = Gpu::for_surface(instance, &surface)?;
-        let size = window.inner_size();
-        let config = surface::configuration(
-            &surface,
-            &gpu.adapter,
-            (size.width, size.height),
-            surface::present_mode(s.vsync),
-        )
-        .map_err(|e| match e {
-            surface::NoConfiguration::NoFormat => anyhow::anyhow!(
-                "the window surface offers no colour format (under Xvfb the screen must be \
-                 24-bit: xvfb-run -s \"-screen 0 1280x1024x24\")"
-            ),
-            surface::NoConfiguration::Unsupported => {
-                anyhow::anyhow!("the window surface is not supported by the adapter")
-            }
-        })?;
-        let format = config.format;
-        surface.configure(&gpu.device, &config);
-        tracing::info!("window surface {format:?}, {:?}", config.present_mode);
+        let presenter = if s.present.shared_memory(
+            gpu.adapter.get_info().device_type,
+            present::display_of(&window),
+        ) {
+            drop(surface);
+            Presenter::shared(&gpu, &window, s.vsync)?
+        } else {
+            let size = window.inner_size();
+            let config = surface::configuration(
+                &surface,
+                &gpu.adapter,
+                (size.width, size.height),
+                surface::present_mode(s.vsync),
+            )
+            .map_err(|e| match e {
+                surface::NoConfiguration::NoFormat => anyhow::anyhow!(
+                    "the window surface offers no colour format (under Xvfb the screen must be \
+                     24-bit: xvfb-run -s \"-screen 0 1280x1024x24\")"
+                ),
+                surface::NoConfiguration::Unsupported => {
+                    anyhow::anyhow!("the window surface is not supported by the adapter")
+                }
+            })?;
+            Presenter::surface(&gpu, surface, config)
+        };
+        let format = presenter.format();
+        tracing::info!("{}", presenter.describe());
         let renderer = SceneRenderer::new(
             &gpu,
             &scene,
@@ -190,13 +198,13 @@ impl Running {
         let mut viewer = Viewer::new(s.scene_path.clone(), scene, &renderer, clock);
         viewer.options = s.look.options(&gpu, &viewer.scene);
         viewer.look = s.look.look_for(&viewer.scene);
-        let size = winit::dpi::PhysicalSize::new(config.width, config.height);
+        let (width, height) = presenter.size();
+        let size = winit::dpi::PhysicalSize::new(width, height);
         let core = ViewerCore::new(&window, &gpu, format, size, viewer);
         let timer = crate::gpu_timer::GpuTimer::new(&gpu);
         Ok(Self {
             window,
-            surface,
-            config,
+            presenter,
             gpu,
             renderer,
             core,
@@ -211,23 +219,23 @@ impl Running {
         })
     }
 
-    fn resize(&mut self, width: u32, height: u32) {
+    fn resize(&mut self, width: u32, height: u32) -> anyhow::Result<()> {
         if width == 0 || height == 0 {
-            return;
+            return Ok(());
         }
-        self.config.width = width;
-        self.config.height = height;
-        self.surface.configure(&self.gpu.device, &self.config);
+        self.presenter.resize(&self.gpu, width, height)?;
         self.core.resize(width, height);
+        Ok(())
     }
 
     /// Window input, through the shared core (egui first, then the
     /// viewer); a resize also reconfigures the surface.
-    fn input(&mut self, event: &WindowEvent) {
+    fn input(&mut self, event: &WindowEvent) -> anyhow::Result<()> {
         self.core.window_event(&self.window, &self.renderer, event);
         if let WindowEvent::Resized(size) = event {
-            self.resize(size.width, size.height);
+            self.resize(size.width, size.height)?;
         }
+        Ok(())
     }
 
     /// One frame: script, reload, update, UI, draw, screenshots.
@@ -292,26 +300,15 @@ impl Running {
     }
 
     fn draw(&mut self) -> anyhow::Result<()> {
-        let texture = match surface::next_texture(&self.surface) {
-            surface::Next::Draw(t) => t,
-            surface::Next::Skip => return Ok(()),
-            surface::Next::Reconfigure => {
+        let frame = match self.presenter.begin()? {
+            Begin::Draw(frame) => frame,
+            Begin::Skip => return Ok(()),
+            Begin::Reconfigure => {
                 let size = self.window.inner_size();
-                self.resize(size.width, size.height);
-                return Ok(());
-            }
-            surface::Next::Invalid => {
-                anyhow::bail!("the window surface reported a validation error")
+                return self.resize(size.width, size.height);
             }
         };
-        let view = texture.texture.create_view(&Default::default());
-        let target = RenderTarget {
-            view: &view,
-            width: self.config.width,
-            height: self.config.height,
-            format: self.config.format,
-            texture: Some(&texture.texture),
-        };
+        let target = self.presenter.target(&frame);
         let timed = self.timer.as_mut().is_some_and(|t| t.begin(&self.gpu));
         self.core.draw(&self.gpu, &mut self.renderer, &target)?;
         if let Some(t) = self.timer.as_mut() {
@@ -327,17 +324,16 @@ impl Running {
                 }
             }
         }
-        self.window.pre_present_notify();
-        self.gpu.queue.present(texture);
-        Ok(())
+        self.presenter.finish(&self.gpu, &self.window, frame)
     }
 
     /// Draws the current frame again into a readable texture (with the
     /// overlay) and saves it as PNG, printing the path.
     pub(super) fn save_screenshot(&mut self, path: &std::path::Path) -> anyhow::Result<()> {
-        let (w, h) = (self.config.width, self.config.height);
-        let format = if Offscreen::can_read(self.config.format) {
-            self.config.format
+        let (w, h) = self.presenter.size();
+        let window_format = self.presenter.format();
+        let format = if Offscreen::can_read(window_format) {
+            window_format
         } else {
             cena_render::OFFSCREEN_FORMAT
         };
@@ -357,7 +353,7 @@ impl Running {
         let v = &self.core.viewer;
         self.renderer
             .render_instances(&self.gpu, &target, &v.scene, &v.instances, &v.frame())?;
-        if format == self.config.format {
+        if format == window_format {
             self.core.paint_gui(&self.gpu, &target);
         }
         let img = capture.read(&self.gpu)?;
@@ -368,6 +364,11 @@ impl Running {
 
     /// On the way out: the `--screenshot` of the last frame and the FPS report.
     fn finish(&mut self, s: &Settings) -> anyhow::Result<()> {
+        if let Some(path) = &s.window_shot {
+            let img = present::shown(&mut self.presenter, &self.window)?;
+            crate::png_output::write_png_atomic(&img, path)?;
+            println!("window shot: {}", path.display());
+        }
         if let Some(path) = &s.screenshot
             && !self.final_shot_taken
         {
