@@ -108,6 +108,12 @@ impl Offscreen {
         }
     }
 
+    /// The texture itself, for copies of the caller's own
+    /// ([`PipelinedReadback`](crate::PipelinedReadback)).
+    pub fn texture(&self) -> &wgpu::Texture {
+        &self.texture
+    }
+
     /// The texture's view, for drawing more (an overlay) before [`Offscreen::read`].
     pub fn view(&self) -> &wgpu::TextureView {
         &self.view

@@ -17,7 +17,7 @@
 //! the surface otherwise; `--present` overrides it.
 
 use anyhow::Context as _;
-use cena_render::{Gpu, Offscreen, RenderTarget};
+use cena_render::{Gpu, Offscreen, PipelinedReadback, RenderTarget};
 use cena_view::surface;
 use image::RgbaImage;
 use std::num::NonZeroU32;
@@ -75,6 +75,9 @@ pub(super) struct Shared {
     _context: softbuffer::Context<Arc<Window>>,
     surface: softbuffer::Surface<Arc<Window>, Arc<Window>>,
     target: Offscreen,
+    /// Frames read back one behind: the window shows frame N−1 while the
+    /// adapter draws frame N (one frame of latency, ~10 ms here).
+    readback: PipelinedReadback,
     /// With vsync asked for: the shortest time between two presents (the
     /// monitor's refresh period), since shared memory has no swap chain
     /// to wait on.
@@ -120,10 +123,12 @@ impl Presenter {
             .and_then(|m| m.refresh_rate_millihertz())
             .unwrap_or(60_000);
         let pace = vsync.then(|| Duration::from_secs_f64(1000.0 / f64::from(refresh_mhz.max(1))));
+        let readback = PipelinedReadback::new(gpu, target.width, target.height);
         let mut shared = Shared {
             _context: context,
             surface,
             target,
+            readback,
             pace,
             last_present: None,
         };
@@ -185,8 +190,11 @@ impl Presenter {
             }
             Presenter::Shared(s) => {
                 if (s.target.width, s.target.height) != (width, height) {
+                    // The frame in flight is of the old size: shown, then dropped.
+                    s.show(gpu, None, Readback::Flush)?;
                     s.target = Offscreen::with_format(gpu, width, height, SHARED_FORMAT)
                         .context("cannot resize the window's offscreen target")?;
+                    s.readback = PipelinedReadback::new(gpu, width, height);
                     s.resize_buffer()?;
                 }
             }
@@ -238,10 +246,28 @@ impl Presenter {
                 gpu.queue.present(texture);
                 Ok(())
             }
-            (Presenter::Shared(s), _) => s.present(gpu, window),
+            (Presenter::Shared(s), _) => s.show(gpu, Some(window), Readback::Push),
             (Presenter::Surface { .. }, Frame::Shared) => Ok(()),
         }
     }
+
+    /// Shows the last frame drawn, if it is still on its way (the
+    /// shared-memory path runs a frame behind): at the end of a run, so the
+    /// window ends on the last frame.
+    pub fn flush(&mut self, gpu: &Gpu) -> anyhow::Result<()> {
+        match self {
+            Presenter::Shared(s) => s.show(gpu, None, Readback::Flush),
+            Presenter::Surface { .. } => Ok(()),
+        }
+    }
+}
+
+/// Which frame [`Shared::show`] shows.
+enum Readback {
+    /// Queue the frame just drawn; show the one before it.
+    Push,
+    /// Show the frame still queued, waiting for it.
+    Flush,
 }
 
 impl Shared {
@@ -257,18 +283,29 @@ impl Shared {
             .map_err(|e| anyhow::anyhow!("cannot resize the shared-memory window buffer: {e}"))
     }
 
-    /// Reads the frame back into the window's buffer and presents it.
-    fn present(&mut self, gpu: &Gpu, window: &Window) -> anyhow::Result<()> {
+    /// Queues the frame just drawn (`Push`) and presents the one before
+    /// it, or presents the one still queued (`Flush`). Nothing is shown
+    /// when no earlier frame is waiting. `window` gets the pre-present
+    /// notice winit asks for (none when flushing outside a redraw).
+    fn show(&mut self, gpu: &Gpu, window: Option<&Window>, which: Readback) -> anyhow::Result<()> {
+        if !self.readback.has_pending() {
+            if let Readback::Push = which {
+                self.readback.push(gpu, self.target.texture(), |_, _| ())?;
+            }
+            return Ok(());
+        }
         let mut buffer = self
             .surface
             .buffer_mut()
             .map_err(|e| anyhow::anyhow!("cannot get the shared-memory window buffer: {e}"))?;
         let width = self.target.width as usize;
-        self.target
-            .read_rows(gpu, |rows, padded_row| {
-                copy_bgra_rows(rows, padded_row, width, &mut buffer)
-            })
-            .context("cannot read the frame back for the window")?;
+        let copy =
+            |rows: &[u8], padded_row: usize| copy_bgra_rows(rows, padded_row, width, &mut buffer);
+        match which {
+            Readback::Push => self.readback.push(gpu, self.target.texture(), copy),
+            Readback::Flush => self.readback.flush(gpu, copy),
+        }
+        .context("cannot read the frame back for the window")?;
         if let Some(pace) = self.pace {
             let now = Instant::now();
             // A steady cadence: each present one period after the last
@@ -283,7 +320,9 @@ impl Shared {
             }
             self.last_present = Some(slot);
         }
-        window.pre_present_notify();
+        if let Some(window) = window {
+            window.pre_present_notify();
+        }
         buffer
             .present()
             .map_err(|e| anyhow::anyhow!("cannot present through shared memory: {e}"))
