@@ -380,9 +380,20 @@ fn copy_bgra_rows(rows: &[u8], padded_row: usize, width: usize, dst: &mut [u32])
         return;
     }
     for (line, out) in rows.chunks(padded_row).zip(dst.chunks_exact_mut(width)) {
-        // A whole little-endian word, then the mask: this form vectorises.
-        for (px, o) in line[..width * 4].chunks_exact(4).zip(out.iter_mut()) {
-            *o = u32::from_le_bytes([px[0], px[1], px[2], px[3]]) & 0x00FF_FFFF;
+        let line = &line[..width * 4];
+        // Mapped buffers are word-aligned, so a row is normally one cast
+        // and a masked copy the compiler vectorises; bytes otherwise.
+        match bytemuck::try_cast_slice::<u8, u32>(line) {
+            Ok(words) => {
+                for (o, w) in out.iter_mut().zip(words) {
+                    *o = u32::from_le(*w) & 0x00FF_FFFF;
+                }
+            }
+            Err(_) => {
+                for (px, o) in line.chunks_exact(4).zip(out.iter_mut()) {
+                    *o = u32::from_le_bytes([px[0], px[1], px[2], px[3]]) & 0x00FF_FFFF;
+                }
+            }
         }
     }
 }
@@ -403,9 +414,16 @@ mod tests {
             1, 2, 3, 255, 4, 5, 6, 255, 9, 9, 9, 9, //
             7, 8, 9, 128, 10, 11, 12, 0, 9, 9, 9, 9,
         ];
+        let want = [0x0003_0201, 0x0006_0504, 0x0009_0807, 0x000C_0B0A];
         let mut dst = [0xFFFF_FFFF_u32; 4];
         copy_bgra_rows(&rows, 12, 2, &mut dst);
-        assert_eq!(dst, [0x0003_0201, 0x0006_0504, 0x0009_0807, 0x000C_0B0A]);
+        assert_eq!(dst, want);
+        // The same bytes one place off word alignment take the byte path.
+        let mut shifted = vec![0u8; rows.len() + 1];
+        shifted[1..].copy_from_slice(&rows);
+        let mut dst = [0xFFFF_FFFF_u32; 4];
+        copy_bgra_rows(&shifted[1..], 12, 2, &mut dst);
+        assert_eq!(dst, want);
     }
 
     #[test]
