@@ -152,31 +152,7 @@ impl Running {
             .create_surface(window.clone())
             .context("cannot draw into the window (no wgpu surface)")?;
         let gpu = Gpu::for_surface(instance, &surface)?;
-        let presenter = if s.present.shared_memory(
-            gpu.adapter.get_info().device_type,
-            present::display_of(&window),
-        ) {
-            drop(surface);
-            Presenter::shared(&gpu, &window, s.vsync)?
-        } else {
-            let size = window.inner_size();
-            let config = surface::configuration(
-                &surface,
-                &gpu.adapter,
-                (size.width, size.height),
-                surface::present_mode(s.vsync),
-            )
-            .map_err(|e| match e {
-                surface::NoConfiguration::NoFormat => anyhow::anyhow!(
-                    "the window surface offers no colour format (under Xvfb the screen must be \
-                     24-bit: xvfb-run -s \"-screen 0 1280x1024x24\")"
-                ),
-                surface::NoConfiguration::Unsupported => {
-                    anyhow::anyhow!("the window surface is not supported by the adapter")
-                }
-            })?;
-            Presenter::surface(&gpu, surface, config)
-        };
+        let presenter = choose_presenter(s, &gpu, &window, surface)?;
         let format = presenter.format();
         tracing::info!("{}", presenter.describe());
         let renderer = SceneRenderer::new(
@@ -394,4 +370,43 @@ impl Running {
         }
         Ok(())
     }
+}
+
+/// The window's presenter: shared memory where `--present` (or, for
+/// `auto`, a CPU adapter under X11) asks for it, else the swap chain. An
+/// `auto` choice that fails to set up falls back to the swap chain with a
+/// warning; an explicit `--present shared-memory` fails.
+fn choose_presenter(
+    s: &Settings,
+    gpu: &Gpu,
+    window: &Arc<Window>,
+    surface: wgpu::Surface<'static>,
+) -> anyhow::Result<Presenter> {
+    let kind = gpu.adapter.get_info().device_type;
+    if s.present.shared_memory(kind, present::display_of(window)) {
+        match Presenter::shared(gpu, window, s.vsync) {
+            Ok(p) => return Ok(p),
+            Err(e) if s.present == PresentMode::Auto => {
+                eprintln!("warning: {e:#}; presenting through the swap chain instead");
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    let size = window.inner_size();
+    let config = surface::configuration(
+        &surface,
+        &gpu.adapter,
+        (size.width, size.height),
+        surface::present_mode(s.vsync),
+    )
+    .map_err(|e| match e {
+        surface::NoConfiguration::NoFormat => anyhow::anyhow!(
+            "the window surface offers no colour format (under Xvfb the screen must be \
+             24-bit: xvfb-run -s \"-screen 0 1280x1024x24\")"
+        ),
+        surface::NoConfiguration::Unsupported => {
+            anyhow::anyhow!("the window surface is not supported by the adapter")
+        }
+    })?;
+    Ok(Presenter::surface(gpu, surface, config))
 }
