@@ -42,7 +42,7 @@ pub struct Args {
 
 /// The renderer's performance levers, each on by default, so a run can
 /// measure what each one buys.
-#[derive(clap::Args, Debug, Clone, Copy)]
+#[derive(clap::Args, Debug, Clone, Copy, Default)]
 pub struct Levers {
     /// Draw every instance with its own draw call.
     #[arg(long)]
@@ -64,6 +64,15 @@ pub struct Levers {
 }
 
 impl Levers {
+    /// Whether any lever is turned off.
+    pub fn any_off(&self) -> bool {
+        self.no_instancing
+            || self.no_lod
+            || self.no_sort
+            || self.no_impostors
+            || self.no_far_lighting
+    }
+
     /// `options` with these levers applied.
     pub fn apply(&self, mut options: RenderOptions) -> RenderOptions {
         let t = &mut options.tuning;

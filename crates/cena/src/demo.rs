@@ -175,6 +175,7 @@ fn open_viewer(scene: &Path, args: &Args) -> anyhow::Result<()> {
         width: args.width,
         height: args.height,
         look: LookArgs::default(),
+        levers: crate::bench::Levers::default(),
     })
 }
 

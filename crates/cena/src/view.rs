@@ -80,6 +80,10 @@ pub struct Args {
     /// How the first frame looks (the keys toggle these afterwards).
     #[command(flatten)]
     pub look: crate::cli_args::LookArgs,
+    /// The renderer's performance levers, as `cena bench` takes them, so
+    /// the window can be measured with each one off.
+    #[command(flatten)]
+    pub levers: crate::bench::Levers,
 }
 
 /// Opens the viewer and returns when its window closes.
@@ -143,6 +147,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         time: args.time,
         keep_going: args.keep_going,
         look: args.look.clone(),
+        levers: args.levers,
     };
     // winit's own error names its source file; the user needs the remedy.
     let event_loop = winit::event_loop::EventLoop::new().map_err(|e| {

@@ -68,6 +68,26 @@ fn bad_arguments_are_usage_errors() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(!dir.path().join("x.png").exists());
+    // The window's own flags, present path and levers are refused too.
+    for flags in [
+        &["--window-shot", "w.png"][..],
+        &["--present", "surface"],
+        &["--no-lod"],
+    ] {
+        let out = Command::new(engine)
+            .current_dir(dir.path())
+            .args(["scene.xml", "--render", "x.png"])
+            .args(flags)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{flags:?}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains("is for the window; with --render the image goes to x.png"),
+            "{flags:?}: {}",
+            stderr(&out)
+        );
+        assert!(!dir.path().join("x.png").exists());
+    }
     // Frames need a numbered name; the message names engine's own flag.
     let out = Command::new(engine)
         .current_dir(dir.path())

@@ -117,6 +117,42 @@ fn the_window_shows_the_drawn_frame_through_either_present_path() {
     }
 }
 
+/// `cena bench`'s lever flags reach the window's renderer: far away, the
+/// sphere is drawn coarser (an impostor) by default and in full with
+/// `--no-lod`.
+#[test]
+fn lever_flags_reach_the_window() {
+    let Some(wrap) = display() else { return };
+    let dir = models();
+    write(
+        dir.path(),
+        "scene.xml",
+        &scene_xml(r#"x="0" y="0" z="120""#, ""),
+    );
+    let triangles = |extra: &[&str]| -> u64 {
+        let mut args = vec!["scene.xml", "--frames", "3", "--report-fps"];
+        args.extend_from_slice(extra);
+        let out = view(&wrap, dir.path(), &args);
+        assert_ok(&out, &format!("cena view {extra:?}"));
+        let report = stdout(&out);
+        let line = report
+            .lines()
+            .find(|l| l.starts_with("instances: "))
+            .unwrap_or_else(|| panic!("no instances line in:\n{report}"));
+        let n = line
+            .split("triangles: ")
+            .nth(1)
+            .and_then(|t| t.split(' ').next())
+            .and_then(|n| n.parse().ok());
+        n.unwrap_or_else(|| panic!("no triangle count in `{line}`"))
+    };
+    let (levels, full) = (triangles(&[]), triangles(&["--no-lod"]));
+    assert!(
+        levels < full,
+        "--no-lod should draw more triangles far away: {levels} with levels of detail, {full} without"
+    );
+}
+
 #[test]
 fn f_key_toggles_wireframe() {
     let Some(wrap) = display() else { return };

@@ -48,6 +48,12 @@ fn render(output: PathBuf, fps: f32, v: view::Args) -> anyhow::Result<()> {
         (v.script.is_some(), "--script"),
         (v.no_vsync, "--no-vsync"),
         (v.report_fps, "--report-fps"),
+        (v.window_shot.is_some(), "--window-shot"),
+        (v.present != view::PresentMode::Auto, "--present"),
+        (
+            v.levers.any_off(),
+            "a lever flag (--no-lod, --no-impostors, …)",
+        ),
     ];
     if let Some((_, flag)) = window_only.iter().find(|(set, _)| *set) {
         return Err(cena::UsageError(format!(

@@ -34,6 +34,7 @@ pub struct Settings {
     pub time: f32,
     pub keep_going: bool,
     pub look: crate::cli_args::LookArgs,
+    pub levers: crate::bench::Levers,
 }
 
 /// The winit application: settings until the window exists, then the
@@ -172,7 +173,7 @@ impl Running {
         };
         let clock = Clock::new(s.time, s.frames.is_some() || s.script.is_some());
         let mut viewer = Viewer::new(s.scene_path.clone(), scene, &renderer, clock);
-        viewer.options = s.look.options(&gpu, &viewer.scene);
+        viewer.options = s.levers.apply(s.look.options(&gpu, &viewer.scene));
         viewer.look = s.look.look_for(&viewer.scene);
         let (width, height) = presenter.size();
         let size = winit::dpi::PhysicalSize::new(width, height);
