@@ -51,7 +51,7 @@ pub use error::RenderError;
 pub use frame::{Frame, FrameStats, RenderOptions, Shading, Tuning, look_at, perspective};
 pub use gpu::{Capabilities, Gpu};
 pub use offscreen::{OFFSCREEN_FORMAT, Offscreen, render_to_image};
-pub use readback::PipelinedReadback;
+pub use readback::{PipelinedReadback, Ticket};
 pub use renderer::{LoadSettings, SceneRenderer};
 pub use targets::RenderTarget;
 pub use warnings::RenderWarning;

@@ -5,15 +5,43 @@
 //! submitted: right for a screenshot, but a window that shows every frame
 //! this way (the viewer's shared-memory present) leaves the CPU idle while
 //! the GPU draws, then the GPU idle while the CPU copies. [`PipelinedReadback`]
-//! keeps two buffers: each [`PipelinedReadback::push`] queues this frame's copy and
-//! hands back the frame before it, which finished while this one was being
-//! prepared. On a software adapter, where "the GPU" is other threads on the
-//! same cores, that overlap is most of the gain.
+//! keeps two buffers: each [`PipelinedReadback::push`] queues this frame's
+//! copy and returns a [`Ticket`] for the frame before it, which any thread
+//! can [`read`](Ticket::read) while the next frame is being drawn. On a
+//! software adapter, where "the GPU" is other threads on the same cores,
+//! that overlap is most of the gain.
 
 use crate::{Gpu, RenderError};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Condvar, Mutex};
 
 type MapResult = Arc<Mutex<Option<Result<(), wgpu::BufferAsyncError>>>>;
+
+/// Whether a buffer's ticket has been read (or dropped), so the buffer can
+/// take another frame.
+#[derive(Default)]
+struct Done {
+    done: Mutex<bool>,
+    cv: Condvar,
+}
+
+impl Done {
+    fn set(&self) {
+        if let Ok(mut d) = self.done.lock() {
+            *d = true;
+        }
+        self.cv.notify_all();
+    }
+
+    fn wait(&self) {
+        let Ok(mut d) = self.done.lock() else { return };
+        while !*d {
+            match self.cv.wait(d) {
+                Ok(next) => d = next,
+                Err(_) => return,
+            }
+        }
+    }
+}
 
 /// Two readback buffers for frames of one size (4 bytes a pixel).
 pub struct PipelinedReadback {
@@ -21,16 +49,26 @@ pub struct PipelinedReadback {
     height: u32,
     padded_row: u32,
     buffers: [wgpu::Buffer; 2],
+    /// Each buffer's last ticket's state: the buffer is free once it is set.
+    done: [Arc<Done>; 2],
     /// Which buffer the next push copies into.
     next: usize,
-    /// The frame copied last and not yet handed back.
-    pending: Option<Pending>,
+    /// The frame copied last, whose ticket has not been handed out.
+    pending: Option<Ticket>,
 }
 
-struct Pending {
-    slot: usize,
+/// One frame's pixels on their way back: [`Ticket::read`] waits for them.
+/// A ticket is `Send`, so the reading can happen on another thread; its
+/// buffer takes no new frame until the ticket is read or dropped.
+pub struct Ticket {
+    buffer: wgpu::Buffer,
     submission: wgpu::SubmissionIndex,
     mapped: MapResult,
+    padded_row: usize,
+    done: Arc<Done>,
+    /// Whether the buffer is mapped or its map is on its way (a failed map
+    /// leaves it unmapped, and unmapping that would be a wgpu error).
+    needs_unmap: bool,
 }
 
 impl PipelinedReadback {
@@ -46,34 +84,38 @@ impl PipelinedReadback {
                 mapped_at_creation: false,
             })
         };
+        let free = || {
+            let d = Arc::new(Done::default());
+            d.set();
+            d
+        };
         Self {
             width,
             height,
             padded_row,
             buffers: [buffer(), buffer()],
+            done: [free(), free()],
             next: 0,
             pending: None,
         }
     }
 
-    /// Whether a frame is waiting to be handed back (the next
-    /// [`push`](Self::push) or [`flush`](Self::flush) will call its `f`).
+    /// Whether a frame is waiting for its ticket (the next
+    /// [`push`](Self::push) or [`flush`](Self::flush) returns it).
     pub fn has_pending(&self) -> bool {
         self.pending.is_some()
     }
 
     /// Queues a copy of `texture` (this frame, already submitted, at the
-    /// size these buffers were made for) and hands `f` the frame pushed
-    /// before it, as [`Offscreen::read_rows`](crate::Offscreen::read_rows)
-    /// does: rows `padded_row` bytes apart. `None` for the first frame.
-    pub fn push<R>(
-        &mut self,
-        gpu: &Gpu,
-        texture: &wgpu::Texture,
-        f: impl FnOnce(&[u8], usize) -> R,
-    ) -> Result<Option<R>, RenderError> {
+    /// size these buffers were made for) and returns the ticket of the frame
+    /// pushed before it; `None` for the first frame. Waits first, if need
+    /// be, for the ticket that last used this buffer to be read.
+    pub fn push(&mut self, gpu: &Gpu, texture: &wgpu::Texture) -> Option<Ticket> {
         let slot = self.next;
         self.next = 1 - slot;
+        self.done[slot].wait();
+        let done = Arc::new(Done::default());
+        self.done[slot] = done.clone();
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -110,60 +152,73 @@ impl PipelinedReadback {
                     *m = Some(r);
                 }
             });
-        let before = self.pending.replace(Pending {
-            slot,
+        self.pending.replace(Ticket {
+            buffer: self.buffers[slot].clone(),
             submission,
             mapped,
-        });
-        before.map(|p| self.hand_back(gpu, p, f)).transpose()
+            padded_row: self.padded_row as usize,
+            done,
+            needs_unmap: true,
+        })
     }
 
-    /// Hands `f` the last frame pushed, waiting for it; `None` when every
-    /// frame has been handed back. For the end of a run, or before the
-    /// frames change size.
-    pub fn flush<R>(
-        &mut self,
-        gpu: &Gpu,
-        f: impl FnOnce(&[u8], usize) -> R,
-    ) -> Result<Option<R>, RenderError> {
-        self.pending
-            .take()
-            .map(|p| self.hand_back(gpu, p, f))
-            .transpose()
+    /// The ticket of the last frame pushed, if it has not been handed out:
+    /// for the end of a run, or before the frames change size.
+    pub fn flush(&mut self) -> Option<Ticket> {
+        self.pending.take()
     }
+}
 
-    fn hand_back<R>(
-        &self,
-        gpu: &Gpu,
-        p: Pending,
+impl Ticket {
+    /// Waits for the frame and hands `f` its mapped rows (`padded_row`
+    /// bytes apart, the first `width * 4` of each the pixels, in the
+    /// texture's byte order), as
+    /// [`Offscreen::read_rows`](crate::Offscreen::read_rows) does.
+    pub fn read<R>(
+        mut self,
+        device: &wgpu::Device,
         f: impl FnOnce(&[u8], usize) -> R,
     ) -> Result<R, RenderError> {
         let failed = |e: String| RenderError::Readback(e);
-        gpu.device
+        device
             .poll(wgpu::PollType::Wait {
-                submission_index: Some(p.submission),
+                submission_index: Some(self.submission.clone()),
                 timeout: None,
             })
             .map_err(|e| failed(e.to_string()))?;
-        let result = p
+        let result = self
             .mapped
             .lock()
             .map_err(|_| failed("the readback's map callback panicked".into()))?
             .take();
         match result {
             Some(Ok(())) => {}
-            Some(Err(e)) => return Err(failed(e.to_string())),
+            Some(Err(e)) => {
+                self.needs_unmap = false;
+                return Err(failed(e.to_string()));
+            }
             None => return Err(failed("the frame's readback never completed".into())),
         }
-        let buffer = &self.buffers[p.slot];
         let out = {
-            let data = buffer
+            let data = self
+                .buffer
                 .slice(..)
                 .get_mapped_range()
                 .map_err(|e| failed(e.to_string()))?;
-            f(&data, self.padded_row as usize)
+            f(&data, self.padded_row)
         };
-        buffer.unmap();
         Ok(out)
+        // Dropping the ticket unmaps the buffer and frees it for a frame.
+    }
+}
+
+impl Drop for Ticket {
+    fn drop(&mut self) {
+        // Read or not, the buffer goes back: unmapping also cancels a map
+        // still on its way.
+        if self.needs_unmap {
+            self.buffer.unmap();
+        }
+        self.done.set();
     }
 }

@@ -4,7 +4,7 @@
 
 mod common;
 
-use cena_render::{Gpu, Offscreen, PipelinedReadback};
+use cena_render::{Gpu, Offscreen, PipelinedReadback, Ticket};
 use common::gpu;
 
 /// Clears `target` to one grey level, as a frame drawn in that colour.
@@ -55,33 +55,69 @@ fn each_push_hands_back_the_frame_before_it_and_flush_the_last() {
         .expect("offscreen target");
     let mut ring = PipelinedReadback::new(&gpu, width, height);
     assert!(!ring.has_pending());
-    let mut shown = Vec::new();
-    for level in [10, 60, 110, 160, 210] {
-        draw_grey(&gpu, &target, level);
-        let back = ring
-            .push(&gpu, target.texture(), |rows, padded| {
+    let read = |ticket: Ticket| {
+        ticket
+            .read(&gpu.device, |rows, padded| {
                 assert_eq!(rows.len(), padded * height as usize);
                 levels(width, rows, padded)
             })
-            .expect("push");
+            .expect("read")
+    };
+    let mut shown = Vec::new();
+    for level in [10, 60, 110, 160, 210] {
+        draw_grey(&gpu, &target, level);
+        let back = ring.push(&gpu, target.texture());
         assert!(ring.has_pending());
-        if let Some(back) = back {
-            shown.push(back);
-        }
+        shown.extend(back.map(read));
     }
-    let last = ring
-        .flush(&gpu, |rows, padded| levels(width, rows, padded))
-        .expect("flush");
-    shown.extend(last);
+    shown.extend(ring.flush().map(read));
     assert!(!ring.has_pending());
-    assert_eq!(
-        ring.flush(&gpu, |_, _| ()).expect("empty flush"),
-        None,
-        "nothing left to hand back"
-    );
+    assert!(ring.flush().is_none(), "nothing left to hand back");
     assert_eq!(
         shown,
         vec![vec![10], vec![60], vec![110], vec![160], vec![210]],
         "every frame once, whole (one level each), in the order drawn"
+    );
+}
+
+/// Tickets read on another thread, as the viewer's present thread reads
+/// them, and a ticket dropped unread: the buffers come back either way,
+/// and every frame read is the one drawn.
+#[test]
+fn tickets_read_elsewhere_or_dropped_free_their_buffers() {
+    let Some(gpu) = gpu() else { return };
+    let (width, height) = (64, 4);
+    let target = Offscreen::with_format(&gpu, width, height, wgpu::TextureFormat::Bgra8Unorm)
+        .expect("offscreen target");
+    let mut ring = PipelinedReadback::new(&gpu, width, height);
+    let (tx, rx) = std::sync::mpsc::channel::<Ticket>();
+    let device = gpu.device.clone();
+    let reader = std::thread::spawn(move || {
+        rx.iter()
+            .map(|t| t.read(&device, |rows, padded| levels(width, rows, padded)))
+            .collect::<Result<Vec<_>, _>>()
+    });
+    let mut sent = Vec::new();
+    for (k, level) in [20u8, 40, 80, 120, 160, 200, 240].into_iter().enumerate() {
+        draw_grey(&gpu, &target, level);
+        // Frame k's ticket comes back on frame k + 1; the third is dropped.
+        if let Some(ticket) = ring.push(&gpu, target.texture()) {
+            if k == 3 {
+                drop(ticket);
+            } else {
+                sent.push(vec![[20u8, 40, 80, 120, 160, 200, 240][k - 1]]);
+                tx.send(ticket).expect("reader alive");
+            }
+        }
+    }
+    if let Some(last) = ring.flush() {
+        sent.push(vec![240]);
+        tx.send(last).expect("reader alive");
+    }
+    drop(tx);
+    let got = reader.join().expect("reader thread").expect("every read");
+    assert_eq!(
+        got, sent,
+        "the frames read are those drawn, in order, less the dropped one"
     );
 }

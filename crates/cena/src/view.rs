@@ -24,6 +24,7 @@ pub mod input_script;
 mod present;
 mod screenshot;
 mod scripted;
+mod shm_worker;
 
 use cena_view::{keymap, picking};
 pub use present::PresentMode;

@@ -341,7 +341,7 @@ impl Running {
 
     /// On the way out: the `--screenshot` of the last frame and the FPS report.
     fn finish(&mut self, s: &Settings) -> anyhow::Result<()> {
-        self.presenter.flush(&self.gpu)?;
+        self.presenter.flush()?;
         if let Some(path) = &s.window_shot {
             let img = present::shown(&mut self.presenter, &self.window)?;
             crate::png_output::write_png_atomic(&img, path)?;

@@ -16,13 +16,14 @@
 //! [`PresentMode::Auto`] takes shared memory for a CPU adapter on X11 and
 //! the surface otherwise; `--present` overrides it.
 
+use super::shm_worker::Worker;
 use anyhow::Context as _;
 use cena_render::{Gpu, Offscreen, PipelinedReadback, RenderTarget};
 use cena_view::surface;
 use image::RgbaImage;
 use std::num::NonZeroU32;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 use winit::raw_window_handle::{HasDisplayHandle as _, RawDisplayHandle};
 use winit::window::Window;
 
@@ -69,21 +70,18 @@ pub(super) enum Presenter {
     Shared(Box<Shared>),
 }
 
-/// The shared-memory path: an offscreen target and softbuffer's surface.
+/// The shared-memory path: an offscreen target, its readback, and the
+/// thread that copies frames into softbuffer's segment.
 pub(super) struct Shared {
-    /// Kept alive for `surface` (softbuffer's connection to the display).
-    _context: softbuffer::Context<Arc<Window>>,
-    surface: softbuffer::Surface<Arc<Window>, Arc<Window>>,
     target: Offscreen,
     /// Frames read back one behind: the window shows frame N−1 while the
     /// adapter draws frame N (one frame of latency, ~10 ms here).
     readback: PipelinedReadback,
-    /// With vsync asked for: the shortest time between two presents (the
-    /// monitor's refresh period), since shared memory has no swap chain
-    /// to wait on.
-    pace: Option<Duration>,
-    /// When the last paced present was due.
-    last_present: Option<Instant>,
+    /// Copies each frame into the window and presents it, off the main
+    /// thread (`shm_worker.rs`); it owns softbuffer's surface.
+    worker: Worker,
+    /// Whether presents are paced (vsync without a swap chain).
+    paced: bool,
 }
 
 /// One frame being drawn: where to draw it, then [`Presenter::finish`].
@@ -112,28 +110,33 @@ impl Presenter {
     pub fn shared(gpu: &Gpu, window: &Arc<Window>, vsync: bool) -> anyhow::Result<Self> {
         let context = softbuffer::Context::new(window.clone())
             .map_err(|e| anyhow::anyhow!("cannot present through shared memory: {e}"))?;
-        let surface = softbuffer::Surface::new(&context, window.clone())
+        let mut surface = softbuffer::Surface::new(&context, window.clone())
             .map_err(|e| anyhow::anyhow!("cannot present through shared memory: {e}"))?;
         let size = window.inner_size();
         let target =
             Offscreen::with_format(gpu, size.width.max(1), size.height.max(1), SHARED_FORMAT)
                 .context("cannot make the window's offscreen target")?;
+        if let (Some(w), Some(h)) = (
+            NonZeroU32::new(target.width),
+            NonZeroU32::new(target.height),
+        ) {
+            surface
+                .resize(w, h)
+                .map_err(|e| anyhow::anyhow!("cannot size the shared-memory window buffer: {e}"))?;
+        }
         let refresh_mhz = window
             .current_monitor()
             .and_then(|m| m.refresh_rate_millihertz())
             .unwrap_or(60_000);
         let pace = vsync.then(|| Duration::from_secs_f64(1000.0 / f64::from(refresh_mhz.max(1))));
         let readback = PipelinedReadback::new(gpu, target.width, target.height);
-        let mut shared = Shared {
-            _context: context,
-            surface,
+        let worker = Worker::start(context, surface, window.clone(), gpu.device.clone(), pace)?;
+        Ok(Presenter::Shared(Box::new(Shared {
             target,
             readback,
-            pace,
-            last_present: None,
-        };
-        shared.resize_buffer()?;
-        Ok(Presenter::Shared(Box::new(shared)))
+            worker,
+            paced: pace.is_some(),
+        })))
     }
 
     /// The surface presenter, already configured.
@@ -172,7 +175,7 @@ impl Presenter {
             Presenter::Shared(s) => format!(
                 "window through shared memory (offscreen {:?}{})",
                 s.target.format,
-                if s.pace.is_some() { ", paced" } else { "" }
+                if s.paced { ", paced" } else { "" }
             ),
         }
     }
@@ -190,12 +193,14 @@ impl Presenter {
             }
             Presenter::Shared(s) => {
                 if (s.target.width, s.target.height) != (width, height) {
-                    // The frame in flight is of the old size: shown, then dropped.
-                    s.show(gpu, None, Readback::Flush)?;
+                    // The frame in flight is of the old size: shown first.
+                    s.flush()?;
                     s.target = Offscreen::with_format(gpu, width, height, SHARED_FORMAT)
                         .context("cannot resize the window's offscreen target")?;
                     s.readback = PipelinedReadback::new(gpu, width, height);
-                    s.resize_buffer()?;
+                    if let (Some(w), Some(h)) = (NonZeroU32::new(width), NonZeroU32::new(height)) {
+                        s.worker.resize(w, h)?;
+                    }
                 }
             }
         }
@@ -246,7 +251,7 @@ impl Presenter {
                 gpu.queue.present(texture);
                 Ok(())
             }
-            (Presenter::Shared(s), _) => s.show(gpu, Some(window), Readback::Push),
+            (Presenter::Shared(s), _) => s.push(gpu),
             (Presenter::Surface { .. }, Frame::Shared) => Ok(()),
         }
     }
@@ -254,78 +259,30 @@ impl Presenter {
     /// Shows the last frame drawn, if it is still on its way (the
     /// shared-memory path runs a frame behind): at the end of a run, so the
     /// window ends on the last frame.
-    pub fn flush(&mut self, gpu: &Gpu) -> anyhow::Result<()> {
+    pub fn flush(&mut self) -> anyhow::Result<()> {
         match self {
-            Presenter::Shared(s) => s.show(gpu, None, Readback::Flush),
+            Presenter::Shared(s) => s.flush(),
             Presenter::Surface { .. } => Ok(()),
         }
     }
 }
 
-/// Which frame [`Shared::show`] shows.
-enum Readback {
-    /// Queue the frame just drawn; show the one before it.
-    Push,
-    /// Show the frame still queued, waiting for it.
-    Flush,
-}
-
 impl Shared {
-    fn resize_buffer(&mut self) -> anyhow::Result<()> {
-        let (Some(w), Some(h)) = (
-            NonZeroU32::new(self.target.width),
-            NonZeroU32::new(self.target.height),
-        ) else {
-            return Ok(());
-        };
-        self.surface
-            .resize(w, h)
-            .map_err(|e| anyhow::anyhow!("cannot resize the shared-memory window buffer: {e}"))
+    /// Queues the frame just drawn for reading back and hands the one
+    /// before it to the worker.
+    fn push(&mut self, gpu: &Gpu) -> anyhow::Result<()> {
+        match self.readback.push(gpu, self.target.texture()) {
+            Some(ticket) => self.worker.show(ticket, self.target.width as usize),
+            None => Ok(()),
+        }
     }
 
-    /// Queues the frame just drawn (`Push`) and presents the one before
-    /// it, or presents the one still queued (`Flush`). Nothing is shown
-    /// when no earlier frame is waiting. `window` gets the pre-present
-    /// notice winit asks for (none when flushing outside a redraw).
-    fn show(&mut self, gpu: &Gpu, window: Option<&Window>, which: Readback) -> anyhow::Result<()> {
-        if !self.readback.has_pending() {
-            if let Readback::Push = which {
-                self.readback.push(gpu, self.target.texture(), |_, _| ())?;
-            }
-            return Ok(());
+    /// Shows the frame still queued and waits until the window has it.
+    fn flush(&mut self) -> anyhow::Result<()> {
+        if let Some(ticket) = self.readback.flush() {
+            self.worker.show(ticket, self.target.width as usize)?;
         }
-        let mut buffer = self
-            .surface
-            .buffer_mut()
-            .map_err(|e| anyhow::anyhow!("cannot get the shared-memory window buffer: {e}"))?;
-        let width = self.target.width as usize;
-        let copy =
-            |rows: &[u8], padded_row: usize| copy_bgra_rows(rows, padded_row, width, &mut buffer);
-        match which {
-            Readback::Push => self.readback.push(gpu, self.target.texture(), copy),
-            Readback::Flush => self.readback.flush(gpu, copy),
-        }
-        .context("cannot read the frame back for the window")?;
-        if let Some(pace) = self.pace {
-            let now = Instant::now();
-            // A steady cadence: each present one period after the last
-            // one's slot, unless a slow frame left that slot behind.
-            let slot = self
-                .last_present
-                .map(|last| last + pace)
-                .filter(|&slot| slot + pace > now)
-                .unwrap_or(now);
-            if slot > now {
-                std::thread::sleep(slot - now);
-            }
-            self.last_present = Some(slot);
-        }
-        if let Some(window) = window {
-            window.pre_present_notify();
-        }
-        buffer
-            .present()
-            .map_err(|e| anyhow::anyhow!("cannot present through shared memory: {e}"))
+        self.worker.sync()
     }
 }
 
@@ -336,7 +293,10 @@ impl Shared {
 pub(super) fn shown(presenter: &mut Presenter, window: &Arc<Window>) -> anyhow::Result<RgbaImage> {
     let (width, height) = presenter.size();
     let words = match presenter {
-        Presenter::Shared(s) => s.surface.fetch(),
+        Presenter::Shared(s) => {
+            s.flush()?;
+            return xrgb_image(&s.worker.fetch()?, width, height);
+        }
         Presenter::Surface { .. } => {
             let context = softbuffer::Context::new(window.clone())
                 .map_err(|e| anyhow::anyhow!("cannot reach the window system: {e}"))?;
@@ -375,7 +335,7 @@ fn xrgb_image(words: &[u32], width: u32, height: u32) -> anyhow::Result<RgbaImag
 /// Copies `width`-pixel rows of BGRA8 bytes, `padded_row` bytes apart in
 /// `rows`, into `dst` as softbuffer's `0x00RRGGBB` words (alpha cleared, as
 /// softbuffer asks); `dst` holds whole rows, as many as fit.
-fn copy_bgra_rows(rows: &[u8], padded_row: usize, width: usize, dst: &mut [u32]) {
+pub(super) fn copy_bgra_rows(rows: &[u8], padded_row: usize, width: usize, dst: &mut [u32]) {
     if width == 0 {
         return;
     }
