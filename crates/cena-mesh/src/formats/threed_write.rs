@@ -60,8 +60,33 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
         }
     };
     writeln!(w, "{}\n{}", mesh.vertices.len(), strips.len())?;
-    format_parallel(&mesh.vertices, BLOCK, format_vertices, |b| w.write_all(b))?;
     let indices: usize = strips.iter().map(Vec::len).sum();
     let per_block = (BLOCK * strips.len() / indices.max(1)).max(1);
-    format_parallel(strips, per_block, format_strips, |b| w.write_all(b))
+    // One run over both sections, so a thread done with the last vertex
+    // block starts on the strips instead of waiting for the other's.
+    let parts: Vec<Part<'_>> = mesh
+        .vertices
+        .chunks(BLOCK)
+        .map(Part::Vertices)
+        .chain(strips.chunks(per_block).map(Part::Strips))
+        .collect();
+    format_parallel(
+        &parts,
+        1,
+        |parts, out| {
+            for part in parts {
+                match part {
+                    Part::Vertices(vs) => format_vertices(vs, out),
+                    Part::Strips(ss) => format_strips(ss, out),
+                }
+            }
+        },
+        |b| w.write_all(b),
+    )
+}
+
+/// A block of the file's text: vertex lines or strip lines.
+enum Part<'a> {
+    Vertices(&'a [Vertex]),
+    Strips(&'a [Vec<u32>]),
 }

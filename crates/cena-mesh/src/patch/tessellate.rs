@@ -185,7 +185,10 @@ pub fn tessellate(set: &PatchSet, t: u32) -> Mesh {
         .map(|i| basis(f64::from(i) / f64::from(t)))
         .collect();
     let total = set.patches.len() * n * n;
-    let mut vertices = vec![Vertex::default(); total];
+    // Zeroed by the allocator (fresh pages are zero already), not written
+    // here: every vertex is sampled on the sampling threads, which then
+    // take the first touch of each page instead of this thread alone.
+    let mut vertices: Vec<Vertex> = bytemuck::zeroed_vec(total);
     let mut flags = vec![false; total];
     sample_all(set, t, &bases, &mut vertices, &mut flags);
     let mut strips = Vec::with_capacity(set.patches.len() * t as usize);
