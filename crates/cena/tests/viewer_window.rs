@@ -39,6 +39,9 @@ fn frames_and_screenshot_match_cena_render_at_the_same_time() {
         "cpu per frame: ",
         "gpu per frame: ",
         "instances: 2 drawn, 0 culled",
+        // How frames reached the window (shared memory for a software
+        // adapter under X11, the swap chain on a GPU).
+        "present: window ",
     ] {
         assert!(
             report.lines().any(|l| l.starts_with(prefix)),

@@ -177,7 +177,9 @@ impl Running {
         viewer.look = s.look.look_for(&viewer.scene);
         let (width, height) = presenter.size();
         let size = winit::dpi::PhysicalSize::new(width, height);
-        let core = ViewerCore::new(&window, &gpu, format, size, viewer);
+        let mut core = ViewerCore::new(&window, &gpu, format, size, viewer);
+        // The panel's Frame section says how frames reach the window too.
+        core.gpu_label = format!("{}; {}", core.gpu_label, presenter.describe());
         let timer = crate::gpu_timer::GpuTimer::new(&gpu);
         Ok(Self {
             window,
@@ -364,6 +366,7 @@ impl Running {
                 "{}",
                 cena_view::report::gpu_line(&self.gpu_times, self.timer.is_some()).0
             );
+            println!("present: {}", self.presenter.describe());
             // The same last line as `cena bench`, for scripts that read either.
             if let Some(fps) = fps::median_fps(&self.frame_times) {
                 println!("{fps:.1} fps");
