@@ -15,22 +15,13 @@ rounds="${1:-3}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 scene="${2:-$root/scenes/bench/solar-2021-kind.xml}"
 time="${3:-30}"
-cena="${CENA:-$root/target/release/cena}"
-[ -x "$cena" ] || cargo build --release -p cena --manifest-path "$root/Cargo.toml"
+# shellcheck source=bench/window-common.sh
+. "$root/bench/window-common.sh"
 frames="${FRAMES:-240}"
-[ -n "${DISPLAY:-}" ] || { echo "bench/window-levers.sh: no DISPLAY (start Xvfb :1 -screen 0 1600x1000x24)" >&2; exit 2; }
-read -r w h < <("$cena" inspect "$scene" 2>/dev/null |
-  sed -n 's/^window \([0-9]*\)×\([0-9]*\).*/\1 \2/p' | head -1)
+read -r w h < <(size "$scene" || true)
 w="${w:-800}"; h="${h:-600}"
 levers=("" --no-lod --no-impostors --no-far-lighting --no-instancing --no-frustum-culling
         --no-backface-culling --no-sort "--msaa 4")
-fps() { grep -E '^[0-9.]+ fps$' | tail -1 | cut -d' ' -f1; }
-stats() {
-  python3 -c 'import sys,statistics as s; v=sorted(map(float,sys.argv[1:])); print(f"{s.median(v):.1f} ({v[0]:.1f} – {v[-1]:.1f})")' "$@"
-}
-ratio() {
-  python3 -c 'import sys,statistics as s; n=len(sys.argv)//2; a=s.median(map(float,sys.argv[1:n+1])); b=s.median(map(float,sys.argv[n+1:])); print(f"{a/b:.2f}")' "$@"
-}
 echo "$(basename "$scene") at ${w}×${h}, t = $time, $rounds rounds"
 echo
 echo "| levers | window (\`cena view\`) | \`cena bench\` | window ÷ bench |"

@@ -14,21 +14,12 @@ set -euo pipefail
 rounds="${1:-5}"
 shift || true
 root="$(cd "$(dirname "$0")/.." && pwd)"
-cena="${CENA:-$root/target/release/cena}"
-[ -x "$cena" ] || cargo build --release -p cena --manifest-path "$root/Cargo.toml"
+# shellcheck source=bench/window-common.sh
+. "$root/bench/window-common.sh"
 frames="${FRAMES:-300}"
-[ -n "${DISPLAY:-}" ] || { echo "bench/window.sh: no DISPLAY (start Xvfb :1 -screen 0 1600x1000x24)" >&2; exit 2; }
 scenes=("$@")
 [ ${#scenes[@]} -gt 0 ] || scenes=("$root/scenes/bench/grid-64-animated.xml"
   "$root/scenes/bench/grid-64-animated-2021.xml" "$root/scenes/bench/solar-2021-kind.xml")
-fps() { grep -E '^[0-9.]+ fps$' | tail -1 | cut -d' ' -f1; }
-size() { # the window's size: the scene's <window>, as `cena inspect` reports it
-  "$cena" inspect "$1" 2>/dev/null | sed -n 's/.*window \([0-9]*\)×\([0-9]*\).*/\1 \2/p' | head -1
-}
-stats() { # values... -> "median (min – max)"
-  python3 -c 'import sys,statistics as s; v=sorted(map(float,sys.argv[1:])); print(f"{s.median(v):.1f} ({v[0]:.1f} – {v[-1]:.1f})")' "$@"
-}
-median() { python3 -c 'import sys,statistics as s; print(s.median(map(float,sys.argv[1:])))' "$@"; }
 echo "| scene | size | window, shared memory | window, surface | \`cena bench\` | shared ÷ bench | surface ÷ bench |"
 echo "|---|---|---:|---:|---:|---:|---:|"
 for scene in "${scenes[@]}"; do
@@ -45,8 +36,7 @@ for scene in "${scenes[@]}"; do
     bench+=("$("$cena" bench "$scene" --frames $((frames / 2)) --time "$time" --width "$w" \
       --height "$h" 2>/dev/null | fps)")
   done
-  ms="$(median "${shared[@]}")"; mf="$(median "${surface[@]}")"; mb="$(median "${bench[@]}")"
   echo "| $(basename "$scene") | ${w}×${h} | $(stats "${shared[@]}") | $(stats "${surface[@]}") |" \
-    "$(stats "${bench[@]}") | $(python3 -c "print(f'{$ms/$mb:.2f}')") |" \
-    "$(python3 -c "print(f'{$mf/$mb:.2f}')") |"
+    "$(stats "${bench[@]}") | $(ratio "${shared[@]}" "${bench[@]}") |" \
+    "$(ratio "${surface[@]}" "${bench[@]}") |"
 done

@@ -16,6 +16,65 @@ use std::sync::{Arc, Condvar, Mutex};
 
 type MapResult = Arc<Mutex<Option<Result<(), wgpu::BufferAsyncError>>>>;
 
+/// The bytes a row of `width` 4-byte pixels takes in a readback buffer:
+/// wgpu's copy alignment.
+pub(crate) fn padded_row(width: u32) -> u32 {
+    let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    (width * 4).div_ceil(align) * align
+}
+
+/// A buffer to map and read `height` rows of `padded_row` bytes from.
+pub(crate) fn readback_buffer(
+    gpu: &Gpu,
+    padded_row: u32,
+    height: u32,
+    label: &str,
+) -> wgpu::Buffer {
+    gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: u64::from(padded_row) * u64::from(height),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// Submits a copy of the whole `width` × `height` `texture` into `buffer`,
+/// rows `padded_row` bytes apart.
+pub(crate) fn submit_copy(
+    gpu: &Gpu,
+    texture: &wgpu::Texture,
+    buffer: &wgpu::Buffer,
+    padded_row: u32,
+    (width, height): (u32, u32),
+    label: &str,
+) -> wgpu::SubmissionIndex {
+    let mut encoder = gpu
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded_row),
+                rows_per_image: Some(height),
+            },
+        },
+        wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+    );
+    gpu.queue.submit([encoder.finish()])
+}
+
 /// Whether a buffer's ticket has been read (or dropped), so the buffer can
 /// take another frame.
 #[derive(Default)]
@@ -74,16 +133,8 @@ pub struct Ticket {
 impl PipelinedReadback {
     /// Buffers for `width` × `height` frames of a 4-byte format.
     pub fn new(gpu: &Gpu, width: u32, height: u32) -> Self {
-        let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let padded_row = (width.max(1) * 4).div_ceil(align) * align;
-        let buffer = || {
-            gpu.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("cena pipelined readback"),
-                size: u64::from(padded_row) * u64::from(height.max(1)),
-                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            })
-        };
+        let padded_row = padded_row(width.max(1));
+        let buffer = || readback_buffer(gpu, padded_row, height.max(1), "cena pipelined readback");
         let free = || {
             let d = Arc::new(Done::default());
             d.set();
@@ -116,33 +167,14 @@ impl PipelinedReadback {
         self.done[slot].wait();
         let done = Arc::new(Done::default());
         self.done[slot] = done.clone();
-        let mut encoder = gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("cena pipelined readback"),
-            });
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &self.buffers[slot],
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(self.padded_row),
-                    rows_per_image: Some(self.height),
-                },
-            },
-            wgpu::Extent3d {
-                width: self.width,
-                height: self.height,
-                depth_or_array_layers: 1,
-            },
+        let submission = submit_copy(
+            gpu,
+            texture,
+            &self.buffers[slot],
+            self.padded_row,
+            (self.width, self.height),
+            "cena pipelined readback",
         );
-        let submission = gpu.queue.submit([encoder.finish()]);
         let mapped: MapResult = Arc::default();
         let sink = mapped.clone();
         self.buffers[slot]

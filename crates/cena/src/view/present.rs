@@ -16,7 +16,7 @@
 //! [`PresentMode::Auto`] takes shared memory for a CPU adapter on X11 and
 //! the surface otherwise; `--present` overrides it.
 
-use super::shm_worker::Worker;
+use super::shm_worker::{SoftSurface, Worker};
 use anyhow::Context as _;
 use cena_render::{Gpu, Offscreen, PipelinedReadback, RenderTarget};
 use cena_view::surface;
@@ -108,22 +108,12 @@ impl Presenter {
     /// The shared-memory presenter for `window` at its size, pacing to its
     /// monitor's refresh rate when `vsync` is asked for.
     pub fn shared(gpu: &Gpu, window: &Arc<Window>, vsync: bool) -> anyhow::Result<Self> {
-        let context = softbuffer::Context::new(window.clone())
-            .map_err(|e| anyhow::anyhow!("cannot present through shared memory: {e}"))?;
-        let mut surface = softbuffer::Surface::new(&context, window.clone())
-            .map_err(|e| anyhow::anyhow!("cannot present through shared memory: {e}"))?;
         let size = window.inner_size();
         let target =
             Offscreen::with_format(gpu, size.width.max(1), size.height.max(1), SHARED_FORMAT)
                 .context("cannot make the window's offscreen target")?;
-        if let (Some(w), Some(h)) = (
-            NonZeroU32::new(target.width),
-            NonZeroU32::new(target.height),
-        ) {
-            surface
-                .resize(w, h)
-                .map_err(|e| anyhow::anyhow!("cannot size the shared-memory window buffer: {e}"))?;
-        }
+        let (context, surface) = softbuffer_surface(window, (target.width, target.height))
+            .map_err(|e| anyhow::anyhow!("cannot present through shared memory: {e}"))?;
         let refresh_mhz = window
             .current_monitor()
             .and_then(|m| m.refresh_rate_millihertz())
@@ -295,24 +285,26 @@ pub(super) fn shown(presenter: &mut Presenter, window: &Arc<Window>) -> anyhow::
     let words = match presenter {
         Presenter::Shared(s) => {
             s.flush()?;
-            return xrgb_image(&s.worker.fetch()?, width, height);
+            s.worker.fetch()?
         }
-        Presenter::Surface { .. } => {
-            let context = softbuffer::Context::new(window.clone())
-                .map_err(|e| anyhow::anyhow!("cannot reach the window system: {e}"))?;
-            let mut surface = softbuffer::Surface::new(&context, window.clone())
-                .map_err(|e| anyhow::anyhow!("cannot read the window back: {e}"))?;
-            let (Some(w), Some(h)) = (NonZeroU32::new(width), NonZeroU32::new(height)) else {
-                anyhow::bail!("the window has no area to read back");
-            };
-            surface
-                .resize(w, h)
-                .map_err(|e| anyhow::anyhow!("cannot read the window back: {e}"))?;
-            surface.fetch()
-        }
-    }
-    .map_err(|e| anyhow::anyhow!("cannot read the window back: {e}"))?;
+        Presenter::Surface { .. } => softbuffer_surface(window, (width, height))
+            .and_then(|(_context, mut surface)| surface.fetch())
+            .map_err(|e| anyhow::anyhow!("cannot read the window back: {e}"))?,
+    };
     xrgb_image(&words, width, height)
+}
+
+/// softbuffer's connection and surface for `window`, sized `width` ×
+/// `height` (a zero side taken as 1).
+fn softbuffer_surface(
+    window: &Arc<Window>,
+    (width, height): (u32, u32),
+) -> Result<(softbuffer::Context<Arc<Window>>, SoftSurface), softbuffer::SoftBufferError> {
+    let context = softbuffer::Context::new(window.clone())?;
+    let mut surface = softbuffer::Surface::new(&context, window.clone())?;
+    let side = |n: u32| NonZeroU32::new(n).unwrap_or(NonZeroU32::MIN);
+    surface.resize(side(width), side(height))?;
+    Ok((context, surface))
 }
 
 /// softbuffer's `0x00RRGGBB` words as an opaque RGBA image.

@@ -12,7 +12,8 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use winit::window::Window;
 
-type Surface = softbuffer::Surface<Arc<Window>, Arc<Window>>;
+/// softbuffer's surface over the viewer's window.
+pub(super) type SoftSurface = softbuffer::Surface<Arc<Window>, Arc<Window>>;
 
 enum Job {
     /// Show this frame, `width` pixels a row.
@@ -38,7 +39,7 @@ impl Worker {
     /// most once a period (vsync without a swap chain).
     pub fn start(
         context: softbuffer::Context<Arc<Window>>,
-        surface: Surface,
+        surface: SoftSurface,
         window: Arc<Window>,
         device: wgpu::Device,
         pace: Option<Duration>,
@@ -132,7 +133,7 @@ impl Drop for Worker {
 
 /// What the thread holds.
 struct State {
-    surface: Surface,
+    surface: SoftSurface,
     window: Arc<Window>,
     device: wgpu::Device,
     pace: Option<Duration>,
