@@ -2,7 +2,9 @@
 //! a glTF export, a report: [`write_atomic`] fills a temporary file in the
 //! destination folder and renames it over the destination only once it is
 //! complete, so an interrupted or failed run never leaves a truncated file
-//! that a later step would trust.
+//! that a later step would trust. Over an existing file on Linux the two
+//! names are swapped instead (`RENAME_EXCHANGE`) and the old file removed,
+//! which is as atomic and much quicker on ext4 (see `replace.rs`).
 //!
 //! **File mode.** The file gets the mode `File::create` would give it
 //! (`0o666` less the umask: `0o644` under the usual `022`), not the
@@ -13,12 +15,14 @@ use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
 
+mod replace;
+
 /// The buffer between `fill` and the file: large, since models and images
 /// are written in many small pieces.
 const BUFFER: usize = 1 << 20;
 
 /// Runs `fill` on a buffered temporary file in `path`'s folder, then
-/// renames it over `path`. On any error the temporary file is removed and
+/// puts it in `path`'s place in one step. On any error the temporary file is removed and
 /// `path` is left as it was.
 ///
 /// When no file can be made in the folder, the error says so and names the
@@ -54,8 +58,7 @@ pub fn write_atomic(
         fill(&mut w)?;
         w.flush()?;
     }
-    tmp.persist(path).map_err(|e| e.error)?;
-    Ok(())
+    replace::replace(tmp.into_temp_path(), path)
 }
 
 /// Writes `bytes` at `path` with [`write_atomic`].
@@ -97,6 +100,46 @@ mod tests {
         assert_eq!(e.to_string(), "encoder gave up");
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "old");
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn an_existing_file_is_replaced_and_nothing_is_left_beside_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.3d");
+        std::fs::write(&path, "old").unwrap();
+        let keep = dir.path().join("link.3d");
+        std::fs::hard_link(&path, &keep).unwrap();
+        write_atomic(&path, |w| w.write_all(b"new")).unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "new");
+        // Another name of the old file keeps the old content, as with rename.
+        assert_eq!(std::fs::read_to_string(&keep).unwrap(), "old");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+    }
+
+    #[test]
+    fn a_folder_in_the_way_is_an_error_and_stays() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.3d");
+        std::fs::create_dir(&path).unwrap();
+        std::fs::write(path.join("inside"), "x").unwrap();
+        assert!(write_bytes_atomic(&path, b"new").is_err());
+        assert_eq!(std::fs::read_to_string(path.join("inside")).unwrap(), "x");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_link_at_the_destination_is_replaced_not_followed() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("target.3d");
+        std::fs::write(&target, "old").unwrap();
+        let path = dir.path().join("a.3d");
+        std::os::unix::fs::symlink(&target, &path).unwrap();
+        write_bytes_atomic(&path, b"new").unwrap();
+        assert!(std::fs::symlink_metadata(&path).unwrap().is_file());
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "new");
+        assert_eq!(std::fs::read_to_string(&target).unwrap(), "old");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
     }
 
     #[test]
