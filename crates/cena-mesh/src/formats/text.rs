@@ -97,7 +97,7 @@ pub(crate) struct ColumnCache {
 }
 
 /// The longest line [`ColumnCache::push_line`] writes.
-const LINE: usize = COLUMNS * (FLOAT_TEXT + 2);
+pub(crate) const LINE: usize = COLUMNS * (FLOAT_TEXT + 2);
 
 /// The most numbers [`ColumnCache::push_line`] writes on one line.
 pub(crate) const COLUMNS: usize = 8;
@@ -237,10 +237,7 @@ pub(crate) fn format_parallel<T: Sync>(
 
     let block = block.max(1);
     let blocks = items.len().div_ceil(block);
-    let threads = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(8)
-        .min(blocks);
+    let threads = crate::threads().min(8).min(blocks);
     if threads <= 1 {
         let mut buf = Vec::new();
         for chunk in items.chunks(block) {

@@ -6,7 +6,7 @@ use std::io::Write;
 
 use std::cell::RefCell;
 
-use super::text::{ColumnCache, format_parallel, push_u32};
+use super::text::{ColumnCache, LINE, format_parallel, push_u32};
 use crate::{Mesh, Primitives, Vertex};
 
 const BLOCK: usize = 32 * 1024;
@@ -23,7 +23,9 @@ fn format_vertices(vs: &[Vertex], out: &mut Vec<u8>) {
         // Kept for the thread's next block: a grid's numbers recur.
         static CACHE: RefCell<Option<Box<ColumnCache>>> = const { RefCell::new(None) };
     }
-    out.reserve(vs.len() * 72);
+    // The longest line, not an average one: a block that outgrows its
+    // buffer copies it whole, and untouched capacity costs no page.
+    out.reserve(vs.len() * LINE);
     CACHE.with_borrow_mut(|cache| {
         let cache = cache.get_or_insert_with(|| Box::new(ColumnCache::new(GROUPS, &TABLE_BITS)));
         cache.start_block();

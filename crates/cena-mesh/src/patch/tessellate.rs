@@ -71,18 +71,19 @@ fn patch_size(cp: &[[f64; 3]; 16]) -> f64 {
     len([hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]])
 }
 
-/// Samples one patch on a `(t+1)²` grid into `out`; `flags` says whether
-/// each vertex's normal was degenerate.
+/// Samples one patch on a `(t+1)²` grid into `out`, whose first vertex is
+/// the mesh's vertex `base`, and adds the mesh indices of the vertices
+/// whose normal is degenerate to `flagged`.
 fn sample_patch(
     cp: &[[f64; 3]; 16],
     t: u32,
     bases: &[([f64; 4], [f64; 4])],
     out: &mut [Vertex],
-    flags: &mut [bool],
+    base: usize,
+    flagged: &mut Vec<usize>,
 ) {
     let n = t as usize + 1;
-    debug_assert!(out.len() == n * n && flags.len() == n * n);
-    let mut slots = out.iter_mut().zip(flags.iter_mut());
+    debug_assert!(out.len() == n * n);
     // The degeneracy test is relative to the patch's size, not to the
     // derivatives': where a row of control points collapses to one point,
     // rounding leaves a derivative of ~1e-16 instead of 0, and its cross
@@ -100,8 +101,9 @@ fn sample_patch(
             }
         }
     }
-    for (iv, (bv, dv)) in bases.iter().enumerate() {
-        for (iu, _) in bases.iter().enumerate() {
+    let uv: Vec<f32> = (0..n).map(|i| (i as f64 / f64::from(t)) as f32).collect();
+    for (iv, ((bv, dv), row)) in bases.iter().zip(out.chunks_exact_mut(n)).enumerate() {
+        for (iu, vertex) in row.iter_mut().enumerate() {
             let (mut p, mut pu, mut pv) = ([0.0; 3], [0.0; 3], [0.0; 3]);
             for i in 0..4 {
                 axpy(&mut p, bv[i], q[iu][i]);
@@ -111,9 +113,8 @@ fn sample_patch(
             let nrm = cross(pu, pv);
             let l = len(nrm);
             let degenerate = l.is_nan() || l <= tiny || l <= 1e-9 * len(pu) * len(pv);
-            let (vertex, flag) = slots.next().expect("one slot per grid point");
-            *flag = degenerate;
             let unit = if degenerate {
+                flagged.push(base + iv * n + iu);
                 [0.0; 3]
             } else {
                 [nrm[0] / l, nrm[1] / l, nrm[2] / l]
@@ -121,10 +122,7 @@ fn sample_patch(
             *vertex = Vertex::new(
                 [p[0] as f32, p[1] as f32, p[2] as f32],
                 [unit[0] as f32, unit[1] as f32, unit[2] as f32],
-                [
-                    (iu as f64 / f64::from(t)) as f32,
-                    (iv as f64 / f64::from(t)) as f32,
-                ],
+                [uv[iu], uv[iv]],
             );
         }
     }
@@ -134,46 +132,101 @@ fn sample_patch(
 /// second costs more than it saves.
 const PARALLEL_VERTICES: usize = 1 << 15;
 
-/// Samples every patch into its own stretch of `vertices` and `flags`
-/// (`per` entries a patch), on the machine's threads when there is enough
-/// work. Each patch is computed alone, so the result does not depend on
-/// how the patches are shared out.
+/// What sampling a run of consecutive patches gives besides their
+/// vertices: their strips, and which of their vertices have no normal.
+#[derive(Default)]
+struct Sampled {
+    strips: Vec<Vec<u32>>,
+    flagged: Vec<usize>,
+}
+
+/// The strips of patch `p`: one per column of quads, column `c` running up
+/// the grid points `(c, iv)` and `(c + 1, iv)`, so grid point `(iu, iv)`
+/// lies on the patch's strips `iu - 1` and `iu` ([`triangles_touching`]).
+fn patch_strips(p: usize, t: u32, out: &mut Vec<Vec<u32>>) {
+    let n = t as usize + 1;
+    let base = p * n * n;
+    grid_strips(
+        n - 1,
+        n - 1,
+        Diagonal::Anti,
+        |iu, iv| index(base + iv * n + iu),
+        out,
+    );
+}
+
+/// The triangles of the mesh that have vertex `i` as a corner, as (strip,
+/// window) pairs, given [`patch_strips`]' layout: on strip `iu` the vertex
+/// is entry `2 iv`, on strip `iu - 1` entry `2 iv + 1`, and entry `k` is a
+/// corner of the triangles (windows of three) `k - 2` to `k`.
+fn triangles_touching(i: usize, t: u32) -> impl Iterator<Item = (usize, usize)> {
+    let (n, t) = (t as usize + 1, t as usize);
+    let (p, iu, iv) = (i / (n * n), i % n, i % (n * n) / n);
+    let last_window = 2 * t - 1;
+    let on = move |c: usize, k: usize| {
+        (k.saturating_sub(2)..=k.min(last_window)).map(move |w| (p * t + c, w))
+    };
+    let right = (iu < t).then(|| on(iu, 2 * iv));
+    let left = (iu > 0).then(|| on(iu - 1, 2 * iv + 1));
+    left.into_iter()
+        .flatten()
+        .chain(right.into_iter().flatten())
+}
+
+/// Samples every patch into its own stretch of `vertices` (`(t+1)²`
+/// entries a patch) and makes its strips, on the machine's threads when
+/// there is enough work. Each patch is computed alone, so the result does
+/// not depend on how the patches are shared out.
 fn sample_all(
     set: &PatchSet,
     t: u32,
     bases: &[([f64; 4], [f64; 4])],
     vertices: &mut [Vertex],
-    flags: &mut [bool],
-) {
+) -> Sampled {
     let per = (t as usize + 1).pow(2);
     let count = set.patches.len();
-    let run = |first: usize, vs: &mut [Vertex], fs: &mut [bool]| {
-        for (k, (v, f)) in vs.chunks_mut(per).zip(fs.chunks_mut(per)).enumerate() {
-            sample_patch(&set.control_points(first + k), t, bases, v, f);
+    let run = |first: usize, vs: &mut [Vertex]| {
+        let mut part = Sampled::default();
+        part.strips.reserve(vs.len() / per * t as usize);
+        for (k, v) in vs.chunks_mut(per).enumerate() {
+            let p = first + k;
+            sample_patch(
+                &set.control_points(p),
+                t,
+                bases,
+                v,
+                p * per,
+                &mut part.flagged,
+            );
+            patch_strips(p, t, &mut part.strips);
         }
+        part
     };
-    let threads = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(count);
+    let threads = crate::threads().min(count);
     if threads <= 1 || vertices.len() < PARALLEL_VERTICES {
-        run(0, vertices, flags);
-        return;
+        return run(0, vertices);
     }
     let group = count.div_ceil(threads);
-    std::thread::scope(|s| {
-        let mut parts = vertices
-            .chunks_mut(group * per)
-            .zip(flags.chunks_mut(group * per))
-            .enumerate();
+    let parts: Vec<Sampled> = std::thread::scope(|s| {
+        let mut groups = vertices.chunks_mut(group * per).enumerate();
         // The calling thread takes the first group itself.
-        let first = parts.next();
-        for (g, (vs, fs)) in parts {
-            s.spawn(move || run(g * group, vs, fs));
+        let first = groups.next();
+        let others: Vec<_> = groups
+            .map(|(g, vs)| s.spawn(move || run(g * group, vs)))
+            .collect();
+        let mut parts = vec![first.map_or_else(Sampled::default, |(_, vs)| run(0, vs))];
+        for h in others {
+            parts.push(h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)));
         }
-        if let Some((_, (vs, fs))) = first {
-            run(0, vs, fs);
-        }
+        parts
     });
+    let mut all = Sampled::default();
+    all.strips.reserve(count * t as usize);
+    for part in parts {
+        all.strips.extend(part.strips);
+        all.flagged.extend(part.flagged);
+    }
+    all
 }
 
 /// Tessellates every patch at `t` × `t` quads: `(t+1)²` vertices and `t`
@@ -189,31 +242,13 @@ pub fn tessellate(set: &PatchSet, t: u32) -> Mesh {
     // here: every vertex is sampled on the sampling threads, which then
     // take the first touch of each page instead of this thread alone.
     let mut vertices: Vec<Vertex> = bytemuck::zeroed_vec(total);
-    let mut flags = vec![false; total];
-    sample_all(set, t, &bases, &mut vertices, &mut flags);
-    let mut strips = Vec::with_capacity(set.patches.len() * t as usize);
-    for p in 0..set.patches.len() {
-        let base = p * n * n;
-        grid_strips(
-            n - 1,
-            n - 1,
-            Diagonal::Anti,
-            |iu, iv| index(base + iv * n + iu),
-            &mut strips,
-        );
-    }
-    let flagged: Vec<usize> = flags
-        .iter()
-        .enumerate()
-        .filter(|f| *f.1)
-        .map(|(i, _)| i)
-        .collect();
+    let Sampled { strips, flagged } = sample_all(set, t, &bases, &mut vertices);
     let mut mesh = Mesh {
         vertices,
         primitives: Primitives::Strips(strips),
     };
     if !flagged.is_empty() {
-        repair_normals(&mut mesh, &flagged);
+        repair_normals(&mut mesh, &flagged, t);
     }
     mesh
 }
@@ -223,23 +258,23 @@ fn key(p: [f32; 3]) -> [u32; 3] {
     p.map(|c| (c + 0.0).to_bits())
 }
 
-/// Every triangle of `strips`, in [`Mesh::triangles`]'s order and
-/// winding, without collecting them.
-fn each_triangle(strips: &[Vec<u32>], mut f: impl FnMut([u32; 3])) {
-    for strip in strips {
-        for (i, w) in strip.windows(3).enumerate() {
-            let (a, b, c) = (w[0], w[1], w[2]);
-            if a == b || b == c || a == c {
-                continue;
-            }
-            f(if i % 2 == 0 { [a, b, c] } else { [b, a, c] });
-        }
+/// Triangle `w` of `strip` (its window of three starting at entry `w`),
+/// wound as [`Mesh::triangles`] winds it; none where two corners are one.
+fn triangle(strip: &[u32], w: usize) -> Option<[u32; 3]> {
+    let (a, b, c) = (strip[w], strip[w + 1], strip[w + 2]);
+    if a == b || b == c || a == c {
+        return None;
     }
+    Some(if w.is_multiple_of(2) {
+        [a, b, c]
+    } else {
+        [b, a, c]
+    })
 }
 
 /// Gives each flagged vertex the normalised area-weighted sum of the
 /// normals of all triangles touching its position.
-fn repair_normals(mesh: &mut Mesh, flagged: &[usize]) {
+fn repair_normals(mesh: &mut Mesh, flagged: &[usize], t: u32) {
     // The degenerate points are few (the teapot has two): a sorted list
     // of their positions and a sum for each.
     let mut keys: Vec<[u32; 3]> = flagged
@@ -250,20 +285,23 @@ fn repair_normals(mesh: &mut Mesh, flagged: &[usize]) {
     keys.dedup();
     let mut sums = vec![[0.0f64; 3]; keys.len()];
     let find = |k: &[u32; 3]| keys.binary_search(k).ok();
-    let near: Vec<bool> = mesh
-        .vertices
-        .iter()
-        .map(|v| find(&key(v.position)).is_some())
-        .collect();
+    // Only the triangles with a corner at one of those positions (of any
+    // patch, flagged or not) count; visiting just those, in the mesh's
+    // order, adds the same normals in the same order as visiting all.
     let vertices = &mesh.vertices;
+    let mut wanted: Vec<(usize, usize)> = Vec::new();
+    for (i, v) in vertices.iter().enumerate() {
+        if find(&key(v.position)).is_some() {
+            wanted.extend(triangles_touching(i, t));
+        }
+    }
+    wanted.sort_unstable();
+    wanted.dedup();
     let pos = |i: u32| vertices[i as usize].position.map(f64::from);
     let Primitives::Strips(strips) = &mesh.primitives else {
         unreachable!("tessellated as strips")
     };
-    each_triangle(strips, |tri| {
-        if !tri.iter().any(|&i| near[i as usize]) {
-            return;
-        }
+    for tri in wanted.iter().filter_map(|&(s, w)| triangle(&strips[s], w)) {
         let tri_keys = tri.map(|i| key(vertices[i as usize].position));
         let (a, b, c) = (pos(tri[0]), pos(tri[1]), pos(tri[2]));
         let n = cross(
@@ -279,7 +317,7 @@ fn repair_normals(mesh: &mut Mesh, flagged: &[usize]) {
                 axpy(&mut sums[s], 1.0, n);
             }
         }
-    });
+    }
     for &i in flagged {
         let s = sums[find(&key(mesh.vertices[i].position)).expect("a flagged position")];
         let l = len(s);
@@ -332,6 +370,106 @@ mod tests {
             let one = tessellate(&alone, t);
             assert!(one.vertices.len() < PARALLEL_VERTICES, "one thread");
             assert_eq!(one.vertices, whole.vertices[p * per..(p + 1) * per]);
+        }
+    }
+
+    /// Four patches closing a dome over one point, each with its top row of
+    /// control points collapsed there (no normal from the derivatives), and
+    /// a flat patch beside them with a corner at that point too.
+    fn dome_with_a_neighbour() -> PatchSet {
+        let mut points = Vec::new();
+        let mut patches = Vec::new();
+        for q in 0..4 {
+            let a0 = f64::from(q) * std::f64::consts::FRAC_PI_2;
+            let first = points.len() as u32;
+            for i in 0..4 {
+                let r = 1.0 - f64::from(i) / 3.0;
+                for j in 0..4 {
+                    let a = a0 + f64::from(j) / 3.0 * std::f64::consts::FRAC_PI_2;
+                    points.push([r * a.cos(), r * a.sin(), 1.0 - r * r]);
+                }
+            }
+            patches.push(std::array::from_fn(|k| first + k as u32));
+        }
+        let first = points.len() as u32;
+        for i in 0..4 {
+            for j in 0..4 {
+                // Its corner (u, v) = (1, 0) is the tip.
+                // Tilted, so that its triangles turn the tip's normal.
+                let x = f64::from(j) / 3.0 - 1.0;
+                points.push([x, -f64::from(i) / 3.0, 1.0 + 0.5 * x]);
+            }
+        }
+        patches.push(std::array::from_fn(|k| first + k as u32));
+        PatchSet { patches, points }
+    }
+
+    /// The repair as first written: every triangle of every strip visited.
+    fn repair_visiting_everything(mesh: &mut Mesh, flagged: &[usize]) {
+        let mut keys: Vec<[u32; 3]> = flagged
+            .iter()
+            .map(|&i| key(mesh.vertices[i].position))
+            .collect();
+        keys.sort_unstable();
+        keys.dedup();
+        let mut sums = vec![[0.0f64; 3]; keys.len()];
+        let find = |k: &[u32; 3]| keys.binary_search(k).ok();
+        let vs = &mesh.vertices;
+        let Primitives::Strips(strips) = &mesh.primitives else {
+            unreachable!()
+        };
+        for strip in strips {
+            for tri in (0..strip.len() - 2).filter_map(|w| triangle(strip, w)) {
+                let tk = tri.map(|i| key(vs[i as usize].position));
+                if tk.iter().all(|k| find(k).is_none()) {
+                    continue;
+                }
+                let [a, b, c] = tri.map(|i| vs[i as usize].position.map(f64::from));
+                let n = cross(
+                    [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+                    [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+                );
+                for (j, k) in tk.iter().enumerate() {
+                    if !tk[..j].contains(k)
+                        && let Some(s) = find(k)
+                    {
+                        axpy(&mut sums[s], 1.0, n);
+                    }
+                }
+            }
+        }
+        for &i in flagged {
+            let s = sums[find(&key(mesh.vertices[i].position)).unwrap()];
+            let l = len(s);
+            mesh.vertices[i].normal = [(s[0] / l) as f32, (s[1] / l) as f32, (s[2] / l) as f32];
+        }
+    }
+
+    #[test]
+    fn repairing_only_the_strips_through_a_tip_matches_visiting_every_strip() {
+        let set = dome_with_a_neighbour();
+        for t in [1, 2, 7, 16] {
+            let n = t as usize + 1;
+            let bases: Vec<_> = (0..=t)
+                .map(|i| basis(f64::from(i) / f64::from(t)))
+                .collect();
+            let mut vertices =
+                vec![Vertex::new([0.0; 3], [0.0; 3], [0.0; 2]); set.patches.len() * n * n];
+            let Sampled { strips, flagged } = sample_all(&set, t, &bases, &mut vertices);
+            assert_eq!(flagged.len(), 4 * n, "t = {t}: the dome's top rows");
+            let sampled = Mesh {
+                vertices,
+                primitives: Primitives::Strips(strips),
+            };
+            let (mut ours, mut all) = (sampled.clone(), sampled);
+            repair_normals(&mut ours, &flagged, t);
+            repair_visiting_everything(&mut all, &flagged);
+            assert_eq!(ours.vertices, all.vertices, "t = {t}");
+            let up = ours.vertices[flagged[n - 1]].normal;
+            assert!(
+                up[2] > 0.5 && up[0] > 0.01,
+                "t = {t}: the tip's normal points up and leans with the neighbour, not {up:?}"
+            );
         }
     }
 }
