@@ -316,6 +316,89 @@ fn vertex_counts_around_the_blocks_are_written_as_the_reference_writes_them() {
     }
 }
 
+/// Equal grids laid one after the other, as a patch set's patches are:
+/// `copies` grids of `side`² vertices, the same texture coordinates at
+/// the same grid point, each copy the first one's numbers turned
+/// (coordinates swapped, signs flipped), sometimes broken by numbers that
+/// are new or not finite, so the writer's look one period back finds the
+/// magnitude in another column, with the other sign, or not at all.
+fn copied_grids(side: usize, copies: usize, seed: u64) -> Mesh {
+    let mut rng = Rng(seed);
+    let per = side * side;
+    let base: Vec<[f32; 6]> = (0..per)
+        .map(|_| std::array::from_fn(|_| (rng.next() >> 8) as f32 / 65536.0 - 64.0))
+        .collect();
+    let mut vertices = Vec::with_capacity(per * copies);
+    for c in 0..copies {
+        for (g, b) in base.iter().enumerate() {
+            let uv = [
+                (g % side) as f32 / (side - 1) as f32,
+                (g / side) as f32 / (side - 1) as f32,
+            ];
+            let turn = |v: [f32; 3]| match c % 4 {
+                0 => v,
+                1 => [-v[1], v[0], v[2]],
+                2 => [-v[0], -v[1], v[2]],
+                _ => [v[1], -v[0], -v[2]],
+            };
+            let mut p = turn([b[0], b[1], b[2]]);
+            let mut n = turn([b[3], b[4], b[5]]);
+            match rng.next() % 64 {
+                0 => p[1] = f32::from_bits(rng.next()),
+                1 => n[2] = [f32::NAN, f32::INFINITY, -0.0][c % 3],
+                2 => p = n,
+                _ => {}
+            }
+            vertices.push(Vertex::new(p, n, uv));
+        }
+    }
+    let n = vertices.len() as u32;
+    let strips = (0..n / 2)
+        .step_by(7)
+        .map(|k| vec![k, k + 1, (k * 31) % n])
+        .collect();
+    Mesh {
+        vertices,
+        primitives: Primitives::Strips(strips),
+    }
+}
+
+#[test]
+fn equal_grids_one_after_another_are_written_as_the_reference_writes_them() {
+    // Periods from a line to past the longest the writer follows, counts
+    // from under a block to several threads' runs.
+    for (side, copies) in [
+        (1, 9),
+        (2, 40),
+        (5, 7),
+        (11, 300),
+        (101, 12),
+        (129, 3),
+        (130, 3),
+    ] {
+        let mesh = copied_grids(side, copies, 0x2545_F491_4F6C_DD1D ^ side as u64);
+        assert_same(&format!("{copies} grids of {side}²"), &mesh);
+    }
+}
+
+#[test]
+fn a_repeating_texture_without_repeating_numbers_is_written_as_the_reference_writes_it() {
+    let mut mesh = copied_grids(31, 40, 7);
+    let mut rng = Rng(11);
+    for v in &mut mesh.vertices {
+        v.position = std::array::from_fn(|_| f32::from_bits(rng.next()));
+    }
+    assert_same("a period in the texture coordinates only", &mesh);
+}
+
+#[test]
+fn a_patch_set_of_copies_is_written_as_the_reference_writes_it() {
+    for t in [1, 3, 64, 100] {
+        let mesh = cena_mesh::patch::tessellate(&dome(), t);
+        assert_same(&format!("the dome at {t}"), &mesh);
+    }
+}
+
 /// The writer formats magnitudes below 1e13 with zmij and the rest with
 /// ryu; this checks, over every f32 below 1e13 with either sign, that
 /// zmij's text is ryu's. Slow (about 3 × 10⁹ numbers): run with

@@ -9,6 +9,7 @@ pub mod export;
 pub mod generate;
 mod gpu_timer;
 pub mod headless;
+pub mod huge_pages;
 pub mod inspect;
 pub mod logging;
 pub mod png_output;
@@ -18,6 +19,11 @@ pub mod web_cmd;
 pub mod web_serve;
 
 use std::process::ExitCode;
+
+/// Every binary built on this crate (`cena`, `generator`, `engine`) and its
+/// tests allocate through it.
+#[global_allocator]
+static ALLOCATOR: huge_pages::HugePageAllocator = huge_pages::HugePageAllocator;
 
 /// An error the user caused with their arguments: exit code 2, like clap's
 /// own usage errors, as opposed to 1 for a failure while doing the work.

@@ -4,6 +4,7 @@
 //! held in memory, a `.gltf`'s buffers and images included. Writes go to a temporary file in the destination folder that
 //! is renamed into place, so a failed run never leaves a partial model.
 
+mod column_cache;
 mod glb;
 mod gltf_material;
 mod gltf_parts;

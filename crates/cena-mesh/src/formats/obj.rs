@@ -6,7 +6,7 @@ use std::io::Write;
 use std::path::Path;
 
 use super::obj_check::ObjText;
-use super::text::{format_parallel, push_f32, push_u32};
+use super::text::{Schedule, format_parallel, push_f32, push_u32};
 use super::warn_repaired;
 use crate::normals::{compute_smooth_normals, repair_normals};
 use crate::{Mesh, MeshError, Primitives, Vertex};
@@ -53,10 +53,21 @@ fn format_faces(tris: &[[u32; 3]], out: &mut Vec<u8>) {
 /// written in blocks of v, then vn, then vt lines; OBJ allows any order.
 pub fn write_obj<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
     writeln!(w, "# written by cena\no cena")?;
-    format_parallel(&mesh.vertices, 32 * 1024, format_lines, |b| w.write_all(b))?;
-    format_parallel(&mesh.triangles(), 32 * 1024, format_faces, |b| {
-        w.write_all(b)
-    })
+    let block = 32 * 1024;
+    format_parallel(
+        &mesh.vertices,
+        block,
+        Schedule::Next,
+        |_, vs, out| format_lines(vs, out),
+        |b| w.write_all(b),
+    )?;
+    format_parallel(
+        &mesh.triangles(),
+        block,
+        Schedule::Next,
+        |_, tris, out| format_faces(tris, out),
+        |b| w.write_all(b),
+    )
 }
 
 /// Reads every object of an OBJ file into one triangle mesh. Missing

@@ -22,217 +22,101 @@ pub(crate) fn push_u32(out: &mut Vec<u8>, v: u32, buf: &mut itoa::Buffer) {
     out.extend_from_slice(buf.format(v).as_bytes());
 }
 
-/// The longest text [`push_f32`] writes for a number without its sign:
-/// `0.`, five zeros and nine digits (`0.0000012345678`, 16 bytes).
-const FLOAT_TEXT: usize = 16;
-
-/// A finite number's text without its sign, as [`push_f32`] writes it
-/// for the number's magnitude, keyed by the magnitude's bits.
-#[derive(Clone, Copy)]
-struct Slot {
-    bits: u32,
-    len: u32,
-    text: [u8; FLOAT_TEXT],
-}
-
-const SIGN: u32 = 0x8000_0000;
-
 /// Below this magnitude zmij writes exactly ryu's text for every f32, and
 /// faster; from 1e13 up it writes a positive exponent as `e+13` where ryu
 /// writes `e13`, so those go to ryu (`tests/threed_writer.rs` has the
 /// exhaustive comparison, `--ignored`).
 pub(crate) const ZMIJ_BELOW: f32 = 1e13;
 
-impl Slot {
-    /// `magnitude`'s text: finite and without a sign bit.
-    #[inline]
-    fn new(magnitude: f32, b: &mut ryu::Buffer) -> Self {
-        let mut z = zmij::Buffer::new();
-        let s = if magnitude < ZMIJ_BELOW {
-            z.format_finite(magnitude).as_bytes()
-        } else {
-            b.format_finite(magnitude).as_bytes()
-        };
-        let s = s.strip_suffix(b".0").unwrap_or(s);
-        let mut text = [0; FLOAT_TEXT];
-        text[..s.len()].copy_from_slice(s);
-        Slot {
-            bits: magnitude.to_bits(),
-            len: s.len() as u32,
-            text,
-        }
-    }
+/// How [`format_parallel`] shares the blocks out among its threads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Schedule {
+    /// The next block to whichever thread is free, so the writer gets
+    /// each block as early as possible.
+    Next,
+    /// Each thread a run of consecutive blocks out of the first `over`
+    /// (the earlier runs a little shorter; the blocks after `over`, cheap
+    /// ones, end the last run), and then blocks from the end of the longest
+    /// run left. A thread then formats lines in order, so what it remembers
+    /// of the lines before (a [`super::column_cache::ColumnCache`]'s ring)
+    /// keeps paying; the first thread finishes first and helps the last,
+    /// while the writer catches up with the runs after the first.
+    Runs {
+        /// How many of the blocks, from the first, the runs share out.
+        over: usize,
+    },
 }
 
-/// How many lines go by between looks at each table's hit rate.
-const REVIEW: u32 = 1024;
-
-/// [`push_f32`] for lines of numbers that repeat, in magnitude (a grid's
-/// coordinates, texture coordinates, constant normals, the mirror images
-/// of a symmetric model): each column remembers its last number, and each
-/// group of columns (a vertex's position, its normal, its texture
-/// coordinates) shares a two-way table of recent magnitudes, so a repeated
-/// number is copied, with its sign, instead of formatted again; a number
-/// equal to the one three columns to its left (a unit sphere's normal and
-/// position) is copied from it. A group whose table seldom hits stops using
-/// it until the next [`ColumnCache::start_block`], so numbers that never
-/// repeat cost no memory traffic.
-///
-/// The text is exactly [`push_f32`]'s: ryu writes a negative number as `-`
-/// and its magnitude's text, a slot only ever holds what ryu wrote for its
-/// bits, and numbers that are not finite (whose text has no sign) go
-/// straight to [`push_f32`].
-pub(crate) struct ColumnCache {
-    ryu: ryu::Buffer,
-    /// Each column's last number, whole (sign included) in `bits`.
-    last: [Slot; COLUMNS],
-    group: [usize; COLUMNS],
-    tables: Vec<Vec<Slot>>,
-    shift: Vec<u32>,
-    use_table: Vec<bool>,
-    lookups: Vec<u32>,
-    hits: Vec<u32>,
-    lines: u32,
-    line: [u8; LINE],
+/// The blocks not yet taken: `[front, back)` of each run.
+struct Queue {
+    runs: std::sync::Mutex<Vec<(usize, usize)>>,
+    shared: bool,
 }
 
-/// The longest line [`ColumnCache::push_line`] writes.
-pub(crate) const LINE: usize = COLUMNS * (FLOAT_TEXT + 2);
-
-/// The most numbers [`ColumnCache::push_line`] writes on one line.
-pub(crate) const COLUMNS: usize = 8;
-
-impl ColumnCache {
-    /// A cache for lines whose column `k` belongs to group `group[k]`
-    /// (0, 1, …), each group's table with `2 << bits[g]` slots.
-    pub(crate) fn new(group: [usize; COLUMNS], bits: &[u32]) -> Self {
-        let mut ryu = ryu::Buffer::new();
-        let zero = Slot::new(0.0, &mut ryu);
-        let groups = bits.len();
-        assert!(group.iter().all(|&g| g < groups) && bits.iter().all(|b| (1..32).contains(b)));
-        ColumnCache {
-            ryu,
-            last: [zero; COLUMNS],
-            group,
-            tables: bits.iter().map(|&b| vec![zero; 2 << b]).collect(),
-            shift: bits.iter().map(|&b| 32 - b).collect(),
-            use_table: vec![true; groups],
-            lookups: vec![0; groups],
-            hits: vec![0; groups],
-            lines: 0,
-            line: [0; LINE],
-        }
-    }
-
-    /// Gives every group its table back (a new stretch of lines may
-    /// repeat where the last did not).
-    pub(crate) fn start_block(&mut self) {
-        self.use_table.fill(true);
-        self.lookups.fill(0);
-        self.hits.fill(0);
-        self.lines = 0;
-    }
-
-    /// Turns off the tables that hit less than a quarter of the time.
-    fn review(&mut self) {
-        for g in 0..self.tables.len() {
-            if self.lookups[g] >= REVIEW / 4 && self.hits[g] * 4 < self.lookups[g] {
-                self.use_table[g] = false;
-            }
-        }
-        self.lookups.fill(0);
-        self.hits.fill(0);
-    }
-
-    /// Puts finite `v`'s magnitude's text in `column`'s last slot (with
-    /// `v`'s bits), formatting it only when no memory holds it.
-    #[inline]
-    fn remember(&mut self, column: usize, v: f32) {
-        let bits = v.to_bits();
-        if self.last[column].bits == bits {
-            return;
-        }
-        if column >= 3 && self.last[column - 3].bits == bits {
-            self.last[column] = self.last[column - 3];
-            return;
-        }
-        let magnitude = bits & !SIGN;
-        let g = self.group[column];
-        let mut found = if !self.use_table[g] {
-            Slot::new(f32::from_bits(magnitude), &mut self.ryu)
-        } else {
-            self.lookups[g] += 1;
-            let table = &mut self.tables[g];
-            // The top bits of a multiplicative hash pick the set.
-            let set = magnitude.wrapping_mul(0x9E37_79B1) >> self.shift[g];
-            let i = 2 * set as usize;
-            if table[i].bits == magnitude {
-                self.hits[g] += 1;
-                table[i]
-            } else if table[i + 1].bits == magnitude {
-                self.hits[g] += 1;
-                table.swap(i, i + 1);
-                table[i]
-            } else {
-                let s = Slot::new(f32::from_bits(magnitude), &mut self.ryu);
-                table[i + 1] = table[i];
-                table[i] = s;
-                s
-            }
-        };
-        found.bits = bits;
-        self.last[column] = found;
-    }
-
-    /// Appends `values` separated by spaces and ended by a newline, value
-    /// `k` going through column `k`'s memory (at most [`COLUMNS`] values).
-    #[inline]
-    pub(crate) fn push_line<const N: usize>(&mut self, out: &mut Vec<u8>, values: [f32; N]) {
-        const { assert!(N > 0 && N <= COLUMNS) };
-        if !values.iter().all(|v| v.is_finite()) {
-            // Rare (only a hand-made mesh has them): the plain way.
-            let mut b = ryu::Buffer::new();
-            for (k, &v) in values.iter().enumerate() {
-                if k > 0 {
-                    out.push(b' ');
+impl Queue {
+    fn new(blocks: usize, threads: usize, schedule: Schedule) -> Self {
+        let runs = match schedule {
+            Schedule::Next => vec![(0, blocks)],
+            Schedule::Runs { over } => {
+                // Weights 1 to 1.35 from the first run to the last.
+                let over = over.min(blocks) as f64;
+                let weight = |k: usize| 1.0 + 0.35 * k as f64 / (threads - 1).max(1) as f64;
+                let total: f64 = (0..threads).map(weight).sum();
+                let mut at = 0.0;
+                let mut runs: Vec<(usize, usize)> = (0..threads)
+                    .map(|k| {
+                        let front = (over * at / total).round() as usize;
+                        at += weight(k);
+                        (front, (over * at / total).round() as usize)
+                    })
+                    .collect();
+                if let Some(last) = runs.last_mut() {
+                    last.1 = blocks;
                 }
-                push_f32(out, v, &mut b);
+                runs
             }
-            out.push(b'\n');
-            return;
+        };
+        Queue {
+            runs: std::sync::Mutex::new(runs),
+            shared: schedule == Schedule::Next,
         }
-        let mut at = 0;
-        for (k, v) in values.into_iter().enumerate() {
-            self.remember(k, v);
-            let s = &self.last[k];
-            self.line[at] = b'-';
-            at += (s.bits >> 31) as usize;
-            self.line[at..at + FLOAT_TEXT].copy_from_slice(&s.text);
-            at += s.len as usize;
-            self.line[at] = b' ';
-            at += 1;
+    }
+
+    /// The next block for `thread`: the front of its own run, else the
+    /// back of the longest one left.
+    fn take(&self, thread: usize) -> Option<usize> {
+        let mut runs = self
+            .runs
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let own = if self.shared { 0 } else { thread };
+        if let Some(run) = runs.get_mut(own)
+            && run.0 < run.1
+        {
+            run.0 += 1;
+            return Some(run.0 - 1);
         }
-        self.line[at - 1] = b'\n';
-        out.extend_from_slice(&self.line[..at]);
-        self.lines += 1;
-        if self.lines.is_multiple_of(REVIEW) {
-            self.review();
-        }
+        let run = runs.iter_mut().max_by_key(|r| r.1 - r.0)?;
+        (run.0 < run.1).then(|| {
+            run.1 -= 1;
+            run.1
+        })
     }
 }
 
 /// Formats `items` in blocks on worker threads and hands each block's bytes
 /// to `sink` in order, so output is identical to a serial run. Writing
-/// overlaps formatting; workers stall once the hand-over channel holds two
-/// blocks per thread, so memory stays at a handful of blocks unless one
-/// block is much slower than its successors.
+/// overlaps formatting; a block that comes early waits for its turn in
+/// memory (under [`Schedule::Runs`], up to all but the first run's). `format`
+/// gets each block with the index of its first item.
 pub(crate) fn format_parallel<T: Sync>(
     items: &[T],
     block: usize,
-    format: impl Fn(&[T], &mut Vec<u8>) + Sync,
+    schedule: Schedule,
+    format: impl Fn(usize, &[T], &mut Vec<u8>) + Sync,
     mut sink: impl FnMut(&[u8]) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
-    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    use std::sync::atomic::{AtomicBool, Ordering};
     use std::sync::mpsc;
 
     let block = block.max(1);
@@ -240,26 +124,33 @@ pub(crate) fn format_parallel<T: Sync>(
     let threads = crate::threads().min(8).min(blocks);
     if threads <= 1 {
         let mut buf = Vec::new();
-        for chunk in items.chunks(block) {
+        for (i, chunk) in items.chunks(block).enumerate() {
             buf.clear();
-            format(chunk, &mut buf);
+            format(i * block, chunk, &mut buf);
             sink(&buf)?;
         }
         return Ok(());
     }
-    let next = AtomicUsize::new(0);
+    let queue = Queue::new(blocks, threads, schedule);
     let stop = AtomicBool::new(false);
-    let (done_tx, done_rx) = mpsc::sync_channel::<(usize, Vec<u8>)>(2 * threads);
+    // Under `Next` workers stall once the hand-over holds two blocks per
+    // thread, so memory stays at a handful of blocks however slow the
+    // sink; under `Runs` the later runs' blocks must wait for the first's,
+    // so they are held whatever their number.
+    let bound = match schedule {
+        Schedule::Next => 2 * threads,
+        Schedule::Runs { .. } => blocks,
+    };
+    let (done_tx, done_rx) = mpsc::sync_channel::<(usize, Vec<u8>)>(bound);
     let (free_tx, free_rx) = mpsc::channel::<Vec<u8>>();
     let free_rx = std::sync::Mutex::new(free_rx);
     std::thread::scope(|s| {
-        for _ in 0..threads {
+        for thread in 0..threads {
             let done_tx = done_tx.clone();
-            let (next, stop, free_rx, format) = (&next, &stop, &free_rx, &format);
+            let (queue, stop, free_rx, format) = (&queue, &stop, &free_rx, &format);
             s.spawn(move || {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    if i >= blocks || stop.load(Ordering::Relaxed) {
+                while let Some(i) = queue.take(thread) {
+                    if stop.load(Ordering::Relaxed) {
                         return;
                     }
                     let mut buf = free_rx
@@ -269,7 +160,7 @@ pub(crate) fn format_parallel<T: Sync>(
                         .unwrap_or_default();
                     buf.clear();
                     let end = ((i + 1) * block).min(items.len());
-                    format(&items[i * block..end], &mut buf);
+                    format(i * block, &items[i * block..end], &mut buf);
                     if done_tx.send((i, buf)).is_err() {
                         return;
                     }
@@ -320,21 +211,46 @@ mod tests {
     #[test]
     fn parallel_formatting_keeps_order() {
         let items: Vec<u32> = (0..10_000).collect();
-        let mut got = Vec::new();
-        format_parallel(
-            &items,
-            97,
-            |c, out| {
-                c.iter()
-                    .for_each(|v| out.extend_from_slice(format!("{v},").as_bytes()))
-            },
-            |b| {
-                got.extend_from_slice(b);
-                Ok(())
-            },
-        )
-        .unwrap();
-        let want: String = items.iter().map(|v| format!("{v},")).collect();
-        assert_eq!(String::from_utf8(got).unwrap(), want);
+        for schedule in [Schedule::Next, Schedule::Runs { over: 60 }] {
+            let mut got = Vec::new();
+            format_parallel(
+                &items,
+                97,
+                schedule,
+                |first, c, out| {
+                    assert_eq!(items[first], c[0], "{schedule:?}: the block's first index");
+                    c.iter()
+                        .for_each(|v| out.extend_from_slice(format!("{v},").as_bytes()))
+                },
+                |b| {
+                    got.extend_from_slice(b);
+                    Ok(())
+                },
+            )
+            .unwrap();
+            let want: String = items.iter().map(|v| format!("{v},")).collect();
+            assert_eq!(String::from_utf8(got).unwrap(), want, "{schedule:?}");
+        }
+    }
+
+    #[test]
+    fn runs_go_in_order_then_the_longest_is_taken_from_its_end() {
+        // 20 blocks run over, 5 more after: the first thread's run is the
+        // shorter (1 : 1.35), the cheap blocks end the last run.
+        let q = Queue::new(25, 2, Schedule::Runs { over: 20 });
+        let first: Vec<usize> = std::iter::from_fn(|| q.take(0)).take(9).collect();
+        assert_eq!(first, (0..9).collect::<Vec<_>>(), "20 / 2.35 blocks");
+        assert_eq!(q.take(1), Some(9), "the second run starts after the first");
+        // The first run is done: thread 0 now takes from the second's end.
+        assert_eq!(q.take(0), Some(24));
+        assert_eq!(q.take(0), Some(23));
+        let rest: Vec<usize> = std::iter::from_fn(|| q.take(1)).collect();
+        assert_eq!(rest, (10..23).collect::<Vec<_>>());
+        assert_eq!(q.take(0), None);
+        let next = Queue::new(3, 2, Schedule::Next);
+        assert_eq!(
+            [next.take(1), next.take(0), next.take(1), next.take(0)],
+            [Some(0), Some(1), Some(2), None]
+        );
     }
 }

@@ -2,14 +2,21 @@
 //! count, one `x y z nx ny nz s t` line per vertex, one line of indices per
 //! strip. A triangle list is written as one three-index strip a triangle.
 
+use std::cell::RefCell;
 use std::io::Write;
 
-use std::cell::RefCell;
-
-use super::text::{ColumnCache, LINE, format_parallel, push_u32};
+use super::column_cache::{ColumnCache, LINE, MAX_PERIOD};
+use super::text::{Schedule, format_parallel, push_u32};
 use crate::{Mesh, Primitives, Vertex};
 
-const BLOCK: usize = 32 * 1024;
+/// Vertices a block: enough that handing a block over costs nothing next
+/// to formatting it, few enough that the threads share the work evenly.
+const BLOCK: usize = 16 * 1024;
+
+/// Up to this many vertices each thread formats a run of consecutive
+/// blocks ([`Schedule::Runs`]), which keeps the text of all but the first
+/// run in memory until its turn; larger meshes take blocks as they come.
+const RUNS_UP_TO: usize = 1 << 22;
 
 /// The columns of a vertex line that share a table of numbers: position,
 /// normal, texture coordinates.
@@ -17,8 +24,27 @@ const GROUPS: [usize; 8] = [0, 0, 0, 1, 1, 1, 2, 2];
 /// Each group's table has `2 << bits` slots of 24 bytes (192, 192 and
 /// 48 KiB: together they stay in a core's cache).
 const TABLE_BITS: [u32; 3] = [12, 12, 10];
+/// The ring covers position and normal (texture coordinates repeat on the
+/// line before anyway).
+const RING_COLUMNS: usize = 6;
 
-fn format_vertices(vs: &[Vertex], out: &mut Vec<u8>) {
+/// How many vertices must repeat the first ones' texture coordinates, in
+/// order, for the mesh to count as equal grids laid one after the other.
+const PERIOD_PROBE: usize = 4;
+
+/// The number of vertices after which the texture coordinates start over,
+/// as in a patch set's patches, each a grid with the same (u, v) at the
+/// same place: there the same magnitudes often come back (a symmetric
+/// model's patches are rotated or mirrored copies), and the writer's ring
+/// looks one period back. A guess, never a promise: the ring only ever
+/// gives a number's own text, and one that seldom hits is turned off.
+fn grid_period(vs: &[Vertex]) -> Option<usize> {
+    let uv = |i: usize| vs[i].uv.map(f32::to_bits);
+    let last = MAX_PERIOD.min(vs.len().checked_sub(PERIOD_PROBE)?);
+    (1..=last).find(|&p| (0..PERIOD_PROBE).all(|k| uv(p + k) == uv(k)))
+}
+
+fn format_vertices(first: usize, vs: &[Vertex], period: Option<usize>, out: &mut Vec<u8>) {
     thread_local! {
         // Kept for the thread's next block: a grid's numbers recur.
         static CACHE: RefCell<Option<Box<ColumnCache>>> = const { RefCell::new(None) };
@@ -27,13 +53,19 @@ fn format_vertices(vs: &[Vertex], out: &mut Vec<u8>) {
     // buffer copies it whole, and untouched capacity costs no page.
     out.reserve(vs.len() * LINE);
     CACHE.with_borrow_mut(|cache| {
-        let cache = cache.get_or_insert_with(|| Box::new(ColumnCache::new(GROUPS, &TABLE_BITS)));
+        if cache.as_ref().is_none_or(|c| c.period() != period) {
+            let ring = period.map(|p| (p, RING_COLUMNS));
+            *cache = Some(Box::new(ColumnCache::new(GROUPS, &TABLE_BITS, ring)));
+        }
+        let Some(cache) = cache else {
+            unreachable!("made above")
+        };
         cache.start_block();
-        for v in vs {
+        for (i, v) in vs.iter().enumerate() {
             let [x, y, z] = v.position;
             let [nx, ny, nz] = v.normal;
             let [s, t] = v.uv;
-            cache.push_line(out, [x, y, z, nx, ny, nz, s, t]);
+            cache.push_line(out, [x, y, z, nx, ny, nz, s, t], first + i);
         }
     });
 }
@@ -66,19 +98,26 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
     let per_block = (BLOCK * strips.len() / indices.max(1)).max(1);
     // One run over both sections, so a thread done with the last vertex
     // block starts on the strips instead of waiting for the other's.
-    let parts: Vec<Part<'_>> = mesh
-        .vertices
-        .chunks(BLOCK)
-        .map(Part::Vertices)
+    let parts: Vec<Part<'_>> = (mesh.vertices.chunks(BLOCK).enumerate())
+        .map(|(b, vs)| Part::Vertices(b * BLOCK, vs))
         .chain(strips.chunks(per_block).map(Part::Strips))
         .collect();
+    let period = grid_period(&mesh.vertices);
+    let schedule = if mesh.vertices.len() <= RUNS_UP_TO {
+        Schedule::Runs {
+            over: mesh.vertices.len().div_ceil(BLOCK),
+        }
+    } else {
+        Schedule::Next
+    };
     format_parallel(
         &parts,
         1,
-        |parts, out| {
+        schedule,
+        |_, parts, out| {
             for part in parts {
-                match part {
-                    Part::Vertices(vs) => format_vertices(vs, out),
+                match *part {
+                    Part::Vertices(first, vs) => format_vertices(first, vs, period, out),
                     Part::Strips(ss) => format_strips(ss, out),
                 }
             }
@@ -87,8 +126,9 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
     )
 }
 
-/// A block of the file's text: vertex lines or strip lines.
+/// A block of the file's text: vertex lines (with the index of the first)
+/// or strip lines.
 enum Part<'a> {
-    Vertices(&'a [Vertex]),
+    Vertices(usize, &'a [Vertex]),
     Strips(&'a [Vec<u32>]),
 }
