@@ -175,8 +175,10 @@ fn triangles_touching(i: usize, t: u32) -> impl Iterator<Item = (usize, usize)> 
 
 /// Samples every patch into its own stretch of `vertices` (`(t+1)²`
 /// entries a patch) and makes its strips, on the machine's threads when
-/// there is enough work. Each patch is computed alone, so the result does
-/// not depend on how the patches are shared out.
+/// there is enough work. Each thread takes the next patch not yet taken,
+/// so one that starts late (a virtual machine may take milliseconds to
+/// wake an idle core) or runs slow leaves its share to the others; each
+/// patch is computed alone, so the result does not depend on who took it.
 fn sample_all(
     set: &PatchSet,
     t: u32,
@@ -185,44 +187,53 @@ fn sample_all(
 ) -> Sampled {
     let per = (t as usize + 1).pow(2);
     let count = set.patches.len();
-    let run = |first: usize, vs: &mut [Vertex]| {
-        let mut part = Sampled::default();
-        part.strips.reserve(vs.len() / per * t as usize);
-        for (k, v) in vs.chunks_mut(per).enumerate() {
-            let p = first + k;
-            sample_patch(
-                &set.control_points(p),
-                t,
-                bases,
-                v,
-                p * per,
-                &mut part.flagged,
-            );
-            patch_strips(p, t, &mut part.strips);
-        }
-        part
+    let one = |p: usize, v: &mut [Vertex], part: &mut Sampled| {
+        sample_patch(
+            &set.control_points(p),
+            t,
+            bases,
+            v,
+            p * per,
+            &mut part.flagged,
+        );
+        patch_strips(p, t, &mut part.strips);
     };
     let threads = crate::threads().min(count);
     if threads <= 1 || vertices.len() < PARALLEL_VERTICES {
-        return run(0, vertices);
+        let mut all = Sampled::default();
+        for (p, v) in vertices.chunks_mut(per).enumerate() {
+            one(p, v, &mut all);
+        }
+        return all;
     }
-    let group = count.div_ceil(threads);
-    let parts: Vec<Sampled> = std::thread::scope(|s| {
-        let mut groups = vertices.chunks_mut(group * per).enumerate();
-        // The calling thread takes the first group itself.
-        let first = groups.next();
-        let others: Vec<_> = groups
-            .map(|(g, vs)| s.spawn(move || run(g * group, vs)))
-            .collect();
-        let mut parts = vec![first.map_or_else(Sampled::default, |(_, vs)| run(0, vs))];
+    let next = std::sync::Mutex::new(vertices.chunks_mut(per).enumerate());
+    let work = || {
+        // Each patch's strips and flags apart, to be put in patch order.
+        let mut done: Vec<(usize, Sampled)> = Vec::new();
+        loop {
+            let taken = next
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .next();
+            let Some((p, v)) = taken else { break done };
+            let mut part = Sampled::default();
+            one(p, v, &mut part);
+            done.push((p, part));
+        }
+    };
+    let mut parts: Vec<(usize, Sampled)> = std::thread::scope(|s| {
+        let others: Vec<_> = (1..threads).map(|_| s.spawn(work)).collect();
+        // The calling thread works too.
+        let mut parts = work();
         for h in others {
-            parts.push(h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)));
+            parts.extend(h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)));
         }
         parts
     });
+    parts.sort_unstable_by_key(|(p, _)| *p);
     let mut all = Sampled::default();
     all.strips.reserve(count * t as usize);
-    for part in parts {
+    for (_, part) in parts {
         all.strips.extend(part.strips);
         all.flagged.extend(part.flagged);
     }
