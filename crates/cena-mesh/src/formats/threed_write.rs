@@ -13,10 +13,11 @@ use crate::{Mesh, Primitives, Vertex};
 /// to formatting it, few enough that the threads share the work evenly.
 const BLOCK: usize = 16 * 1024;
 
-/// Up to this many vertices each thread formats a run of consecutive
-/// blocks ([`Schedule::Runs`]), which keeps the text of all but the first
-/// run in memory until its turn; larger meshes take blocks as they come.
-const RUNS_UP_TO: usize = 1 << 22;
+/// Up to this many vertices a mesh of equal grids has each thread format a
+/// run of consecutive blocks ([`Schedule::Runs`]), which keeps the text of all but the first
+/// run in memory until its turn (up to ~50 MB of text at this size);
+/// larger meshes take blocks as they come.
+const RUNS_UP_TO: usize = 1 << 20;
 
 /// The columns of a vertex line that share a table of numbers: position,
 /// normal, texture coordinates.
@@ -103,7 +104,8 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
         .chain(strips.chunks(per_block).map(Part::Strips))
         .collect();
     let period = grid_period(&mesh.vertices);
-    let schedule = if mesh.vertices.len() <= RUNS_UP_TO {
+    // Runs pay only where the ring remembers the lines before.
+    let schedule = if period.is_some() && mesh.vertices.len() <= RUNS_UP_TO {
         Schedule::Runs {
             over: mesh.vertices.len().div_ceil(BLOCK),
         }
