@@ -9,7 +9,6 @@ pub mod export;
 pub mod generate;
 mod gpu_timer;
 pub mod headless;
-pub mod huge_pages;
 pub mod inspect;
 pub mod logging;
 pub mod png_output;
@@ -18,25 +17,7 @@ pub mod view;
 pub mod web_cmd;
 pub mod web_serve;
 
-use std::process::ExitCode;
-
-/// Every binary built on this crate (`cena`, `generator`, `engine`) and its
-/// tests allocate through it.
-#[global_allocator]
-static ALLOCATOR: huge_pages::HugePageAllocator = huge_pages::HugePageAllocator;
-
-/// An error the user caused with their arguments: exit code 2, like clap's
-/// own usage errors, as opposed to 1 for a failure while doing the work.
-#[derive(Debug)]
-pub struct UsageError(pub String);
-
-impl std::fmt::Display for UsageError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for UsageError {}
+pub use cena_cli::{UsageError, exit_code, missing_folder};
 
 /// A `--time` in seconds: any number an `f32` holds (clap alone would turn
 /// `1e300` into infinity and let the command fail later, far from the cause).
@@ -130,27 +111,4 @@ pub fn load_timed(
 /// A duration in milliseconds, for `-v` lines.
 pub fn ms(d: std::time::Duration) -> f64 {
     d.as_secs_f64() * 1e3
-}
-
-/// The folder `path` would go in, when it names one that does not exist:
-/// checked before any work, so a long render or generation does not fail
-/// only at the end.
-pub fn missing_folder(path: &std::path::Path) -> Option<&std::path::Path> {
-    path.parent()
-        .filter(|dir| !dir.as_os_str().is_empty() && !dir.is_dir())
-}
-
-/// Prints an error on one line (with its causes) and maps it to an exit code.
-pub fn exit_code(result: anyhow::Result<()>) -> ExitCode {
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            if e.downcast_ref::<UsageError>().is_some() {
-                ExitCode::from(2)
-            } else {
-                ExitCode::from(1)
-            }
-        }
-    }
 }

@@ -352,3 +352,29 @@ fn generate_from_args_accepts_course_comments() {
     let mesh = cena::generate::build_primitive(&words[1..5]).unwrap();
     assert_eq!(cena_mesh::read_model(&out).unwrap(), mesh);
 }
+
+/// The generator links no window code: a library linked into a process may
+/// run before `main` (softbuffer's Xlib loader opens libX11 at every
+/// start), which a command run hundreds of times in a course pays for.
+/// glibc's loader lists every library it opens under `LD_DEBUG=files`.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+#[test]
+fn the_generator_opens_no_display_library() {
+    let out = Command::new(env!("CARGO_BIN_EXE_generator"))
+        .arg("--version")
+        .env("LD_DEBUG", "files")
+        .output()
+        .expect("generator runs");
+    assert!(out.status.success());
+    let opened = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        opened.contains("libc.so"),
+        "LD_DEBUG lists the libraries: {opened}"
+    );
+    for lib in ["libX11", "libxcb", "libvulkan", "libwayland", "libEGL"] {
+        assert!(
+            !opened.contains(lib),
+            "the generator opened {lib}:\n{opened}"
+        );
+    }
+}

@@ -1,10 +1,12 @@
 //! The course's `generator` binary: `generator <primitive> ... <out>`,
-//! sharing all of its code with `cena generate`.
+//! sharing all of its code with `cena generate` through `cena-cli`. It
+//! uses nothing of `cena`'s library, so it links no window, GPU or X11
+//! code (and runs none of it before `main`).
 
 use std::process::ExitCode;
 
-use cena::UsageError;
-use cena::generate::{HELP, generate_from_args};
+use cena_cli::UsageError;
+use cena_cli::generate::{HELP, generate_from_args};
 
 fn main() -> ExitCode {
     let mut args = Vec::new();
@@ -12,7 +14,7 @@ fn main() -> ExitCode {
         match a.into_string() {
             Ok(s) => args.push(s),
             Err(_) => {
-                return cena::exit_code(Err(UsageError(format!(
+                return cena_cli::exit_code(Err(UsageError(format!(
                     "argument {} is not valid UTF-8",
                     i + 1
                 ))
@@ -36,5 +38,5 @@ fn main() -> ExitCode {
         _ => {}
     }
     let force = args.iter().any(|a| a == "--force");
-    cena::exit_code(generate_from_args(&args, force).map(|_| ()))
+    cena_cli::exit_code(generate_from_args(&args, force).map(|_| ()))
 }

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Issue 20's generator rows, measured the way docs/performance.md reports
+# them: each command run ROUNDS times (default 15) in one sitting, every
+# binary given alternated with the others (the order reversed every round),
+# each run's wall time from Python's perf_counter around the process, and
+# `cp` of the sphere's file timed in the same rounds.
+#
+#   bench/generator.sh [ROUNDS] [BINARY...]
+#
+# BINARY defaults to target/release/generator (built if missing); give a
+# baseline's copy too to compare. The teapot runs both over its previous
+# output (as a user regenerating a model does) and into a file removed,
+# untimed, just before. Needs python3 and the course's teapot.patch
+# ($CENA_SHARED/course, default ../shared).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+rounds="${1:-15}"
+shift || true
+if [ $# -eq 0 ]; then
+  [ -x "$root/target/release/generator" ] ||
+    cargo build --release -p cena --bin generator --manifest-path "$root/Cargo.toml"
+  set -- "$root/target/release/generator"
+fi
+shared="${CENA_SHARED:-$root/../shared}"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cp "$shared/course/teapot.patch" "$work/"
+python3 - "$work" "$rounds" "$@" <<'EOF'
+import os, statistics, subprocess, sys, time
+
+work, rounds, bins = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
+os.chdir(work)
+rows = [
+    ("generator patch teapot.patch 100 p.3d", ["patch", "teapot.patch", "100", "p.3d"], False),
+    ("the same into a new file (p.3d removed first)", ["patch", "teapot.patch", "100", "p.3d"], True),
+    ("generator box 2 500 b.3d", ["box", "2", "500", "b.3d"], False),
+    ("generator sphere 1 1000 1000 s.3d", ["sphere", "1", "1000", "1000", "s.3d"], False),
+]
+
+def run(argv, fresh):
+    if fresh and os.path.exists(argv[-1]):
+        os.remove(argv[-1])
+    t = time.perf_counter()
+    subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
+    return (time.perf_counter() - t) * 1e3
+
+def fmt(v):
+    v = sorted(v)
+    return f"{statistics.median(v):.1f} ms ({v[0]:.1f} – {v[-1]:.1f})"
+
+names = [os.path.basename(b) for b in bins]
+print(f"{rounds} rounds, alternated; load {os.getloadavg()[0]:.2f}")
+print("| command | " + " | ".join(names) + " |")
+print("|---|" + "---:|" * len(bins))
+medians = {}
+for label, args, fresh in rows:
+    times = {b: [] for b in bins}
+    for b in bins:
+        run([b] + args, fresh)  # warm the page cache and the file
+    for r in range(rounds):
+        for b in bins if r % 2 == 0 else bins[::-1]:
+            times[b].append(run([b] + args, fresh))
+    print(f"| `{label}` | " + " | ".join(fmt(times[b]) for b in bins) + " |")
+    medians[label] = {b: statistics.median(times[b]) for b in bins}
+cp = [run(["cp", "s.3d", "copy.3d"], False) for _ in range(rounds)]
+size = os.path.getsize("s.3d") / 1e6
+print(f"| `cp s.3d copy.3d` ({size:.1f} MB) | " + " | ".join([fmt(cp)] * len(bins)) + " |")
+sphere = medians[rows[-1][0]]
+print("| the sphere against `cp` | " + " | ".join(f"{sphere[b] / statistics.median(cp):.1f}×" for b in bins) + " |")
+print(f"load {os.getloadavg()[0]:.2f}")
+EOF
