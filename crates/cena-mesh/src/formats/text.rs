@@ -47,48 +47,52 @@ pub(crate) enum Schedule {
     },
 }
 
-/// The blocks not yet taken: `[front, back)` of each run.
+/// Blocks `[front, back)` not yet taken.
+type Span = (usize, usize);
+
+/// The blocks not yet taken: of each run, and of the blocks after the runs
+/// (the cheap ones), taken last, in order.
 struct Queue {
-    runs: std::sync::Mutex<Vec<(usize, usize)>>,
+    taken: std::sync::Mutex<(Vec<Span>, Span)>,
     shared: bool,
 }
 
 impl Queue {
     fn new(blocks: usize, threads: usize, schedule: Schedule) -> Self {
-        let runs = match schedule {
-            Schedule::Next => vec![(0, blocks)],
+        let (runs, rest) = match schedule {
+            Schedule::Next => (vec![(0, blocks)], (blocks, blocks)),
             Schedule::Runs { over } => {
                 // Weights 1 to 1.35 from the first run to the last.
-                let over = over.min(blocks) as f64;
+                let over = over.min(blocks);
                 let weight = |k: usize| 1.0 + 0.35 * k as f64 / (threads - 1).max(1) as f64;
                 let total: f64 = (0..threads).map(weight).sum();
                 let mut at = 0.0;
-                let mut runs: Vec<(usize, usize)> = (0..threads)
+                let runs = (0..threads)
                     .map(|k| {
-                        let front = (over * at / total).round() as usize;
+                        let front = (over as f64 * at / total).round() as usize;
                         at += weight(k);
-                        (front, (over * at / total).round() as usize)
+                        (front, (over as f64 * at / total).round() as usize)
                     })
                     .collect();
-                if let Some(last) = runs.last_mut() {
-                    last.1 = blocks;
-                }
-                runs
+                (runs, (over, blocks))
             }
         };
         Queue {
-            runs: std::sync::Mutex::new(runs),
+            taken: std::sync::Mutex::new((runs, rest)),
             shared: schedule == Schedule::Next,
         }
     }
 
     /// The next block for `thread`: the front of its own run, else the
-    /// back of the longest one left.
+    /// back of the longest run left, else the front of the blocks after
+    /// the runs. Those go last so that both threads end on them, in order,
+    /// and the writer has little left when the last is done.
     fn take(&self, thread: usize) -> Option<usize> {
-        let mut runs = self
-            .runs
+        let mut taken = self
+            .taken
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let (runs, rest) = &mut *taken;
         let own = if self.shared { 0 } else { thread };
         if let Some(run) = runs.get_mut(own)
             && run.0 < run.1
@@ -96,10 +100,15 @@ impl Queue {
             run.0 += 1;
             return Some(run.0 - 1);
         }
-        let run = runs.iter_mut().max_by_key(|r| r.1 - r.0)?;
-        (run.0 < run.1).then(|| {
+        if let Some(run) = runs.iter_mut().max_by_key(|r| r.1 - r.0)
+            && run.0 < run.1
+        {
             run.1 -= 1;
-            run.1
+            return Some(run.1);
+        }
+        (rest.0 < rest.1).then(|| {
+            rest.0 += 1;
+            rest.0 - 1
         })
     }
 }
@@ -236,17 +245,25 @@ mod tests {
     #[test]
     fn runs_go_in_order_then_the_longest_is_taken_from_its_end() {
         // 20 blocks run over, 5 more after: the first thread's run is the
-        // shorter (1 : 1.35), the cheap blocks end the last run.
+        // shorter (1 : 1.35), the cheap blocks come last.
         let q = Queue::new(25, 2, Schedule::Runs { over: 20 });
         let first: Vec<usize> = std::iter::from_fn(|| q.take(0)).take(9).collect();
         assert_eq!(first, (0..9).collect::<Vec<_>>(), "20 / 2.35 blocks");
         assert_eq!(q.take(1), Some(9), "the second run starts after the first");
         // The first run is done: thread 0 now takes from the second's end.
-        assert_eq!(q.take(0), Some(24));
-        assert_eq!(q.take(0), Some(23));
-        let rest: Vec<usize> = std::iter::from_fn(|| q.take(1)).collect();
-        assert_eq!(rest, (10..23).collect::<Vec<_>>());
-        assert_eq!(q.take(0), None);
+        assert_eq!(q.take(0), Some(19));
+        assert_eq!(q.take(0), Some(18));
+        let rest: Vec<usize> = std::iter::from_fn(|| q.take(1)).take(8).collect();
+        assert_eq!(rest, (10..18).collect::<Vec<_>>());
+        // Every run is done: the blocks after them, in order, to anyone.
+        assert_eq!(
+            [q.take(0), q.take(1), q.take(1)],
+            [Some(20), Some(21), Some(22)]
+        );
+        assert_eq!(
+            [q.take(0), q.take(0), q.take(1)],
+            [Some(23), Some(24), None]
+        );
         let next = Queue::new(3, 2, Schedule::Next);
         assert_eq!(
             [next.take(1), next.take(0), next.take(1), next.take(0)],
