@@ -59,6 +59,24 @@ pub fn evaluate(cp: &[[f64; 3]; 16], u: f64, v: f64) -> ([f64; 3], [f64; 3], [f6
     (p, pu, pv)
 }
 
+/// Whether `q` lies in the control points' bounding box widened by a
+/// millionth of its size and of its distance from the origin: far more
+/// than the rounding of a sampled point to `f32`.
+fn near_box(cp: &[[f64; 3]; 16], q: [f64; 3]) -> bool {
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for p in cp {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let reach = (0..3)
+        .map(|k| lo[k].abs().max(hi[k].abs()))
+        .fold(0.0, f64::max);
+    let margin = 1e-6 * (patch_size(cp) + reach);
+    (0..3).all(|k| q[k] >= lo[k] - margin && q[k] <= hi[k] + margin)
+}
+
 /// The diagonal of the control points' bounding box.
 fn patch_size(cp: &[[f64; 3]; 16]) -> f64 {
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
@@ -259,7 +277,7 @@ pub fn tessellate(set: &PatchSet, t: u32) -> Mesh {
         primitives: Primitives::Strips(strips),
     };
     if !flagged.is_empty() {
-        repair_normals(&mut mesh, &flagged, t);
+        repair_normals(&mut mesh, set, &flagged, t);
     }
     mesh
 }
@@ -285,7 +303,7 @@ fn triangle(strip: &[u32], w: usize) -> Option<[u32; 3]> {
 
 /// Gives each flagged vertex the normalised area-weighted sum of the
 /// normals of all triangles touching its position.
-fn repair_normals(mesh: &mut Mesh, flagged: &[usize], t: u32) {
+fn repair_normals(mesh: &mut Mesh, set: &PatchSet, flagged: &[usize], t: u32) {
     // The degenerate points are few (the teapot has two): a sorted list
     // of their positions and a sum for each.
     let mut keys: Vec<[u32; 3]> = flagged
@@ -301,9 +319,22 @@ fn repair_normals(mesh: &mut Mesh, flagged: &[usize], t: u32) {
     // order, adds the same normals in the same order as visiting all.
     let vertices = &mesh.vertices;
     let mut wanted: Vec<(usize, usize)> = Vec::new();
-    for (i, v) in vertices.iter().enumerate() {
-        if find(&key(v.position)).is_some() {
-            wanted.extend(triangles_touching(i, t));
+    let per = (t as usize + 1).pow(2);
+    let points: Vec<[f64; 3]> = keys
+        .iter()
+        .map(|k| k.map(|c| f64::from(f32::from_bits(c))))
+        .collect();
+    for (p, patch) in vertices.chunks(per).enumerate() {
+        // A patch lies in its control points' box (a Bézier surface is in
+        // their convex hull), so one whose box, widened well past any
+        // rounding, holds none of the points has no vertex at them.
+        if !points.iter().any(|q| near_box(&set.control_points(p), *q)) {
+            continue;
+        }
+        for (k, v) in patch.iter().enumerate() {
+            if find(&key(v.position)).is_some() {
+                wanted.extend(triangles_touching(p * per + k, t));
+            }
         }
     }
     wanted.sort_unstable();
@@ -473,7 +504,7 @@ mod tests {
                 primitives: Primitives::Strips(strips),
             };
             let (mut ours, mut all) = (sampled.clone(), sampled);
-            repair_normals(&mut ours, &flagged, t);
+            repair_normals(&mut ours, &set, &flagged, t);
             repair_visiting_everything(&mut all, &flagged);
             assert_eq!(ours.vertices, all.vertices, "t = {t}");
             let up = ours.vertices[flagged[n - 1]].normal;
