@@ -19,9 +19,9 @@
 //!
 //! A slot only ever holds a magnitude's bits with the text written for
 //! those bits, so a lookup that finds the bits has the right text, however
-//! stale the slot. A group whose ring or table seldom hits stops asking it
-//! until the next [`ColumnCache::start_block`], so numbers that never
-//! repeat cost no memory traffic.
+//! stale the slot. A group whose table seldom hits stops asking it until
+//! the next [`ColumnCache::start_block`], so numbers that never repeat cost
+//! no memory traffic; the ring, read in order, is always asked.
 
 use super::text::{ZMIJ_BELOW, push_f32};
 
