@@ -1,6 +1,9 @@
-//! The process's allocator: the system's for small blocks, and for large
+//! The generator's allocator: the system's for small blocks, and for large
 //! ones memory mapped on huge-page boundaries with transparent huge pages
-//! asked for.
+//! asked for. (Each large block is a mapping of its own, made and unmapped
+//! with it: right for a command that allocates a few large buffers once,
+//! wrong for a loop that allocates one every frame, so only the
+//! `generator` binary installs it.)
 //!
 //! The generator's big buffers (a teapot's 10 MB of vertices, its 30 MB of
 //! text) are fresh memory, and on first touch the kernel maps it one 4 KiB

@@ -1,5 +1,6 @@
 //! What every cena binary shares below the window: the usage error and the
-//! exit codes, the process allocator, and the course generator's command.
+//! exit codes, the course generator's command, and the generator's
+//! allocator.
 //!
 //! The `generator` binary uses this crate and not `cena`'s library, so it
 //! links no window, GPU or X11 code: a library linked into a process can
@@ -12,11 +13,6 @@ mod huge_pages;
 pub use huge_pages::HugePageAllocator;
 
 use std::process::ExitCode;
-
-/// Every binary built on this crate (`cena`, `generator`, `engine`) and its
-/// tests allocate through it.
-#[global_allocator]
-static ALLOCATOR: HugePageAllocator = HugePageAllocator;
 
 /// An error the user caused with their arguments: exit code 2, like clap's
 /// own usage errors, as opposed to 1 for a failure while doing the work.

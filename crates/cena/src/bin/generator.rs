@@ -5,7 +5,14 @@
 
 use std::process::ExitCode;
 
-use cena_cli::UsageError;
+use cena_cli::{HugePageAllocator, UsageError};
+
+/// The generator's few, large, short-lived buffers get huge pages. Only
+/// here: a long-running process that allocates a large block every frame
+/// (`cena bench`'s readback) is better served by the system allocator,
+/// which keeps freed blocks for the next one instead of mapping anew.
+#[global_allocator]
+static ALLOCATOR: HugePageAllocator = HugePageAllocator;
 use cena_cli::generate::{HELP, generate_from_args};
 
 fn main() -> ExitCode {
