@@ -4,8 +4,9 @@
 //! model recur.
 //!
 //! A number's text is the text of its magnitude with a `-` before it when
-//! the sign bit is set, which is how ryu and zmij write every finite
-//! number; the magnitude's text is found, in this order:
+//! the sign bit is set, which is how ryu and zmij write every number but a
+//! NaN (`NaN` whatever its sign bit: its slot says so); the magnitude's
+//! text is found, in this order:
 //! - in the column's last number (a row of a grid, a constant normal);
 //! - in the number three columns to the left on the same line (a unit
 //!   sphere's normal is its position);
@@ -23,322 +24,241 @@
 //! the next [`ColumnCache::start_block`], so numbers that never repeat cost
 //! no memory traffic; the ring, read in order, is always asked.
 
-use super::text::{ZMIJ_BELOW, push_f32};
+use super::text::ZMIJ_BELOW;
 
 /// The longest text a magnitude gets: `0.`, five zeros and nine digits
 /// (`0.0000012345678`, 16 bytes).
 const FLOAT_TEXT: usize = 16;
 
-/// The most numbers [`ColumnCache::push_line`] writes on one line.
+/// The numbers on a `.3d` vertex line.
 pub(crate) const COLUMNS: usize = 8;
 
 /// The longest line [`ColumnCache::push_line`] writes.
 pub(crate) const LINE: usize = COLUMNS * (FLOAT_TEXT + 2);
 
-/// The most groups of columns a cache tells apart.
-const GROUPS: usize = 4;
-
 /// The longest period the ring follows: its memory is the period times
-/// the ringed columns' slots (2.4 MB at this length and six columns).
+/// six slots (2.4 MB at this length).
 pub(crate) const MAX_PERIOD: usize = 1 << 14;
 
-/// How many lines go by between looks at each memory's hit rate.
+/// How many lines go by between looks at each table's hit rate.
 const REVIEW: u32 = 1024;
 
 const SIGN: u32 = 0x8000_0000;
 
-/// A magnitude's bits and its text.
+/// Set in a slot's `len` when its text takes no `-` (a NaN's).
+const NO_SIGN: u32 = 0x8000_0000;
+
+/// The groups of a vertex line's columns, which share a table and whose
+/// numbers the ring looks for in each other's places: position, normal,
+/// texture coordinates.
+const GROUP: [usize; COLUMNS] = [0, 0, 0, 1, 1, 1, 2, 2];
+
+/// How many groups [`GROUP`] has.
+const GROUPS: usize = 3;
+
+/// The columns the ring covers: position and normal (texture coordinates
+/// repeat on the line before anyway).
+const RING_COLUMNS: usize = 6;
+
+/// A magnitude's bits and its text (in [`ColumnCache`]'s `last`, a whole
+/// number's bits, sign included, with its magnitude's text).
 #[derive(Clone, Copy)]
+#[repr(C, align(8))]
 struct Slot {
     text: [u8; FLOAT_TEXT],
     bits: u32,
+    /// The text's length, with [`NO_SIGN`] for a NaN.
     len: u32,
 }
 
 impl Slot {
-    /// No magnitude has these bits (they are a NaN's), so an empty slot
-    /// never matches.
+    /// No magnitude has these bits (they are a NaN's with its sign bit
+    /// set), so an empty slot never matches.
     const EMPTY: Slot = Slot {
         text: [0; FLOAT_TEXT],
         bits: u32::MAX,
         len: 0,
     };
 
-    /// `magnitude`'s text, as [`push_f32`] writes it: finite, no sign bit.
+    /// `magnitude`'s text, as `push_f32` writes it (no sign bit). Inlined:
+    /// where this is a call, its 24-byte result comes back through memory
+    /// and the vertex text takes a third longer.
+    #[inline]
     fn new(magnitude: f32) -> Self {
         let mut z = zmij::Buffer::new();
         let mut r = ryu::Buffer::new();
         let s = if magnitude < ZMIJ_BELOW {
             z.format_finite(magnitude).as_bytes()
         } else {
-            r.format_finite(magnitude).as_bytes()
+            // From 1e13 up, infinity and NaN: ryu's text.
+            r.format(magnitude).as_bytes()
         };
         let s = s.strip_suffix(b".0").unwrap_or(s);
         let mut text = [0; FLOAT_TEXT];
         text[..s.len()].copy_from_slice(s);
+        let no_sign = if magnitude.is_nan() { NO_SIGN } else { 0 };
         Slot {
             text,
             bits: magnitude.to_bits(),
-            len: s.len() as u32,
+            len: s.len() as u32 | no_sign,
         }
     }
 }
 
-/// How often a memory was asked and answered since the last review, and
-/// whether it is still asked.
-#[derive(Clone, Copy)]
-struct Rate {
-    on: bool,
-    asked: u32,
-    hits: u32,
-}
-
-impl Rate {
-    const ON: Rate = Rate {
-        on: true,
-        asked: 0,
-        hits: 0,
-    };
-
-    /// Turns the memory off when it hit less than a quarter of the time.
-    fn review(&mut self) {
-        if self.asked >= REVIEW / 4 && self.hits * 4 < self.asked {
-            self.on = false;
-        }
-        self.asked = 0;
-        self.hits = 0;
-    }
-}
-
-/// The lines of the last period: `columns` slots a line, line `i` at
-/// `(i % period) * columns`.
-struct Ring {
-    period: usize,
-    columns: usize,
-    slots: Box<[Slot]>,
-    /// Where the current line's row starts in `slots`.
-    row: usize,
-    /// How many numbers it answered (for the tests).
-    hits: u64,
-}
-
-/// See the module's documentation.
+/// See the module's documentation; a cache for `.3d` vertex lines.
 pub(crate) struct ColumnCache {
-    /// Each column's last number: its bits, sign included, and its
-    /// magnitude's text (kept apart, so that copying a text never waits on
-    /// a store that only half overlaps it).
-    last_bits: [u32; COLUMNS],
-    last_text: [[u8; FLOAT_TEXT]; COLUMNS],
-    last_len: [u32; COLUMNS],
-    group: [usize; COLUMNS],
-    /// The columns of each column's group, `start..end` (groups are runs
-    /// of neighbouring columns).
-    span: [(usize, usize); COLUMNS],
+    last: [Slot; COLUMNS],
     /// Each group's table: `2 << bits` slots, two to a set.
-    tables: Vec<Box<[Slot]>>,
+    tables: [Box<[Slot]>; GROUPS],
     shift: [u32; GROUPS],
-    table_rate: [Rate; GROUPS],
-    ring: Option<Ring>,
+    /// The lines of the last period, line `i` at `i % period`; empty for
+    /// no ring.
+    ring: Vec<[Slot; RING_COLUMNS]>,
+    /// How many numbers the ring answered (for the tests).
+    ring_hits: u64,
+    /// Whether each table is asked, and how often it was asked and hit
+    /// since the last review.
+    on: [bool; GROUPS],
+    asked: [u32; GROUPS],
+    hits: [u32; GROUPS],
     lines: u32,
-    line: [u8; LINE],
 }
 
 impl ColumnCache {
-    /// A cache for lines whose column `k` belongs to group `group[k]`
-    /// (0, 1, …), each group's table with `2 << bits[g]` slots. With a
-    /// `ring` of `(period, columns)`, the first `columns` columns are also
-    /// looked up on the line `period` lines earlier (a period of 1 to
-    /// [`MAX_PERIOD`]).
-    pub(crate) fn new(group: [usize; COLUMNS], bits: &[u32], ring: Option<(usize, usize)>) -> Self {
-        let groups = bits.len();
-        assert!(
-            groups <= GROUPS
-                && group.iter().all(|&g| g < groups)
-                && bits.iter().all(|b| (1..32).contains(b))
-        );
-        let span = std::array::from_fn(|k| {
-            let start = (0..=k)
-                .rev()
-                .take_while(|&c| group[c] == group[k])
-                .last()
-                .unwrap_or(k);
-            let end = (k..COLUMNS)
-                .take_while(|&c| group[c] == group[k])
-                .last()
-                .unwrap_or(k)
-                + 1;
-            (start, end)
-        });
-        assert!(
-            (0..COLUMNS).all(
-                |k| group[span[k].0..span[k].1].iter().all(|&g| g == group[k])
-                    && !group[..span[k].0].contains(&group[k])
-                    && !group[span[k].1..].contains(&group[k])
-            ),
-            "each group is one run of columns"
-        );
-        let mut shift = [0; GROUPS];
-        for (s, b) in shift.iter_mut().zip(bits) {
-            *s = 32 - b;
-        }
-        let ring = ring.map(|(period, columns)| {
-            assert!((1..=MAX_PERIOD).contains(&period) && columns <= COLUMNS);
-            Ring {
-                period,
-                columns,
-                slots: vec![Slot::EMPTY; period * columns].into_boxed_slice(),
-                row: 0,
-                hits: 0,
-            }
-        });
+    /// A cache whose group `g` has a table of `2 << bits[g]` slots, and,
+    /// with a `period` (1 to [`MAX_PERIOD`]), a ring that looks for each
+    /// position and normal number on the line `period` lines earlier.
+    pub(crate) fn new(bits: [u32; GROUPS], period: Option<usize>) -> Self {
+        assert!(bits.iter().all(|b| (1..32).contains(b)));
+        assert!(period.is_none_or(|p| (1..=MAX_PERIOD).contains(&p)));
+        // Zero's slot fills the tables: a true pair, so it may match.
         let zero = Slot::new(0.0);
         ColumnCache {
-            last_bits: [zero.bits; COLUMNS],
-            last_text: [zero.text; COLUMNS],
-            last_len: [zero.len; COLUMNS],
-            group,
-            span,
-            tables: bits
-                .iter()
-                .map(|&b| vec![Slot::EMPTY; 2 << b].into_boxed_slice())
-                .collect(),
-            shift,
-            table_rate: [Rate::ON; GROUPS],
-            ring,
+            last: [zero; COLUMNS],
+            tables: bits.map(|b| vec![zero; 2 << b].into_boxed_slice()),
+            shift: bits.map(|b| 32 - b),
+            ring: vec![[Slot::EMPTY; RING_COLUMNS]; period.unwrap_or(0)],
+            ring_hits: 0,
+            on: [true; GROUPS],
+            asked: [0; GROUPS],
+            hits: [0; GROUPS],
             lines: 0,
-            line: [0; LINE],
         }
     }
 
     /// The period this cache's ring follows, if it has one.
     pub(crate) fn period(&self) -> Option<usize> {
-        self.ring.as_ref().map(|r| r.period)
+        (!self.ring.is_empty()).then_some(self.ring.len())
     }
 
     /// Gives every group its table back (a new stretch of lines may repeat
     /// where the last did not).
     pub(crate) fn start_block(&mut self) {
-        self.table_rate = [Rate::ON; GROUPS];
+        self.on = [true; GROUPS];
+        self.asked = [0; GROUPS];
+        self.hits = [0; GROUPS];
         self.lines = 0;
     }
 
+    /// Turns off the tables that hit less than a quarter of the time.
+    #[cold]
     fn review(&mut self) {
-        self.table_rate.iter_mut().for_each(Rate::review);
+        for g in 0..GROUPS {
+            if self.asked[g] >= REVIEW / 4 && self.hits[g] * 4 < self.asked[g] {
+                self.on[g] = false;
+            }
+            self.asked[g] = 0;
+            self.hits[g] = 0;
+        }
     }
 
-    /// The slot for magnitude `m` in `column` of the current line (in the
-    /// ring, else the table, else formatted).
-    #[inline]
-    fn find(&mut self, column: usize, m: u32) -> Slot {
-        let g = self.group[column];
-        if let Some(ring) = &mut self.ring
-            && column < ring.columns
-        {
-            // Always asked: the row is read in order (no cache miss), and a
-            // model's parts that are not copies of each other, which make
-            // it miss for a while, sit between parts that are.
-            let (start, end) = self.span[column];
-            let same = &ring.slots[ring.row + start..ring.row + end.min(ring.columns)];
-            if let Some(&s) = same.iter().find(|s| s.bits == m) {
-                ring.hits += 1;
-                return s;
-            }
-        }
-        if !self.table_rate[g].on {
+    /// The slot for magnitude `m` in group `g`'s table, else formatted.
+    #[inline(always)]
+    fn lookup(&mut self, g: usize, m: u32) -> Slot {
+        if !self.on[g] {
             return Slot::new(f32::from_bits(m));
         }
-        let rate = &mut self.table_rate[g];
-        rate.asked += 1;
+        self.asked[g] += 1;
         // The top bits of a multiplicative hash pick the set.
         let set = (m.wrapping_mul(0x9E37_79B1) >> self.shift[g]) as usize;
         let pair = &mut self.tables[g][2 * set..2 * set + 2];
         if pair[0].bits == m {
-            rate.hits += 1;
-            pair[0]
-        } else if pair[1].bits == m {
-            rate.hits += 1;
+            self.hits[g] += 1;
+            return pair[0];
+        }
+        if pair[1].bits == m {
+            self.hits[g] += 1;
             pair.swap(0, 1);
-            pair[0]
-        } else {
-            let s = Slot::new(f32::from_bits(m));
-            pair[1] = pair[0];
-            pair[0] = s;
-            s
+            return pair[0];
         }
+        let s = Slot::new(f32::from_bits(m));
+        pair[1] = pair[0];
+        pair[0] = s;
+        s
     }
 
-    /// Puts finite `v`'s magnitude's text in `column`'s last slot (with
-    /// `v`'s bits).
-    #[inline]
-    fn remember(&mut self, column: usize, v: f32) {
-        let bits = v.to_bits();
-        if self.last_bits[column] == bits {
-            return;
-        }
-        self.last_bits[column] = bits;
-        if column >= 3 && self.last_bits[column - 3] == bits {
-            self.last_text[column] = self.last_text[column - 3];
-            self.last_len[column] = self.last_len[column - 3];
-            return;
-        }
-        let found = self.find(column, bits & !SIGN);
-        self.last_text[column] = found.text;
-        self.last_len[column] = found.len;
-    }
-
-    /// Appends `values` separated by spaces and ended by a newline, value
-    /// `k` going through column `k`'s memory (at most [`COLUMNS`] values);
-    /// `at` is the line's index among all the lines, for the ring.
-    #[inline]
-    pub(crate) fn push_line<const N: usize>(
+    /// Writes `values` into `line`, separated by spaces and ended by a
+    /// newline, and returns the length; `at` is the line's index among all
+    /// the lines, for the ring.
+    #[inline(always)]
+    pub(crate) fn push_line(
         &mut self,
-        out: &mut Vec<u8>,
-        values: [f32; N],
+        line: &mut [u8; LINE],
+        values: [f32; COLUMNS],
         at: usize,
-    ) {
-        const { assert!(N > 0 && N <= COLUMNS) };
-        if !values.iter().all(|v| v.is_finite()) {
-            // Rare (only a hand-made mesh has them): the plain way.
-            let mut b = ryu::Buffer::new();
-            for (k, &v) in values.iter().enumerate() {
-                if k > 0 {
-                    out.push(b' ');
-                }
-                push_f32(out, v, &mut b);
-            }
-            out.push(b'\n');
-            return;
-        }
-        if let Some(ring) = &mut self.ring {
-            ring.row = (at % ring.period) * ring.columns;
-        }
+    ) -> usize {
+        let ringed = !self.ring.is_empty();
+        let r = if ringed { at % self.ring.len() } else { 0 };
+        // The line one period back, read whole before anything is written.
+        let before = if ringed {
+            self.ring[r]
+        } else {
+            [Slot::EMPTY; RING_COLUMNS]
+        };
         let mut end = 0;
         for (k, v) in values.into_iter().enumerate() {
-            self.remember(k, v);
-            self.line[end] = b'-';
-            end += (self.last_bits[k] >> 31) as usize;
-            self.line[end..end + FLOAT_TEXT].copy_from_slice(&self.last_text[k]);
-            end += self.last_len[k] as usize;
-            self.line[end] = b' ';
+            let bits = v.to_bits();
+            if bits != self.last[k].bits && k >= 3 && self.last[k - 3].bits == bits {
+                self.last[k] = self.last[k - 3];
+            } else if bits != self.last[k].bits {
+                let m = bits & !SIGN;
+                let mut found = None;
+                if k < RING_COLUMNS {
+                    let g0 = k / 3 * 3;
+                    found = before[g0..g0 + 3].iter().find(|s| s.bits == m).copied();
+                }
+                let mut s = match found {
+                    Some(s) => {
+                        self.ring_hits += 1;
+                        s
+                    }
+                    None => self.lookup(GROUP[k], m),
+                };
+                s.bits = bits;
+                self.last[k] = s;
+            }
+            let s = &self.last[k];
+            line[end] = b'-';
+            end += ((bits & !s.len) >> 31) as usize;
+            line[end..end + FLOAT_TEXT].copy_from_slice(&s.text);
+            end += (s.len & !NO_SIGN) as usize;
+            line[end] = b' ';
             end += 1;
         }
-        self.line[end - 1] = b'\n';
-        out.extend_from_slice(&self.line[..end]);
-        if let Some(ring) = &mut self.ring {
-            let columns = ring.columns.min(N);
-            let row = &mut ring.slots[ring.row..ring.row + columns];
-            for (k, slot) in row.iter_mut().enumerate() {
-                *slot = Slot {
-                    text: self.last_text[k],
-                    bits: self.last_bits[k] & !SIGN,
-                    len: self.last_len[k],
-                };
+        line[end - 1] = b'\n';
+        if ringed {
+            let mut row = [Slot::EMPTY; RING_COLUMNS];
+            for (slot, last) in row.iter_mut().zip(&self.last) {
+                *slot = *last;
+                slot.bits &= !SIGN;
             }
+            self.ring[r] = row;
         }
         self.lines += 1;
         if self.lines.is_multiple_of(REVIEW) {
             self.review();
         }
+        end
     }
 }
 
@@ -347,15 +267,14 @@ mod tests {
     use super::*;
 
     fn line(cache: &mut ColumnCache, v: [f32; 8], at: usize) -> String {
-        let mut out = Vec::new();
-        cache.push_line(&mut out, v, at);
-        String::from_utf8(out).unwrap()
+        let mut line = [0; LINE];
+        let n = cache.push_line(&mut line, v, at);
+        String::from_utf8(line[..n].to_vec()).unwrap()
     }
 
     #[test]
     fn the_ring_answers_from_one_period_back_in_any_column_of_the_group() {
-        const G: [usize; COLUMNS] = [0, 0, 0, 1, 1, 1, 2, 2];
-        let mut cache = ColumnCache::new(G, &[1, 1, 1], Some((3, 6)));
+        let mut cache = ColumnCache::new([1, 1, 1], Some(3));
         // Three lines, then the same magnitudes turned about one period on.
         let first = [
             [0.125, 2.5, 3.75, 0.6, 0.8, 0.0, 0.0, 0.0],
@@ -365,7 +284,7 @@ mod tests {
         for (i, v) in first.iter().enumerate() {
             line(&mut cache, *v, i);
         }
-        let before = cache.ring.as_ref().unwrap().hits;
+        let before = cache.ring_hits;
         let turned = |v: [f32; 8]| [-v[1], v[0], v[2], -v[4], v[3], v[5], v[6], v[7]];
         let got: Vec<String> = first
             .iter()
@@ -374,7 +293,7 @@ mod tests {
             .collect();
         assert_eq!(got[0], "-2.5 0.125 3.75 -0.8 0.6 0 0 0\n");
         assert_eq!(got[2], "-0.375 9.5 4 -0 1 0 1 0\n");
-        let hits = cache.ring.as_ref().unwrap().hits - before;
+        let hits = cache.ring_hits - before;
         // Each turned line: its three coordinates and the two normal
         // components that change; the third (0) is the column's last.
         assert_eq!(hits, 15, "numbers the ring answered");

@@ -19,15 +19,9 @@ const BLOCK: usize = 16 * 1024;
 /// larger meshes take blocks as they come.
 const RUNS_UP_TO: usize = 1 << 20;
 
-/// The columns of a vertex line that share a table of numbers: position,
-/// normal, texture coordinates.
-const GROUPS: [usize; 8] = [0, 0, 0, 1, 1, 1, 2, 2];
 /// Each group's table has `2 << bits` slots of 24 bytes (192, 192 and
 /// 48 KiB: together they stay in a core's cache).
 const TABLE_BITS: [u32; 3] = [12, 12, 10];
-/// The ring covers position and normal (texture coordinates repeat on the
-/// line before anyway).
-const RING_COLUMNS: usize = 6;
 
 /// How many vertices must repeat the first ones' texture coordinates, in
 /// order, for the mesh to count as equal grids laid one after the other.
@@ -55,18 +49,19 @@ fn format_vertices(first: usize, vs: &[Vertex], period: Option<usize>, out: &mut
     out.reserve(vs.len() * LINE);
     CACHE.with_borrow_mut(|cache| {
         if cache.as_ref().is_none_or(|c| c.period() != period) {
-            let ring = period.map(|p| (p, RING_COLUMNS));
-            *cache = Some(Box::new(ColumnCache::new(GROUPS, &TABLE_BITS, ring)));
+            *cache = Some(Box::new(ColumnCache::new(TABLE_BITS, period)));
         }
         let Some(cache) = cache else {
             unreachable!("made above")
         };
         cache.start_block();
+        let mut line = [0; LINE];
         for (i, v) in vs.iter().enumerate() {
             let [x, y, z] = v.position;
             let [nx, ny, nz] = v.normal;
             let [s, t] = v.uv;
-            cache.push_line(out, [x, y, z, nx, ny, nz, s, t], first + i);
+            let n = cache.push_line(&mut line, [x, y, z, nx, ny, nz, s, t], first + i);
+            out.extend_from_slice(&line[..n]);
         }
     });
 }
