@@ -63,6 +63,16 @@ pub fn evaluate(cp: &[[f64; 3]; 16], u: f64, v: f64) -> ([f64; 3], [f64; 3], [f6
 /// millionth of its size and of its distance from the origin: far more
 /// than the rounding of a sampled point to `f32`.
 fn near_box(cp: &[[f64; 3]; 16], q: [f64; 3]) -> bool {
+    let (lo, hi) = bounds(cp);
+    let reach = (0..3)
+        .map(|k| lo[k].abs().max(hi[k].abs()))
+        .fold(0.0, f64::max);
+    let margin = 1e-6 * (diagonal(lo, hi) + reach);
+    (0..3).all(|k| q[k] >= lo[k] - margin && q[k] <= hi[k] + margin)
+}
+
+/// The control points' bounding box: its lowest and highest corner.
+fn bounds(cp: &[[f64; 3]; 16]) -> ([f64; 3], [f64; 3]) {
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
     for p in cp {
         for k in 0..3 {
@@ -70,23 +80,17 @@ fn near_box(cp: &[[f64; 3]; 16], q: [f64; 3]) -> bool {
             hi[k] = hi[k].max(p[k]);
         }
     }
-    let reach = (0..3)
-        .map(|k| lo[k].abs().max(hi[k].abs()))
-        .fold(0.0, f64::max);
-    let margin = 1e-6 * (patch_size(cp) + reach);
-    (0..3).all(|k| q[k] >= lo[k] - margin && q[k] <= hi[k] + margin)
+    (lo, hi)
+}
+
+fn diagonal(lo: [f64; 3], hi: [f64; 3]) -> f64 {
+    len([hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]])
 }
 
 /// The diagonal of the control points' bounding box.
 fn patch_size(cp: &[[f64; 3]; 16]) -> f64 {
-    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for p in cp {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    len([hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]])
+    let (lo, hi) = bounds(cp);
+    diagonal(lo, hi)
 }
 
 /// Samples one patch on a `(t+1)²` grid into `out`, whose first vertex is
@@ -328,7 +332,8 @@ fn repair_normals(mesh: &mut Mesh, set: &PatchSet, flagged: &[usize], t: u32) {
         // A patch lies in its control points' box (a Bézier surface is in
         // their convex hull), so one whose box, widened well past any
         // rounding, holds none of the points has no vertex at them.
-        if !points.iter().any(|q| near_box(&set.control_points(p), *q)) {
+        let cp = set.control_points(p);
+        if !points.iter().any(|q| near_box(&cp, *q)) {
             continue;
         }
         for (k, v) in patch.iter().enumerate() {
