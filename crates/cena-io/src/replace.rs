@@ -28,9 +28,10 @@ pub(crate) fn replace(tmp: TempPath, dest: &Path) -> io::Result<()> {
 }
 
 /// Swaps `tmp` with an existing regular file at `dest` and returns the old
-/// file's new path, for the caller to remove. Gives `tmp` back, untouched, where there is no such file or the
-/// file system cannot swap names, so the caller renames as usual (and gets
-/// the usual error where `dest` is a folder).
+/// file's new path, for the caller to remove. Gives `tmp` back, untouched,
+/// where there is no such file or the file system cannot swap names, so the
+/// caller renames as usual (and gets the usual error where `dest` is a
+/// folder).
 #[cfg(target_os = "linux")]
 fn swap_with_existing(tmp: TempPath, dest: &Path) -> Result<TempPath, TempPath> {
     use rustix::fs::{CWD, RenameFlags, renameat_with};

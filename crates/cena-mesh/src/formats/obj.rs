@@ -54,18 +54,14 @@ fn format_faces(tris: &[[u32; 3]], out: &mut Vec<u8>) {
 pub fn write_obj<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
     writeln!(w, "# written by cena\no cena")?;
     let block = 32 * 1024;
-    format_parallel(
-        &mesh.vertices,
-        block,
-        Schedule::Next,
-        |_, vs, out| format_lines(vs, out),
-        |b| w.write_all(b),
-    )?;
+    format_parallel(&mesh.vertices, block, Schedule::Next, format_lines, |b| {
+        w.write_all(b)
+    })?;
     format_parallel(
         &mesh.triangles(),
         block,
         Schedule::Next,
-        |_, tris, out| format_faces(tris, out),
+        format_faces,
         |b| w.write_all(b),
     )
 }

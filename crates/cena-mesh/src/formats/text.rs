@@ -116,13 +116,12 @@ impl Queue {
 /// Formats `items` in blocks on worker threads and hands each block's bytes
 /// to `sink` in order, so output is identical to a serial run. Writing
 /// overlaps formatting; a block that comes early waits for its turn in
-/// memory (under [`Schedule::Runs`], up to all but the first run's). `format`
-/// gets each block with the index of its first item.
+/// memory (under [`Schedule::Runs`], up to all but the first run's).
 pub(crate) fn format_parallel<T: Sync>(
     items: &[T],
     block: usize,
     schedule: Schedule,
-    format: impl Fn(usize, &[T], &mut Vec<u8>) + Sync,
+    format: impl Fn(&[T], &mut Vec<u8>) + Sync,
     mut sink: impl FnMut(&[u8]) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
     use std::sync::atomic::{AtomicBool, Ordering};
@@ -133,9 +132,9 @@ pub(crate) fn format_parallel<T: Sync>(
     let threads = crate::threads().min(8).min(blocks);
     if threads <= 1 {
         let mut buf = Vec::new();
-        for (i, chunk) in items.chunks(block).enumerate() {
+        for chunk in items.chunks(block) {
             buf.clear();
-            format(i * block, chunk, &mut buf);
+            format(chunk, &mut buf);
             sink(&buf)?;
         }
         return Ok(());
@@ -169,7 +168,7 @@ pub(crate) fn format_parallel<T: Sync>(
                         .unwrap_or_default();
                     buf.clear();
                     let end = ((i + 1) * block).min(items.len());
-                    format(i * block, &items[i * block..end], &mut buf);
+                    format(&items[i * block..end], &mut buf);
                     if done_tx.send((i, buf)).is_err() {
                         return;
                     }
@@ -226,8 +225,7 @@ mod tests {
                 &items,
                 97,
                 schedule,
-                |first, c, out| {
-                    assert_eq!(items[first], c[0], "{schedule:?}: the block's first index");
+                |c, out| {
                     c.iter()
                         .for_each(|v| out.extend_from_slice(format!("{v},").as_bytes()))
                 },

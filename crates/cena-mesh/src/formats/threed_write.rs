@@ -14,9 +14,9 @@ use crate::{Mesh, Primitives, Vertex};
 const BLOCK: usize = 16 * 1024;
 
 /// Up to this many vertices a mesh of equal grids has each thread format a
-/// run of consecutive blocks ([`Schedule::Runs`]), which keeps the text of all but the first
-/// run in memory until its turn (up to ~50 MB of text at this size);
-/// larger meshes take blocks as they come.
+/// run of consecutive blocks ([`Schedule::Runs`]), which keeps the text of
+/// all but the first run in memory until its turn (up to ~50 MB of text at
+/// this size); larger meshes take blocks as they come.
 const RUNS_UP_TO: usize = 1 << 20;
 
 /// Each group's table has `2 << bits` slots of 24 bytes (192, 192 and
@@ -32,7 +32,8 @@ const PERIOD_PROBE: usize = 4;
 /// same place: there the same magnitudes often come back (a symmetric
 /// model's patches are rotated or mirrored copies), and the writer's ring
 /// looks one period back. A guess, never a promise: the ring only ever
-/// gives a number's own text, and one that seldom hits is turned off.
+/// gives a number's own text, and costs little where it misses (its rows
+/// are read in order).
 fn grid_period(vs: &[Vertex]) -> Option<usize> {
     let uv = |i: usize| vs[i].uv.map(f32::to_bits);
     let last = MAX_PERIOD.min(vs.len().checked_sub(PERIOD_PROBE)?);
@@ -111,7 +112,7 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
         &parts,
         1,
         schedule,
-        |_, parts, out| {
+        |parts, out| {
             for part in parts {
                 match *part {
                     Part::Vertices(first, vs) => format_vertices(first, vs, period, out),
