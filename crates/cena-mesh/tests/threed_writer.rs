@@ -6,6 +6,7 @@
 use cena_mesh::formats::write_3d;
 use cena_mesh::patch::PatchSet;
 use cena_mesh::shape::UvLayout;
+use cena_mesh::write_model;
 use cena_mesh::{Mesh, Primitives, Shape, Vertex};
 
 /// The reference: what the writer wrote before it was made fast.
@@ -440,4 +441,37 @@ fn zmij_writes_ryus_text_for_every_f32_below_1e13() {
         f32::from_bits(limit - 1) < 1e13,
         "the writer's bound is exclusive"
     );
+}
+
+#[test]
+fn a_model_file_holds_exactly_the_writers_text() {
+    // write_model takes the text's bound of disk first and cuts the file
+    // to what was written: no byte more or less, for short numbers (well
+    // under the bound), the longest ones (at it) and a mesh with none.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let worst = -1.000_000_1e-6_f32;
+    let longest = Mesh {
+        vertices: vec![Vertex::new([worst; 3], [worst; 3], [worst; 2]); 40_000],
+        primitives: Primitives::Strips(vec![vec![39_999; 9]; 3]),
+    };
+    let meshes = [
+        ("teapot-like", cena_mesh::patch::tessellate(&dome(), 12)),
+        ("longest", longest),
+        ("empty", Mesh::new_strips()),
+    ];
+    for (what, mesh) in &meshes {
+        let path = dir.path().join(format!("{what}.3d"));
+        // Twice: into a new file and over the one just written.
+        for _ in 0..2 {
+            write_model(&path, mesh).expect("writing the model");
+            let on_disk = std::fs::read(&path).expect("reading it back");
+            let want = reference_3d(mesh);
+            assert!(
+                on_disk == want,
+                "{what}: the file has {} bytes, the writer's text {}",
+                on_disk.len(),
+                want.len()
+            );
+        }
+    }
 }

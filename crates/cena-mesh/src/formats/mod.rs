@@ -135,7 +135,15 @@ pub fn write_model(path: &Path, mesh: &Mesh) -> Result<(), MeshError> {
         }
         Some(f) => f,
     };
-    write_atomic(path, |w| encode_model(format, mesh, w))
+    // The `.3d` text's bound is cheap and close (about 1.5× a patch set's
+    // text), and taking its disk in one go saves the generator ~2 ms of 50
+    // on the teapot; the other formats are written as they come.
+    let room = match format {
+        ModelFormat::ThreeD => threed_write::text_bound(mesh),
+        _ => 0,
+    };
+    cena_io::write_atomic_with_room(path, room, |w| encode_model(format, mesh, w))
+        .map_err(|e| MeshError::io(path, e))
 }
 
 /// Writes a model in `format` to any writer: a file ([`write_model`]) or

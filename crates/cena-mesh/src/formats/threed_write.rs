@@ -80,6 +80,20 @@ fn format_strips(strips: &[Vec<u32>], out: &mut Vec<u8>) {
     }
 }
 
+/// The most bytes [`write_3d`] can write for `mesh`: the longest line for
+/// every vertex, and every index with as many digits as the largest one.
+pub(crate) fn text_bound(mesh: &Mesh) -> u64 {
+    let digits = |n: usize| u64::from(n.checked_ilog10().unwrap_or(0) + 1);
+    let (strips, indices) = match &mesh.primitives {
+        Primitives::Strips(s) => (s.len(), s.iter().map(Vec::len).sum()),
+        Primitives::Triangles(t) => (t.len() / 3, t.len()),
+    };
+    let vertices = mesh.vertices.len();
+    let header = digits(vertices) + digits(strips) + 2;
+    let index = digits(vertices.saturating_sub(1)) + 1;
+    header + (vertices * LINE) as u64 + indices as u64 * index + strips as u64
+}
+
 /// Writes `mesh` as native `.3d` text.
 pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
     let triangles: Vec<Vec<u32>>;
@@ -129,4 +143,63 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
 enum Part<'a> {
     Vertices(usize, &'a [Vertex]),
     Strips(&'a [Vec<u32>]),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(mesh: &Mesh) -> u64 {
+        let mut out = Vec::new();
+        write_3d(mesh, &mut out).expect("writing to memory");
+        out.len() as u64
+    }
+
+    #[test]
+    fn the_bound_holds_the_longest_text_and_is_close_to_it() {
+        // The longest number with a sign in every column: each line is as
+        // long as a line can be.
+        let worst = -longest_magnitude();
+        let v = Vertex::new([worst; 3], [worst; 3], [worst; 2]);
+        let n = 25_000;
+        let last = n as u32 - 1;
+        let mesh = Mesh {
+            vertices: vec![v; n],
+            primitives: Primitives::Strips(vec![vec![last; 10]; 7]),
+        };
+        let (bound, actual) = (text_bound(&mesh), text(&mesh));
+        assert!(bound >= actual, "bound {bound} < text {actual}");
+        // Only the lines' slack (`LINE` keeps a byte a number to spare)
+        // and the header's: the bound is close.
+        let slack = (n * (LINE - 8 * 17)) as u64 + 8;
+        assert!(bound - actual <= slack, "bound {bound}, text {actual}");
+        let list = Mesh {
+            primitives: Primitives::Triangles(vec![last; 30]),
+            ..mesh
+        };
+        assert!(text_bound(&list) >= text(&list));
+    }
+
+    /// The first number above 10⁻⁶ whose text is as long as a magnitude's
+    /// gets (`0.`, five zeros, eight digits: 15 bytes; `LINE` allows 16).
+    fn longest_magnitude() -> f32 {
+        let mut b = ryu::Buffer::new();
+        (1e-6_f32.to_bits()..)
+            .map(f32::from_bits)
+            .find(|&v| b.format(v).len() == 15)
+            .expect("eight-digit numbers are common")
+    }
+
+    #[test]
+    fn the_bound_holds_for_small_and_empty_meshes() {
+        for mesh in [
+            Mesh::new_strips(),
+            Mesh {
+                vertices: vec![Vertex::default()],
+                primitives: Primitives::Strips(vec![vec![], vec![0]]),
+            },
+        ] {
+            assert!(text_bound(&mesh) >= text(&mesh));
+        }
+    }
 }
