@@ -43,6 +43,7 @@ pub fn write_atomic(
 /// the room cannot be had (a full disk, a file system without
 /// `fallocate`), whatever part was taken is given back at once and the
 /// file grows as usual, so a file that fits is never refused for the room.
+/// `fill` must only append (the file is cut where its position ends).
 pub fn write_atomic_with_room(
     path: &Path,
     room: u64,
@@ -67,12 +68,12 @@ pub fn write_atomic_with_room(
 /// Gives `file` (new and empty) `room` bytes of disk; says whether it did.
 ///
 /// Only on ext4 (whose magic number ext2 and ext3 share: they refuse
-/// `fallocate`, which is handled), where it was measured (writing the teapot's 30 MB: 8.1 →
-/// 5.6 ms, room 1.6× the text included), and only with twice the room
-/// free. On tmpfs it is a loss: there `fallocate` zeroes memory pages
-/// that the text then overwrites (18 → 29 ms); other file systems are left
-/// as they are until measured. On failure the file is emptied again, so no
-/// partly taken room is held.
+/// `fallocate`, which is handled), where it was measured (writing the
+/// teapot's 30 MB: 8.1 → 5.6 ms, room 1.6× the text included), and only
+/// with twice the room free. On tmpfs it is a loss: there `fallocate`
+/// zeroes memory pages that the text then overwrites (18 → 29 ms); other
+/// file systems are left as they are until measured. On failure the file
+/// is emptied again, so no partly taken room is held.
 fn reserve(file: &File, room: u64) -> bool {
     #[cfg(target_os = "linux")]
     {
