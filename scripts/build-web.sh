@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the browser version of cena (issue 19, work in progress) into
+# Builds the browser version of cena (issue 19) into
 # web/dist/, a static folder any static host serves:
 #   index.html, pkg/cena_web.js + pkg/cena_web_bg.wasm, and the demo
 #   (scenes/solar-system.xml with the models and textures it names).
@@ -7,7 +7,9 @@
 # version web/Cargo.lock pins; runs wasm-opt -Oz when a binaryen newer than
 # Debian 12's (108, which breaks the module) is installed. Prints the gzipped
 # .wasm size and fails above 6 MB (issue 19).
-# Not part of CI yet. Then: node web/tests/smoke.mjs (after npm ci in web/tests).
+# CI runs it (.ci/run, with CARGO_TARGET_DIR in a temporary folder it
+# removes afterwards); the page is then tested by crates/cena/tests/browser.rs
+# (after npm ci in web/tests). The target folder defaults to web/target.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 web=$root/web
