@@ -3,7 +3,8 @@
 # them: each command run ROUNDS times (default 15) in one sitting, every
 # binary given alternated with the others (the order reversed every round),
 # each run's wall time from Python's perf_counter around the process, and
-# `cp` of the sphere's file timed in the same rounds.
+# `cp` of the sphere's and the teapot's files timed in the same sitting
+# (the teapot's as a gauge of the hour: the host's speed drifts 2x).
 #
 #   bench/generator.sh [ROUNDS] [BINARY...]
 #
@@ -25,7 +26,10 @@ shared="${CENA_SHARED:-$root/../shared}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cp "$shared/course/teapot.patch" "$work/"
-python3 - "$work" "$rounds" "$@" <<'EOF'
+# Binaries by absolute path: the timing runs in the temporary folder.
+bins=()
+for b in "$@"; do bins+=("$(realpath "$b")"); done
+python3 - "$work" "$rounds" "${bins[@]}" <<'EOF'
 import os, statistics, subprocess, sys, time
 
 work, rounds, bins = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
@@ -62,10 +66,16 @@ for label, args, fresh in rows:
             times[b].append(run([b] + args, fresh))
     print(f"| `{label}` | " + " | ".join(fmt(times[b]) for b in bins) + " |")
     medians[label] = {b: statistics.median(times[b]) for b in bins}
-cp = [run(["cp", "s.3d", "copy.3d"], False) for _ in range(rounds)]
-size = os.path.getsize("s.3d") / 1e6
-print(f"| `cp s.3d copy.3d` ({size:.1f} MB) | " + " | ".join([fmt(cp)] * len(bins)) + " |")
-sphere = medians[rows[-1][0]]
-print("| the sphere against `cp` | " + " | ".join(f"{sphere[b] / statistics.median(cp):.1f}×" for b in bins) + " |")
+def against_cp(name, path, row):
+    # cp of the file the row wrote, in the same sitting: how fast this
+    # hour's host writes that many bytes, beside what the generator took.
+    cp = [run(["cp", path, "copy.3d"], False) for _ in range(rounds)]
+    size = os.path.getsize(path) / 1e6
+    print(f"| `cp {path} copy.3d` ({size:.1f} MB) | " + " | ".join([fmt(cp)] * len(bins)) + " |")
+    ratio = medians[row]
+    print(f"| the {name} against `cp` | " + " | ".join(f"{ratio[b] / statistics.median(cp):.1f}×" for b in bins) + " |")
+
+against_cp("sphere", "s.3d", rows[-1][0])
+against_cp("teapot", "p.3d", rows[0][0])
 print(f"load {os.getloadavg()[0]:.2f}")
 EOF
