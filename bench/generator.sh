@@ -69,7 +69,10 @@ for label, args, fresh in rows:
 def against_cp(name, path, row):
     # cp of the file the row wrote, in the same sitting: how fast this
     # hour's host writes that many bytes, beside what the generator took.
-    cp = [run(["cp", path, "copy.3d"], False) for _ in range(rounds)]
+    # Into a new file (the last copy removed, untimed): over an old one,
+    # ext4 writes the truncated file's data out at close (auto_da_alloc),
+    # which made cp of the teapot's file 3x slower.
+    cp = [run(["cp", path, "copy.3d"], True) for _ in range(rounds)]
     size = os.path.getsize(path) / 1e6
     print(f"| `cp {path} copy.3d` ({size:.1f} MB) | " + " | ".join([fmt(cp)] * len(bins)) + " |")
     ratio = medians[row]
