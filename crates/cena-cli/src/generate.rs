@@ -95,7 +95,6 @@ fn build_limited(args: &[String], layout: UvLayout, limit: Option<u64>) -> anyho
 /// Splits off the output path (the last word) and checks its extension
 /// before any work is done.
 fn split_output(args: &[String]) -> Result<(&[String], PathBuf), UsageError> {
-    let args: &[String] = args;
     let Some((out, rest)) = args.split_last() else {
         return Err(UsageError(
             "expected a primitive, its parameters and an output file (see generator --help)".into(),

@@ -59,11 +59,11 @@ pub fn evaluate(cp: &[[f64; 3]; 16], u: f64, v: f64) -> ([f64; 3], [f64; 3], [f6
     (p, pu, pv)
 }
 
-/// Whether `q` lies in the control points' bounding box widened by a
-/// millionth of its size and of its distance from the origin: far more
-/// than the rounding of a sampled point to `f32`.
-fn near_box(cp: &[[f64; 3]; 16], q: [f64; 3]) -> bool {
-    let (lo, hi) = bounds(cp);
+/// Whether `q` lies in the bounding box `(lo, hi)` of a patch's control
+/// points ([`bounds`]) widened by a millionth of its size and of its
+/// distance from the origin: far more than the rounding of a sampled point
+/// to `f32`.
+fn near_box((lo, hi): ([f64; 3], [f64; 3]), q: [f64; 3]) -> bool {
     let reach = (0..3)
         .map(|k| lo[k].abs().max(hi[k].abs()))
         .fold(0.0, f64::max);
@@ -332,8 +332,8 @@ fn repair_normals(mesh: &mut Mesh, set: &PatchSet, flagged: &[usize], t: u32) {
         // A patch lies in its control points' box (a Bézier surface is in
         // their convex hull), so one whose box, widened well past any
         // rounding, holds none of the points has no vertex at them.
-        let cp = set.control_points(p);
-        if !points.iter().any(|q| near_box(&cp, *q)) {
+        let cp_box = bounds(&set.control_points(p));
+        if !points.iter().any(|q| near_box(cp_box, *q)) {
             continue;
         }
         for (k, v) in patch.iter().enumerate() {

@@ -5,6 +5,7 @@
 
 use std::process::ExitCode;
 
+use cena_cli::generate::{HELP, generate_from_args};
 use cena_cli::{HugePageAllocator, UsageError};
 
 /// The generator's few, large, short-lived buffers get huge pages. Only
@@ -13,7 +14,6 @@ use cena_cli::{HugePageAllocator, UsageError};
 /// which keeps freed blocks for the next one instead of mapping anew.
 #[global_allocator]
 static ALLOCATOR: HugePageAllocator = HugePageAllocator;
-use cena_cli::generate::{HELP, generate_from_args};
 
 fn main() -> ExitCode {
     let mut args = Vec::new();
