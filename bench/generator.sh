@@ -4,7 +4,9 @@
 # binary given alternated with the others (the order reversed every round),
 # each run's wall time from Python's perf_counter around the process, and
 # `cp` of the sphere's and the teapot's files timed in the same sitting
-# (the teapot's as a gauge of the hour: the host's speed drifts 2x).
+# (the teapot's as a gauge of the hour: the host's speed drifts 2x), and
+# the host's steal time for each row (from /proc/stat: the share of the
+# time the guest had work for that the hypervisor gave to others).
 #
 #   bench/generator.sh [ROUNDS] [BINARY...]
 #
@@ -48,23 +50,43 @@ def run(argv, fresh):
     subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
     return (time.perf_counter() - t) * 1e3
 
+def cpu_times():
+    # The machine's CPU counters (user nice system idle iowait irq softirq
+    # steal), or None off Linux.
+    try:
+        with open("/proc/stat") as f:
+            return [int(x) for x in f.readline().split()[1:9]]
+    except (OSError, ValueError):
+        return None
+
+def steal(before, after):
+    # What the hypervisor took while the guest had work: its steal time as
+    # a share of busy time plus steal. On this VM the slow hours are this.
+    if before is None or after is None:
+        return "—"
+    d = [b - a for a, b in zip(before, after)]
+    busy = d[0] + d[1] + d[2] + d[5] + d[6] + d[7]
+    return f"{100 * d[7] / busy:.0f} %" if busy else "—"
+
 def fmt(v):
     v = sorted(v)
     return f"{statistics.median(v):.1f} ms ({v[0]:.1f} – {v[-1]:.1f})"
 
 names = [os.path.basename(b) for b in bins]
 print(f"{rounds} rounds, alternated; load {os.getloadavg()[0]:.2f}")
-print("| command | " + " | ".join(names) + " |")
-print("|---|" + "---:|" * len(bins))
+print("| command | " + " | ".join(names) + " | host steal |")
+print("|---|" + "---:|" * (len(bins) + 1))
+sitting = cpu_times()
 medians = {}
 for label, args, fresh in rows:
     times = {b: [] for b in bins}
+    start = cpu_times()
     for b in bins:
         run([b] + args, fresh)  # warm the page cache and the file
     for r in range(rounds):
         for b in bins if r % 2 == 0 else bins[::-1]:
             times[b].append(run([b] + args, fresh))
-    print(f"| `{label}` | " + " | ".join(fmt(times[b]) for b in bins) + " |")
+    print(f"| `{label}` | " + " | ".join(fmt(times[b]) for b in bins) + f" | {steal(start, cpu_times())} |")
     medians[label] = {b: statistics.median(times[b]) for b in bins}
 def against_cp(name, path, row):
     # cp of the file the row wrote, in the same sitting: how fast this
@@ -72,13 +94,14 @@ def against_cp(name, path, row):
     # Into a new file (the last copy removed, untimed): over an old one,
     # ext4 writes the truncated file's data out at close (auto_da_alloc),
     # which made cp of the teapot's file 3x slower.
+    start = cpu_times()
     cp = [run(["cp", path, "copy.3d"], True) for _ in range(rounds)]
     size = os.path.getsize(path) / 1e6
-    print(f"| `cp {path} copy.3d` ({size:.1f} MB) | " + " | ".join([fmt(cp)] * len(bins)) + " |")
+    print(f"| `cp {path} copy.3d` ({size:.1f} MB) | " + " | ".join([fmt(cp)] * len(bins)) + f" | {steal(start, cpu_times())} |")
     ratio = medians[row]
-    print(f"| the {name} against `cp` | " + " | ".join(f"{ratio[b] / statistics.median(cp):.1f}×" for b in bins) + " |")
+    print(f"| the {name} against `cp` | " + " | ".join(f"{ratio[b] / statistics.median(cp):.1f}×" for b in bins) + " | |")
 
 against_cp("sphere", "s.3d", rows[-1][0])
 against_cp("teapot", "p.3d", rows[0][0])
-print(f"load {os.getloadavg()[0]:.2f}")
+print(f"load {os.getloadavg()[0]:.2f}; host steal over the sitting {steal(sitting, cpu_times())}")
 EOF
