@@ -23,6 +23,10 @@ struct Options {
     layout: UvLayout,
 }
 
+/// The longest the cores spin for a patch command: several times what a
+/// large patch file takes to read and parse.
+const PATCH_WAKE: std::time::Duration = std::time::Duration::from_millis(10);
+
 fn take_options(args: &[String]) -> Result<Options, UsageError> {
     let mut o = Options {
         words: Vec::with_capacity(args.len()),
@@ -133,6 +137,14 @@ pub fn generate(args: &[String], force: bool) -> anyhow::Result<(Mesh, PathBuf)>
     let o = take_options(args)?;
     let force = force || o.force;
     let (params, out) = split_output(&o.words)?;
+    if params.first().is_some_and(|p| p == "patch") {
+        // Its tessellation's threads find their cores awake: reading and
+        // parsing the file before them takes 1–2 ms, waking a halted
+        // virtual core 2–4 (see cena_mesh::threads). Only here: a box or
+        // a sphere is built on one thread first, for longer than the spin
+        // would last, and a spinning core cost the box 4 ms.
+        let _spinners = cena_mesh::threads::wake_cores(PATCH_WAKE);
+    }
     let mesh = build_limited(params, o.layout, (!force).then_some(DEFAULT_VERTEX_LIMIT))?;
     write_model(&out, &mesh)?;
     Ok((mesh, out))

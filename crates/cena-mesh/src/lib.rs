@@ -15,17 +15,10 @@ pub mod patch;
 mod polygon;
 pub mod primitives;
 pub mod shape;
+pub mod threads;
 pub mod weld;
 
 pub use error::MeshError;
 pub use formats::{ModelFormat, read_model, read_model_from, write_model};
 pub use mesh::{Mesh, Primitives, Vertex};
 pub use shape::{DEFAULT_VERTEX_LIMIT, Shape};
-
-/// How many threads the machine runs at once, asked of the system once:
-/// under cgroups every ask reads several files, and the generator asks for
-/// each of its phases.
-pub(crate) fn threads() -> usize {
-    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    *THREADS.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-}

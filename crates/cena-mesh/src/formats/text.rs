@@ -129,7 +129,7 @@ pub(crate) fn format_parallel<T: Sync>(
 
     let block = block.max(1);
     let blocks = items.len().div_ceil(block);
-    let threads = crate::threads().min(8).min(blocks);
+    let threads = crate::threads::count().min(8).min(blocks);
     if threads <= 1 {
         let mut buf = Vec::new();
         for chunk in items.chunks(block) {
@@ -139,6 +139,7 @@ pub(crate) fn format_parallel<T: Sync>(
         }
         return Ok(());
     }
+    crate::threads::workers_start();
     let queue = Queue::new(blocks, threads, schedule);
     let stop = AtomicBool::new(false);
     // Under `Next` workers stall once the hand-over holds two blocks per

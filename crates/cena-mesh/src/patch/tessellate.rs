@@ -220,7 +220,7 @@ fn sample_all(
         );
         patch_strips(p, t, &mut part.strips);
     };
-    let threads = crate::threads().min(count);
+    let threads = crate::threads::count().min(count);
     if threads <= 1 || vertices.len() < PARALLEL_VERTICES {
         let mut all = Sampled::default();
         for (p, v) in vertices.chunks_mut(per).enumerate() {
@@ -243,6 +243,7 @@ fn sample_all(
             done.push((p, part));
         }
     };
+    crate::threads::workers_start();
     let mut parts: Vec<(usize, Sampled)> = std::thread::scope(|s| {
         let others: Vec<_> = (1..threads).map(|_| s.spawn(work)).collect();
         // The calling thread works too.
