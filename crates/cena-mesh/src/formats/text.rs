@@ -113,16 +113,20 @@ impl Queue {
     }
 }
 
-/// Formats `items` in blocks on worker threads and hands each block's bytes
-/// to `sink` in order, so output is identical to a serial run. Writing
-/// overlaps formatting; a block that comes early waits for its turn in
-/// memory (under [`Schedule::Runs`], up to all but the first run's).
+/// Formats `items` in blocks on the machine's threads and hands each
+/// block's bytes to `sink` in order, so output is identical to a serial
+/// run. The calling thread formats too and is the only one to call `sink`:
+/// after each of its blocks it writes every block that is next in order, so
+/// writing overlaps formatting without a third thread taking turns with two
+/// on two cores, and a block is written from the core that made it where it
+/// can be. A block that comes early waits for its turn in memory (under
+/// [`Schedule::Runs`], up to all but the first run's).
 pub(crate) fn format_parallel<T: Sync>(
     items: &[T],
     block: usize,
     schedule: Schedule,
     format: impl Fn(&[T], &mut Vec<u8>) + Sync,
-    mut sink: impl FnMut(&[u8]) -> std::io::Result<()>,
+    sink: impl FnMut(&[u8]) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
     use std::sync::atomic::{AtomicBool, Ordering};
     use std::sync::mpsc;
@@ -130,22 +134,22 @@ pub(crate) fn format_parallel<T: Sync>(
     let block = block.max(1);
     let blocks = items.len().div_ceil(block);
     let threads = crate::threads::count().min(8).min(blocks);
+    let mut order = InOrder::new(sink);
     if threads <= 1 {
-        let mut buf = Vec::new();
-        for chunk in items.chunks(block) {
-            buf.clear();
+        for (i, chunk) in items.chunks(block).enumerate() {
+            let mut buf = order.spare();
             format(chunk, &mut buf);
-            sink(&buf)?;
+            order.put(i, buf);
         }
-        return Ok(());
+        return order.result;
     }
     crate::threads::workers_start();
     let queue = Queue::new(blocks, threads, schedule);
     let stop = AtomicBool::new(false);
-    // Under `Next` workers stall once the hand-over holds two blocks per
-    // thread, so memory stays at a handful of blocks however slow the
-    // sink; under `Runs` the later runs' blocks must wait for the first's,
-    // so they are held whatever their number.
+    // Under `Next` the other threads stall once the hand-over holds two
+    // blocks per thread, so memory stays at a handful of blocks however
+    // slow the sink; under `Runs` the later runs' blocks must wait for the
+    // first's, so they are held whatever their number.
     let bound = match schedule {
         Schedule::Next => 2 * threads,
         Schedule::Runs { .. } => blocks,
@@ -153,23 +157,29 @@ pub(crate) fn format_parallel<T: Sync>(
     let (done_tx, done_rx) = mpsc::sync_channel::<(usize, Vec<u8>)>(bound);
     let (free_tx, free_rx) = mpsc::channel::<Vec<u8>>();
     let free_rx = std::sync::Mutex::new(free_rx);
+    let take_free = || {
+        free_rx
+            .lock()
+            .ok()
+            .and_then(|rx| rx.try_recv().ok())
+            .unwrap_or_default()
+    };
+    let format_block = |i: usize, buf: &mut Vec<u8>| {
+        buf.clear();
+        let end = ((i + 1) * block).min(items.len());
+        format(&items[i * block..end], buf);
+    };
     std::thread::scope(|s| {
-        for thread in 0..threads {
+        for thread in 1..threads {
             let done_tx = done_tx.clone();
-            let (queue, stop, free_rx, format) = (&queue, &stop, &free_rx, &format);
+            let (queue, stop, take_free, format_block) = (&queue, &stop, &take_free, &format_block);
             s.spawn(move || {
                 while let Some(i) = queue.take(thread) {
                     if stop.load(Ordering::Relaxed) {
                         return;
                     }
-                    let mut buf = free_rx
-                        .lock()
-                        .ok()
-                        .and_then(|rx| rx.try_recv().ok())
-                        .unwrap_or_default();
-                    buf.clear();
-                    let end = ((i + 1) * block).min(items.len());
-                    format(&items[i * block..end], &mut buf);
+                    let mut buf = take_free();
+                    format_block(i, &mut buf);
                     if done_tx.send((i, buf)).is_err() {
                         return;
                     }
@@ -177,25 +187,78 @@ pub(crate) fn format_parallel<T: Sync>(
             });
         }
         drop(done_tx);
-        // Blocks arrive out of order; hold early ones until their turn.
-        let mut pending = std::collections::BTreeMap::new();
-        let mut want = 0;
-        let mut result = Ok(());
-        for (i, buf) in done_rx.iter() {
-            pending.insert(i, buf);
-            while let Some(buf) = pending.remove(&want) {
-                if result.is_ok() {
-                    result = sink(&buf);
-                    if result.is_err() {
-                        stop.store(true, Ordering::Relaxed);
-                    }
-                }
-                let _ = free_tx.send(buf);
-                want += 1;
+        order.recycle = Some(free_tx);
+        // This thread's own share, writing what is in order after each.
+        while let Some(i) = queue.take(0) {
+            let mut buf = take_free();
+            format_block(i, &mut buf);
+            order.put(i, buf);
+            for (j, buf) in done_rx.try_iter() {
+                order.put(j, buf);
+            }
+            if order.result.is_err() {
+                stop.store(true, Ordering::Relaxed);
+                break;
             }
         }
-        result
+        for (j, buf) in done_rx.iter() {
+            order.put(j, buf);
+            if order.result.is_err() {
+                stop.store(true, Ordering::Relaxed);
+            }
+        }
+        std::mem::replace(&mut order.result, Ok(()))
     })
+}
+
+/// The blocks formatted so far and the sink they go to, in order: a block
+/// that comes early waits until those before it have been written.
+struct InOrder<F> {
+    sink: F,
+    pending: std::collections::BTreeMap<usize, Vec<u8>>,
+    want: usize,
+    /// The first error from the sink; nothing more is written after it.
+    result: std::io::Result<()>,
+    /// Where written buffers go back for reuse (none: kept here).
+    recycle: Option<std::sync::mpsc::Sender<Vec<u8>>>,
+    spare: Vec<u8>,
+}
+
+impl<F: FnMut(&[u8]) -> std::io::Result<()>> InOrder<F> {
+    fn new(sink: F) -> Self {
+        InOrder {
+            sink,
+            pending: std::collections::BTreeMap::new(),
+            want: 0,
+            result: Ok(()),
+            recycle: None,
+            spare: Vec::new(),
+        }
+    }
+
+    /// An empty buffer, the last one written where there is one.
+    fn spare(&mut self) -> Vec<u8> {
+        let mut buf = std::mem::take(&mut self.spare);
+        buf.clear();
+        buf
+    }
+
+    /// Takes block `i` and writes every block now next in order.
+    fn put(&mut self, i: usize, buf: Vec<u8>) {
+        self.pending.insert(i, buf);
+        while let Some(buf) = self.pending.remove(&self.want) {
+            if self.result.is_ok() {
+                self.result = (self.sink)(&buf);
+            }
+            match &self.recycle {
+                Some(tx) => {
+                    let _ = tx.send(buf);
+                }
+                None => self.spare = buf,
+            }
+            self.want += 1;
+        }
+    }
 }
 
 #[cfg(test)]
@@ -238,6 +301,31 @@ mod tests {
             .unwrap();
             let want: String = items.iter().map(|v| format!("{v},")).collect();
             assert_eq!(String::from_utf8(got).unwrap(), want, "{schedule:?}");
+        }
+    }
+
+    #[test]
+    fn a_failing_sink_ends_the_writing_with_its_error() {
+        let items: Vec<u32> = (0..5_000).collect();
+        for schedule in [Schedule::Next, Schedule::Runs { over: 40 }] {
+            let mut calls = 0;
+            let result = format_parallel(
+                &items,
+                97,
+                schedule,
+                |c, out| out.extend(c.iter().map(|&v| v as u8)),
+                |_| {
+                    calls += 1;
+                    if calls == 3 {
+                        Err(std::io::Error::other("disk full"))
+                    } else {
+                        Ok(())
+                    }
+                },
+            );
+            let err = result.expect_err("the sink's error comes back");
+            assert_eq!(err.to_string(), "disk full", "{schedule:?}");
+            assert_eq!(calls, 3, "nothing written after the error ({schedule:?})");
         }
     }
 
