@@ -33,7 +33,6 @@ fn format_lines(vs: &[Vertex], out: &mut Vec<u8>) {
 }
 
 fn format_faces(tris: &[[u32; 3]], out: &mut Vec<u8>) {
-    let mut b = itoa::Buffer::new();
     for t in tris {
         out.push(b'f');
         for &i in t {
@@ -42,7 +41,7 @@ fn format_faces(tris: &[[u32; 3]], out: &mut Vec<u8>) {
                 if k > 0 {
                     out.push(b'/');
                 }
-                push_u32(out, i + 1, &mut b);
+                push_u32(out, i + 1);
             }
         }
         out.push(b'\n');

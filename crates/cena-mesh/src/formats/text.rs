@@ -1,6 +1,6 @@
 //! Number formatting for the text formats: shortest round-trip floats
 //! (zmij, and ryu from 1e13 up) without a redundant `.0`, and integers
-//! through `itoa`, both appended to a byte buffer so no `fmt` machinery
+//! through `itoap`, both appended to a byte buffer so no `fmt` machinery
 //! runs per number.
 
 /// Appends the shortest text that reads back as exactly `v`.
@@ -17,9 +17,12 @@ pub(crate) fn push_f32(out: &mut Vec<u8>, v: f32, buf: &mut ryu::Buffer) {
     out.extend_from_slice(s);
 }
 
+/// Appends `v` in decimal, written in place: through a buffer of its own
+/// (`itoa`) every index was also a `memcpy` call of its length, and the
+/// teapot's strip text took 6.5 ms on one core against 4.1 this way.
 #[inline]
-pub(crate) fn push_u32(out: &mut Vec<u8>, v: u32, buf: &mut itoa::Buffer) {
-    out.extend_from_slice(buf.format(v).as_bytes());
+pub(crate) fn push_u32(out: &mut Vec<u8>, v: u32) {
+    itoap::write_to_vec(out, v);
 }
 
 /// Below this magnitude zmij writes exactly ryu's text for every f32, and

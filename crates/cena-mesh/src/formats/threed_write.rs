@@ -68,13 +68,12 @@ fn format_vertices(first: usize, vs: &[Vertex], period: Option<usize>, out: &mut
 }
 
 fn format_strips(strips: &[Vec<u32>], out: &mut Vec<u8>) {
-    let mut b = itoa::Buffer::new();
     for s in strips {
         for (k, &i) in s.iter().enumerate() {
             if k > 0 {
                 out.push(b' ');
             }
-            push_u32(out, i, &mut b);
+            push_u32(out, i);
         }
         out.push(b'\n');
     }
