@@ -131,20 +131,32 @@ fn split_output(args: &[String]) -> Result<(&[String], PathBuf), UsageError> {
     }
 }
 
+/// For a process that runs one generator command and exits (the
+/// `generator` binary, `cena generate`): before a patch command, keeps the
+/// other cores spinning until its tessellation's threads start, so they
+/// find their cores awake (reading and parsing the file before them takes
+/// 1–2 ms, waking a halted virtual core 2–4; see `cena_mesh::threads`).
+/// Only for patches: a box or a sphere is built on one thread first, for
+/// longer than the spin lasts, and a spinning core beside it cost the box
+/// 4 ms. Not for a process that makes many models or does other work (the
+/// viewer, `cena conformance`): there the spin would only take cores.
+pub fn wake_cores_for(args: &[String]) {
+    let Ok(o) = take_options(args) else { return };
+    if o.words
+        .first()
+        .is_some_and(|w| cena_kit::is_patch_primitive(w))
+    {
+        // Detached: the spinners stop on their own.
+        drop(cena_mesh::threads::wake_cores(PATCH_WAKE));
+    }
+}
+
 /// Generates the model the words ask for and writes it; returns the mesh
 /// and the path written (`force` lifts the vertex limit, as `--force` does).
 pub fn generate(args: &[String], force: bool) -> anyhow::Result<(Mesh, PathBuf)> {
     let o = take_options(args)?;
     let force = force || o.force;
     let (params, out) = split_output(&o.words)?;
-    if params.first().is_some_and(|p| p == "patch") {
-        // Its tessellation's threads find their cores awake: reading and
-        // parsing the file before them takes 1–2 ms, waking a halted
-        // virtual core 2–4 (see cena_mesh::threads). Only here: a box or
-        // a sphere is built on one thread first, for longer than the spin
-        // would last, and a spinning core cost the box 4 ms.
-        let _spinners = cena_mesh::threads::wake_cores(PATCH_WAKE);
-    }
     let mesh = build_limited(params, o.layout, (!force).then_some(DEFAULT_VERTEX_LIMIT))?;
     write_model(&out, &mesh)?;
     Ok((mesh, out))

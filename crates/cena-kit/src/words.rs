@@ -155,6 +155,15 @@ fn arity(primitive: &str, usage: &str, got: usize, expected: &[usize]) -> WordsE
     ))
 }
 
+/// Whether `name` is a primitive made from a patch file (`patch`, or its
+/// other name `bezier`, in any case): the one whose building starts
+/// threads after reading a file (see `cena_mesh::threads::wake_cores`).
+pub fn is_patch_primitive(name: &str) -> bool {
+    ["patch", "bezier"]
+        .iter()
+        .any(|p| name.eq_ignore_ascii_case(p))
+}
+
 /// Parses `primitive params...` (no output file) into a [`Shape`]. For
 /// `patch`/`bezier` the patch file is read here, from `source` (the disk,
 /// or the files dropped on a web page); its errors name the file, line and
@@ -315,4 +324,19 @@ pub fn build_mesh(
         }
         other => WordsError::Mesh(other),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn patch_primitives_are_known_by_either_name_in_any_case() {
+        for name in ["patch", "bezier", "Patch", "BEZIER"] {
+            assert!(is_patch_primitive(name), "{name}");
+        }
+        for name in ["sphere", "patches", "teapot", ""] {
+            assert!(!is_patch_primitive(name), "{name}");
+        }
+    }
 }

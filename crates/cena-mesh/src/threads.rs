@@ -24,7 +24,7 @@ pub(crate) fn count() -> usize {
 /// Set when the first worker threads are about to start: the spinners stop.
 static WORKERS_START: AtomicBool = AtomicBool::new(false);
 
-/// The most cores woken: the most threads a phase here uses.
+/// The most cores woken: as many threads as the text writers use.
 const MOST: usize = 8;
 
 /// Spins on every core but the caller's (up to [`MOST`] in all), each until
@@ -42,9 +42,10 @@ pub fn wake_cores(for_at_most: Duration) -> Vec<JoinHandle<()>> {
         // No threads, and no clock for `Instant` either.
         return Vec::new();
     }
-    let until = Instant::now() + for_at_most;
+    // No deadline where it would overflow: then until workers start.
+    let until = Instant::now().checked_add(for_at_most);
     let spin = move || {
-        while !WORKERS_START.load(Ordering::Relaxed) && Instant::now() < until {
+        while !WORKERS_START.load(Ordering::Relaxed) && until.is_none_or(|u| Instant::now() < u) {
             std::hint::spin_loop();
         }
     };

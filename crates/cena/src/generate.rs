@@ -37,6 +37,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(layout) = args.uv {
         words.extend(["--uv".to_string(), layout.name().to_string()]);
     }
+    cena_cli::generate::wake_cores_for(&words);
     let (mesh, out) = generate(&words, args.force)?;
     println!("{}", summary(&out, &mesh));
     Ok(())

@@ -42,8 +42,9 @@ pub(crate) enum Schedule {
     /// ones, end the last run), and then blocks from the end of the longest
     /// run left. A thread then formats lines in order, so what it remembers
     /// of the lines before (a [`super::column_cache::ColumnCache`]'s ring)
-    /// keeps paying; the first thread finishes first and helps the last,
-    /// while the writer catches up with the runs after the first.
+    /// keeps paying; the first run's thread, which also writes, writes
+    /// the later runs' waiting blocks once its own run is done, then helps
+    /// the last.
     Runs {
         /// How many of the blocks, from the first, the runs share out.
         over: usize,
@@ -131,9 +132,6 @@ pub(crate) fn format_parallel<T: Sync>(
     format: impl Fn(&[T], &mut Vec<u8>) + Sync,
     sink: impl FnMut(&[u8]) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
-    use std::sync::atomic::{AtomicBool, Ordering};
-    use std::sync::mpsc;
-
     let block = block.max(1);
     let blocks = items.len().div_ceil(block);
     let threads = crate::threads::count().min(8).min(blocks);
@@ -143,9 +141,32 @@ pub(crate) fn format_parallel<T: Sync>(
             let mut buf = order.spare();
             format(chunk, &mut buf);
             order.put(i, buf);
+            if order.result.is_err() {
+                break;
+            }
         }
         return order.result;
     }
+    let format_block = |i: usize, buf: &mut Vec<u8>| {
+        buf.clear();
+        let end = ((i + 1) * block).min(items.len());
+        format(&items[i * block..end], buf);
+    };
+    on_threads(blocks, threads, schedule, format_block, order)
+}
+
+/// [`format_parallel`] of `blocks` blocks on `threads` threads, the
+/// calling one included.
+fn on_threads<F: FnMut(&[u8]) -> std::io::Result<()>>(
+    blocks: usize,
+    threads: usize,
+    schedule: Schedule,
+    format_block: impl Fn(usize, &mut Vec<u8>) + Sync,
+    mut order: InOrder<F>,
+) -> std::io::Result<()> {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::mpsc;
+
     crate::threads::workers_start();
     let queue = Queue::new(blocks, threads, schedule);
     let stop = AtomicBool::new(false);
@@ -167,12 +188,11 @@ pub(crate) fn format_parallel<T: Sync>(
             .and_then(|rx| rx.try_recv().ok())
             .unwrap_or_default()
     };
-    let format_block = |i: usize, buf: &mut Vec<u8>| {
-        buf.clear();
-        let end = ((i + 1) * block).min(items.len());
-        format(&items[i * block..end], buf);
-    };
     std::thread::scope(|s| {
+        // Owned here, so that a panic on this thread drops it and the
+        // others, stalled on a full hand-over, see it gone and stop:
+        // otherwise the scope would wait for them for ever.
+        let done_rx = done_rx;
         for thread in 1..threads {
             let done_tx = done_tx.clone();
             let (queue, stop, take_free, format_block) = (&queue, &stop, &take_free, &format_block);
@@ -196,13 +216,13 @@ pub(crate) fn format_parallel<T: Sync>(
             let mut buf = take_free();
             format_block(i, &mut buf);
             order.put(i, buf);
-            for (j, buf) in done_rx.try_iter() {
-                order.put(j, buf);
-            }
+            done_rx.try_iter().for_each(|(j, buf)| order.put(j, buf));
             if order.result.is_err() {
-                stop.store(true, Ordering::Relaxed);
                 break;
             }
+        }
+        if order.result.is_err() {
+            stop.store(true, Ordering::Relaxed);
         }
         for (j, buf) in done_rx.iter() {
             order.put(j, buf);
@@ -210,7 +230,7 @@ pub(crate) fn format_parallel<T: Sync>(
                 stop.store(true, Ordering::Relaxed);
             }
         }
-        std::mem::replace(&mut order.result, Ok(()))
+        order.result
     })
 }
 
@@ -330,6 +350,40 @@ mod tests {
             assert_eq!(err.to_string(), "disk full", "{schedule:?}");
             assert_eq!(calls, 3, "nothing written after the error ({schedule:?})");
         }
+    }
+
+    #[test]
+    fn a_panic_on_the_calling_thread_ends_the_call_instead_of_hanging() {
+        thread_local! {
+            static CALLER: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+        }
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            CALLER.set(true);
+            let items: Vec<u32> = (0..100_000).collect();
+            let calls = std::sync::atomic::AtomicUsize::new(0);
+            let result = std::panic::catch_unwind(|| {
+                format_parallel(
+                    &items,
+                    97,
+                    Schedule::Next,
+                    |c, out| {
+                        // The others fill the hand-over meanwhile.
+                        let n = calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        if CALLER.get() && n > 20 {
+                            panic!("formatting failed");
+                        }
+                        out.extend(c.iter().map(|&v| v as u8));
+                    },
+                    |_| Ok(()),
+                )
+            });
+            let _ = tx.send(result.is_err());
+        });
+        let panicked = rx
+            .recv_timeout(std::time::Duration::from_secs(60))
+            .expect("the call ended within a minute");
+        assert!(panicked, "the panic came back to the caller");
     }
 
     #[test]

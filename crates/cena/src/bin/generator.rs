@@ -44,6 +44,7 @@ fn main() -> ExitCode {
         }
         _ => {}
     }
+    cena_cli::generate::wake_cores_for(&args);
     let force = args.iter().any(|a| a == "--force");
     cena_cli::exit_code(generate_from_args(&args, force).map(|_| ()))
 }
