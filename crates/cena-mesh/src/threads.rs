@@ -1,10 +1,11 @@
 //! The machine's threads: how many there are, and their cores woken before
 //! the work that needs them.
 //!
-//! On a virtual machine an idle core is halted, and waking it is the
-//! host's business: here a thread started on an idle core began its work
-//! 2–4 ms after the call, a quarter of the teapot's whole tessellation,
-//! while the other thread did it alone. A core that is busy when the thread
+//! On a virtual machine whose guest halts an idle core at once (this
+//! one's `haltpoll` does), waking it is the host's business: here a thread
+//! started on an idle core began its work 1.7–4.2 ms after the call in 6
+//! of 8 runs, a quarter of the teapot's whole tessellation, while the
+//! other thread did it alone. A core that is busy when the thread
 //! arrives takes it at once. [`wake_cores`] keeps the other cores busy
 //! (spinning) from the start of a command until its first worker threads
 //! start, or for a bounded time, whichever comes first.
