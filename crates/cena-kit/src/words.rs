@@ -285,7 +285,7 @@ pub fn parse_shape(source: &dyn Source, args: &[String]) -> Result<Shape, WordsE
                 slices: count(prim, "SLICES", &p[2], 3)?,
             }
         }
-        "patch" | "bezier" => {
+        name if is_patch_primitive(name) => {
             if n != 2 {
                 return Err(arity(prim, "FILE.patch TESSELLATION", n, &[2]));
             }

@@ -25,8 +25,9 @@ pub(crate) fn count() -> usize {
 /// Set when the first worker threads are about to start: the spinners stop.
 static WORKERS_START: AtomicBool = AtomicBool::new(false);
 
-/// The most cores woken: as many threads as the text writers use.
-const MOST: usize = 8;
+/// The most threads a text writer uses (`formats/text.rs`), and so the
+/// most cores woken for one.
+pub(crate) const MOST: usize = 8;
 
 /// Spins on every core but the caller's (up to [`MOST`] in all), each until
 /// this crate's first worker threads start or `for_at_most` has passed.

@@ -134,7 +134,9 @@ pub(crate) fn format_parallel<T: Sync>(
 ) -> std::io::Result<()> {
     let block = block.max(1);
     let blocks = items.len().div_ceil(block);
-    let threads = crate::threads::count().min(8).min(blocks);
+    let threads = crate::threads::count()
+        .min(crate::threads::MOST)
+        .min(blocks);
     let mut order = InOrder::new(sink);
     if threads <= 1 {
         for (i, chunk) in items.chunks(block).enumerate() {
@@ -218,11 +220,9 @@ fn on_threads<F: FnMut(&[u8]) -> std::io::Result<()>>(
             order.put(i, buf);
             done_rx.try_iter().for_each(|(j, buf)| order.put(j, buf));
             if order.result.is_err() {
+                stop.store(true, Ordering::Relaxed);
                 break;
             }
-        }
-        if order.result.is_err() {
-            stop.store(true, Ordering::Relaxed);
         }
         for (j, buf) in done_rx.iter() {
             order.put(j, buf);
