@@ -49,22 +49,49 @@ pub(crate) enum Schedule {
         /// How many of the blocks, from the first, the runs share out.
         over: usize,
     },
+    /// Block `i` of the first `over` to thread `i % threads`, in order,
+    /// then the rest in order to whichever thread is free. Where every
+    /// `threads` consecutive blocks are one period of equal grids, each
+    /// thread formats the same part of every grid, so its ring has that
+    /// part's last lines, as under `Runs`; yet the text is written as it
+    /// comes, in a few recycled buffers, instead of waiting in fresh
+    /// memory (the cost that varies most on a virtual machine whose free
+    /// memory goes back to its host). A thread more than [`AHEAD`] blocks
+    /// ahead of the one furthest behind takes that one's next block
+    /// instead of its own, so a stalled core holds the others up little.
+    Dealt {
+        /// How many of the blocks, from the first, are dealt.
+        over: usize,
+    },
 }
+
+/// How far, in blocks, a thread under [`Schedule::Dealt`] may be ahead of
+/// the next block not yet taken before it helps with that one.
+const AHEAD: usize = 4;
 
 /// Blocks `[front, back)` not yet taken.
 type Span = (usize, usize);
 
-/// The blocks not yet taken: of each run, and of the blocks after the runs
-/// (the cheap ones), taken last, in order.
+/// The blocks not yet taken, by schedule.
+enum Taken {
+    /// Of each run (one run for `Next`), and of the blocks after the runs
+    /// (the cheap ones), taken last, in order.
+    Runs(Vec<Span>, Span),
+    /// Each thread's next dealt block (`over` when none is left), the
+    /// number dealt, and the blocks after them.
+    Dealt(Vec<usize>, usize, Span),
+}
+
+/// The blocks not yet taken, shared by the threads.
 struct Queue {
-    taken: std::sync::Mutex<(Vec<Span>, Span)>,
+    taken: std::sync::Mutex<Taken>,
     shared: bool,
 }
 
 impl Queue {
     fn new(blocks: usize, threads: usize, schedule: Schedule) -> Self {
-        let (runs, rest) = match schedule {
-            Schedule::Next => (vec![(0, blocks)], (blocks, blocks)),
+        let taken = match schedule {
+            Schedule::Next => Taken::Runs(vec![(0, blocks)], (blocks, blocks)),
             Schedule::Runs { over } => {
                 // Weights 1 to 1.35 from the first run to the last.
                 let over = over.min(blocks);
@@ -78,43 +105,73 @@ impl Queue {
                         (front, (over as f64 * at / total).round() as usize)
                     })
                     .collect();
-                (runs, (over, blocks))
+                Taken::Runs(runs, (over, blocks))
+            }
+            Schedule::Dealt { over } => {
+                let over = over.min(blocks);
+                let next = (0..threads).map(|t| t.min(over)).collect();
+                Taken::Dealt(next, over, (over, blocks))
             }
         };
         Queue {
-            taken: std::sync::Mutex::new((runs, rest)),
+            taken: std::sync::Mutex::new(taken),
             shared: schedule == Schedule::Next,
         }
     }
 
-    /// The next block for `thread`: the front of its own run, else the
-    /// back of the longest run left, else the front of the blocks after
-    /// the runs. Those go last so that both threads end on them, in order,
-    /// and the writer has little left when the last is done.
+    /// The next block for `thread`: see [`Schedule`]; `None` when every
+    /// block is taken.
     fn take(&self, thread: usize) -> Option<usize> {
         let mut taken = self
             .taken
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
-        let (runs, rest) = &mut *taken;
-        let own = if self.shared { 0 } else { thread };
-        if let Some(run) = runs.get_mut(own)
-            && run.0 < run.1
-        {
-            run.0 += 1;
-            return Some(run.0 - 1);
+        match &mut *taken {
+            Taken::Runs(runs, rest) => {
+                let own = if self.shared { 0 } else { thread };
+                take_from_runs(runs, own).or_else(|| take_front(rest))
+            }
+            Taken::Dealt(next, over, rest) => {
+                let threads = next.len();
+                let behind = (0..threads).min_by_key(|&t| next[t])?;
+                if next[behind] >= *over {
+                    return take_front(rest);
+                }
+                let own = thread % threads;
+                let t = if next[own] < *over && next[own] <= next[behind] + AHEAD {
+                    own
+                } else {
+                    behind
+                };
+                let i = next[t];
+                next[t] = (i + threads).min(*over);
+                Some(i)
+            }
         }
-        if let Some(run) = runs.iter_mut().max_by_key(|r| r.1 - r.0)
-            && run.0 < run.1
-        {
-            run.1 -= 1;
-            return Some(run.1);
-        }
-        (rest.0 < rest.1).then(|| {
-            rest.0 += 1;
-            rest.0 - 1
-        })
     }
+}
+
+/// The front of `own`'s run, else the back of the longest run left.
+fn take_from_runs(runs: &mut [Span], own: usize) -> Option<usize> {
+    if let Some(run) = runs.get_mut(own)
+        && run.0 < run.1
+    {
+        run.0 += 1;
+        return Some(run.0 - 1);
+    }
+    let run = runs.iter_mut().max_by_key(|r| r.1 - r.0)?;
+    (run.0 < run.1).then(|| {
+        run.1 -= 1;
+        run.1
+    })
+}
+
+/// The front of `span`, taken.
+fn take_front(span: &mut Span) -> Option<usize> {
+    (span.0 < span.1).then(|| {
+        span.0 += 1;
+        span.0 - 1
+    })
 }
 
 /// Formats `items` in blocks on the machine's threads and hands each
@@ -177,7 +234,7 @@ fn on_threads<F: FnMut(&[u8]) -> std::io::Result<()>>(
     // slow the sink; under `Runs` the later runs' blocks must wait for the
     // first's, so they are held whatever their number.
     let bound = match schedule {
-        Schedule::Next => 2 * threads,
+        Schedule::Next | Schedule::Dealt { .. } => 2 * threads,
         Schedule::Runs { .. } => blocks,
     };
     let (done_tx, done_rx) = mpsc::sync_channel::<(usize, Vec<u8>)>(bound);
@@ -306,7 +363,11 @@ mod tests {
     #[test]
     fn parallel_formatting_keeps_order() {
         let items: Vec<u32> = (0..10_000).collect();
-        for schedule in [Schedule::Next, Schedule::Runs { over: 60 }] {
+        for schedule in [
+            Schedule::Next,
+            Schedule::Runs { over: 60 },
+            Schedule::Dealt { over: 60 },
+        ] {
             let mut got = Vec::new();
             format_parallel(
                 &items,
@@ -330,7 +391,11 @@ mod tests {
     #[test]
     fn a_failing_sink_ends_the_writing_with_its_error() {
         let items: Vec<u32> = (0..5_000).collect();
-        for schedule in [Schedule::Next, Schedule::Runs { over: 40 }] {
+        for schedule in [
+            Schedule::Next,
+            Schedule::Runs { over: 40 },
+            Schedule::Dealt { over: 40 },
+        ] {
             let mut calls = 0;
             let result = format_parallel(
                 &items,
@@ -413,5 +478,28 @@ mod tests {
             [next.take(1), next.take(0), next.take(1), next.take(0)],
             [Some(0), Some(1), Some(2), None]
         );
+    }
+
+    #[test]
+    fn dealt_blocks_go_round_and_a_thread_far_ahead_helps_the_one_behind() {
+        // 12 blocks dealt to 2 threads, 3 more after them.
+        let q = Queue::new(15, 2, Schedule::Dealt { over: 12 });
+        assert_eq!(
+            [q.take(0), q.take(1), q.take(0)],
+            [Some(0), Some(1), Some(2)]
+        );
+        // Thread 1 stalls on block 1: thread 0 goes on with its own while
+        // it is at most AHEAD blocks past the next one not taken (3)...
+        assert_eq!([q.take(0), q.take(0)], [Some(4), Some(6)]);
+        // ...then takes thread 1's next instead.
+        assert_eq!(q.take(0), Some(3), "8 is more than AHEAD past 3");
+        assert_eq!(q.take(0), Some(8));
+        // Thread 1 comes back to its own next one.
+        assert_eq!([q.take(1), q.take(1)], [Some(5), Some(7)]);
+        let rest: Vec<usize> = std::iter::from_fn(|| q.take(1)).collect();
+        // Its own first (9, 11), then the one thread 0 left (10), then
+        // the blocks after the dealt ones, in order.
+        assert_eq!(rest, [9, 11, 10, 12, 13, 14]);
+        assert_eq!(q.take(0), None);
     }
 }

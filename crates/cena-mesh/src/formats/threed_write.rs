@@ -19,6 +19,11 @@ const BLOCK: usize = 16 * 1024;
 /// this size); larger meshes take blocks as they come.
 const RUNS_UP_TO: usize = 1 << 20;
 
+/// The fewest lines a thread's part of a period may have for the parts to
+/// be dealt ([`Schedule::Dealt`]): below it a block costs too little next
+/// to handing it over, and runs of blocks do better.
+const DEALT_PART: usize = 2048;
+
 /// Each group's table has `2 << bits` slots of 24 bytes (192, 192 and
 /// 48 KiB: together they stay in a core's cache).
 const TABLE_BITS: [u32; 3] = [12, 12, 10];
@@ -106,21 +111,14 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
     writeln!(w, "{}\n{}", mesh.vertices.len(), strips.len())?;
     let indices: usize = strips.iter().map(Vec::len).sum();
     let per_block = (BLOCK * strips.len() / indices.max(1)).max(1);
+    let period = grid_period(&mesh.vertices);
+    let (vertex_parts, schedule) = vertex_blocks(&mesh.vertices, period);
     // One run over both sections, so a thread done with the last vertex
     // block starts on the strips instead of waiting for the other's.
-    let parts: Vec<Part<'_>> = (mesh.vertices.chunks(BLOCK).enumerate())
-        .map(|(b, vs)| Part::Vertices(b * BLOCK, vs))
+    let parts: Vec<Part<'_>> = vertex_parts
+        .into_iter()
         .chain(strips.chunks(per_block).map(Part::Strips))
         .collect();
-    let period = grid_period(&mesh.vertices);
-    // Runs pay only where the ring remembers the lines before.
-    let schedule = if period.is_some() && mesh.vertices.len() <= RUNS_UP_TO {
-        Schedule::Runs {
-            over: mesh.vertices.len().div_ceil(BLOCK),
-        }
-    } else {
-        Schedule::Next
-    };
     format_parallel(
         &parts,
         1,
@@ -135,6 +133,38 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
         },
         |b| w.write_all(b),
     )
+}
+
+/// The vertex lines' blocks, and how the threads share them out: a
+/// period long enough is cut into one part a thread and dealt, so each
+/// thread's ring follows its own part of every grid
+/// ([`Schedule::Dealt`]); a shorter one has each thread take a run of
+/// blocks ([`Schedule::Runs`]); no period, blocks as they come.
+fn vertex_blocks(vs: &[Vertex], period: Option<usize>) -> (Vec<Part<'_>>, Schedule) {
+    let threads = crate::threads::count().min(crate::threads::MOST);
+    let blocks = |size: usize| -> Vec<Part<'_>> {
+        (vs.chunks(size).enumerate())
+            .map(|(b, chunk)| Part::Vertices(b * size, chunk))
+            .collect()
+    };
+    match period {
+        Some(p) if threads > 1 && p / threads >= DEALT_PART => {
+            // Part `j` ends a `threads`-th of a period after part `j - 1`.
+            let cut = |j: usize| (j / threads * p + p * (j % threads) / threads).min(vs.len());
+            let parts: Vec<Part<'_>> = (1..)
+                .map(|j| (cut(j - 1), cut(j)))
+                .take_while(|&(a, _)| a < vs.len())
+                .map(|(a, b)| Part::Vertices(a, &vs[a..b]))
+                .collect();
+            let over = parts.len();
+            (parts, Schedule::Dealt { over })
+        }
+        Some(_) if vs.len() <= RUNS_UP_TO => {
+            let over = vs.len().div_ceil(BLOCK);
+            (blocks(BLOCK), Schedule::Runs { over })
+        }
+        _ => (blocks(BLOCK), Schedule::Next),
+    }
 }
 
 /// A block of the file's text: vertex lines (with the index of the first)
