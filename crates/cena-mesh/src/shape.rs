@@ -340,22 +340,7 @@ impl Shape {
             Shape::Patch {
                 ref patches,
                 tessellation,
-            } => {
-                let mut mesh = patch::tessellate(patches, tessellation);
-                if layout == UvLayout::Course {
-                    course_patch_uv(&mut mesh);
-                }
-                mesh
-            }
+            } => patch::tessellate_with(patches, tessellation, layout),
         }
-    }
-}
-
-/// The course's patch layout from cena's `(s, t) = (u, v)`: turned half a
-/// turn, `(1 − u, 1 − v)`, as the course's reference (test 4_6's teapot)
-/// shows.
-fn course_patch_uv(mesh: &mut Mesh) {
-    for v in &mut mesh.vertices {
-        v.uv = [1.0 - v.uv[0], 1.0 - v.uv[1]];
     }
 }

@@ -2,10 +2,11 @@
 //! their tessellation into strips with exact normals.
 
 mod parse;
+mod sample;
 mod tessellate;
 
 pub use parse::{parse_patch_file, parse_patch_file_from, parse_patch_str};
-pub use tessellate::{evaluate, tessellate};
+pub use tessellate::{evaluate, tessellate, tessellate_with};
 
 /// Patches as the file gives them: each a 4×4 grid of indices, row-major,
 /// into one shared list of control points.

@@ -7,6 +7,8 @@
 //! up instead of in one patch's direction.
 
 use super::PatchSet;
+use super::sample::sample_patch;
+use crate::primitives::UvLayout;
 use crate::primitives::{Diagonal, grid_strips, index};
 use crate::{Mesh, Primitives, Vertex};
 
@@ -24,7 +26,7 @@ fn basis(t: f64) -> ([f64; 4], [f64; 4]) {
     )
 }
 
-fn axpy(acc: &mut [f64; 3], a: f64, p: [f64; 3]) {
+pub(super) fn axpy(acc: &mut [f64; 3], a: f64, p: [f64; 3]) {
     for k in 0..3 {
         acc[k] += a * p[k];
     }
@@ -88,66 +90,9 @@ fn diagonal(lo: [f64; 3], hi: [f64; 3]) -> f64 {
 }
 
 /// The diagonal of the control points' bounding box.
-fn patch_size(cp: &[[f64; 3]; 16]) -> f64 {
+pub(super) fn patch_size(cp: &[[f64; 3]; 16]) -> f64 {
     let (lo, hi) = bounds(cp);
     diagonal(lo, hi)
-}
-
-/// Samples one patch on a `(t+1)²` grid into `out`, whose first vertex is
-/// the mesh's vertex `base`, and adds the mesh indices of the vertices
-/// whose normal is degenerate to `flagged`.
-fn sample_patch(
-    cp: &[[f64; 3]; 16],
-    t: u32,
-    bases: &[([f64; 4], [f64; 4])],
-    out: &mut [Vertex],
-    base: usize,
-    flagged: &mut Vec<usize>,
-) {
-    let n = t as usize + 1;
-    debug_assert!(out.len() == n * n);
-    // The degeneracy test is relative to the patch's size, not to the
-    // derivatives': where a row of control points collapses to one point,
-    // rounding leaves a derivative of ~1e-16 instead of 0, and its cross
-    // product with the other points any way round the tip.
-    let size = patch_size(cp);
-    let tiny = 1e-10 * size * size;
-    // Curves along u of each control row, and their u-derivatives.
-    let mut q = vec![[[0.0f64; 3]; 4]; n];
-    let mut qu = vec![[[0.0f64; 3]; 4]; n];
-    for (iu, (b, d)) in bases.iter().enumerate() {
-        for i in 0..4 {
-            for j in 0..4 {
-                axpy(&mut q[iu][i], b[j], cp[4 * i + j]);
-                axpy(&mut qu[iu][i], d[j], cp[4 * i + j]);
-            }
-        }
-    }
-    let uv: Vec<f32> = (0..n).map(|i| (i as f64 / f64::from(t)) as f32).collect();
-    for (iv, ((bv, dv), row)) in bases.iter().zip(out.chunks_exact_mut(n)).enumerate() {
-        for (iu, vertex) in row.iter_mut().enumerate() {
-            let (mut p, mut pu, mut pv) = ([0.0; 3], [0.0; 3], [0.0; 3]);
-            for i in 0..4 {
-                axpy(&mut p, bv[i], q[iu][i]);
-                axpy(&mut pu, bv[i], qu[iu][i]);
-                axpy(&mut pv, dv[i], q[iu][i]);
-            }
-            let nrm = cross(pu, pv);
-            let l = len(nrm);
-            let degenerate = l.is_nan() || l <= tiny || l <= 1e-9 * len(pu) * len(pv);
-            let unit = if degenerate {
-                flagged.push(base + iv * n + iu);
-                [0.0; 3]
-            } else {
-                [nrm[0] / l, nrm[1] / l, nrm[2] / l]
-            };
-            *vertex = Vertex::new(
-                [p[0] as f32, p[1] as f32, p[2] as f32],
-                [unit[0] as f32, unit[1] as f32, unit[2] as f32],
-                [uv[iu], uv[iv]],
-            );
-        }
-    }
 }
 
 /// Below this many vertices one thread samples every patch: starting a
@@ -205,6 +150,7 @@ fn sample_all(
     set: &PatchSet,
     t: u32,
     bases: &[([f64; 4], [f64; 4])],
+    uv: &[f32],
     vertices: &mut [Vertex],
 ) -> Sampled {
     let per = (t as usize + 1).pow(2);
@@ -214,6 +160,7 @@ fn sample_all(
             &set.control_points(p),
             t,
             bases,
+            uv,
             v,
             p * per,
             &mut part.flagged,
@@ -267,16 +214,34 @@ fn sample_all(
 /// strips per patch, UV = the patch's (u, v), triangles wound so that they
 /// are counter-clockwise seen from the side ∂B/∂u × ∂B/∂v points to.
 pub fn tessellate(set: &PatchSet, t: u32) -> Mesh {
+    tessellate_with(set, t, UvLayout::Project2021)
+}
+
+/// [`tessellate`] with the texture coordinates of `layout`: under
+/// [`UvLayout::Course`], `(1 − u, 1 − v)`. Made as each vertex is sampled,
+/// on the sampling threads: turned afterwards on one thread, the pass over
+/// every vertex took ~2 ms of the teapot's run at 100 with the other core
+/// idle.
+pub fn tessellate_with(set: &PatchSet, t: u32, layout: UvLayout) -> Mesh {
     let n = t as usize + 1;
     let bases: Vec<_> = (0..=t)
         .map(|i| basis(f64::from(i) / f64::from(t)))
+        .collect();
+    let uv: Vec<f32> = (0..n)
+        .map(|i| {
+            let u = (i as f64 / f64::from(t)) as f32;
+            match layout {
+                UvLayout::Course => 1.0 - u,
+                UvLayout::Project2021 => u,
+            }
+        })
         .collect();
     let total = set.patches.len() * n * n;
     // Zeroed by the allocator (fresh pages are zero already), not written
     // here: every vertex is sampled on the sampling threads, which then
     // take the first touch of each page instead of this thread alone.
     let mut vertices: Vec<Vertex> = bytemuck::zeroed_vec(total);
-    let Sampled { strips, flagged } = sample_all(set, t, &bases, &mut vertices);
+    let Sampled { strips, flagged } = sample_all(set, t, &bases, &uv, &mut vertices);
     let mut mesh = Mesh {
         vertices,
         primitives: Primitives::Strips(strips),
@@ -380,144 +345,5 @@ fn repair_normals(mesh: &mut Mesh, set: &PatchSet, flagged: &[usize], t: u32) {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Six bumpy patches side by side, none degenerate.
-    fn strip_of_patches() -> PatchSet {
-        let mut points = Vec::new();
-        let mut patches = Vec::new();
-        for p in 0..6u32 {
-            let first = points.len() as u32;
-            for i in 0..4 {
-                for j in 0..4 {
-                    let (x, z) = (f64::from(p * 3 + j), f64::from(i));
-                    points.push([x, ((x * 0.7).sin() + (z * 1.3).cos()) * 0.5, z]);
-                }
-            }
-            patches.push(std::array::from_fn(|k| first + k as u32));
-        }
-        PatchSet { patches, points }
-    }
-
-    #[test]
-    fn sampling_on_several_threads_gives_each_patch_as_alone() {
-        let set = strip_of_patches();
-        let t = 100;
-        let whole = tessellate(&set, t);
-        assert!(
-            whole.vertices.len() >= PARALLEL_VERTICES,
-            "enough for threads"
-        );
-        let per = (t as usize + 1).pow(2);
-        for p in 0..set.patches.len() {
-            let alone = PatchSet {
-                patches: vec![set.patches[p]],
-                points: set.points.clone(),
-            };
-            let one = tessellate(&alone, t);
-            assert!(one.vertices.len() < PARALLEL_VERTICES, "one thread");
-            assert_eq!(one.vertices, whole.vertices[p * per..(p + 1) * per]);
-        }
-    }
-
-    /// Four patches closing a dome over one point, each with its top row of
-    /// control points collapsed there (no normal from the derivatives), and
-    /// a flat patch beside them with a corner at that point too.
-    fn dome_with_a_neighbour() -> PatchSet {
-        let mut points = Vec::new();
-        let mut patches = Vec::new();
-        for q in 0..4 {
-            let a0 = f64::from(q) * std::f64::consts::FRAC_PI_2;
-            let first = points.len() as u32;
-            for i in 0..4 {
-                let r = 1.0 - f64::from(i) / 3.0;
-                for j in 0..4 {
-                    let a = a0 + f64::from(j) / 3.0 * std::f64::consts::FRAC_PI_2;
-                    points.push([r * a.cos(), r * a.sin(), 1.0 - r * r]);
-                }
-            }
-            patches.push(std::array::from_fn(|k| first + k as u32));
-        }
-        let first = points.len() as u32;
-        for i in 0..4 {
-            for j in 0..4 {
-                // Its corner (u, v) = (1, 0) is the tip.
-                // Tilted, so that its triangles turn the tip's normal.
-                let x = f64::from(j) / 3.0 - 1.0;
-                points.push([x, -f64::from(i) / 3.0, 1.0 + 0.5 * x]);
-            }
-        }
-        patches.push(std::array::from_fn(|k| first + k as u32));
-        PatchSet { patches, points }
-    }
-
-    /// The repair as first written: every triangle of every strip visited.
-    fn repair_visiting_everything(mesh: &mut Mesh, flagged: &[usize]) {
-        let mut keys: Vec<[u32; 3]> = flagged
-            .iter()
-            .map(|&i| key(mesh.vertices[i].position))
-            .collect();
-        keys.sort_unstable();
-        keys.dedup();
-        let mut sums = vec![[0.0f64; 3]; keys.len()];
-        let find = |k: &[u32; 3]| keys.binary_search(k).ok();
-        let vs = &mesh.vertices;
-        let Primitives::Strips(strips) = &mesh.primitives else {
-            unreachable!()
-        };
-        for strip in strips {
-            for tri in (0..strip.len() - 2).filter_map(|w| triangle(strip, w)) {
-                let tk = tri.map(|i| key(vs[i as usize].position));
-                if tk.iter().all(|k| find(k).is_none()) {
-                    continue;
-                }
-                let [a, b, c] = tri.map(|i| vs[i as usize].position.map(f64::from));
-                let n = cross(
-                    [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
-                    [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
-                );
-                for (j, k) in tk.iter().enumerate() {
-                    if !tk[..j].contains(k)
-                        && let Some(s) = find(k)
-                    {
-                        axpy(&mut sums[s], 1.0, n);
-                    }
-                }
-            }
-        }
-        for &i in flagged {
-            let s = sums[find(&key(mesh.vertices[i].position)).unwrap()];
-            let l = len(s);
-            mesh.vertices[i].normal = [(s[0] / l) as f32, (s[1] / l) as f32, (s[2] / l) as f32];
-        }
-    }
-
-    #[test]
-    fn repairing_only_the_strips_through_a_tip_matches_visiting_every_strip() {
-        let set = dome_with_a_neighbour();
-        for t in [1, 2, 7, 16] {
-            let n = t as usize + 1;
-            let bases: Vec<_> = (0..=t)
-                .map(|i| basis(f64::from(i) / f64::from(t)))
-                .collect();
-            let mut vertices =
-                vec![Vertex::new([0.0; 3], [0.0; 3], [0.0; 2]); set.patches.len() * n * n];
-            let Sampled { strips, flagged } = sample_all(&set, t, &bases, &mut vertices);
-            assert_eq!(flagged.len(), 4 * n, "t = {t}: the dome's top rows");
-            let sampled = Mesh {
-                vertices,
-                primitives: Primitives::Strips(strips),
-            };
-            let (mut ours, mut all) = (sampled.clone(), sampled);
-            repair_normals(&mut ours, &set, &flagged, t);
-            repair_visiting_everything(&mut all, &flagged);
-            assert_eq!(ours.vertices, all.vertices, "t = {t}");
-            let up = ours.vertices[flagged[n - 1]].normal;
-            assert!(
-                up[2] > 0.5 && up[0] > 0.01,
-                "t = {t}: the tip's normal points up and leans with the neighbour, not {up:?}"
-            );
-        }
-    }
-}
+#[path = "tessellate_tests.rs"]
+mod tests;
