@@ -11,10 +11,12 @@
 #   bench/generator.sh [ROUNDS] [BINARY...]
 #
 # BINARY defaults to target/release/generator (built if missing); give a
-# baseline's copy too to compare. The teapot runs both over its previous
-# output (as a user regenerating a model does) and into a file removed,
-# untimed, just before. Needs python3 and the course's teapot.patch
-# ($CENA_SHARED/course, default ../shared).
+# baseline's copy too to compare. The teapot runs over its previous
+# output (as a user regenerating a model does), into a file removed,
+# untimed, just before, and after 3 s idle (a third of the rounds): on
+# this VM the guest gives freed memory back to its host after about two
+# seconds, and a first run pays to have it backed again. Needs python3
+# and the course's teapot.patch ($CENA_SHARED/course, default ../shared).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 rounds="${1:-15}"
@@ -35,16 +37,22 @@ python3 - "$work" "$rounds" "${bins[@]}" <<'EOF'
 import os, statistics, subprocess, sys, time
 
 work, rounds, bins = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
+PAUSE = 3.0
 os.chdir(work)
 rows = [
     ("generator patch teapot.patch 100 p.3d", ["patch", "teapot.patch", "100", "p.3d"], False),
     ("the same into a new file (p.3d removed first)", ["patch", "teapot.patch", "100", "p.3d"], True),
+    ("the same after 3 s idle (as a first run)", ["patch", "teapot.patch", "100", "p.3d"], "pause"),
     ("generator box 2 500 b.3d", ["box", "2", "500", "b.3d"], False),
     ("generator sphere 1 1000 1000 s.3d", ["sphere", "1", "1000", "1000", "s.3d"], False),
 ]
 
 def run(argv, fresh):
-    if fresh and os.path.exists(argv[-1]):
+    if fresh == "pause":
+        # Long enough for the guest to hand the last run's freed memory
+        # back to the host (free page reporting), as before a user's run.
+        time.sleep(PAUSE)
+    elif fresh and os.path.exists(argv[-1]):
         os.remove(argv[-1])
     t = time.perf_counter()
     subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
@@ -83,7 +91,8 @@ for label, args, fresh in rows:
     start = cpu_times()
     for b in bins:
         run([b] + args, fresh)  # warm the page cache and the file
-    for r in range(rounds):
+    # The paused row sleeps before every run: a third of the rounds.
+    for r in range(max(3, rounds // 3) if fresh == "pause" else rounds):
         for b in bins if r % 2 == 0 else bins[::-1]:
             times[b].append(run([b] + args, fresh))
     print(f"| `{label}` | " + " | ".join(fmt(times[b]) for b in bins) + f" | {steal(start, cpu_times())} |")
