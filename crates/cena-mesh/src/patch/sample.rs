@@ -60,7 +60,8 @@ pub(super) fn sample_patch(
 /// One grid row's sums, a coordinate's values for every `u` side by side
 /// (structure of arrays), so that each sum is a loop the compiler runs on
 /// vector registers: the same operations in the same order as one vertex
-/// at a time, and so the same bits, at a fraction of the time.
+/// at a time, and so the same bits; the tessellation takes about a tenth
+/// less time.
 struct Rows {
     n: usize,
     /// `q[(i * 3 + k) * n + iu]`: coordinate `k` of control row `i`'s

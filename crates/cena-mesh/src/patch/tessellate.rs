@@ -8,8 +8,7 @@
 
 use super::PatchSet;
 use super::sample::sample_patch;
-use crate::primitives::UvLayout;
-use crate::primitives::{Diagonal, grid_strips, index};
+use crate::primitives::{Diagonal, UvLayout, grid_strips, index};
 use crate::{Mesh, Primitives, Vertex};
 
 /// Bernstein basis and its derivative at `t`.
