@@ -142,9 +142,9 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
 /// blocks ([`Schedule::Runs`]); no period, blocks as they come.
 fn vertex_blocks(vs: &[Vertex], period: Option<usize>) -> (Vec<Part<'_>>, Schedule) {
     let threads = crate::threads::count().min(crate::threads::MOST);
-    let blocks = |size: usize| -> Vec<Part<'_>> {
-        (vs.chunks(size).enumerate())
-            .map(|(b, chunk)| Part::Vertices(b * size, chunk))
+    let blocks = || -> Vec<Part<'_>> {
+        (vs.chunks(BLOCK).enumerate())
+            .map(|(b, chunk)| Part::Vertices(b * BLOCK, chunk))
             .collect()
     };
     match period {
@@ -161,9 +161,9 @@ fn vertex_blocks(vs: &[Vertex], period: Option<usize>) -> (Vec<Part<'_>>, Schedu
         }
         Some(_) if vs.len() <= RUNS_UP_TO => {
             let over = vs.len().div_ceil(BLOCK);
-            (blocks(BLOCK), Schedule::Runs { over })
+            (blocks(), Schedule::Runs { over })
         }
-        _ => (blocks(BLOCK), Schedule::Next),
+        _ => (blocks(), Schedule::Next),
     }
 }
 

@@ -19,23 +19,8 @@ pub(super) fn sample_patch(
 ) {
     let n = t as usize + 1;
     debug_assert!(out.len() == n * n);
-    // The degeneracy test is relative to the patch's size, not to the
-    // derivatives': where a row of control points collapses to one point,
-    // rounding leaves a derivative of ~1e-16 instead of 0, and its cross
-    // product with the other points any way round the tip.
-    let size = patch_size(cp);
-    let tiny = 1e-10 * size * size;
-    // Curves along u of each control row, and their u-derivatives.
-    let mut q = vec![[[0.0f64; 3]; 4]; n];
-    let mut qu = vec![[[0.0f64; 3]; 4]; n];
-    for (iu, (b, d)) in bases.iter().enumerate() {
-        for i in 0..4 {
-            for j in 0..4 {
-                axpy(&mut q[iu][i], b[j], cp[4 * i + j]);
-                axpy(&mut qu[iu][i], d[j], cp[4 * i + j]);
-            }
-        }
-    }
+    let tiny = degenerate_below(cp);
+    let (q, qu) = row_curves(cp, bases);
     let mut rows = Rows::new(&q, &qu);
     for (iv, ((bv, dv), row)) in bases.iter().zip(out.chunks_exact_mut(n)).enumerate() {
         rows.sample(bv, dv);
@@ -55,6 +40,36 @@ pub(super) fn sample_patch(
             );
         }
     }
+}
+
+/// The normal length at or below which a vertex of the patch `cp` counts
+/// as degenerate. Relative to the patch's size, not to the derivatives':
+/// where a row of control points collapses to one point, rounding leaves
+/// a derivative of ~1e-16 instead of 0, and its cross product with the
+/// other points any way round the tip.
+pub(super) fn degenerate_below(cp: &[[f64; 3]; 16]) -> f64 {
+    let size = patch_size(cp);
+    1e-10 * size * size
+}
+
+/// For each `u` sampled, a point on each of the four control rows'
+/// curves along `u` (or their derivatives).
+pub(super) type Curves = Vec<[[f64; 3]; 4]>;
+
+/// The control rows' curves of `cp` at every `u` of `bases`, and their
+/// `u`-derivatives: what each grid row's sums start from.
+pub(super) fn row_curves(cp: &[[f64; 3]; 16], bases: &[([f64; 4], [f64; 4])]) -> (Curves, Curves) {
+    let mut q = vec![[[0.0f64; 3]; 4]; bases.len()];
+    let mut qu = vec![[[0.0f64; 3]; 4]; bases.len()];
+    for (iu, (b, d)) in bases.iter().enumerate() {
+        for i in 0..4 {
+            for j in 0..4 {
+                axpy(&mut q[iu][i], b[j], cp[4 * i + j]);
+                axpy(&mut qu[iu][i], d[j], cp[4 * i + j]);
+            }
+        }
+    }
+    (q, qu)
 }
 
 /// One grid row's sums, a coordinate's values for every `u` side by side

@@ -270,17 +270,23 @@ fn triangle(strip: &[u32], w: usize) -> Option<[u32; 3]> {
     })
 }
 
-/// Gives each flagged vertex the normalised area-weighted sum of the
-/// normals of all triangles touching its position.
-fn repair_normals(mesh: &mut Mesh, set: &PatchSet, flagged: &[usize], t: u32) {
-    // The degenerate points are few (the teapot has two): a sorted list
-    // of their positions and a sum for each.
+/// The positions of the `flagged` vertices, sorted, each once.
+fn tip_keys(mesh: &Mesh, flagged: &[usize]) -> Vec<[u32; 3]> {
     let mut keys: Vec<[u32; 3]> = flagged
         .iter()
         .map(|&i| key(mesh.vertices[i].position))
         .collect();
     keys.sort_unstable();
     keys.dedup();
+    keys
+}
+
+/// Gives each flagged vertex the normalised area-weighted sum of the
+/// normals of all triangles touching its position.
+fn repair_normals(mesh: &mut Mesh, set: &PatchSet, flagged: &[usize], t: u32) {
+    // The degenerate points are few (the teapot has two): a sorted list
+    // of their positions and a sum for each.
+    let keys = tip_keys(mesh, flagged);
     let mut sums = vec![[0.0f64; 3]; keys.len()];
     let find = |k: &[u32; 3]| keys.binary_search(k).ok();
     // Only the triangles with a corner at one of those positions (of any

@@ -1,5 +1,6 @@
 //! Tests of the tessellation: sampling, threads, layouts, the repair.
 
+use super::super::sample::{degenerate_below, row_curves};
 use super::*;
 
 /// Six bumpy patches side by side, none degenerate.
@@ -73,12 +74,7 @@ fn dome_with_a_neighbour() -> PatchSet {
 
 /// The repair as first written: every triangle of every strip visited.
 fn repair_visiting_everything(mesh: &mut Mesh, flagged: &[usize]) {
-    let mut keys: Vec<[u32; 3]> = flagged
-        .iter()
-        .map(|&i| key(mesh.vertices[i].position))
-        .collect();
-    keys.sort_unstable();
-    keys.dedup();
+    let keys = tip_keys(mesh, flagged);
     let mut sums = vec![[0.0f64; 3]; keys.len()];
     let find = |k: &[u32; 3]| keys.binary_search(k).ok();
     let vs = &mesh.vertices;
@@ -119,18 +115,10 @@ fn sample_one_vertex_at_a_time(cp: &[[f64; 3]; 16], t: u32) -> Vec<Vertex> {
     let bases: Vec<_> = (0..=t)
         .map(|i| basis(f64::from(i) / f64::from(t)))
         .collect();
-    let size = patch_size(cp);
-    let tiny = 1e-10 * size * size;
-    let mut q = vec![[[0.0f64; 3]; 4]; n];
-    let mut qu = vec![[[0.0f64; 3]; 4]; n];
-    for (iu, (b, d)) in bases.iter().enumerate() {
-        for i in 0..4 {
-            for j in 0..4 {
-                axpy(&mut q[iu][i], b[j], cp[4 * i + j]);
-                axpy(&mut qu[iu][i], d[j], cp[4 * i + j]);
-            }
-        }
-    }
+    // The control rows' curves are the sampler's own: the row sums are
+    // what this checks.
+    let tiny = degenerate_below(cp);
+    let (q, qu) = row_curves(cp, &bases);
     let mut out = Vec::new();
     for (bv, dv) in &bases {
         for iu in 0..n {
@@ -148,12 +136,14 @@ fn sample_one_vertex_at_a_time(cp: &[[f64; 3]; 16], t: u32) -> Vec<Vertex> {
             } else {
                 [nrm[0] / l, nrm[1] / l, nrm[2] / l]
             };
-            out.push((p.map(|c| c as f32), unit.map(|c| c as f32)));
+            out.push(Vertex::new(
+                p.map(|c| c as f32),
+                unit.map(|c| c as f32),
+                [0.0; 2],
+            ));
         }
     }
-    out.into_iter()
-        .map(|(p, n)| Vertex::new(p, n, [0.0; 2]))
-        .collect()
+    out
 }
 
 #[test]
