@@ -17,9 +17,14 @@ use std::path::Path;
 
 mod replace;
 
-/// The buffer between `fill` and the file: large, since models and images
-/// are written in many small pieces.
-const BUFFER: usize = 1 << 20;
+/// The buffer between `fill` and the file: large enough that models and
+/// images written in many small pieces reach the file in few calls, and
+/// smaller than the blocks of text the model writers hand over whole (a
+/// patch's part of the teapot's vertex lines is ~470 KB): `BufWriter`
+/// passes a piece at least its size straight to the file, and copies a
+/// smaller one into itself first. At 1 MB those blocks were all copied
+/// twice, 26 MB more for the teapot.
+const BUFFER: usize = 256 << 10;
 
 /// Runs `fill` on a buffered temporary file in `path`'s folder, then
 /// puts it in `path`'s place in one step. On any error the temporary file is removed and

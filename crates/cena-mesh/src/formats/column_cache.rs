@@ -172,6 +172,41 @@ impl ColumnCache {
         }
     }
 
+    /// Asks the memory for the table sets that the position and normal
+    /// numbers of a line to come ([`push_line`](Self::push_line)) would be
+    /// looked up in, so that a lookup finds its set in the core's cache:
+    /// the tables are larger than the first levels of it, and a set not
+    /// there stalled the teapot's formatting (a fifth of its samples sat
+    /// on the load). Only a hint: what is looked up and found is the same.
+    #[inline(always)]
+    pub(crate) fn prefetch(&self, values: &[f32; RING_COLUMNS]) {
+        #[cfg(target_arch = "x86_64")]
+        for (k, v) in values.iter().enumerate() {
+            let g = GROUP[k];
+            if !self.on[g] {
+                continue;
+            }
+            let m = v.to_bits() & !SIGN;
+            let set = self.set_of(g, m);
+            if let Some(slot) = self.tables[g].get(2 * set) {
+                use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+                // SAFETY: SSE is part of every x86-64; a prefetch reads
+                // nothing into the program and never faults, and the
+                // address is a live slot's.
+                unsafe { _mm_prefetch::<_MM_HINT_T0>(std::ptr::from_ref(slot).cast()) };
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = values;
+    }
+
+    /// The set of group `g`'s table where magnitude `m` would be.
+    #[inline(always)]
+    fn set_of(&self, g: usize, m: u32) -> usize {
+        // The top bits of a multiplicative hash pick the set.
+        (m.wrapping_mul(0x9E37_79B1) >> self.shift[g]) as usize
+    }
+
     /// The slot for magnitude `m` in group `g`'s table, else formatted.
     #[inline(always)]
     fn lookup(&mut self, g: usize, m: u32) -> Slot {
@@ -179,8 +214,7 @@ impl ColumnCache {
             return Slot::new(f32::from_bits(m));
         }
         self.asked[g] += 1;
-        // The top bits of a multiplicative hash pick the set.
-        let set = (m.wrapping_mul(0x9E37_79B1) >> self.shift[g]) as usize;
+        let set = self.set_of(g, m);
         let pair = &mut self.tables[g][2 * set..2 * set + 2];
         if pair[0].bits == m {
             self.hits[g] += 1;

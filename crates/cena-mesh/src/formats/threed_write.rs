@@ -28,6 +28,15 @@ const DEALT_PART: usize = 2048;
 /// 48 KiB: together they stay in a core's cache).
 const TABLE_BITS: [u32; 3] = [12, 12, 10];
 
+/// How many lines ahead [`format_vertices`] has the table sets of a line
+/// fetched ([`ColumnCache::prefetch`]): one line's formatting is enough
+/// time for the memory to answer (1, 2 and 4 were level, 6 % faster than
+/// none, one thread, in one process). Only for meshes of equal grids,
+/// whose ring streams through the cache and pushes the tables out of it;
+/// elsewhere (a sphere, a box) the tables stay in the cache and the
+/// fetches were 10 % more instructions for nothing.
+const PREFETCH_AHEAD: usize = 2;
+
 /// How many vertices must repeat the first ones' texture coordinates, in
 /// order, for the mesh to count as equal grids laid one after the other.
 const PERIOD_PROBE: usize = 4;
@@ -63,6 +72,10 @@ fn format_vertices(first: usize, vs: &[Vertex], period: Option<usize>, out: &mut
         cache.start_block();
         let mut line = [0; LINE];
         for (i, v) in vs.iter().enumerate() {
+            if let Some(ahead) = vs.get(i + PREFETCH_AHEAD).filter(|_| period.is_some()) {
+                let ([x, y, z], [nx, ny, nz]) = (ahead.position, ahead.normal);
+                cache.prefetch(&[x, y, z, nx, ny, nz]);
+            }
             let [x, y, z] = v.position;
             let [nx, ny, nz] = v.normal;
             let [s, t] = v.uv;
