@@ -15,6 +15,12 @@
 //!   patch set's patches, often rotated or mirrored copies of each other,
 //!   so the same magnitudes come back at the same grid point, in any column
 //!   of the group); the lines are read in order, so this costs no cache miss;
+//! - in the ring's **mirror**: the same group on the line at the other end
+//!   of the ring's grid row (the row's `u` reversed). A grid whose row is
+//!   symmetric about its middle (a quarter of a surface of revolution,
+//!   where `x` and `y` trade places) finds its second half there, and a
+//!   grid that mirrors the one before with `u` reversed (the teapot's
+//!   handle and spout halves) its first half;
 //! - in the group's two-way **table** of recent magnitudes;
 //! - else it is formatted ([`Slot::new`]) and kept in the table.
 //!
@@ -105,6 +111,14 @@ impl Slot {
     }
 }
 
+/// The shape of the grids a ring follows: lines in a grid (the period) and
+/// lines in a grid row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Grid {
+    pub(crate) period: usize,
+    pub(crate) row: usize,
+}
+
 /// See the module's documentation; a cache for `.3d` vertex lines.
 pub(crate) struct ColumnCache {
     last: [Slot; COLUMNS],
@@ -114,8 +128,12 @@ pub(crate) struct ColumnCache {
     /// The lines of the last period, line `i` at `i % period`; empty for
     /// no ring.
     ring: Vec<[Slot; RING_COLUMNS]>,
-    /// How many numbers the ring answered (for the tests).
+    /// The ring's grid row (a divisor of the period; 0 for no ring).
+    row: usize,
+    /// How many numbers the ring answered, and of those its mirror (for
+    /// the tests).
     ring_hits: u64,
+    mirror_hits: u64,
     /// Whether each table is asked, and how often it was asked and hit
     /// since the last review.
     on: [bool; GROUPS],
@@ -126,11 +144,15 @@ pub(crate) struct ColumnCache {
 
 impl ColumnCache {
     /// A cache whose group `g` has a table of `2 << bits[g]` slots, and,
-    /// with a `period` (1 to [`MAX_PERIOD`]), a ring that looks for each
-    /// position and normal number on the line `period` lines earlier.
-    pub(crate) fn new(bits: [u32; GROUPS], period: Option<usize>) -> Self {
+    /// with a `grid` (a period of 1 to [`MAX_PERIOD`] lines, rows that
+    /// divide it), a ring that looks for each position and normal number
+    /// on the line a period earlier and on its mirror in its row.
+    pub(crate) fn new(bits: [u32; GROUPS], grid: Option<Grid>) -> Self {
         assert!(bits.iter().all(|b| (1..32).contains(b)));
-        assert!(period.is_none_or(|p| (1..=MAX_PERIOD).contains(&p)));
+        assert!(grid.is_none_or(|g| (1..=MAX_PERIOD).contains(&g.period)
+            && g.row > 0
+            && g.period.is_multiple_of(g.row)));
+        let period = grid.map(|g| g.period);
         // Zero's slot fills the tables: a true pair, so it may match.
         let zero = Slot::new(0.0);
         ColumnCache {
@@ -138,7 +160,9 @@ impl ColumnCache {
             tables: bits.map(|b| vec![zero; 2 << b].into_boxed_slice()),
             shift: bits.map(|b| 32 - b),
             ring: vec![[Slot::EMPTY; RING_COLUMNS]; period.unwrap_or(0)],
+            row: grid.map_or(0, |g| g.row),
             ring_hits: 0,
+            mirror_hits: 0,
             on: [true; GROUPS],
             asked: [0; GROUPS],
             hits: [0; GROUPS],
@@ -146,9 +170,12 @@ impl ColumnCache {
         }
     }
 
-    /// The period this cache's ring follows, if it has one.
-    pub(crate) fn period(&self) -> Option<usize> {
-        (!self.ring.is_empty()).then_some(self.ring.len())
+    /// The grids this cache's ring follows, if it has one.
+    pub(crate) fn grid(&self) -> Option<Grid> {
+        (!self.ring.is_empty()).then_some(Grid {
+            period: self.ring.len(),
+            row: self.row,
+        })
     }
 
     /// Gives every group its table back (a new stretch of lines may repeat
@@ -242,7 +269,13 @@ impl ColumnCache {
         at: usize,
     ) -> usize {
         let ringed = !self.ring.is_empty();
-        let r = if ringed { at % self.ring.len() } else { 0 };
+        let (r, mirror) = if ringed {
+            let r = at % self.ring.len();
+            let iu = r % self.row;
+            (r, r - iu + (self.row - 1 - iu))
+        } else {
+            (0, 0)
+        };
         // The line one period back, read whole before anything is written.
         let before = if ringed {
             self.ring[r]
@@ -259,7 +292,14 @@ impl ColumnCache {
                 let mut found = None;
                 if k < RING_COLUMNS {
                     let g0 = k / 3 * 3;
-                    found = before[g0..g0 + 3].iter().find(|s| s.bits == m).copied();
+                    let find = |row: &[Slot; RING_COLUMNS]| {
+                        row[g0..g0 + 3].iter().find(|s| s.bits == m).copied()
+                    };
+                    found = find(&before);
+                    if found.is_none() && ringed && mirror != r {
+                        found = find(&self.ring[mirror]);
+                        self.mirror_hits += u64::from(found.is_some());
+                    }
                 }
                 let mut s = match found {
                     Some(s) => {
@@ -308,7 +348,7 @@ mod tests {
 
     #[test]
     fn the_ring_answers_from_one_period_back_in_any_column_of_the_group() {
-        let mut cache = ColumnCache::new([1, 1, 1], Some(3));
+        let mut cache = ColumnCache::new([1, 1, 1], Some(Grid { period: 3, row: 3 }));
         // Three lines, then the same magnitudes turned about one period on.
         let first = [
             [0.125, 2.5, 3.75, 0.6, 0.8, 0.0, 0.0, 0.0],
@@ -331,5 +371,53 @@ mod tests {
         // Each turned line: its three coordinates and the two normal
         // components that change; the third (0) is the column's last.
         assert_eq!(hits, 15, "numbers the ring answered");
+    }
+
+    #[test]
+    fn the_mirror_answers_the_second_half_of_a_row_symmetric_about_its_middle() {
+        let mut cache = ColumnCache::new([1, 1, 1], Some(Grid { period: 4, row: 4 }));
+        // A quarter of a surface of revolution: x and y trade places
+        // across the row's middle.
+        let a = [1.25, 3.5, 0.75, 0.6, 0.8, 0.0, 0.0, 0.0];
+        let b = [2.125, 5.5, 1.75, 0.28, 0.96, 0.1, 0.5, 0.0];
+        let swap = |v: [f32; 8]| [v[1], v[0], v[2], v[4], v[3], v[5], v[6], v[7]];
+        let got: Vec<String> = [a, b, swap(b), swap(a)]
+            .into_iter()
+            .enumerate()
+            .map(|(i, v)| line(&mut cache, v, i))
+            .collect();
+        assert_eq!(got[3], "3.5 1.25 0.75 0.8 0.6 0 0 0\n");
+        // The third line: x, y and both normal components that move (z and
+        // the normal's z are the column's last); the fourth: all six.
+        assert_eq!(cache.mirror_hits, 4 + 6, "numbers the mirror answered");
+    }
+
+    #[test]
+    fn the_mirror_answers_the_first_half_of_a_grid_that_reverses_the_one_before() {
+        let mut cache = ColumnCache::new([1, 1, 1], Some(Grid { period: 4, row: 4 }));
+        let grid = [
+            [1.25, 3.5, 0.75, 0.6, 0.8, 0.0, 0.0, 0.0],
+            [2.125, 5.5, 1.75, 0.28, 0.96, 0.1, 0.25, 0.0],
+            [4.5, 6.25, 2.75, 0.36, 0.48, 0.2, 0.5, 0.0],
+            [7.5, 8.25, 9.75, 0.125, 0.375, 0.3, 0.75, 0.0],
+        ];
+        // The same grid mirrored in y, its rows run the other way.
+        let mirrored = |v: [f32; 8]| [v[0], -v[1], v[2], v[3], -v[4], v[5], v[6], v[7]];
+        for (i, v) in grid.iter().enumerate() {
+            line(&mut cache, *v, i);
+        }
+        assert_eq!(
+            cache.mirror_hits, 0,
+            "no line of the first grid mirrors another"
+        );
+        let got: Vec<String> = (0..4)
+            .map(|i| line(&mut cache, mirrored(grid[3 - i]), 4 + i))
+            .collect();
+        assert_eq!(got[1], "4.5 -6.25 2.75 0.36 -0.48 0.2 0.5 0\n");
+        assert_eq!(got[3], "1.25 -3.5 0.75 0.6 -0.8 0 0 0\n");
+        // The first line: y and the normal's y (the rest are the column's
+        // last); the second: all six. By the third the mirror's place holds
+        // this grid's own second line.
+        assert_eq!(cache.mirror_hits, 2 + 6, "numbers the mirror answered");
     }
 }

@@ -5,7 +5,7 @@
 use std::cell::RefCell;
 use std::io::Write;
 
-use super::column_cache::{ColumnCache, LINE, MAX_PERIOD};
+use super::column_cache::{ColumnCache, Grid, LINE, MAX_PERIOD};
 use super::text::{Schedule, format_parallel, push_u32};
 use crate::{Mesh, Primitives, Vertex};
 
@@ -54,7 +54,22 @@ fn grid_period(vs: &[Vertex]) -> Option<usize> {
     (1..=last).find(|&p| (0..PERIOD_PROBE).all(|k| uv(p + k) == uv(k)))
 }
 
-fn format_vertices(first: usize, vs: &[Vertex], period: Option<usize>, out: &mut Vec<u8>) {
+/// The grids of [`grid_period`] and their rows: a row ends where the
+/// second texture coordinate first changes (a patch's grid is laid out a
+/// row of `u` at a time), if that divides the period; else the whole
+/// period is one row. As much a guess as the period: the ring's mirror
+/// only ever gives a number's own text.
+fn grid_of(vs: &[Vertex]) -> Option<Grid> {
+    let period = grid_period(vs)?;
+    let v0 = vs[0].uv[1].to_bits();
+    let row = (1..period)
+        .find(|&i| vs[i].uv[1].to_bits() != v0)
+        .filter(|r| period.is_multiple_of(*r))
+        .unwrap_or(period);
+    Some(Grid { period, row })
+}
+
+fn format_vertices(first: usize, vs: &[Vertex], grid: Option<Grid>, out: &mut Vec<u8>) {
     thread_local! {
         // Kept for the thread's next block: a grid's numbers recur.
         static CACHE: RefCell<Option<Box<ColumnCache>>> = const { RefCell::new(None) };
@@ -63,8 +78,8 @@ fn format_vertices(first: usize, vs: &[Vertex], period: Option<usize>, out: &mut
     // buffer copies it whole, and untouched capacity costs no page.
     out.reserve(vs.len() * LINE);
     CACHE.with_borrow_mut(|cache| {
-        if cache.as_ref().is_none_or(|c| c.period() != period) {
-            *cache = Some(Box::new(ColumnCache::new(TABLE_BITS, period)));
+        if cache.as_ref().is_none_or(|c| c.grid() != grid) {
+            *cache = Some(Box::new(ColumnCache::new(TABLE_BITS, grid)));
         }
         let Some(cache) = cache else {
             unreachable!("made above")
@@ -72,7 +87,7 @@ fn format_vertices(first: usize, vs: &[Vertex], period: Option<usize>, out: &mut
         cache.start_block();
         let mut line = [0; LINE];
         for (i, v) in vs.iter().enumerate() {
-            if let Some(ahead) = vs.get(i + PREFETCH_AHEAD).filter(|_| period.is_some()) {
+            if let Some(ahead) = vs.get(i + PREFETCH_AHEAD).filter(|_| grid.is_some()) {
                 let ([x, y, z], [nx, ny, nz]) = (ahead.position, ahead.normal);
                 cache.prefetch(&[x, y, z, nx, ny, nz]);
             }
@@ -124,7 +139,8 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
     writeln!(w, "{}\n{}", mesh.vertices.len(), strips.len())?;
     let indices: usize = strips.iter().map(Vec::len).sum();
     let per_block = (BLOCK * strips.len() / indices.max(1)).max(1);
-    let period = grid_period(&mesh.vertices);
+    let grid = grid_of(&mesh.vertices);
+    let period = grid.map(|g| g.period);
     let (vertex_parts, schedule) = vertex_blocks(&mesh.vertices, period);
     // One run over both sections, so a thread done with the last vertex
     // block starts on the strips instead of waiting for the other's.
@@ -139,7 +155,7 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
         |parts, out| {
             for part in parts {
                 match *part {
-                    Part::Vertices(first, vs) => format_vertices(first, vs, period, out),
+                    Part::Vertices(first, vs) => format_vertices(first, vs, grid, out),
                     Part::Strips(ss) => format_strips(ss, out),
                 }
             }
@@ -230,6 +246,26 @@ mod tests {
             .map(f32::from_bits)
             .find(|&v| b.format(v).len() == 15)
             .expect("eight-digit numbers are common")
+    }
+
+    #[test]
+    fn a_patch_sets_grids_and_their_rows_are_found_and_other_meshes_have_none() {
+        let set = crate::patch::PatchSet {
+            patches: vec![std::array::from_fn(|i| i as u32); 3],
+            points: (0..16)
+                .map(|i| [f64::from(i % 4), f64::from(i / 4), f64::from((i * 7) % 5)])
+                .collect(),
+        };
+        let mesh = crate::patch::tessellate(&set, 5);
+        assert_eq!(grid_of(&mesh.vertices), Some(Grid { period: 36, row: 6 }));
+        let sphere = crate::primitives::sphere(1.0, 8, 8);
+        assert_eq!(grid_of(&sphere.vertices), None);
+        // A period whose first change of `v` does not divide it: one row.
+        let uv = [[0.0, 0.0], [0.5, 0.0], [0.0, 0.5], [0.5, 0.5], [1.0, 0.5]];
+        let vs: Vec<Vertex> = (0..15)
+            .map(|i| Vertex::new([i as f32; 3], [0.0, 0.0, 1.0], uv[i % 5]))
+            .collect();
+        assert_eq!(grid_of(&vs), Some(Grid { period: 5, row: 5 }));
     }
 
     #[test]
