@@ -12,7 +12,7 @@ use crate::primitives::{Diagonal, UvLayout, grid_strips, index};
 use crate::{Mesh, Primitives, Vertex};
 
 /// Bernstein basis and its derivative at `t`.
-fn basis(t: f64) -> ([f64; 4], [f64; 4]) {
+pub(super) fn basis(t: f64) -> ([f64; 4], [f64; 4]) {
     let s = 1.0 - t;
     (
         [s * s * s, 3.0 * t * s * s, 3.0 * t * t * s, t * t * t],
