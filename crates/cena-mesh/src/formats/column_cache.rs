@@ -290,13 +290,13 @@ impl ColumnCache {
             } else if bits != self.last[k].bits {
                 let m = bits & !SIGN;
                 let mut found = None;
-                if k < RING_COLUMNS {
+                if ringed && k < RING_COLUMNS {
                     let g0 = k / 3 * 3;
                     let find = |row: &[Slot; RING_COLUMNS]| {
                         row[g0..g0 + 3].iter().find(|s| s.bits == m).copied()
                     };
                     found = find(&before);
-                    if found.is_none() && ringed && mirror != r {
+                    if found.is_none() && mirror != r {
                         found = find(&self.ring[mirror]);
                         self.mirror_hits += u64::from(found.is_some());
                     }

@@ -86,9 +86,12 @@ fn format_vertices(first: usize, vs: &[Vertex], grid: Option<Grid>, out: &mut Ve
         };
         cache.start_block();
         let mut line = [0; LINE];
+        // The lines whose table sets are fetched ahead: none but a grid's.
+        let ahead = if grid.is_some() { vs.len() } else { 0 };
         for (i, v) in vs.iter().enumerate() {
-            if let Some(ahead) = vs.get(i + PREFETCH_AHEAD).filter(|_| grid.is_some()) {
-                let ([x, y, z], [nx, ny, nz]) = (ahead.position, ahead.normal);
+            if i + PREFETCH_AHEAD < ahead {
+                let a = &vs[i + PREFETCH_AHEAD];
+                let ([x, y, z], [nx, ny, nz]) = (a.position, a.normal);
                 cache.prefetch(&[x, y, z, nx, ny, nz]);
             }
             let [x, y, z] = v.position;
