@@ -103,16 +103,73 @@ fn format_vertices(first: usize, vs: &[Vertex], grid: Option<Grid>, out: &mut Ve
     });
 }
 
+/// Writes one line per strip. A grid's strips come in runs where each is
+/// the one before plus one, index by index (the next column of quads);
+/// such a line is the line before with each number counted up by one in
+/// its text, which costs a few instructions a number where writing it
+/// afresh cost ~30 (`itoap`). Where a number would grow a digit (`99` to
+/// `100`) the line is written afresh.
 fn format_strips(strips: &[Vec<u32>], out: &mut Vec<u8>) {
+    // Where each number of the last line written afresh ends, from the
+    // line's start: the lines counted up from it keep its layout.
+    let mut ends: Vec<usize> = Vec::new();
+    let mut last: Option<(&[u32], usize)> = None;
     for s in strips {
-        for (k, &i) in s.iter().enumerate() {
-            if k > 0 {
-                out.push(b' ');
+        let start = out.len();
+        let follows = last.is_some_and(|(before, _)| {
+            before.len() == s.len()
+                && !s.is_empty()
+                && s.iter()
+                    .zip(before)
+                    .all(|(i, b)| b.checked_add(1) == Some(*i))
+        });
+        let counted = match last {
+            Some((_, from)) if follows => count_up(out, from, &ends),
+            _ => false,
+        };
+        if !counted {
+            ends.clear();
+            for (k, &i) in s.iter().enumerate() {
+                if k > 0 {
+                    out.push(b' ');
+                }
+                push_u32(out, i);
+                ends.push(out.len() - start);
             }
-            push_u32(out, i);
+            out.push(b'\n');
         }
-        out.push(b'\n');
+        last = Some((s, start));
     }
+}
+
+/// Appends a copy of the line that starts at `from` (the last in `out`)
+/// with each number one more, its numbers ending at `ends` from the line's
+/// start. Where a number would need another digit, appends nothing and
+/// says so.
+fn count_up(out: &mut Vec<u8>, from: usize, ends: &[usize]) -> bool {
+    let start = out.len();
+    out.extend_from_within(from..start);
+    let line = &mut out[start..];
+    let mut begin = 0;
+    for &end in ends {
+        let mut q = end;
+        loop {
+            if q == begin {
+                // Every digit was a 9: the number grows.
+                out.truncate(start);
+                return false;
+            }
+            q -= 1;
+            if line[q] == b'9' {
+                line[q] = b'0';
+            } else {
+                line[q] += 1;
+                break;
+            }
+        }
+        begin = end + 1;
+    }
+    true
 }
 
 /// The most bytes [`write_3d`] can write for `mesh`: the longest line for
@@ -269,6 +326,48 @@ mod tests {
             .map(|i| Vertex::new([i as f32; 3], [0.0, 0.0, 1.0], uv[i % 5]))
             .collect();
         assert_eq!(grid_of(&vs), Some(Grid { period: 5, row: 5 }));
+    }
+
+    #[test]
+    fn strips_counted_up_from_the_line_before_read_as_written_afresh() {
+        let plain = |strips: &[Vec<u32>]| -> String {
+            strips
+                .iter()
+                .map(|s| {
+                    let words: Vec<String> = s.iter().map(u32::to_string).collect();
+                    words.join(" ") + "\n"
+                })
+                .collect()
+        };
+        let up = |s: &[u32], by: u32| -> Vec<u32> { s.iter().map(|i| i + by).collect() };
+        let first = vec![7, 8, 98, 99, 998, 4_294_967_292];
+        let mut cases = vec![
+            // Runs through a carry into every digit, a number that grows
+            // (9, 99, 999 and u32::MAX - 1 to their next), then on.
+            (0..4).map(|k| up(&first, k)).collect::<Vec<_>>(),
+            // Not a run: the same line, a line one less, one of another
+            // length, an empty one, then a run again.
+            vec![
+                vec![5, 6],
+                vec![5, 6],
+                vec![4, 5],
+                vec![5, 6, 7],
+                vec![],
+                vec![1, 2],
+                vec![2, 3],
+            ],
+        ];
+        // A grid's strips, as the primitives lay them out.
+        let Primitives::Strips(grid) = crate::primitives::sphere(1.0, 30, 20).primitives else {
+            panic!("a sphere is strips")
+        };
+        cases.push(grid);
+        for strips in cases {
+            let mut out = Vec::new();
+            format_strips(&strips, &mut out);
+            let got = String::from_utf8(out).expect("digits");
+            assert_eq!(got, plain(&strips), "strips {strips:?}");
+        }
     }
 
     #[test]
