@@ -6,7 +6,9 @@
 # `cp` of the sphere's and the teapot's files timed in the same sitting
 # (the teapot's as a gauge of the hour: the host's speed drifts 2x), and
 # the host's steal time for each row (from /proc/stat: the share of the
-# time the guest had work for that the hypervisor gave to others).
+# time the guest had work for that the hypervisor gave to others). Each
+# cell is the wall time's median (min – max) and the median CPU time (user
+# and system over all threads), which moves less with the host's hour.
 #
 #   bench/generator.sh [ROUNDS] [BINARY...]
 #
@@ -55,8 +57,16 @@ def run(argv, fresh):
     elif fresh and os.path.exists(argv[-1]):
         os.remove(argv[-1])
     t = time.perf_counter()
-    subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
-    return (time.perf_counter() - t) * 1e3
+    p = subprocess.Popen(argv, stdout=subprocess.DEVNULL)
+    _, status, use = os.wait4(p.pid, 0)
+    wall = (time.perf_counter() - t) * 1e3
+    if os.waitstatus_to_exitcode(status) != 0:
+        sys.exit(f"{' '.join(argv)} failed")
+    # The CPU time the command used (user and system, every thread). A
+    # guest's scheduler leaves out what the hypervisor took, so this moves
+    # less with the host's hour than the wall time does.
+    CPU.append((use.ru_utime + use.ru_stime) * 1e3)
+    return wall
 
 def cpu_times():
     # The machine's CPU counters (user nice system idle iowait irq softirq
@@ -76,9 +86,12 @@ def steal(before, after):
     busy = d[0] + d[1] + d[2] + d[5] + d[6] + d[7]
     return f"{100 * d[7] / busy:.0f} %" if busy else "—"
 
-def fmt(v):
+CPU = []  # each run's CPU time, in order, for `fmt`
+
+def fmt(v, cpu=None):
     v = sorted(v)
-    return f"{statistics.median(v):.1f} ms ({v[0]:.1f} – {v[-1]:.1f})"
+    text = f"{statistics.median(v):.1f} ms ({v[0]:.1f} – {v[-1]:.1f})"
+    return text + (f", CPU {statistics.median(cpu):.0f} ms" if cpu else "")
 
 names = [os.path.basename(b) for b in bins]
 print(f"{rounds} rounds, alternated; load {os.getloadavg()[0]:.2f}")
@@ -88,6 +101,7 @@ sitting = cpu_times()
 medians = {}
 for label, args, fresh in rows:
     times = {b: [] for b in bins}
+    cpu = {b: [] for b in bins}
     start = cpu_times()
     for b in bins:
         run([b] + args, fresh)  # warm the page cache and the file
@@ -95,7 +109,8 @@ for label, args, fresh in rows:
     for r in range(max(3, rounds // 3) if fresh == "pause" else rounds):
         for b in bins if r % 2 == 0 else bins[::-1]:
             times[b].append(run([b] + args, fresh))
-    print(f"| `{label}` | " + " | ".join(fmt(times[b]) for b in bins) + f" | {steal(start, cpu_times())} |")
+            cpu[b].append(CPU[-1])
+    print(f"| `{label}` | " + " | ".join(fmt(times[b], cpu[b]) for b in bins) + f" | {steal(start, cpu_times())} |")
     medians[label] = {b: statistics.median(times[b]) for b in bins}
 def against_cp(name, path, row):
     # cp of the file the row wrote, in the same sitting: how fast this
