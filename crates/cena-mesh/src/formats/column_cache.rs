@@ -20,7 +20,10 @@
 //!   symmetric about its middle (a quarter of a surface of revolution,
 //!   where `x` and `y` trade places) finds its second half there, and a
 //!   grid that mirrors the one before with `u` reversed (the teapot's
-//!   handle and spout halves) its first half;
+//!   handle and spout halves) its first half. That line is in the same
+//!   row, a few kilobytes of the ring away, read backwards; where another
+//!   thread formats it (a dealt part that starts mid-row) the slot is never
+//!   filled here and only misses;
 //! - in the group's two-way **table** of recent magnitudes;
 //! - else it is formatted ([`Slot::new`]) and kept in the table.
 //!

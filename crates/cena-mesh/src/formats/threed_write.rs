@@ -31,10 +31,12 @@ const TABLE_BITS: [u32; 3] = [12, 12, 10];
 /// How many lines ahead [`format_vertices`] has the table sets of a line
 /// fetched ([`ColumnCache::prefetch`]): one line's formatting is enough
 /// time for the memory to answer (1, 2 and 4 were level, 6 % faster than
-/// none, one thread, in one process). Only for meshes of equal grids,
-/// whose ring streams through the cache and pushes the tables out of it;
-/// elsewhere (a sphere, a box) the tables stay in the cache and the
-/// fetches were 10 % more instructions for nothing.
+/// none, one thread, in one process). Only for meshes the writer takes
+/// for equal grids (a period found, [`grid_of`]: also any mesh whose
+/// texture coordinates are all alike), whose ring streams through the
+/// cache and pushes the tables out of it; elsewhere (a sphere, a box) the
+/// tables stay in the cache and the fetches were 10 % more instructions
+/// for nothing.
 const PREFETCH_AHEAD: usize = 2;
 
 /// How many vertices must repeat the first ones' texture coordinates, in
@@ -340,11 +342,15 @@ mod tests {
                 .collect()
         };
         let up = |s: &[u32], by: u32| -> Vec<u32> { s.iter().map(|i| i + by).collect() };
-        let first = vec![7, 8, 98, 99, 998, 4_294_967_292];
+        let growing = vec![7, 8, 98, 99, 998, 4_294_967_292];
+        let carrying = vec![7, 18, 129, 1_299, 4_294_967_288];
         let mut cases = vec![
-            // Runs through a carry into every digit, a number that grows
-            // (9, 99, 999 and u32::MAX - 1 to their next), then on.
-            (0..4).map(|k| up(&first, k)).collect::<Vec<_>>(),
+            // Numbers that grow a digit (9, 99, 999 to their next) in every
+            // step but the first, up to `u32::MAX`.
+            (0..4).map(|k| up(&growing, k)).collect::<Vec<_>>(),
+            // Two lines counted up through carries of one and two digits
+            // (129 to 130, 1299 to 1300, 19 to 20), then 9 to 10.
+            (0..4).map(|k| up(&carrying, k)).collect(),
             // Not a run: the same line, a line one less, one of another
             // length, an empty one, then a run again.
             vec![
@@ -368,6 +374,24 @@ mod tests {
             let got = String::from_utf8(out).expect("digits");
             assert_eq!(got, plain(&strips), "strips {strips:?}");
         }
+    }
+
+    #[test]
+    fn a_line_is_counted_up_in_place_unless_a_number_grows() {
+        let line = |text: &str| -> (Vec<u8>, Vec<usize>) {
+            let ends = text
+                .char_indices()
+                .filter(|(_, c)| *c == ' ' || *c == '\n')
+                .map(|(i, _)| i)
+                .collect();
+            (text.as_bytes().to_vec(), ends)
+        };
+        let (mut out, ends) = line("7 18 129 1299\n");
+        assert!(count_up(&mut out, 0, &ends));
+        assert_eq!(out, b"7 18 129 1299\n8 19 130 1300\n");
+        let (mut out, ends) = line("5 99\n");
+        assert!(!count_up(&mut out, 0, &ends), "99 grows a digit");
+        assert_eq!(out, b"5 99\n", "nothing appended");
     }
 
     #[test]

@@ -217,6 +217,7 @@ mod tests {
     fn the_vector_build_of_the_sums_has_the_portable_builds_bits() {
         // Where the processor has AVX2, `sample` runs the build made for
         // it; it must give every sum the bits the portable build gives.
+        // (Where it has none, both are the portable build.)
         let mut state = 0x2545_F491_4F6C_DD1D_u64;
         let mut next = move || {
             state ^= state << 13;
