@@ -255,9 +255,9 @@ impl Models<'_> {
     }
 
     /// Sphere impostors for instances `range`: non-instanced draws of
-    /// [`crate::impostor::PER_DRAW`] quads whose vertex shader reads each
-    /// quad's instance from storage where the adapter can, else one
-    /// instanced draw of a quad.
+    /// [`crate::impostor::PER_DRAW`] triangles whose vertex shader reads
+    /// each one's instance from storage where the adapter can, else one
+    /// instanced draw of a triangle.
     fn impostors(
         &mut self,
         pass: &mut wgpu::RenderPass<'static>,

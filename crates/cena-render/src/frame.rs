@@ -101,8 +101,8 @@ pub struct Tuning {
     /// on its own (for measuring what instancing saves).
     pub instancing: bool,
     /// Draw generator spheres too small to show their facets as one
-    /// camera-facing quad that ray-casts the exact sphere (`impostor.rs`):
-    /// two triangles instead of dozens. Part of the level of detail, so
+    /// camera-facing triangle that ray-casts the exact sphere
+    /// (`impostor.rs`): one triangle instead of dozens. Part of the level of detail, so
     /// `lod` off turns it off too; never with MSAA or in wireframe.
     pub impostors: bool,
     /// Light an impostor far from every light (`impostor::FarLights`) with

@@ -3,8 +3,8 @@
 //! A sphere a few pixels across still costs every one of its triangles on a
 //! software rasteriser, and lavapipe's single vertex thread is where the
 //! 4,096-sphere grid spent its frame. A generator sphere is known exactly
-//! (`lod::generator_sphere`), so once it is small it is drawn as one quad
-//! facing the camera whose fragments intersect their eye ray with the true
+//! (`lod::generator_sphere`), so once it is small it is drawn as one
+//! triangle facing the camera whose fragments intersect their eye ray with the true
 //! sphere (`shaders/impostor.wgsl`): exact silhouette, depth, normal and
 //! equirectangular texture coordinates, lit per pixel.
 //!
@@ -47,15 +47,16 @@ pub(crate) fn impostor_level(level: usize) -> Option<bool> {
 /// vertices and, each time its small vertex buffer fills (every few
 /// triangles), resets the id of every vertex of the run: a cost quadratic
 /// in the run's length that was a third of the 4,096-sphere grid's frame
-/// as one draw. 256 quads (1,536 vertices) per draw measured fastest
-/// there; a draw call costs little more.
-pub(crate) const PER_DRAW: u32 = 256;
+/// as one draw. Draws of 1,536 vertices measured fastest there: 256
+/// impostors as quads, 512 as triangles (128 and 1,024 were slower or no
+/// faster); a draw call costs little more.
+pub(crate) const PER_DRAW: u32 = 512;
 
-/// Vertices per impostor: two triangles.
-pub(crate) const CORNERS: u32 = 6;
+/// Vertices per impostor: one triangle round the sphere's outline.
+pub(crate) const CORNERS: u32 = 3;
 
 /// Triangles an impostor counts for in the frame statistics.
-pub(crate) const TRIANGLES: u32 = 2;
+pub(crate) const TRIANGLES: u32 = 1;
 
 /// How an impostor-capable mesh is drawn as one: the generator sphere's
 /// radius and the mesh's own chord error over that radius.
@@ -206,7 +207,7 @@ impl Impostors {
 
     /// The pipeline for the frame's `target`, pulled or instanced, of
     /// shader `variant`, from the renderer's one `cache`. Impostors cull
-    /// nothing (a quad faces the camera), so the target's culling is left
+    /// nothing (the triangle faces the camera), so the target's culling is left
     /// out of the key.
     pub fn get(
         &self,

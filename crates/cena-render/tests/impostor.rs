@@ -1,4 +1,4 @@
-//! Sphere impostors: small generator spheres drawn as ray-cast quads look
+//! Sphere impostors: small generator spheres drawn as ray-cast triangles look
 //! like their meshes (silhouette, lighting, texture the right way round,
 //! depth against other geometry), and are kept out of the cases where they
 //! would not (non-uniform scale, MSAA, a near eye, wireframe).
@@ -52,13 +52,13 @@ fn a_far_grid_is_drawn_as_impostors_that_look_like_the_meshes() {
         };
         let s = stats(&b, 256, on);
         assert_eq!(s.instances_impostor, 256, "{s:?}");
-        assert_eq!(s.triangles, 512, "two triangles each: {s:?}");
+        assert_eq!(s.triangles, 256, "one triangle each: {s:?}");
         let with = b.render(&gpu, 256, on);
         let without = b.render(&gpu, 256, meshes_only(on));
         let name = format!("impostor_far_grid_{shading:?}").to_lowercase();
         check_match(&name, &with, &without, &SMALL_SPHERES, &out_dir())
             .unwrap_or_else(|e| panic!("{e}"));
-        // One instanced draw per quad (the path for adapters that cannot
+        // One instanced draw per triangle (the path for adapters that cannot
         // read storage buffers in the vertex stage) draws the same picture.
         let instanced = RenderOptions {
             tuning: Tuning {
@@ -230,7 +230,7 @@ fn impostors_stay_out_of_msaa_wireframe_stretched_and_near_spheres() {
     let s = stats(&stretched, 256, o);
     assert_eq!((s.instances_impostor, s.instances_drawn), (1, 2), "{s:?}");
 
-    // The eye 1.5 radii from the centre: a quad cannot stand in for it.
+    // The eye 1.5 radii from the centre: a triangle cannot stand in for it.
     let mut near = SceneBuilder::new(Vec3::new(0.0, 0.0, 1.5), Vec3::ZERO, Vec3::Y, 60.0);
     let mesh = near.mesh("s.3d", &cena_mesh::primitives::sphere(1.0, 8, 8));
     near.model(mesh, vec![], m, None);

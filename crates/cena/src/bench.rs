@@ -54,7 +54,7 @@ pub struct Levers {
     #[arg(long)]
     pub no_sort: bool,
     /// Draw small generator spheres as meshes instead of sphere impostors
-    /// (a camera-facing quad that ray-casts the exact sphere).
+    /// (a camera-facing triangle that ray-casts the exact sphere).
     #[arg(long)]
     pub no_impostors: bool,
     /// Light every sphere impostor pixel in full, even far from every

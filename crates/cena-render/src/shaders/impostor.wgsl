@@ -1,8 +1,8 @@
 // Sphere impostors: a generator sphere that covers a few pixels is drawn as
-// one camera-facing quad, and each fragment intersects its eye ray with the
+// one camera-facing triangle, and each fragment intersects its eye ray with the
 // exact sphere (position, normal, depth and, for textured models, the
 // generator's texture coordinates), then lights the hit point per pixel
-// with the mesh path's own `shade`. Two triangles instead of dozens; see
+// with the mesh path's own `shade`. One triangle instead of dozens; see
 // impostor.rs for when it is chosen. Everything is in eye space, so a
 // fragment does no matrix products but the depth's.
 //
@@ -11,7 +11,7 @@
 
 struct ImpostorOut {
     @builtin(position) clip: vec4<f32>,
-    // The quad corner in eye space; interpolated, it lies on the
+    // The triangle's corner in eye space; interpolated, it lies on the
     // fragment's eye ray (the eye is the origin).
     @location(0) on_ray: vec3<f32>,
     // xyz eye-space centre, w radius.
@@ -27,8 +27,8 @@ struct ImpostorOut {
     @location(8) @interpolate(flat) emissive: vec4<f32>,
 };
 
-// One corner of an impostor quad, before anything is lit.
-struct Quad {
+// One corner of an impostor's triangle, before anything is lit.
+struct Corner {
     clip: vec4<f32>,
     on_ray: vec3<f32>,
     sphere: vec4<f32>,
@@ -37,10 +37,10 @@ struct Quad {
     axis_z: vec3<f32>,
 };
 
-// Corner `k % 6` of the quad of instance `i`. Its sphere is centred at the
+// Corner `k % 3` of the triangle of instance `i`. Its sphere is centred at the
 // object's origin; the renderer puts the object-space radius in the unused
 // w of the diffuse colour of impostor instances.
-fn impostor_quad(k: u32, i: InstanceIn) -> Quad {
+fn impostor_corner(k: u32, i: InstanceIn) -> Corner {
     let m = model_matrix(i);
     let scale = length(m[0].xyz);
     let radius = i.diffuse.w * scale;
@@ -54,20 +54,27 @@ fn impostor_quad(k: u32, i: InstanceIn) -> Quad {
     let u = normalize(cross(dir, helper));
     let v = cross(u, dir);
     // The cone of eye rays tangent to the sphere cuts the plane through its
-    // centre in a circle of this radius; the quad circumscribes it.
+    // centre in a circle of this radius.
     let h = radius * d / sqrt(max(d * d - radius * radius, 1e-12));
-    let corner = k % 6u;
-    var sx = -1.0;
-    var sy = -1.0;
-    if corner == 1u || corner == 2u || corner == 4u {
-        sx = 1.0;
+    // The equilateral triangle round that circle, its corners 2h from the
+    // centre. One triangle rather than a quad's two: on a software
+    // rasteriser a small sphere's cost is mostly per triangle (set-up,
+    // binning, a fragment call per 4x4 block it touches) and per vertex, not
+    // per pixel; its third more area costs less than the second triangle.
+    let corner = k % 3u;
+    var sx = 0.0;
+    var sy = 2.0;
+    if corner == 1u {
+        sx = -1.7320508;
+        sy = -1.0;
     }
-    if corner == 2u || corner == 4u || corner == 5u {
-        sy = 1.0;
+    if corner == 2u {
+        sx = 1.7320508;
+        sy = -1.0;
     }
     let p = centre + h * (sx * u + sy * v);
     let to_eye = globals.view * (m * (1.0 / scale));
-    return Quad(
+    return Corner(
         globals.proj * vec4<f32>(p, 1.0),
         p,
         vec4<f32>(centre, radius),
@@ -98,7 +105,7 @@ fn impostor_specular(i: InstanceIn, m: Material) -> vec4<f32> {
 }
 
 fn impostor_vertex(k: u32, i: InstanceIn) -> ImpostorOut {
-    let q = impostor_quad(k, i);
+    let q = impostor_corner(k, i);
     let m = impostor_material(i);
     return ImpostorOut(
         q.clip, q.on_ray, q.sphere, q.axis_x, q.axis_y, q.axis_z,
@@ -129,7 +136,7 @@ fn sphere_uv(o: vec3<f32>) -> vec2<f32> {
 }
 
 // Where a fragment's eye ray meets the sphere, its unit normal there, and
-// whether it meets it at all (`hit` is false for the quad's corners).
+// whether it meets it at all (`hit` is false for the triangle's corners).
 struct RayHit {
     point: vec3<f32>,
     normal: vec3<f32>,
@@ -200,7 +207,7 @@ struct PlainOut {
 };
 
 fn impostor_plain_vertex(k: u32, i: InstanceIn) -> PlainOut {
-    let q = impostor_quad(k, i);
+    let q = impostor_corner(k, i);
     let m = impostor_material(i);
     return PlainOut(
         q.clip, q.on_ray, q.sphere, impostor_diffuse(i, m), i.ambient, impostor_specular(i, m),

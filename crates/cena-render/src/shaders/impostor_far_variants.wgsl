@@ -18,7 +18,7 @@ struct Out_far_plain0 {
 };
 
 fn far_plain0_vertex(k: u32, i: InstanceIn) -> Out_far_plain0 {
-    let q = impostor_quad(k, i);
+    let q = impostor_corner(k, i);
     let m = impostor_material(i);
     var base = select(far_base(m), m.diffuse, globals.flags.y == 0u);
     return Out_far_plain0(q.clip, q.on_ray, q.sphere, vec4<f32>(base, m.shininess));
@@ -48,7 +48,7 @@ struct Out_far_plain1 {
 };
 
 fn far_plain1_vertex(k: u32, i: InstanceIn) -> Out_far_plain1 {
-    let q = impostor_quad(k, i);
+    let q = impostor_corner(k, i);
     let m = impostor_material(i);
     var base = select(far_base(m), m.diffuse, globals.flags.y == 0u);
     let l0 = far_light(0u, q.sphere.xyz, m);
@@ -84,7 +84,7 @@ struct Out_far_plain2 {
 };
 
 fn far_plain2_vertex(k: u32, i: InstanceIn) -> Out_far_plain2 {
-    let q = impostor_quad(k, i);
+    let q = impostor_corner(k, i);
     let m = impostor_material(i);
     var base = select(far_base(m), m.diffuse, globals.flags.y == 0u);
     let l0 = far_light(0u, q.sphere.xyz, m);
@@ -120,7 +120,7 @@ struct Out_far_textured0 {
 };
 
 fn far_textured0_vertex(k: u32, i: InstanceIn) -> Out_far_textured0 {
-    let q = impostor_quad(k, i);
+    let q = impostor_corner(k, i);
     let m = impostor_material(i);
     var base = select(far_base(m), m.diffuse, globals.flags.y == 0u);
     return Out_far_textured0(q.clip, q.on_ray, q.sphere, vec4<f32>(base, m.shininess), q.axis_x, q.axis_y, q.axis_z);
@@ -153,7 +153,7 @@ struct Out_far_textured1 {
 };
 
 fn far_textured1_vertex(k: u32, i: InstanceIn) -> Out_far_textured1 {
-    let q = impostor_quad(k, i);
+    let q = impostor_corner(k, i);
     let m = impostor_material(i);
     var base = select(far_base(m), m.diffuse, globals.flags.y == 0u);
     let l0 = far_light(0u, q.sphere.xyz, m);
@@ -192,7 +192,7 @@ struct Out_far_textured2 {
 };
 
 fn far_textured2_vertex(k: u32, i: InstanceIn) -> Out_far_textured2 {
-    let q = impostor_quad(k, i);
+    let q = impostor_corner(k, i);
     let m = impostor_material(i);
     var base = select(far_base(m), m.diffuse, globals.flags.y == 0u);
     let l0 = far_light(0u, q.sphere.xyz, m);

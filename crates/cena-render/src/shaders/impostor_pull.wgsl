@@ -7,12 +7,12 @@
 
 @vertex
 fn vs_impostor_pulled(@builtin(vertex_index) k: u32) -> ImpostorOut {
-    return impostor_vertex(k, instance_from_store(impostor_instances[k / 6u]));
+    return impostor_vertex(k, instance_from_store(impostor_instances[k / 3u]));
 }
 
 @vertex
 fn vs_impostor_plain_pulled(@builtin(vertex_index) k: u32) -> PlainOut {
-    return impostor_plain_vertex(k, instance_from_store(impostor_instances[k / 6u]));
+    return impostor_plain_vertex(k, instance_from_store(impostor_instances[k / 3u]));
 }
 
 // The far-lit variants (impostor_far_variants.wgsl), their instances read
@@ -20,30 +20,30 @@ fn vs_impostor_plain_pulled(@builtin(vertex_index) k: u32) -> PlainOut {
 
 @vertex
 fn vs_far_plain0_pulled(@builtin(vertex_index) k: u32) -> Out_far_plain0 {
-    return far_plain0_vertex(k, instance_from_store(impostor_instances[k / 6u]));
+    return far_plain0_vertex(k, instance_from_store(impostor_instances[k / 3u]));
 }
 
 @vertex
 fn vs_far_plain1_pulled(@builtin(vertex_index) k: u32) -> Out_far_plain1 {
-    return far_plain1_vertex(k, instance_from_store(impostor_instances[k / 6u]));
+    return far_plain1_vertex(k, instance_from_store(impostor_instances[k / 3u]));
 }
 
 @vertex
 fn vs_far_plain2_pulled(@builtin(vertex_index) k: u32) -> Out_far_plain2 {
-    return far_plain2_vertex(k, instance_from_store(impostor_instances[k / 6u]));
+    return far_plain2_vertex(k, instance_from_store(impostor_instances[k / 3u]));
 }
 
 @vertex
 fn vs_far_textured0_pulled(@builtin(vertex_index) k: u32) -> Out_far_textured0 {
-    return far_textured0_vertex(k, instance_from_store(impostor_instances[k / 6u]));
+    return far_textured0_vertex(k, instance_from_store(impostor_instances[k / 3u]));
 }
 
 @vertex
 fn vs_far_textured1_pulled(@builtin(vertex_index) k: u32) -> Out_far_textured1 {
-    return far_textured1_vertex(k, instance_from_store(impostor_instances[k / 6u]));
+    return far_textured1_vertex(k, instance_from_store(impostor_instances[k / 3u]));
 }
 
 @vertex
 fn vs_far_textured2_pulled(@builtin(vertex_index) k: u32) -> Out_far_textured2 {
-    return far_textured2_vertex(k, instance_from_store(impostor_instances[k / 6u]));
+    return far_textured2_vertex(k, instance_from_store(impostor_instances[k / 3u]));
 }
