@@ -173,5 +173,21 @@ pub fn generate_from_args(args: &[String], force: bool) -> anyhow::Result<PathBu
         Some(first) if first == "generator" => &args[1..],
         _ => args,
     };
+    let o = take_options(args)?;
+    let (params, out) = split_output(&o.words)?;
+    if cena_mesh::ModelFormat::from_path(&out) == Some(cena_mesh::ModelFormat::ThreeD) {
+        let limit = (!(force || o.force)).then_some(DEFAULT_VERTEX_LIMIT);
+        let pieces = cena_kit::build_pieces(&cena_source::Disk, params, o.layout, limit).map_err(
+            |e| match e {
+                WordsError::Usage(message) => anyhow::Error::new(UsageError(message)),
+                WordsError::Mesh(e) => anyhow::Error::new(e),
+            },
+        )?;
+        if let Some(pieces) = pieces {
+            // Nothing needs the whole mesh: written a piece at a time.
+            cena_mesh::write_pieces(&out, &*pieces)?;
+            return Ok(out);
+        }
+    }
     generate(args, force).map(|(_, out)| out)
 }

@@ -45,7 +45,7 @@ pub mod words;
 
 pub use commands::GeneratorCommand;
 pub use models::{How, KitError, Made, Plan, Planned, make, missing_models, plan};
-pub use words::{WordsError, build_mesh, is_patch_primitive, parse_shape};
+pub use words::{WordsError, build_mesh, build_pieces, is_patch_primitive, parse_shape};
 
 /// An error's message followed by those of its sources, joined by `: `
 /// (how the app prints an error chain), so a message reads the same

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use cena_mesh::patch::parse_patch_file_from;
 use cena_mesh::shape::UvLayout;
-use cena_mesh::{Mesh, MeshError, Shape};
+use cena_mesh::{Mesh, MeshError, Pieces, Shape};
 use cena_source::Source;
 
 /// Why the generator's words make no shape.
@@ -318,12 +318,38 @@ pub fn build_mesh(
     limit: Option<u64>,
 ) -> Result<Mesh, WordsError> {
     let shape = parse_shape(source, args)?;
-    shape.build_with(layout, limit).map_err(|e| match e {
+    shape
+        .build_with(layout, limit)
+        .map_err(|e| shape_error(args, e))
+}
+
+/// What [`build_mesh`] would build, as pieces ([`cena_mesh::Pieces`]) where
+/// the shape comes in pieces (a box), checked the same way and with the
+/// same errors; `Ok(None)` for the others, a patch set's file unread.
+pub fn build_pieces(
+    source: &dyn Source,
+    args: &[String],
+    layout: UvLayout,
+    limit: Option<u64>,
+) -> Result<Option<Box<dyn Pieces>>, WordsError> {
+    if args.first().is_some_and(|w| is_patch_primitive(w)) {
+        return Ok(None);
+    }
+    let shape = parse_shape(source, args)?;
+    shape
+        .pieces_with(layout, limit)
+        .map_err(|e| shape_error(args, e))
+}
+
+/// A bad parameter or a too-large request is a usage error that starts
+/// with the primitive, as the generator says it.
+fn shape_error(args: &[String], e: MeshError) -> WordsError {
+    match e {
         MeshError::InvalidParameter { .. } | MeshError::TooLarge { .. } => {
             WordsError::Usage(format!("{}: {e}", args[0]))
         }
         other => WordsError::Mesh(other),
-    })
+    }
 }
 
 #[cfg(test)]

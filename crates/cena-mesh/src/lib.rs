@@ -12,6 +12,7 @@ mod input;
 pub mod mesh;
 pub mod normals;
 pub mod patch;
+pub mod pieces;
 mod polygon;
 pub mod primitives;
 pub mod shape;
@@ -19,6 +20,7 @@ pub mod threads;
 pub mod weld;
 
 pub use error::MeshError;
-pub use formats::{ModelFormat, read_model, read_model_from, write_model};
+pub use formats::{ModelFormat, read_model, read_model_from, write_model, write_pieces};
 pub use mesh::{Mesh, Primitives, Vertex};
+pub use pieces::Pieces;
 pub use shape::{DEFAULT_VERTEX_LIMIT, Shape};

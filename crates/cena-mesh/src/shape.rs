@@ -284,6 +284,29 @@ impl Shape {
 
     /// [`Shape::build_limited`] in the texture layout `layout`.
     pub fn build_with(&self, layout: UvLayout, limit: Option<u64>) -> Result<Mesh, MeshError> {
+        self.check(layout, limit)?;
+        Ok(self.build_unchecked(layout))
+    }
+
+    /// The shape in pieces ([`crate::Pieces`]), checked as
+    /// [`Shape::build_with`] checks it, where it can be built a piece at a
+    /// time (a box, a face a piece); `Ok(None)` for the others.
+    pub fn pieces_with(
+        &self,
+        layout: UvLayout,
+        limit: Option<u64>,
+    ) -> Result<Option<Box<dyn crate::Pieces>>, MeshError> {
+        self.check(layout, limit)?;
+        Ok(match *self {
+            Shape::Box { x, y, z, divisions } => Some(Box::new(primitives::BoxFaces::new(
+                x, y, z, divisions, layout,
+            ))),
+            _ => None,
+        })
+    }
+
+    /// Validates, and checks the size against `limit` and 32-bit indices.
+    fn check(&self, layout: UvLayout, limit: Option<u64>) -> Result<(), MeshError> {
         self.validate()?;
         let estimate = self.vertex_estimate_with(layout);
         if let Some(limit) = limit.filter(|&l| estimate > l) {
@@ -295,7 +318,7 @@ impl Shape {
                 limit: u64::from(u32::MAX) - 1,
             });
         }
-        Ok(self.build_unchecked(layout))
+        Ok(())
     }
 
     /// [`Shape::build_limited`] with [`DEFAULT_VERTEX_LIMIT`].

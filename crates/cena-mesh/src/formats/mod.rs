@@ -15,6 +15,7 @@ mod ply;
 mod ply_data;
 mod scan;
 mod text;
+mod threed_pieces;
 mod threed_read;
 mod threed_write;
 
@@ -34,6 +35,7 @@ pub use gltf_parts::{
 pub use gltf_read::{read_gltf_posed, read_gltf_posed_from};
 pub use obj::{read_obj, write_obj};
 pub use ply::{read_ply, write_ply};
+pub use threed_pieces::write_3d_pieces;
 pub use threed_read::{ThreeDLayout, read_3d};
 pub use threed_write::write_3d;
 
@@ -143,6 +145,18 @@ pub fn write_model(path: &Path, mesh: &Mesh) -> Result<(), MeshError> {
         _ => 0,
     };
     cena_io::write_atomic_with_room(path, room, |w| encode_model(format, mesh, w))
+        .map_err(|e| MeshError::io(path, e))
+}
+
+/// Writes a mesh built in `pieces` as `.3d` text to `path`, one piece in
+/// memory at a time ([`crate::Pieces`]): the same bytes as
+/// [`write_model`] of the whole mesh. Only `.3d` is written this way.
+pub fn write_pieces(path: &Path, pieces: &dyn crate::Pieces) -> Result<(), MeshError> {
+    if ModelFormat::from_path(path) != Some(ModelFormat::ThreeD) {
+        return Err(MeshError::UnknownFormat { path: path.into() });
+    }
+    let room = threed_pieces::pieces_text_bound(pieces);
+    cena_io::write_atomic_with_room(path, room, |w| write_3d_pieces(pieces, w))
         .map_err(|e| MeshError::io(path, e))
 }
 

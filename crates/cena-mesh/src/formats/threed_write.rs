@@ -11,7 +11,7 @@ use crate::{Mesh, Primitives, Vertex};
 
 /// Vertices a block: enough that handing a block over costs nothing next
 /// to formatting it, few enough that the threads share the work evenly.
-const BLOCK: usize = 16 * 1024;
+pub(super) const BLOCK: usize = 16 * 1024;
 
 /// Up to this many vertices a mesh of equal grids has each thread format a
 /// run of consecutive blocks ([`Schedule::Runs`]), which keeps the text of
@@ -61,7 +61,7 @@ fn grid_period(vs: &[Vertex]) -> Option<usize> {
 /// row of `u` at a time), if that divides the period; else the whole
 /// period is one row. As much a guess as the period: the ring's mirror
 /// only ever gives a number's own text.
-fn grid_of(vs: &[Vertex]) -> Option<Grid> {
+pub(super) fn grid_of(vs: &[Vertex]) -> Option<Grid> {
     let period = grid_period(vs)?;
     let v0 = vs[0].uv[1].to_bits();
     let row = (1..period)
@@ -210,8 +210,18 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
         .into_iter()
         .chain(strips.chunks(per_block).map(Part::Strips))
         .collect();
+    format_parts(&parts, schedule, grid, w)
+}
+
+/// Formats `parts` on all threads under `schedule` and writes them in order.
+pub(super) fn format_parts<W: Write>(
+    parts: &[Part<'_>],
+    schedule: Schedule,
+    grid: Option<Grid>,
+    w: &mut W,
+) -> std::io::Result<()> {
     format_parallel(
-        &parts,
+        parts,
         1,
         schedule,
         |parts, out| {
@@ -231,7 +241,7 @@ pub fn write_3d<W: Write>(mesh: &Mesh, w: &mut W) -> std::io::Result<()> {
 /// thread's ring follows its own part of every grid
 /// ([`Schedule::Dealt`]); a shorter one has each thread take a run of
 /// blocks ([`Schedule::Runs`]); no period, blocks as they come.
-fn vertex_blocks(vs: &[Vertex], period: Option<usize>) -> (Vec<Part<'_>>, Schedule) {
+pub(super) fn vertex_blocks(vs: &[Vertex], period: Option<usize>) -> (Vec<Part<'_>>, Schedule) {
     let threads = crate::threads::count().min(crate::threads::MOST);
     let blocks = || -> Vec<Part<'_>> {
         (vs.chunks(BLOCK).enumerate())
@@ -260,7 +270,7 @@ fn vertex_blocks(vs: &[Vertex], period: Option<usize>) -> (Vec<Part<'_>>, Schedu
 
 /// A block of the file's text: vertex lines (with the index of the first)
 /// or strip lines.
-enum Part<'a> {
+pub(super) enum Part<'a> {
     Vertices(usize, &'a [Vertex]),
     Strips(&'a [Vec<u32>]),
 }

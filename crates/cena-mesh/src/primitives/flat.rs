@@ -3,7 +3,7 @@
 //! bit-identical positions and weld exactly.
 
 use super::{Diagonal, UvLayout, frac, grid_strips, index};
-use crate::{Mesh, Primitives, Vertex};
+use crate::{Mesh, Pieces, Primitives, Vertex};
 
 /// One face: outward axis and sign, and the axes (with signs) that point
 /// right and up when the face is seen from outside.
@@ -55,7 +55,21 @@ fn axis_table(size: f32, d: u32) -> Vec<f32> {
 
 fn add_face(mesh: &mut Mesh, face: &Face, size: [f32; 3], tables: &[Vec<f32>; 3], d: u32) {
     let base = mesh.vertices.len();
-    let n = d as usize;
+    face_vertices(face, size, tables, d, &mut mesh.vertices);
+    let Primitives::Strips(strips) = &mut mesh.primitives else {
+        unreachable!("built as strips")
+    };
+    face_strips(face, d, base, strips);
+}
+
+/// Appends a face's `(d + 1)²` vertices, a row of `right` at a time.
+fn face_vertices(
+    face: &Face,
+    size: [f32; 3],
+    tables: &[Vec<f32>; 3],
+    d: u32,
+    out: &mut Vec<Vertex>,
+) {
     let mut normal = [0.0; 3];
     normal[face.normal.0] = face.normal.1;
     let along = |axis: (usize, bool)| -> Vec<f32> {
@@ -74,9 +88,14 @@ fn add_face(mesh: &mut Mesh, face: &Face, size: [f32; 3], tables: &[Vec<f32>; 3]
         p[face.up.0] = up;
         for (&right, &u) in rights.iter().zip(&uvs) {
             p[face.right.0] = right;
-            mesh.vertices.push(Vertex::new(p, normal, [u, v]));
+            out.push(Vertex::new(p, normal, [u, v]));
         }
     }
+}
+
+/// Appends a face's strips over its vertices, the first of them at `base`.
+fn face_strips(face: &Face, d: u32, base: usize, out: &mut Vec<Vec<u32>>) {
+    let n = d as usize;
     // The course screenshots split every quad from the corner with both
     // world coordinates low to the one with both high.
     let diagonal = if face.right.1 == face.up.1 {
@@ -84,15 +103,12 @@ fn add_face(mesh: &mut Mesh, face: &Face, size: [f32; 3], tables: &[Vec<f32>; 3]
     } else {
         Diagonal::Anti
     };
-    let Primitives::Strips(strips) = &mut mesh.primitives else {
-        unreachable!("built as strips")
-    };
     grid_strips(
         n,
         n,
         diagonal,
         |iu, iv| index(base + iv * (n + 1) + iu),
-        strips,
+        out,
     );
 }
 
@@ -173,25 +189,84 @@ pub fn box_xyz(x: f32, y: f32, z: f32, divisions: u32) -> Mesh {
 /// left, right, front, back (six equal blocks of strips, as the 2021
 /// skybox expects).
 pub fn box_xyz_with(x: f32, y: f32, z: f32, divisions: u32, layout: UvLayout) -> Mesh {
+    let faces = BoxFaces::new(x, y, z, divisions, layout);
     let mut mesh = Mesh::new_strips();
-    let size = [x, y, z];
-    let tables = [
-        axis_table(x, divisions),
-        axis_table(y, divisions),
-        axis_table(z, divisions),
-    ];
-    let n = divisions as usize + 1;
-    mesh.vertices.reserve(6 * n * n);
-    for face in &FACES {
-        add_face(&mut mesh, face, size, &tables, divisions);
-    }
-    if layout == UvLayout::Course {
-        // The course's top face (the first n × n vertices) has +Z up in the
-        // image, as the course's reference (test 4_6's box) shows: its t is
-        // turned over, the geometry and strips kept.
-        for v in &mut mesh.vertices[..n * n] {
-            v.uv[1] = 1.0 - v.uv[1];
-        }
+    mesh.vertices.reserve(faces.vertex_count());
+    let Primitives::Strips(strips) = &mut mesh.primitives else {
+        unreachable!("built as strips")
+    };
+    for i in 0..FACES.len() {
+        faces.vertices(i, &mut mesh.vertices);
+        faces.strips(i, strips);
     }
     mesh
+}
+
+/// [`box_xyz_with`]'s box as six pieces, one a face, each built on its own:
+/// written face by face (`formats::write_pieces`), a box of 1.5 M
+/// vertices holds one face in memory instead of 60 MB, and fresh memory is
+/// most of what such a box costs on a virtual machine (the host backs each
+/// new page as it is first touched).
+pub struct BoxFaces {
+    size: [f32; 3],
+    tables: [Vec<f32>; 3],
+    divisions: u32,
+    layout: UvLayout,
+}
+
+impl BoxFaces {
+    /// The faces of a box with sides `x`, `y`, `z`, `divisions` quads along
+    /// each edge, in `layout`.
+    pub fn new(x: f32, y: f32, z: f32, divisions: u32, layout: UvLayout) -> Self {
+        Self {
+            size: [x, y, z],
+            tables: [
+                axis_table(x, divisions),
+                axis_table(y, divisions),
+                axis_table(z, divisions),
+            ],
+            divisions,
+            layout,
+        }
+    }
+
+    fn face_vertex_count(&self) -> usize {
+        let n = self.divisions as usize + 1;
+        n * n
+    }
+}
+
+impl crate::Pieces for BoxFaces {
+    fn len(&self) -> usize {
+        FACES.len()
+    }
+
+    fn vertex_count(&self) -> usize {
+        FACES.len() * self.face_vertex_count()
+    }
+
+    fn strip_count(&self) -> usize {
+        FACES.len() * self.divisions as usize
+    }
+
+    fn index_count(&self) -> usize {
+        self.strip_count() * 2 * (self.divisions as usize + 1)
+    }
+
+    fn vertices(&self, i: usize, out: &mut Vec<Vertex>) {
+        let start = out.len();
+        face_vertices(&FACES[i], self.size, &self.tables, self.divisions, out);
+        if i == 0 && self.layout == UvLayout::Course {
+            // The course's top face has +Z up in the image, as the course's
+            // reference (test 4_6's box) shows: its t is turned over, the
+            // geometry and strips kept.
+            for v in &mut out[start..] {
+                v.uv[1] = 1.0 - v.uv[1];
+            }
+        }
+    }
+
+    fn strips(&self, i: usize, out: &mut Vec<Vec<u32>>) {
+        face_strips(&FACES[i], self.divisions, i * self.face_vertex_count(), out);
+    }
 }

@@ -11,7 +11,7 @@ mod flat;
 mod round;
 
 pub use conic::{cone, cone_with, cylinder, ring};
-pub use flat::{box_xyz, box_xyz_with, plane, plane_with};
+pub use flat::{BoxFaces, box_xyz, box_xyz_with, plane, plane_with};
 pub use round::{sphere, torus};
 
 /// Which texture layout the primitives get (see `docs/uv-mapping.md`).

@@ -1,0 +1,124 @@
+//! The `.3d` writer for a mesh in pieces ([`crate::Pieces`]): the same
+//! bytes as [`super::write_3d`] of the whole mesh, with one piece in memory
+//! at a time.
+
+use std::io::Write;
+
+use super::column_cache::LINE;
+use super::text::Schedule;
+use super::threed_write::{BLOCK, Part, format_parts, grid_of, vertex_blocks};
+use crate::{Pieces, Vertex};
+
+/// The most bytes [`write_3d_pieces`] can write for `pieces`, as
+/// `text_bound` for the whole mesh.
+pub(crate) fn pieces_text_bound(pieces: &dyn Pieces) -> u64 {
+    let digits = |n: usize| u64::from(n.checked_ilog10().unwrap_or(0) + 1);
+    let (vertices, strips) = (pieces.vertex_count(), pieces.strip_count());
+    let header = digits(vertices) + digits(strips) + 2;
+    let index = digits(vertices.saturating_sub(1)) + 1;
+    header + (vertices * LINE) as u64 + pieces.index_count() as u64 * index + strips as u64
+}
+
+/// Writes a mesh built in `pieces` as native `.3d` text, the same bytes as
+/// [`super::write_3d`] of the whole mesh, with one piece's vertices or strips in
+/// memory at a time: each piece's vertex lines in turn, then each piece's
+/// strip lines, every section formatted on all threads as `write_3d`
+/// does, into buffers that the next piece reuses.
+pub fn write_3d_pieces<W: Write>(pieces: &dyn Pieces, w: &mut W) -> std::io::Result<()> {
+    writeln!(w, "{}\n{}", pieces.vertex_count(), pieces.strip_count())?;
+    let mut first = 0;
+    ahead(
+        pieces.len(),
+        |i, vs| pieces.vertices(i, vs),
+        |vs: &Vec<Vertex>| {
+            let grid = grid_of(vs);
+            let (blocks, schedule) = vertex_blocks(vs, grid.map(|g| g.period));
+            let parts: Vec<Part<'_>> = blocks
+                .into_iter()
+                .map(|p| match p {
+                    Part::Vertices(at, v) => Part::Vertices(first + at, v),
+                    other => other,
+                })
+                .collect();
+            first += vs.len();
+            format_parts(&parts, schedule, grid, w)
+        },
+    )?;
+    ahead(
+        pieces.len(),
+        |i, ss| pieces.strips(i, ss),
+        |strips: &Vec<Vec<u32>>| {
+            let indices: usize = strips.iter().map(Vec::len).sum();
+            let per_block = (BLOCK * strips.len() / indices.max(1)).max(1);
+            let parts: Vec<Part<'_>> = strips.chunks(per_block).map(Part::Strips).collect();
+            format_parts(&parts, Schedule::Next, None, w)
+        },
+    )
+}
+
+/// Has `make` build each of `n` pieces into one of two buffers on a
+/// thread of its own while `take` uses the piece before: building a piece
+/// is a tenth of what writing it costs, and alone it would leave the other
+/// core idle. The buffers go back and forth, so their pages stay warm.
+fn ahead<T: Default + Send + Clear>(
+    n: usize,
+    make: impl Fn(usize, &mut T) + Sync,
+    mut take: impl FnMut(&T) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    use std::sync::mpsc;
+    let (full_tx, full_rx) = mpsc::sync_channel::<T>(1);
+    let (empty_tx, empty_rx) = mpsc::channel::<T>();
+    std::thread::scope(|s| {
+        // Owned here, so that an error below drops it and the maker,
+        // stalled on a full hand-over, sees it gone and stops: otherwise
+        // the scope would wait for it for ever.
+        let full_rx = full_rx;
+        let make = &make;
+        s.spawn(move || {
+            for i in 0..n {
+                let mut buf = empty_rx.try_recv().unwrap_or_default();
+                buf.clear_all();
+                make(i, &mut buf);
+                if full_tx.send(buf).is_err() {
+                    return;
+                }
+            }
+        });
+        for buf in full_rx.iter().take(n) {
+            take(&buf)?;
+            // The maker may be done: a buffer it no longer wants is dropped.
+            let _ = empty_tx.send(buf);
+        }
+        Ok(())
+    })
+}
+
+/// A buffer emptied for the next piece, its capacity kept.
+trait Clear {
+    fn clear_all(&mut self);
+}
+
+impl<T> Clear for Vec<T> {
+    fn clear_all(&mut self) {
+        self.clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::primitives::BoxFaces;
+    use crate::shape::UvLayout;
+
+    #[test]
+    fn the_bound_holds_a_box_in_pieces_and_is_close_to_it() {
+        for d in [1, 9, 99, 100] {
+            let faces = BoxFaces::new(-1.0e-7, 2.0, 3.0, d, UvLayout::Course);
+            let mut out = Vec::new();
+            write_3d_pieces(&faces, &mut out).expect("writing to memory");
+            let (bound, actual) = (pieces_text_bound(&faces), out.len() as u64);
+            assert!(bound >= actual, "d {d}: bound {bound} < text {actual}");
+            assert!(bound <= 8 * actual, "d {d}: bound {bound}, text {actual}");
+        }
+    }
+}
