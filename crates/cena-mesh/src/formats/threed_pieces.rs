@@ -30,7 +30,7 @@ pub fn write_3d_pieces<W: Write>(pieces: &dyn Pieces, w: &mut W) -> std::io::Res
     ahead(
         pieces.len(),
         |i, vs| pieces.vertices(i, vs),
-        |vs: &Vec<Vertex>| {
+        |vs: &[Vertex]| {
             let grid = grid_of(vs);
             let (blocks, schedule) = vertex_blocks(vs, grid.map(|g| g.period));
             let parts: Vec<Part<'_>> = blocks
@@ -47,7 +47,7 @@ pub fn write_3d_pieces<W: Write>(pieces: &dyn Pieces, w: &mut W) -> std::io::Res
     ahead(
         pieces.len(),
         |i, ss| pieces.strips(i, ss),
-        |strips: &Vec<Vec<u32>>| {
+        |strips: &[Vec<u32>]| {
             let indices: usize = strips.iter().map(Vec::len).sum();
             let per_block = (BLOCK * strips.len() / indices.max(1)).max(1);
             let parts: Vec<Part<'_>> = strips.chunks(per_block).map(Part::Strips).collect();
@@ -56,28 +56,29 @@ pub fn write_3d_pieces<W: Write>(pieces: &dyn Pieces, w: &mut W) -> std::io::Res
     )
 }
 
-/// Has `make` build each of `n` pieces into one of two buffers on a
-/// thread of its own while `take` uses the piece before: building a piece
-/// is a tenth of what writing it costs, and alone it would leave the other
-/// core idle. The buffers go back and forth, so their pages stay warm.
-fn ahead<T: Default + Send + Clear>(
+/// Has `make` build each of `n` pieces into a buffer on a thread of its
+/// own while `take` uses the piece before: building a piece is a tenth of
+/// what writing it costs, and alone it would leave the other core idle.
+/// The hand-over holds nothing (a finished piece waits with its maker), so
+/// two buffers go back and forth and their pages stay warm.
+fn ahead<E: Send>(
     n: usize,
-    make: impl Fn(usize, &mut T) + Sync,
-    mut take: impl FnMut(&T) -> std::io::Result<()>,
+    make: impl Fn(usize, &mut Vec<E>) + Sync,
+    mut take: impl FnMut(&[E]) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
     use std::sync::mpsc;
-    let (full_tx, full_rx) = mpsc::sync_channel::<T>(1);
-    let (empty_tx, empty_rx) = mpsc::channel::<T>();
+    let (full_tx, full_rx) = mpsc::sync_channel::<Vec<E>>(0);
+    let (empty_tx, empty_rx) = mpsc::channel::<Vec<E>>();
     std::thread::scope(|s| {
         // Owned here, so that an error below drops it and the maker,
-        // stalled on a full hand-over, sees it gone and stops: otherwise
-        // the scope would wait for it for ever.
+        // stalled on the hand-over, sees it gone and stops: otherwise the
+        // scope would wait for it for ever.
         let full_rx = full_rx;
         let make = &make;
         s.spawn(move || {
             for i in 0..n {
                 let mut buf = empty_rx.try_recv().unwrap_or_default();
-                buf.clear_all();
+                buf.clear();
                 make(i, &mut buf);
                 if full_tx.send(buf).is_err() {
                     return;
@@ -91,17 +92,6 @@ fn ahead<T: Default + Send + Clear>(
         }
         Ok(())
     })
-}
-
-/// A buffer emptied for the next piece, its capacity kept.
-trait Clear {
-    fn clear_all(&mut self);
-}
-
-impl<T> Clear for Vec<T> {
-    fn clear_all(&mut self) {
-        self.clear();
-    }
 }
 
 #[cfg(test)]
