@@ -90,10 +90,15 @@ pub fn build_primitive(args: &[String]) -> anyhow::Result<Mesh> {
 /// file read from the disk); bad words are a [`UsageError`], so the
 /// binaries' messages and exit codes are the grammar's.
 fn build_limited(args: &[String], layout: UvLayout, limit: Option<u64>) -> anyhow::Result<Mesh> {
-    cena_kit::build_mesh(&cena_source::Disk, args, layout, limit).map_err(|e| match e {
+    cena_kit::build_mesh(&cena_source::Disk, args, layout, limit).map_err(words_error)
+}
+
+/// Bad words as a [`UsageError`], a failure to build as itself.
+fn words_error(e: WordsError) -> anyhow::Error {
+    match e {
         WordsError::Usage(message) => UsageError(message).into(),
         WordsError::Mesh(e) => anyhow::Error::new(e),
-    })
+    }
 }
 
 /// Splits off the output path (the last word) and checks its extension
@@ -175,19 +180,15 @@ pub fn generate_from_args(args: &[String], force: bool) -> anyhow::Result<PathBu
     };
     let o = take_options(args)?;
     let (params, out) = split_output(&o.words)?;
-    if cena_mesh::ModelFormat::from_path(&out) == Some(cena_mesh::ModelFormat::ThreeD) {
-        let limit = (!(force || o.force)).then_some(DEFAULT_VERTEX_LIMIT);
-        let pieces = cena_kit::build_pieces(&cena_source::Disk, params, o.layout, limit).map_err(
-            |e| match e {
-                WordsError::Usage(message) => anyhow::Error::new(UsageError(message)),
-                WordsError::Mesh(e) => anyhow::Error::new(e),
-            },
-        )?;
-        if let Some(pieces) = pieces {
-            // Nothing needs the whole mesh: written a piece at a time.
-            cena_mesh::write_pieces(&out, &*pieces)?;
-            return Ok(out);
-        }
+    let limit = (!(force || o.force)).then_some(DEFAULT_VERTEX_LIMIT);
+    if cena_mesh::ModelFormat::from_path(&out) == Some(cena_mesh::ModelFormat::ThreeD)
+        && let Some(pieces) = cena_kit::build_pieces(&cena_source::Disk, params, o.layout, limit)
+            .map_err(words_error)?
+    {
+        // Nothing needs the whole mesh: written a piece at a time.
+        cena_mesh::write_pieces(&out, &*pieces)?;
+        return Ok(out);
     }
-    generate(args, force).map(|(_, out)| out)
+    write_model(&out, &build_limited(params, o.layout, limit)?)?;
+    Ok(out)
 }

@@ -102,8 +102,9 @@ pub struct Tuning {
     pub instancing: bool,
     /// Draw generator spheres too small to show their facets as one
     /// camera-facing triangle that ray-casts the exact sphere
-    /// (`impostor.rs`): one triangle instead of dozens. Part of the level of detail, so
-    /// `lod` off turns it off too; never with MSAA or in wireframe.
+    /// (`impostor.rs`): one triangle instead of dozens. Part of the level
+    /// of detail, so `lod` off turns it off too; never with MSAA or in
+    /// wireframe.
     pub impostors: bool,
     /// Light an impostor far from every light (`impostor::FarLights`) with
     /// each light's direction and attenuation taken once at its centre,

@@ -4,9 +4,9 @@
 //! software rasteriser, and lavapipe's single vertex thread is where the
 //! 4,096-sphere grid spent its frame. A generator sphere is known exactly
 //! (`lod::generator_sphere`), so once it is small it is drawn as one
-//! triangle facing the camera whose fragments intersect their eye ray with the true
-//! sphere (`shaders/impostor.wgsl`): exact silhouette, depth, normal and
-//! equirectangular texture coordinates, lit per pixel.
+//! triangle facing the camera whose fragments intersect their eye ray with
+//! the true sphere (`shaders/impostor.wgsl`): exact silhouette, depth,
+//! normal and equirectangular texture coordinates, lit per pixel.
 //!
 //! The impostor is the true sphere, so its distance from the mesh is the
 //! mesh's own chord error: it is chosen only where that error is under
@@ -207,8 +207,8 @@ impl Impostors {
 
     /// The pipeline for the frame's `target`, pulled or instanced, of
     /// shader `variant`, from the renderer's one `cache`. Impostors cull
-    /// nothing (the triangle faces the camera), so the target's culling is left
-    /// out of the key.
+    /// nothing (the triangle faces the camera), so the target's culling is
+    /// left out of the key.
     pub fn get(
         &self,
         device: &wgpu::Device,

@@ -4,19 +4,18 @@
 
 use std::io::Write;
 
-use super::column_cache::LINE;
 use super::text::Schedule;
-use super::threed_write::{BLOCK, Part, format_parts, grid_of, vertex_blocks};
+use super::threed_write::{BLOCK, Part, counts_text_bound, format_parts, grid_of, vertex_blocks};
 use crate::{Pieces, Vertex};
 
 /// The most bytes [`write_3d_pieces`] can write for `pieces`, as
 /// `text_bound` for the whole mesh.
 pub(crate) fn pieces_text_bound(pieces: &dyn Pieces) -> u64 {
-    let digits = |n: usize| u64::from(n.checked_ilog10().unwrap_or(0) + 1);
-    let (vertices, strips) = (pieces.vertex_count(), pieces.strip_count());
-    let header = digits(vertices) + digits(strips) + 2;
-    let index = digits(vertices.saturating_sub(1)) + 1;
-    header + (vertices * LINE) as u64 + pieces.index_count() as u64 * index + strips as u64
+    counts_text_bound(
+        pieces.vertex_count(),
+        pieces.strip_count(),
+        pieces.index_count(),
+    )
 }
 
 /// Writes a mesh built in `pieces` as native `.3d` text, the same bytes as

@@ -177,12 +177,18 @@ fn count_up(out: &mut Vec<u8>, from: usize, ends: &[usize]) -> bool {
 /// The most bytes [`write_3d`] can write for `mesh`: the longest line for
 /// every vertex, and every index with as many digits as the largest one.
 pub(crate) fn text_bound(mesh: &Mesh) -> u64 {
-    let digits = |n: usize| u64::from(n.checked_ilog10().unwrap_or(0) + 1);
     let (strips, indices) = match &mesh.primitives {
         Primitives::Strips(s) => (s.len(), s.iter().map(Vec::len).sum()),
         Primitives::Triangles(t) => (t.len() / 3, t.len()),
     };
-    let vertices = mesh.vertices.len();
+    counts_text_bound(mesh.vertices.len(), strips, indices)
+}
+
+/// [`text_bound`] from the counts alone: `vertices` lines of at most
+/// `LINE` bytes, `indices` numbers as long as the largest index, and the
+/// header and line ends.
+pub(super) fn counts_text_bound(vertices: usize, strips: usize, indices: usize) -> u64 {
+    let digits = |n: usize| u64::from(n.checked_ilog10().unwrap_or(0) + 1);
     let header = digits(vertices) + digits(strips) + 2;
     let index = digits(vertices.saturating_sub(1)) + 1;
     header + (vertices * LINE) as u64 + indices as u64 * index + strips as u64

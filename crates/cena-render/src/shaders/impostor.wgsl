@@ -1,6 +1,6 @@
 // Sphere impostors: a generator sphere that covers a few pixels is drawn as
-// one camera-facing triangle, and each fragment intersects its eye ray with the
-// exact sphere (position, normal, depth and, for textured models, the
+// one camera-facing triangle, and each fragment intersects its eye ray with
+// the exact sphere (position, normal, depth and, for textured models, the
 // generator's texture coordinates), then lights the hit point per pixel
 // with the mesh path's own `shade`. One triangle instead of dozens; see
 // impostor.rs for when it is chosen. Everything is in eye space, so a
