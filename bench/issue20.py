@@ -66,14 +66,28 @@ def run_fps(argv):
     return float(found[-1])
 
 
-def run_ms(argv, cwd):
-    """Runs a command in `cwd`; its wall time in milliseconds."""
+def run_once(argv, cwd):
     start = time.perf_counter()
     code = subprocess.run(argv, cwd=cwd, stdout=subprocess.DEVNULL).returncode
     wall = (time.perf_counter() - start) * 1e3
     if code != 0:
         sys.exit(f"{' '.join(argv)} failed")
     return wall
+
+
+FIRST = {}  # the first of each back-to-back pair, by command
+
+
+def run_ms(argv, cwd):
+    """Runs a command in `cwd` twice in a row; the second run's wall time in
+    milliseconds. The first is kept in FIRST: after the renderer's rows it
+    pays for memory the guest has handed back to its host (free page
+    reporting, docs/performance.md, fourteenth session), which the file's
+    page cache and the generator's buffers must have backed again; run back
+    to back, as `bench/generator.sh` does, the second does not."""
+    first = run_once(argv, cwd)
+    FIRST.setdefault(" ".join(argv[1:]), []).append(first)
+    return run_once(argv, cwd)
 
 
 def rows(work):
@@ -106,7 +120,7 @@ def cp(work):
     copy = os.path.join(work, "copy.3d")
     if os.path.exists(copy):
         os.remove(copy)
-    return run_ms(["cp", "s.3d", "copy.3d"], work)
+    return run_once(["cp", "s.3d", "copy.3d"], work)
 
 
 def rel(path):
@@ -192,6 +206,10 @@ def main():
         goal, met = goals[label]
         print(f"| {label} | `{shown}` | {stats(values[label])[1]} {unit} | {goal} | "
               f"{'yes' if met else '**no**'} | {steal_share(stolen[label]):.0f} % |")
+    print()
+    print("The generator's rows are the second of two runs in a row; the first runs took:")
+    for command, v in FIRST.items():
+        print(f"- `{command}`: {stats(v)[1]} ms")
     return 0 if all(met for _, met in goals.values()) else 1
 
 

@@ -22,5 +22,5 @@ pub mod weld;
 pub use error::MeshError;
 pub use formats::{ModelFormat, read_model, read_model_from, write_model, write_pieces};
 pub use mesh::{Mesh, Primitives, Vertex};
-pub use pieces::Pieces;
+pub use pieces::{GridNumber, Pieces, SeparableGrid};
 pub use shape::{DEFAULT_VERTEX_LIMIT, Shape};

@@ -42,12 +42,19 @@ fn first_difference(a: &[u8], b: &[u8]) -> String {
 fn a_box_written_a_face_at_a_time_is_the_whole_box_byte_for_byte() {
     // One quad a face; the course's sizes; a face across the writer's
     // 16,384-vertex blocks (129² = 16,641); uneven sides; both layouts.
+    // The pieces' text is put together from each face's distinct numbers
+    // (`Pieces::grid`), the whole box's formatted vertex by vertex.
     let cases = [
         (2.0, 2.0, 2.0, 1),
         (1.0, 2.0, 3.0, 7),
         (2.0, 2.0, 2.0, 3),
         (5.0, 5.0, 5.0, 128),
         (0.5, 3.0, 1.25, 130),
+        // Numbers of every kind of text: negative zero's neighbours,
+        // exponents both ways (ryu's from 1e13 up), digits that do not end.
+        (-1.0e-7, 2.0, 3.0, 9),
+        (1.0e20, 3.0e-30, 7.5, 5),
+        (0.1, 0.2, 0.3, 33),
     ];
     for layout in [UvLayout::Course, UvLayout::Project2021] {
         for (x, y, z, d) in cases {

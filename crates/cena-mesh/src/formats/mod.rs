@@ -9,6 +9,7 @@ mod glb;
 mod gltf_material;
 mod gltf_parts;
 mod gltf_read;
+mod grid_text;
 mod obj;
 mod obj_check;
 mod ply;

@@ -4,9 +4,10 @@
 
 use std::io::Write;
 
+use super::grid_text::write_grid_vertices;
 use super::text::Schedule;
 use super::threed_write::{BLOCK, Part, counts_text_bound, format_parts, grid_of, vertex_blocks};
-use crate::{Pieces, Vertex};
+use crate::{Pieces, SeparableGrid, Vertex};
 
 /// The most bytes [`write_3d_pieces`] can write for `pieces`, as
 /// `text_bound` for the whole mesh.
@@ -25,6 +26,33 @@ pub(crate) fn pieces_text_bound(pieces: &dyn Pieces) -> u64 {
 /// does, into buffers that the next piece reuses.
 pub fn write_3d_pieces<W: Write>(pieces: &dyn Pieces, w: &mut W) -> std::io::Result<()> {
     writeln!(w, "{}\n{}", pieces.vertex_count(), pieces.strip_count())?;
+    // Every piece a grid: its numbers' texts are put together, no vertex
+    // is built. Otherwise every piece is built and formatted.
+    let grids: Option<Vec<SeparableGrid>> = (0..pieces.len())
+        .map(|i| pieces.grid(i).filter(SeparableGrid::is_consistent))
+        .collect();
+    if let Some(grids) = grids {
+        for grid in &grids {
+            write_grid_vertices(grid, w)?;
+        }
+    } else {
+        write_built_vertices(pieces, w)?;
+    }
+    ahead(
+        pieces.len(),
+        |i, ss| pieces.strips(i, ss),
+        |strips: &[Vec<u32>]| {
+            let indices: usize = strips.iter().map(Vec::len).sum();
+            let per_block = (BLOCK * strips.len() / indices.max(1)).max(1);
+            let parts: Vec<Part<'_>> = strips.chunks(per_block).map(Part::Strips).collect();
+            format_parts(&parts, Schedule::Next, None, w)
+        },
+    )
+}
+
+/// The vertex lines of pieces built one after the other, each formatted
+/// as [`super::write_3d`] formats a mesh's.
+fn write_built_vertices<W: Write>(pieces: &dyn Pieces, w: &mut W) -> std::io::Result<()> {
     let mut first = 0;
     ahead(
         pieces.len(),
@@ -41,16 +69,6 @@ pub fn write_3d_pieces<W: Write>(pieces: &dyn Pieces, w: &mut W) -> std::io::Res
                 .collect();
             first += vs.len();
             format_parts(&parts, schedule, grid, w)
-        },
-    )?;
-    ahead(
-        pieces.len(),
-        |i, ss| pieces.strips(i, ss),
-        |strips: &[Vec<u32>]| {
-            let indices: usize = strips.iter().map(Vec::len).sum();
-            let per_block = (BLOCK * strips.len() / indices.max(1)).max(1);
-            let parts: Vec<Part<'_>> = strips.chunks(per_block).map(Part::Strips).collect();
-            format_parts(&parts, Schedule::Next, None, w)
         },
     )
 }

@@ -3,7 +3,7 @@
 //! bit-identical positions and weld exactly.
 
 use super::{Diagonal, UvLayout, frac, grid_strips, index};
-use crate::{Mesh, Pieces, Primitives, Vertex};
+use crate::{GridNumber, Mesh, Pieces, Primitives, SeparableGrid, Vertex};
 
 /// One face: outward axis and sign, and the axes (with signs) that point
 /// right and up when the face is seen from outside.
@@ -70,8 +70,12 @@ fn face_vertices(
     d: u32,
     out: &mut Vec<Vertex>,
 ) {
-    let mut normal = [0.0; 3];
-    normal[face.normal.0] = face.normal.1;
+    face_grid(face, size, tables, d).vertices(out);
+}
+
+/// A face's vertices as a grid: rows go `up`, columns go `right`; the
+/// coordinate along the normal, the normal and nothing else are fixed.
+fn face_grid(face: &Face, size: [f32; 3], tables: &[Vec<f32>; 3], d: u32) -> SeparableGrid {
     let along = |axis: (usize, bool)| -> Vec<f32> {
         let t = &tables[axis.0];
         if axis.1 {
@@ -80,16 +84,19 @@ fn face_vertices(
             t.iter().rev().copied().collect()
         }
     };
-    let (rights, ups) = (along(face.right), along(face.up));
     let uvs: Vec<f32> = (0..=d).map(|i| frac(i, d)).collect();
-    let mut p = [0.0; 3];
-    p[face.normal.0] = face.normal.1 * size[face.normal.0] * 0.5;
-    for (&up, &v) in ups.iter().zip(&uvs) {
-        p[face.up.0] = up;
-        for (&right, &u) in rights.iter().zip(&uvs) {
-            p[face.right.0] = right;
-            out.push(Vertex::new(p, normal, [u, v]));
-        }
+    let mut numbers = [const { GridNumber::Fixed(0.0) }; 8];
+    numbers[face.normal.0] = GridNumber::Fixed(face.normal.1 * size[face.normal.0] * 0.5);
+    numbers[face.up.0] = GridNumber::ByRow(along(face.up));
+    numbers[face.right.0] = GridNumber::ByColumn(along(face.right));
+    numbers[3 + face.normal.0] = GridNumber::Fixed(face.normal.1);
+    numbers[6] = GridNumber::ByColumn(uvs.clone());
+    numbers[7] = GridNumber::ByRow(uvs);
+    let n = d as usize + 1;
+    SeparableGrid {
+        rows: n,
+        columns: n,
+        numbers,
     }
 }
 
@@ -230,6 +237,20 @@ impl BoxFaces {
         }
     }
 
+    /// Face `i`'s vertices, as a grid.
+    fn face(&self, i: usize) -> SeparableGrid {
+        let mut grid = face_grid(&FACES[i], self.size, &self.tables, self.divisions);
+        if i == 0 && self.layout == UvLayout::Course {
+            // The course's top face has +Z up in the image, as the course's
+            // reference (test 4_6's box) shows: its t is turned over, the
+            // geometry and strips kept.
+            if let GridNumber::ByRow(t) = &mut grid.numbers[7] {
+                t.iter_mut().for_each(|t| *t = 1.0 - *t);
+            }
+        }
+        grid
+    }
+
     fn face_vertex_count(&self) -> usize {
         let n = self.divisions as usize + 1;
         n * n
@@ -254,16 +275,11 @@ impl crate::Pieces for BoxFaces {
     }
 
     fn vertices(&self, i: usize, out: &mut Vec<Vertex>) {
-        let start = out.len();
-        face_vertices(&FACES[i], self.size, &self.tables, self.divisions, out);
-        if i == 0 && self.layout == UvLayout::Course {
-            // The course's top face has +Z up in the image, as the course's
-            // reference (test 4_6's box) shows: its t is turned over, the
-            // geometry and strips kept.
-            for v in &mut out[start..] {
-                v.uv[1] = 1.0 - v.uv[1];
-            }
-        }
+        self.face(i).vertices(out);
+    }
+
+    fn grid(&self, i: usize) -> Option<SeparableGrid> {
+        Some(self.face(i))
     }
 
     fn strips(&self, i: usize, out: &mut Vec<Vec<u32>>) {
