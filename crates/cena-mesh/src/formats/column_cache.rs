@@ -143,6 +143,9 @@ pub(crate) struct ColumnCache {
     asked: [u32; GROUPS],
     hits: [u32; GROUPS],
     lines: u32,
+    /// The line expected next, and its place in the ring and in its row
+    /// ([`ColumnCache::place`]).
+    next: (usize, usize, usize),
 }
 
 impl ColumnCache {
@@ -170,6 +173,7 @@ impl ColumnCache {
             asked: [0; GROUPS],
             hits: [0; GROUPS],
             lines: 0,
+            next: (usize::MAX, 0, 0),
         }
     }
 
@@ -261,6 +265,31 @@ impl ColumnCache {
         s
     }
 
+    /// Line `at`'s place in the ring and in its grid row: `at % period`
+    /// and that `% row`. Lines come in order within a block, so the place
+    /// after the last line asked is counted on, and only a jump (a new
+    /// block) divides: two divisions a line were a sixth of the line's
+    /// latency.
+    #[inline(always)]
+    fn place(&mut self, at: usize) -> (usize, usize) {
+        let (r, iu) = if at == self.next.0 {
+            (self.next.1, self.next.2)
+        } else {
+            let r = at % self.ring.len();
+            (r, r % self.row)
+        };
+        // The row divides the period, so both wrap together at its end.
+        let (mut r1, mut iu1) = (r + 1, iu + 1);
+        if r1 == self.ring.len() {
+            r1 = 0;
+        }
+        if iu1 == self.row {
+            iu1 = 0;
+        }
+        self.next = (at + 1, r1, iu1);
+        (r, iu)
+    }
+
     /// Writes `values` into `line`, separated by spaces and ended by a
     /// newline, and returns the length; `at` is the line's index among all
     /// the lines, for the ring.
@@ -273,17 +302,10 @@ impl ColumnCache {
     ) -> usize {
         let ringed = !self.ring.is_empty();
         let (r, mirror) = if ringed {
-            let r = at % self.ring.len();
-            let iu = r % self.row;
+            let (r, iu) = self.place(at);
             (r, r - iu + (self.row - 1 - iu))
         } else {
             (0, 0)
-        };
-        // The line one period back, read whole before anything is written.
-        let before = if ringed {
-            self.ring[r]
-        } else {
-            [Slot::EMPTY; RING_COLUMNS]
         };
         let mut end = 0;
         for (k, v) in values.into_iter().enumerate() {
@@ -298,7 +320,9 @@ impl ColumnCache {
                     let find = |row: &[Slot; RING_COLUMNS]| {
                         row[g0..g0 + 3].iter().find(|s| s.bits == m).copied()
                     };
-                    found = find(&before);
+                    // The line one period back: its slot is rewritten
+                    // only once this line is done.
+                    found = find(&self.ring[r]);
                     if found.is_none() && mirror != r {
                         found = find(&self.ring[mirror]);
                         self.mirror_hits += u64::from(found.is_some());
@@ -324,12 +348,10 @@ impl ColumnCache {
         }
         line[end - 1] = b'\n';
         if ringed {
-            let mut row = [Slot::EMPTY; RING_COLUMNS];
-            for (slot, last) in row.iter_mut().zip(&self.last) {
+            for (slot, last) in self.ring[r].iter_mut().zip(&self.last) {
                 *slot = *last;
                 slot.bits &= !SIGN;
             }
-            self.ring[r] = row;
         }
         self.lines += 1;
         if self.lines.is_multiple_of(REVIEW) {
