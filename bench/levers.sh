@@ -45,4 +45,5 @@ row "4,096 animated, 2021 dialect" "$b/grid-64-animated-2021.xml" "$frames" 0
 row "solar system (t = 30)" "$root/scenes/solar-system.xml" "$frames" 30
 row "solar system, 2021 dialect (t = 30)" "$root/scenes/solar-system-2021.xml" "$frames" 30
 row "2021 kind: box sky 6 × 4096×256, \`<scene>\` (t = 30)" "$b/solar-2021-kind.xml" "$frames" 30
+row "2021 kind, \`<world>\` (t = 30)" "$b/solar-2021-kind-world.xml" "$frames" 30
 row "100,000 asteroids (t = 5)" "$root/scenes/instancing-100k.xml" 3 5

@@ -19,7 +19,8 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 frames="${FRAMES:-300}"
 scenes=("$@")
 [ ${#scenes[@]} -gt 0 ] || scenes=("$root/scenes/bench/grid-64-animated.xml"
-  "$root/scenes/bench/grid-64-animated-2021.xml" "$root/scenes/bench/solar-2021-kind.xml")
+  "$root/scenes/bench/grid-64-animated-2021.xml" "$root/scenes/bench/solar-2021-kind.xml"
+  "$root/scenes/bench/solar-2021-kind-world.xml")
 echo "| scene | size | window, shared memory | window, surface | \`cena bench\` | shared ÷ bench | surface ÷ bench |"
 echo "|---|---|---:|---:|---:|---:|---:|"
 for scene in "${scenes[@]}"; do

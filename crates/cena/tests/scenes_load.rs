@@ -123,8 +123,28 @@ fn the_comet_orbit_is_eccentric() {
 /// same meshes and textures, same materials, same world matrices.
 #[test]
 fn both_dialects_of_the_solar_system_evaluate_the_same() {
-    let world = load_clean(&scenes_dir().join("solar-system.xml"));
-    let s2021 = load_clean(&scenes_dir().join("solar-system-2021.xml"));
+    evaluate_the_same("solar-system.xml", "solar-system-2021.xml");
+}
+
+/// The benchmark scene of the 2021 kind, in both dialects (issue 20): the
+/// same tree and the same six-faced sky, so the two measure the same work.
+#[test]
+fn both_dialects_of_the_2021_kind_of_bench_scene_evaluate_the_same() {
+    let (world, s2021) = evaluate_the_same(
+        "bench/solar-2021-kind-world.xml",
+        "bench/solar-2021-kind.xml",
+    );
+    assert_eq!(world.skybox, s2021.skybox, "the skies differ");
+    assert_eq!(
+        (world.window.width, world.window.height),
+        (1366, 768),
+        "the 2021 window's size"
+    );
+}
+
+fn evaluate_the_same(world: &str, s2021: &str) -> (Scene, Scene) {
+    let world = load_clean(&scenes_dir().join(world));
+    let s2021 = load_clean(&scenes_dir().join(s2021));
     assert!(matches!(
         s2021.skybox,
         Some(cena_scene::Skybox::SixFaces { .. })
@@ -151,6 +171,7 @@ fn both_dialects_of_the_solar_system_evaluate_the_same() {
                 .unwrap_or_else(|e| panic!("instance {i} at t = {t}: {e}"));
         }
     }
+    (world, s2021)
 }
 
 fn same_instance(sa: &Scene, a: &Instance, sb: &Scene, b: &Instance) -> Result<(), String> {
