@@ -6,7 +6,7 @@
 use cena_mesh::formats::{write_3d, write_3d_pieces};
 use cena_mesh::primitives::{BoxFaces, box_xyz_with};
 use cena_mesh::shape::UvLayout;
-use cena_mesh::{MeshError, Pieces, Primitives, Shape};
+use cena_mesh::{GridNumber, MeshError, Pieces, Primitives, SeparableGrid, Shape};
 
 fn whole(x: f32, y: f32, z: f32, d: u32, layout: UvLayout) -> Vec<u8> {
     let mut out = Vec::new();
@@ -81,6 +81,71 @@ fn the_pieces_count_what_the_whole_box_holds() {
         assert_eq!(faces.strip_count(), strips.len(), "d {d}");
         let indices: usize = strips.iter().map(Vec::len).sum();
         assert_eq!(faces.index_count(), indices, "d {d}");
+    }
+}
+
+/// A box's faces that say nothing of their grids, or a wrong one: the
+/// writer builds every face's vertices instead.
+struct Built {
+    faces: BoxFaces,
+    wrong_grid: bool,
+}
+
+impl Pieces for Built {
+    fn len(&self) -> usize {
+        self.faces.len()
+    }
+    fn vertex_count(&self) -> usize {
+        self.faces.vertex_count()
+    }
+    fn strip_count(&self) -> usize {
+        self.faces.strip_count()
+    }
+    fn index_count(&self) -> usize {
+        self.faces.index_count()
+    }
+    fn vertices(&self, i: usize, out: &mut Vec<cena_mesh::Vertex>) {
+        self.faces.vertices(i, out);
+    }
+    fn strips(&self, i: usize, out: &mut Vec<Vec<u32>>) {
+        self.faces.strips(i, out);
+    }
+    fn grid(&self, i: usize) -> Option<SeparableGrid> {
+        let mut grid = self.faces.grid(i)?;
+        // One row short, every by-row list with it: a grid that holds
+        // together but no longer adds up to the header's count.
+        grid.rows -= 1;
+        for n in &mut grid.numbers {
+            if let GridNumber::ByRow(v) = n {
+                v.pop();
+            }
+        }
+        assert!(grid.is_consistent());
+        self.wrong_grid.then_some(grid)
+    }
+}
+
+#[test]
+fn faces_built_vertex_by_vertex_write_the_same_box() {
+    for layout in [UvLayout::Course, UvLayout::Project2021] {
+        for (x, y, z, d) in [
+            (2.0, 2.0, 2.0, 1),
+            (1.0, 2.0, 3.0, 7),
+            (0.5, 3.0, 1.25, 130),
+        ] {
+            let expected = whole(x, y, z, d, layout);
+            for wrong_grid in [false, true] {
+                let faces = BoxFaces::new(x, y, z, d, layout);
+                let built = Built { faces, wrong_grid };
+                let mut out = Vec::new();
+                write_3d_pieces(&built, &mut out).expect("writing to memory");
+                assert!(
+                    out == expected,
+                    "box {x} {y} {z} {d} ({layout}, wrong grid {wrong_grid}): {}",
+                    first_difference(&expected, &out)
+                );
+            }
+        }
     }
 }
 

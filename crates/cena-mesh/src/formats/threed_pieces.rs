@@ -26,11 +26,15 @@ pub(crate) fn pieces_text_bound(pieces: &dyn Pieces) -> u64 {
 /// does, into buffers that the next piece reuses.
 pub fn write_3d_pieces<W: Write>(pieces: &dyn Pieces, w: &mut W) -> std::io::Result<()> {
     writeln!(w, "{}\n{}", pieces.vertex_count(), pieces.strip_count())?;
-    // Every piece a grid: its numbers' texts are put together, no vertex
-    // is built. Otherwise every piece is built and formatted.
+    // Every piece a grid, and the grids as many vertices as the header
+    // says: its numbers' texts are put together, no vertex is built.
+    // Otherwise every piece is built and formatted.
     let grids: Option<Vec<SeparableGrid>> = (0..pieces.len())
         .map(|i| pieces.grid(i).filter(SeparableGrid::is_consistent))
-        .collect();
+        .collect::<Option<_>>()
+        .filter(|grids: &Vec<SeparableGrid>| {
+            grids.iter().map(|g| g.rows * g.columns).sum::<usize>() == pieces.vertex_count()
+        });
     if let Some(grids) = grids {
         for grid in &grids {
             write_grid_vertices(grid, w)?;
