@@ -173,10 +173,13 @@ def main():
     for binary in (CENA, GENERATOR):
         if not os.access(binary, os.X_OK):
             sys.exit(f"issue20.py: {binary} missing (cargo build --release -p cena)")
+    patch = os.path.join(SHARED, "course", "teapot.patch")
+    if not os.path.isfile(patch):
+        sys.exit(f"issue20.py: {patch} missing (set CENA_SHARED to the folder holding course/)")
     xvfb = start_display()
     work = tempfile.mkdtemp(prefix="cena-issue20-")
     try:
-        shutil.copy(os.path.join(SHARED, "course", "teapot.patch"), work)
+        shutil.copy(patch, work)
         table = rows(work)
         for _, _, _, measure in table:
             measure()  # warm: page cache, shader caches, the files written over
