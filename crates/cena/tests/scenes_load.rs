@@ -135,11 +135,13 @@ fn both_dialects_of_the_2021_kind_of_bench_scene_evaluate_the_same() {
         "bench/solar-2021-kind.xml",
     );
     assert_eq!(world.skybox, s2021.skybox, "the skies differ");
-    assert_eq!(
-        (world.window.width, world.window.height),
-        (1366, 768),
-        "the 2021 window's size"
-    );
+    for (scene, dialect) in [(&world, "<world>"), (&s2021, "<scene>")] {
+        assert_eq!(
+            (scene.window.width, scene.window.height),
+            (1366, 768),
+            "the {dialect} file's window"
+        );
+    }
 }
 
 fn evaluate_the_same(world: &str, s2021: &str) -> (Scene, Scene) {

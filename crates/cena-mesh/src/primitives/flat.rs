@@ -55,26 +55,16 @@ fn axis_table(size: f32, d: u32) -> Vec<f32> {
 
 fn add_face(mesh: &mut Mesh, face: &Face, size: [f32; 3], tables: &[Vec<f32>; 3], d: u32) {
     let base = mesh.vertices.len();
-    face_vertices(face, size, tables, d, &mut mesh.vertices);
+    face_grid(face, size, tables, d).vertices(&mut mesh.vertices);
     let Primitives::Strips(strips) = &mut mesh.primitives else {
         unreachable!("built as strips")
     };
     face_strips(face, d, base, strips);
 }
 
-/// Appends a face's `(d + 1)²` vertices, a row of `right` at a time.
-fn face_vertices(
-    face: &Face,
-    size: [f32; 3],
-    tables: &[Vec<f32>; 3],
-    d: u32,
-    out: &mut Vec<Vertex>,
-) {
-    face_grid(face, size, tables, d).vertices(out);
-}
-
-/// A face's vertices as a grid: rows go `up`, columns go `right`; the
-/// coordinate along the normal, the normal and nothing else are fixed.
+/// A face's `(d + 1)²` vertices as a grid: rows go `up`, columns go
+/// `right`; the coordinate along the normal, the normal and nothing else
+/// are fixed.
 fn face_grid(face: &Face, size: [f32; 3], tables: &[Vec<f32>; 3], d: u32) -> SeparableGrid {
     let along = |axis: (usize, bool)| -> Vec<f32> {
         let t = &tables[axis.0];
